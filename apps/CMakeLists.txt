@@ -1,0 +1,12 @@
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(smoothsketch_cli ${cli_sources})
+set_target_properties(smoothsketch_cli PROPERTIES OUTPUT_NAME smoothsketch)
+target_include_directories(smoothsketch_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(smoothsketch_cli PRIVATE smoothsketch_lib CLI11::CLI11 smoothsketch_warnings)
+target_compile_definitions(smoothsketch_cli PRIVATE SMOOTHSKETCH_VERSION="${PROJECT_VERSION}"
+  SMOOTHSKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp)
+if(server_sources)
+  target_sources(smoothsketch_cli PRIVATE ${server_sources})
+  target_link_libraries(smoothsketch_cli PRIVATE PkgConfig::HTTPLIB)
+endif()

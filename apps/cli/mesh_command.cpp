@@ -1,0 +1,90 @@
+// `smoothsketch mesh SKETCH -o OUT`: the main job.
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/run_guarded.hpp"
+#include "smoothsketch/mesh_io.hpp"
+#include "smoothsketch/mesh_topology.hpp"
+#include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/sketch.hpp"
+
+namespace smoothsketch::cli {
+
+namespace {
+struct MeshArgs {
+  std::string input, output, report, stage = "final", orient = "as-drawn";
+  int alternative = 0;
+  double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
+};
+
+nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
+  const MeshTopology t = mesh_topology(mesh);
+  nlohmann::json j;
+  j["vertices"] = t.vertices;
+  j["faces"] = t.faces;
+  j["edges"] = t.edges;
+  j["components"] = t.components;
+  j["euler_characteristic"] = t.euler_characteristic;
+  j["genus"] = t.genus;
+  j["closed"] = t.closed();
+  j["edge_manifold"] = t.edge_manifold();
+  j["oriented"] = t.oriented();
+  j["strokes"] = r.prepared.strokes.size();
+  j["endpoints"] = r.prepared.endpoints.size();
+  j["panels"] = r.panels.panels.size();
+  j["clusters"] = r.panels.clusters.size();
+  j["complex_euler_characteristic"] = r.panels.euler_characteristic;
+  j["stage_ms"] = r.stage_ms;
+  return j;
+}
+}  // namespace
+
+void add_mesh_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<MeshArgs>();
+  CLI::App* cmd = app.add_subcommand("mesh", "Turn a drawing (.json or .svg) into a closed mesh (.obj .ply .stl .glb)");
+  cmd->add_option("sketch", args->input, "Input drawing")->required();
+  cmd->add_option("-o,--output", args->output, "Output mesh; format from the extension")->required();
+  cmd->add_option("--report", args->report, "Write a JSON report (counts, topology, per-stage ms)");
+  cmd->add_option("--stage", args->stage, "Stop after this stage: embedding | final")
+      ->check(CLI::IsMember({"embedding", "final"}));
+  cmd->add_option("--alternative", args->alternative, "Use the K-th ranked completion (0 = best)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--orient", args->orient, "as-drawn | auto (re-orient closed strokes by nesting)")
+      ->check(CLI::IsMember({"as-drawn", "auto"}));
+  cmd->add_option("--resolution", args->resolution, "Mesh resolution, 1 = default, larger is finer")
+      ->check(CLI::Range(0.1, 8.0));
+  cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")->check(CLI::Range(0.0, 4.0));
+  cmd->add_option("--smoothing", args->smoothing, "Smoothing strength, 0 = none")->check(CLI::Range(0.0, 4.0));
+  cmd->add_option("--time-limit", args->time_limit, "Seconds before giving up on one drawing")
+      ->check(CLI::Range(0.1, 3600.0));
+  cmd->callback([&action, args] {
+    action = [args] {
+      return run_guarded([&] {
+        if (!is_supported_mesh_extension(args->output))
+          throw Error("unsupported output extension for '" + args->output + "'", -1, -1,
+                      "use .obj, .ply, .stl or .glb");
+        const Sketch sketch = read_sketch_file(args->input);
+        PipelineOptions opt;
+        opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+        opt.alternative = args->alternative;
+        opt.stop_after = args->stage == "embedding" ? Stage::Embedding : Stage::Final;
+        opt.surface.resolution = args->resolution;
+        opt.surface.inflation = args->inflation;
+        opt.surface.smoothing = args->smoothing;
+        opt.time_limit_seconds = args->time_limit;
+        const PipelineResult result = run_pipeline(sketch, opt);
+        write_mesh(result.mesh, args->output);
+        if (!args->report.empty())
+          write_file_atomically(args->report, report_json(result, result.mesh).dump(2) + "\n");
+        return int(kOk);
+      });
+    };
+  });
+}
+
+}  // namespace smoothsketch::cli

@@ -1,0 +1,19 @@
+// Mesh files: OBJ, PLY (binary), STL (binary), GLB; chosen by extension, written atomically.
+#pragma once
+#include <string>
+
+#include "smoothsketch/geometry.hpp"
+
+namespace smoothsketch {
+
+// Writes to a temporary file beside `path` and renames it over `path` only on success.
+// Throws smoothsketch::Error for an unknown extension or an I/O failure.
+void write_mesh(const TriMesh& mesh, const std::string& path);
+TriMesh read_mesh(const std::string& path);  // OBJ or PLY (ascii/binary)
+bool is_supported_mesh_extension(const std::string& path);
+// Encodes to bytes in memory (format "obj", "ply", "stl", "glb").
+std::string encode_mesh(const TriMesh& mesh, const std::string& format);
+// Atomic write of arbitrary bytes.
+void write_file_atomically(const std::string& path, const std::string& bytes);
+
+}  // namespace smoothsketch

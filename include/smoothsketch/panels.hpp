@@ -1,0 +1,74 @@
+// Stage 3: Williams' paneling of a completed, labeled drawing (paper section 5).
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "smoothsketch/labeled_drawing.hpp"
+
+namespace smoothsketch {
+
+// The planar graph of the completed drawing (visible and hidden arcs split at crossings,
+// cusps and, for loops without either, one artificial vertex).
+struct PlanarVertex {
+  Vec2 position;
+  enum class Kind { Regular, Cusp, Crossing, Artificial, Extra } kind = Kind::Regular;
+};
+
+struct PlanarEdge {
+  int from = -1, to = -1;       // planar vertices, in the contour's direction
+  std::vector<Vec2> polyline;   // from .. to, inclusive
+  int label = 0;                // Huffman label d
+  bool visible = false;
+  int curve = -1;               // LabeledDrawing curve it lies on
+  int left_face = -1, right_face = -1;  // left face has n+2 sheets, right face n
+};
+
+struct PlanarFace {
+  // Boundary walks (outer first for bounded faces), each a cycle of (edge, forward?) pairs
+  // walked with the face on the left.
+  std::vector<std::vector<std::pair<int, bool>>> boundary;
+  int sheets = 0;      // n(R) = 2 w(R)
+  int euler = 1;       // chi(face) = 2 - #boundary walks; the unbounded face is not meshed
+  bool unbounded = false;
+};
+
+struct Panel {
+  int face = -1;
+  int sheet = 0;  // 0 = front-most; even sheets face the viewer
+};
+
+// One vertex of Williams' surface M: a class of (corner, sheet) pairs over a planar vertex.
+struct Cluster {
+  int vertex = -1;           // planar vertex
+  int depth_rank = 0;        // 0 = front-most cluster of its stack
+  std::vector<std::pair<int, int>> members;  // (corner id, sheet)
+};
+
+// One edge of M over a planar edge: which panel sides it joins and its end clusters.
+struct SheetEdge {
+  int edge = -1;                     // planar edge
+  enum class Kind { Fold, Over, Under } kind = Kind::Over;
+  std::array<int, 2> panels{-1, -1}; // fold: both panels on the left face; else left, right
+  int from_cluster = -1, to_cluster = -1;
+};
+
+struct PanelComplex {
+  std::vector<PlanarVertex> vertices;
+  std::vector<PlanarEdge> edges;
+  std::vector<PlanarFace> faces;
+  std::vector<Panel> panels;
+  std::vector<Cluster> clusters;
+  std::vector<SheetEdge> sheet_edges;
+  // Combinatorial topology of M (design note 6.4).
+  int euler_characteristic = 0;
+  int components = 0;
+  int genus = 0;  // total
+};
+
+struct PanelOptions {};
+
+// Throws smoothsketch::Error when the labeling is inconsistent (e.g. a negative sheet count).
+PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions& options = {});
+
+}  // namespace smoothsketch

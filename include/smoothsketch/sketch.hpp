@@ -1,0 +1,67 @@
+// Stage 1: the user's drawing. Reading (JSON, SVG), validation and preprocessing.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "smoothsketch/geometry.hpp"
+
+namespace smoothsketch {
+
+// A stroke as the user drew it, in screen coordinates (y down), in drawing units.
+struct Stroke {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+
+// The drawing as read from a file: strokes in screen coordinates, in file order.
+struct Sketch {
+  std::vector<Stroke> strokes;
+};
+
+// Readers. Throw smoothsketch::Error naming the stroke / point on bad input.
+Sketch read_sketch_json(const std::string& text);
+Sketch read_sketch_svg(const std::string& text);
+Sketch read_sketch_file(const std::string& path);  // by extension: .json or .svg
+std::string write_sketch_json(const Sketch& sketch);
+
+// Maps screen coordinates to the normalized world frame (y up, drawing in [-1,1]^2, the
+// paper's frame) and back. world = scale * (x_s - cx, -(y_s - cy)).
+struct Frame {
+  double scale = 1, cx = 0, cy = 0;
+  Vec2 to_world(Vec2 s) const { return {scale * (s.x - cx), -scale * (s.y - cy)}; }
+  Vec2 to_screen(Vec2 w) const { return {w.x / scale + cx, -w.y / scale + cy}; }
+  // Mesh output: world (x, y, z) normalized -> drawing units with y = -y_screen.
+  Vec3 to_output(const Vec3& w) const { return {w[0] / scale + cx, w[1] / scale - cy, w[2] / scale}; }
+};
+
+enum class EndpointKind { TJunction, Cusp };
+
+// An open stroke's free or touching end, in the normalized world frame.
+struct Endpoint {
+  int stroke = -1;          // index into PreparedSketch::strokes
+  bool is_start = false;    // S (stroke starts here) or E (stroke ends here)
+  EndpointKind kind = EndpointKind::Cusp;
+  Vec2 position;            // for a T: snapped exactly onto the occluder
+  Vec2 tangent;             // unit stroke tangent at the end, in the stroke's direction
+  int occluder = -1;        // T only: stroke the endpoint touches
+  int occluder_point = -1;  // T only: index of the occluder vertex the endpoint was snapped to
+};
+
+struct PrepareOptions {
+  enum class Orient { AsDrawn, Auto } orient = Orient::AsDrawn;
+  double resample_spacing = 0.02;  // in the normalized frame (drawing spans [-1,1])
+  double snap_tolerance = 0.01;    // fraction of the bounding-box diagonal (the interface rule)
+};
+
+// The drawing ready for completion: normalized world frame, resampled, lightly smoothed,
+// T endpoints snapped onto (and inserted as a vertex of) their occluder.
+struct PreparedSketch {
+  Frame frame;
+  std::vector<Stroke> strokes;  // world frame (y up); the surface is on each stroke's left
+  std::vector<Endpoint> endpoints;
+  bool has_endpoints() const { return !endpoints.empty(); }
+};
+
+PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options = {});
+
+}  // namespace smoothsketch

@@ -1,0 +1,65 @@
+#include "smoothsketch/labeled_drawing.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch {
+
+using nlohmann::json;
+
+LabeledDrawing read_labeled_drawing_json(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw Error(std::string("completed drawing is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != "smoothsketch-completed")
+    throw Error("not a smoothsketch-completed file (\"format\" must be \"smoothsketch-completed\")");
+  LabeledDrawing d;
+  try {
+    for (const auto& c : j.at("curves")) {
+      LabeledCurve curve;
+      for (const auto& p : c.at("points")) curve.points.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+      for (const auto& v : c.at("visible")) curve.visible.push_back(v.get<bool>());
+      curve.label = c.at("label").get<std::vector<int>>();
+      curve.cusps = c.value("cusps", std::vector<int>{});
+      curve.crossings = c.value("crossings", std::vector<int>{});
+      const int curve_index = static_cast<int>(d.curves.size());
+      if (curve.visible.size() != curve.points.size() || curve.label.size() != curve.points.size())
+        throw Error("completed curve needs one visible flag and one label per segment", curve_index);
+      d.curves.push_back(std::move(curve));
+    }
+  } catch (const json::exception& e) {
+    throw Error(std::string("malformed completed drawing: ") + e.what());
+  }
+  return d;
+}
+
+std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std::string& name) {
+  json curves = json::array();
+  for (const LabeledCurve& c : drawing.curves) {
+    json pts = json::array();
+    for (Vec2 p : c.points) pts.push_back({p.x, p.y});
+    curves.push_back({{"points", pts}, {"visible", c.visible}, {"label", c.label},
+                      {"cusps", c.cusps}, {"crossings", c.crossings}});
+  }
+  json j = {{"format", "smoothsketch-completed"}, {"version", 1}, {"coords", "world-y-up"}, {"curves", curves}};
+  if (!name.empty()) j["name"] = name;
+  return j.dump();
+}
+
+LabeledDrawing closed_strokes_as_labeled_drawing(const std::vector<std::vector<Vec2>>& strokes) {
+  LabeledDrawing d;
+  for (const auto& s : strokes) {
+    LabeledCurve c;
+    c.points = s;
+    c.visible.assign(s.size(), true);
+    c.label.assign(s.size(), 0);
+    d.curves.push_back(std::move(c));
+  }
+  return d;
+}
+
+}  // namespace smoothsketch

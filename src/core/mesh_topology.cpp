@@ -1,0 +1,54 @@
+#include "smoothsketch/mesh_topology.hpp"
+
+#include <map>
+#include <numeric>
+#include <utility>
+
+namespace smoothsketch {
+
+namespace {
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+}  // namespace
+
+MeshTopology mesh_topology(const TriMesh& mesh) {
+  MeshTopology t;
+  t.faces = static_cast<int>(mesh.faces.size());
+  const int nv = static_cast<int>(mesh.vertices.size());
+  // Directed edge counts tell boundary, non-manifold and misoriented edges apart.
+  std::map<std::pair<int, int>, std::pair<int, int>> edge_uses;  // (min,max) -> (#forward, #backward)
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<bool> used(nv, false);
+  for (const Tri& f : mesh.faces) {
+    for (int k = 0; k < 3; ++k) {
+      int a = f[k], b = f[(k + 1) % 3];
+      used[a] = true;
+      auto& u = edge_uses[{std::min(a, b), std::max(a, b)}];
+      (a < b ? u.first : u.second)++;
+      parent[find_root(parent, a)] = find_root(parent, b);
+    }
+    const Vec3 &p = mesh.vertices[f[0]], &q = mesh.vertices[f[1]], &r = mesh.vertices[f[2]];
+    t.signed_volume += (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
+                        p[2] * (q[0] * r[1] - q[1] * r[0])) / 6.0;
+  }
+  t.edges = static_cast<int>(edge_uses.size());
+  for (const auto& [e, u] : edge_uses) {
+    int total = u.first + u.second;
+    if (total == 1) ++t.boundary_edges;
+    else if (total > 2) ++t.nonmanifold_edges;
+    else if (u.first != 1) ++t.misoriented_edges;
+  }
+  for (int v = 0; v < nv; ++v) {
+    if (!used[v]) continue;
+    ++t.vertices;
+    if (find_root(parent, v) == v) ++t.components;
+  }
+  t.euler_characteristic = t.vertices - t.edges + t.faces;
+  t.genus = (2 * t.components - t.euler_characteristic) / 2;
+  return t;
+}
+
+}  // namespace smoothsketch

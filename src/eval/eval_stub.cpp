@@ -1,0 +1,1 @@
+// The fit report (smoothsketch eval) lives here.

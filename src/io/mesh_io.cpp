@@ -1,0 +1,122 @@
+#include "smoothsketch/mesh_io.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch {
+
+std::string encode_glb(const TriMesh& mesh);  // glb_writer.cpp
+
+namespace {
+std::string extension_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext.empty() ? ext : ext.substr(1);
+}
+
+template <class T>
+void put(std::string& out, T value) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+std::string encode_obj(const TriMesh& m) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "# smoothsketch\n";
+  for (const Vec3& v : m.vertices) s << "v " << v[0] << ' ' << v[1] << ' ' << v[2] << '\n';
+  for (const Tri& f : m.faces) s << "f " << f[0] + 1 << ' ' << f[1] + 1 << ' ' << f[2] + 1 << '\n';
+  return s.str();
+}
+
+std::string encode_ply(const TriMesh& m) {
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment smoothsketch\nelement vertex " +
+                    std::to_string(m.vertices.size()) +
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                    std::to_string(m.faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const Vec3& v : m.vertices)
+    for (double c : v) put(out, static_cast<float>(c));
+  for (const Tri& f : m.faces) {
+    put(out, static_cast<unsigned char>(3));
+    for (int i : f) put(out, static_cast<int32_t>(i));
+  }
+  return out;
+}
+
+std::string encode_stl(const TriMesh& m) {
+  std::string out(80, '\0');
+  std::memcpy(out.data(), "smoothsketch binary STL", 23);
+  put(out, static_cast<uint32_t>(m.faces.size()));
+  for (const Tri& f : m.faces) {
+    const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+    double u[3], v[3], n[3];
+    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double c3 : n) put(out, static_cast<float>(len > 0 ? c3 / len : 0));
+    for (const Vec3* p : {&a, &b, &c})
+      for (double c3 : *p) put(out, static_cast<float>(c3));
+    put(out, static_cast<uint16_t>(0));
+  }
+  return out;
+}
+}  // namespace
+
+bool is_supported_mesh_extension(const std::string& path) {
+  const std::string e = extension_of(path);
+  return e == "obj" || e == "ply" || e == "stl" || e == "glb";
+}
+
+std::string encode_mesh(const TriMesh& mesh, const std::string& format) {
+  if (format == "obj") return encode_obj(mesh);
+  if (format == "ply") return encode_ply(mesh);
+  if (format == "stl") return encode_stl(mesh);
+  if (format == "glb") return encode_glb(mesh);
+  throw Error("unknown mesh format '" + format + "'", -1, -1, "use obj, ply, stl or glb");
+}
+
+void write_file_atomically(const std::string& path, const std::string& bytes) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmp_name = ".";
+  tmp_name += target.filename().string();
+  tmp_name += ".tmp-";
+  tmp_name += std::to_string(::getpid());
+  const std::string tmp = (dir / tmp_name).string();
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw IoError("cannot write '" + path + "': cannot create a file in '" + dir.string() + "'");
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    f.flush();
+    if (!f) {
+      f.close();
+      std::remove(tmp.c_str());
+      throw IoError("cannot write '" + path + "' (disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw IoError("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+void write_mesh(const TriMesh& mesh, const std::string& path) {
+  if (!is_supported_mesh_extension(path))
+    throw Error("unsupported mesh extension in '" + path + "'", -1, -1, "use .obj, .ply, .stl or .glb");
+  write_file_atomically(path, encode_mesh(mesh, extension_of(path)));
+}
+
+}  // namespace smoothsketch

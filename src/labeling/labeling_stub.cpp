@@ -1,0 +1,1 @@
+// Huffman labeling lives here (consistency search of design note 4.3).
