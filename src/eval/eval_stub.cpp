@@ -1,1 +1,0 @@
-// The fit report (smoothsketch eval) lives here.
