@@ -1,5 +1,6 @@
 // Stage 1: the user's drawing. Reading (JSON, SVG), validation and preprocessing.
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,12 @@ struct PrepareOptions {
   enum class Orient { AsDrawn, Auto } orient = Orient::AsDrawn;
   double resample_spacing = 0.02;  // in the normalized frame (drawing spans [-1,1])
   double snap_tolerance = 0.01;    // fraction of the bounding-box diagonal (the interface rule)
+  // Limits (LimitError beyond them). Input points are decimated by resampling, so a
+  // 10^6-point stroke is fine; the resampled drawing is bounded separately.
+  std::size_t max_strokes = 10000;
+  std::size_t max_points_per_stroke = 2000000;
+  std::size_t max_total_points = 4000000;
+  std::size_t max_prepared_points = 200000;  // after resampling
 };
 
 // The drawing ready for completion: normalized world frame, resampled, lightly smoothed,
@@ -59,6 +66,9 @@ struct PreparedSketch {
   Frame frame;
   std::vector<Stroke> strokes;  // world frame (y up); the surface is on each stroke's left
   std::vector<Endpoint> endpoints;
+  // Input stroke index of each prepared stroke (strokes whose endpoints touch and continue
+  // each other are joined into one, so indices can differ from the input's).
+  std::vector<int> source_stroke;
   bool has_endpoints() const { return !endpoints.empty(); }
 };
 

@@ -1,0 +1,85 @@
+// Consistency checks of the prepared strokes: no crossings, touches or overlaps except at
+// T-junction points, and every T's stem on its occluder's right.
+#include <algorithm>
+#include <cmath>
+
+#include "sketch/prepare_work.hpp"
+#include "sketch/segment_grid.hpp"
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch::sketch_detail {
+namespace {
+constexpr long long kMaxPairTests = 50'000'000;
+
+bool adjacent(const Work& w, SegmentRef s, SegmentRef t) {
+  if (s.stroke != t.stroke) return false;
+  const int m = segment_count(w.strokes[s.stroke], w.closed[s.stroke]);
+  const int d = std::abs(s.index - t.index);
+  return d == 1 || (w.closed[s.stroke] && d == m - 1);
+}
+}  // namespace
+
+void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
+  std::vector<Vec2> t_points;
+  for (const Endpoint& e : endpoints)
+    if (e.kind == EndpointKind::TJunction)
+      t_points.push_back(e.is_start ? w.strokes[e.stroke].front() : w.strokes[e.stroke].back());
+  auto is_t_point = [&](Vec2 p) { return std::find(t_points.begin(), t_points.end(), p) != t_points.end(); };
+
+  double h = 0;
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) {
+    const Polyline& p = w.strokes[k];
+    for (int i = 0; i < segment_count(p, w.closed[k]); ++i) h = std::max(h, norm(p[(i + 1) % p.size()] - p[i]));
+  }
+  const SegmentGrid grid(w.strokes, w.closed, std::max(h, 1e-9));
+  long long tests = 0;
+  grid.visit_pairs([&](SegmentRef s, SegmentRef t) {
+    if (++tests > kMaxPairTests)
+      throw LimitError("the strokes are too dense to check for crossings", -1, -1,
+                       "use fewer, less overlapping strokes");
+    const Vec2 a0 = grid.a(s), a1 = grid.b(s), b0 = grid.a(t), b1 = grid.b(t);
+    Vec2 x;
+    const Contact c = segment_contact(a0, a1, b0, b1, &x);
+    if (c == Contact::None) return;
+    const bool same = s.stroke == t.stroke;
+    const int ks = w.source[s.stroke], kt = w.source[t.stroke];
+    if (c == Contact::Overlap)
+      throw Error(same ? std::string(w.closed[s.stroke] ? "closed " : "") + "stroke overlaps itself along a segment near " + w.where(x)
+                       : "overlaps stroke " + std::to_string(kt) + " along a segment near " + w.where(x),
+                  std::min(ks, kt), -1, "strokes may not run along each other");
+    if (c == Contact::Touch) {
+      if (adjacent(w, s, t)) return;  // consecutive segments share their vertex
+      const bool at_ends = (x == a0 || x == a1) && (x == b0 || x == b1);
+      if (at_ends && is_t_point(x)) return;
+    }
+    if (same)
+      throw Error(std::string(w.closed[s.stroke] ? "closed stroke" : "stroke") + " crosses itself at " + w.where(x),
+                  ks, -1, "a contour may not cross itself; split it where it passes behind itself");
+    throw Error(std::string(c == Contact::Cross ? "crosses" : "touches") + " stroke " + std::to_string(std::max(ks, kt)) +
+                    " without a T-junction at " + w.where(x),
+                std::min(ks, kt), -1,
+                "visible strokes may only meet where one ends on the other; split the stroke that passes behind");
+  });
+}
+
+void check_t_sides(const Work& w, const std::vector<Endpoint>& endpoints) {
+  for (const Endpoint& e : endpoints) {
+    if (e.kind != EndpointKind::TJunction) continue;
+    const Polyline& o = w.strokes[e.occluder];
+    const int n = static_cast<int>(o.size());
+    const int v = e.occluder_point;
+    const bool c = w.closed[e.occluder];
+    const int prev = c ? (v + n - 1) % n : std::max(v - 1, 0);
+    const int next = c ? (v + 1) % n : std::min(v + 1, n - 1);
+    const Vec2 dir = normalized(o[next] - o[prev]);
+    const double side = cross(dir, e.tangent);
+    const bool ok = e.is_start ? side < 0 : side > 0;
+    if (!ok)
+      throw Error(std::string("T-junction at its ") + (e.is_start ? "start" : "end") + " near " + w.where(e.position) +
+                      ": the stem lies on the left of stroke " + std::to_string(w.source[e.occluder]) +
+                      ", the occluder; a visible stem must be on the occluder's right",
+                  w.source[e.stroke], -1, "reverse the occluder or the stem (the surface is on each stroke's left)");
+  }
+}
+
+}  // namespace smoothsketch::sketch_detail

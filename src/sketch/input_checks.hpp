@@ -1,0 +1,17 @@
+// Checks shared by the sketch readers: coordinates must be finite and of sane magnitude.
+#pragma once
+#include "smoothsketch/sketch.hpp"
+
+namespace smoothsketch::sketch_detail {
+
+// Largest accepted |coordinate| in the input (screen units); larger ones are rejected so
+// that differences and squared lengths never overflow.
+inline constexpr double kMaxAbsCoordinate = 1e12;
+
+// Throws Error naming the stroke and point when a coordinate is NaN, infinite or huge.
+void check_coordinate(double v, int stroke, int point);
+
+// Point-count checks every reader applies: >= 2 points, >= 3 for a closed stroke.
+void check_point_count(const Stroke& s, int stroke);
+
+}  // namespace smoothsketch::sketch_detail

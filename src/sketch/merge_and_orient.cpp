@@ -1,0 +1,123 @@
+// Joining strokes that meet end to end, and orientation by nesting parity.
+#include <algorithm>
+#include <cmath>
+
+#include "sketch/prepare_work.hpp"
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch::sketch_detail {
+namespace {
+
+struct End {
+  int stroke;
+  bool is_start;
+  Vec2 p;
+};
+
+const char* end_name(bool is_start) { return is_start ? "start" : "end"; }
+
+// Finds one pair of touching endpoints; false when none.
+bool find_touching(const Work& w, End* a, End* b) {
+  std::vector<End> ends;
+  for (int k = 0; k < static_cast<int>(w.strokes.size()); ++k) {
+    if (w.closed[k]) continue;
+    ends.push_back({k, true, w.strokes[k].front()});
+    ends.push_back({k, false, w.strokes[k].back()});
+  }
+  std::sort(ends.begin(), ends.end(), [](const End& u, const End& v) { return u.p.x < v.p.x; });
+  for (std::size_t i = 0; i < ends.size(); ++i)
+    for (std::size_t j = i + 1; j < ends.size() && ends[j].p.x - ends[i].p.x <= w.tol; ++j) {
+      const End& u = ends[i];
+      const End& v = ends[j];
+      if (u.stroke == v.stroke && length(w.strokes[u.stroke], false) <= 3 * w.tol) continue;  // a tiny stroke
+      if (norm(u.p - v.p) <= w.tol) {
+        *a = u, *b = v;
+        return true;
+      }
+    }
+  return false;
+}
+
+}  // namespace
+
+void merge_touching_endpoints(Work& w) {
+  End a, b;
+  while (find_touching(w, &a, &b)) {
+    if (a.is_start == b.is_start)
+      throw Error(std::string("its ") + end_name(a.is_start) + " touches the " + end_name(b.is_start) +
+                      " of stroke " + std::to_string(w.source[b.stroke]) +
+                      ", and their directions disagree",
+                  w.source[a.stroke], -1,
+                  "strokes that meet end to end must continue each other in the same direction "
+                  "(reverse one), or one must end on the other in a T-junction");
+    if (a.is_start) std::swap(a, b);  // a: an end, b: a start
+    const Vec2 ta = end_tangent(w.strokes[a.stroke], 2 * w.tol);
+    const Vec2 tb = start_tangent(w.strokes[b.stroke], 2 * w.tol);
+    if (dot(ta, tb) < 0.5)
+      throw Error("its end touches the start of stroke " + std::to_string(w.source[b.stroke]) +
+                      " at a corner near " + w.where(a.p) + " (neither a smooth join nor a T-junction)",
+                  w.source[a.stroke], -1,
+                  "strokes meeting end to end must continue each other smoothly; otherwise end one "
+                  "stroke on the other, or leave a gap");
+    if (a.stroke == b.stroke) {
+      Polyline& p = w.strokes[a.stroke];
+      if (p.size() > 2 && norm(p.back() - p.front()) == 0) p.pop_back();
+      w.closed[a.stroke] = true;
+      if (p.size() < 3 || unsigned_area(p) < 1e-10)
+        throw Error("closed stroke has zero area", w.source[a.stroke]);
+      continue;
+    }
+    Polyline& p = w.strokes[a.stroke];
+    const Polyline& q = w.strokes[b.stroke];
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (!(i == 0 && q[0] == p.back())) p.push_back(q[i]);
+    w.strokes.erase(w.strokes.begin() + b.stroke);
+    w.closed.erase(w.closed.begin() + b.stroke);
+    w.source.erase(w.source.begin() + b.stroke);
+  }
+}
+
+std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std::vector<bool>& closed) {
+  const int n = static_cast<int>(strokes.size());
+  struct Box { double x0, y0, x1, y1; };
+  std::vector<Box> box(n);
+  for (int k = 0; k < n; ++k) {
+    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (Vec2 p : strokes[k]) b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+    box[k] = b;
+  }
+  std::vector<int> depth(n, -1);
+  for (int i = 0; i < n; ++i) {
+    if (!closed[i]) continue;
+    depth[i] = 0;
+    const Vec2 q = strokes[i][0];
+    for (int j = 0; j < n; ++j) {
+      if (j == i || !closed[j]) continue;
+      const Box& b = box[j];
+      if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1) continue;
+      if (inside(strokes[j], q)) ++depth[i];
+    }
+  }
+  return depth;
+}
+
+void orient_by_nesting(std::vector<Polyline>& strokes, const std::vector<bool>& closed, bool y_down) {
+  const std::vector<int> depth = nesting_depths(strokes, closed);
+  for (std::size_t k = 0; k < strokes.size(); ++k) {
+    if (!closed[k]) continue;
+    const bool ccw_seen = (signed_area(strokes[k]) > 0) != y_down;
+    const bool want_ccw = depth[k] % 2 == 0;
+    if (ccw_seen != want_ccw) std::reverse(strokes[k].begin(), strokes[k].end());
+  }
+}
+
+void check_outer_orientation(const Work& w) {
+  const std::vector<int> depth = nesting_depths(w.strokes, w.closed);
+  for (std::size_t k = 0; k < w.strokes.size(); ++k)
+    if (depth[k] == 0 && signed_area(w.strokes[k]) < 0)
+      throw Error("the outermost contour runs clockwise; outer contours must run counter-clockwise",
+                  w.source[k], -1,
+                  "the surface lies on the left of each stroke: reverse the stroke, or use --orient auto");
+}
+
+}  // namespace smoothsketch::sketch_detail

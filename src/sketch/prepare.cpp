@@ -1,0 +1,141 @@
+// prepare_sketch: normalization into the world frame, resampling, light smoothing,
+// endpoint classification and the consistency checks, in that order.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sketch/prepare_work.hpp"
+#include "smoothsketch/error.hpp"
+#include "smoothsketch/sketch.hpp"
+
+namespace smoothsketch {
+namespace sketch_detail {
+
+std::string Work::where(Vec2 w) const {
+  const Vec2 s = frame.to_screen(w);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", s.x, s.y);
+  return buf;
+}
+
+namespace {
+
+void check_limits(const Sketch& sketch, const PrepareOptions& o) {
+  const std::size_t n = sketch.strokes.size();
+  if (n == 0) throw Error("the sketch has no strokes");
+  if (n > o.max_strokes)
+    throw LimitError("the sketch has " + std::to_string(n) + " strokes, more than the limit of " +
+                     std::to_string(o.max_strokes), -1, -1, "PrepareOptions::max_strokes");
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t m = sketch.strokes[k].points.size();
+    if (m > o.max_points_per_stroke)
+      throw LimitError("stroke has " + std::to_string(m) + " points, more than the limit of " +
+                       std::to_string(o.max_points_per_stroke), static_cast<int>(k), -1,
+                       "PrepareOptions::max_points_per_stroke");
+    total += m;
+  }
+  if (total > o.max_total_points)
+    throw LimitError("the sketch has " + std::to_string(total) + " points, more than the limit of " +
+                     std::to_string(o.max_total_points), -1, -1, "PrepareOptions::max_total_points");
+}
+
+Frame fit_frame(const Sketch& sketch) {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY, mag = 0;
+  for (std::size_t k = 0; k < sketch.strokes.size(); ++k) {
+    const auto& pts = sketch.strokes[k].points;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Vec2 p = pts[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > 1e12 || std::fabs(p.y) > 1e12)
+        throw Error("coordinate is not a finite number of sane size", static_cast<int>(k), static_cast<int>(i));
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+      mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
+    }
+  }
+  const double extent = std::max(x1 - x0, y1 - y0);
+  if (!(extent > 0)) throw Error("the drawing has zero extent (all points are the same)");
+  if (extent < 1e-290 || extent < 1e-9 * mag)
+    throw LimitError("the drawing is too small to be represented accurately", -1, -1,
+                     "scale the drawing up or move it nearer the origin");
+  Frame f;
+  f.scale = 2.0 / extent;
+  f.cx = 0.5 * (x0 + x1);
+  f.cy = 0.5 * (y0 + y1);
+  return f;
+}
+
+}  // namespace
+}  // namespace sketch_detail
+
+PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options) {
+  using namespace sketch_detail;
+  check_limits(sketch, options);
+  Work w;
+  w.frame = fit_frame(sketch);
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (int k = 0; k < static_cast<int>(sketch.strokes.size()); ++k) {
+    const Stroke& s = sketch.strokes[k];
+    if (s.closed && s.points.size() < 3) throw Error("closed stroke has fewer than 3 points", k);
+    if (s.points.size() < 2) throw Error("stroke has fewer than 2 points", k);
+    Polyline p;
+    p.reserve(s.points.size());
+    for (Vec2 q : s.points) {
+      p.push_back(w.frame.to_world(q));
+      x0 = std::min(x0, p.back().x), x1 = std::max(x1, p.back().x);
+      y0 = std::min(y0, p.back().y), y1 = std::max(y1, p.back().y);
+    }
+    remove_duplicates(p, s.closed);
+    if (p.size() < 2) throw Error("zero-length stroke (all its points are the same)", k);
+    if (s.closed && p.size() < 3) throw Error("closed stroke has zero area", k);
+    if (s.closed && unsigned_area(p) < 1e-10) throw Error("closed stroke has zero area", k);
+    w.strokes.push_back(std::move(p));
+    w.closed.push_back(s.closed);
+    w.source.push_back(k);
+  }
+  const double diag = std::hypot(x1 - x0, y1 - y0);
+  w.tol = options.snap_tolerance * diag;
+  if (!(options.resample_spacing > 0)) throw Error("resample_spacing must be positive");
+  // Keep the resampling fine enough to resolve the snap tolerance.
+  w.spacing = std::min(options.resample_spacing, std::max(w.tol, 1e-6));
+
+  merge_touching_endpoints(w);
+
+  // Resample: uniform spacing, but never fewer than 12 points on a closed stroke.
+  double total_length = 0;
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) total_length += length(w.strokes[k], w.closed[k]);
+  if (total_length / w.spacing > static_cast<double>(options.max_prepared_points))
+    throw LimitError("the strokes are too long: resampling would give more than " +
+                     std::to_string(options.max_prepared_points) + " points", -1, -1,
+                     "PrepareOptions::max_prepared_points, or a larger resample_spacing");
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) {
+    const bool c = w.closed[k];
+    const double L = length(w.strokes[k], c);
+    const int min_points = c ? 12 : 5;
+    // Small strokes get a finer spacing so they keep their shape.
+    const double h = std::min(w.spacing, L / (c ? 24.0 : 8.0));
+    w.strokes[k] = resample(w.strokes[k], c, h, min_points);
+    smooth(w.strokes[k], c, 1);
+  }
+
+  if (options.orient == PrepareOptions::Orient::Auto) orient_by_nesting(w.strokes, w.closed, false);
+
+  std::vector<Endpoint> endpoints = classify_endpoints(w);
+  check_contacts(w, endpoints);
+  check_outer_orientation(w);
+  const double span = 2 * w.tol;
+  for (Endpoint& e : endpoints) {
+    const Polyline& p = w.strokes[e.stroke];
+    e.tangent = e.is_start ? start_tangent(p, span) : end_tangent(p, span);
+    e.position = e.is_start ? p.front() : p.back();
+  }
+  check_t_sides(w, endpoints);
+
+  PreparedSketch out;
+  out.frame = w.frame;
+  out.source_stroke = w.source;
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) out.strokes.push_back({std::move(w.strokes[k]), w.closed[k]});
+  out.endpoints = std::move(endpoints);
+  return out;
+}
+
+}  // namespace smoothsketch
