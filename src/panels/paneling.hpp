@@ -1,0 +1,16 @@
+// Williams' paneling of a planar graph with sheet counts: gluings, corners, clusters, their
+// depth order, the extra mid-edge vertices and the combinatorial topology of M.
+#pragma once
+#include "panels/planar_graph.hpp"
+#include "smoothsketch/panels.hpp"
+
+namespace smoothsketch::panels {
+
+// Fills everything but the planar graph itself; throws smoothsketch::Error if a cluster is a
+// branch point (local degree check) or clusters are inconsistently ordered.
+void derive_paneling(const PlanarGraph& g, PanelComplex& pc);
+
+// Edges that need a mid-edge vertex: two M-edges over them share both end clusters.
+std::vector<int> edges_needing_extra_vertex(const PanelComplex& pc);
+
+}  // namespace smoothsketch::panels

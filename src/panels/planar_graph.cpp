@@ -1,0 +1,339 @@
+#include "panels/planar_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <set>
+#include <string>
+
+#include "panels/arrangement.hpp"
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch::panels {
+
+int halfedge_source(const PlanarGraph& g, int h) {
+  const PlanarEdge& e = g.edges[halfedge_edge(h)];
+  return halfedge_forward(h) ? e.from : e.to;
+}
+int halfedge_target(const PlanarGraph& g, int h) { return halfedge_source(g, h ^ 1); }
+int halfedge_face(const PlanarGraph& g, int h) {
+  const PlanarEdge& e = g.edges[halfedge_edge(h)];
+  return halfedge_forward(h) ? e.left_face : e.right_face;
+}
+Vec2 halfedge_direction(const PlanarGraph& g, int h) {
+  const auto& p = g.edges[halfedge_edge(h)].polyline;
+  const size_t n = p.size();
+  return halfedge_forward(h) ? normalized(p[1] - p[0]) : normalized(p[n - 2] - p[n - 1]);
+}
+
+namespace {
+
+// A curve without zero-length segments, remembering original point indices.
+struct CleanCurve {
+  std::vector<Vec2> points;
+  std::vector<int> original;  // original point index of each point
+  std::vector<bool> visible;
+  std::vector<int> label;
+  std::set<int> cusps;        // indices into points
+};
+
+std::vector<CleanCurve> clean_curves(const LabeledDrawing& d) {
+  std::vector<CleanCurve> out;
+  for (size_t c = 0; c < d.curves.size(); ++c) {
+    const LabeledCurve& lc = d.curves[c];
+    const int ci = static_cast<int>(c);
+    const size_t n = lc.points.size();
+    if (lc.visible.size() != n || lc.label.size() != n)
+      throw Error("completed curve needs one visible flag and one label per segment", ci);
+    CleanCurve cc;
+    std::vector<int> remap(n, -1);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 p = lc.points[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Error("point is not finite", ci, static_cast<int>(i));
+      if (!cc.points.empty() && cc.points.back() == p) {  // zero-length segment: drop it
+        remap[i] = static_cast<int>(cc.points.size()) - 1;
+        continue;
+      }
+      remap[i] = static_cast<int>(cc.points.size());
+      cc.points.push_back(p);
+      cc.original.push_back(static_cast<int>(i));
+      cc.visible.push_back(lc.visible[i]);
+      cc.label.push_back(lc.label[i]);
+    }
+    while (cc.points.size() > 1 && cc.points.back() == cc.points.front()) {
+      for (auto& r : remap) if (r == static_cast<int>(cc.points.size()) - 1) r = 0;
+      cc.points.pop_back(); cc.original.pop_back(); cc.visible.pop_back(); cc.label.pop_back();
+    }
+    if (cc.points.size() < 3) throw Error("a closed contour needs at least 3 distinct points", ci);
+    for (int k : lc.cusps) {
+      if (k < 0 || k >= static_cast<int>(n)) throw Error("cusp index out of range", ci, k);
+      cc.cusps.insert(remap[k]);
+    }
+    for (int k : lc.crossings)
+      if (k < 0 || k >= static_cast<int>(n)) throw Error("crossing index out of range", ci, k);
+    out.push_back(std::move(cc));
+  }
+  return out;
+}
+
+}  // namespace
+
+PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
+  if (drawing.curves.empty()) throw Error("the drawing has no contours");
+  const std::vector<CleanCurve> curves = clean_curves(drawing);
+
+  // Global points and segments; segment s of curve c is offset[c] + i.
+  std::vector<Vec2> points;
+  std::vector<std::array<int, 2>> segments;
+  std::vector<int> offset;
+  std::vector<std::pair<int, int>> seg_origin;  // (curve, clean index)
+  for (size_t c = 0; c < curves.size(); ++c) {
+    offset.push_back(static_cast<int>(points.size()));
+    const int n = static_cast<int>(curves[c].points.size());
+    for (int i = 0; i < n; ++i) {
+      points.push_back(curves[c].points[i]);
+      segments.push_back({offset[c] + i, offset[c] + (i + 1) % n});
+      seg_origin.push_back({static_cast<int>(c), i});
+    }
+  }
+  const Arrangement arr = build_arrangement(points, segments);
+
+  // Each curve as a cycle of arrangement half-edges.
+  std::vector<std::vector<int>> cycle(curves.size());
+  for (size_t c = 0; c < curves.size(); ++c)
+    for (size_t i = 0; i < curves[c].points.size(); ++i)
+      for (int h : arr.segment_pieces[offset[c] + i]) cycle[c].push_back(h);
+
+  const int nv = static_cast<int>(arr.vertices.size());
+  struct Pass { int curve, pos; };  // the curve arrives at the vertex by cycle[curve][pos]
+  std::vector<std::vector<Pass>> passes(nv);
+  for (size_t c = 0; c < curves.size(); ++c)
+    for (size_t j = 0; j < cycle[c].size(); ++j)
+      passes[arr.halfedges[cycle[c][j]].target].push_back({static_cast<int>(c), static_cast<int>(j)});
+  std::vector<bool> is_cusp(nv, false);
+  std::vector<std::pair<int, int>> origin(nv, {-1, -1});
+  for (size_t c = 0; c < curves.size(); ++c) {
+    for (size_t i = 0; i < curves[c].points.size(); ++i) {
+      const int v = arr.point_vertex[offset[c] + i];
+      if (origin[v].first < 0) origin[v] = {static_cast<int>(c), curves[c].original[i]};
+    }
+    for (int k : curves[c].cusps) is_cusp[arr.point_vertex[offset[c] + k]] = true;
+  }
+  auto where = [&](int v, const std::string& what, const std::string& hint = {}) {
+    const Vec2 p = arr.vertices[v].point;
+    return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")", origin[v].first,
+                 origin[v].second, hint);
+  };
+  // Planar vertices: crossings, cusps, one artificial vertex per loop with neither.
+  PlanarGraph g;
+  std::vector<int> planar_of(nv, -1);
+  for (int v = 0; v < nv; ++v) {
+    const size_t k = passes[v].size();
+    if (k > 2) throw where(v, std::to_string(k) + " contour strands meet (triple point)", "contours must be generic");
+    if (k == 2 && is_cusp[v]) throw where(v, "a cusp lies on a crossing", "contours must be generic");
+    if (k == 2 || is_cusp[v]) {
+      planar_of[v] = static_cast<int>(g.vertices.size());
+      g.vertices.push_back({arr.vertices[v].point, k == 2 ? PlanarVertex::Kind::Crossing : PlanarVertex::Kind::Cusp});
+      g.vertex_origin.push_back(origin[v]);
+    }
+  }
+  for (size_t c = 0; c < curves.size(); ++c) {
+    bool has = false;
+    for (int h : cycle[c]) has = has || planar_of[arr.halfedges[h].target] >= 0;
+    if (!has) {
+      const int v = arr.halfedges[cycle[c].back()].target;
+      planar_of[v] = static_cast<int>(g.vertices.size());
+      g.vertices.push_back({arr.vertices[v].point, PlanarVertex::Kind::Artificial});
+      g.vertex_origin.push_back(origin[v]);
+    }
+  }
+  // Planar edges: runs of half-edges between planar vertices.
+  std::vector<int> arr_edge(arr.halfedges.size(), -1);  // along half-edge -> planar edge
+  for (size_t c = 0; c < curves.size(); ++c) {
+    const auto& cy = cycle[c];
+    const size_t m = cy.size();
+    size_t start = 0;
+    while (planar_of[arr.halfedges[cy[start]].source] < 0) ++start;
+    PlanarEdge cur;
+    for (size_t t = 0; t < m; ++t) {
+      const int h = cy[(start + t) % m];
+      const ArrHalfedge& ah = arr.halfedges[h];
+      const auto [ci, si] = seg_origin[ah.segment];
+      const int label = curves[ci].label[si];
+      const bool vis = curves[ci].visible[si];
+      if (cur.polyline.empty()) {
+        cur.from = planar_of[ah.source];
+        cur.polyline.push_back(arr.vertices[ah.source].point);
+        cur.label = label;
+        cur.visible = vis;
+        cur.curve = ci;
+        cur.left_face = ah.face;
+        cur.right_face = arr.halfedges[ah.twin].face;
+      } else if (label != cur.label || vis != cur.visible) {
+        throw where(ah.source, vis != cur.visible ? "visibility changes at a point that is neither a cusp nor a crossing"
+                                                  : "the label changes at a point that is neither a cusp nor a crossing (R3)");
+      }
+      arr_edge[h] = static_cast<int>(g.edges.size());
+      cur.polyline.push_back(arr.vertices[ah.target].point);
+      if (planar_of[ah.target] >= 0) {
+        cur.to = planar_of[ah.target];
+        g.edges.push_back(std::move(cur));
+        cur = PlanarEdge{};
+      }
+    }
+  }
+  // Faces and boundary walks.
+  g.faces.resize(arr.faces.size());
+  auto planar_halfedge = [&](int h) {
+    const ArrHalfedge& ah = arr.halfedges[h];
+    return ah.along ? 2 * arr_edge[h] : 2 * arr_edge[ah.twin] + 1;
+  };
+  for (size_t f = 0; f < arr.faces.size(); ++f) {
+    PlanarFace& face = g.faces[f];
+    face.unbounded = arr.faces[f].unbounded;
+    for (int h0 : arr.faces[f].ccbs) {
+      std::vector<int> walk;
+      int h = h0;
+      do {
+        if (planar_of[arr.halfedges[h].source] >= 0) walk.push_back(planar_halfedge(h));
+        h = arr.halfedges[h].next;
+      } while (h != h0);
+      face.boundary.push_back(std::move(walk));
+    }
+    face.euler = 2 - static_cast<int>(face.boundary.size()) - (face.unbounded ? 1 : 0);
+  }
+  // Outgoing order at planar vertices.
+  g.outgoing.resize(g.vertices.size());
+  for (int v = 0; v < nv; ++v)
+    if (planar_of[v] >= 0)
+      for (int h : arr.vertices[v].outgoing) g.outgoing[planar_of[v]].push_back(planar_halfedge(h));
+  // Strands through crossings.
+  g.strands.resize(g.vertices.size());
+  for (int v = 0; v < nv; ++v) {
+    if (passes[v].size() != 2) continue;
+    for (const Pass& p : passes[v]) {
+      const auto& cy = cycle[p.curve];
+      g.strands[planar_of[v]].push_back({arr_edge[cy[p.pos]], arr_edge[cy[(p.pos + 1) % cy.size()]]});
+    }
+  }
+
+  // Sheet counts (R0): n(left) = n(right) + 2, outside 0.
+  const int nf = static_cast<int>(g.faces.size());
+  std::vector<std::vector<std::pair<int, int>>> adj(nf);  // (face, delta)
+  for (size_t e = 0; e < g.edges.size(); ++e) {
+    adj[g.edges[e].right_face].push_back({g.edges[e].left_face, +2});
+    adj[g.edges[e].left_face].push_back({g.edges[e].right_face, -2});
+  }
+  std::vector<bool> seen(nf, false);
+  std::deque<int> queue;
+  for (int f = 0; f < nf; ++f)
+    if (g.faces[f].unbounded) { seen[f] = true; g.faces[f].sheets = 0; queue.push_back(f); }
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop_front();
+    for (auto [h, delta] : adj[f]) {
+      const int n = g.faces[f].sheets + delta;
+      if (!seen[h]) { seen[h] = true; g.faces[h].sheets = n; queue.push_back(h); }
+      else if (g.faces[h].sheets != n)
+        throw Error("the sheet counts of the regions are inconsistent: the labeling/orientation is inconsistent");
+    }
+  }
+  for (size_t e = 0; e < g.edges.size(); ++e) {
+    const PlanarEdge& pe = g.edges[e];
+    const int nl = g.faces[pe.left_face].sheets, nr = g.faces[pe.right_face].sheets;
+    if (nr < 0 || nl < 0)
+      throw Error("a region has a negative number of surface sheets: the labeling/orientation is inconsistent (R0)",
+                  pe.curve, -1, "outer contours must run counter-clockwise as seen, holes clockwise");
+    // R1, R2
+    if (pe.visible && pe.label != 0) throw Error("a visible contour edge has label " + std::to_string(pe.label) + " (R1)", pe.curve);
+    if (!pe.visible && pe.label < 1) throw Error("a hidden contour edge has label " + std::to_string(pe.label) + " (R1)", pe.curve);
+    if (pe.label < 0 || pe.label > nr)
+      throw Error("label " + std::to_string(pe.label) + " exceeds the " + std::to_string(nr) +
+                  " sheets on the contour's right side (R2)", pe.curve, -1,
+                  "the labeling/orientation is inconsistent");
+  }
+  // R3 at cusps; R4, R5 at crossings.
+  for (size_t v = 0; v < g.vertices.size(); ++v) {
+    const auto [oc, op] = g.vertex_origin[v];
+    auto error_here = [&](const std::string& what) {
+      const Vec2 p = g.vertices[v].position;
+      return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")", oc, op);
+    };
+    if (g.vertices[v].kind == PlanarVertex::Kind::Cusp) {
+      int in = -1, out = -1;
+      for (size_t e = 0; e < g.edges.size(); ++e) {
+        if (g.edges[e].to == static_cast<int>(v)) in = static_cast<int>(e);
+        if (g.edges[e].from == static_cast<int>(v)) out = static_cast<int>(e);
+      }
+      if (std::abs(g.edges[out].label - g.edges[in].label) != 1)
+        throw error_here("the label must change by exactly 1 at a cusp (R3)");
+    } else if (g.vertices[v].kind == PlanarVertex::Kind::Crossing) {
+      const auto s = g.strands[v];
+      // Transversality: the other strand's two half-edges separate this strand's two.
+      const auto& out = g.outgoing[v];
+      auto pos = [&](int h) { return static_cast<int>(std::find(out.begin(), out.end(), h) - out.begin()); };
+      const int a_out = pos(2 * s[0].second), a_back = pos(2 * s[0].first + 1);
+      const int b_out = pos(2 * s[1].second), b_back = pos(2 * s[1].first + 1);
+      auto between = [&](int x) {  // strictly ccw-between a_out and a_back
+        return (x - a_out + 4) % 4 < (a_back - a_out + 4) % 4;
+      };
+      if (between(b_out) == between(b_back)) throw error_here("two contours touch without crossing");
+      const int d0 = g.edges[s[0].second].label - g.edges[s[0].first].label;
+      const int d1 = g.edges[s[1].second].label - g.edges[s[1].first].label;
+      if (!((d0 == 0 && std::abs(d1) == 2) || (d1 == 0 && std::abs(d0) == 2))) {
+        if (g.edges[s[0].first].visible && g.edges[s[1].first].visible && g.edges[s[0].second].visible &&
+            g.edges[s[1].second].visible)
+          throw error_here("two visible contours cross (one of them must end in a T-junction there)");
+        throw error_here("at a crossing exactly one contour must change its label, by 2 (R4)");
+      }
+      const int f = d0 == 0 ? 0 : 1;  // the occluder
+      const auto& occ = s[f];
+      const auto& und = s[1 - f];
+      // u goes from the occluder's right to its left iff its outgoing half-edge is ccw-between
+      // the occluder's outgoing and backward half-edges.
+      const int o_out = pos(2 * occ.second), o_back = pos(2 * occ.first + 1), u_out = pos(2 * und.second);
+      const bool right_to_left = (u_out - o_out + 4) % 4 < (o_back - o_out + 4) % 4;
+      const int du = g.edges[und.second].label - g.edges[und.first].label;
+      if (du != (right_to_left ? 2 : -2))
+        throw error_here("the occluded contour's label must rise by 2 passing from the occluder's right to its "
+                         "left and fall by 2 the other way (R4)");
+      if (std::min(g.edges[und.first].label, g.edges[und.second].label) < g.edges[occ.first].label)
+        throw error_here("the occluded contour is labelled in front of its occluder (R5)");
+    }
+  }
+  return g;
+}
+
+int split_edge(PlanarGraph& g, int e, int k, PlanarVertex::Kind kind) {
+  PlanarEdge tail = g.edges[e];
+  PlanarEdge& head = g.edges[e];
+  const int v = static_cast<int>(g.vertices.size());
+  g.vertices.push_back({head.polyline[k], kind});
+  g.vertex_origin.push_back({head.curve, -1});
+  g.strands.emplace_back();
+  const int e2 = static_cast<int>(g.edges.size());
+  tail.polyline.assign(head.polyline.begin() + k, head.polyline.end());
+  tail.from = v;
+  head.polyline.resize(k + 1);
+  head.to = v;
+  g.edges.push_back(tail);
+  g.outgoing.push_back({2 * e2, 2 * e + 1});
+  // The old end vertex's outgoing backward half-edge is now that of e2.
+  for (int& h : g.outgoing[g.edges[e2].to])
+    if (h == 2 * e + 1) { h = 2 * e2 + 1; break; }
+  for (PlanarFace& f : g.faces)
+    for (auto& walk : f.boundary) {
+      std::vector<int> w;
+      for (int h : walk) {
+        if (h == 2 * e) { w.push_back(2 * e); w.push_back(2 * e2); }
+        else if (h == 2 * e + 1) { w.push_back(2 * e2 + 1); w.push_back(2 * e + 1); }
+        else w.push_back(h);
+      }
+      walk = std::move(w);
+    }
+  for (auto& st : g.strands)
+    for (auto& [in, out] : st) if (in == e) in = e2;
+  return v;
+}
+
+}  // namespace smoothsketch::panels
