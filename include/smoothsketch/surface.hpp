@@ -1,5 +1,8 @@
 // Stage 5: from the topological embedding to a smooth, inflated, embedded surface.
 #pragma once
+#include <map>
+#include <string>
+
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/geometry.hpp"
 
@@ -9,8 +12,21 @@ struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer
   double inflation = 1.0;   // 1 = round (a circle becomes a sphere)
   double smoothing = 1.0;   // 0 = none
+  bool remesh = true;             // isotropic remeshing after the lift
+  int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)
+};
+
+// What the stage did, for reports and benchmarks.
+struct SurfaceReport {
+  std::map<std::string, double> stage_ms;  // lift, remesh, smooth, check
+  int patches = 0;
+  int order_rounds = 0;
+  double max_order_violation = 0;
+  int self_intersections = 0;     // in the returned mesh
+  bool fell_back = false;         // a later step self-intersected; an earlier state was returned
 };
 
 TriMesh smooth_surface(const Embedding& embedding, const SurfaceOptions& options = {});
+TriMesh smooth_surface(const Embedding& embedding, const SurfaceOptions& options, SurfaceReport* report);
 
 }  // namespace smoothsketch

@@ -1,0 +1,223 @@
+// Lifting the embedding: x, y stay on their sites, z = base + k sigma sqrt(h).
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "smoothsketch/error.hpp"
+#include "surface/surface_steps.hpp"
+
+namespace smoothsketch::surface {
+
+namespace {
+using SpMat = Eigen::SparseMatrix<double>;
+using Trip = Eigen::Triplet<double>;
+
+// Cotangent of the corner at a between b and c, over the planar (x, y) geometry; clamped
+// positive so the Laplacian is an M-matrix (maximum principle: h >= 0, |sigma| <= 1).
+double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double cr = std::abs(ux * vy - uy * vx);
+  const double d = ux * vx + uy * vy;
+  if (cr < 1e-14 * (std::abs(d) + 1e-300)) return 1e-2;
+  return std::max(d / cr, 1e-2);
+}
+
+double planar_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+}
+
+struct PanelInfo {
+  int face = -1, sheet = 0;
+};
+}  // namespace
+
+LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches& pt, const LiftOptions& o) {
+  const TriMesh& m = e.mesh;
+  const int nv = static_cast<int>(m.vertices.size());
+  const int nf = static_cast<int>(m.faces.size());
+  auto panel = [&](int f) {
+    PanelInfo p;
+    if (static_cast<size_t>(f) < e.face_panel.size() && e.face_panel[f] >= 0 &&
+        static_cast<size_t>(e.face_panel[f]) < e.panels.size()) {
+      p.face = e.panels[e.face_panel[f]].face;
+      p.sheet = e.panels[e.face_panel[f]].sheet;
+    }
+    return p;
+  };
+
+  // Planar cotangent weights per edge and lumped vertex areas.
+  std::vector<double> w(t.edges.size(), 0.0), mass(nv, 0.0);
+  for (int f = 0; f < nf; ++f) {
+    const Tri& tri = m.faces[f];
+    const double a = planar_area(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
+    for (int k = 0; k < 3; ++k) {
+      mass[tri[k]] += a / 3;
+      // The edge (k, k+1) is opposite corner k+2.
+      const double c = planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]], m.vertices[tri[(k + 1) % 3]]);
+      w[t.face_edges[f][k]] += 0.5 * c;
+    }
+  }
+  for (double& x : mass) x = std::max(x, 1e-12);
+
+  // Sign of the inflation at each fold vertex, per patch: +1 where the patch is the front
+  // sheet of the fold (lower sheet index), -1 where it is the back one.
+  std::unordered_map<long long, std::pair<double, int>> fold_sign;  // patch * nv + vertex
+  for (size_t i = 0; i < t.edges.size(); ++i) {
+    if (!pt.edge_is_fold[i]) continue;
+    const auto [f, g] = t.edge_faces[i];
+    const double sf = panel(f).sheet < panel(g).sheet ? 1.0 : -1.0;
+    for (int v : t.edges[i]) {
+      auto& a = fold_sign[static_cast<long long>(pt.face_patch[f]) * nv + v];
+      a.first += sf, a.second++;
+      auto& b = fold_sign[static_cast<long long>(pt.face_patch[g]) * nv + v];
+      b.first -= sf, b.second++;
+    }
+  }
+
+  // Unknowns: vertices off the folds (each lies in exactly one patch).
+  std::vector<int> idx(nv, -1);
+  int ni = 0;
+  for (int v = 0; v < nv; ++v)
+    if (!pt.vertex_on_fold[v]) idx[v] = ni++;
+  std::vector<Trip> trips;
+  Eigen::VectorXd rhs_h = Eigen::VectorXd::Zero(ni), rhs_s = Eigen::VectorXd::Zero(ni);
+  for (int v = 0; v < nv; ++v)
+    if (idx[v] >= 0) rhs_h[idx[v]] = mass[v];
+  for (size_t i = 0; i < t.edges.size(); ++i) {
+    const auto [a, b] = t.edges[i];
+    const int patch = pt.face_patch[t.edge_faces[i][0]];
+    for (int s = 0; s < 2; ++s) {
+      const int p = s ? b : a, q = s ? a : b;
+      if (idx[p] < 0) continue;
+      trips.emplace_back(idx[p], idx[p], w[i]);
+      if (idx[q] >= 0) {
+        trips.emplace_back(idx[p], idx[q], -w[i]);
+      } else {
+        auto it = fold_sign.find(static_cast<long long>(patch) * nv + q);
+        const double sigma_b = it == fold_sign.end() ? 0.0 : it->second.first / it->second.second;
+        rhs_s[idx[p]] += w[i] * sigma_b;
+      }
+    }
+  }
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(ni), sigma = Eigen::VectorXd::Zero(ni);
+  if (ni > 0) {
+    SpMat A(ni, ni);
+    A.setFromTriplets(trips.begin(), trips.end());
+    Eigen::SimplicialLDLT<SpMat> solver(A);
+    if (solver.info() != Eigen::Success) throw Error("surface: the Poisson system is singular (a patch without folds?)");
+    h = solver.solve(rhs_h);
+    sigma = solver.solve(rhs_s);
+  }
+  const double k = 2.0 * o.inflation;
+  std::vector<double> u(nv, 0.0);  // signed inflation height
+  for (int v = 0; v < nv; ++v)
+    if (idx[v] >= 0) u[v] = k * std::clamp(sigma[idx[v]], -1.0, 1.0) * std::sqrt(std::max(h[idx[v]], 0.0));
+
+  // Stack order constraints: at one site, within one planar face, consecutive sheets.
+  std::map<std::pair<int, int>, bool> fold_pair;  // (planar face, lower sheet) of each fold
+  for (size_t i = 0; i < t.edges.size(); ++i)
+    if (pt.edge_is_fold[i]) {
+      const PanelInfo a = panel(t.edge_faces[i][0]), b = panel(t.edge_faces[i][1]);
+      fold_pair[{a.face, std::min(a.sheet, b.sheet)}] = true;
+    }
+  std::vector<std::map<int, int>> vsheet(nv);  // planar face -> lowest sheet of the vertex there
+  for (int f = 0; f < nf; ++f) {
+    const PanelInfo p = panel(f);
+    for (int v : m.faces[f]) {
+      auto [it, ins] = vsheet[v].emplace(p.face, p.sheet);
+      if (!ins) it->second = std::min(it->second, p.sheet);
+    }
+  }
+  struct Order {
+    int front, back;
+    double gap;
+  };
+  std::vector<Order> orders;
+  {
+    std::unordered_map<int, std::vector<int>> by_site;
+    for (int v = 0; v < nv; ++v) {
+      const int s = static_cast<size_t>(v) < e.vertex_site.size() ? e.vertex_site[v] : -1;
+      if (s >= 0) by_site[s].push_back(v);
+    }
+    for (auto& [site, vs] : by_site) {
+      if (vs.size() < 2) continue;
+      std::map<int, std::vector<std::pair<int, int>>> per_face;  // face -> (sheet, vertex)
+      for (int v : vs)
+        for (auto [face, sh] : vsheet[v]) per_face[face].push_back({sh, v});
+      for (auto& [face, list] : per_face) {
+        std::sort(list.begin(), list.end());
+        for (size_t i = 0; i + 1 < list.size(); ++i) {
+          if (list[i].second == list[i + 1].second) continue;
+          const bool partners = list[i + 1].first == list[i].first + 1 && fold_pair.count({face, list[i].first});
+          // Sheets that are both close to their folds may be close to each other, but never
+          // closer than a tenth of the gap.
+          const int f = list[i].second, b = list[i + 1].second;
+          const double g = std::max(0.1 * o.gap, std::min(o.gap, 0.5 * (std::abs(u[f]) + std::abs(u[b]))));
+          orders.push_back({f, b, partners ? 0.0 : g});
+        }
+      }
+    }
+  }
+
+  // base: thin-plate smooth (L M^-1 L), anchored weakly at 0, with the front vertex of every
+  // violated pair pulled up to its target; rounds until no pair is out of order.
+  std::vector<Trip> lt;
+  for (size_t i = 0; i < t.edges.size(); ++i) {
+    const auto [a, b] = t.edges[i];
+    lt.emplace_back(a, a, w[i]), lt.emplace_back(b, b, w[i]);
+    lt.emplace_back(a, b, -w[i]), lt.emplace_back(b, a, -w[i]);
+  }
+  SpMat L(nv, nv), Minv(nv, nv), M(nv, nv);
+  L.setFromTriplets(lt.begin(), lt.end());
+  {
+    std::vector<Trip> mi, mm;
+    for (int v = 0; v < nv; ++v) mi.emplace_back(v, v, 1.0 / mass[v]), mm.emplace_back(v, v, mass[v]);
+    Minv.setFromTriplets(mi.begin(), mi.end());
+    M.setFromTriplets(mm.begin(), mm.end());
+  }
+  const SpMat Q = SpMat(L * Minv * L) + 1e-3 * M;
+  double qmax = 0;
+  for (int v = 0; v < nv; ++v) qmax = std::max(qmax, Q.coeff(v, v));
+  const double rho = 1e4 * qmax;
+
+  LiftResult r;
+  r.mesh = m;
+  Eigen::VectorXd base = Eigen::VectorXd::Zero(nv);
+  std::vector<double> target(nv, -1e300);
+  std::vector<bool> active(nv, false);
+  Eigen::SimplicialLDLT<SpMat> solver;
+  bool analyzed = false;
+  auto zof = [&](int v) { return base[v] + u[v]; };
+  const double tol = 1e-4;
+  for (r.rounds = 0; r.rounds <= o.max_rounds; ++r.rounds) {
+    double worst = 0;
+    std::vector<double> need(nv, -1e300);
+    for (const Order& c : orders) {
+      const double viol = zof(c.back) + c.gap - zof(c.front);
+      worst = std::max(worst, viol);
+      need[c.front] = std::max(need[c.front], zof(c.back) + c.gap - u[c.front]);
+    }
+    r.max_order_violation = worst;
+    if (worst <= tol || r.rounds == o.max_rounds) break;
+    for (int v = 0; v < nv; ++v) {
+      if (need[v] > base[v] + tol) active[v] = true;
+      if (active[v]) target[v] = std::max(target[v], need[v] + 0.1 * o.gap);
+    }
+    SpMat A = Q;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
+    for (int v = 0; v < nv; ++v)
+      if (active[v]) A.coeffRef(v, v) += rho, rhs[v] = rho * target[v];
+    if (!analyzed) solver.analyzePattern(A), analyzed = true;
+    solver.factorize(A);
+    if (solver.info() != Eigen::Success) throw Error("surface: the depth-order system failed to factorize");
+    base = solver.solve(rhs);
+  }
+  for (int v = 0; v < nv; ++v) r.mesh.vertices[v][2] = zof(v);
+  r.height = u;
+  return r;
+}
+
+}  // namespace smoothsketch::surface

@@ -1,0 +1,74 @@
+// Edge table and the cut of the embedding along its folds.
+#include <numeric>
+#include <unordered_map>
+
+#include "smoothsketch/error.hpp"
+#include "surface/surface_steps.hpp"
+
+namespace smoothsketch::surface {
+
+EdgeTable edge_table(const TriMesh& mesh) {
+  EdgeTable t;
+  std::unordered_map<long long, int> index;
+  index.reserve(mesh.faces.size() * 2);
+  const long long n = static_cast<long long>(mesh.vertices.size());
+  t.face_edges.resize(mesh.faces.size());
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      auto [it, inserted] = index.emplace(a * n + b, static_cast<int>(t.edges.size()));
+      if (inserted) {
+        t.edges.push_back({a, b});
+        t.edge_faces.push_back({static_cast<int>(f), -1});
+      } else {
+        auto& ef = t.edge_faces[it->second];
+        if (ef[1] != -1) throw Error("surface: the embedding has a non-manifold edge");
+        ef[1] = static_cast<int>(f);
+      }
+      t.face_edges[f][k] = it->second;
+    }
+  }
+  return t;
+}
+
+namespace {
+int root(std::vector<int>& p, int x) {
+  while (p[x] != x) x = p[x] = p[p[x]];
+  return x;
+}
+}  // namespace
+
+Patches fold_patches(const Embedding& e, const EdgeTable& t) {
+  const size_t nf = e.mesh.faces.size();
+  auto sheet = [&](int f) {
+    if (f < 0 || static_cast<size_t>(f) >= e.face_panel.size()) return 0;
+    const int p = e.face_panel[f];
+    return p >= 0 && static_cast<size_t>(p) < e.panels.size() ? e.panels[p].sheet : 0;
+  };
+  Patches out;
+  out.edge_is_fold.assign(t.edges.size(), false);
+  out.vertex_on_fold.assign(e.mesh.vertices.size(), false);
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (size_t i = 0; i < t.edges.size(); ++i) {
+    const auto [f, g] = t.edge_faces[i];
+    if (g < 0) throw Error("surface: the embedding is not closed (a boundary edge)");
+    if ((sheet(f) - sheet(g)) % 2 != 0) {
+      out.edge_is_fold[i] = true;
+      out.vertex_on_fold[t.edges[i][0]] = out.vertex_on_fold[t.edges[i][1]] = true;
+    } else {
+      parent[root(parent, f)] = root(parent, g);
+    }
+  }
+  out.face_patch.assign(nf, -1);
+  std::vector<int> id(nf, -1);
+  for (size_t f = 0; f < nf; ++f) {
+    const int r = root(parent, static_cast<int>(f));
+    if (id[r] < 0) id[r] = out.count++;
+    out.face_patch[f] = id[r];
+  }
+  return out;
+}
+
+}  // namespace smoothsketch::surface

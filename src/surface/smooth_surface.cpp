@@ -1,0 +1,96 @@
+// The surface stage: lift (z only), remesh, smooth, verify.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "smoothsketch/error.hpp"
+#include "smoothsketch/self_intersections.hpp"
+#include "smoothsketch/surface.hpp"
+#include "surface/surface_steps.hpp"
+
+namespace smoothsketch {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median_planar_edge(const TriMesh& m, const surface::EdgeTable& t) {
+  std::vector<double> l;
+  l.reserve(t.edges.size());
+  for (const auto& e : t.edges)
+    l.push_back(std::hypot(m.vertices[e[0]][0] - m.vertices[e[1]][0], m.vertices[e[0]][1] - m.vertices[e[1]][1]));
+  if (l.empty()) return 0.05;
+  std::nth_element(l.begin(), l.begin() + l.size() / 2, l.end());
+  return std::max(l[l.size() / 2], 1e-4);
+}
+
+surface::MoveMask folds_z_only(const std::vector<bool>& on_fold) {
+  surface::MoveMask m = surface::MoveMask::all(on_fold.size());
+  for (size_t v = 0; v < on_fold.size(); ++v)
+    if (on_fold[v]) m.free[v] = {false, false, true};
+  return m;
+}
+
+size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
+}  // namespace
+
+TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
+
+TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o, SurfaceReport* report) {
+  SurfaceReport local;
+  SurfaceReport& rep = report ? *report : local;
+  if (e.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
+  auto t0 = Clock::now();
+  const surface::EdgeTable edges = surface::edge_table(e.mesh);
+  const surface::Patches patches = surface::fold_patches(e, edges);
+  surface::LiftOptions lo;
+  lo.inflation = o.inflation;
+  const surface::LiftResult lifted = surface::lift_embedding(e, edges, patches, lo);
+  rep.patches = patches.count;
+  rep.order_rounds = lifted.rounds;
+  rep.max_order_violation = lifted.max_order_violation;
+  rep.stage_ms["lift"] = ms_since(t0);
+
+  TriMesh best = lifted.mesh;
+  std::vector<bool> on_fold = patches.vertex_on_fold;
+  if (o.remesh) {
+    t0 = Clock::now();
+    // Target edge: the embedding's spacing, finer on thin patches (a tube of radius r has
+    // dihedral angles about L / r), at most 3 times finer.
+    const double w = median_planar_edge(e.mesh, edges);
+    std::vector<double> umax(patches.count, 0.0);
+    for (size_t f = 0; f < e.mesh.faces.size(); ++f)
+      for (int v : e.mesh.faces[f])
+        umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lifted.height[v]));
+    double rmin = 1e300;
+    for (double u : umax)
+      if (u > 0) rmin = std::min(rmin, u / (std::sqrt(2.0) * std::max(o.inflation, 0.25)));
+    const double target = std::clamp(0.25 * rmin, w / 3, w);
+    surface::RemeshResult rm = surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, target, 3);
+    rep.stage_ms["remesh"] = ms_since(t0);
+    t0 = Clock::now();
+    const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
+    const int iters = static_cast<int>(std::lround(10 * o.smoothing));
+    surface::taubin_smooth(rm.mesh, mask, iters);
+    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(rm.mesh, mask, o.anisotropic_iterations);
+    rep.stage_ms["smooth"] = ms_since(t0);
+    t0 = Clock::now();
+    const size_t bad = count_self_intersections(rm.mesh);
+    rep.stage_ms["check"] = ms_since(t0);
+    if (bad == 0) {
+      best = std::move(rm.mesh);
+    } else {
+      rep.fell_back = true;
+    }
+  }
+  if (rep.fell_back || !o.remesh) {
+    t0 = Clock::now();
+    rep.self_intersections = static_cast<int>(count_self_intersections(best));
+    rep.stage_ms["check"] += ms_since(t0);
+  }
+  return best;
+}
+
+}  // namespace smoothsketch

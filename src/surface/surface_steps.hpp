@@ -1,0 +1,84 @@
+// The surface stage's steps as separate functions (tests call them one by one).
+#pragma once
+#include <vector>
+
+#include "smoothsketch/embedding.hpp"
+#include "smoothsketch/geometry.hpp"
+
+namespace smoothsketch::surface {
+
+// Undirected edges of a triangle mesh with their (one or two) faces.
+struct EdgeTable {
+  std::vector<std::array<int, 2>> edges;        // (a, b), a < b
+  std::vector<std::array<int, 2>> edge_faces;   // second = -1 on a boundary
+  std::vector<std::array<int, 3>> face_edges;   // edge index of (f0,f1), (f1,f2), (f2,f0)
+};
+EdgeTable edge_table(const TriMesh& mesh);
+
+// Folds (contour generators) cut the embedding into patches of one facing each.
+struct Patches {
+  std::vector<int> face_patch;       // patch of each face
+  std::vector<bool> edge_is_fold;    // per EdgeTable edge
+  std::vector<bool> vertex_on_fold;  // touches a fold edge
+  int count = 0;
+};
+// A fold edge joins two faces whose panels have opposite sheet parity.
+Patches fold_patches(const Embedding& embedding, const EdgeTable& edges);
+
+// z only: x, y stay on their sites. Solves -Lap h = 1 (h = 0 on folds) and a harmonic sign
+// field per patch (+1 where the patch is the front sheet of its fold, -1 where it is behind),
+// then z = base + k sigma sqrt(h) with k = 2 * inflation (a disc becomes a sphere) and a
+// smooth base that keeps every stack in order: front sheet >= back sheet + gap.
+struct LiftOptions {
+  double inflation = 1.0;
+  double gap = 0.02;         // between sheets of one stack that do not share a fold
+  int max_rounds = 30;       // ordering rounds; stops earlier when no order is violated
+};
+struct LiftResult {
+  TriMesh mesh;
+  std::vector<double> height;      // per vertex: k sigma sqrt(h), the inflation term
+  double max_order_violation = 0;  // after the last round (0 = every stack in order)
+  int rounds = 0;
+};
+LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges, const Patches& patches,
+                          const LiftOptions& options = {});
+
+// Per vertex: which coordinates may move (fold vertices: z only).
+struct MoveMask {
+  std::vector<std::array<bool, 3>> free;
+  static MoveMask all(size_t n) { return {std::vector<std::array<bool, 3>>(n, {true, true, true})}; }
+};
+
+// Taubin lambda/mu smoothing (1995) on the uniform (umbrella) graph Laplacian.
+void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 10, double lambda = 0.5,
+                   double mu = -0.53);
+
+// Taubin 2001 anisotropic smoothing: face normals filtered by lambda/mu over face neighbours,
+// then vertices fitted to the new normals in least squares (gradient steps on the normal
+// energy), `iterations` outer rounds.
+void anisotropic_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 3);
+
+// Mass-spring inflation (paper section 6): length springs pull edges shorter, pressure
+// springs push each triangle along its normal proportionally to its area. Explicit damped
+// relaxation until the largest step is below tol * mean edge length or max_steps.
+struct InflateOptions {
+  double pressure = 1.0;     // pressure / spring stiffness ratio, in the normalized frame
+  double step = 0.1;         // fraction of the mean edge length moved per step at most
+  double tol = 1e-3;
+  int max_steps = 200;
+};
+int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& options = {});
+
+// CGAL isotropic remeshing (Kobbelt et al. 2000 style) at a target edge length; faces keep
+// their patch (patch borders are preserved and each vertex is projected onto its own patch),
+// fold edges are constrained (split, never flipped) and fold vertices never move.
+struct RemeshResult {
+  TriMesh mesh;
+  std::vector<int> face_patch;
+  std::vector<bool> vertex_on_fold;
+};
+RemeshResult isotropic_remesh(const TriMesh& mesh, const std::vector<int>& face_patch,
+                              const std::vector<bool>& edge_is_fold, const EdgeTable& edges,
+                              double target_edge, int iterations = 3);
+
+}  // namespace smoothsketch::surface
