@@ -1,6 +1,9 @@
-// The smoothsketch-strokes JSON format: reading with precise errors, and writing.
+// The smoothsketch-strokes JSON format: a streaming (SAX) reader with precise errors, so a
+// 10^6-point file is read without building a document tree; and the writer.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "sketch/input_checks.hpp"
 #include "smoothsketch/error.hpp"
@@ -27,74 +30,185 @@ bool looks_like_nonfinite_literal(const std::string& text, std::size_t byte) {
          around.find("Infinity") != std::string::npos || around.find("inf") != std::string::npos;
 }
 
-const char* type_name(const json& v) { return v.type_name(); }
+class StrokesSax {
+ public:
+  explicit StrokesSax(const std::string& text) : text_(text) {}
 
-double read_number(const json& v, int stroke, int point) {
-  if (!v.is_number())
-    throw Error(std::string("coordinate must be a number, got ") + type_name(v), stroke, point);
-  const double d = v.get<double>();
-  check_coordinate(d, stroke, point);
-  return d;
-}
+  Sketch finish() {
+    if (!format_) throw Error("missing \"format\"", -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
+    if (*format_ != "\"smoothsketch-strokes\"")
+      throw Error("unknown format " + *format_, -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
+    if (!version_) throw Error("missing \"version\"", -1, -1, "expected \"version\": 1");
+    if (*version_ != "1") throw Error("unsupported version " + *version_, -1, -1, "this program reads version 1");
+    if (!have_strokes_) throw Error("missing \"strokes\"", -1, -1, "expected \"strokes\": [ ... ]");
+    if (sketch_.strokes.empty()) throw Error("the sketch has no strokes");
+    return std::move(sketch_);
+  }
 
-Stroke read_stroke(const json& js, int k) {
-  if (!js.is_object()) throw Error(std::string("stroke must be an object, got ") + type_name(js), k);
-  Stroke s;
-  if (auto c = js.find("closed"); c != js.end()) {
-    if (!c->is_boolean()) throw Error(std::string("\"closed\" must be true or false, got ") + type_name(*c), k);
-    s.closed = c->get<bool>();
+  // --- SAX events -------------------------------------------------------------------
+  bool null() { return scalar("null"); }
+  bool boolean(bool v) { return scalar("boolean", nullptr, &v); }
+  bool number_integer(json::number_integer_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
+  bool number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return number(v, s, false); }
+  bool string(json::string_t& s) { return scalar("string", nullptr, nullptr, &s); }
+  bool binary(json::binary_t&) { return scalar("binary"); }
+
+  bool start_object(std::size_t) {
+    if (skip_ > 0 || container_for_skipped_key()) return ++skip_, true;
+    if (stack_.empty()) return stack_.push_back(Ctx::Top), true;
+    switch (stack_.back()) {
+      case Ctx::Strokes:
+        stack_.push_back(Ctx::Stroke);
+        sketch_.strokes.push_back({});
+        has_points_ = false;
+        return true;
+      default:
+        wrong_type("object");
+    }
   }
-  auto pts = js.find("points");
-  if (pts == js.end()) throw Error("stroke has no \"points\"", k, -1, "expected \"points\": [[x,y], ...]");
-  if (!pts->is_array()) throw Error(std::string("\"points\" must be an array, got ") + type_name(*pts), k);
-  s.points.reserve(pts->size());
-  int i = 0;
-  for (const json& p : *pts) {
-    if (!p.is_array() || p.size() != 2)
-      throw Error("point must be an array [x, y] of two numbers", k, i);
-    s.points.push_back({read_number(p[0], k, i), read_number(p[1], k, i)});
-    ++i;
+  bool end_object() {
+    if (skip_ > 0) return --skip_, true;
+    const Ctx c = stack_.back();
+    stack_.pop_back();
+    if (c == Ctx::Stroke) {
+      const int k = stroke_index();
+      if (!has_points_) throw Error("stroke has no \"points\"", k, -1, "expected \"points\": [[x,y], ...]");
+      sketch_detail::check_point_count(sketch_.strokes.back(), k);
+    }
+    return true;
   }
-  sketch_detail::check_point_count(s, k);
-  return s;
-}
+  bool start_array(std::size_t) {
+    if (skip_ > 0 || container_for_skipped_key()) return ++skip_, true;
+    if (stack_.empty()) wrong_type("array");
+    switch (stack_.back()) {
+      case Ctx::Top:
+        if (key_ != "strokes") wrong_type("array");
+        if (have_strokes_) throw Error("\"strokes\" appears twice");
+        have_strokes_ = true;
+        return stack_.push_back(Ctx::Strokes), true;
+      case Ctx::Stroke:
+        if (key_ != "points") wrong_type("array");
+        if (has_points_) throw Error("\"points\" appears twice", stroke_index());
+        has_points_ = true;
+        return stack_.push_back(Ctx::Points), true;
+      case Ctx::Points:
+        coords_ = 0;
+        return stack_.push_back(Ctx::Point), true;
+      default:
+        wrong_type("array");
+    }
+  }
+  bool end_array() {
+    if (skip_ > 0) return --skip_, true;
+    const Ctx c = stack_.back();
+    stack_.pop_back();
+    if (c == Ctx::Point) {
+      if (coords_ != 2) throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
+      sketch_.strokes.back().points.push_back({xy_[0], xy_[1]});
+    }
+    return true;
+  }
+  bool key(json::string_t& k) {
+    if (skip_ == 0) key_ = k;
+    return true;
+  }
+  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) {
+    if (text_.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("malformed JSON: the file is empty");
+    if (e.id == 406)  // number overflow
+      throw Error("malformed JSON: " + plain(e) + " (a number is too large)", -1, -1,
+                  "every coordinate must be a finite number");
+    if (looks_like_nonfinite_literal(text_, byte))
+      throw Error("malformed JSON: " + plain(e) + " (NaN and Infinity are not valid coordinates)", -1, -1,
+                  "every coordinate must be a finite number");
+    throw Error("malformed JSON: " + plain(e));
+  }
+
+ private:
+  enum class Ctx { Top, Strokes, Stroke, Points, Point };
+
+  int stroke_index() const { return static_cast<int>(sketch_.strokes.size()) - 1; }
+  int point_index() const { return static_cast<int>(sketch_.strokes.back().points.size()); }
+
+  // Values of keys this reader does not know are skipped (future fields, "meta").
+  bool known_key() const {
+    if (stack_.back() == Ctx::Top) return key_ == "format" || key_ == "version" || key_ == "strokes";
+    if (stack_.back() == Ctx::Stroke) return key_ == "points" || key_ == "closed";
+    return true;
+  }
+  bool container_for_skipped_key() const { return !stack_.empty() && !known_key(); }
+
+  [[noreturn]] void wrong_type(const char* got) const {
+    const std::string g = std::string(", got ") + got;
+    if (stack_.empty()) throw Error("the sketch must be a JSON object" + g);
+    switch (stack_.back()) {
+      case Ctx::Top:
+        if (key_ == "strokes") throw Error("\"strokes\" must be an array" + g);
+        if (key_ == "format") throw Error("unknown format (a " + std::string(got) + ")", -1, -1,
+                                          "expected \"format\": \"smoothsketch-strokes\"");
+        throw Error("unsupported version (a " + std::string(got) + ")", -1, -1, "expected \"version\": 1");
+      case Ctx::Strokes:
+        throw Error("stroke must be an object" + g, static_cast<int>(sketch_.strokes.size()));
+      case Ctx::Stroke:
+        if (key_ == "points") throw Error("\"points\" must be an array" + g, stroke_index());
+        throw Error("\"closed\" must be true or false" + g, stroke_index());
+      case Ctx::Points:
+        throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
+      case Ctx::Point:
+        throw Error("coordinate must be a number" + g, stroke_index(), point_index());
+    }
+    throw Error("unexpected JSON value");
+  }
+
+  bool number(double v, const std::string& text, bool integer) {
+    if (skip_ > 0) return true;
+    if (!stack_.empty() && stack_.back() == Ctx::Point) {
+      if (coords_ >= 2) throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
+      check_coordinate(v, stroke_index(), point_index());
+      xy_[coords_++] = v;
+      return true;
+    }
+    if (!stack_.empty() && stack_.back() == Ctx::Top && key_ == "version") {
+      version_ = integer ? text : text + " (not an integer)";
+      return true;
+    }
+    return scalar("number");
+  }
+
+  bool scalar(const char* type, const double* = nullptr, const bool* b = nullptr, const std::string* s = nullptr) {
+    if (skip_ > 0) return true;
+    if (stack_.empty()) wrong_type(type);
+    const Ctx c = stack_.back();
+    if (c == Ctx::Top) {
+      if (key_ == "format" && s) return format_ = json(*s).dump(), true;
+      if (key_ == "format" || key_ == "version" || key_ == "strokes") wrong_type(type);
+      return true;  // an unknown key's value
+    }
+    if (c == Ctx::Stroke) {
+      if (key_ == "closed" && b) return sketch_.strokes.back().closed = *b, true;
+      if (key_ == "closed" || key_ == "points") wrong_type(type);
+      return true;
+    }
+    wrong_type(type);
+  }
+
+  const std::string& text_;
+  Sketch sketch_;
+  std::vector<Ctx> stack_;
+  std::string key_;
+  int skip_ = 0;
+  int coords_ = 0;
+  double xy_[2] = {0, 0};
+  bool has_points_ = false, have_strokes_ = false;
+  std::optional<std::string> format_, version_;
+};
 
 }  // namespace
 
 Sketch read_sketch_json(const std::string& text) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-      throw Error("malformed JSON: the file is empty");
-    if (looks_like_nonfinite_literal(text, e.byte))
-      throw Error("malformed JSON: " + plain(e) + " (NaN and Infinity are not valid coordinates)", -1, -1,
-                  "every coordinate must be a finite number");
-    throw Error("malformed JSON: " + plain(e));
-  } catch (const json::exception& e) {
-    throw Error("malformed JSON: " + plain(e) + " (a number is too large)", -1, -1,
-                "every coordinate must be a finite number");
-  }
-  if (!doc.is_object()) throw Error(std::string("the sketch must be a JSON object, got ") + type_name(doc));
-  auto fmt = doc.find("format");
-  if (fmt == doc.end())
-    throw Error("missing \"format\"", -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
-  if (!fmt->is_string() || fmt->get<std::string>() != "smoothsketch-strokes")
-    throw Error("unknown format " + fmt->dump(), -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
-  auto ver = doc.find("version");
-  if (ver == doc.end()) throw Error("missing \"version\"", -1, -1, "expected \"version\": 1");
-  if (!ver->is_number_integer() || ver->get<long long>() != 1)
-    throw Error("unsupported version " + ver->dump(), -1, -1, "this program reads version 1");
-  auto strokes = doc.find("strokes");
-  if (strokes == doc.end()) throw Error("missing \"strokes\"", -1, -1, "expected \"strokes\": [ ... ]");
-  if (!strokes->is_array()) throw Error(std::string("\"strokes\" must be an array, got ") + type_name(*strokes));
-  if (strokes->empty()) throw Error("the sketch has no strokes");
-  Sketch sketch;
-  sketch.strokes.reserve(strokes->size());
-  int k = 0;
-  for (const json& js : *strokes) sketch.strokes.push_back(read_stroke(js, k++));
-  return sketch;
+  StrokesSax sax(text);
+  json::sax_parse(text, &sax);
+  return sax.finish();
 }
 
 std::string write_sketch_json(const Sketch& sketch) {

@@ -16,8 +16,8 @@ struct End {
 
 const char* end_name(bool is_start) { return is_start ? "start" : "end"; }
 
-// Finds one pair of touching endpoints; false when none.
-bool find_touching(const Work& w, End* a, End* b) {
+// All pairs of open-stroke endpoints closer than tol (sweep along x).
+std::vector<std::pair<End, End>> touching_pairs(const Work& w) {
   std::vector<End> ends;
   for (int k = 0; k < static_cast<int>(w.strokes.size()); ++k) {
     if (w.closed[k]) continue;
@@ -25,28 +25,26 @@ bool find_touching(const Work& w, End* a, End* b) {
     ends.push_back({k, false, w.strokes[k].back()});
   }
   std::sort(ends.begin(), ends.end(), [](const End& u, const End& v) { return u.p.x < v.p.x; });
+  std::vector<std::pair<End, End>> pairs;
   for (std::size_t i = 0; i < ends.size(); ++i)
     for (std::size_t j = i + 1; j < ends.size() && ends[j].p.x - ends[i].p.x <= w.tol; ++j) {
       const End& u = ends[i];
       const End& v = ends[j];
       if (u.stroke == v.stroke && length(w.strokes[u.stroke], false) <= 3 * w.tol) continue;  // a tiny stroke
-      if (norm(u.p - v.p) <= w.tol) {
-        *a = u, *b = v;
-        return true;
-      }
+      if (norm(u.p - v.p) <= w.tol) pairs.push_back({u, v});
     }
-  return false;
+  return pairs;
 }
 
 }  // namespace
 
 void merge_touching_endpoints(Work& w) {
-  End a, b;
-  while (find_touching(w, &a, &b)) {
+  const int n = static_cast<int>(w.strokes.size());
+  std::vector<int> next(n, -1), prev(n, -1);  // next[i] = j: i's end joins j's start
+  for (auto [a, b] : touching_pairs(w)) {
     if (a.is_start == b.is_start)
       throw Error(std::string("its ") + end_name(a.is_start) + " touches the " + end_name(b.is_start) +
-                      " of stroke " + std::to_string(w.source[b.stroke]) +
-                      ", and their directions disagree",
+                      " of stroke " + std::to_string(w.source[b.stroke]) + ", and their directions disagree",
                   w.source[a.stroke], -1,
                   "strokes that meet end to end must continue each other in the same direction "
                   "(reverse one), or one must end on the other in a T-junction");
@@ -59,22 +57,48 @@ void merge_touching_endpoints(Work& w) {
                   w.source[a.stroke], -1,
                   "strokes meeting end to end must continue each other smoothly; otherwise end one "
                   "stroke on the other, or leave a gap");
-    if (a.stroke == b.stroke) {
-      Polyline& p = w.strokes[a.stroke];
-      if (p.size() > 2 && norm(p.back() - p.front()) == 0) p.pop_back();
-      w.closed[a.stroke] = true;
-      if (p.size() < 3 || unsigned_area(p) < 1e-10)
-        throw Error("closed stroke has zero area", w.source[a.stroke]);
-      continue;
+    if (next[a.stroke] >= 0 || prev[b.stroke] >= 0) {
+      const int other = next[a.stroke] >= 0 ? next[a.stroke] : prev[b.stroke];
+      throw Error("its end touches the ends of several strokes (" + std::to_string(w.source[b.stroke]) + " and " +
+                      std::to_string(w.source[other]) + ")",
+                  w.source[a.stroke], -1, "at most two stroke ends may meet at one point");
     }
-    Polyline& p = w.strokes[a.stroke];
-    const Polyline& q = w.strokes[b.stroke];
-    for (std::size_t i = 0; i < q.size(); ++i)
-      if (!(i == 0 && q[0] == p.back())) p.push_back(q[i]);
-    w.strokes.erase(w.strokes.begin() + b.stroke);
-    w.closed.erase(w.closed.begin() + b.stroke);
-    w.source.erase(w.source.begin() + b.stroke);
+    next[a.stroke] = b.stroke;
+    prev[b.stroke] = a.stroke;
   }
+  // Join each chain into its first stroke; a chain that comes back to its start closes.
+  std::vector<bool> used(n, false);
+  std::vector<Polyline> strokes;
+  std::vector<bool> closed;
+  std::vector<int> source;
+  auto emit_chain = [&](int first) {
+    Polyline p;
+    bool is_closed = false;
+    for (int k = first; k >= 0 && !used[k]; k = next[k]) {
+      used[k] = true;
+      for (const Vec2& q : w.strokes[k])
+        if (p.empty() || !(q == p.back())) p.push_back(q);
+      if (next[k] == first) is_closed = true;
+    }
+    if (!is_closed && w.closed[first]) is_closed = true;
+    if (is_closed && !w.closed[first]) {
+      while (p.size() > 2 && p.back() == p.front()) p.pop_back();
+      if (p.size() < 3 || unsigned_area(p) < 1e-10) throw Error("closed stroke has zero area", w.source[first]);
+    }
+    strokes.push_back(std::move(p));
+    closed.push_back(is_closed);
+    source.push_back(w.source[first]);
+  };
+  // In input order of each chain's first-listed stroke; a cycle starts at its lowest index.
+  for (int k = 0; k < n; ++k) {
+    if (used[k]) continue;
+    int head = k;
+    while (prev[head] >= 0 && prev[head] != k) head = prev[head];
+    emit_chain(prev[head] == k && head != k ? k : head);
+  }
+  w.strokes = std::move(strokes);
+  w.closed = std::move(closed);
+  w.source = std::move(source);
 }
 
 std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std::vector<bool>& closed) {

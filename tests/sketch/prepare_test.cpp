@@ -246,3 +246,27 @@ TEST(Prepare, ExtremeScalesGiveTheSameWorldDrawing) {
     EXPECT_NEAR(area(p.strokes[0].points), M_PI, 0.01) << scale;
   }
 }
+
+TEST(Prepare, ChainsOfTouchingStrokesJoinAndCyclesClose) {
+  // Four arcs of one counter-clockwise circle, listed out of order, ends nearly touching.
+  Stroke c = circle(0, 0, 100, 200, true);
+  Sketch s;
+  for (int q : {2, 0, 3, 1}) {
+    Stroke a;
+    for (int i = q * 50; i <= q * 50 + 50; ++i) a.points.push_back(c.points[i % 200]);
+    s.strokes.push_back(a);
+  }
+  PreparedSketch p;
+  ASSERT_NO_THROW(p = prepare_sketch(s));
+  ASSERT_EQ(p.strokes.size(), 1u);
+  EXPECT_TRUE(p.strokes[0].closed);
+  EXPECT_TRUE(p.endpoints.empty());
+  EXPECT_NEAR(area(p.strokes[0].points), M_PI, 0.01);
+  // An open chain: two collinear pieces plus a third continuing them.
+  Sketch t;
+  t.strokes = {circle(0, 0, 300, 100, true), line({-100, 0}, {0, 0}), line({100.4, 0}, {200, 0}), line({0.3, 0}, {100, 0})};
+  ASSERT_NO_THROW(p = prepare_sketch(t));
+  ASSERT_EQ(p.strokes.size(), 2u);
+  EXPECT_EQ(p.source_stroke, (std::vector<int>{0, 1}));
+  EXPECT_EQ(p.endpoints.size(), 2u);
+}
