@@ -22,6 +22,8 @@ namespace {
 using svg::Affine;
 constexpr std::size_t kMaxSvgPoints = 4'000'000;
 constexpr int kMaxUseDepth = 16;
+constexpr int kMaxNesting = 200;
+constexpr std::size_t kMaxElementVisits = 200'000;  // element depth; deeper files are refused, never recursed into
 constexpr double kPi = 3.14159265358979323846;
 
 // Elements that draw nothing and whose content is not drawn directly.
@@ -85,7 +87,9 @@ class SvgReader {
   }
 
   // Any reference to another file or URL is refused: the sketch must be self-contained.
-  void check_references(const pugi::xml_node& n) {
+  void check_references(const pugi::xml_node& n, int depth = 0) {
+    if (depth > kMaxNesting)
+      throw Error(where(n) + "elements are nested more than 200 deep", -1, -1, "flatten the groups");
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (c.type() == pugi::node_pi) {
         throw Error(where(c) + "processing instruction <?" + std::string(c.name()) +
@@ -115,7 +119,7 @@ class SvgReader {
             (css.find("url(") != std::string::npos && css.find("url(#") == std::string::npos))
           throw Error(where(c) + "<style> references an external resource", -1, -1, "the SVG must be self-contained");
       }
-      check_references(c);
+      check_references(c, depth + 1);
     }
   }
 
@@ -232,11 +236,12 @@ class SvgReader {
   }
 
   // --- the element walk ------------------------------------------------------------------
-  void index_ids(const pugi::xml_node& n) {
+  void index_ids(const pugi::xml_node& n, int depth = 0) {
+    if (depth > kMaxNesting) return;  // refused by check_references
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (c.type() != pugi::node_element) continue;
       if (const char* id = c.attribute("id").value(); *id) ids_.emplace(id, c);
-      index_ids(c);
+      index_ids(c, depth + 1);
     }
   }
 
@@ -246,6 +251,9 @@ class SvgReader {
   }
 
   void element(const pugi::xml_node& n, const Affine& parent, int use_depth) {
+    if (++visited_ > kMaxElementVisits)
+      throw LimitError("the SVG expands to more than 200000 elements (through <use>)", -1, -1,
+                       "reduce nested <use> references");
     const std::string name = local_name(n);
     if (name.find(':') != std::string::npos) return;  // another namespace (inkscape:, sodipodi:)
     if (kSkipped.count(name)) return;
@@ -384,6 +392,7 @@ class SvgReader {
   Sketch sketch_;
   std::vector<bool> is_shape_;
   std::size_t total_ = 0;
+  std::size_t visited_ = 0;
   Vec2 size_{300, 150};
   double tolerance_ = 0.05;
 };

@@ -226,3 +226,19 @@ TEST(SvgReader, Errors) {
   expect_error([] { read_sketch_svg(svg(R"~(<polyline points="0 0 1e300 0" transform="scale(1e10)"/>)~")); }, "coordinate is infinite", 0);
   expect_error([] { read_sketch_svg(svg(R"~(<polyline points="0 0"/>)~")); }, "fewer than 2 points", 0);
 }
+
+TEST(SvgReader, DeepNestingAndUseBombsAreRefusedQuickly) {
+  std::string deep;
+  for (int i = 0; i < 100000; ++i) deep += "<g>";
+  for (int i = 0; i < 100000; ++i) deep += "</g>";
+  expect_error([&] { read_sketch_svg(svg(deep)); }, "nested more than 200 deep");
+  // Each level uses the previous one ten times: 10^12 elements if expanded.
+  std::string bomb = R"~(<defs><g id="g0"><g/></g>)~";
+  for (int i = 1; i <= 12; ++i) {
+    bomb += "<g id=\"g" + std::to_string(i) + "\">";
+    for (int j = 0; j < 10; ++j) bomb += "<use href=\"#g" + std::to_string(i - 1) + "\"/>";
+    bomb += "</g>";
+  }
+  bomb += R"~(</defs><use href="#g12"/>)~";
+  expect_error([&] { read_sketch_svg(svg(bomb)); }, "more than 200000 elements");
+}
