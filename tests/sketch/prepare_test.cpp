@@ -270,3 +270,42 @@ TEST(Prepare, ChainsOfTouchingStrokesJoinAndCyclesClose) {
   EXPECT_EQ(p.source_stroke, (std::vector<int>{0, 1}));
   EXPECT_EQ(p.endpoints.size(), 2u);
 }
+
+TEST(Prepare, EndBesideItsOwnStrokeIsACuspEndRunningIntoItIsAT) {
+  // A hairpin: right along y = 0, a tight turn, back along y = -4 (screen, above), ending
+  // beside the first leg (4 px < tol, far along the stroke): a cusp, not a T.
+  Sketch s;
+  s.strokes.push_back(circle(150, 0, 400, 200, true));
+  Stroke h;
+  for (int i = 0; i <= 60; ++i) h.points.push_back({5.0 * i, 0});
+  for (int i = 1; i < 8; ++i) {
+    const double a = M_PI / 2 - M_PI * i / 8;
+    h.points.push_back({300 + 2 * std::cos(a), -2 - 2 * std::sin(a) + 0.0});
+  }
+  for (int i = 0; i <= 40; ++i) h.points.push_back({300 - 5.0 * i, -4});
+  s.strokes.push_back(h);
+  PreparedSketch p;
+  ASSERT_NO_THROW(p = prepare_sketch(s));
+  ASSERT_EQ(p.endpoints.size(), 2u);
+  EXPECT_EQ(p.endpoints[0].kind, EndpointKind::Cusp);
+  EXPECT_EQ(p.endpoints[1].kind, EndpointKind::Cusp);
+  // A loop below the first leg (screen y > 0, the leg's right side in the world frame) whose
+  // end comes back head-on to 3 px from the first leg: a T on its own stroke.
+  Stroke b;
+  for (int i = 0; i <= 60; ++i) b.points.push_back({5.0 * i, 0});
+  for (int i = 1; i <= 60; ++i) {
+    const double t = (M_PI - 0.03) * i / 60;
+    b.points.push_back({200 + 100 * std::cos(t), 100 * std::sin(t)});
+  }
+  s.strokes[1] = b;
+  ASSERT_NO_THROW(p = prepare_sketch(s));
+  ASSERT_EQ(p.endpoints.size(), 2u);
+  EXPECT_EQ(p.endpoints[0].kind, EndpointKind::Cusp);
+  EXPECT_EQ(p.endpoints[1].kind, EndpointKind::TJunction);
+  EXPECT_EQ(p.endpoints[1].occluder, 1);
+  EXPECT_EQ(p.strokes[1].points[p.endpoints[1].occluder_point], p.strokes[1].points.back());
+  EXPECT_NEAR(p.frame.to_screen(p.endpoints[1].position).y, 0, 1e-6);
+  // Mirrored (loop above, on the leg's left): the same T, reported on the wrong side.
+  for (Vec2& v : s.strokes[1].points) v.y = -v.y;
+  expect_error([&] { prepare_sketch(s); }, "the stem lies on the left of stroke 1", 1);
+}
