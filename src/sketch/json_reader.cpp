@@ -48,9 +48,9 @@ class StrokesSax {
   // --- SAX events -------------------------------------------------------------------
   bool null() { return scalar("null"); }
   bool boolean(bool v) { return scalar("boolean", nullptr, &v); }
-  bool number_integer(json::number_integer_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
-  bool number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
-  bool number_float(json::number_float_t v, const json::string_t& s) { return number(v, s, false); }
+  bool number_integer(json::number_integer_t v) { return number(static_cast<double>(v), nullptr); }
+  bool number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), nullptr); }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return number(v, &s); }
   bool string(json::string_t& s) { return scalar("string", nullptr, nullptr, &s); }
   bool binary(json::binary_t&) { return scalar("binary"); }
 
@@ -160,7 +160,8 @@ class StrokesSax {
     throw Error("unexpected JSON value");
   }
 
-  bool number(double v, const std::string& text, bool integer) {
+  // `text` is the literal of a non-integer number, null for integers.
+  bool number(double v, const std::string* text) {
     if (skip_ > 0) return true;
     if (!stack_.empty() && stack_.back() == Ctx::Point) {
       if (coords_ >= 2) throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
@@ -169,7 +170,7 @@ class StrokesSax {
       return true;
     }
     if (!stack_.empty() && stack_.back() == Ctx::Top && key_ == "version") {
-      version_ = integer ? text : text + " (not an integer)";
+      version_ = text ? *text + " (not an integer)" : std::to_string(static_cast<long long>(v));
       return true;
     }
     return scalar("number");

@@ -1,6 +1,8 @@
 // Endpoint classification on the bundled corpus must match the expected counts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "test_util.hpp"
@@ -14,10 +16,38 @@ struct Counts {
   int t = 0, c = 0;
 };
 
+// Classifies, and checks the interface every later stage relies on: T points exactly on an
+// occluder vertex and at most tol from where the stroke ended; unit tangents.
 Counts classify(const std::string& path) {
-  const PreparedSketch p = prepare_sketch(read_sketch_file(path));
+  const Sketch s = read_sketch_file(path);
+  const PreparedSketch p = prepare_sketch(s);
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Stroke& st : s.strokes)
+    for (Vec2 v : st.points) {
+      const Vec2 w = p.frame.to_world(v);
+      x0 = std::min(x0, w.x), x1 = std::max(x1, w.x), y0 = std::min(y0, w.y), y1 = std::max(y1, w.y);
+    }
+  const double tol = 0.01 * std::hypot(x1 - x0, y1 - y0);
+  EXPECT_EQ(p.source_stroke.size(), p.strokes.size());
   Counts n;
-  for (const Endpoint& e : p.endpoints) (e.kind == EndpointKind::TJunction ? n.t : n.c)++;
+  for (const Endpoint& e : p.endpoints) {
+    (e.kind == EndpointKind::TJunction ? n.t : n.c)++;
+    EXPECT_NEAR(norm(e.tangent), 1.0, 1e-9);
+    const auto& stem = p.strokes[e.stroke].points;
+    EXPECT_EQ(e.position, e.is_start ? stem.front() : stem.back());
+    const auto& input = s.strokes[p.source_stroke[e.stroke]].points;
+    const Vec2 drawn = p.frame.to_world(e.is_start ? input.front() : input.back());
+    if (e.kind == EndpointKind::TJunction) {
+      EXPECT_GE(e.occluder, 0);
+      EXPECT_GE(e.occluder_point, 0);
+      if (e.occluder < 0 || e.occluder_point < 0) continue;
+      EXPECT_EQ(p.strokes[e.occluder].points.at(e.occluder_point), e.position);
+      EXPECT_LE(norm(drawn - e.position), tol * 1.001);
+    } else {
+      EXPECT_EQ(e.occluder, -1);
+      EXPECT_LT(norm(drawn - e.position), 1e-9);  // cusps do not move
+    }
+  }
   return n;
 }
 
