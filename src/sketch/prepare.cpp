@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sketch/input_checks.hpp"
 #include "sketch/prepare_work.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/sketch.hpp"
@@ -46,15 +47,15 @@ Frame fit_frame(const Sketch& sketch) {
     const auto& pts = sketch.strokes[k].points;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Vec2 p = pts[i];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > 1e12 || std::fabs(p.y) > 1e12)
-        throw Error("coordinate is not a finite number of sane size", static_cast<int>(k), static_cast<int>(i));
+      check_coordinate(p.x, static_cast<int>(k), static_cast<int>(i));
+      check_coordinate(p.y, static_cast<int>(k), static_cast<int>(i));
       x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
       mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
     }
   }
   const double extent = std::max(x1 - x0, y1 - y0);
   if (!(extent > 0)) throw Error("the drawing has zero extent (all points are the same)");
-  if (extent < 1e-290 || extent < 1e-9 * mag)
+  if (extent < 1e-304 || extent < 1e-9 * mag)
     throw LimitError("the drawing is too small to be represented accurately", -1, -1,
                      "scale the drawing up or move it nearer the origin");
   Frame f;

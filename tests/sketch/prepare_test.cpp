@@ -237,7 +237,7 @@ TEST(Prepare, MillionPointStrokeIsDecimated) {
 }
 
 TEST(Prepare, ExtremeScalesGiveTheSameWorldDrawing) {
-  for (double scale : {1e-250, 1e-3, 1.0, 1e3, 1e11}) {
+  for (double scale : {1e-300, 1e-250, 1e-3, 1.0, 1e3, 1e11}) {
     Sketch s;
     Stroke c = circle(0, 0, 1, 64, true);
     for (Vec2& v : c.points) v = scale * v;
@@ -308,4 +308,19 @@ TEST(Prepare, EndBesideItsOwnStrokeIsACuspEndRunningIntoItIsAT) {
   // Mirrored (loop above, on the leg's left): the same T, reported on the wrong side.
   for (Vec2& v : s.strokes[1].points) v.y = -v.y;
   expect_error([&] { prepare_sketch(s); }, "the stem lies on the left of stroke 1", 1);
+}
+
+TEST(Prepare, NonFiniteOrHugeCoordinatesFromCodeAreRefused) {
+  // Sketches built in code skip the readers; prepare_sketch checks again.
+  Sketch s;
+  s.strokes.push_back(circle(0, 0, 100, 64, true));
+  s.strokes[0].points[5].y = NAN;
+  expect_error([&] { prepare_sketch(s); }, "point 5: coordinate is NaN", 0);
+  s.strokes[0].points[5].y = 1e300;
+  try {
+    prepare_sketch(s);
+    ADD_FAILURE();
+  } catch (const LimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("coordinate is too large"), std::string::npos);
+  }
 }
