@@ -57,7 +57,7 @@ struct PrepareOptions {
   std::size_t max_strokes = 10000;
   std::size_t max_points_per_stroke = 2000000;
   std::size_t max_total_points = 4000000;
-  std::size_t max_prepared_points = 200000;  // after resampling
+  std::size_t max_prepared_points = 500000;  // after resampling
 };
 
 // The drawing ready for completion: normalized world frame, resampled, lightly smoothed,

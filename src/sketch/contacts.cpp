@@ -9,7 +9,7 @@
 
 namespace smoothsketch::sketch_detail {
 namespace {
-constexpr long long kMaxPairTests = 50'000'000;
+constexpr long long kMaxPairTests = 10'000'000;
 
 bool adjacent(const Work& w, SegmentRef s, SegmentRef t) {
   if (s.stroke != t.stroke) return false;

@@ -51,7 +51,10 @@ void merge_touching_endpoints(Work& w) {
     if (a.is_start) std::swap(a, b);  // a: an end, b: a start
     const Vec2 ta = end_tangent(w.strokes[a.stroke], 2 * w.tol);
     const Vec2 tb = start_tangent(w.strokes[b.stroke], 2 * w.tol);
-    if (dot(ta, tb) < 0.5)
+    // A stroke returning to its own start closes even at a corner (a drawn polygon); two
+    // different strokes must continue each other smoothly.
+    const double min_dot = a.stroke == b.stroke ? -0.5 : 0.5;
+    if (dot(ta, tb) < min_dot)
       throw Error("its end touches the start of stroke " + std::to_string(w.source[b.stroke]) +
                       " at a corner near " + w.where(a.p) + " (neither a smooth join nor a T-junction)",
                   w.source[a.stroke], -1,
@@ -105,18 +108,35 @@ std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std:
   const int n = static_cast<int>(strokes.size());
   struct Box { double x0, y0, x1, y1; };
   std::vector<Box> box(n);
+  Box all{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  int nclosed = 0;
   for (int k = 0; k < n; ++k) {
     Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
     for (Vec2 p : strokes[k]) b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
     box[k] = b;
+    if (!closed[k] || strokes[k].empty()) continue;
+    ++nclosed;
+    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
   }
   std::vector<int> depth(n, -1);
+  if (nclosed == 0) return depth;
+  // A uniform grid of bounding boxes, so each containment query only meets nearby strokes.
+  const int g = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(nclosed))), 1, 256);
+  const double wx = std::max(all.x1 - all.x0, 1e-300), wy = std::max(all.y1 - all.y0, 1e-300);
+  auto cell = [&](double v, double lo, double w) { return std::clamp(static_cast<int>((v - lo) / w * g), 0, g - 1); };
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(g) * g);
+  for (int k = 0; k < n; ++k) {
+    if (!closed[k] || strokes[k].empty()) continue;
+    const Box& b = box[k];
+    for (int ix = cell(b.x0, all.x0, wx); ix <= cell(b.x1, all.x0, wx); ++ix)
+      for (int iy = cell(b.y0, all.y0, wy); iy <= cell(b.y1, all.y0, wy); ++iy) grid[ix * g + iy].push_back(k);
+  }
   for (int i = 0; i < n; ++i) {
-    if (!closed[i]) continue;
+    if (!closed[i] || strokes[i].empty()) continue;
     depth[i] = 0;
     const Vec2 q = strokes[i][0];
-    for (int j = 0; j < n; ++j) {
-      if (j == i || !closed[j]) continue;
+    for (int j : grid[cell(q.x, all.x0, wx) * g + cell(q.y, all.y0, wy)]) {
+      if (j == i) continue;
       const Box& b = box[j];
       if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1) continue;
       if (inside(strokes[j], q)) ++depth[i];

@@ -101,20 +101,22 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
 
   merge_touching_endpoints(w);
 
-  // Resample: uniform spacing, but never fewer than 12 points on a closed stroke.
-  double total_length = 0;
-  for (std::size_t k = 0; k < w.strokes.size(); ++k) total_length += length(w.strokes[k], w.closed[k]);
-  if (total_length / w.spacing > static_cast<double>(options.max_prepared_points))
+  // Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
+  // strokes get a finer spacing so they keep their shape). Count first, allocate after.
+  auto spacing_of = [&](double L, bool c) { return std::min(w.spacing, L / (c ? 24.0 : 8.0)); };
+  double expected_points = 0;
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) {
+    const double L = length(w.strokes[k], w.closed[k]);
+    expected_points += std::max(L / spacing_of(L, w.closed[k]), 12.0) + 1;
+  }
+  if (expected_points > static_cast<double>(options.max_prepared_points))
     throw LimitError("the strokes are too long: resampling would give more than " +
                      std::to_string(options.max_prepared_points) + " points", -1, -1,
                      "PrepareOptions::max_prepared_points, or a larger resample_spacing");
   for (std::size_t k = 0; k < w.strokes.size(); ++k) {
     const bool c = w.closed[k];
     const double L = length(w.strokes[k], c);
-    const int min_points = c ? 12 : 5;
-    // Small strokes get a finer spacing so they keep their shape.
-    const double h = std::min(w.spacing, L / (c ? 24.0 : 8.0));
-    w.strokes[k] = resample(w.strokes[k], c, h, min_points);
+    w.strokes[k] = resample(w.strokes[k], c, spacing_of(L, c), c ? 12 : 5);
     smooth(w.strokes[k], c, 1);
   }
 

@@ -324,3 +324,17 @@ TEST(Prepare, NonFiniteOrHugeCoordinatesFromCodeAreRefused) {
     EXPECT_NE(std::string(e.what()).find("coordinate is too large"), std::string::npos);
   }
 }
+
+TEST(Prepare, OpenStrokeReturningToItsStartCloses) {
+  // A square drawn as an open stroke that ends where it began (a corner join).
+  Sketch s;
+  Stroke sq;
+  for (Vec2 c : {Vec2{0, 0}, Vec2{0, 100}, Vec2{100, 100}, Vec2{100, 0}}) sq.points.push_back(c);
+  sq.points.push_back({0, 0.5});
+  s.strokes.push_back(sq);  // counter-clockwise on screen: (0,0) down to (0,100), right, up
+  const PreparedSketch p = prepare_sketch(s);
+  ASSERT_EQ(p.strokes.size(), 1u);
+  EXPECT_TRUE(p.strokes[0].closed);
+  EXPECT_TRUE(p.endpoints.empty());
+  EXPECT_GT(area(p.strokes[0].points), 3.5);
+}
