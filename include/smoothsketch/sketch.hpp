@@ -62,6 +62,10 @@ struct PrepareOptions {
 
 // The drawing ready for completion: normalized world frame, resampled, lightly smoothed,
 // T endpoints snapped onto (and inserted as a vertex of) their occluder.
+// Guarantees: no consecutive duplicate points; closed strokes have >= 12 points and no
+// repeated last point; strokes neither cross, touch nor overlap anywhere except that a T
+// endpoint is exactly a vertex of its occluder; outermost closed strokes run counter-
+// clockwise; endpoints lists each open stroke's start then end, in stroke order.
 struct PreparedSketch {
   Frame frame;
   std::vector<Stroke> strokes;  // world frame (y up); the surface is on each stroke's left

@@ -129,7 +129,7 @@ Plan classify_one(const Work& w, const SegmentGrid& grid, const std::vector<std:
 // Moves the stem's end exactly onto the snap point (trimming an overshoot).
 void apply_to_stem(Polyline& P, const Plan& t, double h) {
   if (!t.is_start) {
-    if (t.trim_seg >= 0) {
+    if (t.trim_seg >= 0 && t.trim_seg + 1 <= static_cast<int>(P.size())) {
       P.resize(t.trim_seg + 1);
       P.push_back(t.snap);
     } else if (norm(t.snap - P.back()) < 0.3 * h) {
@@ -138,7 +138,7 @@ void apply_to_stem(Polyline& P, const Plan& t, double h) {
       P.push_back(t.snap);
     }
   } else {
-    if (t.trim_seg >= 0) {
+    if (t.trim_seg >= 0 && t.trim_seg + 1 < static_cast<int>(P.size())) {
       P.erase(P.begin(), P.begin() + t.trim_seg + 1);
       P.insert(P.begin(), t.snap);
     } else if (norm(t.snap - P.front()) < 0.3 * h) {

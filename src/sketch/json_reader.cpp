@@ -144,9 +144,9 @@ class StrokesSax {
     switch (stack_.back()) {
       case Ctx::Top:
         if (key_ == "strokes") throw Error("\"strokes\" must be an array" + g);
-        if (key_ == "format") throw Error("unknown format (a " + std::string(got) + ")", -1, -1,
+        if (key_ == "format") throw Error("unknown format (got " + std::string(got) + ")", -1, -1,
                                           "expected \"format\": \"smoothsketch-strokes\"");
-        throw Error("unsupported version (a " + std::string(got) + ")", -1, -1, "expected \"version\": 1");
+        throw Error("unsupported version (got " + std::string(got) + ")", -1, -1, "expected \"version\": 1");
       case Ctx::Strokes:
         throw Error("stroke must be an object" + g, static_cast<int>(sketch_.strokes.size()));
       case Ctx::Stroke:
