@@ -46,7 +46,7 @@ void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
     if (c == Contact::Overlap)
       throw Error(same ? std::string(w.closed[s.stroke] ? "closed " : "") + "stroke overlaps itself along a segment near " + w.where(x)
                        : "overlaps stroke " + std::to_string(kt) + " along a segment near " + w.where(x),
-                  std::min(ks, kt), -1, "strokes may not run along each other");
+                  std::min(ks, kt), w.input_point(std::min(ks, kt), x), "strokes may not run along each other");
     if (c == Contact::Touch) {
       if (adjacent(w, s, t)) return;  // consecutive segments share their vertex
       const bool at_ends = (x == a0 || x == a1) && (x == b0 || x == b1);
@@ -54,10 +54,10 @@ void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
     }
     if (same)
       throw Error(std::string(w.closed[s.stroke] ? "closed stroke" : "stroke") + " crosses itself at " + w.where(x),
-                  ks, -1, "a contour may not cross itself; split it where it passes behind itself");
+                  ks, w.input_point(ks, x), "a contour may not cross itself; split it where it passes behind itself");
     throw Error(std::string(c == Contact::Cross ? "crosses" : "touches") + " stroke " + std::to_string(std::max(ks, kt)) +
                     " without a T-junction at " + w.where(x),
-                std::min(ks, kt), -1,
+                std::min(ks, kt), w.input_point(std::min(ks, kt), x),
                 "visible strokes may only meet where one ends on the other; split the stroke that passes behind");
   });
 }
@@ -78,7 +78,7 @@ void check_t_sides(const Work& w, const std::vector<Endpoint>& endpoints) {
       throw Error(std::string("T-junction at its ") + (e.is_start ? "start" : "end") + " near " + w.where(e.position) +
                       ": the stem lies on the left of stroke " + std::to_string(w.source[e.occluder]) +
                       ", the occluder; a visible stem must be on the occluder's right",
-                  w.source[e.stroke], -1, "reverse the occluder or the stem (the surface is on each stroke's left)");
+                  w.source[e.stroke], w.input_point(w.source[e.stroke], e.position), "reverse the occluder or the stem (the surface is on each stroke's left)");
   }
 }
 

@@ -122,7 +122,7 @@ Plan classify_one(const Work& w, const SegmentGrid& grid, const std::vector<std:
     throw Error(std::string("its ") + (is_start ? "start" : "end") + " touches several strokes (" +
                     std::to_string(w.source[touched[0]]) + " and " + std::to_string(w.source[touched[1]]) +
                     ") near " + w.where(p),
-                w.source[k], -1, "a stroke may end on one other stroke only");
+                w.source[k], w.input_point(w.source[k], p), "a stroke may end on one other stroke only");
   return plan;
 }
 

@@ -45,7 +45,7 @@ void merge_touching_endpoints(Work& w) {
     if (a.is_start == b.is_start)
       throw Error(std::string("its ") + end_name(a.is_start) + " touches the " + end_name(b.is_start) +
                       " of stroke " + std::to_string(w.source[b.stroke]) + ", and their directions disagree",
-                  w.source[a.stroke], -1,
+                  w.source[a.stroke], w.input_point(w.source[a.stroke], a.p),
                   "strokes that meet end to end must continue each other in the same direction "
                   "(reverse one), or one must end on the other in a T-junction");
     if (a.is_start) std::swap(a, b);  // a: an end, b: a start
@@ -57,7 +57,7 @@ void merge_touching_endpoints(Work& w) {
     if (dot(ta, tb) < min_dot)
       throw Error("its end touches the start of stroke " + std::to_string(w.source[b.stroke]) +
                       " at a corner near " + w.where(a.p) + " (neither a smooth join nor a T-junction)",
-                  w.source[a.stroke], -1,
+                  w.source[a.stroke], w.input_point(w.source[a.stroke], a.p),
                   "strokes meeting end to end must continue each other smoothly; otherwise end one "
                   "stroke on the other, or leave a gap");
     if (next[a.stroke] >= 0 || prev[b.stroke] >= 0) {

@@ -19,6 +19,17 @@ std::string Work::where(Vec2 w) const {
   return buf;
 }
 
+int Work::input_point(int source, Vec2 w) const {
+  if (!input || source < 0 || source >= static_cast<int>(input->strokes.size())) return -1;
+  const Vec2 s = frame.to_screen(w);
+  const auto& pts = input->strokes[source].points;
+  int best = -1;
+  double bd = INFINITY;
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+    if (const double d = norm(pts[i] - s); d < bd) bd = d, best = i;
+  return best;
+}
+
 namespace {
 
 void check_limits(const Sketch& sketch, const PrepareOptions& o) {
@@ -72,6 +83,7 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   using namespace sketch_detail;
   check_limits(sketch, options);
   Work w;
+  w.input = &sketch;
   w.frame = fit_frame(sketch);
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (int k = 0; k < static_cast<int>(sketch.strokes.size()); ++k) {

@@ -15,6 +15,11 @@ struct Work {
   std::vector<int> source;  // input stroke index of each working stroke (for messages)
   double tol = 0;           // snap tolerance, world units
   double spacing = 0;       // resampling spacing, world units
+  const Sketch* input = nullptr;
+
+  // Index of the input point of input stroke `source` nearest to world point w (-1 if none),
+  // so messages can name a point the user drew.
+  int input_point(int source, Vec2 w) const;
 
   // "(x, y)" of a world point in the input's screen coordinates, for messages.
   std::string where(Vec2 w) const;

@@ -338,3 +338,19 @@ TEST(Prepare, OpenStrokeReturningToItsStartCloses) {
   EXPECT_TRUE(p.endpoints.empty());
   EXPECT_GT(area(p.strokes[0].points), 3.5);
 }
+
+TEST(Prepare, GeometryErrorsNameTheNearestDrawnPoint) {
+  Sketch s;
+  s.strokes = {circle(0, 0, 100, 64, true), line({-50, -120}, {-50, 120}, 24)};
+  try {
+    prepare_sketch(s);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    ASSERT_EQ(e.stroke(), 0);
+    ASSERT_GE(e.point(), 0);
+    // The circle crosses x = -50 at y = +-86.6: the named point is next to a crossing.
+    const Vec2 q = s.strokes[0].points[e.point()];
+    EXPECT_NEAR(q.x, -50, 6);
+    EXPECT_NEAR(std::fabs(q.y), 86.6, 6);
+  }
+}
