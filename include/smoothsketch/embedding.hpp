@@ -22,12 +22,26 @@ struct Embedding {
   // Copied from the complex for later stages.
   std::vector<Panel> panels;
   int euler_characteristic = 0, components = 0, genus = 0;
+  // Depth of each cluster of the complex (its vertex of M), after the spring relaxation.
+  std::vector<double> cluster_depth;
+  // Diagnostics of the relaxation: iterations used, whether it met its tolerance, and how many
+  // stacks had to be re-sorted afterwards (0 when the springs kept every order).
+  int spring_iterations = 0;
+  bool spring_converged = false;
+  int stacks_resorted = 0;
 };
 
 struct EmbeddingOptions {
   double max_triangle_edge = 0.05;  // target planar edge length in the normalized frame
   double inter_stack_spring = 1.3;  // the paper's constant
   double ordering_spring = 13.0;    // C in F(d) = C e^(1-d); >= 10 x inter-stack so order wins
+  // Relaxation stops when no cluster moves more than spring_tolerance in one step, or after
+  // spring_max_iterations steps.
+  int spring_max_iterations = 20000;
+  double spring_tolerance = 1e-9;
+  // Panels of one stack are separated inside by +-panel_bump x (a bump of the face's inradius
+  // scale) per sheet, so panels with identical boundaries (a sphere's two halves) come apart.
+  double panel_bump = 1.0;
 };
 
 Embedding embed(const PanelComplex& complex, const EmbeddingOptions& options = {});

@@ -1,0 +1,153 @@
+// embed: cluster depths -> edge depths -> harmonic panel depths -> one stitched closed mesh.
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "embedding/cluster_depths.hpp"
+#include "embedding/panel_mesh.hpp"
+#include "smoothsketch/embedding.hpp"
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch {
+
+namespace {
+using embedding::CornerRef;
+using embedding::PanelMesh;
+using embedding::Site;
+
+// The point of M a triangle corner is in panel (face, sheet): a cluster, a point of an M-edge,
+// or (for interior sites) the panel's own copy of the site.
+struct MPoint {
+  enum class Kind { Cluster, EdgePoint, Interior } kind;
+  int id;        // cluster, M-edge or panel
+  double depth;  // known for Cluster and EdgePoint
+};
+
+MPoint resolve(const PanelComplex& pc, const PanelMesh& pm, const std::vector<double>& zc, const CornerRef& r,
+               int panel, int sheet) {
+  const Site& s = pm.sites[r.site];
+  switch (s.kind) {
+    case Site::Kind::Vertex: {
+      const int c = pc.corner_clusters[r.corner][sheet];
+      return {MPoint::Kind::Cluster, c, zc[c]};
+    }
+    case Site::Kind::Edge: {
+      const int m = pc.side_sheet_edge[r.halfedge][sheet];
+      const SheetEdge& se = pc.sheet_edges[m];
+      return {MPoint::Kind::EdgePoint, m, (1 - s.lambda) * zc[se.from_cluster] + s.lambda * zc[se.to_cluster]};
+    }
+    default:
+      return {MPoint::Kind::Interior, panel, 0.0};
+  }
+}
+
+double angle_at(Vec2 p, Vec2 a, Vec2 b) {
+  return std::atan2(std::abs(cross(a - p, b - p)), dot(a - p, b - p));
+}
+}  // namespace
+
+Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
+  if (!(options.max_triangle_edge > 0)) throw Error("the maximum triangle edge must be positive");
+  Embedding out;
+  const embedding::ClusterDepths cd = embedding::relax_cluster_depths(pc, options);
+  out.cluster_depth = cd.z;
+  out.spring_iterations = cd.iterations;
+  out.spring_converged = cd.converged;
+  out.stacks_resorted = cd.stacks_resorted;
+  const PanelMesh pm = embedding::build_panel_mesh(pc, options.max_triangle_edge);
+
+  // Harmonic depths with mean-value weights (always positive): one matrix over all interior
+  // sites, one right-hand side per sheet index, plus one for the separating bump.
+  int max_sheets = 0;
+  for (const PlanarFace& f : pc.faces) max_sheets = std::max(max_sheets, f.sheets);
+  const int ni = pm.interior_sites;
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(ni, max_sheets + 1);  // last column: bump
+  for (size_t t = 0; t < pm.triangles.size(); ++t) {
+    const auto& tri = pm.triangles[t];
+    const int f = pm.triangle_face[t];
+    const int n = pc.faces[f].sheets;
+    for (int j = 0; j < 3; ++j) {
+      const Site& si = pm.sites[tri[j].site];
+      if (si.kind != Site::Kind::Interior) continue;
+      const int row = si.interior;
+      const Vec2 p = si.position;
+      const CornerRef& ra = tri[(j + 1) % 3];
+      const CornerRef& rb = tri[(j + 2) % 3];
+      const Vec2 a = pm.sites[ra.site].position, b = pm.sites[rb.site].position;
+      const double half_tan = std::tan(0.5 * angle_at(p, a, b));
+      for (const CornerRef* r : {&ra, &rb}) {
+        const Site& sj = pm.sites[r->site];
+        const double len = norm(sj.position - p);
+        const double w = half_tan / len;
+        trip.push_back({row, row, w});
+        rhs(row, max_sheets) += w * len * len;
+        if (sj.kind == Site::Kind::Interior) {
+          trip.push_back({row, sj.interior, -w});
+        } else {
+          for (int i = 0; i < n; ++i) rhs(row, i) += w * resolve(pc, pm, cd.z, *r, -1, i).depth;
+        }
+      }
+    }
+  }
+  Eigen::MatrixXd z(ni, max_sheets + 1);
+  if (ni > 0) {
+    Eigen::SparseMatrix<double> L(ni, ni);
+    L.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    lu.analyzePattern(L);
+    lu.factorize(L);
+    if (lu.info() != Eigen::Success) throw Error("internal: the panel depth system is singular");
+    z = lu.solve(rhs);
+  }
+  // Bump scale per face: sqrt(max u) ~ the face's inradius.
+  std::vector<double> umax(pc.faces.size(), 0.0);
+  for (const Site& s : pm.sites)
+    if (s.interior >= 0) umax[s.face] = std::max(umax[s.face], z(s.interior, max_sheets));
+
+  // Stitch: one mesh vertex per point of M, triangles oriented by sheet parity.
+  std::unordered_map<uint64_t, int> vertex_of;
+  auto mesh_vertex = [&](const CornerRef& r, int panel, int sheet, int face) {
+    const MPoint m = resolve(pc, pm, cd.z, r, panel, sheet);
+    const uint64_t key = (static_cast<uint64_t>(r.site) << 32) | static_cast<uint32_t>(m.id);
+    auto [it, fresh] = vertex_of.try_emplace(key, static_cast<int>(out.mesh.vertices.size()));
+    if (!fresh) return it->second;
+    const Site& s = pm.sites[r.site];
+    double depth = m.depth;
+    if (m.kind == MPoint::Kind::Interior) {
+      const int n = pc.faces[face].sheets;
+      const double bump = umax[face] > 0 ? z(s.interior, max_sheets) / std::sqrt(umax[face]) : 0.0;
+      depth = z(s.interior, sheet) + options.panel_bump * (0.5 * (n - 1) - sheet) * bump;
+    }
+    out.mesh.vertices.push_back({s.position.x, s.position.y, depth});
+    out.vertex_site.push_back(r.site);
+    out.vertex_panel.push_back(m.kind == MPoint::Kind::Interior ? panel : -1);
+    out.vertex_cluster.push_back(m.kind == MPoint::Kind::Cluster ? m.id : -1);
+    out.vertex_edge.push_back(m.kind == MPoint::Kind::EdgePoint ? pc.sheet_edges[m.id].edge : -1);
+    out.vertex_on_fold.push_back(m.kind == MPoint::Kind::Cluster ? pc.clusters[m.id].fold
+                                 : m.kind == MPoint::Kind::EdgePoint
+                                     ? pc.sheet_edges[m.id].kind == SheetEdge::Kind::Fold
+                                     : false);
+    return it->second;
+  };
+  for (size_t p = 0; p < pc.panels.size(); ++p) {
+    const Panel& panel = pc.panels[p];
+    for (size_t t = 0; t < pm.triangles.size(); ++t) {
+      if (pm.triangle_face[t] != panel.face) continue;
+      Tri tri;
+      for (int j = 0; j < 3; ++j) tri[j] = mesh_vertex(pm.triangles[t][j], static_cast<int>(p), panel.sheet, panel.face);
+      if (panel.sheet % 2) std::swap(tri[1], tri[2]);  // odd sheets face away from the viewer
+      out.mesh.faces.push_back(tri);
+      out.face_panel.push_back(static_cast<int>(p));
+    }
+  }
+  out.panels = pc.panels;
+  out.euler_characteristic = pc.euler_characteristic;
+  out.components = pc.components;
+  out.genus = pc.genus;
+  return out;
+}
+
+}  // namespace smoothsketch

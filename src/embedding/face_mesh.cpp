@@ -1,0 +1,131 @@
+// The embedding stage's only CGAL translation unit.
+#include "embedding/face_mesh.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <map>
+#include <unordered_map>
+
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch::embedding {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+struct VInfo {
+  int index = -1;  // input point, or -1 for a Steiner point
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VInfo, K, CGAL::Delaunay_mesh_vertex_base_2<K>>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+using Mesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
+using VH = CDT::Vertex_handle;
+using FH = CDT::Face_handle;
+
+// Follows the constraint through Steiner points from `at` (coming from `from`) to an input point.
+int input_end(const CDT& cdt, VH from, VH at) {
+  while (at->info().index < 0) {
+    VH next = nullptr;
+    auto e = cdt.incident_edges(at), end = e;
+    do {
+      if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) {
+        VH other = e->first->vertex(CDT::cw(e->second)) == at ? e->first->vertex(CDT::ccw(e->second))
+                                                              : e->first->vertex(CDT::cw(e->second));
+        if (other != from) { next = other; break; }
+      }
+    } while (++e != end);
+    if (next == nullptr) return -1;
+    from = at;
+    at = next;
+  }
+  return at->info().index;
+}
+}  // namespace
+
+MeshOutput mesh_regions(const MeshInput& in) {
+  CDT cdt;
+  std::vector<VH> handles;
+  handles.reserve(in.points.size());
+  for (size_t i = 0; i < in.points.size(); ++i) {
+    VH v = cdt.insert(K::Point_2(in.points[i].x, in.points[i].y));
+    if (v->info().index >= 0) throw Error("two contour points coincide");
+    v->info().index = static_cast<int>(i);
+    handles.push_back(v);
+  }
+  for (const auto& s : in.segments) cdt.insert_constraint(handles[s[0]], handles[s[1]]);
+  if (cdt.number_of_vertices() != in.points.size())
+    throw Error("contour segments intersect where the paneling has no vertex");
+
+  // Mark the meshed regions: flood from each constraint's sides across unconstrained edges.
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);
+  std::unordered_map<const void*, bool> marked;
+  std::vector<std::pair<FH, bool>> stack;
+  for (size_t s = 0; s < in.segments.size(); ++s) {
+    FH f;
+    int i;
+    VH a = handles[in.segments[s][0]], b = handles[in.segments[s][1]];
+    if (!cdt.is_edge(a, b, f, i)) continue;
+    FH left = f->vertex(CDT::ccw(i)) == a ? f : f->neighbor(i);
+    FH right = left == f ? f->neighbor(i) : f;
+    stack.push_back({left, in.meshed[s][0]});
+    stack.push_back({right, in.meshed[s][1]});
+  }
+  while (!stack.empty()) {
+    auto [f, mark] = stack.back();
+    stack.pop_back();
+    if (cdt.is_infinite(f) || !marked.emplace(&*f, mark).second) continue;
+    f->set_in_domain(mark);
+    for (int i = 0; i < 3; ++i)
+      if (!cdt.is_constrained({f, i})) stack.push_back({f->neighbor(i), mark});
+  }
+  Mesher mesher(cdt, Criteria(0.125, in.max_edge));
+  mesher.init(true);
+  mesher.refine_mesh();
+
+  MeshOutput out;
+  out.points = in.points;
+  out.on_segment.assign(in.points.size(), -1);
+  std::map<std::pair<int, int>, int> segment_of;
+  for (size_t s = 0; s < in.segments.size(); ++s)
+    segment_of[std::minmax(in.segments[s][0], in.segments[s][1])] = static_cast<int>(s);
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    if (v->info().index >= 0) continue;
+    v->info().index = -2 - static_cast<int>(out.points.size());  // provisional, keeps it "Steiner"
+    out.points.push_back({v->point().x(), v->point().y()});
+    out.on_segment.push_back(-1);
+  }
+  auto index_of = [](VH v) { return v->info().index >= 0 ? v->info().index : -2 - v->info().index; };
+  // Steiner points on constraints: the input segment they split.
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    if (v->info().index >= 0) continue;
+    std::vector<VH> ends;
+    auto e = cdt.incident_edges(v), end = e;
+    do {
+      if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) {
+        VH other = e->first->vertex(CDT::cw(e->second)) == VH(v) ? e->first->vertex(CDT::ccw(e->second))
+                                                                 : e->first->vertex(CDT::cw(e->second));
+        ends.push_back(other);
+      }
+    } while (++e != end);
+    if (ends.empty()) continue;
+    if (ends.size() != 2) throw Error("internal: a Steiner point lies on " + std::to_string(ends.size()) + " constraints");
+    const int a = input_end(cdt, v, ends[0]), b = input_end(cdt, v, ends[1]);
+    auto it = segment_of.find(std::minmax(a, b));
+    if (it == segment_of.end()) throw Error("internal: a Steiner point on no input segment");
+    out.on_segment[index_of(v)] = it->second;
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->is_in_domain())
+      out.triangles.push_back({index_of(f->vertex(0)), index_of(f->vertex(1)), index_of(f->vertex(2))});
+  return out;
+}
+
+}  // namespace smoothsketch::embedding

@@ -1,0 +1,73 @@
+// The embedding of every reference completed drawing is a closed, manifold, outward oriented,
+// self-intersection-free mesh of the right topology whose folds project onto the drawing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "panels/drawings.hpp"
+#include "smoothsketch/embedding.hpp"
+#include "smoothsketch/mesh_topology.hpp"
+#include "smoothsketch/self_intersections.hpp"
+
+using namespace smoothsketch;
+
+namespace {
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
+  return norm(a + t * ab - p);
+}
+double distance_to_drawing(Vec2 p, const LabeledDrawing& d) {
+  double best = INFINITY;
+  for (const auto& c : d.curves)
+    for (size_t i = 0; i < c.points.size(); ++i)
+      best = std::min(best, distance_to_segment(p, c.points[i], c.points[(i + 1) % c.points.size()]));
+  return best;
+}
+}  // namespace
+
+class EmbeddingCorpus : public ::testing::TestWithParam<testdata::CorpusCase> {};
+
+TEST_P(EmbeddingCorpus, ClosedManifoldOutwardEmbeddingOfTheRightTopology) {
+  const auto& c = GetParam();
+  const LabeledDrawing drawing = testdata::load_completed(c.name);
+  const PanelComplex pc = build_panels(drawing);
+  const Embedding e = embed(pc);
+  const MeshTopology t = mesh_topology(e.mesh);
+  EXPECT_TRUE(t.closed()) << t.boundary_edges << " boundary edges";
+  EXPECT_TRUE(t.edge_manifold()) << t.nonmanifold_edges << " non-manifold edges";
+  EXPECT_TRUE(t.oriented()) << t.misoriented_edges << " misoriented edges";
+  EXPECT_GT(t.signed_volume, 0);
+  EXPECT_EQ(t.euler_characteristic, c.chi);
+  EXPECT_EQ(t.euler_characteristic, pc.euler_characteristic);
+  EXPECT_EQ(t.components, c.components);
+  EXPECT_EQ(e.genus, c.genus);
+  EXPECT_TRUE(e.spring_converged);
+  EXPECT_EQ(e.stacks_resorted, 0);
+  if (t.edge_manifold()) {
+    EXPECT_TRUE(self_intersecting_pairs(e.mesh, 5).empty());
+  }
+  // Per-vertex records line up with the mesh.
+  const size_t nv = e.mesh.vertices.size();
+  ASSERT_EQ(e.vertex_site.size(), nv);
+  ASSERT_EQ(e.vertex_on_fold.size(), nv);
+  ASSERT_EQ(e.face_panel.size(), e.mesh.faces.size());
+  // Folds project onto the drawing, and every drawing point is a fold vertex.
+  std::vector<Vec2> folds;
+  for (size_t v = 0; v < nv; ++v)
+    if (e.vertex_on_fold[v]) {
+      const Vec2 p{e.mesh.vertices[v][0], e.mesh.vertices[v][1]};
+      folds.push_back(p);
+      EXPECT_LT(distance_to_drawing(p, drawing), 1e-9);
+    }
+  for (const auto& curve : drawing.curves)
+    for (Vec2 p : curve.points) {
+      double best = INFINITY;
+      for (Vec2 q : folds) best = std::min(best, norm(p - q));
+      EXPECT_LT(best, 1e-9);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Completed, EmbeddingCorpus, ::testing::ValuesIn(testdata::corpus()),
+                         [](const auto& info) { return info.param.name; });
