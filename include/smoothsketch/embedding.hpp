@@ -33,6 +33,10 @@ struct Embedding {
 
 struct EmbeddingOptions {
   double max_triangle_edge = 0.05;  // target planar edge length in the normalized frame
+  // Mesh quality: CGAL's shape bound B = sin^2 of the smallest angle (0.02 ~ 8 degrees). Later
+  // stages remesh, and the depth interpolation needs no quality, so this is kept low: the
+  // drawing's dense polylines then grade into far fewer triangles.
+  double triangle_shape_bound = 0.02;
   double inter_stack_spring = 1.3;  // the paper's constant
   double ordering_spring = 13.0;    // C in F(d) = C e^(1-d); >= 10 x inter-stack so order wins
   // Relaxation stops when no cluster moves more than spring_tolerance in one step, or after

@@ -1,6 +1,6 @@
 // embed: cluster depths -> edge depths -> harmonic panel depths -> one stitched closed mesh.
 #include <Eigen/Sparse>
-#include <Eigen/SparseLU>
+#include <Eigen/SparseCholesky>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -56,39 +56,40 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
   out.spring_iterations = cd.iterations;
   out.spring_converged = cd.converged;
   out.stacks_resorted = cd.stacks_resorted;
-  const PanelMesh pm = embedding::build_panel_mesh(pc, options.max_triangle_edge);
+  const PanelMesh pm = embedding::build_panel_mesh(pc, options.max_triangle_edge, options.triangle_shape_bound);
 
-  // Harmonic depths with mean-value weights (always positive): one matrix over all interior
-  // sites, one right-hand side per sheet index, plus one for the separating bump.
+  // Harmonic depths: one matrix over all interior sites, one right-hand side per sheet index
+  // plus one for the separating bump. Weights are mean-value weights symmetrized over each edge,
+  // W_ij = (tan(a_i/2) + tan(a_j/2)) / |x_i - x_j| per triangle, which are always positive
+  // (cotangent weights are not), so each interior depth is a positive-weight average of its
+  // neighbours: the maximum principle that keeps a stack's panels apart. Symmetric, so LDLT.
   int max_sheets = 0;
   for (const PlanarFace& f : pc.faces) max_sheets = std::max(max_sheets, f.sheets);
   const int ni = pm.interior_sites;
   std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(9 * pm.triangles.size());
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(ni, max_sheets + 1);  // last column: bump
   for (size_t t = 0; t < pm.triangles.size(); ++t) {
     const auto& tri = pm.triangles[t];
-    const int f = pm.triangle_face[t];
-    const int n = pc.faces[f].sheets;
+    const int n = pc.faces[pm.triangle_face[t]].sheets;
+    Vec2 x[3];
+    double half_tan[3];
+    for (int j = 0; j < 3; ++j) x[j] = pm.sites[tri[j].site].position;
+    for (int j = 0; j < 3; ++j) half_tan[j] = std::tan(0.5 * angle_at(x[j], x[(j + 1) % 3], x[(j + 2) % 3]));
     for (int j = 0; j < 3; ++j) {
-      const Site& si = pm.sites[tri[j].site];
-      if (si.kind != Site::Kind::Interior) continue;
-      const int row = si.interior;
-      const Vec2 p = si.position;
-      const CornerRef& ra = tri[(j + 1) % 3];
-      const CornerRef& rb = tri[(j + 2) % 3];
-      const Vec2 a = pm.sites[ra.site].position, b = pm.sites[rb.site].position;
-      const double half_tan = std::tan(0.5 * angle_at(p, a, b));
-      for (const CornerRef* r : {&ra, &rb}) {
-        const Site& sj = pm.sites[r->site];
-        const double len = norm(sj.position - p);
-        const double w = half_tan / len;
-        trip.push_back({row, row, w});
-        rhs(row, max_sheets) += w * len * len;
-        if (sj.kind == Site::Kind::Interior) {
-          trip.push_back({row, sj.interior, -w});
-        } else {
-          for (int i = 0; i < n; ++i) rhs(row, i) += w * resolve(pc, pm, cd.z, *r, -1, i).depth;
-        }
+      const int a = j, b = (j + 1) % 3;
+      const double len = norm(x[b] - x[a]);
+      const double w = (half_tan[a] + half_tan[b]) / len;
+      for (auto [p, q] : {std::pair{a, b}, std::pair{b, a}}) {
+        const Site& sp = pm.sites[tri[p].site];
+        if (sp.kind != Site::Kind::Interior) continue;
+        const Site& sq = pm.sites[tri[q].site];
+        trip.push_back({sp.interior, sp.interior, w});
+        rhs(sp.interior, max_sheets) += w * len * len;
+        if (sq.kind == Site::Kind::Interior)
+          trip.push_back({sp.interior, sq.interior, -w});
+        else
+          for (int i = 0; i < n; ++i) rhs(sp.interior, i) += w * resolve(pc, pm, cd.z, tri[q], -1, i).depth;
       }
     }
   }
@@ -96,11 +97,9 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
   if (ni > 0) {
     Eigen::SparseMatrix<double> L(ni, ni);
     L.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.analyzePattern(L);
-    lu.factorize(L);
-    if (lu.info() != Eigen::Success) throw Error("internal: the panel depth system is singular");
-    z = lu.solve(rhs);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(L);
+    if (ldlt.info() != Eigen::Success) throw Error("internal: the panel depth system is singular");
+    z = ldlt.solve(rhs);
   }
   // Bump scale per face: sqrt(max u) ~ the face's inradius.
   std::vector<double> umax(pc.faces.size(), 0.0);
@@ -132,10 +131,12 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
                                      : false);
     return it->second;
   };
+  std::vector<std::vector<int>> face_triangles(pc.faces.size());
+  for (size_t t = 0; t < pm.triangles.size(); ++t) face_triangles[pm.triangle_face[t]].push_back(static_cast<int>(t));
+  vertex_of.reserve(4 * pm.sites.size());
   for (size_t p = 0; p < pc.panels.size(); ++p) {
     const Panel& panel = pc.panels[p];
-    for (size_t t = 0; t < pm.triangles.size(); ++t) {
-      if (pm.triangle_face[t] != panel.face) continue;
+    for (int t : face_triangles[panel.face]) {
       Tri tri;
       for (int j = 0; j < 3; ++j) tri[j] = mesh_vertex(pm.triangles[t][j], static_cast<int>(p), panel.sheet, panel.face);
       if (panel.sheet % 2) std::swap(tri[1], tri[2]);  // odd sheets face away from the viewer

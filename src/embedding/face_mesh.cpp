@@ -86,7 +86,7 @@ MeshOutput mesh_regions(const MeshInput& in) {
     for (int i = 0; i < 3; ++i)
       if (!cdt.is_constrained({f, i})) stack.push_back({f->neighbor(i), mark});
   }
-  Mesher mesher(cdt, Criteria(0.125, in.max_edge));
+  Mesher mesher(cdt, Criteria(in.shape_bound, in.max_edge));
   mesher.init(true);
   mesher.refine_mesh();
 

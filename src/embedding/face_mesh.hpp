@@ -13,6 +13,7 @@ struct MeshInput {
   std::vector<std::array<int, 2>> segments;   // constraints; they meet only at shared points
   std::vector<std::array<bool, 2>> meshed;    // per segment: is its left / right side meshed
   double max_edge = 0.05;
+  double shape_bound = 0.02;                  // CGAL's B = sin^2(smallest angle wanted)
 };
 
 struct MeshOutput {

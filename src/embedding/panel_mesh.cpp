@@ -14,11 +14,12 @@ namespace {
 uint64_t key(int a, int b) { return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b); }
 }  // namespace
 
-PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge) {
+PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound) {
   PanelMesh pm;
   const int nv = static_cast<int>(pc.vertices.size());
   MeshInput in;
   in.max_edge = max_edge;
+  in.shape_bound = shape_bound;
   for (int v = 0; v < nv; ++v) {
     in.points.push_back(pc.vertices[v].position);
     Site s;

@@ -38,6 +38,6 @@ struct PanelMesh {
 // Meshes the faces with sheets, then splits every unconstrained edge whose two ends lie on the
 // drawing and every triangle bounded by the drawing alone, so that each triangle has a point
 // inside its face (panels of one stack then never share an edge they should not).
-PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge);
+PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound);
 
 }  // namespace smoothsketch::embedding

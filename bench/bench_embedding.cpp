@@ -1,0 +1,61 @@
+// build_panels + embed on reference completed drawings, fitted into the normalized frame.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "smoothsketch/embedding.hpp"
+#include "smoothsketch/panels.hpp"
+
+using namespace smoothsketch;
+
+namespace {
+LabeledDrawing load(const std::string& name) {
+  std::ifstream in(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/completed/" + name + ".json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  LabeledDrawing d = read_labeled_drawing_json(ss.str());
+  double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
+  for (const auto& c : d.curves)
+    for (auto p : c.points) {
+      lo_x = std::min(lo_x, p.x); hi_x = std::max(hi_x, p.x);
+      lo_y = std::min(lo_y, p.y); hi_y = std::max(hi_y, p.y);
+    }
+  const double s = 2.0 / std::max(hi_x - lo_x, hi_y - lo_y);
+  for (auto& c : d.curves)
+    for (auto& p : c.points) p = {(p.x - 0.5 * (lo_x + hi_x)) * s, (p.y - 0.5 * (lo_y + hi_y)) * s};
+  return d;
+}
+
+void panels_only(benchmark::State& state, const std::string& name) {
+  const LabeledDrawing d = load(name);
+  for (auto _ : state) benchmark::DoNotOptimize(build_panels(d));
+}
+
+void panels_and_embedding(benchmark::State& state, const std::string& name) {
+  const LabeledDrawing d = load(name);
+  EmbeddingOptions o;
+  o.max_triangle_edge = 0.05 * 1000.0 / static_cast<double>(state.range(0));  // range: 1000 / edge
+  size_t faces = 0;
+  for (auto _ : state) {
+    const Embedding e = embed(build_panels(d), o);
+    faces = e.mesh.faces.size();
+  }
+  state.counters["triangles"] = static_cast<double>(faces);
+}
+
+void embedding_only(benchmark::State& state, const std::string& name) {
+  const PanelComplex pc = build_panels(load(name));
+  for (auto _ : state) benchmark::DoNotOptimize(embed(pc));
+}
+}  // namespace
+
+BENCHMARK_CAPTURE(panels_only, bean, std::string("bean"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(panels_only, torus_sphere, std::string("torus_sphere"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(embedding_only, bean, std::string("bean"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(embedding_only, torus_sphere, std::string("torus_sphere"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(panels_and_embedding, bean, std::string("bean"))->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(panels_and_embedding, torus_sphere, std::string("torus_sphere"))->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(embedding_only, torus_oblique, std::string("torus_oblique"))->Unit(benchmark::kMillisecond);
