@@ -1,0 +1,120 @@
+#include "completion/completability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <vector>
+
+namespace smoothsketch::completion {
+
+namespace {
+
+// The outer region of the visible drawing by a flood fill on a fine grid from its border,
+// blocked by the strokes (T-points are snapped, so the strokes leave no gaps).
+class OuterRegion {
+ public:
+  explicit OuterRegion(const PreparedSketch& s) {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const auto& st : s.strokes)
+      for (Vec2 p : st.points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    const double ext = std::max({x1 - x0, y1 - y0, 1e-6});
+    h_ = ext / 500;
+    ox_ = x0 - 8 * h_, oy_ = y0 - 8 * h_;
+    nx_ = static_cast<int>((x1 - ox_) / h_) + 9, ny_ = static_cast<int>((y1 - oy_) / h_) + 9;
+    wall_.assign(static_cast<size_t>(nx_) * ny_, false);
+    for (const auto& st : s.strokes) {
+      const size_t n = st.points.size();
+      const size_t m = st.closed ? n : n - 1;
+      for (size_t i = 0; i < m; ++i) {
+        const Vec2 a = st.points[i], b = st.points[(i + 1) % n];
+        const int steps = static_cast<int>(std::ceil(norm(b - a) / (0.25 * h_))) + 1;
+        for (int k = 0; k <= steps; ++k) {
+          const Vec2 p = a + (static_cast<double>(k) / steps) * (b - a);
+          wall_[index(cell_x(p.x), cell_y(p.y))] = true;
+        }
+      }
+    }
+    outer_.assign(wall_.size(), false);
+    std::deque<int> q{0};
+    outer_[0] = true;
+    while (!q.empty()) {
+      const int c = q.front();
+      q.pop_front();
+      const int cx = c % nx_, cy = c / nx_;
+      const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (auto& d : nb) {
+        const int x = cx + d[0], y = cy + d[1];
+        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+        const int k = index(x, y);
+        if (!outer_[k] && !wall_[k]) outer_[k] = true, q.push_back(k);
+      }
+    }
+  }
+  double cell() const { return h_; }
+  // Is the point (off the strokes) in the outer region?
+  bool outer(Vec2 p) const {
+    const int x = cell_x(p.x), y = cell_y(p.y);
+    if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return true;
+    return outer_[index(x, y)];
+  }
+
+ private:
+  int cell_x(double x) const { return std::clamp(static_cast<int>((x - ox_) / h_), 0, nx_ - 1); }
+  int cell_y(double y) const { return std::clamp(static_cast<int>((y - oy_) / h_), 0, ny_ - 1); }
+  int index(int x, int y) const { return y * nx_ + x; }
+  double h_, ox_, oy_;
+  int nx_, ny_;
+  std::vector<bool> wall_, outer_;
+};
+
+}  // namespace
+
+std::optional<Explanation> explain_outer_region(const PreparedSketch& s) {
+  if (s.strokes.empty()) return std::nullopt;
+  const OuterRegion R(s);
+  const double off = 4 * R.cell();
+  // A cusp is in the outer region when the point just beyond its tip is.
+  std::vector<int> outer_cusps(s.strokes.size(), 0);
+  std::vector<bool> has_t(s.strokes.size(), false);
+  for (const Endpoint& e : s.endpoints)
+    if (e.kind == EndpointKind::TJunction) has_t[e.stroke] = true, has_t[e.occluder] = true;
+  for (const Endpoint& e : s.endpoints) {
+    if (e.kind != EndpointKind::Cusp) continue;
+    const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
+    if (R.outer(beyond)) ++outer_cusps[e.stroke];
+  }
+  for (size_t k = 0; k < s.strokes.size(); ++k)
+    if (!s.strokes[k].closed && outer_cusps[k] == 2 && !has_t[k])
+      return Explanation{"is a lone open stroke: both its ends are cusps in the outer region, and no closed "
+                         "surface has a single open contour (paper figure 3)", static_cast<int>(k),
+                         s.strokes[k].points[s.strokes[k].points.size() / 2]};
+  for (const Endpoint& e : s.endpoints) {
+    if (e.kind != EndpointKind::Cusp) continue;
+    const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
+    if (R.outer(beyond))
+      return Explanation{std::string("ends in a cusp in the outer region (at its ") + (e.is_start ? "start" : "end") +
+                             "): the cusp's hidden branch would have to lie outside the drawing (paper figure 3a)",
+                         e.stroke, e.position};
+  }
+  for (size_t k = 0; k < s.strokes.size(); ++k) {
+    const auto& P = s.strokes[k].points;
+    const size_t n = P.size();
+    const size_t m = s.strokes[k].closed ? n : n - 1;
+    int left_outer = 0, right_outer = 0;
+    Vec2 where;
+    for (size_t i = 0; i < m; ++i) {
+      const Vec2 a = P[i], b = P[(i + 1) % n];
+      const Vec2 mid = 0.5 * (a + b), nl = left_normal(normalized(b - a));
+      if (R.outer(mid + off * nl)) ++left_outer, where = mid;
+      if (R.outer(mid - off * nl)) ++right_outer;
+    }
+    // Robust to a few grid artefacts near T-points: most of the outer side must be on the left.
+    if (left_outer > 2 && left_outer > right_outer / 4)
+      return Explanation{"runs clockwise on the outside of the drawing: an outermost contour must run "
+                         "counter-clockwise, with the surface on its left (paper figure 3b)",
+                         static_cast<int>(k), where};
+  }
+  return std::nullopt;
+}
+
+}  // namespace smoothsketch::completion

@@ -1,0 +1,304 @@
+// complete_drawing: endpoint table -> scored pairs -> greedy configuration search (Nitzberg et
+// al., the paper's 10 best) -> a Huffman labeling check per configuration -> ranked alternatives.
+#include "smoothsketch/completion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "completion/completability.hpp"
+#include "completion/pairs.hpp"
+#include "smoothsketch/error.hpp"
+#include "smoothsketch/labeling.hpp"
+
+namespace smoothsketch {
+
+namespace {
+
+using completion::EndpointGeom;
+using completion::PathContext;
+using completion::PathOption;
+
+std::string at_screen(const PreparedSketch& s, Vec2 w) {
+  const Vec2 p = s.frame.to_screen(w);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", p.x, p.y);
+  return buf;
+}
+
+// A configuration: for each E endpoint (in `order`), the chosen S endpoint and option index.
+struct Config {
+  std::vector<std::pair<int, int>> choice;  // (s, option) per E in search order
+  double score = 0;
+};
+
+class PairCache {
+ public:
+  PairCache(const PathContext& ctx) : ctx_(ctx) {}
+  const std::vector<PathOption>& get(int e, int s) {
+    auto it = cache_.find({e, s});
+    if (it != cache_.end()) return it->second;
+    return cache_[{e, s}] = completion::path_options(e, s, ctx_);
+  }
+  const std::map<std::pair<int, int>, std::vector<PathOption>>& all() const { return cache_; }
+
+ private:
+  const PathContext& ctx_;
+  std::map<std::pair<int, int>, std::vector<PathOption>> cache_;
+};
+
+// The closed curves of a configuration: each open stroke followed by the hidden path from its
+// end to the start of the next stroke; closed strokes as they are.
+LabeledDrawing assemble(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
+                        const std::vector<const HiddenPath*>& path_from_stroke_end) {
+  LabeledDrawing d;
+  std::vector<int> start_of(s.strokes.size(), -1), end_of(s.strokes.size(), -1);
+  for (const auto& g : eps) (g.info.is_end ? end_of : start_of)[g.stroke] = g.info.endpoint;
+  std::vector<bool> used(s.strokes.size(), false);
+  auto stroke_points = [&](int k) {
+    std::vector<Vec2> P = s.strokes[k].points;
+    // A T endpoint is exactly the occluder's vertex (prepare_sketch snaps it); enforce bitwise.
+    for (int ep : {start_of[k], end_of[k]}) {
+      if (ep < 0) continue;
+      const Endpoint& e = s.endpoints[ep];
+      if (e.kind == EndpointKind::TJunction && e.occluder >= 0 && e.occluder_point >= 0)
+        (e.is_start ? P.front() : P.back()) = s.strokes[e.occluder].points[e.occluder_point];
+    }
+    return P;
+  };
+  for (size_t k0 = 0; k0 < s.strokes.size(); ++k0) {
+    if (used[k0]) continue;
+    LabeledCurve c;
+    if (s.strokes[k0].closed) {
+      c.points = s.strokes[k0].points;
+      c.visible.assign(c.points.size(), true);
+      used[k0] = true;
+      d.curves.push_back(std::move(c));
+      continue;
+    }
+    int k = static_cast<int>(k0);
+    while (!used[k]) {
+      used[k] = true;
+      const auto P = stroke_points(k);
+      if (!eps[start_of[k]].info.is_t) c.cusps.push_back(static_cast<int>(c.points.size()));
+      for (size_t i = 0; i < P.size(); ++i) {
+        c.points.push_back(P[i]);
+        c.visible.push_back(i + 1 < P.size());
+      }
+      if (!eps[end_of[k]].info.is_t) c.cusps.push_back(static_cast<int>(c.points.size()) - 1);
+      const HiddenPath* h = path_from_stroke_end[k];
+      const int base = static_cast<int>(c.points.size()) - 1;  // path point 0 is the stroke end
+      for (int hc : h->hidden_cusps) c.cusps.push_back(base + hc);
+      for (size_t i = 1; i + 1 < h->points.size(); ++i) {
+        c.points.push_back(h->points[i]);
+        c.visible.push_back(false);
+      }
+      k = eps[h->to_endpoint].stroke;
+    }
+    c.label.assign(c.points.size(), 0);
+    d.curves.push_back(std::move(c));
+  }
+  // Drop repeated points (a stroke end snapped onto its neighbour), keeping flags and cusps.
+  for (auto& c : d.curves) {
+    const int n = static_cast<int>(c.points.size());
+    std::vector<int> new_index(n);
+    LabeledCurve k;
+    for (int i = 0; i < n; ++i) {
+      if (!k.points.empty() && k.points.back() == c.points[i]) {
+        new_index[i] = static_cast<int>(k.points.size()) - 1;
+        k.visible.back() = c.visible[i];
+        continue;
+      }
+      new_index[i] = static_cast<int>(k.points.size());
+      k.points.push_back(c.points[i]);
+      k.visible.push_back(c.visible[i]);
+    }
+    while (k.points.size() > 1 && k.points.back() == k.points.front()) k.points.pop_back(), k.visible.pop_back();
+    for (int q : c.cusps) k.cusps.push_back(std::min(new_index[q], static_cast<int>(k.points.size()) - 1));
+    k.label.assign(k.points.size(), 0);
+    c = std::move(k);
+  }
+  return d;
+}
+
+struct Checked {
+  bool ok = false;
+  std::string reason;
+  Vec2 where;
+  CompletionAlternative alt;
+};
+
+Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std::vector<HiddenPath> paths) {
+  Checked out;
+  std::vector<const HiddenPath*> from_end(s.strokes.size(), nullptr);
+  for (const auto& p : paths) from_end[eps[p.from_endpoint].stroke] = &p;
+  const LabeledDrawing d = assemble(s, eps, from_end);
+  LabelingResult r;
+  try {
+    r = label_drawing(d);
+  } catch (const Error& e) {
+    out.reason = e.message();
+    return out;
+  }
+  if (!r.consistent) {
+    out.reason = r.reason;
+    out.where = r.where;
+    return out;
+  }
+  out.ok = true;
+  CompletionAlternative& a = out.alt;
+  a.labeled = std::move(r.drawing);
+  a.euler_characteristic = r.morse_euler_characteristic;
+  a.components = r.components;
+  a.genus = (2 * r.components - r.morse_euler_characteristic) / 2;
+  for (const auto& f : r.faces)
+    if (!f.unbounded) a.faces.push_back({f.sample, f.sheets});
+  for (const auto& p : paths) a.energy += p.energy;
+  a.paths = std::move(paths);
+  return out;
+}
+
+// Beam search over E endpoints in a fixed order (most confident first): each state extends by
+// one pair (s, option) from the E's candidates; the `width` best partial configurations are kept.
+std::vector<Config> beam_search(const std::vector<int>& order, const std::vector<std::vector<int>>& candidates,
+                                const std::vector<int>& all_s, PairCache& cache, int width, size_t n_endpoints) {
+  std::vector<std::pair<Config, std::vector<bool>>> beam{{Config{}, std::vector<bool>(n_endpoints, false)}};
+  for (int e : order) {
+    std::vector<std::pair<Config, std::vector<bool>>> next;
+    for (auto& [cfg, used] : beam) {
+      bool any = false;
+      for (int pass = 0; pass < 2 && !any; ++pass) {
+        const auto& cands = pass == 0 ? candidates[e] : all_s;  // fall back to every S
+        for (int s : cands) {
+          if (used[s]) continue;
+          const auto& opts = cache.get(e, s);
+          for (int o = 0; o < static_cast<int>(opts.size()); ++o) {
+            Config c = cfg;
+            c.choice.push_back({s, o});
+            c.score += opts[o].score();
+            auto u = used;
+            u[s] = true;
+            next.push_back({std::move(c), std::move(u)});
+            any = true;
+          }
+        }
+      }
+    }
+    std::sort(next.begin(), next.end(), [](auto& a, auto& b) { return a.first.score < b.first.score; });
+    if (static_cast<int>(next.size()) > width) next.resize(width);
+    beam = std::move(next);
+    if (beam.empty()) break;
+  }
+  std::vector<Config> out;
+  for (auto& [cfg, used] : beam) out.push_back(std::move(cfg));
+  return out;
+}
+
+}  // namespace
+
+Completion complete_drawing(const PreparedSketch& sketch, const CompletionOptions& options) {
+  Completion result;
+  const auto eps = completion::endpoint_table(sketch);
+  for (const auto& g : eps) result.endpoints.push_back(g.info);
+  if (sketch.endpoints.size() > 64 * 1024) throw LimitError("too many stroke endpoints to complete");
+  std::vector<int> E, S;
+  for (const auto& g : eps) (g.info.is_end ? E : S).push_back(g.info.endpoint);
+  auto fail = [&](const std::string& why, Vec2 where) -> Completion {
+    if (auto ex = completion::explain_outer_region(sketch))
+      throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where), ex->stroke);
+    throw NotCompletableError("no consistent Huffman labeling found: " + why +
+                              (std::isfinite(where.x) ? " near " + at_screen(sketch, where) : std::string()),
+                              -1, -1, "check each stroke's direction (surface on its left) and its T-junctions");
+  };
+  if (E.size() != S.size()) return fail("the drawing has different numbers of stroke starts and ends", {NAN, NAN});
+
+  PathContext ctx;
+  ctx.sketch = &sketch;
+  ctx.endpoints = &eps;
+  ctx.opening = std::clamp(options.cusp_opening_degrees, 1.0, 30.0) * std::numbers::pi / 180;
+  ctx.extra_cusp_penalty = options.extra_cusp_penalty;
+  PairCache cache(ctx);
+
+  // Candidates: the nearest S endpoints of each E (all of them for small drawings).
+  std::vector<std::vector<int>> candidates(eps.size());
+  const int K = std::max(1, options.candidates_per_endpoint);
+  for (int e : E) {
+    std::vector<int> ss = S;
+    std::sort(ss.begin(), ss.end(), [&](int a, int b) {
+      return norm(eps[a].info.position - eps[e].info.position) < norm(eps[b].info.position - eps[e].info.position);
+    });
+    if (static_cast<int>(ss.size()) > K) ss.resize(K);
+    candidates[e] = ss;
+  }
+  // Most confident E endpoints first: those whose best pair is cheapest.
+  std::vector<std::pair<double, int>> conf;
+  for (int e : E) {
+    double best = INFINITY;
+    for (int s : candidates[e])
+      for (const auto& o : cache.get(e, s)) best = std::min(best, o.score());
+    conf.push_back({best, e});
+  }
+  std::sort(conf.begin(), conf.end());
+  if (std::getenv("SMOOTHSKETCH_DEBUG_COMPLETION"))
+    for (int e : E)
+      for (int s2 : candidates[e])
+        for (const auto& o : cache.get(e, s2))
+          std::fprintf(stderr, "pair %d->%d %s energy %.3f prior %.1f\n", e, s2, path_kind_name(o.path.kind), o.path.energy, o.prior);
+  std::vector<int> order;
+  for (auto& c : conf) order.push_back(c.second);
+
+  std::vector<Checked> good;
+  std::set<std::vector<std::pair<int, int>>> seen;
+  std::string last_reason = "no hidden path could be placed";
+  Vec2 last_where{NAN, NAN};
+  bool have_reason = false;
+  int width = std::max(1, options.keep_configurations);
+  for (int round = 0; round < 3 && good.empty(); ++round, width *= 4) {
+    for (const Config& cfg : beam_search(order, candidates, S, cache, width, eps.size())) {
+      if (cfg.choice.size() != order.size() || !seen.insert(cfg.choice).second) continue;
+      ++result.configurations_checked;
+      std::vector<HiddenPath> paths;
+      double prior = 0;
+      for (size_t k = 0; k < order.size(); ++k) {
+        const PathOption& o = cache.get(order[k], cfg.choice[k].first)[cfg.choice[k].second];
+        paths.push_back(o.path);
+        prior += o.prior;
+      }
+      Checked c = check(sketch, eps, std::move(paths));
+      if (std::getenv("SMOOTHSKETCH_DEBUG_COMPLETION")) {
+        std::fprintf(stderr, "config score %.3f:", cfg.score);
+        for (size_t k = 0; k < order.size(); ++k)
+          std::fprintf(stderr, " %d->%d(%d)", order[k], cfg.choice[k].first, cfg.choice[k].second);
+        std::fprintf(stderr, " => %s %s\n", c.ok ? "ok" : "FAIL", c.reason.c_str());
+      }
+      if (!c.ok) {
+        if (!have_reason) last_reason = c.reason, last_where = c.where, have_reason = true;
+        continue;
+      }
+      c.alt.score = c.alt.energy + prior;
+      good.push_back(std::move(c));
+    }
+  }
+  if (E.empty() && good.empty()) {
+    // No endpoints: the drawing is its closed strokes; only the labeling check applies.
+    Checked c = check(sketch, eps, {});
+    if (c.ok) good.push_back(std::move(c));
+    else last_reason = c.reason, last_where = c.where;
+  }
+  if (good.empty()) return fail(last_reason, last_where);
+  std::stable_sort(good.begin(), good.end(), [](const Checked& a, const Checked& b) { return a.alt.score < b.alt.score; });
+  for (auto& c : good) {
+    if (static_cast<int>(result.alternatives.size()) >= std::max(1, options.max_alternatives)) break;
+    result.alternatives.push_back(std::move(c.alt));
+  }
+  for (const auto& [key, opts] : cache.all())
+    if (!opts.empty()) result.pairs.push_back({key.first, key.second, opts[0].path.kind, opts[0].path.energy});
+  std::sort(result.pairs.begin(), result.pairs.end(), [](auto& a, auto& b) { return a.energy < b.energy; });
+  return result;
+}
+
+}  // namespace smoothsketch

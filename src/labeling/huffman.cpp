@@ -1,0 +1,216 @@
+#include "labeling/huffman.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numeric>
+
+namespace smoothsketch::labeling {
+
+namespace {
+
+std::string at(Vec2 p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f)", p.x, p.y);
+  return buf;
+}
+
+// Visibility class of a strand through a node: V (visible on both sides), H (hidden on both),
+// T (changes there).
+char strand_class(const Arrangement& A, const Pass& p) {
+  const bool a = A.runs[p.run_in].visible, b = A.runs[p.run_out].visible;
+  return a && b ? 'V' : (!a && !b ? 'H' : 'T');
+}
+
+int side_delta(Vec2 front_dir, Vec2 occluded_dir) { return cross(front_dir, occluded_dir) > 0 ? +2 : -2; }
+
+struct Step {
+  int run;
+  bool last_of_curve;
+  int curve;
+};
+
+class Solver {
+ public:
+  Solver(const Arrangement& A, long max_steps) : A_(A), max_steps_(max_steps) {
+    label_.assign(A.runs.size(), -1);
+    front_.assign(A.nodes.size(), -1);
+    max_sheets_ = 0;
+    for (const Face& f : A.faces) max_sheets_ = std::max(max_sheets_, f.sheets);
+  }
+
+  bool solve_group(const std::vector<int>& curves) {
+    seq_.clear();
+    start_label_options_.clear();
+    for (int c : curves) {
+      const auto& runs = A_.curve_runs[c];
+      int s = -1;
+      for (size_t k = 0; k < runs.size(); ++k)
+        if (A_.runs[runs[k]].visible) { s = static_cast<int>(k); break; }
+      std::vector<int> starts;
+      if (s < 0) {
+        s = 0;
+        for (int l = 1; l <= std::max(1, max_sheets_); ++l) starts.push_back(l);
+      } else {
+        starts.push_back(0);
+      }
+      curve_start_pos_.push_back(static_cast<int>(seq_.size()));
+      for (size_t t = 0; t < runs.size(); ++t)
+        seq_.push_back({runs[(s + t) % runs.size()], t + 1 == runs.size(), c});
+      start_label_options_.push_back(starts);
+    }
+    curve_index_in_group_.clear();
+    for (size_t g = 0; g < curves.size(); ++g) curve_index_in_group_[curves[g]] = static_cast<int>(g);
+    best_depth_ = -1;
+    group_curves_ = curves;
+    for (int s : start_label_options_[0])
+      if (go(0, s, s)) return true;
+    return false;
+  }
+
+  std::vector<int> labels() const { return label_; }
+  std::string reason() const { return reason_; }
+  Vec2 where() const { return where_; }
+  bool exhausted() const { return steps_ > max_steps_; }
+
+ private:
+  void fail(size_t k, const std::string& why, Vec2 p) {
+    if (static_cast<long>(k) > best_depth_) {
+      best_depth_ = static_cast<long>(k);
+      reason_ = why;
+      where_ = p;
+    }
+  }
+
+  Vec2 run_mid(int r) const {
+    const auto pts = A_.run_points(r);
+    return pts[pts.size() / 2];
+  }
+
+  // k: position in seq_; label: the label of run seq_[k]; start: the curve's start label.
+  bool go(size_t k, int label, int start) {
+    if (++steps_ > max_steps_) return false;
+    const int r = seq_[k].run;
+    const Run& run = A_.runs[r];
+    const int n_right = A_.faces[run.right_face].sheets;
+    if (run.visible && label != 0) return fail(k, "a visible contour would need label " + std::to_string(label), run_mid(r)), false;
+    if (!run.visible && label < 1) return fail(k, "a hidden contour would need label " + std::to_string(label) + " (it would be visible)", run_mid(r)), false;
+    if (label > n_right)
+      return fail(k, "label " + std::to_string(label) + " exceeds the " + std::to_string(n_right) +
+                         " sheets on the right of the contour", run_mid(r)), false;
+    label_[r] = label;
+    const Node& node = A_.nodes[run.to_node];
+    int mine = 0;
+    for (size_t q = 0; q < node.passes.size(); ++q)
+      if (node.passes[q].run_in == r) mine = static_cast<int>(q);
+    auto continue_with = [&](int next_label) {
+      if (!seq_[k].last_of_curve) return go(k + 1, next_label, start);
+      if (next_label != start) {
+        fail(k, "labels do not close up around a curve", node.p);
+        return false;
+      }
+      if (k + 1 == seq_.size()) return true;
+      const int g = curve_index_in_group_.at(seq_[k + 1].curve);
+      for (int s : start_label_options_[g])
+        if (go(k + 1, s, s)) return true;
+      return false;
+    };
+    switch (node.kind) {
+      case Node::Kind::Artificial:
+        return continue_with(label);
+      case Node::Kind::Cusp: {
+        const bool a = run.visible, b = A_.runs[node.passes[0].run_out].visible;
+        if (a && b) return fail(k, "a cusp at " + at(node.p) + " has visible contour on both branches", node.p), false;
+        if (a != b) return continue_with(label + (a ? +1 : -1));
+        return continue_with(label + 1) || continue_with(label - 1);
+      }
+      case Node::Kind::Crossing: {
+        const Pass& me = node.passes[mine];
+        const Pass& other = node.passes[1 - mine];
+        const char cm = strand_class(A_, me), co = strand_class(A_, other);
+        if (cm == 'V' && co == 'V')
+          return fail(k, "two visible contours cross at " + at(node.p) + " (one must end in a T there)", node.p), false;
+        if ((cm == 'T' && co != 'V') || (co == 'T' && cm != 'V'))
+          return fail(k, "a contour changes visibility at " + at(node.p) + " but the contour there is not visible", node.p), false;
+        if (co == 'V') return continue_with(label + side_delta(other.dir, me.dir));
+        if (cm == 'V') return continue_with(label);
+        // hidden/hidden: which strand is in front is unknown until one of them decides it.
+        const int nid = run.to_node;
+        if (front_[nid] >= 0) {
+          const bool i_front = front_[nid] == mine;
+          const int delta = i_front ? 0 : side_delta(other.dir, me.dir);
+          const int front_label = i_front ? label : label_[other.run_in];
+          const int occluded_min = i_front ? std::min(label_[other.run_in], label_[other.run_out])
+                                           : std::min(label, label + delta);
+          if (occluded_min < front_label)
+            return fail(k, "at the hidden crossing " + at(node.p) + " the contour behind would be in front", node.p), false;
+          return continue_with(label + delta);
+        }
+        for (int choice : {mine, 1 - mine}) {
+          front_[nid] = choice;
+          const int delta = choice == mine ? 0 : side_delta(other.dir, me.dir);
+          if (continue_with(label + delta)) return true;
+        }
+        front_[nid] = -1;
+        return false;
+      }
+    }
+    return false;
+  }
+
+  const Arrangement& A_;
+  long max_steps_;
+  long steps_ = 0;
+  int max_sheets_;
+  std::vector<int> label_, front_;
+  std::vector<Step> seq_;
+  std::vector<int> curve_start_pos_;
+  std::vector<std::vector<int>> start_label_options_;
+  std::map<int, int> curve_index_in_group_;
+  std::vector<int> group_curves_;
+  long best_depth_ = -1;
+  std::string reason_;
+  Vec2 where_;
+};
+
+int find(std::vector<int>& p, int x) { return p[x] == x ? x : p[x] = find(p, p[x]); }
+
+}  // namespace
+
+HuffmanResult solve_labels(const Arrangement& A, long max_steps) {
+  HuffmanResult res;
+  // R0 first: a negative sheet count has no labeling at all.
+  for (const Run& run : A.runs)
+    for (int f : {run.left_face, run.right_face})
+      if (A.faces[f].sheets < 0) {
+        res.reason = "a region has " + std::to_string(A.faces[f].sheets) +
+                     " sheets: an outermost contour runs clockwise (the surface must be on each stroke's left)";
+        const auto pts = A.run_points(static_cast<int>(&run - A.runs.data()));
+        res.where = pts[pts.size() / 2];
+        return res;
+      }
+  const int nc = static_cast<int>(A.drawing.curves.size());
+  std::vector<int> parent(nc);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const Node& node : A.nodes) {
+    if (node.kind != Node::Kind::Crossing) continue;
+    const bool h0 = !A.runs[node.passes[0].run_in].visible && !A.runs[node.passes[0].run_out].visible;
+    const bool h1 = !A.runs[node.passes[1].run_in].visible && !A.runs[node.passes[1].run_out].visible;
+    if (h0 && h1) parent[find(parent, node.passes[0].curve)] = find(parent, node.passes[1].curve);
+  }
+  std::map<int, std::vector<int>> groups;
+  for (int c = 0; c < nc; ++c) groups[find(parent, c)].push_back(c);
+  Solver solver(A, max_steps);
+  for (auto& [root, curves] : groups) {
+    if (!solver.solve_group(curves)) {
+      res.reason = solver.exhausted() ? "the labeling search exceeded its budget" : solver.reason();
+      res.where = solver.where();
+      return res;
+    }
+  }
+  res.ok = true;
+  res.run_label = solver.labels();
+  return res;
+}
+
+}  // namespace smoothsketch::labeling

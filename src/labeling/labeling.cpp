@@ -1,0 +1,168 @@
+// label_drawing: arrangement -> Huffman labels -> the topology they imply.
+#include "smoothsketch/labeling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "labeling/arrangement.hpp"
+#include "labeling/huffman.hpp"
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch {
+
+namespace {
+
+using labeling::Arrangement;
+using labeling::Node;
+
+int find(std::vector<int>& p, int x) { return p[x] == x ? x : p[x] = find(p, p[x]); }
+
+std::vector<Vec2> walk_polygon(const Arrangement& A, int w) {
+  std::vector<Vec2> poly;
+  for (int h : A.walks[w]) {
+    auto rp = A.run_points(h / 2);
+    if (h & 1) std::reverse(rp.begin(), rp.end());
+    poly.insert(poly.end(), rp.begin(), rp.end() - 1);
+  }
+  return poly;
+}
+
+double seg_dist(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+  return norm(a + t * ab - p);
+}
+
+// A point well inside a face: the best of a grid of candidates inside the outer walk and
+// outside the holes, by distance to the face boundary.
+Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
+  std::vector<std::vector<Vec2>> polys;
+  for (int w : f.walks) polys.push_back(walk_polygon(A, w));
+  const auto& outer = polys[0];
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (Vec2 p : outer) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  // Fallback: just left of the outer walk's first segment.
+  Vec2 best = 0.5 * (outer[0] + outer[1]) + 1e-4 * left_normal(outer[1] - outer[0]);
+  double best_d = -1;
+  const int g = 28;
+  for (int iy = 0; iy < g; ++iy)
+    for (int ix = 0; ix < g; ++ix) {
+      const Vec2 p{x0 + (x1 - x0) * (ix + 0.5) / g, y0 + (y1 - y0) * (iy + 0.5) / g};
+      if (!labeling::point_in_polygon(outer, p)) continue;
+      bool in_hole = false;
+      for (size_t k = 1; k < polys.size() && !in_hole; ++k) in_hole = labeling::point_in_polygon(polys[k], p);
+      if (in_hole) continue;
+      double d = 1e300;
+      for (const auto& poly : polys)
+        for (size_t i = 0; i < poly.size(); ++i) d = std::min(d, seg_dist(p, poly[i], poly[(i + 1) % poly.size()]));
+      if (d > best_d) best_d = d, best = p;
+    }
+  return best;
+}
+
+}  // namespace
+
+int sheets_at(const LabeledDrawing& drawing, Vec2 p) {
+  int w = 0;
+  for (const auto& c : drawing.curves) w += labeling::winding_number(c.points, p);
+  return 2 * w;
+}
+
+int morse_euler_characteristic(const LabeledDrawing& drawing) {
+  // An irrational direction; re-pick if some segment is (nearly) perpendicular to it.
+  for (double a = 0.6180339887498949;; a += 0.1234567) {
+    const Vec2 g{std::cos(a), std::sin(a)};
+    bool degenerate = false;
+    int chi = 0;
+    for (const auto& c : drawing.curves) {
+      const int n = static_cast<int>(c.points.size());
+      std::vector<bool> cusp(n, false);
+      for (int k : c.cusps) cusp[k] = true;
+      for (int i = 0; i < n && !degenerate; ++i) {
+        const Vec2 tin = c.points[i] - c.points[(i + n - 1) % n];
+        const Vec2 tout = c.points[(i + 1) % n] - c.points[i];
+        const double a1 = dot(tin, g), a2 = dot(tout, g);
+        if (std::abs(a1) < 1e-12 * norm(tin) || std::abs(a2) < 1e-12 * norm(tout)) degenerate = true;
+        if (cusp[i]) {
+          // A polyline cusp opens by a small angle: its tangent LINE turns from tin to -tout
+          // there, and a direction g perpendicular to a line inside that gap is counted here.
+          const Vec2 line_out = -1.0 * tout;
+          if (a1 * dot(line_out, g) < 0) chi += cross(tin, line_out) > 0 ? 1 : -1;
+          continue;
+        }
+        if (a1 * a2 < 0) chi += cross(tin, tout) > 0 ? 1 : -1;
+      }
+    }
+    if (!degenerate) return chi;
+  }
+}
+
+LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOptions& options) {
+  const Arrangement A = labeling::build_arrangement(unlabeled);
+  LabelingResult res;
+  res.drawing = A.drawing;
+  for (const auto& f : A.faces) {
+    LabelingFace lf;
+    lf.sheets = f.sheets;
+    lf.boundary_walks = static_cast<int>(f.walks.size());
+    lf.unbounded = f.unbounded;
+    if (!f.unbounded && !f.walks.empty()) lf.sample = face_sample(A, f);
+    res.faces.push_back(lf);
+  }
+  res.morse_euler_characteristic = morse_euler_characteristic(A.drawing);
+  const auto h = labeling::solve_labels(A, options.max_search_steps);
+  if (!h.ok) {
+    res.reason = h.reason;
+    res.where = h.where;
+    return res;
+  }
+  res.consistent = true;
+  for (size_t r = 0; r < A.runs.size(); ++r) {
+    const auto& run = A.runs[r];
+    auto& curve = res.drawing.curves[run.curve];
+    const int n = static_cast<int>(curve.points.size());
+    for (int i = run.begin;; i = (i + 1) % n) {
+      curve.label[i] = h.run_label[r];
+      if ((i + 1) % n == run.end) break;
+    }
+  }
+  // Topology: chi = V - E + F of the coarse panel complex (design note 6.4) and components by
+  // union-find over panels (face, sheet) along the gluings of 6.2.
+  const auto sheets = [&](int f) { return A.faces[f].sheets; };
+  long V = 0, E = 0, F = 0;
+  for (const Node& node : A.nodes) {
+    int lo = 1 << 30;
+    for (const auto& p : node.passes)
+      for (int r : {p.run_in, p.run_out}) lo = std::min({lo, sheets(A.runs[r].left_face), sheets(A.runs[r].right_face)});
+    if (node.kind == Node::Kind::Crossing) V += lo + 2;
+    else if (node.kind == Node::Kind::Cusp) V += lo;
+    else V += sheets(A.runs[node.passes[0].run_out].right_face) + 1;
+  }
+  for (const auto& run : A.runs) E += sheets(run.right_face) + 1;
+  std::vector<int> panel_base(A.faces.size() + 1, 0);
+  for (size_t f = 0; f < A.faces.size(); ++f) {
+    if (!A.faces[f].unbounded) F += static_cast<long>(sheets(static_cast<int>(f))) * (2 - static_cast<int>(A.faces[f].walks.size()));
+    panel_base[f + 1] = panel_base[f] + std::max(0, A.faces[f].unbounded ? 0 : sheets(static_cast<int>(f)));
+  }
+  res.euler_characteristic = static_cast<int>(V - E + F);
+  std::vector<int> parent(panel_base.back());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto join = [&](int f1, int i1, int f2, int i2) {
+    parent[find(parent, panel_base[f1] + i1)] = find(parent, panel_base[f2] + i2);
+  };
+  for (size_t r = 0; r < A.runs.size(); ++r) {
+    const auto& run = A.runs[r];
+    const int d = h.run_label[r], B = run.left_face, Af = run.right_face, n = sheets(Af);
+    join(B, d, B, d + 1);
+    for (int i = 0; i < d; ++i) join(B, i, Af, i);
+    for (int i = d + 2; i <= n + 1; ++i) join(B, i, Af, i - 2);
+  }
+  int comps = 0;
+  for (int p = 0; p < static_cast<int>(parent.size()); ++p) comps += find(parent, p) == p;
+  res.components = comps;
+  res.genus = (2 * comps - res.euler_characteristic) / 2;
+  return res;
+}
+
+}  // namespace smoothsketch

@@ -1,1 +1,0 @@
-// Huffman labeling lives here (consistency search of design note 4.3).
