@@ -149,6 +149,12 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std
     out.where = r.where;
     return out;
   }
+  if (r.morse_euler_characteristic != r.euler_characteristic) {
+    // The two counts agree for every generic labeled drawing (design note 6.4); a mismatch means
+    // a hidden cusp or crossing is not where its labels say.
+    out.reason = "the completed drawing is not generic (Morse and panel Euler characteristics differ)";
+    return out;
+  }
   out.ok = true;
   CompletionAlternative& a = out.alt;
   a.labeled = std::move(r.drawing);

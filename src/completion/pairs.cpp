@@ -94,8 +94,18 @@ double seg_dist(Vec2 p, Vec2 a, Vec2 b) {
 
 // Generic placement: away from every other endpoint, and not crossing the strokes it leaves
 // from right at the endpoint (which a too small opening angle would cause).
+// A cusp of an oriented contour turns LEFT by more than a right angle (its wedge is on the left
+// of both branches, design note 2.2).
+bool cusp_turn_ok(Vec2 tin, Vec2 tout) { return cross(tin, tout) > 0 && dot(tin, tout) < 0; }
+
 bool admissible(const HiddenPath& p, const PathContext& ctx) {
   const auto& eps = *ctx.endpoints;
+  const auto& P = p.points;
+  for (int k : p.hidden_cusps)
+    if (k <= 0 || k + 1 >= static_cast<int>(P.size()) || !cusp_turn_ok(P[k] - P[k - 1], P[k + 1] - P[k])) return false;
+  if (!eps[p.from_endpoint].info.is_t && !cusp_turn_ok(eps[p.from_endpoint].stroke_tangent, P[1] - P[0])) return false;
+  if (!eps[p.to_endpoint].info.is_t && !cusp_turn_ok(P.back() - P[P.size() - 2], eps[p.to_endpoint].stroke_tangent))
+    return false;
   for (const auto& g : eps) {
     if (g.info.endpoint == p.from_endpoint || g.info.endpoint == p.to_endpoint) continue;
     for (size_t i = 0; i + 1 < p.points.size(); ++i)
