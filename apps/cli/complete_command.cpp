@@ -1,16 +1,56 @@
-// `smoothsketch complete`: not built yet.
+// `smoothsketch complete IN -o OUT.svg [--json OUT.json] [--alternative K]`: the completed,
+// labeled drawing as a picture (and as smoothsketch-completed JSON).
 #include <iostream>
+#include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/run_guarded.hpp"
+#include "smoothsketch/completion.hpp"
+#include "smoothsketch/completion_report.hpp"
+#include "smoothsketch/mesh_io.hpp"
+#include "smoothsketch/sketch.hpp"
 
 namespace smoothsketch::cli {
 
+namespace {
+struct CompleteArgs {
+  std::string input, svg, json, orient = "as-drawn";
+  int alternative = 0;
+};
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string b = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = b.find_last_of('.');
+  return dot == std::string::npos ? b : b.substr(0, dot);
+}
+}  // namespace
+
 void add_complete_command(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand("complete", "(not available yet)");
-  cmd->callback([&action] {
-    action = [] {
-      std::cerr << "smoothsketch: 'complete' is not available yet\n";
-      return int(kUsage);
+  auto args = std::make_shared<CompleteArgs>();
+  CLI::App* cmd = app.add_subcommand("complete", "Infer hidden contours and Huffman labels; draw them as SVG");
+  cmd->add_option("sketch", args->input, "Input drawing (.json or .svg)")->required();
+  cmd->add_option("-o,--output", args->svg, "Output SVG picture")->required();
+  cmd->add_option("--json", args->json, "Also write the completed drawing (smoothsketch-completed JSON)");
+  cmd->add_option("--alternative", args->alternative, "Show the K-th ranked completion (0 = best)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--orient", args->orient, "as-drawn | auto (re-orient closed strokes by nesting)")
+      ->check(CLI::IsMember({"as-drawn", "auto"}));
+  cmd->callback([args, &action] {
+    action = [args] {
+      return run_guarded([&] {
+        PrepareOptions po;
+        po.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+        const PreparedSketch prepared = prepare_sketch(read_sketch_file(args->input), po);
+        const Completion c = complete_drawing(prepared);
+        write_file_atomically(args->svg, completion_svg(prepared, c, args->alternative));
+        if (!args->json.empty())
+          write_file_atomically(args->json, completion_json(prepared, c, args->alternative, base_name(args->input)));
+        const auto& a = c.alternatives[args->alternative];
+        std::cout << "completion " << args->alternative << " of " << c.alternatives.size() << ": energy " << a.energy
+                  << ", score " << a.score << ", genus " << a.genus << ", components " << a.components << "\n";
+        return int(kOk);
+      });
     };
   });
 }
