@@ -18,6 +18,7 @@ struct LabelingFace {
 
 struct LabelingOptions {
   long max_search_steps = 2'000'000;  // depth-first search budget over the unknowns
+  bool face_samples = true;           // compute LabelingFace::sample (costs a grid search per face)
 };
 
 struct LabelingResult {

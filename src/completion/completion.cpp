@@ -132,14 +132,17 @@ struct Checked {
   CompletionAlternative alt;
 };
 
-Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std::vector<HiddenPath> paths) {
+Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std::vector<HiddenPath> paths,
+              bool face_samples = false) {
   Checked out;
   std::vector<const HiddenPath*> from_end(s.strokes.size(), nullptr);
   for (const auto& p : paths) from_end[eps[p.from_endpoint].stroke] = &p;
   const LabeledDrawing d = assemble(s, eps, from_end);
   LabelingResult r;
   try {
-    r = label_drawing(d);
+    LabelingOptions lo;
+    lo.face_samples = face_samples;
+    r = label_drawing(d, lo);
   } catch (const Error& e) {
     out.reason = e.message();
     return out;
@@ -299,7 +302,10 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   std::stable_sort(good.begin(), good.end(), [](const Checked& a, const Checked& b) { return a.alt.score < b.alt.score; });
   for (auto& c : good) {
     if (static_cast<int>(result.alternatives.size()) >= std::max(1, options.max_alternatives)) break;
-    result.alternatives.push_back(std::move(c.alt));
+    // Region sample points (for the picture and the JSON faces) only for the kept alternatives.
+    Checked full = check(sketch, eps, c.alt.paths, true);
+    full.alt.score = c.alt.score;
+    result.alternatives.push_back(full.ok ? std::move(full.alt) : std::move(c.alt));
   }
   for (const auto& [key, opts] : cache.all())
     if (!opts.empty()) result.pairs.push_back({key.first, key.second, opts[0].path.kind, opts[0].path.energy});

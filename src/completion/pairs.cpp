@@ -86,10 +86,11 @@ HiddenPath finish(const Built& b, int e, int s, PathKind kind, double angle) {
   return p;
 }
 
-double seg_dist(Vec2 p, Vec2 a, Vec2 b) {
+double seg_dist2(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
-  return norm(a + t * ab - p);
+  const Vec2 d = a + t * ab - p;
+  return dot(d, d);
 }
 
 // Generic placement: away from every other endpoint, and not crossing the strokes it leaves
@@ -106,10 +107,15 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
   if (!eps[p.from_endpoint].info.is_t && !cusp_turn_ok(eps[p.from_endpoint].stroke_tangent, P[1] - P[0])) return false;
   if (!eps[p.to_endpoint].info.is_t && !cusp_turn_ok(P.back() - P[P.size() - 2], eps[p.to_endpoint].stroke_tangent))
     return false;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (Vec2 q : P) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+  const double c = ctx.endpoint_clearance, c2 = c * c;
   for (const auto& g : eps) {
     if (g.info.endpoint == p.from_endpoint || g.info.endpoint == p.to_endpoint) continue;
-    for (size_t i = 0; i + 1 < p.points.size(); ++i)
-      if (seg_dist(g.info.position, p.points[i], p.points[i + 1]) < ctx.endpoint_clearance) return false;
+    const Vec2 q = g.info.position;
+    if (q.x < x0 - c || q.x > x1 + c || q.y < y0 - c || q.y > y1 + c) continue;
+    for (size_t i = 0; i + 1 < P.size(); ++i)
+      if (seg_dist2(q, P[i], P[i + 1]) < c2) return false;
   }
   // Self-overlap or a crossing with the own strokes within a short distance of the endpoints.
   for (int end : {p.from_endpoint, p.to_endpoint}) {
@@ -119,11 +125,11 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
     const Vec2 tip = g.info.position;
     for (size_t i = 0; i + 1 < p.points.size(); ++i) {
       const Vec2 a = p.points[i], b = p.points[i + 1];
-      if (norm(a - tip) > 0.08) continue;
+      if (dot(a - tip, a - tip) > 0.08 * 0.08) continue;
       for (size_t j = 0; j + 1 < S.size(); ++j) {
         const Vec2 c = S[j], d = S[j + 1];
         if (a == c || a == d || b == c || b == d) continue;
-        if (norm(c - tip) > 0.12) continue;
+        if (dot(c - tip, c - tip) > 0.12 * 0.12) continue;
         const double den = cross(b - a, d - c);
         if (std::abs(den) < 1e-18) continue;
         const double t = cross(c - a, d - c) / den, u = cross(c - a, b - a) / den;

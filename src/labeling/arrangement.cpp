@@ -87,8 +87,7 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
           if (p == q || p == q2 || p2 == q || p2 == q2) continue;  // share a vertex
           const Vec2 r = p2 - p, s = q2 - q;
           const double den = cross(r, s);
-          const double scale = norm(r) * norm(s);
-          if (std::abs(den) <= 1e-14 * scale) {
+          if (den * den <= 1e-28 * dot(r, r) * dot(s, s)) {
             // parallel: only an overlap matters, and it is not generic
             if (std::abs(cross(q - p, r)) <= 1e-12 * norm(r) * (norm(q - p) + 1e-300)) {
               const double rr = dot(r, r);

@@ -28,10 +28,11 @@ std::vector<Vec2> walk_polygon(const Arrangement& A, int w) {
   return poly;
 }
 
-double seg_dist(Vec2 p, Vec2 a, Vec2 b) {
+double seg_dist2(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
-  return norm(a + t * ab - p);
+  const Vec2 d = a + t * ab - p;
+  return dot(d, d);
 }
 
 // A point well inside a face: the best of a grid of candidates inside the outer walk and
@@ -45,7 +46,7 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
   // Fallback: just left of the outer walk's first segment.
   Vec2 best = 0.5 * (outer[0] + outer[1]) + 1e-4 * left_normal(outer[1] - outer[0]);
   double best_d = -1;
-  const int g = 28;
+  const int g = 14;
   for (int iy = 0; iy < g; ++iy)
     for (int ix = 0; ix < g; ++ix) {
       const Vec2 p{x0 + (x1 - x0) * (ix + 0.5) / g, y0 + (y1 - y0) * (iy + 0.5) / g};
@@ -55,7 +56,7 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
       if (in_hole) continue;
       double d = 1e300;
       for (const auto& poly : polys)
-        for (size_t i = 0; i < poly.size(); ++i) d = std::min(d, seg_dist(p, poly[i], poly[(i + 1) % poly.size()]));
+        for (size_t i = 0; i < poly.size() && d > best_d; ++i) d = std::min(d, seg_dist2(p, poly[i], poly[(i + 1) % poly.size()]));
       if (d > best_d) best_d = d, best = p;
     }
   return best;
@@ -83,7 +84,7 @@ int morse_euler_characteristic(const LabeledDrawing& drawing) {
         const Vec2 tin = c.points[i] - c.points[(i + n - 1) % n];
         const Vec2 tout = c.points[(i + 1) % n] - c.points[i];
         const double a1 = dot(tin, g), a2 = dot(tout, g);
-        if (std::abs(a1) < 1e-12 * norm(tin) || std::abs(a2) < 1e-12 * norm(tout)) degenerate = true;
+        if (a1 * a1 < 1e-24 * dot(tin, tin) || a2 * a2 < 1e-24 * dot(tout, tout)) degenerate = true;
         if (cusp[i]) {
           // A polyline cusp opens by a small angle: its tangent LINE turns from tin to -tout
           // there, and a direction g perpendicular to a line inside that gap is counted here.
@@ -107,7 +108,7 @@ LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOpti
     lf.sheets = f.sheets;
     lf.boundary_walks = static_cast<int>(f.walks.size());
     lf.unbounded = f.unbounded;
-    if (!f.unbounded && !f.walks.empty()) lf.sample = face_sample(A, f);
+    if (options.face_samples && !f.unbounded && !f.walks.empty()) lf.sample = face_sample(A, f);
     res.faces.push_back(lf);
   }
   res.morse_euler_characteristic = morse_euler_characteristic(A.drawing);
