@@ -217,6 +217,11 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
   }
   for (int v = 0; v < nv; ++v) r.mesh.vertices[v][2] = zof(v);
   r.height = u;
+  r.h.assign(nv, 0.0), r.sigma.assign(nv, 0.0), r.base.assign(nv, 0.0);
+  for (int v = 0; v < nv; ++v) {
+    r.base[v] = base[v];
+    if (idx[v] >= 0) r.h[v] = std::max(h[idx[v]], 0.0), r.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
+  }
   return r;
 }
 

@@ -1,7 +1,12 @@
 // The CGAL translation unit of the surface stage: isotropic remeshing with folds kept.
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
+
+#include <memory>
 
 #include "smoothsketch/error.hpp"
 #include "surface/surface_steps.hpp"
@@ -14,11 +19,28 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using VI = Mesh::Vertex_index;
 using EI = Mesh::Edge_index;
 using FI = Mesh::Face_index;
+using Triangle = Kernel::Triangle_3;
+using TriIt = std::vector<Triangle>::const_iterator;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriIt>>>;
+
+// Closest point on the vertex's own patch of the reference surface.
+struct ProjectOntoReference {
+  const Mesh* mesh;
+  Mesh::Property_map<FI, int> patch;
+  const std::vector<std::unique_ptr<Tree>>* trees;
+  Kernel::Point_3 operator()(VI v) const {
+    const Kernel::Point_3& p = mesh->point(v);
+    const FI f = mesh->face(mesh->halfedge(v));
+    const int id = f == Mesh::null_face() ? -1 : patch[f];
+    if (id < 0 || id >= static_cast<int>(trees->size()) || !(*trees)[id]) return p;
+    return (*trees)[id]->closest_point(p);
+  }
+};
 }  // namespace
 
 RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_patch,
                               const std::vector<bool>& edge_is_fold, const EdgeTable& t,
-                              double target_edge, int iterations) {
+                              double target_edge, int iterations, const Reference* reference) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   Mesh mesh;
   std::vector<VI> vmap;
@@ -40,14 +62,32 @@ RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_pa
     ecst[mesh.edge(h)] = true;
     vcst[vmap[t.edges[i][0]]] = vcst[vmap[t.edges[i][1]]] = true;
   }
-  PMP::isotropic_remeshing(faces(mesh), target_edge, mesh,
-                           CGAL::parameters::number_of_iterations(iterations)
-                               .edge_is_constrained_map(ecst)
-                               .vertex_is_constrained_map(vcst)
-                               .face_patch_map(patch)
-                               .protect_constraints(false)
-                               .collapse_constraints(false)
-                               .relax_constraints(false));
+  auto np = CGAL::parameters::number_of_iterations(iterations)
+                .edge_is_constrained_map(ecst)
+                .vertex_is_constrained_map(vcst)
+                .face_patch_map(patch)
+                .protect_constraints(false)
+                .collapse_constraints(false)
+                .relax_constraints(false);
+  if (reference) {
+    int npatch = 0;
+    for (int p : reference->patch) npatch = std::max(npatch, p + 1);
+    std::vector<std::vector<Triangle>> soup(npatch);
+    for (size_t i = 0; i < reference->triangles.size(); ++i) {
+      const auto& t = reference->triangles[i];
+      const Triangle tri({t[0][0], t[0][1], t[0][2]}, {t[1][0], t[1][1], t[1][2]}, {t[2][0], t[2][1], t[2][2]});
+      if (!tri.is_degenerate()) soup[reference->patch[i]].push_back(tri);
+    }
+    std::vector<std::unique_ptr<Tree>> trees(npatch);
+    for (int p = 0; p < npatch; ++p)
+      if (!soup[p].empty()) {
+        trees[p] = std::make_unique<Tree>(soup[p].cbegin(), soup[p].cend());
+        trees[p]->accelerate_distance_queries();
+      }
+    PMP::isotropic_remeshing(faces(mesh), target_edge, mesh, np.projection_functor(ProjectOntoReference{&mesh, patch, &trees}));
+  } else {
+    PMP::isotropic_remeshing(faces(mesh), target_edge, mesh, np);
+  }
   mesh.collect_garbage();
   RemeshResult r;
   std::vector<int> id(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);

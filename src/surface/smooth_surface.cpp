@@ -47,6 +47,9 @@ TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o, SurfaceRepor
   const surface::Patches patches = surface::fold_patches(e, edges);
   surface::LiftOptions lo;
   lo.inflation = o.inflation;
+  // Sheets of one stack stay an edge length apart, so later smoothing cannot make them touch.
+  const double w = median_planar_edge(e.mesh, edges);
+  lo.gap = std::max(lo.gap, w);
   const surface::LiftResult lifted = surface::lift_embedding(e, edges, patches, lo);
   rep.patches = patches.count;
   rep.order_rounds = lifted.rounds;
@@ -59,7 +62,6 @@ TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o, SurfaceRepor
     t0 = Clock::now();
     // Target edge: the embedding's spacing, finer on thin patches (a tube of radius r has
     // dihedral angles about L / r), at most 3 times finer.
-    const double w = median_planar_edge(e.mesh, edges);
     std::vector<double> umax(patches.count, 0.0);
     for (size_t f = 0; f < e.mesh.faces.size(); ++f)
       for (int v : e.mesh.faces[f])
@@ -68,22 +70,28 @@ TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o, SurfaceRepor
     for (double u : umax)
       if (u > 0) rmin = std::min(rmin, u / (std::sqrt(2.0) * std::max(o.inflation, 0.25)));
     const double target = std::clamp(0.25 * rmin, w / 3, w);
-    surface::RemeshResult rm = surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, target, 3);
+    const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, patches, o.inflation, 4);
+    surface::RemeshResult rm =
+        surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, target, 3, &ref);
     rep.stage_ms["remesh"] = ms_since(t0);
     t0 = Clock::now();
     const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
     const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-    surface::taubin_smooth(rm.mesh, mask, iters);
-    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(rm.mesh, mask, o.anisotropic_iterations);
+    TriMesh smoothed = rm.mesh;
+    surface::taubin_smooth(smoothed, mask, iters);
+    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(smoothed, mask, o.anisotropic_iterations);
     rep.stage_ms["smooth"] = ms_since(t0);
+    // Keep the last state without self-intersections: smoothed, else remeshed, else lifted.
     t0 = Clock::now();
-    const size_t bad = count_self_intersections(rm.mesh);
-    rep.stage_ms["check"] = ms_since(t0);
-    if (bad == 0) {
+    if (count_self_intersections(smoothed) == 0) {
+      best = std::move(smoothed);
+    } else if (count_self_intersections(rm.mesh) == 0) {
       best = std::move(rm.mesh);
+      rep.fell_back = true;
     } else {
       rep.fell_back = true;
     }
+    rep.stage_ms["check"] = ms_since(t0);
   }
   if (rep.fell_back || !o.remesh) {
     t0 = Clock::now();

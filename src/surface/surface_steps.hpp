@@ -37,6 +37,7 @@ struct LiftOptions {
 struct LiftResult {
   TriMesh mesh;
   std::vector<double> height;      // per vertex: k sigma sqrt(h), the inflation term
+  std::vector<double> h, sigma, base;  // per vertex (h = 0 and sigma = 0 on folds)
   double max_order_violation = 0;  // after the last round (0 = every stack in order)
   int rounds = 0;
 };
@@ -69,6 +70,17 @@ struct InflateOptions {
 };
 int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& options = {});
 
+// The smooth surface the remesher projects onto: the lift's triangles with those touching a
+// fold split 1-to-4 `levels` times, h / sigma / base interpolated linearly and z recomputed
+// as base + k sigma sqrt(h), so the fold's vertical tangent is resolved (a triangle soup:
+// cracks between split and unsplit triangles are harmless for closest-point projection).
+struct Reference {
+  std::vector<std::array<Vec3, 3>> triangles;
+  std::vector<int> patch;
+};
+Reference fold_refined_reference(const TriMesh& lifted, const LiftResult& lift, const Patches& patches,
+                                 double inflation, int levels = 4);
+
 // CGAL isotropic remeshing (Kobbelt et al. 2000 style) at a target edge length; faces keep
 // their patch (patch borders are preserved and each vertex is projected onto its own patch),
 // fold edges are constrained (split, never flipped) and fold vertices never move.
@@ -79,6 +91,6 @@ struct RemeshResult {
 };
 RemeshResult isotropic_remesh(const TriMesh& mesh, const std::vector<int>& face_patch,
                               const std::vector<bool>& edge_is_fold, const EdgeTable& edges,
-                              double target_edge, int iterations = 3);
+                              double target_edge, int iterations = 3, const Reference* reference = nullptr);
 
 }  // namespace smoothsketch::surface
