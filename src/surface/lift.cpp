@@ -178,10 +178,23 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     Minv.setFromTriplets(mi.begin(), mi.end());
     M.setFromTriplets(mm.begin(), mm.end());
   }
-  const SpMat Q = SpMat(L * Minv * L) + 1e-3 * M;
+  SpMat Q = SpMat(L * Minv * L) + 1e-3 * M;
   double qmax = 0;
   for (int v = 0; v < nv; ++v) qmax = std::max(qmax, Q.coeff(v, v));
   const double rho = 1e4 * qmax;
+  // The two sheets of one fold share their base at every site: base is the body's mid-surface,
+  // so a body pushed forward moves as a whole instead of being squashed.
+  {
+    std::vector<Trip> ct;
+    for (const Order& c : orders)
+      if (c.gap == 0.0) {
+        ct.emplace_back(c.front, c.front, rho), ct.emplace_back(c.back, c.back, rho);
+        ct.emplace_back(c.front, c.back, -rho), ct.emplace_back(c.back, c.front, -rho);
+      }
+    SpMat C(nv, nv);
+    C.setFromTriplets(ct.begin(), ct.end());
+    Q += C;
+  }
 
   LiftResult r;
   r.mesh = m;
