@@ -10,3 +10,6 @@ if(server_sources)
   target_sources(smoothsketch_cli PRIVATE ${server_sources})
   target_link_libraries(smoothsketch_cli PRIVATE PkgConfig::HTTPLIB)
 endif()
+# The web app's bundle lives next to the executable (see apps/server/web_root.hpp).
+set(SMOOTHSKETCH_WEB_OUT ${CMAKE_CURRENT_BINARY_DIR}/smoothsketch-web)
+add_subdirectory(web)

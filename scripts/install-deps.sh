@@ -10,6 +10,7 @@ PACKAGES=(
   clang libclang-rt-14-dev
   python3 python3-numpy python3-scipy python3-pil
   nodejs npm
+  chromium fonts-dejavu-core
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -1,0 +1,183 @@
+#include "server/api.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <new>
+
+#include <nlohmann/json.hpp>
+
+#include "server/report.hpp"
+#include "smoothsketch/error.hpp"
+#include "smoothsketch/mesh_io.hpp"
+#include "smoothsketch/pipeline.hpp"
+
+namespace smoothsketch::server {
+
+using nlohmann::json;
+
+Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke, int point,
+                  const std::string& what, const std::string& hint) {
+  json e = {{"kind", kind}, {"message", message}, {"what", what.empty() ? message : what},
+            {"stroke", stroke >= 0 ? json(stroke) : json(nullptr)},
+            {"point", point >= 0 ? json(point) : json(nullptr)}, {"hint", hint}};
+  Reply r;
+  r.status = status;
+  r.body = json{{"error", e}}.dump();
+  return r;
+}
+
+namespace {
+// A bad query parameter: answered as invalid input, naming the parameter.
+struct BadParam {
+  std::string message;
+};
+
+std::string param(const Params& p, const std::string& key, const std::string& fallback) {
+  auto it = p.find(key);
+  return it == p.end() ? fallback : it->second;
+}
+
+double number_param(const Params& p, const std::string& key, double fallback, double lo, double hi) {
+  auto it = p.find(key);
+  if (it == p.end() || it->second.empty()) return fallback;
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(it->second, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != it->second.size() || !std::isfinite(v) || v < lo || v > hi)
+    throw BadParam{"parameter '" + key + "' must be a number in [" + json(lo).dump() + ", " +
+                   json(hi).dump() + "], got '" + it->second + "'"};
+  return v;
+}
+
+bool is_svg(const std::string& content_type, const std::string& body) {
+  if (content_type.find("svg") != std::string::npos) return true;
+  const size_t first = body.find_first_not_of(" \t\r\n");
+  return first != std::string::npos && body[first] == '<';
+}
+
+Sketch parse_sketch(const std::string& body, const std::string& content_type) {
+  if (body.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw Error("the request body is empty", -1, -1, "send a smoothsketch-strokes JSON document");
+  return is_svg(content_type, body) ? read_sketch_svg(body) : read_sketch_json(body);
+}
+
+PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
+  PipelineOptions o;
+  o.surface.resolution = number_param(p, "resolution", 1.0, 0.1, limits.max_resolution);
+  o.surface.inflation = number_param(p, "inflation", 1.0, 0.0, 4.0);
+  o.surface.smoothing = number_param(p, "smoothing", 1.0, 0.0, 4.0);
+  o.alternative = static_cast<int>(number_param(p, "alternative", 0, 0, 20));
+  o.time_limit_seconds = number_param(p, "time_limit", limits.time_limit_seconds, 0.1, limits.time_limit_seconds);
+  const std::string orient = param(p, "orient", "as-drawn");
+  if (orient != "as-drawn" && orient != "auto") throw BadParam{"parameter 'orient' must be 'as-drawn' or 'auto'"};
+  o.prepare.orient = orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+  return o;
+}
+
+// Maps every failure to one JSON reply; the page shows `message` and highlights `stroke`.
+template <class F>
+Reply guarded(F&& body) {
+  try {
+    return body();
+  } catch (const BadParam& e) {
+    return error_reply(400, "bad_parameter", e.message);
+  } catch (const NotCompletableError& e) {
+    return error_reply(422, "not_completable", e.what(), e.stroke(), e.point(), e.message(), e.hint());
+  } catch (const LimitError& e) {
+    return error_reply(422, "limit", e.what(), e.stroke(), e.point(), e.message(), e.hint());
+  } catch (const Error& e) {
+    return error_reply(400, "invalid_input", e.what(), e.stroke(), e.point(), e.message(), e.hint());
+  } catch (const std::bad_alloc&) {
+    return error_reply(422, "limit", "out of memory (the drawing is too large)");
+  } catch (const std::exception& e) {
+    return error_reply(500, "internal", std::string("internal error: ") + e.what());
+  }
+}
+
+std::string float_json_array_vertices(const TriMesh& m) {
+  // Single precision is plenty for display and keeps the reply small.
+  json v = json::array();
+  for (const Vec3& p : m.vertices)
+    for (double c : p) v.push_back(static_cast<float>(c));
+  return v.dump();
+}
+}  // namespace
+
+Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits) {
+  return guarded([&] {
+    const std::string format = param(params, "format", "json");
+    if (format != "json" && format != "glb" && format != "obj" && format != "ply" && format != "stl")
+      throw BadParam{"parameter 'format' must be json, glb, obj, ply or stl"};
+    PipelineOptions opt = options_from(params, limits);
+    const Sketch sketch = parse_sketch(body, content_type);
+    const PipelineResult result = run_pipeline(sketch, opt);
+    json report = report_json(sketch, result, opt);
+    Reply r;
+    if (format != "json") {
+      r.body = encode_mesh(result.mesh, format);
+      r.content_type = format == "glb" ? "model/gltf-binary" : format == "obj" ? "text/plain; charset=utf-8"
+                                                                               : "application/octet-stream";
+      r.headers["X-Smoothsketch-Report"] = report.dump();
+      r.headers["Content-Disposition"] = "attachment; filename=\"smoothsketch." + format + "\"";
+      return r;
+    }
+    const CompletionAlternative* alt = result.completion.alternatives.empty()
+        ? nullptr : &result.completion.alternatives[opt.alternative];
+    json faces = json::array();
+    for (const Tri& f : result.mesh.faces)
+      for (int i : f) faces.push_back(i);
+    // Splice the big vertex array in as text so it is serialized once, in single precision.
+    json rest = {{"report", report}, {"overlay", overlay_json(result.prepared, result.labeled, alt)}};
+    r.body = "{\"format\":\"smoothsketch-mesh-reply\",\"version\":1,\"mesh\":{\"vertices\":" +
+             float_json_array_vertices(result.mesh) + ",\"faces\":" + faces.dump() + "}," +
+             rest.dump().substr(1);
+    return r;
+  });
+}
+
+Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits) {
+  return guarded([&] {
+    PipelineOptions opt = options_from(params, limits);
+    const Sketch sketch = parse_sketch(body, content_type);
+    const auto t0 = std::chrono::steady_clock::now();
+    const PreparedSketch prepared = prepare_sketch(sketch, opt.prepare);
+    const auto t1 = std::chrono::steady_clock::now();
+    json j = {{"format", "smoothsketch-complete-reply"}, {"version", 1}};
+    if (!prepared.has_endpoints()) {
+      // Closed strokes only: already complete, nothing hidden.
+      std::vector<std::vector<Vec2>> closed;
+      for (const Stroke& s : prepared.strokes) closed.push_back(s.points);
+      j["overlay"] = overlay_json(prepared, closed_strokes_as_labeled_drawing(closed), nullptr);
+      j["alternatives"] = json::array();
+    } else {
+      const Completion c = complete_drawing(prepared, opt.completion);
+      if (c.alternatives.empty()) throw NotCompletableError("no consistent completion of the drawing exists");
+      const int k = std::min<int>(opt.alternative, static_cast<int>(c.alternatives.size()) - 1);
+      j["overlay"] = overlay_json(prepared, c.alternatives[k].labeled, &c.alternatives[k]);
+      j["alternatives"] = alternatives_json(prepared, c);
+      j["alternative"] = k;
+    }
+    const auto t2 = std::chrono::steady_clock::now();
+    j["stage_ms"] = {{"prepare", std::chrono::duration<double, std::milli>(t1 - t0).count()},
+                     {"complete", std::chrono::duration<double, std::milli>(t2 - t1).count()}};
+    if (std::chrono::duration<double>(t2 - t0).count() > opt.time_limit_seconds)
+      throw LimitError("completing the drawing took longer than the time limit");
+    Reply r;
+    r.body = j.dump();
+    return r;
+  });
+}
+
+Reply api_sketch(const std::string& body, const std::string& content_type) {
+  return guarded([&] {
+    Reply r;
+    r.body = write_sketch_json(parse_sketch(body, content_type));
+    return r;
+  });
+}
+
+}  // namespace smoothsketch::server

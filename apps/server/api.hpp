@@ -1,0 +1,39 @@
+// The JSON API of `smoothsketch serve`, independent of HTTP: request bytes in, reply out.
+// Every failure becomes a JSON error with a 4xx status that names the stroke when it can.
+#pragma once
+#include <map>
+#include <string>
+
+namespace smoothsketch::server {
+
+using Params = std::multimap<std::string, std::string>;  // query parameters
+
+struct Reply {
+  int status = 200;
+  std::string content_type = "application/json; charset=utf-8";  // "; charset" keeps httplib from brotli-compressing
+  std::string body;
+  std::map<std::string, std::string> headers;
+};
+
+struct ApiLimits {
+  double time_limit_seconds = 5;  // per request; a request may ask for less, never more
+  double max_resolution = 4;      // mesh resolution cap (cost grows with its square)
+};
+
+// POST /api/mesh?format=json|glb|obj|ply|stl&resolution=&inflation=&smoothing=&alternative=&orient=
+// json: {"mesh":{"vertices":[x,y,z,..],"faces":[i,j,k,..]},"report":{..},"overlay":{..}}
+// other formats: the encoded file, with the report in the X-Smoothsketch-Report header.
+Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits);
+
+// POST /api/complete: {"overlay":{..},"alternatives":[..],"endpoints":[..]} (drawing frame).
+Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits);
+
+// POST /api/sketch: a JSON or SVG drawing in, the library's canonical sketch JSON out (for
+// loading SVG files in the page with the library's own reader).
+Reply api_sketch(const std::string& body, const std::string& content_type);
+
+// A JSON error reply: {"error":{"kind","message","what","stroke","point","hint"}}.
+Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke = -1,
+                  int point = -1, const std::string& what = {}, const std::string& hint = {});
+
+}  // namespace smoothsketch::server

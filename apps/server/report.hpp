@@ -1,0 +1,27 @@
+// JSON views of pipeline results for the page: the report, the overlay, the fit figures.
+// Everything geometric is in the drawing frame (screen coordinates, y down) so the page can
+// draw it over the user's strokes without knowing the pipeline's normalized frame.
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include "smoothsketch/completion.hpp"
+#include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/sketch.hpp"
+
+namespace smoothsketch::server {
+
+// Completed curves (visible/hidden segments, labels, cusps) plus hidden cusps and endpoints.
+nlohmann::json overlay_json(const PreparedSketch& prepared, const LabeledDrawing& labeled,
+                            const CompletionAlternative* alternative);
+
+// Ranked completion alternatives, each with its own overlay.
+nlohmann::json alternatives_json(const PreparedSketch& prepared, const Completion& completion);
+
+// How well the mesh's silhouette (seen from +z) follows the drawn strokes, as fractions of the
+// drawing diagonal, and the mesh's depth relative to the drawing's size.
+nlohmann::json fit_json(const Sketch& sketch, const TriMesh& output_mesh);
+
+// Counts, topology, stage times and fit of one /api/mesh run.
+nlohmann::json report_json(const Sketch& sketch, const PipelineResult& result, const PipelineOptions& options);
+
+}  // namespace smoothsketch::server

@@ -1,0 +1,162 @@
+#include "server/server.hpp"
+
+#include <algorithm>
+#include <csignal>
+#include <pthread.h>
+#include <unistd.h>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <httplib.h>
+
+#include "server/web_root.hpp"
+
+namespace smoothsketch::server {
+
+namespace {
+// Bounds the pipeline runs in flight; a request that finds no slot is answered 503 at once
+// rather than queued, so a burst cannot pile up work (the page retries superseding requests).
+class Slots {
+ public:
+  explicit Slots(int n) : capacity_(n), free_(n) {}
+  bool try_take() {
+    std::lock_guard lock(m_);
+    if (free_ == 0) return false;
+    --free_;
+    peak_ = std::max(peak_, capacity_ - free_);
+    return true;
+  }
+  int peak() {
+    std::lock_guard lock(m_);
+    return peak_;
+  }
+  int in_use() {
+    std::lock_guard lock(m_);
+    return capacity_ - free_;
+  }
+  void give_back() {
+    std::lock_guard lock(m_);
+    ++free_;
+  }
+
+ private:
+  std::mutex m_;
+  int capacity_, free_, peak_ = 0;
+};
+
+void send(httplib::Response& res, const Reply& r) {
+  res.status = r.status;
+  for (const auto& [k, v] : r.headers) res.set_header(k, v);
+  res.set_content(r.body, r.content_type);
+}
+
+const char* kFallbackPage =
+    "<!doctype html><meta charset=utf-8><title>smoothsketch</title>"
+    "<p>The web app was not built (apps/web needs npm at build time). The API works: "
+    "POST a sketch to <code>/api/mesh</code>.</p>";
+
+// Waits for SIGINT/SIGTERM on its own thread and stops the server (no signal-handler state).
+std::thread stop_on_signal(httplib::Server& svr) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);  // inherited by the server's worker threads
+  return std::thread([&svr, set] {
+    int sig = 0;
+    sigwait(&set, &sig);
+    svr.stop();
+  });
+}
+}  // namespace
+
+int run_server(const ServerOptions& o, const std::string& argv0) {
+  const std::string root = find_web_root(o.web_root, argv0);
+  if (!o.web_root.empty() && root.empty()) {
+    std::cerr << "smoothsketch: no index.html in --web-root '" << o.web_root << "'\n";
+    return 6;
+  }
+  httplib::Server svr;
+  std::thread signal_thread = stop_on_signal(svr);
+  Slots slots(o.max_concurrent);
+  svr.set_payload_max_length(o.max_body_bytes);
+  // Idle keep-alive connections each hold a worker thread: keep them short, and keep more
+  // workers than pipeline slots so a page's static files never wait behind meshing.
+  const size_t workers = std::max<size_t>(16, 4 * static_cast<size_t>(o.max_concurrent));
+  svr.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
+  svr.set_keep_alive_timeout(2);
+  svr.set_read_timeout(10);
+  svr.set_write_timeout(30);
+  // httplib brotli-compresses exact "application/javascript" / "application/json" per request
+  // (seconds of CPU for three.js); a charset parameter avoids that.
+  svr.set_file_extension_and_mimetype_mapping("js", "application/javascript; charset=utf-8");
+  svr.set_file_extension_and_mimetype_mapping("mjs", "application/javascript; charset=utf-8");
+  svr.set_file_extension_and_mimetype_mapping("json", "application/json; charset=utf-8");
+  svr.set_file_extension_and_mimetype_mapping("map", "application/json; charset=utf-8");
+
+  auto compute = [&](auto api) {
+    return [&, api](const httplib::Request& req, httplib::Response& res) {
+      if (!slots.try_take()) {
+        res.set_header("Retry-After", "1");
+        return send(res, error_reply(503, "busy", "the server is busy with other drawings; try again"));
+      }
+      struct Release { Slots& s; ~Release() { s.give_back(); } } release{slots};
+      send(res, api(req));
+    };
+  };
+  const ApiLimits limits = o.limits;
+  svr.Post("/api/mesh", compute([limits](const httplib::Request& r) {
+    return api_mesh(r.body, r.get_header_value("Content-Type"), r.params, limits);
+  }));
+  svr.Post("/api/complete", compute([limits](const httplib::Request& r) {
+    return api_complete(r.body, r.get_header_value("Content-Type"), r.params, limits);
+  }));
+  svr.Post("/api/sketch", compute([](const httplib::Request& r) {
+    return api_sketch(r.body, r.get_header_value("Content-Type"));
+  }));
+  svr.Get("/api/health", [&](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string("{\"ok\":true,\"version\":\"") + SMOOTHSKETCH_VERSION + "\",\"max_body_bytes\":" +
+                        std::to_string(o.max_body_bytes) + ",\"max_concurrent\":" +
+                        std::to_string(o.max_concurrent) + ",\"in_flight\":" + std::to_string(slots.in_use()) +
+                        ",\"peak_in_flight\":" + std::to_string(slots.peak()) + "}",
+                    "application/json; charset=utf-8");
+  });
+  if (!root.empty()) {
+    // Everything the page loads comes from here: no CDN, works offline.
+    svr.set_mount_point("/", root, {{"Cache-Control", "no-cache"},
+                                    {"X-Content-Type-Options", "nosniff"},
+                                    {"Content-Security-Policy",
+                                     "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'"}});
+  } else {
+    svr.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(kFallbackPage, "text/html"); });
+  }
+  // Errors httplib produces itself (413 payload too large, 404, 400) get a JSON body too.
+  svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    const Reply r = res.status == 413
+        ? error_reply(413, "too_large", "the request body is larger than the server's limit")
+        : error_reply(res.status, "http", "HTTP error " + std::to_string(res.status));
+    res.set_content(r.body, r.content_type);
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+  svr.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+    send(res, error_reply(500, "internal", "internal server error"));
+  });
+
+  const int port = o.port == 0 ? svr.bind_to_any_port(o.host) : (svr.bind_to_port(o.host, o.port) ? o.port : -1);
+  if (port <= 0) {
+    std::cerr << "smoothsketch: cannot listen on " << o.host << ":" << o.port << "\n";
+    kill(getpid(), SIGTERM);  // release the signal thread
+    signal_thread.join();
+    return 6;
+  }
+  std::cout << "smoothsketch: serving http://" << o.host << ":" << port << "/"
+            << (root.empty() ? " (web app not built: API only)" : " (web app from " + root + ")") << std::endl;
+  const bool ok = svr.listen_after_bind();
+  pthread_kill(signal_thread.native_handle(), SIGTERM);
+  signal_thread.join();
+  return ok ? 0 : 1;
+}
+
+}  // namespace smoothsketch::server

@@ -1,0 +1,12 @@
+// Where the built web app (apps/web, bundled by npm at build time) lives.
+#pragma once
+#include <string>
+
+namespace smoothsketch::server {
+
+// The first directory holding index.html among: `explicit_dir`, $SMOOTHSKETCH_WEB_ROOT,
+// <exe dir>/smoothsketch-web (the build tree), <exe dir>/../share/smoothsketch/web (installed).
+// Empty when none has it.
+std::string find_web_root(const std::string& explicit_dir, const std::string& argv0);
+
+}  // namespace smoothsketch::server

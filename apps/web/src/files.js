@@ -1,0 +1,52 @@
+// Loading and saving drawings (JSON, SVG) and downloading exported meshes.
+import { bounds } from './sketch-model.js';
+
+export function download(blob, filename) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = filename;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+// One <path> per stroke, in drawing units; Z marks a closed stroke.
+export function sketchToSvg(strokes) {
+  const b = bounds(strokes);
+  const pad = 10;
+  const [x, y, w, h] = Number.isFinite(b.x0)
+    ? [b.x0 - pad, b.y0 - pad, b.x1 - b.x0 + 2 * pad, b.y1 - b.y0 + 2 * pad] : [0, 0, 100, 100];
+  const paths = strokes.map((s) => {
+    const d = s.points.map(([px, py], i) => `${i ? 'L' : 'M'}${px} ${py}`).join(' ') + (s.closed ? ' Z' : '');
+    return `  <path d="${d}" fill="none" stroke="black" stroke-width="2"/>`;
+  });
+  return `<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg" viewBox="${x} ${y} ${w} ${h}" width="${w}" height="${h}">\n${paths.join('\n')}\n</svg>\n`;
+}
+
+// A smoothsketch-strokes JSON document -> strokes; throws an Error naming the stroke.
+export function parseSketchJson(text) {
+  let j;
+  try { j = JSON.parse(text); } catch (e) { throw new Error(`not valid JSON: ${e.message}`); }
+  if (!j || j.format !== 'smoothsketch-strokes' || !Array.isArray(j.strokes))
+    throw new Error('not a smoothsketch-strokes file ("format" must be "smoothsketch-strokes" with a "strokes" array)');
+  return j.strokes.map((s, i) => {
+    if (!s || !Array.isArray(s.points)) throw new Error(`stroke ${i}: "points" must be an array of [x, y]`);
+    const points = s.points.map((p, k) => {
+      if (!Array.isArray(p) || p.length < 2 || !Number.isFinite(p[0]) || !Number.isFinite(p[1]))
+        throw new Error(`stroke ${i}, point ${k}: must be [x, y] with finite numbers`);
+      return [p[0], p[1]];
+    });
+    return { points, closed: !!s.closed };
+  });
+}
+
+export function readFile(file) {
+  return new Promise((resolve, reject) => {
+    const r = new FileReader();
+    r.onload = () => resolve(r.result);
+    r.onerror = () => reject(r.error);
+    r.readAsText(file);
+  });
+}

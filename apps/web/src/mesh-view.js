@@ -1,0 +1,132 @@
+// The 3D view: the mesh from /api/mesh (output frame: x, -y_screen, z; viewer at +z), orbit
+// controls, and the drawn strokes as a contour overlay seen from the sketch view.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+const BACKGROUND = 0xf6f8fa;
+
+export class MeshView {
+  constructor(container) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.renderer.setClearColor(BACKGROUND);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1e6);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => this.render());
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 1.6));
+    this.light = new THREE.DirectionalLight(0xffffff, 1.8);
+    this.scene.add(this.light);
+    this.mesh = null;
+    this.contours = null;
+    this.showContours = true;
+    this.wireframe = false;
+    this.triangles = 0;
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  resize() {
+    const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  // vertices: flat [x,y,z,...], faces: flat [i,j,k,...]; strokes: the drawing (screen frame).
+  setMesh(vertices, faces, strokes) {
+    this.clear();
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(vertices, 3));
+    g.setIndex(faces);
+    g.computeVertexNormals();
+    g.computeBoundingSphere();
+    const material = new THREE.MeshStandardMaterial({ color: 0xc9d7ee, roughness: 0.55, metalness: 0.05,
+      flatShading: false, wireframe: this.wireframe, side: THREE.FrontSide });
+    this.mesh = new THREE.Mesh(g, material);
+    this.scene.add(this.mesh);
+    this.setContours(strokes);
+    this.resetView();
+  }
+
+  setContours(strokes) {
+    if (this.contours) { this.scene.remove(this.contours); this.contours.traverse((o) => o.geometry?.dispose()); }
+    this.contours = new THREE.Group();
+    // Drawn strokes in the plane z = 0, on top of the mesh: from the sketch view they should
+    // trace the mesh's silhouette.
+    const material = new THREE.LineBasicMaterial({ color: 0xd1242f, depthTest: false, transparent: true, opacity: 0.8 });
+    for (const s of strokes || []) {
+      const pts = s.points.map(([x, y]) => new THREE.Vector3(x, -y, 0));
+      if (s.closed && pts.length) pts.push(pts[0].clone());
+      const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), material);
+      line.renderOrder = 1;
+      this.contours.add(line);
+    }
+    this.contours.visible = this.showContours;
+    this.scene.add(this.contours);
+    this.render();
+  }
+
+  clear() {
+    if (this.contours) this.contours.visible = false;
+    if (this.mesh) {
+      this.scene.remove(this.mesh);
+      this.mesh.geometry.dispose();
+      this.mesh.material.dispose();
+      this.mesh = null;
+    }
+    this.render();
+  }
+
+  setWireframe(on) {
+    this.wireframe = on;
+    if (this.mesh) this.mesh.material.wireframe = on;
+    this.render();
+  }
+
+  setShowContours(on) {
+    this.showContours = on;
+    if (this.contours) this.contours.visible = on;
+    this.render();
+  }
+
+  // The sketch view: looking down -z at the mesh, y up (the drawing's up).
+  resetView() {
+    const sphere = this.mesh?.geometry.boundingSphere;
+    if (!sphere) return this.render();
+    const c = sphere.center, r = sphere.radius || 1;
+    const d = r / Math.sin((this.camera.fov * Math.PI) / 360) * 1.1;
+    this.camera.near = d / 100;
+    this.camera.far = d * 100;
+    this.camera.position.set(c.x, c.y, c.z + d);
+    this.camera.up.set(0, 1, 0);
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(c);
+    this.controls.update();
+    this.render();
+  }
+
+  render() {
+    this.light.position.copy(this.camera.position).add(new THREE.Vector3(0.3, 0.6, 0).multiplyScalar(this.camera.position.length() * 0.3));
+    this.renderer.render(this.scene, this.camera);
+    this.triangles = this.renderer.info.render.triangles;
+  }
+
+  // Fraction of pixels that differ from the background: proof that the mesh was drawn.
+  coverage() {
+    this.render();
+    const gl = this.renderer.getContext();
+    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const [r, g, b] = [(BACKGROUND >> 16) & 255, (BACKGROUND >> 8) & 255, BACKGROUND & 255]; // sRGB, as drawn
+    let differ = 0;
+    for (let i = 0; i < px.length; i += 4)
+      if (Math.abs(px[i] - r) + Math.abs(px[i + 1] - g) + Math.abs(px[i + 2] - b) > 24) differ++;
+    return differ / (w * h);
+  }
+}

@@ -1,0 +1,184 @@
+// The JSON API of `smoothsketch serve` against the real binary on a loopback port: success,
+// malformed input, oversized bodies, an uncompletable drawing, bounded concurrency, static files.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { request } from 'node:http';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { isPlaceholder, parseGlb, repo, startServer } from './harness.mjs';
+
+const MAX_BODY_MB = 1;
+const MAX_CONCURRENT = 2;
+let server;
+const example = (name) => readFileSync(join(repo, 'examples', `${name}.json`), 'utf8');
+
+before(async () => {
+  server = await startServer(['--max-body-mb', String(MAX_BODY_MB), '--max-concurrent', String(MAX_CONCURRENT), '--time-limit', '20']);
+});
+after(async () => {
+  const exit = await server?.stop();
+  // SIGTERM is a clean stop: the server leaves with status 0.
+  assert.equal(exit.code, 0, `server exit ${JSON.stringify(exit)}; stderr: ${server.stderr}`);
+});
+
+// Raw HTTP (node:http) so an early answer to a large upload is still read.
+function post(path, body, headers = {}) {
+  return new Promise((resolve, reject) => {
+    const req = request(server.url + path, { method: 'POST', headers: { 'Content-Type': 'application/json', 'Content-Length': Buffer.byteLength(body), ...headers } }, (res) => {
+      const chunks = [];
+      res.on('data', (c) => chunks.push(c));
+      res.on('end', () => {
+        const buf = Buffer.concat(chunks);
+        let json = null;
+        try { json = JSON.parse(buf.toString('utf8')); } catch { /* binary or text reply */ }
+        resolve({ status: res.statusCode, headers: res.headers, buf, json });
+      });
+    });
+    req.on('error', reject);
+    req.end(body);
+  });
+}
+
+function assertJsonError(r, statuses, kind) {
+  assert.ok(statuses.includes(r.status), `status ${r.status}, expected one of ${statuses}`);
+  assert.match(r.headers['content-type'], /^application\/json/);
+  assert.ok(r.json?.error, 'no JSON error body');
+  assert.equal(typeof r.json.error.message, 'string');
+  assert.ok(r.json.error.message.length > 5, 'empty error message');
+  if (kind) assert.equal(r.json.error.kind, kind);
+  return r.json.error;
+}
+
+test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', async (t) => {
+  const r = await post('/api/mesh', example('circle'));
+  if (r.status !== 200 && isPlaceholder(r.json?.error)) return t.skip(`pipeline not landed: ${r.json.error.message}`);
+  assert.equal(r.status, 200, JSON.stringify(r.json?.error));
+  const { mesh, report, overlay } = r.json;
+  assert.ok(report.vertices > 0);
+  assert.equal(mesh.vertices.length, 3 * report.vertices);
+  assert.equal(mesh.faces.length, 3 * report.faces);
+  assert.ok(mesh.faces.every((i) => Number.isInteger(i) && i >= 0 && i < report.vertices), 'face index out of range');
+  assert.equal(report.closed, true);
+  assert.equal(report.genus, 0);
+  assert.equal(report.components, 1);
+  assert.ok(report.stage_ms.prepare >= 0 && report.stage_ms.surface >= 0);
+  assert.equal(overlay.frame, 'drawing');
+  assert.equal(overlay.curves.length, 1);
+  assert.equal(overlay.hidden_segments, 0, 'a circle has no hidden contour');
+  // Output frame (x, -y_screen, z): the mesh spans the drawn circle (center 300,240, r 140).
+  const xs = mesh.vertices.filter((_, i) => i % 3 === 0), ys = mesh.vertices.filter((_, i) => i % 3 === 1);
+  const span = (a) => Math.max(...a) - Math.min(...a);
+  const circle = JSON.parse(example('circle')).strokes[0].points;
+  const drawn = span(circle.map((p) => p[0]));
+  assert.ok(Math.abs(span(xs) - drawn) < 0.1 * drawn, `mesh x span ${span(xs)} vs drawing ${drawn}`);
+  const cy = (Math.max(...ys) + Math.min(...ys)) / 2, dcy = (Math.max(...circle.map((p) => p[1])) + Math.min(...circle.map((p) => p[1]))) / 2;
+  assert.ok(Math.abs(cy + dcy) < 0.05 * drawn, `mesh y center ${cy} is not at -${dcy}`);
+  if (report.fit) assert.ok(report.fit.contour_to_silhouette_max < 0.1, `silhouette far from the drawing: ${JSON.stringify(report.fit)}`);
+});
+
+test('mesh: GLB, OBJ, PLY, STL downloads', async (t) => {
+  const g = await post('/api/mesh?format=glb', example('circle'));
+  if (g.status !== 200 && isPlaceholder(g.json?.error)) return t.skip(`pipeline not landed: ${g.json.error.message}`);
+  assert.equal(g.status, 200);
+  assert.equal(g.headers['content-type'], 'model/gltf-binary');
+  const report = JSON.parse(g.headers['x-smoothsketch-report']);
+  const glb = parseGlb(new Uint8Array(g.buf));
+  assert.equal(glb.vertexCount, report.vertices);
+  assert.equal(glb.indexCount, 3 * report.faces);
+  const obj = await post('/api/mesh?format=obj', example('circle'));
+  assert.equal(obj.status, 200);
+  const text = obj.buf.toString('utf8');
+  assert.equal((text.match(/^v /gm) || []).length, report.vertices);
+  assert.equal((text.match(/^f /gm) || []).length, report.faces);
+  const ply = await post('/api/mesh?format=ply', example('circle'));
+  assert.match(ply.buf.subarray(0, 200).toString('latin1'), new RegExp(`element vertex ${report.vertices}\\n`));
+  const stl = await post('/api/mesh?format=stl', example('circle'));
+  assert.equal(stl.buf.length, 84 + 50 * report.faces);
+});
+
+test('malformed JSON is a 400 JSON error', async () => {
+  const e = assertJsonError(await post('/api/mesh', '{"format": "smoothsketch-strokes", "strokes": [[1, 2'), [400], 'invalid_input');
+  assert.equal(e.stroke, null);
+  assertJsonError(await post('/api/complete', 'not json at all'), [400], 'invalid_input');
+  assertJsonError(await post('/api/mesh', ''), [400], 'invalid_input');
+});
+
+test('a bad parameter is a 400 that names it', async () => {
+  const e = assertJsonError(await post('/api/mesh?resolution=abc', example('circle')), [400], 'bad_parameter');
+  assert.match(e.message, /resolution/);
+  const f = assertJsonError(await post('/api/mesh?format=dwg', example('circle')), [400], 'bad_parameter');
+  assert.match(f.message, /format/);
+  assertJsonError(await post('/api/mesh?resolution=1000', example('circle')), [400], 'bad_parameter');
+});
+
+test('an oversized body is a 413 JSON error', async () => {
+  // A syntactically valid sketch just over the limit.
+  const pts = [];
+  while (pts.length * 24 < MAX_BODY_MB * (1 << 20) * 1.2) pts.push([100 + pts.length * 1e-3, 200.123456]);
+  const body = JSON.stringify({ format: 'smoothsketch-strokes', version: 1, strokes: [{ points: pts, closed: true }] });
+  assert.ok(body.length > MAX_BODY_MB * (1 << 20));
+  const r = await post('/api/mesh', body);
+  assertJsonError(r, [413], 'too_large');
+});
+
+test('an uncompletable drawing (a lone open stroke) is a 4xx JSON error naming the stroke', async () => {
+  const lone = { format: 'smoothsketch-strokes', version: 1, strokes: [{ points: [[100, 100], [150, 110], [200, 140], [240, 190], [260, 250]], closed: false }] };
+  for (const path of ['/api/mesh', '/api/complete']) {
+    const e = assertJsonError(await post(path, JSON.stringify(lone)), [400, 422]);
+    if (isPlaceholder(e)) continue;
+    assert.equal(e.kind, 'not_completable', `${path}: ${e.message}`);
+    if (e.stroke !== null) assert.match(e.message, new RegExp(`stroke ${e.stroke}`));
+  }
+});
+
+test('concurrent requests are bounded; extra ones get 503 busy; the server survives', async () => {
+  const body = example('torus_front');
+  const N = 8;
+  const replies = await Promise.all(Array.from({ length: N }, (_, i) => post(i % 2 ? '/api/complete' : '/api/mesh?resolution=2', body)));
+  const statuses = replies.map((r) => r.status);
+  for (const r of replies) {
+    if (r.status === 503) {
+      assert.equal(r.json.error.kind, 'busy');
+      assert.equal(r.headers['retry-after'], '1');
+    } else {
+      assert.ok(r.status === 200 || (r.status >= 400 && r.status < 500), `unexpected status ${r.status}`);
+      if (r.status !== 200) assert.ok(r.json?.error, 'a failure without a JSON error');
+    }
+  }
+  const health = await (await fetch(server.url + '/api/health')).json();
+  assert.ok(health.peak_in_flight <= MAX_CONCURRENT, `peak ${health.peak_in_flight} > ${MAX_CONCURRENT}`);
+  assert.equal(health.in_flight, 0);
+  // When the work was slow enough to overlap (the real pipeline), the bound was reached and
+  // the surplus was refused rather than queued.
+  if (health.peak_in_flight === MAX_CONCURRENT && statuses.some((s) => s === 200)) {
+    const slowest = Math.max(...replies.map((r) => (r.json?.report?.total_ms ?? 0)));
+    if (slowest > 200) assert.ok(statuses.includes(503), `no request was refused: ${statuses}`);
+  }
+  // Still answering normally afterwards.
+  const again = await post('/api/complete', example('circle'));
+  assert.ok(again.status === 200 || isPlaceholder(again.json?.error), `after the burst: ${again.status}`);
+});
+
+test('static files: the page, the bundle without brotli, examples, no external scripts', async () => {
+  const page = await fetch(server.url + '/', { headers: { 'Accept-Encoding': 'br, gzip' } });
+  assert.equal(page.status, 200);
+  const html = await page.text();
+  assert.match(html, /<canvas id="sketch"/);
+  assert.doesNotMatch(html, /src="https?:/, 'the page loads a script from elsewhere');
+  assert.match(page.headers.get('content-security-policy'), /default-src 'self'/);
+  const js = await new Promise((resolve, reject) => {
+    request(server.url + '/app.js', { headers: { 'Accept-Encoding': 'br' } }, (res) => {
+      let n = 0;
+      res.on('data', (c) => { n += c.length; });
+      res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, length: n }));
+    }).on('error', reject).end();
+  });
+  assert.equal(js.status, 200);
+  assert.match(js.headers['content-type'], /^application\/javascript/);
+  assert.equal(js.headers['content-encoding'], undefined, 'app.js was compressed per request');
+  assert.ok(js.length > 100000, 'the bundle does not contain three.js');
+  const list = await (await fetch(server.url + '/examples/index.json')).json();
+  assert.ok(list.some((e) => e.name === 'bean') && list.some((e) => e.name === 'circle'));
+  const missing = await fetch(server.url + '/no-such-file.js');
+  assert.equal(missing.status, 404);
+});
