@@ -14,6 +14,9 @@ PACKAGES=(
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
+  # A nodejs build that bundles npm (e.g. NodeSource's, which conflicts with Debian's npm
+  # package) already provides it.
+  if [ "$p" = npm ] && command -v npm >/dev/null 2>&1; then continue; fi
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
