@@ -86,6 +86,11 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   const size_t workers = std::max<size_t>(16, 4 * static_cast<size_t>(o.max_concurrent));
   svr.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
   svr.set_keep_alive_timeout(2);
+  // httplib's default also sets SO_REUSEPORT, which lets a second server share a busy port.
+  svr.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
   svr.set_read_timeout(10);
   svr.set_write_timeout(30);
   // httplib brotli-compresses exact "application/javascript" / "application/json" per request

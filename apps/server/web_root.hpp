@@ -4,9 +4,9 @@
 
 namespace smoothsketch::server {
 
-// The first directory holding index.html among: `explicit_dir`, $SMOOTHSKETCH_WEB_ROOT,
-// <exe dir>/smoothsketch-web (the build tree), <exe dir>/../share/smoothsketch/web (installed).
-// Empty when none has it.
+// `explicit_dir` when given (empty if it has no index.html); otherwise the first directory
+// holding index.html among $SMOOTHSKETCH_WEB_ROOT, <exe dir>/smoothsketch-web (the build tree),
+// <exe dir>/../share/smoothsketch/web (installed). Empty when none has it.
 std::string find_web_root(const std::string& explicit_dir, const std::string& argv0);
 
 }  // namespace smoothsketch::server

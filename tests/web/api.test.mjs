@@ -182,3 +182,15 @@ test('static files: the page, the bundle without brotli, examples, no external s
   const missing = await fetch(server.url + '/no-such-file.js');
   assert.equal(missing.status, 404);
 });
+
+test('a second server on a busy port, or a missing --web-root, fails with a message', async () => {
+  const { spawnSync } = await import('node:child_process');
+  const { cli } = await import('./harness.mjs');
+  const port = new URL(server.url).port;
+  const busy = spawnSync(cli, ['serve', '--port', port], { encoding: 'utf8', timeout: 10000 });
+  assert.equal(busy.status, 6, `busy port: status ${busy.status}, stderr ${busy.stderr}`);
+  assert.match(busy.stderr, /cannot listen on 127\.0\.0\.1:\d+/);
+  const root = spawnSync(cli, ['serve', '--port', '0', '--web-root', join(repo, 'no-such-dir')], { encoding: 'utf8', timeout: 10000 });
+  assert.equal(root.status, 6);
+  assert.match(root.stderr, /no index\.html/);
+});
