@@ -1,5 +1,7 @@
 // `smoothsketch mesh SKETCH -o OUT`: the main job.
+#include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -8,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
+#include "cli/watchdog.hpp"
 #include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
@@ -20,7 +23,19 @@ struct MeshArgs {
   std::string input, output, report, stage = "final", orient = "as-drawn";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
+  PipelineLimits limits;
+  double max_input_mb = 256;
 };
+
+// Refuses a file too big to read in memory before reading it (README "Limits").
+void check_input_size(const std::string& path, double max_mb) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && double(bytes) > max_mb * 1024 * 1024)
+    throw LimitError("'" + path + "' is " + std::to_string(bytes / (1024 * 1024)) +
+                         " MiB, more than the limit of " + seconds_text(max_mb) + " MiB",
+                     -1, -1, "raise --max-input-mb");
+}
 
 nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
   const MeshTopology t = mesh_topology(mesh);
@@ -62,22 +77,38 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_option("--smoothing", args->smoothing, "Smoothing strength, 0 = none")->check(CLI::Range(0.0, 4.0));
   cmd->add_option("--time-limit", args->time_limit, "Seconds before giving up on one drawing")
       ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--max-points", args->limits.max_points, "Most input points over all strokes")
+      ->capture_default_str();
+  cmd->add_option("--max-strokes", args->limits.max_strokes, "Most input strokes")->capture_default_str();
+  cmd->add_option("--max-endpoints", args->limits.max_endpoints, "Most open-stroke ends")
+      ->capture_default_str();
+  cmd->add_option("--max-triangles", args->limits.max_triangles, "Most triangles in the mesh")
+      ->capture_default_str();
+  cmd->add_option("--max-input-mb", args->max_input_mb, "Largest input file, MiB")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->callback([&action, args] {
     action = [args] {
       return run_guarded([&] {
         if (!is_supported_mesh_extension(args->output))
           throw Error("unsupported output extension for '" + args->output + "'", -1, -1,
                       "use .obj, .ply, .stl or .glb");
-        const Sketch sketch = read_sketch_file(args->input);
-        PipelineOptions opt;
-        opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
-        opt.alternative = args->alternative;
-        opt.stop_after = args->stage == "embedding" ? Stage::Embedding : Stage::Final;
-        opt.surface.resolution = args->resolution;
-        opt.surface.inflation = args->inflation;
-        opt.surface.smoothing = args->smoothing;
-        opt.time_limit_seconds = args->time_limit;
-        const PipelineResult result = run_pipeline(sketch, opt);
+        std::atomic<bool> cancel{false};
+        // Reading and meshing run under the watchdog; writing happens here, after it.
+        const PipelineResult result = run_with_watchdog(args->time_limit, cancel, [&] {
+          check_input_size(args->input, args->max_input_mb);
+          const Sketch sketch = read_sketch_file(args->input);
+          PipelineOptions opt;
+          opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+          opt.alternative = args->alternative;
+          opt.stop_after = args->stage == "embedding" ? Stage::Embedding : Stage::Final;
+          opt.surface.resolution = args->resolution;
+          opt.surface.inflation = args->inflation;
+          opt.surface.smoothing = args->smoothing;
+          opt.time_limit_seconds = args->time_limit;
+          opt.limits = args->limits;
+          opt.cancelled = [&cancel] { return cancel.load(); };
+          return run_pipeline(sketch, opt);
+        });
         write_mesh(result.mesh, args->output);
         if (!args->report.empty())
           write_file_atomically(args->report, report_json(result, result.mesh).dump(2) + "\n");

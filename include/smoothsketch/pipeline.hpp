@@ -1,11 +1,13 @@
 // The one entry point the apps use: drawing in, mesh and report out.
 #pragma once
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <optional>
 #include <string>
 
 #include "smoothsketch/completion.hpp"
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/panels.hpp"
 #include "smoothsketch/sketch.hpp"
@@ -14,6 +16,14 @@
 namespace smoothsketch {
 
 enum class Stage { Embedding, Final };
+
+// Size limits on one drawing (README "Limits"); going past one throws LimitError.
+struct PipelineLimits {
+  std::size_t max_points = 2'000'000;     // input points over all strokes
+  std::size_t max_strokes = 10'000;       // input strokes
+  std::size_t max_endpoints = 200;        // open-stroke ends after preparation (T-junctions + cusps)
+  std::size_t max_triangles = 2'000'000;  // triangles of the embedding and of the output mesh
+};
 
 struct PipelineOptions {
   PrepareOptions prepare;
@@ -24,6 +34,10 @@ struct PipelineOptions {
   int alternative = 0;            // which ranked completion to use
   double time_limit_seconds = 5;  // the program's own limit on one drawing
   std::function<void(const std::string&)> progress;  // optional status callback
+  PipelineLimits limits;
+  // Optional: polled between stages and by long loops (through the Deadline handed to the
+  // stages); returning true stops the pipeline with a LimitError (e.g. a watchdog fired).
+  std::function<bool()> cancelled;
 };
 
 struct PipelineResult {
@@ -37,5 +51,10 @@ struct PipelineResult {
 };
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options = {});
+
+// The pipeline's deadline for a run starting now: time_limit_seconds plus `cancelled`.
+Deadline pipeline_deadline(const PipelineOptions& options);
+// Throws LimitError when the sketch has more points or strokes than `limits` allow.
+void check_sketch_limits(const Sketch& sketch, const PipelineLimits& limits);
 
 }  // namespace smoothsketch

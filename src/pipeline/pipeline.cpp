@@ -10,24 +10,24 @@ namespace {
 // Times one stage into the result and enforces the program's own time limit between stages.
 class StageClock {
  public:
-  StageClock(PipelineResult& r, const PipelineOptions& o) : result_(r), options_(o), start_(now()) {}
+  StageClock(PipelineResult& r, const PipelineOptions& o) : result_(r), options_(o), deadline_(pipeline_deadline(o)) {}
   template <class F>
   void run(const std::string& name, F&& f) {
+    deadline_.check("before stage " + name);
     if (options_.progress) options_.progress(name);
     const auto t0 = now();
     f();
     const auto t1 = now();
     result_.stage_ms[name] = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    if (std::chrono::duration<double>(t1 - start_).count() > options_.time_limit_seconds)
-      throw LimitError("the drawing took longer than the time limit of " +
-                       std::to_string(options_.time_limit_seconds) + " s (stage " + name + ")");
+    deadline_.check("stage " + name);
   }
+  const Deadline& deadline() const { return deadline_; }
 
  private:
   static std::chrono::steady_clock::time_point now() { return std::chrono::steady_clock::now(); }
   PipelineResult& result_;
   const PipelineOptions& options_;
-  std::chrono::steady_clock::time_point start_;
+  Deadline deadline_;
 };
 
 std::vector<std::vector<Vec2>> closed_strokes(const PreparedSketch& s) {
@@ -35,12 +35,44 @@ std::vector<std::vector<Vec2>> closed_strokes(const PreparedSketch& s) {
   for (const Stroke& st : s.strokes) out.push_back(st.points);
   return out;
 }
+
+void check_triangles(std::size_t n, const PipelineLimits& limits, const std::string& what) {
+  if (n > limits.max_triangles)
+    throw LimitError(what + " has " + std::to_string(n) + " triangles, more than the limit of " +
+                         std::to_string(limits.max_triangles),
+                     -1, -1, "lower --resolution or raise --max-triangles");
+}
 }  // namespace
+
+Deadline pipeline_deadline(const PipelineOptions& options) {
+  return Deadline(options.time_limit_seconds, options.cancelled);
+}
+
+void check_sketch_limits(const Sketch& sketch, const PipelineLimits& limits) {
+  if (sketch.strokes.size() > limits.max_strokes)
+    throw LimitError("the drawing has " + std::to_string(sketch.strokes.size()) +
+                         " strokes, more than the limit of " + std::to_string(limits.max_strokes),
+                     -1, -1, "raise --max-strokes");
+  std::size_t points = 0;
+  for (std::size_t i = 0; i < sketch.strokes.size(); ++i) {
+    points += sketch.strokes[i].points.size();
+    if (points > limits.max_points)
+      throw LimitError("the drawing has more than the limit of " + std::to_string(limits.max_points) +
+                           " points (reached in this stroke)",
+                       static_cast<int>(i), -1, "raise --max-points or simplify the strokes");
+  }
+}
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options) {
   PipelineResult r;
   StageClock clock(r, options);
+  check_sketch_limits(sketch, options.limits);
   clock.run("prepare", [&] { r.prepared = prepare_sketch(sketch, options.prepare); });
+  if (r.prepared.endpoints.size() > options.limits.max_endpoints)
+    throw LimitError("the drawing has " + std::to_string(r.prepared.endpoints.size()) +
+                         " open-stroke ends, more than the limit of " +
+                         std::to_string(options.limits.max_endpoints),
+                     -1, -1, "raise --max-endpoints or close some strokes");
   clock.run("complete", [&] {
     if (!r.prepared.has_endpoints()) {
       r.labeled = closed_strokes_as_labeled_drawing(closed_strokes(r.prepared));
@@ -59,9 +91,11 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
     eo.max_triangle_edge /= std::max(0.1, options.surface.resolution);
     r.embedding = embed(r.panels, eo);
   });
+  check_triangles(r.embedding.mesh.faces.size(), options.limits, "the embedding");
   TriMesh world = r.embedding.mesh;
   if (options.stop_after == Stage::Final)
     clock.run("surface", [&] { world = smooth_surface(r.embedding, options.surface); });
+  check_triangles(world.faces.size(), options.limits, "the mesh");
   r.mesh = world;
   for (Vec3& v : r.mesh.vertices) v = r.prepared.frame.to_output(v);
   return r;

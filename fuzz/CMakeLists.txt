@@ -1,0 +1,19 @@
+# libFuzzer harnesses (clang only). Configure a separate build dir, e.g.
+#   cmake -B build-fuzz -DSMOOTHSKETCH_FUZZ=ON -DSMOOTHSKETCH_SANITIZE=ON -DCMAKE_CXX_COMPILER=clang++ \
+#         -DSMOOTHSKETCH_TESTS=OFF -DSMOOTHSKETCH_BENCH=OFF
+# scripts/fuzz.sh does this and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SMOOTHSKETCH_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+# Coverage feedback for the whole library, not only the harness.
+foreach(stage core sketch panels labeling completion embedding surface io eval pipeline)
+  target_compile_options(smoothsketch_${stage} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
+
+foreach(target json_reader svg_reader pipeline)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE smoothsketch_lib smoothsketch_warnings)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,150 @@
+// Valid but extreme drawings are meshed like their tame twin, or answered with a limit
+// message (exit 5) - never a crash or another error. Big inputs are generated here at run time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_runner.hpp"
+#include "smoothsketch/mesh_io.hpp"
+
+namespace fs = std::filesystem;
+using namespace smoothsketch;
+using namespace smoothsketch::testing;
+
+namespace {
+
+const fs::path kExtreme = fs::path(SMOOTHSKETCH_TEST_DATA) / "extreme";
+
+struct Box {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  double size(int k) const { return hi[k] - lo[k]; }
+};
+
+struct Meshed {
+  CliResult run;
+  nlohmann::json report;
+  Box box;
+};
+
+Meshed mesh_file(const fs::path& input, std::vector<std::string> extra = {}) {
+  TempDir dir("extreme");
+  std::vector<std::string> args = {"mesh", input.string(), "-o", (dir / "m.obj").string(), "--report",
+                                   (dir / "r.json").string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  Meshed m;
+  m.run = run_cli(args);
+  if (m.run.exit_code == 0) {
+    m.report = nlohmann::json::parse(slurp(dir / "r.json"));
+    for (const Vec3& v : read_mesh((dir / "m.obj").string()).vertices)
+      for (int k = 0; k < 3; ++k) {
+        m.box.lo[k] = std::min(m.box.lo[k], v[k]);
+        m.box.hi[k] = std::max(m.box.hi[k], v[k]);
+      }
+  } else {
+    EXPECT_TRUE(list_files(dir.path()).empty()) << "a failed run left files behind";
+  }
+  return m;
+}
+
+void write_circle(const fs::path& p, double c, double r, std::size_t n) { write_circle_json(p, c, r, n); }
+
+class Extreme : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { tame_ = new Meshed(mesh_file(kExtreme / "circle-tame.json")); }
+  static void TearDownTestSuite() { delete tame_; }
+  void SetUp() override {
+    if (tame_->run.exit_code != 0 && is_placeholder_answer(tame_->run))
+      GTEST_SKIP() << "the pipeline cannot mesh the tame circle yet: " << tame_->run.err;
+    ASSERT_EQ(tame_->run.exit_code, 0) << tame_->run.err;
+  }
+  // `scale`: the extreme drawing's size over the tame one's.
+  static void expect_twin(const Meshed& m, double scale, const std::string& what) {
+    ASSERT_EQ(m.run.signal, 0) << what << " crashed: " << m.run.err;
+    if (m.run.exit_code == 5) {
+      EXPECT_TRUE(contains_ci(m.run.err, "limit")) << what << ": " << m.run.err;
+      return;
+    }
+    ASSERT_EQ(m.run.exit_code, 0) << what << " neither meshed nor hit a limit: " << m.run.err
+                                  << " (signal " << m.run.signal << ")";
+    for (const char* key : {"closed", "edge_manifold", "oriented", "genus", "components"})
+      EXPECT_EQ(m.report[key], tame_->report[key]) << what << ": " << key;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_TRUE(std::isfinite(m.box.lo[k]) && std::isfinite(m.box.hi[k])) << what << " axis " << k;
+      EXPECT_NEAR(m.box.size(k) / scale, tame_->box.size(k), 0.02 * tame_->box.size(0)) << what << " axis " << k;
+    }
+  }
+  static Meshed* tame_;
+};
+Meshed* Extreme::tame_ = nullptr;
+
+TEST_F(Extreme, CoordinatesNear1e308) {
+  expect_twin(mesh_file(kExtreme / "circle-near-1e308.json"), 1e305, "circle near 1e308");
+}
+
+TEST_F(Extreme, CoordinatesNear1e300Small) {
+  expect_twin(mesh_file(kExtreme / "circle-near-1e-300.json"), 5e-303, "circle near 1e-300");
+}
+
+TEST_F(Extreme, ThousandTimesLargerAndSmaller) {
+  TempDir dir("scaled");
+  write_circle(dir / "big.json", 240e3, 200e3, 64);
+  write_circle(dir / "small.json", 0.24, 0.2, 64);
+  expect_twin(mesh_file(dir / "big.json"), 1000, "1000x larger");
+  expect_twin(mesh_file(dir / "small.json"), 1e-3, "1000x smaller");
+}
+
+TEST_F(Extreme, DuplicatePoints) {
+  expect_twin(mesh_file(kExtreme / "circle-duplicate-points.json"), 1, "every point three times");
+  expect_twin(mesh_file(kExtreme / "circle-repeated-first-point.json"), 1, "first point repeated at the end");
+}
+
+TEST_F(Extreme, MillionPointStroke) {
+  TempDir dir("million");
+  write_circle(dir / "million.json", 240, 200, 1'000'000);
+  expect_twin(mesh_file(dir / "million.json"), 1, "a 10^6-point stroke");
+}
+
+TEST_F(Extreme, TriangleLimit) {
+  const Meshed tris = mesh_file(kExtreme / "circle-tame.json", {"--max-triangles", "10"});
+  EXPECT_EQ(tris.run.exit_code, 5) << tris.run.err;
+  EXPECT_TRUE(contains_ci(tris.run.err, "limit of 10")) << tris.run.err;
+  EXPECT_TRUE(contains_ci(tris.run.err, "triangles")) << tris.run.err;
+}
+
+// Limits are configurable and answered with exit 5 and a message naming the limit.
+TEST(Limits, PointsStrokesAndFileSizeAreConfigurable) {
+  const fs::path tame = kExtreme / "circle-tame.json";
+  const CliResult probe = run_cli({"mesh", tame.string(), "-o", "/nonexistent/x.obj"});
+  if (contains_ci(probe.err, "sketches is not supported yet")) GTEST_SKIP() << "sketch readers not landed";
+  const Meshed points = mesh_file(tame, {"--max-points", "10"});
+  EXPECT_EQ(points.run.exit_code, 5) << points.run.err;
+  EXPECT_TRUE(contains_ci(points.run.err, "limit of 10 points")) << points.run.err;
+  EXPECT_TRUE(contains_ci(points.run.err, "stroke 0")) << points.run.err;
+  const Meshed strokes = mesh_file(tame, {"--max-strokes", "0"});
+  EXPECT_EQ(strokes.run.exit_code, 5) << strokes.run.err;
+  EXPECT_TRUE(contains_ci(strokes.run.err, "limit of 0")) << strokes.run.err;
+  const Meshed bytes = mesh_file(tame, {"--max-input-mb", "0.001"});
+  EXPECT_EQ(bytes.run.exit_code, 5) << bytes.run.err;
+  EXPECT_TRUE(contains_ci(bytes.run.err, "MiB")) << bytes.run.err;
+}
+
+TEST(Limits, TooManyStrokesIsALimitNotACrash) {
+  TempDir dir("strokes");
+  {
+    std::ofstream f(dir / "many.json");
+    f << R"({"format":"smoothsketch-strokes","version":1,"strokes":[)";
+    for (int i = 0; i < 10'001; ++i)
+      f << (i ? "," : "") << R"({"closed":true,"points":[[0,0],[1,0],[1,1]]})";
+    f << "]}";
+  }
+  const CliResult r = run_cli({"mesh", (dir / "many.json").string(), "-o", (dir / "m.obj").string()});
+  if (is_placeholder_answer(r)) GTEST_SKIP() << "sketch readers not landed: " << r.err;
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_TRUE(contains_ci(r.err, "limit of 10000")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.obj"));
+}
+
+}  // namespace
