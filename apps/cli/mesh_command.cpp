@@ -106,6 +106,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.smoothing = args->smoothing;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;
+          opt.prepare.max_strokes = args->limits.max_strokes;  // one limit, checked where it applies
+          opt.prepare.max_total_points = args->limits.max_points;
           opt.cancelled = [&cancel] { return cancel.load(); };
           return run_pipeline(sketch, opt);
         });
