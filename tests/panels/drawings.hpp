@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@ struct CorpusCase {
   std::string name;
   int chi, components, genus;
 };
+
+inline void PrintTo(const CorpusCase& c, std::ostream* os) { *os << c.name; }
 
 // The design note's section 8 table.
 inline const std::vector<CorpusCase>& corpus() {

@@ -124,6 +124,8 @@ struct ClosedCase {
   int chi, components, genus;
 };
 
+void PrintTo(const ClosedCase& c, std::ostream* os) { *os << c.name; }
+
 std::vector<ClosedCase> closed_cases() {
   using testdata::circle;
   return {
