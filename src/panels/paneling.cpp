@@ -75,6 +75,14 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
   for (int h = 0; h < nh; ++h)
     for (int s : pc.side_sheet_edge[h])
       if (s < 0) throw Error("internal: an unglued panel side on contour " + std::to_string(g.edges[h / 2].curve));
+  // Orientability (design note 6.4): with panel (R, i) oriented by (-1)^i, a fold joins sheets
+  // of opposite parity along one half-edge and over/under joins equal parities across twins.
+  for (const SheetEdge& se : pc.sheet_edges) {
+    const int a = se.sides[0], b = se.sides[1];
+    const bool same_halfedge = side_halfedge(a) == side_halfedge(b);
+    const bool same_parity = side_sheet(a) % 2 == side_sheet(b) % 2;
+    if (same_halfedge == same_parity) throw Error("internal: a gluing reverses the panels' orientation");
+  }
   auto partner = [&](int h, int i) {
     const SheetEdge& se = pc.sheet_edges[pc.side_sheet_edge[h][i]];
     return se.sides[0] == pack(h, i) ? se.sides[1] : se.sides[0];

@@ -1,10 +1,31 @@
 // The paneling of every reference completed drawing has the design note's topology.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "panels/drawings.hpp"
 #include "smoothsketch/panels.hpp"
 
 using namespace smoothsketch;
+
+namespace {
+// Independent check (design note 6.4): chi(M) is the signed count of the points where a generic
+// direction g is normal to the contour, +1 where it turns left, -1 where it turns right; no labels.
+int morse_euler(const LabeledDrawing& d) {
+  const Vec2 g{std::cos(0.3217), std::sin(0.3217)};
+  int chi = 0;
+  for (const auto& c : d.curves) {
+    const size_t n = c.points.size();
+    for (size_t k = 0; k < n; ++k) {
+      if (std::find(c.cusps.begin(), c.cusps.end(), static_cast<int>(k)) != c.cusps.end()) continue;
+      const Vec2 in = c.points[k] - c.points[(k + n - 1) % n], out = c.points[(k + 1) % n] - c.points[k];
+      if (dot(in, g) * dot(out, g) < 0) chi += cross(in, out) > 0 ? 1 : -1;
+    }
+  }
+  return chi;
+}
+}  // namespace
 
 class PanelCorpus : public ::testing::TestWithParam<testdata::CorpusCase> {};
 
@@ -14,6 +35,11 @@ TEST_P(PanelCorpus, TopologyMatchesTheDesignNote) {
   EXPECT_EQ(pc.euler_characteristic, c.chi);
   EXPECT_EQ(pc.components, c.components);
   EXPECT_EQ(pc.genus, c.genus);
+  EXPECT_EQ(morse_euler(testdata::load_completed(c.name)), pc.euler_characteristic);
+  int genus = 0, chi = 0;
+  for (const ComponentTopology& t : pc.component_topology) { genus += t.genus; chi += t.euler_characteristic; }
+  EXPECT_EQ(genus, c.genus);
+  EXPECT_EQ(chi, c.chi);
   // chi = V - E + F computed from the parts.
   int F = 0;
   for (const Panel& p : pc.panels) F += pc.faces[p.face].euler;
