@@ -5,9 +5,12 @@
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
-#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 
 #include <map>
 #include <unordered_map>
@@ -26,7 +29,10 @@ using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
-using Mesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
+// The drawing's segments are never split: they stay mesh edges, so the folds are exactly the
+// drawing's polylines, and the cost of refining along its dense polylines is saved (the caller
+// subdivides segments longer than the target size beforehand).
+using Mesher = CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria>;
 using VH = CDT::Vertex_handle;
 using FH = CDT::Face_handle;
 
@@ -52,13 +58,24 @@ int input_end(const CDT& cdt, VH from, VH at) {
 
 MeshOutput mesh_regions(const MeshInput& in) {
   CDT cdt;
-  std::vector<VH> handles;
-  handles.reserve(in.points.size());
-  for (size_t i = 0; i < in.points.size(); ++i) {
-    VH v = cdt.insert(K::Point_2(in.points[i].x, in.points[i].y));
+  // Insert in spatial order with a location hint (much faster than input order).
+  std::vector<K::Point_2> pts;
+  pts.reserve(in.points.size());
+  for (Vec2 p : in.points) pts.emplace_back(p.x, p.y);
+  const std::vector<K::Point_2>& const_pts = pts;
+  std::vector<std::size_t> order(pts.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  CGAL::Spatial_sort_traits_adapter_2<K, CGAL::Pointer_property_map<K::Point_2>::const_type> traits(
+      CGAL::make_property_map(const_pts));
+  CGAL::spatial_sort(order.begin(), order.end(), traits);
+  std::vector<VH> handles(pts.size());
+  FH hint;
+  for (std::size_t i : order) {
+    VH v = cdt.insert(pts[i], hint);
     if (v->info().index >= 0) throw Error("two contour points coincide");
     v->info().index = static_cast<int>(i);
-    handles.push_back(v);
+    handles[i] = v;
+    hint = v->face();
   }
   for (const auto& s : in.segments) cdt.insert_constraint(handles[s[0]], handles[s[1]]);
   if (cdt.number_of_vertices() != in.points.size())

@@ -23,6 +23,7 @@ struct MeshOutput {
 };
 
 // One mesh of all meshed regions at once, so regions that share a boundary share its points.
+// Constraint segments are not refined (Steiner points go inside the regions only).
 MeshOutput mesh_regions(const MeshInput& in);
 
 }  // namespace smoothsketch::embedding

@@ -1,6 +1,7 @@
 #include "embedding/panel_mesh.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <unordered_map>
@@ -28,29 +29,37 @@ PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape
     s.vertex = v;
     pm.sites.push_back(s);
   }
-  // Sites along each edge, and the edge's constraint segments.
+  // Sites along each edge (its polyline, with long segments subdivided to max_edge since the
+  // mesher leaves the drawing's segments alone), and the edge's constraint segments.
   std::vector<std::vector<int>> edge_sites(pc.edges.size());
   std::vector<std::vector<double>> arc(pc.edges.size());
-  std::vector<std::pair<int, int>> segment_origin;  // (edge, polyline segment)
+  std::vector<std::vector<Vec2>> poly(pc.edges.size());
+  std::vector<std::pair<int, int>> segment_origin;  // (edge, segment of poly[edge])
   for (size_t e = 0; e < pc.edges.size(); ++e) {
     const PlanarEdge& pe = pc.edges[e];
-    const auto& poly = pe.polyline;
+    auto& mp = poly[e];
+    for (size_t k = 0; k + 1 < pe.polyline.size(); ++k) {
+      const Vec2 a = pe.polyline[k], b = pe.polyline[k + 1];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(norm(b - a) / max_edge)));
+      for (int j = 0; j < pieces; ++j) mp.push_back(j == 0 ? a : a + (static_cast<double>(j) / pieces) * (b - a));
+    }
+    mp.push_back(pe.polyline.back());
     arc[e].push_back(0);
-    for (size_t k = 1; k < poly.size(); ++k) arc[e].push_back(arc[e].back() + norm(poly[k] - poly[k - 1]));
+    for (size_t k = 1; k < mp.size(); ++k) arc[e].push_back(arc[e].back() + norm(mp[k] - mp[k - 1]));
     edge_sites[e].push_back(pe.from);
-    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+    for (size_t k = 1; k + 1 < mp.size(); ++k) {
       edge_sites[e].push_back(static_cast<int>(in.points.size()));
-      in.points.push_back(poly[k]);
+      in.points.push_back(mp[k]);
       Site s;
       s.kind = Site::Kind::Edge;
-      s.position = poly[k];
+      s.position = mp[k];
       s.edge = static_cast<int>(e);
       s.lambda = arc[e][k] / arc[e].back();
       pm.sites.push_back(s);
     }
     edge_sites[e].push_back(pe.to);
     const bool left = pc.faces[pe.left_face].sheets > 0, right = pc.faces[pe.right_face].sheets > 0;
-    for (size_t k = 0; k + 1 < poly.size(); ++k) {
+    for (size_t k = 0; k + 1 < mp.size(); ++k) {
       in.segments.push_back({edge_sites[e][k], edge_sites[e][k + 1]});
       in.meshed.push_back({left, right});
       segment_origin.push_back({static_cast<int>(e), static_cast<int>(k)});
@@ -65,7 +74,7 @@ PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape
       const auto [e, k] = segment_origin[out.on_segment[p]];
       s.kind = Site::Kind::Edge;
       s.edge = e;
-      s.lambda = (arc[e][k] + norm(out.points[p] - pc.edges[e].polyline[k])) / arc[e].back();
+      s.lambda = (arc[e][k] + norm(out.points[p] - poly[e][k])) / arc[e].back();
     }
     pm.sites.push_back(s);
   }
