@@ -147,6 +147,37 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
       g.vertex_origin.push_back(origin[v]);
     }
   }
+  // Label and visibility of each piece. A change at a regular point right next to a computed
+  // crossing (the occluder's polyline lacks the crossing point, so the exact intersection falls
+  // just beside the occluded curve's point) moves onto that crossing.
+  std::vector<std::vector<std::pair<int, bool>>> piece(curves.size());
+  for (size_t c = 0; c < curves.size(); ++c) {
+    for (int h : cycle[c]) {
+      const auto [ci, si] = seg_origin[arr.halfedges[h].segment];
+      piece[c].push_back({curves[ci].label[si], curves[ci].visible[si]});
+    }
+    const auto& cy = cycle[c];
+    const int m = static_cast<int>(cy.size());
+    auto at = [&](int j) { return ((j % m) + m) % m; };
+    for (int j = 0; j < m; ++j) {
+      const int v = arr.halfedges[cy[j]].target;
+      if (passes[v].size() != 1 || is_cusp[v] || piece[c][j] == piece[c][at(j + 1)]) continue;
+      const int seg_before = arr.halfedges[cy[j]].segment, seg_after = arr.halfedges[cy[at(j + 1)]].segment;
+      int forward = -1, backward = -1;
+      for (int t = j + 1; t <= j + m && arr.halfedges[cy[at(t)]].segment == seg_after; ++t)
+        if (passes[arr.halfedges[cy[at(t)]].target].size() == 2) { forward = t; break; }
+      for (int t = j; t > j - m && arr.halfedges[cy[at(t)]].segment == seg_before; --t)
+        if (passes[arr.halfedges[cy[at(t)]].source].size() == 2) { backward = t; break; }
+      if (forward < 0 && backward < 0) continue;
+      const Vec2 p = arr.vertices[v].point;
+      const double df = forward < 0 ? INFINITY : norm(arr.vertices[arr.halfedges[cy[at(forward)]].target].point - p);
+      const double db = backward < 0 ? INFINITY : norm(arr.vertices[arr.halfedges[cy[at(backward)]].source].point - p);
+      if (df <= db)
+        for (int t = j + 1; t <= forward; ++t) piece[c][at(t)] = piece[c][j];
+      else
+        for (int t = backward; t <= j; ++t) piece[c][at(t)] = piece[c][at(j + 1)];
+    }
+  }
   // Planar edges: runs of half-edges between planar vertices.
   std::vector<int> arr_edge(arr.halfedges.size(), -1);  // along half-edge -> planar edge
   for (size_t c = 0; c < curves.size(); ++c) {
@@ -158,9 +189,8 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
     for (size_t t = 0; t < m; ++t) {
       const int h = cy[(start + t) % m];
       const ArrHalfedge& ah = arr.halfedges[h];
-      const auto [ci, si] = seg_origin[ah.segment];
-      const int label = curves[ci].label[si];
-      const bool vis = curves[ci].visible[si];
+      const int ci = static_cast<int>(c);
+      const auto [label, vis] = piece[c][(start + t) % m];
       if (cur.polyline.empty()) {
         cur.from = planar_of[ah.source];
         cur.polyline.push_back(arr.vertices[ah.source].point);

@@ -167,6 +167,38 @@ TEST(UnlistedCrossings, AreFoundByTheArrangement) {
   }
 }
 
+TEST(UnlistedCrossings, OccluderWithoutTheCrossingPoint) {
+  // Remove each crossing point from the curve that passes over it (its label does not change
+  // there): the exact intersection then lies beside the occluded curve's point.
+  for (const std::string name : {"two_blobs", "leg_front", "snake"}) {
+    const LabeledDrawing original = testdata::load_completed(name);
+    LabeledDrawing d = original;
+    int removed = 0;
+    for (auto& c : d.curves) {
+      const int n = static_cast<int>(c.points.size());
+      std::vector<int> drop;
+      for (int k : c.crossings)
+        if (c.label[(k + n - 1) % n] == c.label[k] && c.visible[(k + n - 1) % n] == c.visible[k]) drop.push_back(k);
+      std::sort(drop.rbegin(), drop.rend());
+      for (int k : drop) {
+        c.points.erase(c.points.begin() + k);
+        c.visible.erase(c.visible.begin() + k);
+        c.label.erase(c.label.begin() + k);
+        for (int& x : c.cusps) if (x > k) --x;
+        ++removed;
+      }
+      c.crossings.clear();
+    }
+    ASSERT_GT(removed, 0) << name;
+    const PanelComplex a = build_panels(original), b = build_panels(d);
+    EXPECT_EQ(b.euler_characteristic, a.euler_characteristic) << name;
+    EXPECT_EQ(b.components, a.components) << name;
+    EXPECT_EQ(b.clusters.size(), a.clusters.size()) << name;
+    EXPECT_EQ(vertices_of_kind(b, PlanarVertex::Kind::Crossing).size(),
+              vertices_of_kind(a, PlanarVertex::Kind::Crossing).size()) << name;
+  }
+}
+
 namespace {
 std::string error_of(const LabeledDrawing& d) {
   try {
