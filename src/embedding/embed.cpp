@@ -1,6 +1,7 @@
 // embed: cluster depths -> edge depths -> harmonic panel depths -> one stitched closed mesh.
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -75,7 +76,10 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
     Vec2 x[3];
     double half_tan[3];
     for (int j = 0; j < 3; ++j) x[j] = pm.sites[tri[j].site].position;
-    for (int j = 0; j < 3; ++j) half_tan[j] = std::tan(0.5 * angle_at(x[j], x[(j + 1) % 3], x[(j + 2) % 3]));
+    // Clamped so a near-flat triangle (angle ~ pi) cannot overflow; any positive value keeps
+    // the maximum principle.
+    for (int j = 0; j < 3; ++j)
+      half_tan[j] = std::min(1e6, std::tan(0.5 * angle_at(x[j], x[(j + 1) % 3], x[(j + 2) % 3])));
     for (int j = 0; j < 3; ++j) {
       const int a = j, b = (j + 1) % 3;
       const double len = norm(x[b] - x[a]);
