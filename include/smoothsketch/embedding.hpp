@@ -39,8 +39,8 @@ struct EmbeddingOptions {
   double triangle_shape_bound = 0.02;
   double inter_stack_spring = 1.3;  // the paper's constant
   double ordering_spring = 13.0;    // C in F(d) = C e^(1-d); >= 10 x inter-stack so order wins
-  // Relaxation stops when no cluster moves more than spring_tolerance in one step, or after
-  // spring_max_iterations steps.
+  // Relaxation (coordinate descent on the springs' energy) stops when no coordinate moves more
+  // than spring_tolerance in a sweep, or after spring_max_iterations sweeps.
   int spring_max_iterations = 20000;
   double spring_tolerance = 1e-9;
   // Panels of one stack are separated inside by +-panel_bump x (a bump of the face's inradius

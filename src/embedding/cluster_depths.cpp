@@ -5,69 +5,80 @@
 
 namespace smoothsketch::embedding {
 
-namespace {
-struct Spring { int a, b; };  // ordering: a in front of b; inter-stack: a ~ b
-}  // namespace
-
+// The paper's force law F(d) = C e^(1-d) (d < 1), 0 otherwise, is the derivative of the convex
+// energy U(d) = C (e^(1-d) - 1) for d < 1, 0 otherwise; the inter-stack springs add
+// k/2 (z_a - z_b)^2. The equilibrium of the paper's system is the minimum of their sum. U has a
+// kink at d = 1 (the force jumps from C to 0), where plain gradient steps stall, so the sum is
+// minimized by exact coordinate descent in coordinates that separate the kinks: per stack its
+// front depth ("base") and the gaps d between consecutive clusters. Each one-dimensional problem
+// is convex and solved exactly; for a smooth convex term plus a separable convex one this
+// converges to the minimum (Tseng 2001).
 ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOptions& o) {
   const int n = static_cast<int>(pc.clusters.size());
-  std::vector<std::vector<int>> stacks(pc.vertices.size());
+  const int ns = static_cast<int>(pc.vertices.size());
+  std::vector<std::vector<int>> stacks(ns);
   for (int c = 0; c < n; ++c) stacks[pc.clusters[c].vertex].push_back(c);
-  std::vector<Spring> order, link;
+  std::vector<int> rank(n), stack_of(n);
   ClusterDepths r;
   r.z.assign(n, 0.0);
-  for (auto& s : stacks) {
-    std::sort(s.begin(), s.end(), [&](int a, int b) { return pc.clusters[a].depth_rank < pc.clusters[b].depth_rank; });
-    for (size_t t = 0; t < s.size(); ++t) {
-      r.z[s[t]] = 0.5 * (static_cast<double>(s.size()) - 1) - static_cast<double>(t);
-      if (t + 1 < s.size()) order.push_back({s[t], s[t + 1]});
+  for (int s = 0; s < ns; ++s) {
+    auto& st = stacks[s];
+    std::sort(st.begin(), st.end(), [&](int a, int b) { return pc.clusters[a].depth_rank < pc.clusters[b].depth_rank; });
+    for (size_t t = 0; t < st.size(); ++t) {
+      rank[st[t]] = static_cast<int>(t);
+      stack_of[st[t]] = s;
+      r.z[st[t]] = 0.5 * (static_cast<double>(st.size()) - 1) - static_cast<double>(t);  // gaps of 1
     }
   }
-  for (const SheetEdge& se : pc.sheet_edges)
-    if (se.from_cluster != se.to_cluster) link.push_back({se.from_cluster, se.to_cluster});
-
+  struct Link { int a, b; };
+  std::vector<Link> links;
+  std::vector<std::vector<int>> stack_links(ns);
+  for (const SheetEdge& se : pc.sheet_edges) {
+    if (se.from_cluster == se.to_cluster) continue;
+    const int id = static_cast<int>(links.size());
+    links.push_back({se.from_cluster, se.to_cluster});
+    stack_links[stack_of[se.from_cluster]].push_back(id);
+    if (stack_of[se.to_cluster] != stack_of[se.from_cluster]) stack_links[stack_of[se.to_cluster]].push_back(id);
+  }
   const double C = o.ordering_spring, k = o.inter_stack_spring;
-  auto energy = [&](const std::vector<double>& z) {
-    double e = 0;
-    for (const Spring& s : order) {
-      const double d = z[s.a] - z[s.b];
-      if (d < 1) e += C * (std::exp(1 - d) - 1);
+  // Minimizes A/2 x^2 + B x + U(x) over x, U the ordering energy (with_u) or 0.
+  auto solve_1d = [&](double A, double B, double current, bool with_u) {
+    if (A <= 0) return with_u ? std::max(current, 1.0) : current;
+    const double free = -B / A;
+    if (!with_u || free >= 1) return free;
+    // A x + B - C e^(1-x) = 0 on x < 1: increasing in x; bracket and bisect.
+    double lo = std::min(free, 1.0) - 1, hi = 1;
+    while (A * lo + B - C * std::exp(1 - lo) > 0) lo -= 1;
+    for (int it = 0; it < 100 && hi - lo > 1e-13; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (A * mid + B - C * std::exp(1 - mid) > 0 ? hi : lo) = mid;
     }
-    for (const Spring& s : link) e += 0.5 * k * (z[s.a] - z[s.b]) * (z[s.a] - z[s.b]);
-    return e;
+    return 0.5 * (lo + hi);
   };
-  std::vector<double> force(n), trial(n);
-  double e = energy(r.z), step = 0.01;
   for (r.iterations = 0; r.iterations < o.spring_max_iterations; ++r.iterations) {
-    std::fill(force.begin(), force.end(), 0.0);
-    for (const Spring& s : order) {
-      const double d = r.z[s.a] - r.z[s.b];
-      if (d < 1) {
-        const double f = C * std::exp(1 - d);
-        force[s.a] += f;
-        force[s.b] -= f;
+    double moved = 0;
+    for (int s = 0; s < ns; ++s) {
+      const auto& st = stacks[s];
+      // Coordinate q = -1: the base (every cluster of the stack); q >= 0: the gap after rank q
+      // (clusters of rank > q move by minus its change).
+      for (int q = -1; q + 1 < static_cast<int>(st.size()); ++q) {
+        auto moves = [&](int c) { return stack_of[c] == s && rank[c] > q ? (q < 0 ? 1.0 : -1.0) : 0.0; };
+        double A = 0, B = 0;  // d/dx of the springs: A (x - x0) + B at x0
+        for (int id : stack_links[s]) {
+          const double sl = moves(links[id].a) - moves(links[id].b);
+          if (sl == 0) continue;
+          A += k * sl * sl;
+          B += k * sl * (r.z[links[id].a] - r.z[links[id].b]);
+        }
+        const double x0 = q < 0 ? r.z[st[0]] : r.z[st[q]] - r.z[st[q + 1]];
+        const double x = solve_1d(A, B - A * x0, x0, q >= 0);
+        const double delta = x - x0;
+        if (delta == 0) continue;
+        moved = std::max(moved, std::abs(delta));
+        for (size_t t = (q < 0 ? 0 : q + 1); t < st.size(); ++t) r.z[st[t]] += q < 0 ? delta : -delta;
       }
     }
-    for (const Spring& s : link) {
-      const double f = k * (r.z[s.a] - r.z[s.b]);
-      force[s.a] -= f;
-      force[s.b] += f;
-    }
-    double fmax = 0;
-    for (double f : force) fmax = std::max(fmax, std::abs(f));
-    if (fmax == 0) { r.converged = true; break; }
-    // Backtracking: shrink the step until the energy does not rise.
-    double et = 0;
-    for (;;) {
-      for (int c = 0; c < n; ++c) trial[c] = r.z[c] + step * force[c];
-      et = energy(trial);
-      if (et <= e || step * fmax < o.spring_tolerance) break;
-      step *= 0.5;
-    }
-    const double moved = step * fmax;
-    if (et <= e) { r.z.swap(trial); e = et; }
-    if (moved < o.spring_tolerance) { r.converged = true; break; }
-    step *= 1.5;
+    if (moved < o.spring_tolerance) { r.converged = true; ++r.iterations; break; }
   }
   double mean = 0;
   for (double z : r.z) mean += z;
@@ -75,15 +86,15 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
   for (double& z : r.z) z -= mean;
   // Strict order check (and repair) per stack.
   const double gap = 0.05;
-  for (const auto& s : stacks) {
+  for (const auto& st : stacks) {
     bool ok = true;
-    for (size_t t = 0; t + 1 < s.size(); ++t) ok = ok && r.z[s[t]] - r.z[s[t + 1]] >= gap;
+    for (size_t t = 0; t + 1 < st.size(); ++t) ok = ok && r.z[st[t]] - r.z[st[t + 1]] >= gap;
     if (ok) continue;
     ++r.stacks_resorted;
     std::vector<double> zs;
-    for (int c : s) zs.push_back(r.z[c]);
+    for (int c : st) zs.push_back(r.z[c]);
     std::sort(zs.rbegin(), zs.rend());
-    for (size_t t = 0; t < s.size(); ++t) r.z[s[t]] = t == 0 ? zs[0] : std::min(zs[t], r.z[s[t - 1]] - gap);
+    for (size_t t = 0; t < st.size(); ++t) r.z[st[t]] = t == 0 ? zs[0] : std::min(zs[t], r.z[st[t - 1]] - gap);
   }
   return r;
 }

@@ -20,7 +20,8 @@ TEST(ClusterDepths, EveryStackStrictlyOrderedFrontToBack) {
     for (const auto& [key, depth] : z) {
       auto behind = z.find({key.first, key.second + 1});
       if (behind != z.end()) {
-        EXPECT_GT(depth, behind->second + 0.05) << c.name;
+        // C = 10 x k: the ordering springs win, gaps stay at about their rest length 1.
+        EXPECT_GT(depth, behind->second + 0.9) << c.name;
       }
     }
     // Mesh vertices over a cluster carry its depth.
@@ -29,6 +30,37 @@ TEST(ClusterDepths, EveryStackStrictlyOrderedFrontToBack) {
         EXPECT_DOUBLE_EQ(e.mesh.vertices[v][2], e.cluster_depth[e.vertex_cluster[v]]);
       }
   }
+}
+
+TEST(ClusterDepths, SpringsPullStacksTogetherAndWeakOrderingIsRepaired) {
+  const PanelComplex pc = build_panels(testdata::load_completed("torus_sphere"));
+  auto link_energy = [&](const std::vector<double>& z) {
+    double e = 0;
+    for (const SheetEdge& se : pc.sheet_edges) e += (z[se.from_cluster] - z[se.to_cluster]) * (z[se.from_cluster] - z[se.to_cluster]);
+    return e;
+  };
+  std::vector<double> ranks(pc.clusters.size());
+  for (size_t c = 0; c < pc.clusters.size(); ++c) ranks[c] = -pc.clusters[c].depth_rank;
+  const Embedding strong = embed(pc);
+  EXPECT_LT(link_energy(strong.cluster_depth), 0.5 * link_energy(ranks));
+  // With ordering springs far weaker than the paper's inter-stack ones, the relaxed depths
+  // break some stack orders; they are re-sorted, and the embedding is still valid.
+  EmbeddingOptions weak;
+  weak.ordering_spring = 0.01;
+  weak.max_triangle_edge = 0.1;
+  const Embedding e = embed(pc, weak);
+  EXPECT_GT(e.stacks_resorted, 0);
+  std::map<std::pair<int, int>, double> z;
+  for (size_t k = 0; k < pc.clusters.size(); ++k) z[{pc.clusters[k].vertex, pc.clusters[k].depth_rank}] = e.cluster_depth[k];
+  for (const auto& [key, depth] : z) {
+    auto behind = z.find({key.first, key.second + 1});
+    if (behind != z.end()) {
+      EXPECT_GE(depth, behind->second + 0.05);
+    }
+  }
+  const MeshTopology t = mesh_topology(e.mesh);
+  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
+  EXPECT_TRUE(self_intersecting_pairs(e.mesh, 1).empty());
 }
 
 TEST(Sphere, TwoPanelsWithIdenticalBoundariesSeparate) {
