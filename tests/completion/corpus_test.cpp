@@ -17,8 +17,8 @@ struct Case {
 };
 
 Completion run(const std::string& rel, PreparedSketch* prepared = nullptr) {
-  const auto sk = testing::load_sketch_json_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel);
-  PreparedSketch ps = testing::prepare_for_test(sk);
+  // The real sketch stage (reading, resampling, smoothing, snapping), as the CLI runs it.
+  PreparedSketch ps = prepare_sketch(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel));
   Completion c = complete_drawing(ps);
   if (const char* dir = std::getenv("SMOOTHSKETCH_DUMP_DIR")) {
     std::string name = rel;
@@ -71,6 +71,47 @@ TEST(Corpus, TwoBlobsAlsoOffersTheOneBodyCompletion) {
     for (const auto& p : a.paths) one |= p.kind == PathKind::TwoCuspsU && a.components == 1;
   EXPECT_TRUE(one);
 }
+
+// Design note section 8: the labels on each curve and the sheet counts of the regions.
+struct Trace {
+  const char* file;
+  std::vector<std::vector<int>> labels_per_curve;  // distinct labels of each curve, sorted
+  std::vector<int> sheets;                          // bounded regions with sheets, sorted
+};
+
+std::vector<int> distinct(const std::vector<int>& v) {
+  std::vector<int> d = v;
+  std::sort(d.begin(), d.end());
+  d.erase(std::unique(d.begin(), d.end()), d.end());
+  return d;
+}
+
+class Section8 : public ::testing::TestWithParam<Trace> {};
+
+TEST_P(Section8, LabelsAndSheetsMatchTheDesignNote) {
+  const Trace t = GetParam();
+  const Completion c = run(t.file);
+  const auto& a = c.alternatives[0];
+  std::vector<std::vector<int>> labels;
+  for (const auto& curve : a.labeled.curves) labels.push_back(distinct(curve.label));
+  std::sort(labels.begin(), labels.end());
+  auto want = t.labels_per_curve;
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(labels, want);
+  std::vector<int> sheets;
+  for (const auto& f : a.faces)
+    if (f.sheets > 0) sheets.push_back(f.sheets);
+  std::sort(sheets.begin(), sheets.end());
+  EXPECT_EQ(sheets, t.sheets);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    HandMade, Section8,
+    ::testing::Values(Trace{"sketches/bean.json", {{0, 1, 2}}, {2, 4}},
+                      Trace{"sketches/snake.json", {{0, 2}}, {2, 2, 2, 4}},
+                      Trace{"sketches/leg_front.json", {{0, 2}, {0, 1}}, {2, 2, 4}},
+                      Trace{"sketches/torus_swallowtail.json", {{0}, {0, 1, 2}}, {2, 4, 4}},
+                      Trace{"sketches/two_blobs.json", {{0}, {0, 2}}, {2, 2, 4}}));
 
 }  // namespace
 }  // namespace smoothsketch

@@ -12,7 +12,7 @@ namespace smoothsketch {
 namespace {
 
 using completion::WalkModel;
-constexpr int WALKS = 50000;  // ~1.3 s of CPU for both fields; fewer walks give a noisy mode
+constexpr int WALKS = 36000;  // ~1 s of CPU for both fields; fewer walks give a noisy mode
 constexpr double pi = std::numbers::pi;
 
 // Occupation field of C1 random walks from (p, heading): heading diffuses with variance
