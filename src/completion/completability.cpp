@@ -7,67 +7,50 @@
 
 namespace smoothsketch::completion {
 
-namespace {
-
-// The outer region of the visible drawing by a flood fill on a fine grid from its border,
-// blocked by the strokes (T-points are snapped, so the strokes leave no gaps).
-class OuterRegion {
- public:
-  explicit OuterRegion(const PreparedSketch& s) {
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (const auto& st : s.strokes)
-      for (Vec2 p : st.points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-    const double ext = std::max({x1 - x0, y1 - y0, 1e-6});
-    h_ = ext / 500;
-    ox_ = x0 - 8 * h_, oy_ = y0 - 8 * h_;
-    nx_ = static_cast<int>((x1 - ox_) / h_) + 9, ny_ = static_cast<int>((y1 - oy_) / h_) + 9;
-    wall_.assign(static_cast<size_t>(nx_) * ny_, false);
-    for (const auto& st : s.strokes) {
-      const size_t n = st.points.size();
-      const size_t m = st.closed ? n : n - 1;
-      for (size_t i = 0; i < m; ++i) {
-        const Vec2 a = st.points[i], b = st.points[(i + 1) % n];
-        const int steps = static_cast<int>(std::ceil(norm(b - a) / (0.25 * h_))) + 1;
-        for (int k = 0; k <= steps; ++k) {
-          const Vec2 p = a + (static_cast<double>(k) / steps) * (b - a);
-          wall_[index(cell_x(p.x), cell_y(p.y))] = true;
-        }
-      }
-    }
-    outer_.assign(wall_.size(), false);
-    std::deque<int> q{0};
-    outer_[0] = true;
-    while (!q.empty()) {
-      const int c = q.front();
-      q.pop_front();
-      const int cx = c % nx_, cy = c / nx_;
-      const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-      for (auto& d : nb) {
-        const int x = cx + d[0], y = cy + d[1];
-        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
-        const int k = index(x, y);
-        if (!outer_[k] && !wall_[k]) outer_[k] = true, q.push_back(k);
+OuterRegion::OuterRegion(const PreparedSketch& s) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto& st : s.strokes)
+    for (Vec2 p : st.points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  const double ext = std::max({x1 - x0, y1 - y0, 1e-6});
+  h_ = ext / 500;
+  ox_ = x0 - 8 * h_, oy_ = y0 - 8 * h_;
+  nx_ = static_cast<int>((x1 - ox_) / h_) + 9, ny_ = static_cast<int>((y1 - oy_) / h_) + 9;
+  wall_.assign(static_cast<size_t>(nx_) * ny_, false);
+  for (const auto& st : s.strokes) {
+    const size_t n = st.points.size();
+    if (n < 2) continue;
+    const size_t m = st.closed ? n : n - 1;
+    for (size_t i = 0; i < m; ++i) {
+      const Vec2 a = st.points[i], b = st.points[(i + 1) % n];
+      const int steps = static_cast<int>(std::ceil(norm(b - a) / (0.25 * h_))) + 1;
+      for (int k = 0; k <= steps; ++k) {
+        const Vec2 p = a + (static_cast<double>(k) / steps) * (b - a);
+        wall_[index(cell_x(p.x), cell_y(p.y))] = true;
       }
     }
   }
-  double cell() const { return h_; }
-  // Is the point (off the strokes) in the outer region?
-  bool outer(Vec2 p) const {
-    const int x = cell_x(p.x), y = cell_y(p.y);
-    if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return true;
-    return outer_[index(x, y)];
+  outer_.assign(wall_.size(), false);
+  std::deque<int> q{0};
+  outer_[0] = true;
+  while (!q.empty()) {
+    const int c = q.front();
+    q.pop_front();
+    const int cx = c % nx_, cy = c / nx_;
+    const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (auto& d : nb) {
+      const int x = cx + d[0], y = cy + d[1];
+      if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+      const int k = index(x, y);
+      if (!outer_[k] && !wall_[k]) outer_[k] = true, q.push_back(k);
+    }
   }
+}
 
- private:
-  int cell_x(double x) const { return std::clamp(static_cast<int>((x - ox_) / h_), 0, nx_ - 1); }
-  int cell_y(double y) const { return std::clamp(static_cast<int>((y - oy_) / h_), 0, ny_ - 1); }
-  int index(int x, int y) const { return y * nx_ + x; }
-  double h_, ox_, oy_;
-  int nx_, ny_;
-  std::vector<bool> wall_, outer_;
-};
-
-}  // namespace
+bool OuterRegion::outer(Vec2 p) const {
+  const int x = static_cast<int>(std::floor((p.x - ox_) / h_)), y = static_cast<int>(std::floor((p.y - oy_) / h_));
+  if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return true;
+  return outer_[index(x, y)];
+}
 
 std::optional<Explanation> explain_outer_region(const PreparedSketch& s) {
   if (s.strokes.empty()) return std::nullopt;

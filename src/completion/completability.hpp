@@ -3,7 +3,9 @@
 // right. Sufficient, not necessary: used only to explain why no completion was found.
 #pragma once
 #include <optional>
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "smoothsketch/sketch.hpp"
 
@@ -13,6 +15,24 @@ struct Explanation {
   std::string message;
   int stroke = -1;
   Vec2 where;  // world frame
+};
+
+// The outer region of the visible drawing (where no view ray meets the surface), by a flood
+// fill on a fine grid from its border, blocked by the strokes (T-points are snapped, so the
+// strokes leave no gaps). Points on or next to a stroke are never outer.
+class OuterRegion {
+ public:
+  explicit OuterRegion(const PreparedSketch& s);
+  double cell() const { return h_; }
+  bool outer(Vec2 p) const;
+
+ private:
+  int cell_x(double x) const { return std::clamp(static_cast<int>((x - ox_) / h_), 0, nx_ - 1); }
+  int cell_y(double y) const { return std::clamp(static_cast<int>((y - oy_) / h_), 0, ny_ - 1); }
+  int index(int x, int y) const { return y * nx_ + x; }
+  double h_ = 1, ox_ = 0, oy_ = 0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<bool> wall_, outer_;
 };
 
 // The first figure-3 problem found: a lone open stroke, a cusp in the outer region, or a

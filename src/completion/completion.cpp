@@ -230,6 +230,8 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   ctx.endpoints = &eps;
   ctx.opening = std::clamp(options.cusp_opening_degrees, 1.0, 30.0) * std::numbers::pi / 180;
   ctx.extra_cusp_penalty = options.extra_cusp_penalty;
+  const completion::OuterRegion outer(sketch);
+  ctx.outer = &outer;
   PairCache cache(ctx);
 
   // Candidates: the nearest S endpoints of each E (all of them for small drawings).

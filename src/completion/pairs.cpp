@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "completion/energy.hpp"
 #include "labeling/arrangement.hpp"
@@ -107,6 +108,9 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
   if (!eps[p.from_endpoint].info.is_t && !cusp_turn_ok(eps[p.from_endpoint].stroke_tangent, P[1] - P[0])) return false;
   if (!eps[p.to_endpoint].info.is_t && !cusp_turn_ok(P.back() - P[P.size() - 2], eps[p.to_endpoint].stroke_tangent))
     return false;
+  if (ctx.outer)
+    for (size_t i = 1; i + 1 < P.size(); ++i)
+      if (ctx.outer->outer(P[i])) return false;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (Vec2 q : P) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
   const double c = ctx.endpoint_clearance, c2 = c * c;
@@ -140,7 +144,8 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
   return true;
 }
 
-std::vector<PathOption> build(int e, int s, const PathContext& ctx, double opening, double handle) {
+std::vector<PathOption> build(int e, int s, const PathContext& ctx, double opening, double handle,
+                              std::optional<MeetingPoint>& meeting) {
   const auto& E = (*ctx.endpoints)[e];
   const auto& S = (*ctx.endpoints)[s];
   const Vec2 pe = E.info.position, ps = S.info.position;
@@ -177,7 +182,10 @@ std::vector<PathOption> build(int e, int s, const PathContext& ctx, double openi
     }
   } else {
     // T<->cusp: through the most likely hidden cusp of the two random walks.
-    const MeetingPoint h = most_likely_meeting(pe, ge, ps, -1.0 * gs, ctx.walk, true);
+    // The meeting point is computed once per pair (with the default opening) and reused by the
+    // genericity variants.
+    if (!meeting) meeting = most_likely_meeting(pe, ge, ps, -1.0 * gs, ctx.walk, true);
+    const MeetingPoint h = *meeting;
     if (h.found) {
       Built b;
       add_arc(b, pe, ge, h.position, h.direction, handle);
@@ -197,10 +205,11 @@ std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
   // through another endpoint): open the cusps wider, then vary the handles slightly.
   std::vector<bool> wanted(4, false), done(4, false);
   bool first = true;
+  std::optional<MeetingPoint> meeting;
   for (double handle : {1.0 / 3, 0.3, 0.37, 0.27, 0.42})
     for (double f : {1.0, 1.5, 2.0, 3.0}) {
       if (!first && done == wanted) break;
-      for (auto& o : build(e, s, ctx, ctx.opening * f, handle)) {
+      for (auto& o : build(e, s, ctx, ctx.opening * f, handle, meeting)) {
         const int k = static_cast<int>(o.path.kind);
         if (first) wanted[k] = true;
         if (!done[k] && admissible(o.path, ctx)) done[k] = true, out.push_back(std::move(o));

@@ -2,6 +2,7 @@
 #pragma once
 #include <vector>
 
+#include "completion/completability.hpp"
 #include "completion/hidden_cusp.hpp"
 #include "smoothsketch/completion.hpp"
 
@@ -23,6 +24,9 @@ struct PathContext {
   WalkModel walk;
   double opening = 10 * 3.14159265358979 / 180;  // radians
   double extra_cusp_penalty = 1.0;
+  // Hidden contours lie on the surface, and the visible drawing's outer region is where no view
+  // ray meets the surface: no hidden path may enter it (optional).
+  const OuterRegion* outer = nullptr;
   double endpoint_clearance = 0.003;  // hidden paths keep this far from other endpoints (never through one)
 };
 
