@@ -6,6 +6,7 @@
 
 #include "smoothsketch/completion.hpp"
 #include "smoothsketch/completion_report.hpp"
+#include "smoothsketch/panels.hpp"
 #include "test_prepare.hpp"
 
 namespace smoothsketch {
@@ -112,6 +113,28 @@ INSTANTIATE_TEST_SUITE_P(
                       Trace{"sketches/leg_front.json", {{0, 2}, {0, 1}}, {2, 2, 4}},
                       Trace{"sketches/torus_swallowtail.json", {{0}, {0, 1, 2}}, {2, 4, 4}},
                       Trace{"sketches/two_blobs.json", {{0}, {0, 2}}, {2, 2, 4}}));
+
+}  // namespace
+}  // namespace smoothsketch
+
+namespace smoothsketch {
+namespace {
+
+// The paneling stage (build_panels, its own exact arrangement) agrees with the completion's
+// Morse chi and component count on every alternative of every corpus drawing.
+TEST(Corpus, PanelingAgreesWithTheCompletionsTopology) {
+  for (const char* f : {"sketches/bean.json", "sketches/snake.json", "sketches/leg_front.json",
+                        "sketches/torus_oblique.json", "sketches/torus_swallowtail.json", "sketches/two_blobs.json",
+                        "sketches/torus_sphere.json", "generated/bean.json", "generated/dumbbell_endon.json"}) {
+    const Completion c = run(f);
+    for (size_t k = 0; k < c.alternatives.size(); ++k) {
+      const auto& a = c.alternatives[k];
+      const PanelComplex pc = build_panels(a.labeled);
+      EXPECT_EQ(pc.euler_characteristic, a.euler_characteristic) << f << " alternative " << k;
+      EXPECT_EQ(pc.components, a.components) << f << " alternative " << k;
+    }
+  }
+}
 
 }  // namespace
 }  // namespace smoothsketch
