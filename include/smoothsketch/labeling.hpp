@@ -18,6 +18,7 @@ struct LabelingFace {
 
 struct LabelingOptions {
   long max_search_steps = 2'000'000;  // depth-first search budget over the unknowns
+  double min_crossing_degrees = 0;    // reject crossings at a smaller angle (not transverse)
   bool face_samples = true;           // compute LabelingFace::sample (costs a grid search per face)
 };
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <set>
@@ -142,6 +141,7 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std
   try {
     LabelingOptions lo;
     lo.face_samples = face_samples;
+    lo.min_crossing_degrees = 2;  // hidden paths must cross transversally
     r = label_drawing(d, lo);
   } catch (const Error& e) {
     out.reason = e.message();
@@ -254,11 +254,6 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
     conf.push_back({best, e});
   }
   std::sort(conf.begin(), conf.end());
-  if (std::getenv("SMOOTHSKETCH_DEBUG_COMPLETION"))
-    for (int e : E)
-      for (int s2 : candidates[e])
-        for (const auto& o : cache.get(e, s2))
-          std::fprintf(stderr, "pair %d->%d %s energy %.3f prior %.1f\n", e, s2, path_kind_name(o.path.kind), o.path.energy, o.prior);
   std::vector<int> order;
   for (auto& c : conf) order.push_back(c.second);
 
@@ -280,12 +275,6 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
         prior += o.prior;
       }
       Checked c = check(sketch, eps, std::move(paths));
-      if (std::getenv("SMOOTHSKETCH_DEBUG_COMPLETION")) {
-        std::fprintf(stderr, "config score %.3f:", cfg.score);
-        for (size_t k = 0; k < order.size(); ++k)
-          std::fprintf(stderr, " %d->%d(%d)", order[k], cfg.choice[k].first, cfg.choice[k].second);
-        std::fprintf(stderr, " => %s %s\n", c.ok ? "ok" : "FAIL", c.reason.c_str());
-      }
       if (!c.ok) {
         if (!have_reason) last_reason = c.reason, last_where = c.where, have_reason = true;
         continue;

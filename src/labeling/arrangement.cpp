@@ -49,7 +49,7 @@ int winding_number(const std::vector<Vec2>& poly, Vec2 p) {
   return w;
 }
 
-std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves) {
+std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves, double min_sine) {
   std::vector<SegRef> segs;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (int c = 0; c < static_cast<int>(curves.size()); ++c)
@@ -103,6 +103,8 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
           if (cell_of(x.x, x0) != cx || cell_of(x.y, y0) != cy) continue;  // counted in its own cell
           if (t < 1e-9 || t > 1 - 1e-9 || w < 1e-9 || w > 1 - 1e-9)
             throw Error("a contour touches another one at " + at(x) + " without crossing it (not generic)");
+          if (den * den < min_sine * min_sine * dot(r, r) * dot(s, s))
+            throw Error("two contours cross at a grazing angle at " + at(x) + " (not transverse)");
           out.push_back({segs[i].curve, segs[i].seg, segs[j].curve, segs[j].seg, t, w, x});
         }
     }
@@ -123,7 +125,7 @@ std::vector<Vec2> Arrangement::run_points(int r) const {
   return out;
 }
 
-Arrangement build_arrangement(const LabeledDrawing& in) {
+Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
   Arrangement A;
   const int nc = static_cast<int>(in.curves.size());
   std::vector<std::vector<Vec2>> pts(nc);
@@ -136,7 +138,7 @@ Arrangement build_arrangement(const LabeledDrawing& in) {
       if (pts[c][i] == pts[c][(i + 1) % n]) throw Error("a completed curve has a zero-length segment", c, static_cast<int>(i));
   }
   // 1. Insert crossings into both curves.
-  const auto xs = find_crossings(pts);
+  const auto xs = find_crossings(pts, min_sine);
   std::vector<std::vector<std::vector<std::pair<double, Vec2>>>> cuts(nc);
   for (int c = 0; c < nc; ++c) cuts[c].resize(pts[c].size());
   for (const auto& x : xs) {

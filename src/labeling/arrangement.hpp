@@ -54,7 +54,8 @@ struct Arrangement {
 
 // Throws smoothsketch::Error for non-generic input. Sheet counts may be negative (R0 is
 // checked by the caller, which reports it).
-Arrangement build_arrangement(const LabeledDrawing& in);
+// min_sine: crossings at a smaller angle (sine) are rejected as not transverse.
+Arrangement build_arrangement(const LabeledDrawing& in, double min_sine = 0);
 
 // Segment-segment crossings of all curves through a uniform grid:
 // (curve a, segment i, t), (curve b, segment j, u), point.
@@ -63,7 +64,7 @@ struct SegmentCrossing {
   double ta, tb;
   Vec2 p;
 };
-std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves);
+std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves, double min_sine = 0);
 
 bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p);  // crossing-number rule
 int winding_number(const std::vector<Vec2>& closed_poly, Vec2 p);

@@ -100,7 +100,8 @@ int morse_euler_characteristic(const LabeledDrawing& drawing) {
 }
 
 LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOptions& options) {
-  const Arrangement A = labeling::build_arrangement(unlabeled);
+  const Arrangement A =
+      labeling::build_arrangement(unlabeled, std::sin(options.min_crossing_degrees * 3.14159265358979 / 180));
   LabelingResult res;
   res.drawing = A.drawing;
   for (const auto& f : A.faces) {
