@@ -138,3 +138,31 @@ TEST(Corpus, PanelingAgreesWithTheCompletionsTopology) {
 
 }  // namespace
 }  // namespace smoothsketch
+
+namespace smoothsketch {
+namespace {
+
+// Fig. 9 / design note 7.3: a cusp-cusp arc lies on the side its cusps' hidden branches leave
+// to (each stroke's left). torus_oblique: above its visible arc; leg_front: the leg's arc hangs
+// down between the leg's sides, above the body's hidden arc (section 8).
+TEST(Corpus, CuspCuspArcsLieOnTheStrokesLeft) {
+  PreparedSketch ps;
+  const Completion c = run("sketches/torus_oblique.json", &ps);
+  const auto& path = c.alternatives[0].paths[0];
+  ASSERT_EQ(path.kind, PathKind::Arc);
+  const auto& arc = ps.strokes[ps.endpoints[path.from_endpoint].stroke].points;
+  EXPECT_GT(path.points[path.points.size() / 2].y, arc[arc.size() / 2].y);
+
+  PreparedSketch leg;
+  const Completion l = run("sketches/leg_front.json", &leg);
+  const HiddenPath *cc = nullptr, *tt = nullptr;
+  for (const auto& p : l.alternatives[0].paths) (leg.endpoints[p.from_endpoint].kind == EndpointKind::Cusp ? cc : tt) = &p;
+  ASSERT_TRUE(cc && tt);
+  const double cusp_y = leg.endpoints[cc->from_endpoint].position.y;
+  const double low = cc->points[cc->points.size() / 2].y;
+  EXPECT_LT(low, cusp_y);                                   // hangs down from the cusps
+  EXPECT_GT(low, tt->points[tt->points.size() / 2].y);      // and stays above the body's arc
+}
+
+}  // namespace
+}  // namespace smoothsketch
