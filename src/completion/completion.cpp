@@ -216,6 +216,23 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   if (sketch.endpoints.size() > 64 * 1024) throw LimitError("too many stroke endpoints to complete");
   std::vector<int> E, S;
   for (const auto& g : eps) (g.info.is_end ? E : S).push_back(g.info.endpoint);
+  {
+    // Every open stroke has one start and one end endpoint; closed strokes have none.
+    std::vector<int> starts(sketch.strokes.size(), 0), ends(sketch.strokes.size(), 0);
+    for (const auto& g : eps) {
+      if (g.stroke < 0 || g.stroke >= static_cast<int>(sketch.strokes.size()))
+        throw Error("an endpoint refers to a stroke that does not exist", g.stroke);
+      ++(g.info.is_end ? ends : starts)[g.stroke];
+    }
+    for (size_t k = 0; k < sketch.strokes.size(); ++k) {
+      const int want = sketch.strokes[k].closed ? 0 : 1;
+      if (starts[k] != want || ends[k] != want)
+        throw Error(sketch.strokes[k].closed ? "a closed stroke has endpoints"
+                                             : "an open stroke needs exactly one start and one end endpoint",
+                    static_cast<int>(k));
+      if (sketch.strokes[k].points.size() < 2) throw Error("a stroke has fewer than 2 points", static_cast<int>(k));
+    }
+  }
   auto fail = [&](const std::string& why, Vec2 where) -> Completion {
     if (auto ex = completion::explain_outer_region(sketch))
       throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where), ex->stroke);
@@ -234,17 +251,21 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   ctx.outer = &outer;
   PairCache cache(ctx);
 
-  // Candidates: the nearest S endpoints of each E (all of them for small drawings).
-  std::vector<std::vector<int>> candidates(eps.size());
-  const int K = std::max(1, options.candidates_per_endpoint);
+  // Candidates: the nearest S endpoints of each E (all of them for small drawings); the list
+  // doubles each time the beam is widened.
+  std::vector<std::vector<int>> by_distance(eps.size()), candidates(eps.size());
+  int K = std::max(1, options.candidates_per_endpoint);
   for (int e : E) {
-    std::vector<int> ss = S;
-    std::sort(ss.begin(), ss.end(), [&](int a, int b) {
+    by_distance[e] = S;
+    std::sort(by_distance[e].begin(), by_distance[e].end(), [&](int a, int b) {
       return norm(eps[a].info.position - eps[e].info.position) < norm(eps[b].info.position - eps[e].info.position);
     });
-    if (static_cast<int>(ss.size()) > K) ss.resize(K);
-    candidates[e] = ss;
   }
+  auto take_candidates = [&] {
+    for (int e : E)
+      candidates[e].assign(by_distance[e].begin(), by_distance[e].begin() + std::min<size_t>(K, by_distance[e].size()));
+  };
+  take_candidates();
   // Most confident E endpoints first: those whose best pair is cheapest.
   std::vector<std::pair<double, int>> conf;
   for (int e : E) {
@@ -264,6 +285,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   bool have_reason = false;
   int width = std::max(1, options.keep_configurations);
   for (int round = 0; round < 3 && good.empty(); ++round, width *= 4) {
+    if (round > 0) K *= 2, take_candidates();
     for (const Config& cfg : beam_search(order, candidates, S, cache, width, eps.size())) {
       if (cfg.choice.size() != order.size() || !seen.insert(cfg.choice).second) continue;
       ++result.configurations_checked;

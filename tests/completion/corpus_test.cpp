@@ -126,9 +126,18 @@ TEST(Corpus, PanelingAgreesWithTheCompletionsTopology) {
   for (const char* f : {"sketches/bean.json", "sketches/snake.json", "sketches/leg_front.json",
                         "sketches/torus_oblique.json", "sketches/torus_swallowtail.json", "sketches/two_blobs.json",
                         "sketches/torus_sphere.json", "generated/bean.json", "generated/dumbbell_endon.json"}) {
-    const Completion c = run(f);
+    PreparedSketch ps;
+    const Completion c = run(f, &ps);
     for (size_t k = 0; k < c.alternatives.size(); ++k) {
       const auto& a = c.alternatives[k];
+      // Generic placement: no hidden path passes through another endpoint.
+      for (const auto& p : a.paths)
+        for (size_t e = 0; e < ps.endpoints.size(); ++e) {
+          if (static_cast<int>(e) == p.from_endpoint || static_cast<int>(e) == p.to_endpoint) continue;
+          double d = 1e300;
+          for (Vec2 q : p.points) d = std::min(d, norm(q - ps.endpoints[e].position));
+          EXPECT_GT(d, 0.003) << f << " alternative " << k << " endpoint " << e;
+        }
       const PanelComplex pc = build_panels(a.labeled);
       EXPECT_EQ(pc.euler_characteristic, a.euler_characteristic) << f << " alternative " << k;
       EXPECT_EQ(pc.components, a.components) << f << " alternative " << k;
