@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
+#include "smoothsketch/eval.hpp"
 #include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
@@ -79,8 +80,12 @@ void add_mesh_command(CLI::App& app, Action& action) {
         opt.time_limit_seconds = args->time_limit;
         const PipelineResult result = run_pipeline(sketch, opt);
         write_mesh(result.mesh, args->output);
-        if (!args->report.empty())
-          write_file_atomically(args->report, report_json(result, result.mesh).dump(2) + "\n");
+        if (!args->report.empty()) {
+          nlohmann::json j = report_json(result, result.mesh);
+          // The same fit figures `smoothsketch eval` prints, for the mesh just written.
+          j["fit"] = nlohmann::json::parse(fit_report_json(evaluate_fit(sketch, result.mesh)));
+          write_file_atomically(args->report, j.dump(2) + "\n");
+        }
         return int(kOk);
       });
     };

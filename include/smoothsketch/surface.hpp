@@ -12,15 +12,18 @@ struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer
   double inflation = 1.0;   // 1 = round (a circle becomes a sphere)
   double smoothing = 1.0;   // 0 = none
-  bool remesh = true;             // isotropic remeshing after the lift
+  double max_bend_deg = 12;       // refine where adjacent faces of the inflated lift bend more
+  int refine_rounds = 4;          // at most this many refinement rounds
+  bool remesh = false;            // the paper's isotropic remeshing (CGAL) instead of fold_levels
   int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)
 };
 
 // What the stage did, for reports and benchmarks.
 struct SurfaceReport {
-  std::map<std::string, double> stage_ms;  // lift, remesh, smooth, check
+  std::map<std::string, double> stage_ms;  // refine, lift, remesh, smooth, check
   int patches = 0;
   int order_rounds = 0;
+  int refine_rounds = 0;
   double max_order_violation = 0;
   int self_intersections = 0;     // in the returned mesh
   bool fell_back = false;         // a later step self-intersected; an earlier state was returned

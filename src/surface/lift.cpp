@@ -116,6 +116,14 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
   for (int v = 0; v < nv; ++v)
     if (idx[v] >= 0) u[v] = k * std::clamp(sigma[idx[v]], -1.0, 1.0) * std::sqrt(std::max(h[idx[v]], 0.0));
 
+  if (o.inflation_only) {  // z = the inflation term alone (cheap: for refinement decisions)
+    LiftResult q;
+    q.mesh = m;
+    for (int v = 0; v < nv; ++v) q.mesh.vertices[v][2] = u[v];
+    q.height = u;
+    return q;
+  }
+
   // Stack order constraints: at one site, within one planar face, consecutive sheets.
   std::map<std::pair<int, int>, bool> fold_pair;  // (planar face, lower sheet) of each fold
   for (size_t i = 0; i < t.edges.size(); ++i)
@@ -215,8 +223,13 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     }
     r.max_order_violation = worst;
     if (worst <= tol || r.rounds == o.max_rounds) break;
+    // Activate only the worst violations each round: lifting them lifts their surroundings
+    // smoothly, and a pushed-forward body then clears its neighbours without being pinned
+    // to them (pinning everywhere would copy the obstacle's kinks into the base).
+    double worst_need = 0;
+    for (int v = 0; v < nv; ++v) worst_need = std::max(worst_need, need[v] - base[v]);
     for (int v = 0; v < nv; ++v) {
-      if (need[v] > base[v] + tol) active[v] = true;
+      if (need[v] > base[v] + std::max(tol, 0.9 * worst_need)) active[v] = true;
       if (active[v]) target[v] = std::max(target[v], need[v] + 0.1 * o.gap);
     }
     SpMat A = Q;
@@ -227,6 +240,10 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     solver.factorize(A);
     if (solver.info() != Eigen::Success) throw Error("surface: the depth-order system failed to factorize");
     base = solver.solve(rhs);
+    // An inequality, not an equality: release vertices the penalty pulls down (their
+    // multiplier has the wrong sign), so the base can rise smoothly above its obstacle.
+    for (int v = 0; v < nv; ++v)
+      if (active[v] && base[v] > target[v]) active[v] = false, target[v] = -1e300;
   }
   for (int v = 0; v < nv; ++v) r.mesh.vertices[v][2] = zof(v);
   r.height = u;

@@ -38,17 +38,24 @@ size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pai
 
 TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
 
-TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o, SurfaceReport* report) {
+TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceReport* report) {
   SurfaceReport local;
   SurfaceReport& rep = report ? *report : local;
-  if (e.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
+  rep = SurfaceReport{};
+  if (input.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
   auto t0 = Clock::now();
+  // Sheets of one stack stay an edge length apart, so later steps cannot make them touch.
+  const double w = median_planar_edge(input.mesh, surface::edge_table(input.mesh));
+  int refine_rounds = 0;
+  const Embedding e = o.remesh ? input
+                               : surface::refine_by_bending(input, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
+  rep.refine_rounds = refine_rounds;
+  rep.stage_ms["refine"] = ms_since(t0);
+  t0 = Clock::now();
   const surface::EdgeTable edges = surface::edge_table(e.mesh);
   const surface::Patches patches = surface::fold_patches(e, edges);
   surface::LiftOptions lo;
   lo.inflation = o.inflation;
-  // Sheets of one stack stay an edge length apart, so later smoothing cannot make them touch.
-  const double w = median_planar_edge(e.mesh, edges);
   lo.gap = std::max(lo.gap, w);
   const surface::LiftResult lifted = surface::lift_embedding(e, edges, patches, lo);
   rep.patches = patches.count;
@@ -56,12 +63,13 @@ TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o, SurfaceRepor
   rep.max_order_violation = lifted.max_order_violation;
   rep.stage_ms["lift"] = ms_since(t0);
 
-  TriMesh best = lifted.mesh;
+  TriMesh current = lifted.mesh;
   std::vector<bool> on_fold = patches.vertex_on_fold;
   if (o.remesh) {
+    // The paper's remeshing (CGAL isotropic remeshing), projecting onto a fold-refined copy
+    // of the lift. Target edge: the embedding's spacing, finer on thin patches (a tube of
+    // radius r has dihedral angles about L / r), at most 3 times finer.
     t0 = Clock::now();
-    // Target edge: the embedding's spacing, finer on thin patches (a tube of radius r has
-    // dihedral angles about L / r), at most 3 times finer.
     std::vector<double> umax(patches.count, 0.0);
     for (size_t f = 0; f < e.mesh.faces.size(); ++f)
       for (int v : e.mesh.faces[f])
@@ -73,31 +81,40 @@ TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o, SurfaceRepor
     const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, patches, o.inflation, 4);
     surface::RemeshResult rm =
         surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, target, 3, &ref);
+    current = std::move(rm.mesh);
+    on_fold = std::move(rm.vertex_on_fold);
     rep.stage_ms["remesh"] = ms_since(t0);
+  }
+  TriMesh best = current;
+  const int iters = static_cast<int>(std::lround(10 * o.smoothing));
+  if (iters > 0 || o.anisotropic_iterations > 0) {
     t0 = Clock::now();
-    const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
-    const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-    TriMesh smoothed = rm.mesh;
-    surface::taubin_smooth(smoothed, mask, iters);
-    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(smoothed, mask, o.anisotropic_iterations);
-    rep.stage_ms["smooth"] = ms_since(t0);
-    // Keep the last state without self-intersections: smoothed, else remeshed, else lifted.
-    t0 = Clock::now();
-    if (count_self_intersections(smoothed) == 0) {
-      best = std::move(smoothed);
-    } else if (count_self_intersections(rm.mesh) == 0) {
-      best = std::move(rm.mesh);
-      rep.fell_back = true;
+    surface::MoveMask mask = folds_z_only(on_fold);
+    if (o.remesh) {
+      // After remeshing: the paper's smoothing, folds in z only.
+      surface::taubin_smooth(current, mask, iters);
     } else {
-      rep.fell_back = true;
+      // On the lift the inflation term is already smooth (and graded meshes do not suit the
+      // umbrella operator); smooth the depth-order base, the part with kinks, in z only.
+      for (auto& f : mask.free) f = {false, false, true};
+      TriMesh base = current;
+      for (size_t v = 0; v < base.vertices.size(); ++v) base.vertices[v][2] = lifted.base[v];
+      surface::taubin_smooth(base, mask, iters);
+      for (size_t v = 0; v < base.vertices.size(); ++v) current.vertices[v][2] = base.vertices[v][2] + lifted.height[v];
     }
-    rep.stage_ms["check"] = ms_since(t0);
+    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
+    rep.stage_ms["smooth"] = ms_since(t0);
   }
-  if (rep.fell_back || !o.remesh) {
-    t0 = Clock::now();
+  // Keep the last state without self-intersections: smoothed, else unsmoothed.
+  t0 = Clock::now();
+  const size_t bad = count_self_intersections(current);
+  if (bad == 0) {
+    best = std::move(current);
+  } else {
+    rep.fell_back = true;
     rep.self_intersections = static_cast<int>(count_self_intersections(best));
-    rep.stage_ms["check"] += ms_since(t0);
   }
+  rep.stage_ms["check"] = ms_since(t0);
   return best;
 }
 

@@ -1,0 +1,122 @@
+// Surface stage timings per example and per step: lift, reference + remesh, smoothing, the
+// self-intersection check, the whole stage; plus `mesh` end to end on corpus drawings when the
+// earlier stages can build them.
+#include <benchmark/benchmark.h>
+
+#include <functional>
+#include <string>
+
+#include "../src/surface/surface_steps.hpp"
+#include "../tests/surface/embedding_fixtures.hpp"
+#include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/self_intersections.hpp"
+#include "smoothsketch/sketch.hpp"
+#include "smoothsketch/surface.hpp"
+
+namespace ss = smoothsketch;
+
+namespace {
+struct Example {
+  std::string name;
+  std::function<ss::Embedding()> make;
+};
+
+ss::Embedding from_corpus(const std::string& file) {
+  ss::PipelineOptions o;
+  o.stop_after = ss::Stage::Embedding;
+  return ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/" + file), o).embedding;
+}
+
+std::vector<Example> examples() {
+  return {{"sphere", [] { return ss::fixtures::sphere(0.9, 0.05); }},
+          {"torus", [] { return ss::fixtures::front_torus(0.35, 0.9, 0.05); }},
+          {"stacked", [] { return ss::fixtures::stacked_spheres(0.4, 0.9, 0.05); }},
+          {"circle.json", [] { return from_corpus("circle.json"); }},
+          {"torus_front.json", [] { return from_corpus("torus_front.json"); }},
+          {"bean.json", [] { return from_corpus("bean.json"); }}};
+}
+
+bool get(const Example& ex, ss::Embedding& e, benchmark::State& state) {
+  try {
+    e = ex.make();
+    return true;
+  } catch (const std::exception& err) {
+    state.SkipWithError(err.what());
+    return false;
+  }
+}
+
+void BM_Lift(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  for (auto _ : state) {
+    const auto edges = ss::surface::edge_table(e.mesh);
+    const auto patches = ss::surface::fold_patches(e, edges);
+    benchmark::DoNotOptimize(ss::surface::lift_embedding(e, edges, patches));
+  }
+}
+
+void BM_Remesh(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  const auto edges = ss::surface::edge_table(e.mesh);
+  const auto patches = ss::surface::fold_patches(e, edges);
+  const auto lifted = ss::surface::lift_embedding(e, edges, patches);
+  for (auto _ : state) {
+    const auto ref = ss::surface::fold_refined_reference(lifted.mesh, lifted, patches, 1.0, 4);
+    benchmark::DoNotOptimize(ss::surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, 0.05, 3, &ref));
+  }
+}
+
+void BM_Taubin(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  const auto edges = ss::surface::edge_table(e.mesh);
+  const auto lifted = ss::surface::lift_embedding(e, edges, ss::surface::fold_patches(e, edges));
+  for (auto _ : state) {
+    ss::TriMesh m = lifted.mesh;
+    ss::surface::taubin_smooth(m, ss::surface::MoveMask::all(m.vertices.size()), 10);
+    benchmark::DoNotOptimize(m);
+  }
+}
+
+void BM_SelfIntersections(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  const ss::TriMesh m = ss::smooth_surface(e);
+  for (auto _ : state) benchmark::DoNotOptimize(ss::self_intersecting_pairs(m, 1000));
+}
+
+void BM_SmoothSurface(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  ss::SurfaceReport rep;
+  for (auto _ : state) benchmark::DoNotOptimize(ss::smooth_surface(e, {}, &rep));
+  for (const auto& [k, v] : rep.stage_ms) state.counters[k + "_ms"] = v;
+}
+
+void BM_MeshEndToEnd(benchmark::State& state, std::string file) {
+  ss::Sketch s;
+  try {
+    s = ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/" + file);
+    ss::run_pipeline(s);
+  } catch (const std::exception& err) {
+    state.SkipWithError(err.what());
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(ss::run_pipeline(s));
+}
+
+const bool registered = [] {
+  for (const Example& ex : examples()) {
+    benchmark::RegisterBenchmark(("Lift/" + ex.name).c_str(), BM_Lift, ex)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Remesh/" + ex.name).c_str(), BM_Remesh, ex)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Taubin/" + ex.name).c_str(), BM_Taubin, ex)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SelfIntersections/" + ex.name).c_str(), BM_SelfIntersections, ex)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SmoothSurface/" + ex.name).c_str(), BM_SmoothSurface, ex)->Unit(benchmark::kMillisecond);
+  }
+  for (const char* f : {"circle.json", "torus_front.json", "bean.json"})
+    benchmark::RegisterBenchmark((std::string("MeshEndToEnd/") + f).c_str(), BM_MeshEndToEnd, std::string(f))->Unit(benchmark::kMillisecond);
+  return true;
+}();
+}  // namespace
