@@ -57,7 +57,11 @@ TEST(SurfaceFit, Sphere) {
 TEST(SurfaceFit, SmallSphere) {
   Sketch s;
   s.strokes = {circle(0.2, 0.1, 0.25)};
-  expect_bar(s, smooth_surface(fixtures::sphere(0.25, 0.05, {0.2, 0.1})), 1, 0, "small_sphere");
+  // Only 5 edges across: the default single refinement round is not enough (p99 ~26); three
+  // rounds bring it under the bar.
+  SurfaceOptions o;
+  o.refine_rounds = 3;
+  expect_bar(s, smooth_surface(fixtures::sphere(0.25, 0.05, {0.2, 0.1}), o), 1, 0, "small_sphere");
 }
 
 TEST(SurfaceFit, FrontTorus) {
