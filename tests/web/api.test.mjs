@@ -77,7 +77,7 @@ test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', 
 });
 
 test('mesh: GLB, OBJ, PLY, STL downloads', async (t) => {
-  const g = await post('/api/mesh?format=glb', example('circle'));
+  const g = await post('/api/mesh?format=glb&resolution=0.25', example('circle'));
   if (g.status !== 200 && isPlaceholder(g.json?.error)) return t.skip(`pipeline not landed: ${g.json.error.message}`);
   assert.equal(g.status, 200);
   assert.equal(g.headers['content-type'], 'model/gltf-binary');
@@ -85,14 +85,14 @@ test('mesh: GLB, OBJ, PLY, STL downloads', async (t) => {
   const glb = parseGlb(new Uint8Array(g.buf));
   assert.equal(glb.vertexCount, report.vertices);
   assert.equal(glb.indexCount, 3 * report.faces);
-  const obj = await post('/api/mesh?format=obj', example('circle'));
+  const obj = await post('/api/mesh?format=obj&resolution=0.25', example('circle'));
   assert.equal(obj.status, 200);
   const text = obj.buf.toString('utf8');
   assert.equal((text.match(/^v /gm) || []).length, report.vertices);
   assert.equal((text.match(/^f /gm) || []).length, report.faces);
-  const ply = await post('/api/mesh?format=ply', example('circle'));
+  const ply = await post('/api/mesh?format=ply&resolution=0.25', example('circle'));
   assert.match(ply.buf.subarray(0, 200).toString('latin1'), new RegExp(`element vertex ${report.vertices}\\n`));
-  const stl = await post('/api/mesh?format=stl', example('circle'));
+  const stl = await post('/api/mesh?format=stl&resolution=0.25', example('circle'));
   assert.equal(stl.buf.length, 84 + 50 * report.faces);
 });
 
@@ -131,10 +131,11 @@ test('an uncompletable drawing (a lone open stroke) is a 4xx JSON error naming t
   }
 });
 
-test('concurrent requests are bounded; extra ones get 503 busy; the server survives', async () => {
+test('concurrent requests are bounded; extra ones get 503 busy; the server survives', async (t) => {
+  // Coarse meshes: each still takes long enough (hundreds of ms) for a burst to overlap.
   const body = example('torus_front');
   const N = 8;
-  const replies = await Promise.all(Array.from({ length: N }, (_, i) => post(i % 2 ? '/api/complete' : '/api/mesh?resolution=2', body)));
+  const replies = await Promise.all(Array.from({ length: N }, (_, i) => post(i % 4 === 3 ? '/api/complete' : '/api/mesh?resolution=0.25', body)));
   const statuses = replies.map((r) => r.status);
   for (const r of replies) {
     if (r.status === 503) {
@@ -146,6 +147,7 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
     }
   }
   const health = await (await fetch(server.url + '/api/health')).json();
+  t.diagnostic(`statuses ${statuses.join(' ')}; peak in flight ${health.peak_in_flight}`);
   assert.ok(health.peak_in_flight <= MAX_CONCURRENT, `peak ${health.peak_in_flight} > ${MAX_CONCURRENT}`);
   assert.equal(health.in_flight, 0);
   // When the work was slow enough to overlap (the real pipeline), the bound was reached and
