@@ -107,12 +107,14 @@ std::string float_json_array_vertices(const TriMesh& m) {
 }
 }  // namespace
 
-Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits) {
+Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
+               std::function<bool()> cancelled) {
   return guarded([&] {
     const std::string format = param(params, "format", "json");
     if (format != "json" && format != "glb" && format != "obj" && format != "ply" && format != "stl")
       throw BadParam{"parameter 'format' must be json, glb, obj, ply or stl"};
     PipelineOptions opt = options_from(params, limits);
+    opt.cancelled = std::move(cancelled);
     const Sketch sketch = parse_sketch(body, content_type);
     const PipelineResult result = run_pipeline(sketch, opt);
     json report = report_json(sketch, result, opt);
@@ -139,12 +141,20 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
   });
 }
 
-Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits) {
+Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
+                   std::function<bool()> cancelled) {
   return guarded([&] {
     PipelineOptions opt = options_from(params, limits);
+    opt.cancelled = std::move(cancelled);
+    const Deadline deadline = pipeline_deadline(opt);
     const Sketch sketch = parse_sketch(body, content_type);
+    check_sketch_limits(sketch, opt.limits);
     const auto t0 = std::chrono::steady_clock::now();
     const PreparedSketch prepared = prepare_sketch(sketch, opt.prepare);
+    deadline.check("completing the drawing");
+    if (prepared.endpoints.size() > opt.limits.max_endpoints)
+      throw LimitError("the drawing has " + std::to_string(prepared.endpoints.size()) +
+                       " open-stroke ends, more than the limit of " + std::to_string(opt.limits.max_endpoints));
     const auto t1 = std::chrono::steady_clock::now();
     json j = {{"format", "smoothsketch-complete-reply"}, {"version", 1}};
     if (!prepared.has_endpoints()) {
@@ -164,8 +174,7 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
     const auto t2 = std::chrono::steady_clock::now();
     j["stage_ms"] = {{"prepare", std::chrono::duration<double, std::milli>(t1 - t0).count()},
                      {"complete", std::chrono::duration<double, std::milli>(t2 - t1).count()}};
-    if (std::chrono::duration<double>(t2 - t0).count() > opt.time_limit_seconds)
-      throw LimitError("completing the drawing took longer than the time limit");
+    deadline.check("completing the drawing");
     Reply r;
     r.body = j.dump();
     return r;

@@ -1,6 +1,7 @@
 // The JSON API of `smoothsketch serve`, independent of HTTP: request bytes in, reply out.
 // Every failure becomes a JSON error with a 4xx status that names the stroke when it can.
 #pragma once
+#include <functional>
 #include <map>
 #include <string>
 
@@ -23,10 +24,13 @@ struct ApiLimits {
 // POST /api/mesh?format=json|glb|obj|ply|stl&resolution=&inflation=&smoothing=&alternative=&orient=
 // json: {"mesh":{"vertices":[x,y,z,..],"faces":[i,j,k,..]},"report":{..},"overlay":{..}}
 // other formats: the encoded file, with the report in the X-Smoothsketch-Report header.
-Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits);
+// `cancelled` is polled by the pipeline (e.g. a newer request from the same page arrived).
+Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
+               std::function<bool()> cancelled = {});
 
 // POST /api/complete: {"overlay":{..},"alternatives":[..],"endpoints":[..]} (drawing frame).
-Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits);
+Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
+                   std::function<bool()> cancelled = {});
 
 // POST /api/sketch: a JSON or SVG drawing in, the library's canonical sketch JSON out (for
 // loading SVG files in the page with the library's own reader).

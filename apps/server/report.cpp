@@ -1,10 +1,11 @@
 #include "server/report.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <limits>
-#include <map>
 
+#include "smoothsketch/error.hpp"
+#include "smoothsketch/eval.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 
 namespace smoothsketch::server {
@@ -83,56 +84,29 @@ json alternatives_json(const PreparedSketch& prepared, const Completion& complet
 }
 
 json fit_json(const Sketch& sketch, const TriMesh& m) {
-  // Drawing points (screen frame) and their bounding box.
-  std::vector<Vec2> drawn;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const Stroke& s : sketch.strokes)
-    for (Vec2 p : s.points) {
-      drawn.push_back(p);
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-    }
-  const double diag = std::hypot(x1 - x0, y1 - y0);
-  if (drawn.empty() || m.faces.empty() || !(diag > 0)) return nullptr;
-  // Silhouette seen from +z: edges between a front-facing and a back-facing triangle.
-  std::vector<double> nz(m.faces.size());
-  for (size_t i = 0; i < m.faces.size(); ++i) {
-    const Vec3 &a = m.vertices[m.faces[i][0]], &b = m.vertices[m.faces[i][1]], &c = m.vertices[m.faces[i][2]];
-    nz[i] = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  if (m.faces.empty()) return nullptr;
+  // The library's fit report (the independent checker's rules), at a raster size and with a
+  // self-intersection test cheap enough for an interactive reply.
+  EvalOptions eo;
+  eo.raster = 384;
+  eo.self_intersections = m.faces.size() <= 60000;
+  const auto t0 = std::chrono::steady_clock::now();
+  FitReport f;
+  try {
+    f = evaluate_fit(sketch, m, eo);
+  } catch (const Error&) {
+    return nullptr;  // a figure for people: leave it out rather than fail the mesh
   }
-  std::map<std::pair<int, int>, int> first_face;
-  std::vector<Vec2> silhouette;
-  for (size_t i = 0; i < m.faces.size(); ++i)
-    for (int k = 0; k < 3; ++k) {
-      int u = m.faces[i][k], v = m.faces[i][(k + 1) % 3];
-      auto key = std::minmax(u, v);
-      auto [it, inserted] = first_face.emplace(key, static_cast<int>(i));
-      if (inserted) continue;
-      if ((nz[it->second] > 0) != (nz[i] > 0))
-        for (int w : {u, v}) silhouette.push_back({m.vertices[w][0], -m.vertices[w][1]});
-    }
-  if (silhouette.empty()) return nullptr;
-  // Brute force over bounded samples: a figure for people, not a metric for tests.
-  auto sample = [](const std::vector<Vec2>& v, size_t cap) {
-    if (v.size() <= cap) return v;
-    std::vector<Vec2> out;
-    for (size_t i = 0; i < cap; ++i) out.push_back(v[i * v.size() / cap]);
-    return out;
+  auto dist = [](const DistanceStats& d) {
+    return d.valid ? json{{"mean", d.mean}, {"p95", d.p95}, {"max", d.max}, {"within_1pct", d.within_1pct}} : json(nullptr);
   };
-  const std::vector<Vec2> d = sample(drawn, 1500), s = sample(silhouette, 4000);
-  double sum = 0, worst = 0;
-  for (Vec2 p : d) {
-    double best = std::numeric_limits<double>::infinity();
-    for (Vec2 q : s) best = std::min(best, (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y));
-    best = std::sqrt(best);
-    sum += best, worst = std::max(worst, best);
-  }
-  double z0 = 1e300, z1 = -1e300;
-  for (const Vec3& v : m.vertices) z0 = std::min(z0, v[2]), z1 = std::max(z1, v[2]);
-  return {{"contour_to_silhouette_mean", sum / d.size() / diag},
-          {"contour_to_silhouette_max", worst / diag},
-          {"depth_to_diagonal", (z1 - z0) / diag},
-          {"drawing_diagonal", diag},
-          {"about", "distances from drawn points to the mesh silhouette seen from +z, as fractions of the drawing diagonal"}};
+  return {{"iou", f.iou}, {"mesh_outside_drawing", f.mesh_outside_drawing}, {"drawing_uncovered", f.drawing_uncovered},
+          {"drawing_to_mesh", dist(f.drawing_to_mesh)}, {"mesh_to_drawing", dist(f.mesh_to_drawing)},
+          {"self_intersections", f.self_intersections}, {"roundness", f.roundness},
+          {"depth_to_diagonal", f.diagonal > 0 ? f.z_extent / f.diagonal : 0.0},
+          {"dihedral_p95", f.dihedral_p95}, {"min_angle_p5", f.min_angle_p5},
+          {"ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()},
+          {"about", "silhouette IoU and visible-contour distances (fractions of the drawing diagonal), as smoothsketch eval"}};
 }
 
 json report_json(const Sketch& sketch, const PipelineResult& r, const PipelineOptions& o) {

@@ -17,8 +17,8 @@ nlohmann::json overlay_json(const PreparedSketch& prepared, const LabeledDrawing
 // Ranked completion alternatives, each with its own overlay.
 nlohmann::json alternatives_json(const PreparedSketch& prepared, const Completion& completion);
 
-// How well the mesh's silhouette (seen from +z) follows the drawn strokes, as fractions of the
-// drawing diagonal, and the mesh's depth relative to the drawing's size.
+// How well the mesh fits the drawing (smoothsketch::evaluate_fit): silhouette IoU, contour
+// distances as fractions of the drawing diagonal, self-intersections; null when not computable.
 nlohmann::json fit_json(const Sketch& sketch, const TriMesh& output_mesh);
 
 // Counts, topology, stage times and fit of one /api/mesh run.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <csignal>
+#include <functional>
+#include <map>
 #include <pthread.h>
 #include <unistd.h>
 #include <iostream>
@@ -43,6 +45,36 @@ class Slots {
  private:
   std::mutex m_;
   int capacity_, free_, peak_ = 0;
+};
+
+// A page tags its requests with session=<id>&seq=<n>; a newer seq from the same session
+// cancels the older runs (the page has aborted them), freeing their slots at the pipeline's
+// next check.
+class Sessions {
+ public:
+  std::function<bool()> enter(const httplib::Request& req) {
+    const std::string session = req.get_param_value("session");
+    long long seq = 0;
+    try {
+      seq = std::stoll(req.get_param_value("seq"));
+    } catch (const std::exception&) {
+      return {};
+    }
+    if (session.empty() || session.size() > 64) return {};
+    std::lock_guard lock(m_);
+    if (latest_.size() > 4096) latest_.clear();  // bounded; a forgotten page only loses cancelling
+    long long& l = latest_[session];
+    l = std::max(l, seq);
+    return [this, session, seq] {
+      std::lock_guard lock(m_);
+      auto it = latest_.find(session);
+      return it != latest_.end() && it->second > seq;
+    };
+  }
+
+ private:
+  std::mutex m_;
+  std::map<std::string, long long> latest_;
 };
 
 void send(httplib::Response& res, const Reply& r) {
@@ -100,24 +132,29 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   svr.set_file_extension_and_mimetype_mapping("json", "application/json; charset=utf-8");
   svr.set_file_extension_and_mimetype_mapping("map", "application/json; charset=utf-8");
 
+  Sessions sessions;
   auto compute = [&](auto api) {
     return [&, api](const httplib::Request& req, httplib::Response& res) {
+      const std::function<bool()> superseded = sessions.enter(req);  // before the slot check
       if (!slots.try_take()) {
         res.set_header("Retry-After", "1");
         return send(res, error_reply(503, "busy", "the server is busy with other drawings; try again"));
       }
       struct Release { Slots& s; ~Release() { s.give_back(); } } release{slots};
-      send(res, api(req));
+      Reply reply = api(req, superseded);
+      if (reply.status != 200 && superseded && superseded())
+        reply = error_reply(409, "superseded", "a newer drawing from the same page replaced this request");
+      send(res, reply);
     };
   };
   const ApiLimits limits = o.limits;
-  svr.Post("/api/mesh", compute([limits](const httplib::Request& r) {
-    return api_mesh(r.body, r.get_header_value("Content-Type"), r.params, limits);
+  svr.Post("/api/mesh", compute([limits](const httplib::Request& r, std::function<bool()> cancelled) {
+    return api_mesh(r.body, r.get_header_value("Content-Type"), r.params, limits, std::move(cancelled));
   }));
-  svr.Post("/api/complete", compute([limits](const httplib::Request& r) {
-    return api_complete(r.body, r.get_header_value("Content-Type"), r.params, limits);
+  svr.Post("/api/complete", compute([limits](const httplib::Request& r, std::function<bool()> cancelled) {
+    return api_complete(r.body, r.get_header_value("Content-Type"), r.params, limits, std::move(cancelled));
   }));
-  svr.Post("/api/sketch", compute([](const httplib::Request& r) {
+  svr.Post("/api/sketch", compute([](const httplib::Request& r, std::function<bool()>) {
     return api_sketch(r.body, r.get_header_value("Content-Type"));
   }));
   svr.Get("/api/health", [&](const httplib::Request&, httplib::Response& res) {

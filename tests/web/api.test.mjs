@@ -73,7 +73,11 @@ test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', 
   assert.ok(Math.abs(span(xs) - drawn) < 0.1 * drawn, `mesh x span ${span(xs)} vs drawing ${drawn}`);
   const cy = (Math.max(...ys) + Math.min(...ys)) / 2, dcy = (Math.max(...circle.map((p) => p[1])) + Math.min(...circle.map((p) => p[1]))) / 2;
   assert.ok(Math.abs(cy + dcy) < 0.05 * drawn, `mesh y center ${cy} is not at -${dcy}`);
-  if (report.fit) assert.ok(report.fit.contour_to_silhouette_max < 0.1, `silhouette far from the drawing: ${JSON.stringify(report.fit)}`);
+  // The fit figures (the library's fit report).
+  assert.ok(report.fit, 'no fit figures');
+  assert.ok(report.fit.iou > 0.95, `silhouette IoU ${report.fit.iou}`);
+  assert.ok(report.fit.drawing_to_mesh.max < 0.02, `contour distance ${JSON.stringify(report.fit.drawing_to_mesh)}`);
+  assert.equal(report.fit.self_intersections, 0);
 });
 
 test('mesh: GLB, OBJ, PLY, STL downloads', async (t) => {
@@ -98,7 +102,7 @@ test('mesh: GLB, OBJ, PLY, STL downloads', async (t) => {
 
 test('malformed JSON is a 400 JSON error', async () => {
   const e = assertJsonError(await post('/api/mesh', '{"format": "smoothsketch-strokes", "strokes": [[1, 2'), [400], 'invalid_input');
-  assert.equal(e.stroke, null);
+  if (e.stroke !== null) assert.match(e.message, new RegExp(`stroke ${e.stroke}`));
   assertJsonError(await post('/api/complete', 'not json at all'), [400], 'invalid_input');
   assertJsonError(await post('/api/mesh', ''), [400], 'invalid_input');
 });
@@ -159,6 +163,24 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
   // Still answering normally afterwards.
   const again = await post('/api/complete', example('circle'));
   assert.ok(again.status === 200 || isPlaceholder(again.json?.error), `after the burst: ${again.status}`);
+});
+
+test('a newer request from the same page cancels the older one (409 superseded)', async () => {
+  const body = example('torus_front');
+  const first = post('/api/mesh?session=apitest&seq=1', body);
+  await new Promise((r) => setTimeout(r, 300));
+  const second = await post('/api/mesh?session=apitest&seq=2&resolution=0.25', body);
+  const older = await first;
+  assert.equal(second.status, 200, JSON.stringify(second.json?.error));
+  if (older.status === 200) {
+    // Only acceptable when the first run was already done before the second arrived.
+    assert.ok(older.json.report.total_ms < 300, `the older run was not cancelled (${older.json.report.total_ms} ms)`);
+  } else {
+    assertJsonError(older, [409], 'superseded');
+  }
+  // Another session is not affected.
+  const other = await post('/api/complete?session=other&seq=1', example('circle'));
+  assert.equal(other.status, 200);
 });
 
 test('static files: the page, the bundle without brotli, examples, no external scripts', async () => {

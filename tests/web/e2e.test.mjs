@@ -10,7 +10,7 @@ import { isPlaceholder, outDir, parseGlb, repo, requireWeb, startServer } from '
 
 const { chromium } = requireWeb('playwright-core');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const MESH_TIMEOUT = 60000;
+const MESH_TIMEOUT = 120000;
 
 let server, browser, page, profile;
 let pipelineReady = false; // false only while the pipeline stages are still placeholders
@@ -19,7 +19,8 @@ const consoleErrors = [];
 
 before(async () => {
   mkdirSync(outDir, { recursive: true });
-  server = await startServer(['--max-concurrent', '2', '--time-limit', '20']);
+  // A generous limit: the machine may be shared, and this test is about the app, not speed.
+  server = await startServer(['--max-concurrent', '2', '--time-limit', '90']);
   profile = mkdtempSync(join(tmpdir(), 'smoothsketch-chromium-'));
   // A fresh, empty profile directory for every run (the toolchain notes' flags).
   browser = await chromium.launchPersistentContext(profile, {

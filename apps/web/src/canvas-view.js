@@ -208,11 +208,14 @@ export class CanvasView {
       ctx.strokeStyle = COLORS.hidden;
       ctx.lineWidth = 2;
       ctx.beginPath();
+      // One subpath per run of hidden segments, so the dash pattern flows along the curve.
+      let open = false;
       for (let i = 0; i < n; i++) {
-        if (c.visible[i]) continue;
+        if (c.visible[i]) { open = false; continue; }
         const a = pts[i], b = pts[(i + 1) % n];
-        ctx.moveTo(a[0], a[1]);
+        if (!open) ctx.moveTo(a[0], a[1]);
         ctx.lineTo(b[0], b[1]);
+        open = true;
         stats.hiddenSegments++;
       }
       ctx.stroke();

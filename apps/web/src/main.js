@@ -10,6 +10,8 @@ const model = new SketchModel();
 const canvasView = new CanvasView($('sketch'), model);
 const meshView = new MeshView($('view3d'));
 const requester = new Requester();
+// Tags this page's requests so the server can cancel the work a newer drawing superseded.
+const SESSION = Math.random().toString(36).slice(2, 12);
 
 // What the page knows about the latest round (also read by the end-to-end test).
 const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [] };
@@ -50,8 +52,10 @@ function showReport(r) {
     ['vertices', r.vertices], ['faces', r.faces], ['closed', r.closed ? 'yes' : 'no'], ['genus', r.genus],
     ['components', r.components], ['manifold', r.edge_manifold ? 'yes' : 'no'],
     ['T-junctions', r.tjunctions], ['cusps', r.cusps], ['panels', r.panels],
-    ['contour→silhouette mean', pct(r.fit?.contour_to_silhouette_mean)],
-    ['max', pct(r.fit?.contour_to_silhouette_max)], ['depth/diagonal', r.fit ? r.fit.depth_to_diagonal.toFixed(2) : '–'],
+    ['silhouette IoU', r.fit ? r.fit.iou.toFixed(3) : '–'],
+    ['contour distance mean', pct(r.fit?.drawing_to_mesh?.mean)], ['max', pct(r.fit?.drawing_to_mesh?.max)],
+    ['self-intersections', r.fit ? (r.fit.self_intersections < 0 ? 'not tested' : r.fit.self_intersections) : '–'],
+    ['depth/diagonal', r.fit ? r.fit.depth_to_diagonal.toFixed(2) : '–'],
     ['time', `${Math.round(r.total_ms)} ms (${Object.entries(r.stage_ms).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')})`],
   ];
   const el = $('report');
@@ -108,14 +112,15 @@ async function run() {
   const tick = setInterval(() => {
     if (generation === state.generation) setStatus(`Completing and meshing… ${((performance.now() - started) / 1000).toFixed(1)} s`, true);
   }, 200);
-  const completeRound = requester.complete(body, params(), signal).then((c) => {
+  const tagged = { ...params(), session: SESSION, seq: String(generation) };
+  const completeRound = requester.complete(body, tagged, signal).then((c) => {
     if (generation !== state.generation) return;
     state.overlay = c.overlay;
     canvasView.overlay = c.overlay;
     setAlternatives(c.alternatives || []);
     canvasView.render();
   });
-  const meshRound = requester.mesh(body, params(), signal).then((m) => {
+  const meshRound = requester.mesh(body, tagged, signal).then((m) => {
     if (generation !== state.generation) return;
     state.report = m.report;
     state.overlay = m.overlay;

@@ -13,7 +13,10 @@ export class MeshView {
     this.renderer.setClearColor(BACKGROUND);
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
-    this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1e6);
+    // Orthographic: from the sketch view the silhouette lies exactly on the drawn strokes,
+    // whatever the mesh's depth.
+    this.camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 1e6);
+    this.halfHeight = 1;
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.enableDamping = false;
     this.controls.addEventListener('change', () => this.render());
@@ -32,8 +35,8 @@ export class MeshView {
   resize() {
     const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
     this.renderer.setSize(w, h);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    this.aspect = w / h;
+    this.frame();
     this.render();
   }
 
@@ -94,17 +97,27 @@ export class MeshView {
     this.render();
   }
 
-  // The sketch view: looking down -z at the mesh, y up (the drawing's up).
+  // Camera frustum for the current size: halfHeight world units above and below the center.
+  frame() {
+    const h = this.halfHeight, w = h * (this.aspect || 1);
+    Object.assign(this.camera, { left: -w, right: w, top: h, bottom: -h });
+    this.camera.updateProjectionMatrix();
+  }
+
+  // The sketch view: looking down -z at the mesh, y up (the drawing's up), the whole mesh in view.
   resetView() {
     const sphere = this.mesh?.geometry.boundingSphere;
     if (!sphere) return this.render();
     const c = sphere.center, r = sphere.radius || 1;
-    const d = r / Math.sin((this.camera.fov * Math.PI) / 360) * 1.1;
-    this.camera.near = d / 100;
-    this.camera.far = d * 100;
-    this.camera.position.set(c.x, c.y, c.z + d);
+    const box = this.mesh.geometry.boundingBox || (this.mesh.geometry.computeBoundingBox(), this.mesh.geometry.boundingBox);
+    const halfW = (box.max.x - box.min.x) / 2, halfH = (box.max.y - box.min.y) / 2;
+    this.halfHeight = 1.15 * Math.max(halfH, halfW / (this.aspect || 1), 1e-9);
+    this.camera.zoom = 1;
+    this.camera.near = r / 100;
+    this.camera.far = r * 100;
+    this.camera.position.set(c.x, c.y, c.z + 4 * r);
     this.camera.up.set(0, 1, 0);
-    this.camera.updateProjectionMatrix();
+    this.frame();
     this.controls.target.copy(c);
     this.controls.update();
     this.render();
