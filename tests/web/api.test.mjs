@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { request } from 'node:http';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { isPlaceholder, parseGlb, repo, startServer } from './harness.mjs';
+import { parseGlb, repo, startServer } from './harness.mjs';
 
 const MAX_BODY_MB = 1;
 const MAX_CONCURRENT = 2;
@@ -49,9 +49,8 @@ function assertJsonError(r, statuses, kind) {
   return r.json.error;
 }
 
-test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', async (t) => {
+test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', async () => {
   const r = await post('/api/mesh', example('circle'));
-  if (r.status !== 200 && isPlaceholder(r.json?.error)) return t.skip(`pipeline not landed: ${r.json.error.message}`);
   assert.equal(r.status, 200, JSON.stringify(r.json?.error));
   const { mesh, report, overlay } = r.json;
   assert.ok(report.vertices > 0);
@@ -80,9 +79,8 @@ test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', 
   assert.equal(report.fit.self_intersections, 0);
 });
 
-test('mesh: GLB, OBJ, PLY, STL downloads', async (t) => {
+test('mesh: GLB, OBJ, PLY, STL downloads', async () => {
   const g = await post('/api/mesh?format=glb&resolution=0.25', example('circle'));
-  if (g.status !== 200 && isPlaceholder(g.json?.error)) return t.skip(`pipeline not landed: ${g.json.error.message}`);
   assert.equal(g.status, 200);
   assert.equal(g.headers['content-type'], 'model/gltf-binary');
   const report = JSON.parse(g.headers['x-smoothsketch-report']);
@@ -128,9 +126,7 @@ test('an oversized body is a 413 JSON error', async () => {
 test('an uncompletable drawing (a lone open stroke) is a 4xx JSON error naming the stroke', async () => {
   const lone = { format: 'smoothsketch-strokes', version: 1, strokes: [{ points: [[100, 100], [150, 110], [200, 140], [240, 190], [260, 250]], closed: false }] };
   for (const path of ['/api/mesh', '/api/complete']) {
-    const e = assertJsonError(await post(path, JSON.stringify(lone)), [400, 422]);
-    if (isPlaceholder(e)) continue;
-    assert.equal(e.kind, 'not_completable', `${path}: ${e.message}`);
+    const e = assertJsonError(await post(path, JSON.stringify(lone)), [422], 'not_completable');
     if (e.stroke !== null) assert.match(e.message, new RegExp(`stroke ${e.stroke}`));
   }
 });
@@ -162,7 +158,7 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
   }
   // Still answering normally afterwards.
   const again = await post('/api/complete', example('circle'));
-  assert.ok(again.status === 200 || isPlaceholder(again.json?.error), `after the burst: ${again.status}`);
+  assert.equal(again.status, 200, `after the burst: ${again.status}`);
 });
 
 test('a newer request from the same page cancels the older one (409 superseded)', async () => {

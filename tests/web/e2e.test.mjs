@@ -6,15 +6,13 @@ import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'nod
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { isPlaceholder, outDir, parseGlb, repo, requireWeb, startServer } from './harness.mjs';
+import { outDir, parseGlb, repo, requireWeb, startServer } from './harness.mjs';
 
 const { chromium } = requireWeb('playwright-core');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const MESH_TIMEOUT = 120000;
 
 let server, browser, page, profile;
-let pipelineReady = false; // false only while the pipeline stages are still placeholders
-let notReadyReason = '';
 const consoleErrors = [];
 
 before(async () => {
@@ -35,14 +33,6 @@ before(async () => {
   page = browser.pages()[0] || await browser.newPage();
   page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
   page.on('pageerror', (e) => consoleErrors.push(String(e)));
-  const probe = await fetch(server.url + '/api/mesh', { method: 'POST', body: readFileSync(join(repo, 'examples', 'circle.json')) });
-  pipelineReady = probe.ok;
-  if (!probe.ok) {
-    const e = (await probe.json()).error;
-    // Anything but a placeholder stage is a real failure, reported by the tests below.
-    pipelineReady = !isPlaceholder(e);
-    notReadyReason = `pipeline stages not landed yet: ${e.message}`;
-  }
   await page.goto(server.url + '/');
   await page.waitForFunction(() => window.smoothsketch && document.querySelector('#view3d canvas'));
 });
@@ -165,10 +155,20 @@ test('drawing tools: direction, T-junction snapping, flip, delete, undo/redo, sa
   const [svg] = await Promise.all([page.waitForEvent('download'), page.click('#save-svg')]);
   await svg.saveAs(join(outDir, 'tools.sketch.svg'));
   assert.equal((readFileSync(join(outDir, 'tools.sketch.svg'), 'utf8').match(/<path /g) || []).length, 2);
+  // Open the SVG again (read by the library's SVG reader through /api/sketch): same strokes.
+  await clearDrawing();
+  await page.setInputFiles('#open', join(outDir, 'tools.sketch.svg'));
+  await page.waitForFunction(() => window.smoothsketch.model.strokes.length === 2 || window.smoothsketch.state.error);
+  const reopened = await page.evaluate(() => window.smoothsketch.model.strokes);
+  assert.equal(reopened.length, 2, 'the saved SVG did not open');
+  reopened.forEach((st, i) => {
+    assert.equal(st.closed, saved.strokes[i].closed);
+    assert.equal(st.points.length, saved.strokes[i].points.length);
+    st.points.forEach((p, k) => assert.ok(Math.hypot(p[0] - saved.strokes[i].points[k][0], p[1] - saved.strokes[i].points[k][1]) < 1e-6, `stroke ${i} point ${k} moved`));
+  });
 });
 
-test('a closed contour drawn with the mouse becomes a closed genus-0 mesh', async (t) => {
-  if (!pipelineReady) return t.skip(notReadyReason);
+test('a closed contour drawn with the mouse becomes a closed genus-0 mesh', async () => {
   await clearDrawing();
   const g = await generation();
   // An ellipse, counter-clockwise on screen (the surface on the stroke's left).
@@ -195,14 +195,8 @@ test('a closed contour drawn with the mouse becomes a closed genus-0 mesh', asyn
   assert.ok(glb.bin.byteLength > 0);
 });
 
-test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, GLB export', async (t) => {
+test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, GLB export', async () => {
   const bean = JSON.parse(readFileSync(join(repo, 'examples', 'bean.json'), 'utf8'));
-  if (!pipelineReady) return t.skip(notReadyReason);
-  const probe = await fetch(server.url + '/api/complete', { method: 'POST', body: JSON.stringify(bean) });
-  if (!probe.ok) {
-    const e = (await probe.json()).error;
-    if (isPlaceholder(e)) return t.skip(`completion has not landed yet: ${e.message}`);
-  }
   await clearDrawing();
   const g = await generation();
   await drawWithMouse(bean.strokes[0].points);
@@ -235,7 +229,6 @@ test('an uncompletable drawing shows a readable error and the app stays usable',
   await page.screenshot({ path: join(outDir, 'error.png') });
   // Still usable: undo the stroke, draw a circle, get a mesh.
   await page.click('#undo');
-  if (!pipelineReady) return;
   g = await generation();
   const pts = [];
   for (let i = 0; i <= 48; i++) { const t = (2 * Math.PI * i) / 48; pts.push([200 + 100 * Math.cos(t), 200 - 100 * Math.sin(t)]); }

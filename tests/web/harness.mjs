@@ -43,11 +43,6 @@ export async function startServer(args = []) {
   };
 }
 
-// A pipeline stage that is still a placeholder answers "not supported yet" / "not built yet".
-export function isPlaceholder(error) {
-  return /not (supported|built) yet/.test(error?.message || '');
-}
-
 // GLB container checks (glTF 2.0 binary): header, JSON chunk, BIN chunk, accessor counts.
 export function parseGlb(buf) {
   const dv = new DataView(buf.buffer, buf.byteOffset, buf.byteLength);

@@ -12,12 +12,13 @@ export function download(blob, filename) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-// One <path> per stroke, in drawing units; Z marks a closed stroke.
+// One <path> per stroke, in drawing units; Z marks a closed stroke. The viewBox starts at the
+// origin (when the drawing is in positive coordinates) so readers get the same numbers back.
 export function sketchToSvg(strokes) {
   const b = bounds(strokes);
   const pad = 10;
-  const [x, y, w, h] = Number.isFinite(b.x0)
-    ? [b.x0 - pad, b.y0 - pad, b.x1 - b.x0 + 2 * pad, b.y1 - b.y0 + 2 * pad] : [0, 0, 100, 100];
+  const x = Number.isFinite(b.x0) ? Math.min(0, b.x0 - pad) : 0, y = Number.isFinite(b.y0) ? Math.min(0, b.y0 - pad) : 0;
+  const w = Number.isFinite(b.x1) ? b.x1 + pad - x : 100, h = Number.isFinite(b.y1) ? b.y1 + pad - y : 100;
   const paths = strokes.map((s) => {
     const d = s.points.map(([px, py], i) => `${i ? 'L' : 'M'}${px} ${py}`).join(' ') + (s.closed ? ' Z' : '');
     return `  <path d="${d}" fill="none" stroke="black" stroke-width="2"/>`;

@@ -58,6 +58,11 @@ function showReport(r) {
     ['depth/diagonal', r.fit ? r.fit.depth_to_diagonal.toFixed(2) : '–'],
     ['time', `${Math.round(r.total_ms)} ms (${Object.entries(r.stage_ms).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')})`],
   ];
+  // The fit figures, also on the 3D view itself.
+  const badge = $('fit-badge');
+  badge.textContent = `${r.closed ? 'closed' : 'OPEN'} · genus ${r.genus}` + (r.fit
+    ? ` · silhouette IoU ${r.fit.iou.toFixed(3)} · contour Δ max ${pct(r.fit.drawing_to_mesh?.max)}` : '');
+  badge.hidden = false;
   const el = $('report');
   el.replaceChildren(...rows.map(([k, v]) => {
     const s = document.createElement('span');
@@ -100,6 +105,7 @@ async function run() {
     meshView.clear();
     clearError();
     $('report').replaceChildren();
+    $('fit-badge').hidden = true;
     setStatus('Draw a closed contour to begin.');
     canvasView.render();
     return;
@@ -140,6 +146,7 @@ async function run() {
     // Keep the drawing and the last good mesh; say what is wrong and where.
     state.report = null;
     meshView.clear();
+    $('fit-badge').hidden = true;
     canvasView.overlay = null;
     showError(e);
     setStatus('The drawing could not be meshed.');
