@@ -147,6 +147,7 @@ async function run() {
     state.report = null;
     meshView.clear();
     $('fit-badge').hidden = true;
+    $('report').replaceChildren();
     canvasView.overlay = null;
     showError(e);
     setStatus('The drawing could not be meshed.');
@@ -164,6 +165,7 @@ async function run() {
 model.onChange(() => {
   if (canvasView.selected >= model.strokes.length) canvasView.select(-1);
   canvasView.overlay = null; // it described the previous drawing
+  setAlternatives([]);        // so did the ranked completions
   clearError();
   if (model.strokes.length) setStatus('Waiting for the drawing to settle…');
   canvasView.render();
