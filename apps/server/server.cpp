@@ -111,7 +111,10 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   }
   httplib::Server svr;
   std::thread signal_thread = stop_on_signal(svr);
-  Slots slots(o.max_concurrent);
+  // Meshing is the expensive work and gets max_concurrent slots; completion and sketch reading
+  // take milliseconds and get their own (bounded) pool, so the overlay never waits for a mesh.
+  Slots mesh_slots(o.max_concurrent);
+  Slots light_slots(std::max(4, 2 * o.max_concurrent));
   svr.set_payload_max_length(o.max_body_bytes);
   // Idle keep-alive connections each hold a worker thread: keep them short, and keep more
   // workers than pipeline slots so a page's static files never wait behind meshing.
@@ -133,7 +136,7 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   svr.set_file_extension_and_mimetype_mapping("map", "application/json; charset=utf-8");
 
   Sessions sessions;
-  auto compute = [&](auto api) {
+  auto compute = [&](Slots& slots, auto api) {
     return [&, api](const httplib::Request& req, httplib::Response& res) {
       const std::function<bool()> superseded = sessions.enter(req);  // before the slot check
       if (!slots.try_take()) {
@@ -148,20 +151,22 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
     };
   };
   const ApiLimits limits = o.limits;
-  svr.Post("/api/mesh", compute([limits](const httplib::Request& r, std::function<bool()> cancelled) {
+  svr.Post("/api/mesh", compute(mesh_slots, [limits](const httplib::Request& r, std::function<bool()> cancelled) {
     return api_mesh(r.body, r.get_header_value("Content-Type"), r.params, limits, std::move(cancelled));
   }));
-  svr.Post("/api/complete", compute([limits](const httplib::Request& r, std::function<bool()> cancelled) {
+  svr.Post("/api/complete", compute(light_slots, [limits](const httplib::Request& r, std::function<bool()> cancelled) {
     return api_complete(r.body, r.get_header_value("Content-Type"), r.params, limits, std::move(cancelled));
   }));
-  svr.Post("/api/sketch", compute([](const httplib::Request& r, std::function<bool()>) {
+  svr.Post("/api/sketch", compute(light_slots, [](const httplib::Request& r, std::function<bool()>) {
     return api_sketch(r.body, r.get_header_value("Content-Type"));
   }));
   svr.Get("/api/health", [&](const httplib::Request&, httplib::Response& res) {
     res.set_content(std::string("{\"ok\":true,\"version\":\"") + SMOOTHSKETCH_VERSION + "\",\"max_body_bytes\":" +
                         std::to_string(o.max_body_bytes) + ",\"max_concurrent\":" +
-                        std::to_string(o.max_concurrent) + ",\"in_flight\":" + std::to_string(slots.in_use()) +
-                        ",\"peak_in_flight\":" + std::to_string(slots.peak()) + "}",
+                        std::to_string(o.max_concurrent) + ",\"in_flight\":" + std::to_string(mesh_slots.in_use()) +
+                        ",\"peak_in_flight\":" + std::to_string(mesh_slots.peak()) +
+                        ",\"complete_in_flight\":" + std::to_string(light_slots.in_use()) +
+                        ",\"complete_peak_in_flight\":" + std::to_string(light_slots.peak()) + "}",
                     "application/json; charset=utf-8");
   });
   if (!root.empty()) {
@@ -174,11 +179,14 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
     svr.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(kFallbackPage, "text/html"); });
   }
   // Errors httplib produces itself (413 payload too large, 404, 400) get a JSON body too.
-  svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
+  svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    const Reply r = res.status == 413
-        ? error_reply(413, "too_large", "the request body is larger than the server's limit")
-        : error_reply(res.status, "http", "HTTP error " + std::to_string(res.status));
+    // httplib parses form-encoded bodies (curl's default for -d) and caps them at 8 KiB.
+    const bool form = req.get_header_value("Content-Type").find("x-www-form-urlencoded") != std::string::npos;
+    const Reply r = res.status != 413 ? error_reply(res.status, "http", "HTTP error " + std::to_string(res.status))
+        : form ? error_reply(413, "too_large", "form-encoded bodies are limited to 8 KiB", -1, -1, {},
+                             "send the sketch with Content-Type: application/json")
+               : error_reply(413, "too_large", "the request body is larger than the server's limit");
     res.set_content(r.body, r.content_type);
     return httplib::Server::HandlerResponse::Handled;
   }));

@@ -135,7 +135,7 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
   // Coarse meshes: each still takes long enough (hundreds of ms) for a burst to overlap.
   const body = example('torus_front');
   const N = 8;
-  const replies = await Promise.all(Array.from({ length: N }, (_, i) => post(i % 4 === 3 ? '/api/complete' : '/api/mesh?resolution=0.25', body)));
+  const replies = await Promise.all(Array.from({ length: N }, () => post('/api/mesh?resolution=0.25', body)));
   const statuses = replies.map((r) => r.status);
   for (const r of replies) {
     if (r.status === 503) {
@@ -150,6 +150,11 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
   t.diagnostic(`statuses ${statuses.join(' ')}; peak in flight ${health.peak_in_flight}`);
   assert.ok(health.peak_in_flight <= MAX_CONCURRENT, `peak ${health.peak_in_flight} > ${MAX_CONCURRENT}`);
   assert.equal(health.in_flight, 0);
+  // Completion has its own bounded pool: a burst of meshes does not block it, and it is bounded too.
+  const completes = await Promise.all(Array.from({ length: 12 }, () => post('/api/complete', body)));
+  const health2 = await (await fetch(server.url + '/api/health')).json();
+  assert.ok(health2.complete_peak_in_flight <= Math.max(4, 2 * MAX_CONCURRENT));
+  for (const r of completes) assert.ok(r.status === 200 || (r.status === 503 && r.json.error.kind === 'busy'), `complete: ${r.status}`);
   // When the work was slow enough to overlap (the real pipeline), the bound was reached and
   // the surplus was refused rather than queued.
   if (health.peak_in_flight === MAX_CONCURRENT && statuses.some((s) => s === 200)) {
@@ -213,4 +218,13 @@ test('a second server on a busy port, or a missing --web-root, fails with a mess
   const root = spawnSync(cli, ['serve', '--port', '0', '--web-root', join(repo, 'no-such-dir')], { encoding: 'utf8', timeout: 10000 });
   assert.equal(root.status, 6);
   assert.match(root.stderr, /no index\.html/);
+});
+
+test('a sketch sent form-encoded (curl -d) gets a 413 that says which Content-Type to use', async () => {
+  const body = example('snake'); // over httplib's 8 KiB cap for form bodies
+  assert.ok(body.length > 8192);
+  const e = assertJsonError(await post('/api/complete', body, { 'Content-Type': 'application/x-www-form-urlencoded' }), [413], 'too_large');
+  assert.match(e.hint, /application\/json/);
+  const ok = await post('/api/complete', body);
+  assert.equal(ok.status, 200, JSON.stringify(ok.json?.error));
 });

@@ -238,6 +238,24 @@ test('an uncompletable drawing shows a readable error and the app stays usable',
   assert.equal(await page.locator('#error').isVisible(), false, 'the old error is still shown');
 });
 
+test('gallery examples: the page snapping feedback agrees with the T-junctions and cusps the server finds', async () => {
+  for (const name of ['snake', 'leg_front', 'torus_swallowtail', 'torus_sphere', 'bean']) {
+    const g = await generation();
+    await page.selectOption('#gallery', `examples/${name}.json`);
+    // The completion answer is enough here (it comes before the mesh); a newer load supersedes the mesh.
+    await page.waitForFunction((gen) => {
+      const s = window.smoothsketch.state;
+      return s.generation > gen && (s.overlay || s.error);
+    }, g, { timeout: MESH_TIMEOUT });
+    const r = await page.evaluate(() => ({ error: window.smoothsketch.state.error, overlay: window.smoothsketch.state.overlay, page: window.smoothsketch.canvasView.endpointStats }));
+    assert.equal(r.error, null, `${name}: ${r.error?.message}`);
+    const server = { t: r.overlay.endpoints.filter((e) => e.kind === 'T').length, cusp: r.overlay.endpoints.filter((e) => e.kind === 'cusp').length };
+    assert.deepEqual(r.page, server, `${name}: the page shows ${JSON.stringify(r.page)}, the server found ${JSON.stringify(server)}`);
+    assert.ok(r.overlay.hidden_segments > 0, `${name}: no hidden contour`);
+  }
+  await page.screenshot({ path: join(outDir, 'gallery-bean.png') });
+});
+
 test('no page errors', () => {
   // The browser logs every 4xx API answer as a failed resource; those are expected here.
   assert.deepEqual(consoleErrors.filter((e) => !/Failed to load resource/.test(e)), []);

@@ -164,7 +164,7 @@ async function run() {
 // --- editing -------------------------------------------------------------------------
 model.onChange(() => {
   if (canvasView.selected >= model.strokes.length) canvasView.select(-1);
-  canvasView.overlay = null; // it described the previous drawing
+  canvasView.overlay = state.overlay = null; // it described the previous drawing
   setAlternatives([]);        // so did the ranked completions
   clearError();
   if (model.strokes.length) setStatus('Waiting for the drawing to settle…');
