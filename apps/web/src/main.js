@@ -119,8 +119,10 @@ async function run() {
     if (generation === state.generation) setStatus(`Completing and meshing… ${((performance.now() - started) / 1000).toFixed(1)} s`, true);
   }, 200);
   const tagged = { ...params(), session: SESSION, seq: String(generation) };
+  let completed = false;
   const completeRound = requester.complete(body, tagged, signal).then((c) => {
     if (generation !== state.generation) return;
+    completed = true;
     state.overlay = c.overlay;
     canvasView.overlay = c.overlay;
     setAlternatives(c.alternatives || []);
@@ -137,7 +139,9 @@ async function run() {
     canvasView.render();
   });
   try {
-    await Promise.all([completeRound, meshRound]);
+    // Both settle before reporting, so a failed mesh still shows a successful completion.
+    const [c, m] = await Promise.allSettled([completeRound, meshRound]);
+    for (const r of [c, m]) if (r.status === 'rejected') throw r.reason;
     if (generation !== state.generation) return;
     clearError();
     setStatus(`Mesh ready: ${state.report.vertices} vertices, genus ${state.report.genus}, ${state.report.closed ? 'closed' : 'open'} (${Math.round(performance.now() - started)} ms)`);
@@ -148,7 +152,7 @@ async function run() {
     meshView.clear();
     $('fit-badge').hidden = true;
     $('report').replaceChildren();
-    canvasView.overlay = null;
+    if (!completed) canvasView.overlay = state.overlay = null; // else the hidden contours still hold
     showError(e);
     setStatus('The drawing could not be meshed.');
   } finally {
