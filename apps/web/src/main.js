@@ -10,6 +10,8 @@ const model = new SketchModel();
 const canvasView = new CanvasView($('sketch'), model);
 const meshView = new MeshView($('view3d'));
 const requester = new Requester();
+// Tags this page's requests so the server can cancel the work a newer drawing superseded.
+const SESSION = Math.random().toString(36).slice(2, 12);
 
 // What the page knows about the latest round (also read by the end-to-end test).
 const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [] };
@@ -50,10 +52,17 @@ function showReport(r) {
     ['vertices', r.vertices], ['faces', r.faces], ['closed', r.closed ? 'yes' : 'no'], ['genus', r.genus],
     ['components', r.components], ['manifold', r.edge_manifold ? 'yes' : 'no'],
     ['T-junctions', r.tjunctions], ['cusps', r.cusps], ['panels', r.panels],
-    ['contour→silhouette mean', pct(r.fit?.contour_to_silhouette_mean)],
-    ['max', pct(r.fit?.contour_to_silhouette_max)], ['depth/diagonal', r.fit ? r.fit.depth_to_diagonal.toFixed(2) : '–'],
+    ['silhouette IoU', r.fit ? r.fit.iou.toFixed(3) : '–'],
+    ['contour distance mean', pct(r.fit?.drawing_to_mesh?.mean)], ['max', pct(r.fit?.drawing_to_mesh?.max)],
+    ['self-intersections', r.fit ? (r.fit.self_intersections < 0 ? 'not tested' : r.fit.self_intersections) : '–'],
+    ['depth/diagonal', r.fit ? r.fit.depth_to_diagonal.toFixed(2) : '–'],
     ['time', `${Math.round(r.total_ms)} ms (${Object.entries(r.stage_ms).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')})`],
   ];
+  // The fit figures, also on the 3D view itself.
+  const badge = $('fit-badge');
+  badge.textContent = `${r.closed ? 'closed' : 'OPEN'} · genus ${r.genus}` + (r.fit
+    ? ` · silhouette IoU ${r.fit.iou.toFixed(3)} · contour Δ max ${pct(r.fit.drawing_to_mesh?.max)}` : '');
+  badge.hidden = false;
   const el = $('report');
   el.replaceChildren(...rows.map(([k, v]) => {
     const s = document.createElement('span');
@@ -96,6 +105,7 @@ async function run() {
     meshView.clear();
     clearError();
     $('report').replaceChildren();
+    $('fit-badge').hidden = true;
     setStatus('Draw a closed contour to begin.');
     canvasView.render();
     return;
@@ -108,14 +118,17 @@ async function run() {
   const tick = setInterval(() => {
     if (generation === state.generation) setStatus(`Completing and meshing… ${((performance.now() - started) / 1000).toFixed(1)} s`, true);
   }, 200);
-  const completeRound = requester.complete(body, params(), signal).then((c) => {
+  const tagged = { ...params(), session: SESSION, seq: String(generation) };
+  let completed = false;
+  const completeRound = requester.complete(body, tagged, signal).then((c) => {
     if (generation !== state.generation) return;
+    completed = true;
     state.overlay = c.overlay;
     canvasView.overlay = c.overlay;
     setAlternatives(c.alternatives || []);
     canvasView.render();
   });
-  const meshRound = requester.mesh(body, params(), signal).then((m) => {
+  const meshRound = requester.mesh(body, tagged, signal).then((m) => {
     if (generation !== state.generation) return;
     state.report = m.report;
     state.overlay = m.overlay;
@@ -126,7 +139,9 @@ async function run() {
     canvasView.render();
   });
   try {
-    await Promise.all([completeRound, meshRound]);
+    // Both settle before reporting, so a failed mesh still shows a successful completion.
+    const [c, m] = await Promise.allSettled([completeRound, meshRound]);
+    for (const r of [c, m]) if (r.status === 'rejected') throw r.reason;
     if (generation !== state.generation) return;
     clearError();
     setStatus(`Mesh ready: ${state.report.vertices} vertices, genus ${state.report.genus}, ${state.report.closed ? 'closed' : 'open'} (${Math.round(performance.now() - started)} ms)`);
@@ -135,7 +150,9 @@ async function run() {
     // Keep the drawing and the last good mesh; say what is wrong and where.
     state.report = null;
     meshView.clear();
-    canvasView.overlay = null;
+    $('fit-badge').hidden = true;
+    $('report').replaceChildren();
+    if (!completed) canvasView.overlay = state.overlay = null; // else the hidden contours still hold
     showError(e);
     setStatus('The drawing could not be meshed.');
   } finally {
@@ -151,7 +168,8 @@ async function run() {
 // --- editing -------------------------------------------------------------------------
 model.onChange(() => {
   if (canvasView.selected >= model.strokes.length) canvasView.select(-1);
-  canvasView.overlay = null; // it described the previous drawing
+  canvasView.overlay = state.overlay = null; // it described the previous drawing
+  setAlternatives([]);        // so did the ranked completions
   clearError();
   if (model.strokes.length) setStatus('Waiting for the drawing to settle…');
   canvasView.render();
