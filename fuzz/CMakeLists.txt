@@ -11,9 +11,13 @@ foreach(stage core sketch panels labeling completion embedding surface io eval p
   target_compile_options(smoothsketch_${stage} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
+# The readers' harnesses need only the sketch stage, so they build (and fuzz) on their own.
+set(fuzz_json_reader_libs smoothsketch_sketch)
+set(fuzz_svg_reader_libs smoothsketch_sketch)
+set(fuzz_pipeline_libs smoothsketch_lib)
 foreach(target json_reader svg_reader pipeline)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE smoothsketch_lib smoothsketch_warnings)
+  target_link_libraries(fuzz_${target} PRIVATE ${fuzz_${target}_libs} smoothsketch_warnings)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

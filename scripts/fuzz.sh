@@ -11,6 +11,8 @@ cd "$(dirname "$0")/.."
 ROOT=$PWD
 BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
 declare -A SECONDS_FOR=([json_reader]=45 [svg_reader]=45 [pipeline]=60)
+# Small inputs keep runs fast; seeds above the limit are truncated by libFuzzer.
+declare -A MAX_LEN=([json_reader]=2048 [svg_reader]=2048 [pipeline]=4096)
 TARGETS=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -24,10 +26,13 @@ done
 
 JOBS=${JOBS:-$(nproc)}
 # -O1: the sanitizers' recommended level; fast enough and keeps good stack traces.
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g -DNDEBUG" \
-  -DCMAKE_CXX_COMPILER=clang++ -DSMOOTHSKETCH_FUZZ=ON -DSMOOTHSKETCH_SANITIZE=ON \
-  -DSMOOTHSKETCH_TESTS=OFF -DSMOOTHSKETCH_BENCH=OFF > "$BUILD.configure.log" 2>&1 \
-  || { cat "$BUILD.configure.log"; exit 1; }
+# FUZZ_NO_CONFIGURE=1 reuses a build dir configured elsewhere (CI's combined build-asan).
+if [ "${FUZZ_NO_CONFIGURE:-0}" != 1 ]; then
+  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g -DNDEBUG" \
+    -DCMAKE_CXX_COMPILER=clang++ -DSMOOTHSKETCH_FUZZ=ON -DSMOOTHSKETCH_SANITIZE=ON \
+    -DSMOOTHSKETCH_TESTS=OFF -DSMOOTHSKETCH_BENCH=OFF > "$BUILD.configure.log" 2>&1 \
+    || { cat "$BUILD.configure.log"; exit 1; }
+fi
 cmake --build "$BUILD" -j "$JOBS" --target $(printf 'fuzz_%s ' "${TARGETS[@]}")
 
 seed_dirs() {
@@ -49,7 +54,7 @@ for t in "${TARGETS[@]}"; do
   [ "$t" = pipeline ] && [ -f fuzz/json_reader.dict ] && dict=(-dict=fuzz/json_reader.dict)
   echo "== fuzz_$t for ${SECONDS_FOR[$t]} s"
   log="$BUILD/fuzz_$t.log"
-  if ! "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="${SECONDS_FOR[$t]}" -timeout=10 \
+  if ! "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="${SECONDS_FOR[$t]}" -timeout=10 -max_len="${MAX_LEN[$t]}" \
       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" > "$log" 2>&1; then
     status=1
     echo "fuzz_$t FAILED; input in $artifacts; log $log:"; tail -60 "$log"

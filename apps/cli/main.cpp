@@ -27,5 +27,8 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "smoothsketch: internal error: " << e.what() << "\n";
     return kFailure;
+  } catch (...) {  // e.g. a CGAL precondition not derived from std::exception
+    std::cerr << "smoothsketch: internal error: unknown exception\n";
+    return kFailure;
   }
 }

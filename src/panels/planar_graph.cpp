@@ -254,7 +254,7 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
   }
   // R3 at cusps; R4, R5 at crossings.
   for (size_t v = 0; v < g.vertices.size(); ++v) {
-    const auto [oc, op] = g.vertex_origin[v];
+    const auto oc = g.vertex_origin[v].first, op = g.vertex_origin[v].second;  // no structured binding: clang 14 cannot capture one
     auto error_here = [&](const std::string& what) {
       const Vec2 p = g.vertices[v].position;
       return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")", oc, op);

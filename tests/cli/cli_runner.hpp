@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cctype>
@@ -120,6 +121,19 @@ inline void write_circle_json(const std::filesystem::path& path, double c, doubl
     }
   s += "]}]}";
   std::ofstream(path, std::ios::binary) << s;
+}
+
+// The "v x y z" lines of an OBJ file (the mesh reader of the io stage may be a placeholder).
+inline std::vector<std::array<double, 3>> obj_vertices(const std::filesystem::path& path) {
+  std::vector<std::array<double, 3>> v;
+  std::istringstream in(slurp(path));
+  std::string tag;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream l(line);
+    std::array<double, 3> p{};
+    if (l >> tag && tag == "v" && l >> p[0] >> p[1] >> p[2]) v.push_back(p);
+  }
+  return v;
 }
 
 // Files in `dir` (names only), sorted.

@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_runner.hpp"
-#include "smoothsketch/mesh_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace smoothsketch;
@@ -38,7 +37,7 @@ Meshed mesh_file(const fs::path& input, std::vector<std::string> extra = {}) {
   m.run = run_cli(args);
   if (m.run.exit_code == 0) {
     m.report = nlohmann::json::parse(slurp(dir / "r.json"));
-    for (const Vec3& v : read_mesh((dir / "m.obj").string()).vertices)
+    for (const auto& v : obj_vertices(dir / "m.obj"))
       for (int k = 0; k < 3; ++k) {
         m.box.lo[k] = std::min(m.box.lo[k], v[k]);
         m.box.hi[k] = std::max(m.box.hi[k], v[k]);
