@@ -57,7 +57,7 @@ class SvgReader {
     index_ids(root);
     const Affine m = viewport(root, nullptr);
     walk_children(root, m, 0);
-    if (sketch_.strokes.empty()) throw Error("the SVG has no drawable elements (path, rect, circle, ...)");
+    if (sketch_.strokes.empty()) throw Error("the SVG has no strokes (no path, rect, circle, ellipse, line, polyline or polygon to draw)");
     orient_shapes();
     for (int k = 0; k < static_cast<int>(sketch_.strokes.size()); ++k) {
       const Stroke& s = sketch_.strokes[k];
@@ -310,9 +310,13 @@ class SvgReader {
     } catch (const std::runtime_error& e) {
       fail(n, std::string("has bad path data: ") + e.what());
     }
+    // A lone moveto draws nothing; but a path that draws nothing at all is reported (as a
+    // stroke with too few points) rather than silently dropped.
+    const bool draws = std::any_of(subs.begin(), subs.end(), [](const svg::Subpath& s) { return s.points.size() >= 2; });
     for (svg::Subpath& s : subs) {
-      if (s.points.size() < 2) continue;  // a lone moveto draws nothing
+      if (s.points.size() < 2 && draws) continue;
       add(n, std::move(s.points), s.closed, false);
+      if (!draws) break;
     }
   }
 

@@ -10,6 +10,8 @@
 #include <set>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "test_util.hpp"
 
 using namespace smoothsketch;
@@ -62,19 +64,19 @@ const BadCase kCases[] = {
     {"drawing_too_small_for_its_offset.json", "too small to be represented accurately", -1},
     {"svg_malformed.svg", "malformed SVG (XML) at line 3, column 3", -1},
     {"svg_not_svg.svg", "root element is <html>, expected <svg>", -1},
-    {"svg_empty.svg", "no drawable elements", -1},
-    {"svg_billion_laughs.svg", "declares XML entities", -1},
-    {"svg_external_entity.svg", "declares XML entities", -1},
+    {"svg_empty.svg", "the SVG has no strokes", -1},
+    {"svg_billion_laughs_text.svg", "declares XML entities", -1},
+    {"svg_xxe_system_entity.svg", "declares XML entities", -1},
     {"svg_external_reference.svg", "<use> references an external resource \"other.svg#shape\"", -1},
-    {"svg_external_image.svg", "<image> references an external resource", -1},
+    {"svg_linked_http_image.svg", "<image> references an external resource", -1},
     {"svg_external_css_url.svg", "references an external resource in style=", -1},
     {"svg_stylesheet_pi.svg", "processing instruction <?xml-stylesheet?> is not accepted", -1},
     {"svg_style_import.svg", "<style> references an external resource", -1},
     {"svg_unsupported_text.svg", "line 3, column 4: <text> is not supported", 1},
     {"svg_script.svg", "<script> is not supported", 0},
-    {"svg_bad_path_data.svg", "bad path data: expected a number at character 15", 0},
+    {"svg_truncated_lineto.svg", "bad path data: expected a number at character 15", 0},
     {"svg_bad_transform.svg", "bad transform: wrong number of arguments to rotate", 0},
-    {"svg_zero_radius_circle.svg", "<circle> has a zero or negative radius", 0},
+    {"svg_circle_r0.svg", "<circle> has a zero or negative radius", 0},
     {"svg_use_cycle.svg", "nests <use> references too deeply", 0},
     {"svg_clockwise_path.svg", "the outermost contour runs clockwise", 0},
     {"svg_crossing_paths.svg", "crosses stroke 1 without a T-junction", 0},
@@ -100,9 +102,14 @@ TEST(BadInput, EveryFileIsRefusedWithItsMessage) {
 TEST(BadInput, TableCoversTheDirectoryAndExpectedMd) {
   std::set<std::string> listed;
   for (const BadCase& c : kCases) listed.insert(c.file);
+  // The directory also holds the CLI corpus of tests/cli/bad_corpus_test.cpp (expected.json).
+  const auto other = nlohmann::json::parse(sketch_test::slurp(data_path("bad/expected.json")));
+  for (const auto& c : other.at("cases")) listed.insert(c.at("file").get<std::string>());
   std::set<std::string> present;
-  for (const auto& entry : std::filesystem::directory_iterator(data_path("bad")))
-    if (entry.path().filename() != "EXPECTED.md") present.insert(entry.path().filename().string());
+  for (const auto& entry : std::filesystem::directory_iterator(data_path("bad"))) {
+    const std::string name = entry.path().filename().string();
+    if (name != "EXPECTED.md" && name != "expected.json") present.insert(name);
+  }
   EXPECT_EQ(listed, present);
   const std::string md = expected_md();
   for (const BadCase& c : kCases) {

@@ -207,7 +207,7 @@ TEST(SvgReader, InkscapeStyleFileReadsAndPrepares) {
 TEST(SvgReader, Errors) {
   expect_error([] { read_sketch_svg("<svg><path d='M0 0 L"); }, "malformed SVG (XML) at line 1");
   expect_error([] { read_sketch_svg("<html/>"); }, "root element is <html>");
-  expect_error([] { read_sketch_svg(svg("")); }, "no drawable elements");
+  expect_error([] { read_sketch_svg(svg("")); }, "the SVG has no strokes");
   expect_error([] { read_sketch_svg(svg(R"~(<rect width="10" height="10"/><text>hi</text>)~")); }, "<text> is not supported", 1);
   expect_error([] { read_sketch_svg(svg(R"~(<image href="cat.png" width="10" height="10"/>)~")); }, "references an external resource \"cat.png\"");
   expect_error([] { read_sketch_svg(svg(R"~(<use xlink:href="other.svg#a"/>)~")); }, "external resource");
@@ -241,4 +241,12 @@ TEST(SvgReader, DeepNestingAndUseBombsAreRefusedQuickly) {
   }
   bomb += R"~(</defs><use href="#g12"/>)~";
   expect_error([&] { read_sketch_svg(svg(bomb)); }, "more than 200000 elements");
+}
+
+TEST(SvgReader, PathThatDrawsNothingIsReported) {
+  expect_error([] { read_sketch_svg(svg(R"~(<path d="M 240 240"/>)~")); }, "fewer than 2 points", 0);
+  // A lone moveto next to a drawn subpath is ignored, as a browser does.
+  const Sketch s = read_sketch_svg(svg(R"~(<path d="M 5 5 M 10 10 L 20 20"/>)~"));
+  ASSERT_EQ(s.strokes.size(), 1u);
+  EXPECT_EQ(s.strokes[0].points.size(), 2u);
 }
