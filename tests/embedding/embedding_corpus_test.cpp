@@ -53,6 +53,19 @@ TEST_P(EmbeddingCorpus, ClosedManifoldOutwardEmbeddingOfTheRightTopology) {
   ASSERT_EQ(e.vertex_site.size(), nv);
   ASSERT_EQ(e.vertex_on_fold.size(), nv);
   ASSERT_EQ(e.face_panel.size(), e.mesh.faces.size());
+  // The panels of a stack reuse one planar triangulation: same triangles over the same sites.
+  std::vector<std::vector<std::array<int, 3>>> panel_sites(pc.panels.size());
+  for (size_t f = 0; f < e.mesh.faces.size(); ++f) {
+    std::array<int, 3> sites;
+    for (int j = 0; j < 3; ++j) sites[j] = e.vertex_site[e.mesh.faces[f][j]];
+    std::sort(sites.begin(), sites.end());
+    panel_sites[e.face_panel[f]].push_back(sites);
+  }
+  for (size_t p = 0; p < pc.panels.size(); ++p) {
+    const int first = pc.face_first_panel[pc.panels[p].face];
+    EXPECT_EQ(panel_sites[p], panel_sites[first]) << "panel " << p;
+    EXPECT_FALSE(panel_sites[p].empty());
+  }
   // Folds project onto the drawing, and every drawing point is a fold vertex.
   std::vector<Vec2> folds;
   for (size_t v = 0; v < nv; ++v)
