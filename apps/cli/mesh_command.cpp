@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
 #include "cli/watchdog.hpp"
+#include "smoothsketch/eval.hpp"
 #include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
@@ -112,8 +113,12 @@ void add_mesh_command(CLI::App& app, Action& action) {
           return run_pipeline(sketch, opt);
         });
         write_mesh(result.mesh, args->output);
-        if (!args->report.empty())
-          write_file_atomically(args->report, report_json(result, result.mesh).dump(2) + "\n");
+        if (!args->report.empty()) {
+          nlohmann::json j = report_json(result, result.mesh);
+          // The same fit figures `smoothsketch eval` prints, for the mesh just written.
+          j["fit"] = nlohmann::json::parse(fit_report_json(evaluate_fit(read_sketch_file(args->input), result.mesh)));
+          write_file_atomically(args->report, j.dump(2) + "\n");
+        }
         return int(kOk);
       });
     };

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <set>
@@ -142,6 +141,7 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std
   try {
     LabelingOptions lo;
     lo.face_samples = face_samples;
+    lo.min_crossing_degrees = 2;  // hidden paths must cross transversally
     r = label_drawing(d, lo);
   } catch (const Error& e) {
     out.reason = e.message();
@@ -216,6 +216,23 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   if (sketch.endpoints.size() > 64 * 1024) throw LimitError("too many stroke endpoints to complete");
   std::vector<int> E, S;
   for (const auto& g : eps) (g.info.is_end ? E : S).push_back(g.info.endpoint);
+  {
+    // Every open stroke has one start and one end endpoint; closed strokes have none.
+    std::vector<int> starts(sketch.strokes.size(), 0), ends(sketch.strokes.size(), 0);
+    for (const auto& g : eps) {
+      if (g.stroke < 0 || g.stroke >= static_cast<int>(sketch.strokes.size()))
+        throw Error("an endpoint refers to a stroke that does not exist", g.stroke);
+      ++(g.info.is_end ? ends : starts)[g.stroke];
+    }
+    for (size_t k = 0; k < sketch.strokes.size(); ++k) {
+      const int want = sketch.strokes[k].closed ? 0 : 1;
+      if (starts[k] != want || ends[k] != want)
+        throw Error(sketch.strokes[k].closed ? "a closed stroke has endpoints"
+                                             : "an open stroke needs exactly one start and one end endpoint",
+                    static_cast<int>(k));
+      if (sketch.strokes[k].points.size() < 2) throw Error("a stroke has fewer than 2 points", static_cast<int>(k));
+    }
+  }
   auto fail = [&](const std::string& why, Vec2 where) -> Completion {
     if (auto ex = completion::explain_outer_region(sketch))
       throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where), ex->stroke);
@@ -230,19 +247,25 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   ctx.endpoints = &eps;
   ctx.opening = std::clamp(options.cusp_opening_degrees, 1.0, 30.0) * std::numbers::pi / 180;
   ctx.extra_cusp_penalty = options.extra_cusp_penalty;
+  const completion::OuterRegion outer(sketch);
+  ctx.outer = &outer;
   PairCache cache(ctx);
 
-  // Candidates: the nearest S endpoints of each E (all of them for small drawings).
-  std::vector<std::vector<int>> candidates(eps.size());
-  const int K = std::max(1, options.candidates_per_endpoint);
+  // Candidates: the nearest S endpoints of each E (all of them for small drawings); the list
+  // doubles each time the beam is widened.
+  std::vector<std::vector<int>> by_distance(eps.size()), candidates(eps.size());
+  int K = std::max(1, options.candidates_per_endpoint);
   for (int e : E) {
-    std::vector<int> ss = S;
-    std::sort(ss.begin(), ss.end(), [&](int a, int b) {
+    by_distance[e] = S;
+    std::sort(by_distance[e].begin(), by_distance[e].end(), [&](int a, int b) {
       return norm(eps[a].info.position - eps[e].info.position) < norm(eps[b].info.position - eps[e].info.position);
     });
-    if (static_cast<int>(ss.size()) > K) ss.resize(K);
-    candidates[e] = ss;
   }
+  auto take_candidates = [&] {
+    for (int e : E)
+      candidates[e].assign(by_distance[e].begin(), by_distance[e].begin() + std::min<size_t>(K, by_distance[e].size()));
+  };
+  take_candidates();
   // Most confident E endpoints first: those whose best pair is cheapest.
   std::vector<std::pair<double, int>> conf;
   for (int e : E) {
@@ -252,11 +275,6 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
     conf.push_back({best, e});
   }
   std::sort(conf.begin(), conf.end());
-  if (std::getenv("SMOOTHSKETCH_DEBUG_COMPLETION"))
-    for (int e : E)
-      for (int s2 : candidates[e])
-        for (const auto& o : cache.get(e, s2))
-          std::fprintf(stderr, "pair %d->%d %s energy %.3f prior %.1f\n", e, s2, path_kind_name(o.path.kind), o.path.energy, o.prior);
   std::vector<int> order;
   for (auto& c : conf) order.push_back(c.second);
 
@@ -267,6 +285,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   bool have_reason = false;
   int width = std::max(1, options.keep_configurations);
   for (int round = 0; round < 3 && good.empty(); ++round, width *= 4) {
+    if (round > 0) K *= 2, take_candidates();
     for (const Config& cfg : beam_search(order, candidates, S, cache, width, eps.size())) {
       if (cfg.choice.size() != order.size() || !seen.insert(cfg.choice).second) continue;
       ++result.configurations_checked;
@@ -278,12 +297,6 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
         prior += o.prior;
       }
       Checked c = check(sketch, eps, std::move(paths));
-      if (std::getenv("SMOOTHSKETCH_DEBUG_COMPLETION")) {
-        std::fprintf(stderr, "config score %.3f:", cfg.score);
-        for (size_t k = 0; k < order.size(); ++k)
-          std::fprintf(stderr, " %d->%d(%d)", order[k], cfg.choice[k].first, cfg.choice[k].second);
-        std::fprintf(stderr, " => %s %s\n", c.ok ? "ok" : "FAIL", c.reason.c_str());
-      }
       if (!c.ok) {
         if (!have_reason) last_reason = c.reason, last_where = c.where, have_reason = true;
         continue;

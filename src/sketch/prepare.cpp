@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sketch/input_checks.hpp"
 #include "sketch/prepare_work.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/sketch.hpp"
@@ -16,6 +17,17 @@ std::string Work::where(Vec2 w) const {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", s.x, s.y);
   return buf;
+}
+
+int Work::input_point(int source, Vec2 w) const {
+  if (!input || source < 0 || source >= static_cast<int>(input->strokes.size())) return -1;
+  const Vec2 s = frame.to_screen(w);
+  const auto& pts = input->strokes[source].points;
+  int best = -1;
+  double bd = INFINITY;
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+    if (const double d = norm(pts[i] - s); d < bd) bd = d, best = i;
+  return best;
 }
 
 namespace {
@@ -46,15 +58,15 @@ Frame fit_frame(const Sketch& sketch) {
     const auto& pts = sketch.strokes[k].points;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Vec2 p = pts[i];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > 1e12 || std::fabs(p.y) > 1e12)
-        throw Error("coordinate is not a finite number of sane size", static_cast<int>(k), static_cast<int>(i));
+      check_coordinate(p.x, static_cast<int>(k), static_cast<int>(i));
+      check_coordinate(p.y, static_cast<int>(k), static_cast<int>(i));
       x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
       mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
     }
   }
   const double extent = std::max(x1 - x0, y1 - y0);
   if (!(extent > 0)) throw Error("the drawing has zero extent (all points are the same)");
-  if (extent < 1e-290 || extent < 1e-9 * mag)
+  if (extent < 1e-304 || extent < 1e-9 * mag)
     throw LimitError("the drawing is too small to be represented accurately", -1, -1,
                      "scale the drawing up or move it nearer the origin");
   Frame f;
@@ -71,6 +83,7 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   using namespace sketch_detail;
   check_limits(sketch, options);
   Work w;
+  w.input = &sketch;
   w.frame = fit_frame(sketch);
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (int k = 0; k < static_cast<int>(sketch.strokes.size()); ++k) {
@@ -100,20 +113,22 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
 
   merge_touching_endpoints(w);
 
-  // Resample: uniform spacing, but never fewer than 12 points on a closed stroke.
-  double total_length = 0;
-  for (std::size_t k = 0; k < w.strokes.size(); ++k) total_length += length(w.strokes[k], w.closed[k]);
-  if (total_length / w.spacing > static_cast<double>(options.max_prepared_points))
+  // Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
+  // strokes get a finer spacing so they keep their shape). Count first, allocate after.
+  auto spacing_of = [&](double L, bool c) { return std::min(w.spacing, L / (c ? 24.0 : 8.0)); };
+  double expected_points = 0;
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) {
+    const double L = length(w.strokes[k], w.closed[k]);
+    expected_points += std::max(L / spacing_of(L, w.closed[k]), 12.0) + 1;
+  }
+  if (expected_points > static_cast<double>(options.max_prepared_points))
     throw LimitError("the strokes are too long: resampling would give more than " +
                      std::to_string(options.max_prepared_points) + " points", -1, -1,
                      "PrepareOptions::max_prepared_points, or a larger resample_spacing");
   for (std::size_t k = 0; k < w.strokes.size(); ++k) {
     const bool c = w.closed[k];
     const double L = length(w.strokes[k], c);
-    const int min_points = c ? 12 : 5;
-    // Small strokes get a finer spacing so they keep their shape.
-    const double h = std::min(w.spacing, L / (c ? 24.0 : 8.0));
-    w.strokes[k] = resample(w.strokes[k], c, h, min_points);
+    w.strokes[k] = resample(w.strokes[k], c, spacing_of(L, c), c ? 12 : 5);
     smooth(w.strokes[k], c, 1);
   }
 

@@ -237,7 +237,7 @@ TEST(Prepare, MillionPointStrokeIsDecimated) {
 }
 
 TEST(Prepare, ExtremeScalesGiveTheSameWorldDrawing) {
-  for (double scale : {1e-250, 1e-3, 1.0, 1e3, 1e11}) {
+  for (double scale : {1e-300, 1e-250, 1e-3, 1.0, 1e3, 1e11}) {
     Sketch s;
     Stroke c = circle(0, 0, 1, 64, true);
     for (Vec2& v : c.points) v = scale * v;
@@ -269,4 +269,88 @@ TEST(Prepare, ChainsOfTouchingStrokesJoinAndCyclesClose) {
   ASSERT_EQ(p.strokes.size(), 2u);
   EXPECT_EQ(p.source_stroke, (std::vector<int>{0, 1}));
   EXPECT_EQ(p.endpoints.size(), 2u);
+}
+
+TEST(Prepare, EndBesideItsOwnStrokeIsACuspEndRunningIntoItIsAT) {
+  // A hairpin: right along y = 0, a tight turn, back along y = -4 (screen, above), ending
+  // beside the first leg (4 px < tol, far along the stroke): a cusp, not a T.
+  Sketch s;
+  s.strokes.push_back(circle(150, 0, 400, 200, true));
+  Stroke h;
+  for (int i = 0; i <= 60; ++i) h.points.push_back({5.0 * i, 0});
+  for (int i = 1; i < 8; ++i) {
+    const double a = M_PI / 2 - M_PI * i / 8;
+    h.points.push_back({300 + 2 * std::cos(a), -2 - 2 * std::sin(a) + 0.0});
+  }
+  for (int i = 0; i <= 40; ++i) h.points.push_back({300 - 5.0 * i, -4});
+  s.strokes.push_back(h);
+  PreparedSketch p;
+  ASSERT_NO_THROW(p = prepare_sketch(s));
+  ASSERT_EQ(p.endpoints.size(), 2u);
+  EXPECT_EQ(p.endpoints[0].kind, EndpointKind::Cusp);
+  EXPECT_EQ(p.endpoints[1].kind, EndpointKind::Cusp);
+  // A loop below the first leg (screen y > 0, the leg's right side in the world frame) whose
+  // end comes back head-on to 3 px from the first leg: a T on its own stroke.
+  Stroke b;
+  for (int i = 0; i <= 60; ++i) b.points.push_back({5.0 * i, 0});
+  for (int i = 1; i <= 60; ++i) {
+    const double t = (M_PI - 0.03) * i / 60;
+    b.points.push_back({200 + 100 * std::cos(t), 100 * std::sin(t)});
+  }
+  s.strokes[1] = b;
+  ASSERT_NO_THROW(p = prepare_sketch(s));
+  ASSERT_EQ(p.endpoints.size(), 2u);
+  EXPECT_EQ(p.endpoints[0].kind, EndpointKind::Cusp);
+  EXPECT_EQ(p.endpoints[1].kind, EndpointKind::TJunction);
+  EXPECT_EQ(p.endpoints[1].occluder, 1);
+  EXPECT_EQ(p.strokes[1].points[p.endpoints[1].occluder_point], p.strokes[1].points.back());
+  EXPECT_NEAR(p.frame.to_screen(p.endpoints[1].position).y, 0, 1e-6);
+  // Mirrored (loop above, on the leg's left): the same T, reported on the wrong side.
+  for (Vec2& v : s.strokes[1].points) v.y = -v.y;
+  expect_error([&] { prepare_sketch(s); }, "the stem lies on the left of stroke 1", 1);
+}
+
+TEST(Prepare, NonFiniteOrHugeCoordinatesFromCodeAreRefused) {
+  // Sketches built in code skip the readers; prepare_sketch checks again.
+  Sketch s;
+  s.strokes.push_back(circle(0, 0, 100, 64, true));
+  s.strokes[0].points[5].y = NAN;
+  expect_error([&] { prepare_sketch(s); }, "point 5: coordinate is NaN", 0);
+  s.strokes[0].points[5].y = 1e300;
+  try {
+    prepare_sketch(s);
+    ADD_FAILURE();
+  } catch (const LimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("coordinate is too large"), std::string::npos);
+  }
+}
+
+TEST(Prepare, OpenStrokeReturningToItsStartCloses) {
+  // A square drawn as an open stroke that ends where it began (a corner join).
+  Sketch s;
+  Stroke sq;
+  for (Vec2 c : {Vec2{0, 0}, Vec2{0, 100}, Vec2{100, 100}, Vec2{100, 0}}) sq.points.push_back(c);
+  sq.points.push_back({0, 0.5});
+  s.strokes.push_back(sq);  // counter-clockwise on screen: (0,0) down to (0,100), right, up
+  const PreparedSketch p = prepare_sketch(s);
+  ASSERT_EQ(p.strokes.size(), 1u);
+  EXPECT_TRUE(p.strokes[0].closed);
+  EXPECT_TRUE(p.endpoints.empty());
+  EXPECT_GT(area(p.strokes[0].points), 3.5);
+}
+
+TEST(Prepare, GeometryErrorsNameTheNearestDrawnPoint) {
+  Sketch s;
+  s.strokes = {circle(0, 0, 100, 64, true), line({-50, -120}, {-50, 120}, 24)};
+  try {
+    prepare_sketch(s);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    ASSERT_EQ(e.stroke(), 0);
+    ASSERT_GE(e.point(), 0);
+    // The circle crosses x = -50 at y = +-86.6: the named point is next to a crossing.
+    const Vec2 q = s.strokes[0].points[e.point()];
+    EXPECT_NEAR(q.x, -50, 6);
+    EXPECT_NEAR(std::fabs(q.y), 86.6, 6);
+  }
 }
