@@ -75,7 +75,7 @@ struct CompletionOptions {
   int max_alternatives = 5;      // consistent completions kept
   double extra_cusp_penalty = 1.0;  // topology prior per hidden cusp beyond the minimum
   int candidates_per_endpoint = 8;  // nearest S endpoints scored for each E endpoint
-  double cusp_opening_degrees = 10;  // hidden branch opening at every cusp (5-15 degrees)
+  double cusp_opening_degrees = 10;  // hidden branch opening at every cusp (5-10; varied up to 1.5x)
 };
 
 // Throws smoothsketch::NotCompletableError with the reason and place when no consistent

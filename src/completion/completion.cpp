@@ -245,7 +245,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   PathContext ctx;
   ctx.sketch = &sketch;
   ctx.endpoints = &eps;
-  ctx.opening = std::clamp(options.cusp_opening_degrees, 1.0, 30.0) * std::numbers::pi / 180;
+  ctx.opening = std::clamp(options.cusp_opening_degrees, 5.0, 10.0) * std::numbers::pi / 180;
   ctx.extra_cusp_penalty = options.extra_cusp_penalty;
   const completion::OuterRegion outer(sketch);
   ctx.outer = &outer;

@@ -207,7 +207,7 @@ std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
   bool first = true;
   std::optional<MeetingPoint> meeting;
   for (double handle : {1.0 / 3, 0.3, 0.37, 0.27, 0.42})
-    for (double f : {1.0, 1.5, 2.0, 3.0}) {
+    for (double f : {1.0, 1.25, 1.5, 0.6}) {  // 10, 12.5, 15, 6 degrees by default
       if (!first && done == wanted) break;
       for (auto& o : build(e, s, ctx, ctx.opening * f, handle, meeting)) {
         const int k = static_cast<int>(o.path.kind);
