@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { request } from 'node:http';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { isPlaceholder, parseGlb, repo, startServer } from './harness.mjs';
+import { parseGlb, repo, startServer } from './harness.mjs';
 
 const MAX_BODY_MB = 1;
 const MAX_CONCURRENT = 2;
@@ -49,9 +49,8 @@ function assertJsonError(r, statuses, kind) {
   return r.json.error;
 }
 
-test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', async (t) => {
+test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', async () => {
   const r = await post('/api/mesh', example('circle'));
-  if (r.status !== 200 && isPlaceholder(r.json?.error)) return t.skip(`pipeline not landed: ${r.json.error.message}`);
   assert.equal(r.status, 200, JSON.stringify(r.json?.error));
   const { mesh, report, overlay } = r.json;
   assert.ok(report.vertices > 0);
@@ -73,32 +72,35 @@ test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', 
   assert.ok(Math.abs(span(xs) - drawn) < 0.1 * drawn, `mesh x span ${span(xs)} vs drawing ${drawn}`);
   const cy = (Math.max(...ys) + Math.min(...ys)) / 2, dcy = (Math.max(...circle.map((p) => p[1])) + Math.min(...circle.map((p) => p[1]))) / 2;
   assert.ok(Math.abs(cy + dcy) < 0.05 * drawn, `mesh y center ${cy} is not at -${dcy}`);
-  if (report.fit) assert.ok(report.fit.contour_to_silhouette_max < 0.1, `silhouette far from the drawing: ${JSON.stringify(report.fit)}`);
+  // The fit figures (the library's fit report).
+  assert.ok(report.fit, 'no fit figures');
+  assert.ok(report.fit.iou > 0.95, `silhouette IoU ${report.fit.iou}`);
+  assert.ok(report.fit.drawing_to_mesh.max < 0.02, `contour distance ${JSON.stringify(report.fit.drawing_to_mesh)}`);
+  assert.equal(report.fit.self_intersections, 0);
 });
 
-test('mesh: GLB, OBJ, PLY, STL downloads', async (t) => {
-  const g = await post('/api/mesh?format=glb', example('circle'));
-  if (g.status !== 200 && isPlaceholder(g.json?.error)) return t.skip(`pipeline not landed: ${g.json.error.message}`);
+test('mesh: GLB, OBJ, PLY, STL downloads', async () => {
+  const g = await post('/api/mesh?format=glb&resolution=0.25', example('circle'));
   assert.equal(g.status, 200);
   assert.equal(g.headers['content-type'], 'model/gltf-binary');
   const report = JSON.parse(g.headers['x-smoothsketch-report']);
   const glb = parseGlb(new Uint8Array(g.buf));
   assert.equal(glb.vertexCount, report.vertices);
   assert.equal(glb.indexCount, 3 * report.faces);
-  const obj = await post('/api/mesh?format=obj', example('circle'));
+  const obj = await post('/api/mesh?format=obj&resolution=0.25', example('circle'));
   assert.equal(obj.status, 200);
   const text = obj.buf.toString('utf8');
   assert.equal((text.match(/^v /gm) || []).length, report.vertices);
   assert.equal((text.match(/^f /gm) || []).length, report.faces);
-  const ply = await post('/api/mesh?format=ply', example('circle'));
+  const ply = await post('/api/mesh?format=ply&resolution=0.25', example('circle'));
   assert.match(ply.buf.subarray(0, 200).toString('latin1'), new RegExp(`element vertex ${report.vertices}\\n`));
-  const stl = await post('/api/mesh?format=stl', example('circle'));
+  const stl = await post('/api/mesh?format=stl&resolution=0.25', example('circle'));
   assert.equal(stl.buf.length, 84 + 50 * report.faces);
 });
 
 test('malformed JSON is a 400 JSON error', async () => {
   const e = assertJsonError(await post('/api/mesh', '{"format": "smoothsketch-strokes", "strokes": [[1, 2'), [400], 'invalid_input');
-  assert.equal(e.stroke, null);
+  if (e.stroke !== null) assert.match(e.message, new RegExp(`stroke ${e.stroke}`));
   assertJsonError(await post('/api/complete', 'not json at all'), [400], 'invalid_input');
   assertJsonError(await post('/api/mesh', ''), [400], 'invalid_input');
 });
@@ -124,17 +126,16 @@ test('an oversized body is a 413 JSON error', async () => {
 test('an uncompletable drawing (a lone open stroke) is a 4xx JSON error naming the stroke', async () => {
   const lone = { format: 'smoothsketch-strokes', version: 1, strokes: [{ points: [[100, 100], [150, 110], [200, 140], [240, 190], [260, 250]], closed: false }] };
   for (const path of ['/api/mesh', '/api/complete']) {
-    const e = assertJsonError(await post(path, JSON.stringify(lone)), [400, 422]);
-    if (isPlaceholder(e)) continue;
-    assert.equal(e.kind, 'not_completable', `${path}: ${e.message}`);
+    const e = assertJsonError(await post(path, JSON.stringify(lone)), [422], 'not_completable');
     if (e.stroke !== null) assert.match(e.message, new RegExp(`stroke ${e.stroke}`));
   }
 });
 
-test('concurrent requests are bounded; extra ones get 503 busy; the server survives', async () => {
+test('concurrent requests are bounded; extra ones get 503 busy; the server survives', async (t) => {
+  // Coarse meshes: each still takes long enough (hundreds of ms) for a burst to overlap.
   const body = example('torus_front');
   const N = 8;
-  const replies = await Promise.all(Array.from({ length: N }, (_, i) => post(i % 2 ? '/api/complete' : '/api/mesh?resolution=2', body)));
+  const replies = await Promise.all(Array.from({ length: N }, () => post('/api/mesh?resolution=0.25', body)));
   const statuses = replies.map((r) => r.status);
   for (const r of replies) {
     if (r.status === 503) {
@@ -146,8 +147,14 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
     }
   }
   const health = await (await fetch(server.url + '/api/health')).json();
+  t.diagnostic(`statuses ${statuses.join(' ')}; peak in flight ${health.peak_in_flight}`);
   assert.ok(health.peak_in_flight <= MAX_CONCURRENT, `peak ${health.peak_in_flight} > ${MAX_CONCURRENT}`);
   assert.equal(health.in_flight, 0);
+  // Completion has its own bounded pool: a burst of meshes does not block it, and it is bounded too.
+  const completes = await Promise.all(Array.from({ length: 12 }, () => post('/api/complete', body)));
+  const health2 = await (await fetch(server.url + '/api/health')).json();
+  assert.ok(health2.complete_peak_in_flight <= Math.max(4, 2 * MAX_CONCURRENT));
+  for (const r of completes) assert.ok(r.status === 200 || (r.status === 503 && r.json.error.kind === 'busy'), `complete: ${r.status}`);
   // When the work was slow enough to overlap (the real pipeline), the bound was reached and
   // the surplus was refused rather than queued.
   if (health.peak_in_flight === MAX_CONCURRENT && statuses.some((s) => s === 200)) {
@@ -156,7 +163,25 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
   }
   // Still answering normally afterwards.
   const again = await post('/api/complete', example('circle'));
-  assert.ok(again.status === 200 || isPlaceholder(again.json?.error), `after the burst: ${again.status}`);
+  assert.equal(again.status, 200, `after the burst: ${again.status}`);
+});
+
+test('a newer request from the same page cancels the older one (409 superseded)', async () => {
+  const body = example('torus_front');
+  const first = post('/api/mesh?session=apitest&seq=1', body);
+  await new Promise((r) => setTimeout(r, 300));
+  const second = await post('/api/mesh?session=apitest&seq=2&resolution=0.25', body);
+  const older = await first;
+  assert.equal(second.status, 200, JSON.stringify(second.json?.error));
+  if (older.status === 200) {
+    // Only acceptable when the first run was already done before the second arrived.
+    assert.ok(older.json.report.total_ms < 300, `the older run was not cancelled (${older.json.report.total_ms} ms)`);
+  } else {
+    assertJsonError(older, [409], 'superseded');
+  }
+  // Another session is not affected.
+  const other = await post('/api/complete?session=other&seq=1', example('circle'));
+  assert.equal(other.status, 200);
 });
 
 test('static files: the page, the bundle without brotli, examples, no external scripts', async () => {
@@ -193,4 +218,13 @@ test('a second server on a busy port, or a missing --web-root, fails with a mess
   const root = spawnSync(cli, ['serve', '--port', '0', '--web-root', join(repo, 'no-such-dir')], { encoding: 'utf8', timeout: 10000 });
   assert.equal(root.status, 6);
   assert.match(root.stderr, /no index\.html/);
+});
+
+test('a sketch sent form-encoded (curl -d) gets a 413 that says which Content-Type to use', async () => {
+  const body = example('snake'); // over httplib's 8 KiB cap for form bodies
+  assert.ok(body.length > 8192);
+  const e = assertJsonError(await post('/api/complete', body, { 'Content-Type': 'application/x-www-form-urlencoded' }), [413], 'too_large');
+  assert.match(e.hint, /application\/json/);
+  const ok = await post('/api/complete', body);
+  assert.equal(ok.status, 200, JSON.stringify(ok.json?.error));
 });
