@@ -12,7 +12,7 @@ struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer
   double inflation = 1.0;   // 1 = round (a circle becomes a sphere)
   double smoothing = 1.0;   // 0 = none
-  double max_bend_deg = 12;       // refine where adjacent faces of the inflated lift bend more
+  double max_bend_deg = 6;        // refine where adjacent faces of the inflated lift bend more
   int refine_rounds = 1;          // at most this many refinement rounds (more amplifies noise)
   bool remesh = false;            // the paper's isotropic remeshing (CGAL) instead of fold_levels
   int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)

@@ -17,12 +17,13 @@ using Trip = Eigen::Triplet<double>;
 
 // Cotangent of the corner at a between b and c, over the planar (x, y) geometry; clamped
 // positive so the Laplacian is an M-matrix (maximum principle: h >= 0, |sigma| <= 1).
+constexpr double kMinCot = 1e-2;
 double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
   const double cr = std::abs(ux * vy - uy * vx);
   const double d = ux * vx + uy * vy;
   if (cr < 1e-14 * (std::abs(d) + 1e-300)) return 1e-2;
-  return std::max(d / cr, 1e-2);
+  return std::max(d / cr, kMinCot);
 }
 
 double planar_area(const Vec3& a, const Vec3& b, const Vec3& c) {
