@@ -45,19 +45,39 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   if (input.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
   auto t0 = Clock::now();
   // Sheets of one stack stay an edge length apart, so later steps cannot make them touch.
-  const double w = median_planar_edge(input.mesh, surface::edge_table(input.mesh));
+  const surface::EdgeTable in_edges = surface::edge_table(input.mesh);
+  const double w = median_planar_edge(input.mesh, in_edges);
+  surface::LiftOptions lo;
+  lo.inflation = o.inflation;
+  lo.gap = std::max(lo.gap, w);
+  // The depth order is solved once, on the embedding's own mesh; the refined mesh
+  // interpolates that base (refinement carries z linearly) and re-solves only the cheap
+  // inflation term, whose fold behaviour is what needs the resolution.
+  const surface::LiftResult coarse = surface::lift_embedding(input, in_edges, surface::fold_patches(input, in_edges), lo);
+  rep.stage_ms["order"] = ms_since(t0);
+  t0 = Clock::now();
   int refine_rounds = 0;
+  Embedding based = input;
+  for (size_t v = 0; v < based.mesh.vertices.size(); ++v) based.mesh.vertices[v][2] = coarse.base[v];
   const Embedding e = o.remesh ? input
-                               : surface::refine_by_bending(input, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
+                               : surface::refine_by_bending(based, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
   rep.refine_rounds = refine_rounds;
   rep.stage_ms["refine"] = ms_since(t0);
   t0 = Clock::now();
   const surface::EdgeTable edges = surface::edge_table(e.mesh);
   const surface::Patches patches = surface::fold_patches(e, edges);
-  surface::LiftOptions lo;
-  lo.inflation = o.inflation;
-  lo.gap = std::max(lo.gap, w);
-  const surface::LiftResult lifted = surface::lift_embedding(e, edges, patches, lo);
+  surface::LiftResult lifted = coarse;
+  if (refine_rounds > 0) {
+    surface::LiftOptions li = lo;
+    li.inflation_only = true;
+    lifted = surface::lift_embedding(e, edges, patches, li);
+    lifted.base.resize(e.mesh.vertices.size());
+    for (size_t v = 0; v < e.mesh.vertices.size(); ++v) {
+      lifted.base[v] = e.mesh.vertices[v][2];
+      lifted.mesh.vertices[v][2] = lifted.base[v] + lifted.height[v];
+    }
+    lifted.rounds = coarse.rounds, lifted.max_order_violation = coarse.max_order_violation;
+  }
   rep.patches = patches.count;
   rep.order_rounds = lifted.rounds;
   rep.max_order_violation = lifted.max_order_violation;
