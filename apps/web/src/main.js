@@ -168,6 +168,10 @@ async function run() {
 // --- editing -------------------------------------------------------------------------
 model.onChange(() => {
   if (canvasView.selected >= model.strokes.length) canvasView.select(-1);
+  // Rounds still in flight described the previous drawing: make them stale now, not only
+  // when the debounced next round starts, so a late answer cannot paint an old overlay.
+  ++state.generation;
+  requester.supersede();
   canvasView.overlay = state.overlay = null; // it described the previous drawing
   setAlternatives([]);        // so did the ranked completions
   clearError();
