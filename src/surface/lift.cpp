@@ -153,13 +153,24 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     }
     for (auto& [site, vs] : by_site) {
       if (vs.size() < 2) continue;
+      // Over a planar vertex (cusp, crossing, T) one face meets the stack at several corners,
+      // so face sheets do not order it: take the embedding's own depth order there.
+      bool cluster_site = false;
+      for (int v : vs)
+        cluster_site = cluster_site || (static_cast<size_t>(v) < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0);
+      if (cluster_site) {
+        std::vector<int> byz = vs;
+        std::sort(byz.begin(), byz.end(), [&](int a, int b) { return m.vertices[a][2] > m.vertices[b][2]; });
+        for (size_t i = 0; i + 1 < byz.size(); ++i) orders.push_back({byz[i], byz[i + 1], 0.1 * o.gap});
+        continue;
+      }
       std::map<int, std::vector<std::pair<int, int>>> per_face;  // face -> (sheet, vertex)
       for (int v : vs)
         for (auto [face, sh] : vsheet[v]) per_face[face].push_back({sh, v});
       for (auto& [face, list] : per_face) {
         std::sort(list.begin(), list.end());
         for (size_t i = 0; i + 1 < list.size(); ++i) {
-          if (list[i].second == list[i + 1].second) continue;
+          if (list[i].second == list[i + 1].second || list[i].first == list[i + 1].first) continue;
           const bool partners = list[i + 1].first == list[i].first + 1 && fold_pair.count({face, list[i].first});
           // Sheets that are both close to their folds may be close to each other, but never
           // closer than a tenth of the gap.
@@ -169,6 +180,17 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
         }
       }
     }
+  }
+
+  // Two vertices that are fold partners in one face (e.g. either side of a contour edge) are
+  // partners everywhere: no gap between them elsewhere either, or the order would conflict
+  // with their shared base.
+  {
+    std::map<std::pair<int, int>, bool> partner;
+    for (const Order& c : orders)
+      if (c.gap == 0.0) partner[{c.front, c.back}] = true;
+    for (Order& c : orders)
+      if (partner.count({c.front, c.back})) c.gap = 0.0;
   }
 
   // base: thin-plate smooth (L M^-1 L), anchored weakly at 0, with the front vertex of every
@@ -224,13 +246,14 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     }
     r.max_order_violation = worst;
     if (worst <= tol || r.rounds == o.max_rounds) break;
-    // Activate only the worst violations each round: lifting them lifts their surroundings
+    // First rounds activate only the worst violations: lifting them lifts their surroundings
     // smoothly, and a pushed-forward body then clears its neighbours without being pinned
-    // to them (pinning everywhere would copy the obstacle's kinks into the base).
+    // to them (pinning everywhere copies the obstacle's kinks into the base); later rounds
+    // take every violation, so the loop ends.
     double worst_need = 0;
     for (int v = 0; v < nv; ++v) worst_need = std::max(worst_need, need[v] - base[v]);
     for (int v = 0; v < nv; ++v) {
-      if (need[v] > base[v] + std::max(tol, 0.9 * worst_need)) active[v] = true;
+      if (need[v] > base[v] + std::max(tol, (r.rounds < 5 ? 0.9 : 0.0) * worst_need)) active[v] = true;
       if (active[v]) target[v] = std::max(target[v], need[v] + 0.1 * o.gap);
     }
     SpMat A = Q;
