@@ -227,6 +227,14 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     Q += C;
   }
 
+  // No body needs to sit further forward than a full stack of the thickest bodies: a cap
+  // that stops runaway pushing when the order constraints are inconsistent (a cycle).
+  double umax = 0;
+  int max_sheets = 1;
+  for (int v = 0; v < nv; ++v) umax = std::max(umax, std::abs(u[v]));
+  for (const Panel& p : e.panels) max_sheets = std::max(max_sheets, p.sheet + 1);
+  const double cap = max_sheets * (2 * umax + o.gap);
+
   LiftResult r;
   r.mesh = m;
   Eigen::VectorXd base = Eigen::VectorXd::Zero(nv);
@@ -254,7 +262,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     for (int v = 0; v < nv; ++v) worst_need = std::max(worst_need, need[v] - base[v]);
     for (int v = 0; v < nv; ++v) {
       if (need[v] > base[v] + std::max(tol, (r.rounds < 5 ? 0.9 : 0.0) * worst_need)) active[v] = true;
-      if (active[v]) target[v] = std::max(target[v], need[v] + 0.1 * o.gap);
+      if (active[v]) target[v] = std::min(cap, std::max(target[v], need[v] + 0.1 * o.gap));
     }
     SpMat A = Q;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
