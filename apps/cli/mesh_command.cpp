@@ -116,7 +116,12 @@ void add_mesh_command(CLI::App& app, Action& action) {
         if (!args->report.empty()) {
           nlohmann::json j = report_json(result, result.mesh);
           // The same fit figures `smoothsketch eval` prints, for the mesh just written.
-          j["fit"] = nlohmann::json::parse(fit_report_json(evaluate_fit(read_sketch_file(args->input), result.mesh)));
+          // Extreme coordinates (near 1e308) can defeat the rasterizer: the mesh still counts.
+          try {
+            j["fit"] = nlohmann::json::parse(fit_report_json(evaluate_fit(read_sketch_file(args->input), result.mesh)));
+          } catch (const std::exception& e) {
+            j["fit"] = {{"error", e.what()}};
+          }
           write_file_atomically(args->report, j.dump(2) + "\n");
         }
         return int(kOk);
