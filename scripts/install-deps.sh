@@ -6,7 +6,7 @@ PACKAGES=(
   build-essential g++ cmake ninja-build pkg-config ccache git
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libcpp-httplib-dev libtinygltf-dev libfmt-dev libpugixml-dev
-  libgtest-dev googletest libbenchmark-dev
+  libgtest-dev googletest libbenchmark-dev libpng-dev
   clang libclang-rt-14-dev
   python3 python3-numpy python3-scipy python3-pil
   nodejs npm
