@@ -26,7 +26,8 @@ struct SurfaceReport {
   int refine_rounds = 0;
   double max_order_violation = 0;
   int self_intersections = 0;     // in the returned mesh
-  bool fell_back = false;         // a later step self-intersected; an earlier state was returned
+  bool fell_back = false;
+  bool used_embedding_order = false;  // depth order from the embedding (cusp / T drawings)         // a later step self-intersected; an earlier state was returned
 };
 
 TriMesh smooth_surface(const Embedding& embedding, const SurfaceOptions& options = {});

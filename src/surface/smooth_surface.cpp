@@ -33,6 +33,45 @@ surface::MoveMask folds_z_only(const std::vector<bool>& on_fold) {
   return m;
 }
 
+// Largest order violation the smooth order solve may leave (normalized frame).
+constexpr double kOrderTolerance = 1e-3;
+constexpr int kSmoothOrderRounds = 8;
+// Depth between consecutive clusters of the embedding (rest length 1) maps to this many
+// times the tallest inflation height: stacked bodies clear each other with room to spare.
+constexpr double kEmbeddingDepthScale = 1.0;
+
+// Fraction of the way to its 1-ring centre a vertex over a contour moves (see below).
+constexpr double kContourNudge = 0.3;
+
+void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>& on_fold,
+                        const surface::EdgeTable& edges, double amount) {
+  const size_t nv = m.vertices.size();
+  if (e.vertex_site.size() != nv || on_fold.size() != nv) return;
+  std::vector<char> site_has_fold;
+  for (size_t v = 0; v < nv; ++v) {
+    const int s = e.vertex_site[v];
+    if (s < 0) continue;
+    if (site_has_fold.size() <= static_cast<size_t>(s)) site_has_fold.resize(s + 1, 0);
+    if (on_fold[v]) site_has_fold[s] = 1;
+  }
+  std::vector<std::array<double, 3>> sum(nv, {0, 0, 0});
+  for (const auto& ed : edges.edges)
+    for (int k = 0; k < 2; ++k) {
+      auto& a = sum[ed[k]];
+      const Vec3& q = m.vertices[ed[1 - k]];
+      a[0] += q[0], a[1] += q[1], a[2] += 1;
+    }
+  const TriMesh before = m;
+  for (size_t v = 0; v < nv; ++v) {
+    const int s = e.vertex_site[v];
+    if (on_fold[v] || s < 0 || static_cast<size_t>(s) >= site_has_fold.size() || !site_has_fold[s] || sum[v][2] == 0)
+      continue;
+    const double cx = sum[v][0] / sum[v][2], cy = sum[v][1] / sum[v][2];
+    m.vertices[v][0] = before.vertices[v][0] + amount * (cx - before.vertices[v][0]);
+    m.vertices[v][1] = before.vertices[v][1] + amount * (cy - before.vertices[v][1]);
+  }
+}
+
 size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
 }  // namespace
 
@@ -50,17 +89,32 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   surface::LiftOptions lo;
   lo.inflation = o.inflation;
   lo.gap = std::max(lo.gap, w);
+  // The smooth order solve settles in a few rounds when it can; when it cannot (cusp and T
+  // drawings) more rounds only cost time before the embedding-order fallback below.
+  lo.max_rounds = kSmoothOrderRounds;
   // The depth order is solved once, on the embedding's own mesh; the refined mesh
   // interpolates that base (refinement carries z linearly) and re-solves only the cheap
   // inflation term, whose fold behaviour is what needs the resolution.
-  const surface::LiftResult coarse = surface::lift_embedding(input, in_edges, surface::fold_patches(input, in_edges), lo);
+  surface::LiftResult coarse = surface::lift_embedding(input, in_edges, surface::fold_patches(input, in_edges), lo);
+  // When the smooth order solve leaves a stack out of order (drawings with cusps and
+  // T-junctions), take the order from the embedding itself and scale the inflation down only
+  // where it would break it; refinement would re-solve the inflation term, so it is skipped.
+  const bool embedding_order = coarse.max_order_violation > kOrderTolerance;
+  if (embedding_order) {
+    double umax = 0;
+    for (double h : coarse.height) umax = std::max(umax, std::abs(h));
+    coarse = surface::lift_by_embedding_order(input, in_edges, coarse, kEmbeddingDepthScale * std::max(umax, w),
+                                              2 * lo.gap);
+  }
+  rep.used_embedding_order = embedding_order;
   rep.stage_ms["order"] = ms_since(t0);
   t0 = Clock::now();
   int refine_rounds = 0;
   Embedding based = input;
   for (size_t v = 0; v < based.mesh.vertices.size(); ++v) based.mesh.vertices[v][2] = coarse.base[v];
-  const Embedding e = o.remesh ? input
-                               : surface::refine_by_bending(based, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
+  const Embedding e = o.remesh || embedding_order
+                          ? input
+                          : surface::refine_by_bending(based, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
   rep.refine_rounds = refine_rounds;
   rep.stage_ms["refine"] = ms_since(t0);
   t0 = Clock::now();
@@ -124,6 +178,14 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     }
     if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
     rep.stage_ms["smooth"] = ms_since(t0);
+  }
+  if (!o.remesh) {
+    // A sheet passing over (or under) a contour has vertices exactly over that contour, so a
+    // hidden fold would lie on the very edges of the sheet hiding it: nudge those vertices a
+    // little toward their 1-ring centre, so every hidden fold runs strictly inside the
+    // triangles in front of it. Folds and the outline do not move.
+    nudge_off_contours(current, e, on_fold, edges, kContourNudge);
+    nudge_off_contours(best, e, on_fold, edges, kContourNudge);
   }
   // Keep the last state without self-intersections: smoothed, else unsmoothed.
   t0 = Clock::now();

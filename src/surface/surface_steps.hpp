@@ -57,6 +57,12 @@ struct LiftResult {
 LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges, const Patches& patches,
                           const LiftOptions& options = {});
 
+// Fallback order for drawings the smooth order solve cannot satisfy: base = base_scale x the
+// embedding's depths (always a valid order), inflation scaled down per vertex only where it
+// would break that order (order_by_embedding.cpp). Never leaves a stack out of order.
+LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
+                                   double base_scale, double gap, int max_rounds = 60);
+
 // Per vertex: which coordinates may move (fold vertices: z only).
 struct MoveMask {
   std::vector<std::array<bool, 3>> free;
