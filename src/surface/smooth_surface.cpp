@@ -36,6 +36,7 @@ surface::MoveMask folds_z_only(const std::vector<bool>& on_fold) {
 // Largest order violation the smooth order solve may leave (normalized frame).
 constexpr double kOrderTolerance = 1e-3;
 constexpr int kSmoothOrderRounds = 8;
+constexpr int kStackedOrderRounds = 3;  // a shape in front of another settles in a few
 // Depth between consecutive clusters of the embedding (rest length 1) maps to this many
 // times the tallest inflation height: stacked bodies clear each other with room to spare.
 constexpr double kEmbeddingDepthScale = 1.0;
@@ -95,7 +96,14 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   // The depth order is solved once, on the embedding's own mesh; the refined mesh
   // interpolates that base (refinement carries z linearly) and re-solves only the cheap
   // inflation term, whose fold behaviour is what needs the resolution.
-  surface::LiftResult coarse = surface::lift_embedding(input, in_edges, surface::fold_patches(input, in_edges), lo);
+  // Stacked drawings (more than two sheets anywhere: cusps, T-junctions, a shape in front of
+  // another) give the smooth order solve only a few rounds (each costs a factorization) before
+  // taking their depth order from the embedding.
+  int max_sheets = 0;
+  for (const Panel& p : input.panels) max_sheets = std::max(max_sheets, p.sheet + 1);
+  surface::LiftOptions first = lo;
+  if (max_sheets > 2) first.max_rounds = kStackedOrderRounds;
+  surface::LiftResult coarse = surface::lift_embedding(input, in_edges, surface::fold_patches(input, in_edges), first);
   // When the smooth order solve leaves a stack out of order (drawings with cusps and
   // T-junctions), take the order from the embedding itself and scale the inflation down only
   // where it would break it; refinement would re-solve the inflation term, so it is skipped.
@@ -112,7 +120,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   int refine_rounds = 0;
   Embedding based = input;
   for (size_t v = 0; v < based.mesh.vertices.size(); ++v) based.mesh.vertices[v][2] = coarse.base[v];
-  const Embedding e = o.remesh || embedding_order
+  const Embedding e = o.remesh
                           ? input
                           : surface::refine_by_bending(based, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
   rep.refine_rounds = refine_rounds;
@@ -131,6 +139,9 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       lifted.mesh.vertices[v][2] = lifted.base[v] + lifted.height[v];
     }
     lifted.rounds = coarse.rounds, lifted.max_order_violation = coarse.max_order_violation;
+    // The refined mesh carries the embedding-order base in z: scale its new inflation term
+    // against that order again.
+    if (embedding_order) lifted = surface::lift_by_embedding_order(e, edges, lifted, 1.0, 2 * lo.gap);
   }
   rep.patches = patches.count;
   rep.order_rounds = lifted.rounds;
