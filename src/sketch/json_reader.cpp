@@ -1,6 +1,7 @@
 // The smoothsketch-strokes JSON format: a streaming (SAX) reader with precise errors, so a
 // 10^6-point file is read without building a document tree; and the writer.
 #include <nlohmann/json.hpp>
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ class StrokesSax {
   explicit StrokesSax(const std::string& text) : text_(text) {}
 
   Sketch finish() {
+    if (first_error_) std::rethrow_exception(first_error_);
     if (!format_) throw Error("missing \"format\"", -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
     if (*format_ != "\"smoothsketch-strokes\"")
       throw Error("unknown format " + *format_, -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
@@ -45,16 +47,54 @@ class StrokesSax {
     return std::move(sketch_);
   }
 
-  // --- SAX events -------------------------------------------------------------------
-  bool null() { return scalar("null"); }
-  bool boolean(bool v) { return scalar("boolean", nullptr, &v); }
-  bool number_integer(json::number_integer_t v) { return number(static_cast<double>(v), nullptr); }
-  bool number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), nullptr); }
-  bool number_float(json::number_float_t v, const json::string_t& s) { return number(v, &s); }
-  bool string(json::string_t& s) { return scalar("string", nullptr, nullptr, &s); }
-  bool binary(json::binary_t&) { return scalar("binary"); }
+  // --- SAX events. A content error is kept and parsing goes on, so that a syntax error
+  // anywhere in the file is reported first (the user fixes the syntax before the content).
+  bool null() { return guard([&] { return on_null(); }); }
+  bool boolean(bool v) { return guard([&] { return on_boolean(v); }); }
+  bool number_integer(json::number_integer_t v) { return guard([&] { return on_number_integer(v); }); }
+  bool number_unsigned(json::number_unsigned_t v) { return guard([&] { return on_number_unsigned(v); }); }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return guard([&] { return on_number_float(v, s); }); }
+  bool string(json::string_t& s) { return guard([&] { return on_string(s); }); }
+  bool binary(json::binary_t& b) { return guard([&] { return on_binary(b); }); }
+  bool start_object(std::size_t n) { return guard([&] { return on_start_object(n); }); }
+  bool end_object() { return guard([&] { return on_end_object(); }); }
+  bool start_array(std::size_t n) { return guard([&] { return on_start_array(n); }); }
+  bool end_array() { return guard([&] { return on_end_array(); }); }
+  bool key(json::string_t& k) { return guard([&] { return on_key(k); }); }
+  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) {
+    if (text_.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("malformed JSON: the file is empty");
+    if (e.id == 406)  // number overflow
+      throw Error("malformed JSON: " + plain(e) + " (a number is too large)", -1, -1,
+                  "every coordinate must be a finite number");
+    if (looks_like_nonfinite_literal(text_, byte))
+      throw Error("malformed JSON: " + plain(e) + " (NaN and Infinity are not valid coordinates)", -1, -1,
+                  "every coordinate must be a finite number");
+    throw Error("malformed JSON: " + plain(e));
+  }
 
-  bool start_object(std::size_t) {
+ private:
+  enum class Ctx { Top, Strokes, Stroke, Points, Point };
+
+  template <class F>
+  bool guard(F&& f) {
+    if (first_error_) return true;
+    try {
+      return f();
+    } catch (const Error&) {
+      first_error_ = std::current_exception();
+      return true;
+    }
+  }
+
+  bool on_null() { return scalar("null"); }
+  bool on_boolean(bool v) { return scalar("boolean", nullptr, &v); }
+  bool on_number_integer(json::number_integer_t v) { return number(static_cast<double>(v), nullptr); }
+  bool on_number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), nullptr); }
+  bool on_number_float(json::number_float_t v, const json::string_t& s) { return number(v, &s); }
+  bool on_string(json::string_t& s) { return scalar("string", nullptr, nullptr, &s); }
+  bool on_binary(json::binary_t&) { return scalar("binary"); }
+
+  bool on_start_object(std::size_t) {
     if (skip_ > 0 || container_for_skipped_key()) return ++skip_, true;
     if (stack_.empty()) return stack_.push_back(Ctx::Top), true;
     switch (stack_.back()) {
@@ -67,7 +107,7 @@ class StrokesSax {
         wrong_type("object");
     }
   }
-  bool end_object() {
+  bool on_end_object() {
     if (skip_ > 0) return --skip_, true;
     const Ctx c = stack_.back();
     stack_.pop_back();
@@ -78,7 +118,7 @@ class StrokesSax {
     }
     return true;
   }
-  bool start_array(std::size_t) {
+  bool on_start_array(std::size_t) {
     if (skip_ > 0 || container_for_skipped_key()) return ++skip_, true;
     if (stack_.empty()) wrong_type("array");
     switch (stack_.back()) {
@@ -99,7 +139,7 @@ class StrokesSax {
         wrong_type("array");
     }
   }
-  bool end_array() {
+  bool on_end_array() {
     if (skip_ > 0) return --skip_, true;
     const Ctx c = stack_.back();
     stack_.pop_back();
@@ -109,23 +149,10 @@ class StrokesSax {
     }
     return true;
   }
-  bool key(json::string_t& k) {
+  bool on_key(json::string_t& k) {
     if (skip_ == 0) key_ = k;
     return true;
   }
-  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) {
-    if (text_.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("malformed JSON: the file is empty");
-    if (e.id == 406)  // number overflow
-      throw Error("malformed JSON: " + plain(e) + " (a number is too large)", -1, -1,
-                  "every coordinate must be a finite number");
-    if (looks_like_nonfinite_literal(text_, byte))
-      throw Error("malformed JSON: " + plain(e) + " (NaN and Infinity are not valid coordinates)", -1, -1,
-                  "every coordinate must be a finite number");
-    throw Error("malformed JSON: " + plain(e));
-  }
-
- private:
-  enum class Ctx { Top, Strokes, Stroke, Points, Point };
 
   int stroke_index() const { return static_cast<int>(sketch_.strokes.size()) - 1; }
   int point_index() const { return static_cast<int>(sketch_.strokes.back().points.size()); }
@@ -202,13 +229,15 @@ class StrokesSax {
   double xy_[2] = {0, 0};
   bool has_points_ = false, have_strokes_ = false;
   std::optional<std::string> format_, version_;
+  std::exception_ptr first_error_;
 };
 
 }  // namespace
 
 Sketch read_sketch_json(const std::string& text) {
   StrokesSax sax(text);
-  json::sax_parse(text, &sax);
+  json::sax_parse(text, &sax);  // throws on a syntax error
+
   return sax.finish();
 }
 

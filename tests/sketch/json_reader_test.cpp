@@ -59,6 +59,8 @@ INSTANTIATE_TEST_SUITE_P(
         JsonCase{"empty", "", "the file is empty", -1, -1},
         JsonCase{"syntax", "{\n  \"format\": \"smoothsketch-strokes\",\n  \"version\": 1 x\n}", "line 3, column 16", -1, -1},
         JsonCase{"nan", sketch_json(R"({"points":[[0,0],[NaN,1]]})"), "NaN and Infinity are not valid", -1, -1},
+        JsonCase{"syntax_error_wins_over_content", R"({"format": "smoothsketch-strokes", "strokes": [[1, 2)",
+                 "malformed JSON: parse error", -1, -1},
         JsonCase{"not_object", "[1,2]", "must be a JSON object", -1, -1},
         JsonCase{"no_format", R"({"version":1,"strokes":[]})", "missing \"format\"", -1, -1},
         JsonCase{"bad_format", R"({"format":"other","version":1,"strokes":[]})", "unknown format \"other\"", -1, -1},
