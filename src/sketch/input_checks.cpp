@@ -10,7 +10,7 @@ void check_coordinate(double v, int stroke, int point) {
   if (std::isnan(v)) throw Error("coordinate is NaN", stroke, point, "every coordinate must be a finite number");
   if (std::isinf(v)) throw Error("coordinate is infinite", stroke, point, "every coordinate must be a finite number");
   if (std::fabs(v) > kMaxAbsCoordinate)
-    throw Error("coordinate is too large (|value| > 1e12)", stroke, point, "rescale the drawing");
+    throw LimitError("coordinate is too large (|value| > 1e12)", stroke, point, "rescale the drawing");  // a limit (exit 5), issue 7
 }
 
 void check_point_count(const Stroke& s, int stroke) {

@@ -48,9 +48,10 @@ std::vector<BadCase> load_cases() {
 }
 
 std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
-  std::string n = info.param.file;
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  // Injective: "a-b.json" and "a_b.json" both live in the folder.
+  std::string n;
+  for (char c : info.param.file)
+    n += std::isalnum(static_cast<unsigned char>(c)) ? std::string(1, c) : c == '_' ? std::string("__") : std::string("_");
   return n;
 }
 

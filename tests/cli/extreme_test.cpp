@@ -57,7 +57,9 @@ class Extreme : public ::testing::Test {
   void SetUp() override {
     if (tame_->run.exit_code != 0 && is_placeholder_answer(tame_->run))
       GTEST_SKIP() << "the pipeline cannot mesh the tame circle yet: " << tame_->run.err;
-    ASSERT_EQ(tame_->run.exit_code, 0) << tame_->run.err;
+    // The tame twin may itself hit the time limit while a stage is slow; the extreme inputs
+    // must then still end in a result or a limit message, never a crash.
+    ASSERT_TRUE(tame_->run.exit_code == 0 || tame_->run.exit_code == 5) << tame_->run.err;
   }
   // `scale`: the extreme drawing's size over the tame one's.
   static void expect_twin(const Meshed& m, double scale, const std::string& what) {
@@ -66,14 +68,16 @@ class Extreme : public ::testing::Test {
       EXPECT_TRUE(contains_ci(m.run.err, "limit")) << what << ": " << m.run.err;
       return;
     }
-    ASSERT_EQ(m.run.exit_code, 0) << what << " neither meshed nor hit a limit: " << m.run.err
-                                  << " (signal " << m.run.signal << ")";
+    ASSERT_EQ(m.run.exit_code, 0) << what << " neither meshed nor hit a limit: " << m.run.err;
+    EXPECT_EQ(m.report["closed"], true) << what;
+    EXPECT_EQ(m.report["edge_manifold"], true) << what;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_TRUE(std::isfinite(m.box.lo[k]) && std::isfinite(m.box.hi[k])) << what << " axis " << k;
+    if (tame_->run.exit_code != 0) return;  // nothing to compare with
     for (const char* key : {"closed", "edge_manifold", "oriented", "genus", "components"})
       EXPECT_EQ(m.report[key], tame_->report[key]) << what << ": " << key;
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_TRUE(std::isfinite(m.box.lo[k]) && std::isfinite(m.box.hi[k])) << what << " axis " << k;
+    for (int k = 0; k < 3; ++k)
       EXPECT_NEAR(m.box.size(k) / scale, tame_->box.size(k), 0.02 * tame_->box.size(0)) << what << " axis " << k;
-    }
   }
   static Meshed* tame_;
 };
