@@ -149,7 +149,10 @@ void flatten_ellipse_arc(std::vector<Vec2>& out, Vec2 center, double rx, double 
   // Chord error of a segment spanning angle a on a circle of radius r: r (1 - cos(a/2)).
   double step = r > tolerance ? 2 * std::acos(std::max(-1.0, 1 - tolerance / r)) : kPi / 2;
   step = std::clamp(step, 2 * kPi / 4096, kPi / 4);
-  const int n = std::max(1, static_cast<int>(std::ceil(std::fabs(dt) / step)));
+  // A degenerate arc (endpoints near 1e308) gives a NaN angle: casting it to int is UB, so
+  // take one segment; its non-finite points are refused later with the stroke and point.
+  const double segments = std::ceil(std::fabs(dt) / step);
+  const int n = segments >= 1 ? static_cast<int>(std::min(segments, 8192.0)) : 1;
   const double c = std::cos(phi), s = std::sin(phi);
   for (int i = include_first ? 0 : 1; i <= n; ++i) {
     const double t = t0 + dt * i / n;
