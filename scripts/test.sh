@@ -13,7 +13,7 @@ scripts/build.sh
 # second full build of the project costs minutes on 2 cores). -O1 as the sanitizers advise.
 if [ "${SKIP_SANITIZE:-0}" != 1 ] || [ "${SKIP_FUZZ:-0}" != 1 ]; then
   BUILD_DIR=build-asan scripts/build.sh -DCMAKE_CXX_COMPILER=clang++ -DSMOOTHSKETCH_SANITIZE=ON \
-    -DSMOOTHSKETCH_FUZZ=ON -DSMOOTHSKETCH_BENCH=OFF -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG"
+    -DSMOOTHSKETCH_FUZZ=ON -DSMOOTHSKETCH_BENCH=OFF -DSMOOTHSKETCH_WEB=OFF -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG"
 fi
 if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
   echo "== test suite under ASan+UBSan (build-asan)"
