@@ -13,6 +13,9 @@ BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
 declare -A SECONDS_FOR=([json_reader]=45 [svg_reader]=45 [pipeline]=60)
 # Small inputs keep runs fast; seeds above the limit are truncated by libFuzzer.
 declare -A MAX_LEN=([json_reader]=2048 [svg_reader]=2048 [pipeline]=4096)
+# Seconds one input may take before libFuzzer calls it a hang: the whole pipeline under
+# ASan+UBSan is several times slower than a release build (and its own limit is 5 s there).
+declare -A TIMEOUT_FOR=([json_reader]=10 [svg_reader]=10 [pipeline]=60)
 TARGETS=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -54,7 +57,7 @@ for t in "${TARGETS[@]}"; do
   [ "$t" = pipeline ] && [ -f fuzz/json_reader.dict ] && dict=(-dict=fuzz/json_reader.dict)
   echo "== fuzz_$t for ${SECONDS_FOR[$t]} s"
   log="$BUILD/fuzz_$t.log"
-  if ! "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="${SECONDS_FOR[$t]}" -timeout=10 -max_len="${MAX_LEN[$t]}" \
+  if ! "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="${SECONDS_FOR[$t]}" -timeout="${TIMEOUT_FOR[$t]}" -max_len="${MAX_LEN[$t]}" \
       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" > "$log" 2>&1; then
     status=1
     echo "fuzz_$t FAILED; input in $artifacts; log $log:"; tail -60 "$log"

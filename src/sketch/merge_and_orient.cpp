@@ -123,7 +123,10 @@ std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std:
   // A uniform grid of bounding boxes, so each containment query only meets nearby strokes.
   const int g = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(nclosed))), 1, 256);
   const double wx = std::max(all.x1 - all.x0, 1e-300), wy = std::max(all.y1 - all.y0, 1e-300);
-  auto cell = [&](double v, double lo, double w) { return std::clamp(static_cast<int>((v - lo) / w * g), 0, g - 1); };
+  auto cell = [&](double v, double lo, double w) {
+    const double c = (v - lo) / w * g;  // not finite for overflowing input: checked later, never cast
+    return std::isfinite(c) ? std::clamp(static_cast<int>(std::clamp(c, 0.0, double(g - 1))), 0, g - 1) : 0;
+  };
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(g) * g);
   for (int k = 0; k < n; ++k) {
     if (!closed[k] || strokes[k].empty()) continue;

@@ -37,7 +37,11 @@ struct Expect {
 };
 
 void check(const Sketch& sketch, Expect e) {
-  const PipelineResult r = run_pipeline(sketch);
+  // Geometry, not speed, is under test here (sanitizer builds run several times slower);
+  // the program's own time limit has tests of its own.
+  PipelineOptions options;
+  options.time_limit_seconds = 300;
+  const PipelineResult r = run_pipeline(sketch, options);
   const MeshTopology t = mesh_topology(r.mesh);
   EXPECT_TRUE(t.closed());
   EXPECT_TRUE(t.edge_manifold());
