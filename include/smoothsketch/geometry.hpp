@@ -1,5 +1,6 @@
 // Small value types shared by every stage: 2D/3D points and a triangle mesh.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -22,6 +23,14 @@ inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 inline Vec2 normalized(Vec2 a) { double n = norm(a); return n > 0 ? Vec2{a.x / n, a.y / n} : Vec2{0, 0}; }
 // Left normal J t = (-t_y, t_x) in the world frame.
 inline Vec2 left_normal(Vec2 t) { return {-t.y, t.x}; }
+
+// Squared distance from p to the segment ab.
+inline double point_segment_distance2(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+  const Vec2 d = a + t * ab - p;
+  return dot(d, d);
+}
 
 using Vec3 = std::array<double, 3>;
 using Tri = std::array<int, 3>;

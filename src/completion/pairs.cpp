@@ -87,13 +87,6 @@ HiddenPath finish(const Built& b, int e, int s, PathKind kind, double angle) {
   return p;
 }
 
-double seg_dist2(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
-  const Vec2 d = a + t * ab - p;
-  return dot(d, d);
-}
-
 // Generic placement: away from every other endpoint, and not crossing the strokes it leaves
 // from right at the endpoint (which a too small opening angle would cause).
 // A cusp of an oriented contour turns LEFT by more than a right angle (its wedge is on the left
@@ -119,7 +112,7 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
     const Vec2 q = g.info.position;
     if (q.x < x0 - c || q.x > x1 + c || q.y < y0 - c || q.y > y1 + c) continue;
     for (size_t i = 0; i + 1 < P.size(); ++i)
-      if (seg_dist2(q, P[i], P[i + 1]) < c2) return false;
+      if (point_segment_distance2(q, P[i], P[i + 1]) < c2) return false;
   }
   // Self-overlap or a crossing with the own strokes within a short distance of the endpoints.
   for (int end : {p.from_endpoint, p.to_endpoint}) {

@@ -28,13 +28,6 @@ std::vector<Vec2> walk_polygon(const Arrangement& A, int w) {
   return poly;
 }
 
-double seg_dist2(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
-  const Vec2 d = a + t * ab - p;
-  return dot(d, d);
-}
-
 // A point well inside a face: the best of a grid of candidates inside the outer walk and
 // outside the holes, by distance to the face boundary.
 Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
@@ -56,7 +49,7 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
       if (in_hole) continue;
       double d = 1e300;
       for (const auto& poly : polys)
-        for (size_t i = 0; i < poly.size() && d > best_d; ++i) d = std::min(d, seg_dist2(p, poly[i], poly[(i + 1) % poly.size()]));
+        for (size_t i = 0; i < poly.size() && d > best_d; ++i) d = std::min(d, point_segment_distance2(p, poly[i], poly[(i + 1) % poly.size()]));
       if (d > best_d) best_d = d, best = p;
     }
   return best;
