@@ -56,6 +56,14 @@ nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
   j["clusters"] = r.panels.clusters.size();
   j["complex_euler_characteristic"] = r.panels.euler_characteristic;
   j["stage_ms"] = r.stage_ms;
+  const SurfaceReport& s = r.surface;
+  j["surface"] = {{"step_ms", s.stage_ms},
+                  {"patches", s.patches},
+                  {"depth_order", s.used_embedding_order ? "embedding" : "smooth solve"},
+                  {"order_rounds", s.order_rounds},
+                  {"max_order_violation", s.max_order_violation},
+                  {"fell_back", s.fell_back},
+                  {"self_intersections", s.self_intersections}};
   return j;
 }
 }  // namespace

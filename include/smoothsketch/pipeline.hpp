@@ -48,6 +48,7 @@ struct PipelineResult {
   Embedding embedding;
   TriMesh mesh;                   // output frame: drawing units, (x, -y_screen, z)
   std::map<std::string, double> stage_ms;
+  SurfaceReport surface;          // what the surface stage did (steps, fallbacks)
 };
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options = {});

@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/geometry.hpp"
 
@@ -14,8 +15,9 @@ struct SurfaceOptions {
   double smoothing = 1.0;   // 0 = none
   double max_bend_deg = 6;        // refine where adjacent faces of the inflated lift bend more
   int refine_rounds = 1;          // at most this many refinement rounds (more amplifies noise)
-  bool remesh = false;            // the paper's isotropic remeshing (CGAL) instead of fold_levels
+  bool remesh = true;             // the paper's isotropic remeshing (CGAL); false: the x,y-fixed lift
   int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)
+  Deadline deadline;              // polled between steps (the pipeline sets its own)
 };
 
 // What the stage did, for reports and benchmarks.
@@ -26,8 +28,8 @@ struct SurfaceReport {
   int refine_rounds = 0;
   double max_order_violation = 0;
   int self_intersections = 0;     // in the returned mesh
-  bool fell_back = false;
-  bool used_embedding_order = false;  // depth order from the embedding (cusp / T drawings)         // a later step self-intersected; an earlier state was returned
+  bool fell_back = false;  // a later step self-intersected; an earlier state was returned
+  bool used_embedding_order = false;  // depth order from the embedding (cusp / T drawings)
 };
 
 TriMesh smooth_surface(const Embedding& embedding, const SurfaceOptions& options = {});

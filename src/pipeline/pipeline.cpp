@@ -94,7 +94,11 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
   check_triangles(r.embedding.mesh.faces.size(), options.limits, "the embedding");
   TriMesh world = r.embedding.mesh;
   if (options.stop_after == Stage::Final)
-    clock.run("surface", [&] { world = smooth_surface(r.embedding, options.surface); });
+    clock.run("surface", [&] {
+      SurfaceOptions so = options.surface;
+      so.deadline = clock.deadline();
+      world = smooth_surface(r.embedding, so, &r.surface);
+    });
   check_triangles(world.faces.size(), options.limits, "the mesh");
   r.mesh = world;
   for (Vec3& v : r.mesh.vertices) v = r.prepared.frame.to_output(v);

@@ -122,6 +122,9 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     q.mesh = m;
     for (int v = 0; v < nv; ++v) q.mesh.vertices[v][2] = u[v];
     q.height = u;
+    q.h.assign(nv, 0.0), q.sigma.assign(nv, 0.0), q.base.assign(nv, 0.0);
+    for (int v = 0; v < nv; ++v)
+      if (idx[v] >= 0) q.h[v] = std::max(h[idx[v]], 0.0), q.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
     return q;
   }
 

@@ -14,19 +14,75 @@
 
 namespace smoothsketch::surface {
 
+namespace {
+// Consecutive vertices of each site's stack, front (larger embedding z) first.
+struct Order {
+  int front, back;
+  double gap;
+};
+
+// The gap a pair keeps: the full `gap` between unrelated sheets, less between the two sheets
+// of one fold near that fold, where their inflation terms (and so their natural distance)
+// go to zero together.
+double pair_gap(double u_front, double u_back, double gap) {
+  const double natural = u_front - u_back;
+  if (natural <= 0) return gap;  // the inflation alone would cross them: keep them well apart
+  return std::max(0.1 * gap, std::min(gap, 0.25 * natural));
+}
+
+// Gauss-Seidel sweeps over the pairs, each moving an out-of-order pair apart symmetrically;
+// true when a sweep finds every pair in order (difference constraints: this converges when
+// they are feasible, and the embedding's depths show they are).
+bool push_apart(std::vector<double>& base, const std::vector<double>& u, const std::vector<Order>& orders,
+                int max_sweeps) {
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    bool moved = false;
+    for (const Order& c : orders) {
+      const double deficit = (base[c.back] + u[c.back] + c.gap) - (base[c.front] + u[c.front]);
+      if (deficit <= 1e-12) continue;
+      // A little past the target, so the sweep ends instead of creeping up to it.
+      base[c.front] += 0.51 * deficit;
+      base[c.back] -= 0.51 * deficit;
+      moved = true;
+    }
+    if (!moved) return true;
+  }
+  return false;
+}
+
+// Relaxes the kinks of the embedding's piecewise-harmonic depth: umbrella smoothing of the
+// base, each step followed by pushing every pair that came out of order (on z = base + u)
+// back apart symmetrically. Converges toward the smoothest base that keeps the order; the
+// iteration count bounds the work (the caller's alpha loop guarantees the order anyway).
+void smooth_base_keeping_order(std::vector<double>& base, const std::vector<double>& u,
+                               const std::vector<std::vector<int>>& nbr, const std::vector<Order>& orders,
+                               int iterations) {
+  const size_t nv = base.size();
+  std::vector<double> next(nv);
+  for (int it = 0; it < iterations; ++it) {
+    for (size_t v = 0; v < nv; ++v) {
+      if (nbr[v].empty()) {
+        next[v] = base[v];
+        continue;
+      }
+      double mean = 0;
+      for (int w : nbr[v]) mean += base[w];
+      next[v] = 0.5 * base[v] + 0.5 * mean / static_cast<double>(nbr[v].size());
+    }
+    base.swap(next);
+    push_apart(base, u, orders, 2);
+  }
+}
+}  // namespace
+
 LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const LiftResult& lift,
-                                   double base_scale, double gap, int max_rounds) {
+                                   double base_scale, double gap, int max_rounds, int smoothing_iterations) {
   const TriMesh& m = e.mesh;
   const int nv = static_cast<int>(m.vertices.size());
   std::vector<double> base(nv), alpha(nv, 1.0);
   for (int v = 0; v < nv; ++v) base[v] = base_scale * m.vertices[v][2];
   const std::vector<double>& u = lift.height;
 
-  // Consecutive vertices of each site's stack, front (larger embedding z) first.
-  struct Order {
-    int front, back;
-    double gap;
-  };
   std::vector<Order> orders;
   {
     std::unordered_map<int, std::vector<int>> by_site;
@@ -36,19 +92,27 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       if (vs.size() < 2) continue;
       std::sort(vs.begin(), vs.end(), [&](int a, int b) { return base[a] > base[b]; });
       for (size_t i = 0; i + 1 < vs.size(); ++i) {
-        const double sep = base[vs[i]] - base[vs[i + 1]];
-        if (sep <= 0) continue;  // the embedding put them together: nothing to keep apart
-        orders.push_back({vs[i], vs[i + 1], std::min(gap, 0.5 * sep)});
+        if (base[vs[i]] - base[vs[i + 1]] <= 0) continue;  // the embedding put them together
+        orders.push_back({vs[i], vs[i + 1], pair_gap(u[vs[i]], u[vs[i + 1]], gap)});
       }
     }
   }
   std::vector<std::vector<int>> nbr(nv);
   for (const auto& ed : t.edges) nbr[ed[0]].push_back(ed[1]), nbr[ed[1]].push_back(ed[0]);
-  auto z = [&](int v) { return base[v] + alpha[v] * u[v]; };
-
   LiftResult r = lift;
   r.rounds = 0;
   bool clean = false;
+  if (smoothing_iterations > 0) {
+    std::vector<double> smooth = base;
+    smooth_base_keeping_order(smooth, u, nbr, orders, smoothing_iterations);
+    clean = push_apart(smooth, u, orders, 400);
+    if (clean) base.swap(smooth);  // full inflation everywhere (alpha = 1)
+  }
+  // Otherwise the embedding's own depths, with the inflation scaled down where it would break
+  // them; this needs room for each pair's gap in the base alone.
+  if (!clean)
+    for (Order& c : orders) c.gap = std::min(c.gap, 0.5 * std::max(0.0, base[c.front] - base[c.back]));
+  auto z = [&](int v) { return base[v] + alpha[v] * u[v]; };
   for (; r.rounds < max_rounds && !clean; ++r.rounds) {
     clean = true;
     for (const Order& c : orders) {
@@ -92,6 +156,8 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
   for (int v = 0; v < nv; ++v) {
     r.height[v] = alpha[v] * u[v];
     r.mesh.vertices[v][2] = base[v] + r.height[v];
+    // k sigma sqrt(h) = alpha u: the scaled term stays a square root at the folds.
+    if (static_cast<size_t>(v) < r.h.size()) r.h[v] *= alpha[v] * alpha[v];
   }
   return r;
 }

@@ -6,6 +6,8 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "smoothsketch/error.hpp"
@@ -28,10 +30,11 @@ struct ProjectOntoReference {
   const Mesh* mesh;
   Mesh::Property_map<FI, int> patch;
   const std::vector<std::unique_ptr<Tree>>* trees;
+  int zones;
   Kernel::Point_3 operator()(VI v) const {
     const Kernel::Point_3& p = mesh->point(v);
     const FI f = mesh->face(mesh->halfedge(v));
-    const int id = f == Mesh::null_face() ? -1 : patch[f];
+    const int id = f == Mesh::null_face() ? -1 : patch[f] / zones;
     if (id < 0 || id >= static_cast<int>(trees->size()) || !(*trees)[id]) return p;
     return (*trees)[id]->closest_point(p);
   }
@@ -41,17 +44,37 @@ struct ProjectOntoReference {
 RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_patch,
                               const std::vector<bool>& edge_is_fold, const EdgeTable& t,
                               double target_edge, int iterations, const Reference* reference) {
+  return isotropic_remesh(in, face_patch, edge_is_fold, t, std::vector<double>(in.faces.size(), target_edge),
+                          iterations, reference);
+}
+
+RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_patch,
+                              const std::vector<bool>& edge_is_fold, const EdgeTable& t,
+                              const std::vector<double>& face_target, int iterations, const Reference* reference) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   Mesh mesh;
   std::vector<VI> vmap;
   vmap.reserve(in.vertices.size());
   for (const Vec3& v : in.vertices) vmap.push_back(mesh.add_vertex({v[0], v[1], v[2]}));
+  // CGAL 5.5 has no sizing field: faces are grouped into zones of one target each (steps of
+  // sqrt 2 below the largest), remeshed zone by zone. A face's CGAL patch id is (patch, zone),
+  // so patch and zone borders both stay in place (split, never collapsed).
+  double tmax = 0;
+  for (double x : face_target) tmax = std::max(tmax, x);
+  if (!(tmax > 0)) throw Error("surface: remeshing needs a positive target edge length");
+  std::vector<int> zone(in.faces.size());
+  int nzone = 1;
+  for (size_t f = 0; f < in.faces.size(); ++f) {
+    const double ratio = tmax / std::clamp(face_target[f], tmax / 64, tmax);
+    zone[f] = static_cast<int>(std::lround(2 * std::log2(ratio)));
+    nzone = std::max(nzone, zone[f] + 1);
+  }
   auto patch = mesh.add_property_map<FI, int>("f:patch", 0).first;
   for (size_t f = 0; f < in.faces.size(); ++f) {
     const Tri& tr = in.faces[f];
     const FI fi = mesh.add_face(vmap[tr[0]], vmap[tr[1]], vmap[tr[2]]);
     if (fi == Mesh::null_face()) throw Error("surface: remeshing needs a manifold, oriented mesh");
-    patch[fi] = face_patch[f];
+    patch[fi] = face_patch[f] * nzone + zone[f];
   }
   auto ecst = mesh.add_property_map<EI, bool>("e:fold", false).first;
   auto vcst = mesh.add_property_map<VI, bool>("v:fold", false).first;
@@ -69,6 +92,17 @@ RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_pa
                 .protect_constraints(false)
                 .collapse_constraints(false)
                 .relax_constraints(false);
+  // Finest zone first: its border edges are split to its size, and the coarser zone next to
+  // it then keeps those vertices (zone borders are never collapsed), a graded transition.
+  auto remesh_patches = [&](const auto& params) {
+    for (int z = nzone - 1; z >= 0; --z) {
+      std::vector<FI> faces_of_zone;
+      for (FI f : mesh.faces())
+        if (patch[f] % nzone == z) faces_of_zone.push_back(f);
+      if (!faces_of_zone.empty())
+        PMP::isotropic_remeshing(faces_of_zone, tmax / std::pow(2.0, 0.5 * z), mesh, params);
+    }
+  };
   if (reference) {
     int npatch = 0;
     for (int p : reference->patch) npatch = std::max(npatch, p + 1);
@@ -84,9 +118,9 @@ RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_pa
         trees[p] = std::make_unique<Tree>(soup[p].cbegin(), soup[p].cend());
         trees[p]->accelerate_distance_queries();
       }
-    PMP::isotropic_remeshing(faces(mesh), target_edge, mesh, np.projection_functor(ProjectOntoReference{&mesh, patch, &trees}));
+    remesh_patches(np.projection_functor(ProjectOntoReference{&mesh, patch, &trees, nzone}));
   } else {
-    PMP::isotropic_remeshing(faces(mesh), target_edge, mesh, np);
+    remesh_patches(np);
   }
   mesh.collect_garbage();
   RemeshResult r;
@@ -104,7 +138,7 @@ RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_pa
     int k = 0;
     for (VI v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) tr[k++] = id[v];
     r.mesh.faces.push_back(tr);
-    r.face_patch.push_back(patch[f]);
+    r.face_patch.push_back(patch[f] / nzone);
   }
   return r;
 }

@@ -36,13 +36,28 @@ surface::MoveMask folds_z_only(const std::vector<bool>& on_fold) {
 // Largest order violation the smooth order solve may leave (normalized frame).
 constexpr double kOrderTolerance = 1e-3;
 constexpr int kSmoothOrderRounds = 8;
-constexpr int kStackedOrderRounds = 3;  // a shape in front of another settles in a few
 // Depth between consecutive clusters of the embedding (rest length 1) maps to this many
 // times the tallest inflation height: stacked bodies clear each other with room to spare.
 constexpr double kEmbeddingDepthScale = 1.0;
 
 // Fraction of the way to its 1-ring centre a vertex over a contour moves (see below).
 constexpr double kContourNudge = 0.3;
+// Unrelated sheets of a stack (a body behind another) keep this fraction of the thickest
+// inflation height between them.
+constexpr double kStackGapPerThickness = 0.2;
+// Order-keeping umbrella steps that relax the embedding's depth kinks (about sqrt(n) rings).
+constexpr int kBaseSmoothingIterations = 100;
+// Remeshing: target edge = kTargetPerRadius x the patch radius within [kMinTarget, kMaxTarget]
+// (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
+constexpr double kTargetPerRadius = 0.25;
+constexpr double kMinTarget = 0.015;
+constexpr double kMaxTarget = 0.04;
+constexpr int kRemeshIterations = 3;
+// Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
+constexpr double kCornerZoneScale = 0.5;
+constexpr double kCornerZoneRadius = 0.15;
+// Levels of 1-to-4 splits next to folds in the surface the remesher projects onto.
+constexpr int kReferenceFoldLevels = 4;
 
 void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>& on_fold,
                         const surface::EdgeTable& edges, double amount) {
@@ -74,55 +89,52 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
 }
 
 size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
-}  // namespace
 
-TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
-
-TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceReport* report) {
-  SurfaceReport local;
-  SurfaceReport& rep = report ? *report : local;
-  rep = SurfaceReport{};
-  if (input.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
-  auto t0 = Clock::now();
-  // Sheets of one stack stay an edge length apart, so later steps cannot make them touch.
-  const surface::EdgeTable in_edges = surface::edge_table(input.mesh);
-  const double w = median_planar_edge(input.mesh, in_edges);
-  surface::LiftOptions lo;
-  lo.inflation = o.inflation;
-  lo.gap = std::max(lo.gap, w);
-  // The smooth order solve settles in a few rounds when it can; when it cannot (cusp and T
-  // drawings) more rounds only cost time before the embedding-order fallback below.
-  lo.max_rounds = kSmoothOrderRounds;
-  // The depth order is solved once, on the embedding's own mesh; the refined mesh
-  // interpolates that base (refinement carries z linearly) and re-solves only the cheap
-  // inflation term, whose fold behaviour is what needs the resolution.
-  // Stacked drawings (more than two sheets anywhere: cusps, T-junctions, a shape in front of
-  // another) give the smooth order solve only a few rounds (each costs a factorization) before
-  // taking their depth order from the embedding.
-  int max_sheets = 0;
-  for (const Panel& p : input.panels) max_sheets = std::max(max_sheets, p.sheet + 1);
-  surface::LiftOptions first = lo;
-  if (max_sheets > 2) first.max_rounds = kStackedOrderRounds;
-  surface::LiftResult coarse = surface::lift_embedding(input, in_edges, surface::fold_patches(input, in_edges), first);
-  // When the smooth order solve leaves a stack out of order (drawings with cusps and
-  // T-junctions), take the order from the embedding itself and scale the inflation down only
-  // where it would break it; refinement would re-solve the inflation term, so it is skipped.
-  const bool embedding_order = coarse.max_order_violation > kOrderTolerance;
-  if (embedding_order) {
-    double umax = 0;
-    for (double h : coarse.height) umax = std::max(umax, std::abs(h));
-    coarse = surface::lift_by_embedding_order(input, in_edges, coarse, kEmbeddingDepthScale * std::max(umax, w),
-                                              2 * lo.gap);
+// Target edge length per face of the lift for the remesher: a fraction of the radius of
+// curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
+// normalized frame, divided by the resolution option.
+std::vector<double> face_targets(const surface::LiftResult& lift, const surface::Patches& patches,
+                                 const surface::EdgeTable& edges, const Embedding& e, const SurfaceOptions& o) {
+  const TriMesh& mesh = e.mesh;
+  std::vector<double> umax(patches.count, 0.0);
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int v : mesh.faces[f]) umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lift.height[v]));
+  const double k = std::max(o.inflation, 0.25);
+  const double res = std::max(o.resolution, 0.1);
+  // The finest patch sets the target everywhere (per-patch targets would need zone borders,
+  // which cost more quality than a finer uniform mesh does): a strip of half-width r lifts to
+  // sqrt(2) r k, and a flatter inflation sharpens the rim (an ellipse's is b^2 / a).
+  double rmin = 1e300;
+  for (int p = 0; p < patches.count; ++p)
+    if (umax[p] > 0) rmin = std::min(rmin, umax[p] / std::sqrt(2.0) * std::min(1.0, k));
+  const double t = std::clamp(kTargetPerRadius * rmin, kMinTarget, kMaxTarget) / res;
+  std::vector<double> target(mesh.faces.size(), t);
+  // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
+  // turn sharply: a finer zone there, graded into the rest.
+  std::vector<Vec2> corners;
+  for (size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (v < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0) corners.push_back({mesh.vertices[v][0], mesh.vertices[v][1]});
+  const double reach = kCornerZoneRadius / res;
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Vec3& a = mesh.vertices[mesh.faces[f][0]];
+    for (const Vec2& c : corners)
+      if (std::hypot(a[0] - c.x, a[1] - c.y) < reach) {
+        target[f] = t * kCornerZoneScale;
+        break;
+      }
   }
-  rep.used_embedding_order = embedding_order;
-  rep.stage_ms["order"] = ms_since(t0);
-  t0 = Clock::now();
+  return target;
+}
+
+// The previous chain, kept for comparison (remesh = false): the lift refined in the plane
+// where it bends, the base smoothed in z, x and y fixed on the embedding's sites.
+TriMesh xy_fixed_surface(const Embedding& input, const SurfaceOptions& o, const surface::LiftOptions& lo,
+                         const surface::LiftResult& coarse, bool embedding_order, SurfaceReport& rep) {
+  auto t0 = Clock::now();
   int refine_rounds = 0;
   Embedding based = input;
   for (size_t v = 0; v < based.mesh.vertices.size(); ++v) based.mesh.vertices[v][2] = coarse.base[v];
-  const Embedding e = o.remesh
-                          ? input
-                          : surface::refine_by_bending(based, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
+  const Embedding e = surface::refine_by_bending(based, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
   rep.refine_rounds = refine_rounds;
   rep.stage_ms["refine"] = ms_since(t0);
   t0 = Clock::now();
@@ -143,65 +155,25 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // against that order again.
     if (embedding_order) lifted = surface::lift_by_embedding_order(e, edges, lifted, 1.0, 2 * lo.gap);
   }
-  rep.patches = patches.count;
-  rep.order_rounds = lifted.rounds;
-  rep.max_order_violation = lifted.max_order_violation;
   rep.stage_ms["lift"] = ms_since(t0);
-
   TriMesh current = lifted.mesh;
-  std::vector<bool> on_fold = patches.vertex_on_fold;
-  if (o.remesh) {
-    // The paper's remeshing (CGAL isotropic remeshing), projecting onto a fold-refined copy
-    // of the lift. Target edge: the embedding's spacing, finer on thin patches (a tube of
-    // radius r has dihedral angles about L / r), at most 3 times finer.
-    t0 = Clock::now();
-    std::vector<double> umax(patches.count, 0.0);
-    for (size_t f = 0; f < e.mesh.faces.size(); ++f)
-      for (int v : e.mesh.faces[f])
-        umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lifted.height[v]));
-    double rmin = 1e300;
-    for (double u : umax)
-      if (u > 0) rmin = std::min(rmin, u / (std::sqrt(2.0) * std::max(o.inflation, 0.25)));
-    const double target = std::clamp(0.25 * rmin, w / 3, w);
-    const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, patches, o.inflation, 4);
-    surface::RemeshResult rm =
-        surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, target, 3, &ref);
-    current = std::move(rm.mesh);
-    on_fold = std::move(rm.vertex_on_fold);
-    rep.stage_ms["remesh"] = ms_since(t0);
-  }
   TriMesh best = current;
   const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-  if (iters > 0 || o.anisotropic_iterations > 0) {
+  if (iters > 0) {
     t0 = Clock::now();
-    surface::MoveMask mask = folds_z_only(on_fold);
-    if (o.remesh) {
-      // After remeshing: the paper's smoothing, folds in z only.
-      surface::taubin_smooth(current, mask, iters);
-    } else {
-      // On the lift the inflation term is already smooth (and graded meshes do not suit the
-      // umbrella operator); smooth the depth-order base, the part with kinks, in z only.
-      for (auto& f : mask.free) f = {false, false, true};
-      TriMesh base = current;
-      for (size_t v = 0; v < base.vertices.size(); ++v) base.vertices[v][2] = lifted.base[v];
-      surface::taubin_smooth(base, mask, iters);
-      for (size_t v = 0; v < base.vertices.size(); ++v) current.vertices[v][2] = base.vertices[v][2] + lifted.height[v];
-    }
-    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
+    // The inflation term is already smooth; smooth the depth-order base in z only.
+    surface::MoveMask mask = surface::MoveMask::all(current.vertices.size());
+    for (auto& f : mask.free) f = {false, false, true};
+    TriMesh base = current;
+    for (size_t v = 0; v < base.vertices.size(); ++v) base.vertices[v][2] = lifted.base[v];
+    surface::taubin_smooth(base, mask, iters);
+    for (size_t v = 0; v < base.vertices.size(); ++v) current.vertices[v][2] = base.vertices[v][2] + lifted.height[v];
     rep.stage_ms["smooth"] = ms_since(t0);
   }
-  if (!o.remesh) {
-    // A sheet passing over (or under) a contour has vertices exactly over that contour, so a
-    // hidden fold would lie on the very edges of the sheet hiding it: nudge those vertices a
-    // little toward their 1-ring centre, so every hidden fold runs strictly inside the
-    // triangles in front of it. Folds and the outline do not move.
-    nudge_off_contours(current, e, on_fold, edges, kContourNudge);
-    nudge_off_contours(best, e, on_fold, edges, kContourNudge);
-  }
-  // Keep the last state without self-intersections: smoothed, else unsmoothed.
+  nudge_off_contours(current, e, patches.vertex_on_fold, edges, kContourNudge);
+  nudge_off_contours(best, e, patches.vertex_on_fold, edges, kContourNudge);
   t0 = Clock::now();
-  const size_t bad = count_self_intersections(current);
-  if (bad == 0) {
+  if (count_self_intersections(current) == 0) {
     best = std::move(current);
   } else {
     rep.fell_back = true;
@@ -209,6 +181,93 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   }
   rep.stage_ms["check"] = ms_since(t0);
   return best;
+}
+}  // namespace
+
+TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
+
+TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceReport* report) {
+  SurfaceReport local;
+  SurfaceReport& rep = report ? *report : local;
+  rep = SurfaceReport{};
+  if (input.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
+  const Deadline& deadline = o.deadline;
+  auto t0 = Clock::now();
+  const surface::EdgeTable in_edges = surface::edge_table(input.mesh);
+  const surface::Patches in_patches = surface::fold_patches(input, in_edges);
+  // Sheets of one stack stay an edge length apart, so later steps cannot make them touch.
+  const double w = median_planar_edge(input.mesh, in_edges);
+  surface::LiftOptions lo;
+  lo.inflation = o.inflation;
+  lo.gap = std::max(lo.gap, w);
+  lo.max_rounds = kSmoothOrderRounds;
+  int max_sheets = 0;
+  for (const Panel& p : input.panels) max_sheets = std::max(max_sheets, p.sheet + 1);
+  // Stacked drawings (more than two sheets somewhere: cusps, T-junctions, a shape in front of
+  // another) take their depth order from the embedding: the smooth order solve costs a
+  // factorization per round and rarely satisfies them. Two-sheet drawings solve it directly.
+  const bool stacked = max_sheets > 2;
+  surface::LiftResult lifted;
+  if (!stacked) lifted = surface::lift_embedding(input, in_edges, in_patches, lo);
+  const bool embedding_order = stacked || lifted.max_order_violation > kOrderTolerance;
+  deadline.check("the surface stage's depth order");
+  if (embedding_order) {
+    surface::LiftOptions li = lo;
+    li.inflation_only = true;
+    lifted = surface::lift_embedding(input, in_edges, in_patches, li);
+    double umax = 0;
+    for (double h : lifted.height) umax = std::max(umax, std::abs(h));
+    // Unrelated sheets of a stack keep a fifth of the thickest body between them: clearly
+    // behind, and room for the smoothing steps below.
+    const double gap = std::max(2 * lo.gap, kStackGapPerThickness * umax);
+    lifted = surface::lift_by_embedding_order(input, in_edges, lifted, kEmbeddingDepthScale * std::max(umax, w), gap,
+                                              60, kBaseSmoothingIterations);
+  }
+  rep.used_embedding_order = embedding_order;
+  rep.order_rounds = lifted.rounds;
+  rep.max_order_violation = lifted.max_order_violation;
+  rep.patches = in_patches.count;
+  rep.stage_ms["order"] = ms_since(t0);
+  deadline.check("the surface stage's depth order");
+  if (!o.remesh) return xy_fixed_surface(input, o, lo, lifted, embedding_order, rep);
+
+  // The paper's chain: isotropic remeshing (CGAL, folds constrained, every vertex projected
+  // onto the smooth lift of its own patch), then Taubin smoothing with folds moving in z only.
+  t0 = Clock::now();
+  TriMesh fallback = lifted.mesh;
+  nudge_off_contours(fallback, input, in_patches.vertex_on_fold, in_edges, kContourNudge);
+  const std::vector<double> targets = face_targets(lifted, in_patches, in_edges, input, o);
+  const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation,
+                                                                 kReferenceFoldLevels);
+  deadline.check("the surface stage's remeshing");
+  surface::RemeshResult rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold,
+                                                       in_edges, targets, kRemeshIterations, &ref);
+  rep.stage_ms["remesh"] = ms_since(t0);
+  deadline.check("the surface stage's remeshing");
+  t0 = Clock::now();
+  TriMesh current = rm.mesh;
+  const int iters = static_cast<int>(std::lround(10 * o.smoothing));
+  const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
+  if (iters > 0) surface::taubin_smooth(current, mask, iters);
+  if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
+  rep.stage_ms["smooth"] = ms_since(t0);
+  deadline.check("the surface stage's smoothing");
+  // Keep the last state without self-intersections: smoothed, remeshed, else the lift itself
+  // (embedded by construction).
+  t0 = Clock::now();
+  TriMesh result;
+  if (count_self_intersections(current) == 0) {
+    result = std::move(current);
+  } else if (deadline.check("the surface stage's self-intersection test"), count_self_intersections(rm.mesh) == 0) {
+    rep.fell_back = true;
+    result = std::move(rm.mesh);
+  } else {
+    rep.fell_back = true;
+    rep.self_intersections = static_cast<int>(count_self_intersections(fallback));
+    result = std::move(fallback);
+  }
+  rep.stage_ms["check"] = ms_since(t0);
+  return result;
 }
 
 }  // namespace smoothsketch

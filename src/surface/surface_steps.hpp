@@ -58,10 +58,14 @@ LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges, co
                           const LiftOptions& options = {});
 
 // Fallback order for drawings the smooth order solve cannot satisfy: base = base_scale x the
-// embedding's depths (always a valid order), inflation scaled down per vertex only where it
-// would break that order (order_by_embedding.cpp). Never leaves a stack out of order.
+// embedding's depths (always a valid order). With smoothing_iterations > 0 that base is first
+// relaxed (umbrella steps, each followed by pushing out-of-order pairs apart) and kept with the
+// full inflation when every pair ends in order; otherwise the inflation is scaled down per
+// vertex only where it would break the embedding's order (order_by_embedding.cpp). Never
+// leaves a stack out of order.
 LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
-                                   double base_scale, double gap, int max_rounds = 60);
+                                   double base_scale, double gap, int max_rounds = 60,
+                                   int smoothing_iterations = 0);
 
 // Per vertex: which coordinates may move (fold vertices: z only).
 struct MoveMask {
@@ -111,5 +115,11 @@ struct RemeshResult {
 RemeshResult isotropic_remesh(const TriMesh& mesh, const std::vector<int>& face_patch,
                               const std::vector<bool>& edge_is_fold, const EdgeTable& edges,
                               double target_edge, int iterations = 3, const Reference* reference = nullptr);
+// The same with a target edge length per face of the input (rounded to steps of sqrt 2; at
+// most 64 times finer than the largest).
+RemeshResult isotropic_remesh(const TriMesh& mesh, const std::vector<int>& face_patch,
+                              const std::vector<bool>& edge_is_fold, const EdgeTable& edges,
+                              const std::vector<double>& face_target, int iterations = 3,
+                              const Reference* reference = nullptr);
 
 }  // namespace smoothsketch::surface
