@@ -51,11 +51,14 @@ constexpr int kBaseSmoothingIterations = 100;
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
 constexpr double kTargetPerRadius = 0.25;
 constexpr double kMinTarget = 0.015;
+// The cap is set by what the corpus' saddles (genus 2, a peanut's waist) and cusp lips need:
+// their curvature shows in neither the patch radius nor the fold parabola.
 constexpr double kMaxTarget = 0.04;
-constexpr int kRemeshIterations = 3;
+constexpr double kFoldRadiusQuantile = 0.05;
+constexpr int kRemeshIterations = 2;
 // Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
 constexpr double kCornerZoneScale = 0.5;
-constexpr double kCornerZoneRadius = 0.15;
+constexpr double kCornerZoneRadius = 0.25;
 // Levels of 1-to-4 splits next to folds in the surface the remesher projects onto.
 constexpr int kReferenceFoldLevels = 4;
 
@@ -94,7 +97,7 @@ size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pai
 // curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
 // normalized frame, divided by the resolution option.
 std::vector<double> face_targets(const surface::LiftResult& lift, const surface::Patches& patches,
-                                 const surface::EdgeTable& edges, const Embedding& e, const SurfaceOptions& o) {
+                                 const Embedding& e, bool stacked, const SurfaceOptions& o) {
   const TriMesh& mesh = e.mesh;
   std::vector<double> umax(patches.count, 0.0);
   for (size_t f = 0; f < mesh.faces.size(); ++f)
@@ -107,6 +110,27 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   double rmin = 1e300;
   for (int p = 0; p < patches.count; ++p)
     if (umax[p] > 0) rmin = std::min(rmin, umax[p] / std::sqrt(2.0) * std::min(1.0, k));
+  // Folds: z = 2 k sqrt(g d) across a fold where h grows as g d is a parabola of tip radius
+  // 2 k^2 g, tight where a two-sheet patch is narrow. A low percentile over the faces along
+  // folds, so a few sliver faces do not decide. (In stacked drawings h is nearly flat along
+  // hidden folds near cusps while the base ramps steeply there, so the parabola says nothing.)
+  std::vector<double> fold_radius;
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Tri& tri = mesh.faces[f];
+    if (!(patches.vertex_on_fold[tri[0]] || patches.vertex_on_fold[tri[1]] || patches.vertex_on_fold[tri[2]])) continue;
+    const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+    const double det = ux * vy - uy * vx;
+    if (std::abs(det) < 1e-300) continue;
+    const double dh1 = lift.h[tri[1]] - lift.h[tri[0]], dh2 = lift.h[tri[2]] - lift.h[tri[0]];
+    const double gx = (dh1 * vy - dh2 * uy) / det, gy = (dh2 * ux - dh1 * vx) / det;
+    fold_radius.push_back(2 * k * k * std::hypot(gx, gy));
+  }
+  if (!fold_radius.empty() && !stacked) {
+    const size_t q = static_cast<size_t>(kFoldRadiusQuantile * static_cast<double>(fold_radius.size() - 1));
+    std::nth_element(fold_radius.begin(), fold_radius.begin() + q, fold_radius.end());
+    rmin = std::min(rmin, fold_radius[q]);
+  }
   const double t = std::clamp(kTargetPerRadius * rmin, kMinTarget, kMaxTarget) / res;
   std::vector<double> target(mesh.faces.size(), t);
   // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
@@ -236,10 +260,12 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   t0 = Clock::now();
   TriMesh fallback = lifted.mesh;
   nudge_off_contours(fallback, input, in_patches.vertex_on_fold, in_edges, kContourNudge);
-  const std::vector<double> targets = face_targets(lifted, in_patches, in_edges, input, o);
+  const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
   const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation,
                                                                  kReferenceFoldLevels);
   deadline.check("the surface stage's remeshing");
+  rep.stage_ms["reference"] = ms_since(t0);
+  t0 = Clock::now();
   surface::RemeshResult rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold,
                                                        in_edges, targets, kRemeshIterations, &ref);
   rep.stage_ms["remesh"] = ms_since(t0);
