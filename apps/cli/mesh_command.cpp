@@ -63,6 +63,7 @@ nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
                   {"order_rounds", s.order_rounds},
                   {"max_order_violation", s.max_order_violation},
                   {"fell_back", s.fell_back},
+                  {"remesh_failed", s.remesh_failed},
                   {"self_intersections", s.self_intersections}};
   return j;
 }

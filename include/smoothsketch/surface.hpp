@@ -29,6 +29,7 @@ struct SurfaceReport {
   double max_order_violation = 0;
   int self_intersections = 0;     // in the returned mesh
   bool fell_back = false;  // a later step self-intersected; an earlier state was returned
+  bool remesh_failed = false;  // remeshing threw; the (x, y-fixed) lift was returned
   bool used_embedding_order = false;  // depth order from the embedding (cusp / T drawings)
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "smoothsketch/error.hpp"
+#include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/surface.hpp"
 #include "surface/surface_steps.hpp"
@@ -51,9 +52,10 @@ constexpr int kBaseSmoothingIterations = 100;
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
 constexpr double kTargetPerRadius = 0.25;
 constexpr double kMinTarget = 0.015;
-// The cap is set by what the corpus' saddles (genus 2, a peanut's waist) and cusp lips need:
-// their curvature shows in neither the patch radius nor the fold parabola.
-constexpr double kMaxTarget = 0.04;
+// The caps are set by what saddles (genus 2, a peanut's waist) and cusp lips need: their
+// curvature shows in neither the patch radius nor the fold parabola.
+constexpr double kMaxTarget = 0.05;
+constexpr double kStackedMaxTarget = 0.04;  // cusps, T-junctions, bodies in front of others
 constexpr double kFoldRadiusQuantile = 0.05;
 constexpr int kRemeshIterations = 2;
 // Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
@@ -93,6 +95,14 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
 
 size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
 
+// Remeshing and smoothing must not change what the embedding is: closed, manifold, oriented,
+// the same Euler characteristic and components.
+bool same_surface(const TriMesh& m, const Embedding& e) {
+  const MeshTopology t = mesh_topology(m);
+  return t.closed() && t.edge_manifold() && t.oriented() && t.euler_characteristic == e.euler_characteristic &&
+         t.components == e.components;
+}
+
 // Target edge length per face of the lift for the remesher: a fraction of the radius of
 // curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
 // normalized frame, divided by the resolution option.
@@ -131,7 +141,7 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
     std::nth_element(fold_radius.begin(), fold_radius.begin() + q, fold_radius.end());
     rmin = std::min(rmin, fold_radius[q]);
   }
-  const double t = std::clamp(kTargetPerRadius * rmin, kMinTarget, kMaxTarget) / res;
+  const double t = std::clamp(kTargetPerRadius * rmin, kMinTarget, stacked ? kStackedMaxTarget : kMaxTarget) / res;
   std::vector<double> target(mesh.faces.size(), t);
   // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
   // turn sharply: a finer zone there, graded into the rest.
@@ -260,29 +270,45 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   t0 = Clock::now();
   TriMesh fallback = lifted.mesh;
   nudge_off_contours(fallback, input, in_patches.vertex_on_fold, in_edges, kContourNudge);
-  const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
-  const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation,
-                                                                 kReferenceFoldLevels);
-  deadline.check("the surface stage's remeshing");
-  rep.stage_ms["reference"] = ms_since(t0);
-  t0 = Clock::now();
-  surface::RemeshResult rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold,
-                                                       in_edges, targets, kRemeshIterations, &ref);
-  rep.stage_ms["remesh"] = ms_since(t0);
-  deadline.check("the surface stage's remeshing");
-  t0 = Clock::now();
-  TriMesh current = rm.mesh;
-  const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-  const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
-  if (iters > 0) surface::taubin_smooth(current, mask, iters);
-  if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
-  rep.stage_ms["smooth"] = ms_since(t0);
+  surface::RemeshResult rm;
+  TriMesh current;
+  try {
+    const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
+    const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation,
+                                                                   kReferenceFoldLevels);
+    deadline.check("the surface stage's remeshing");
+    rep.stage_ms["reference"] = ms_since(t0);
+    t0 = Clock::now();
+    rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold, in_edges, targets,
+                                   kRemeshIterations, &ref);
+    rep.stage_ms["remesh"] = ms_since(t0);
+    deadline.check("the surface stage's remeshing");
+    t0 = Clock::now();
+    current = rm.mesh;
+    const int iters = static_cast<int>(std::lround(10 * o.smoothing));
+    const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
+    if (iters > 0) surface::taubin_smooth(current, mask, iters);
+    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
+    rep.stage_ms["smooth"] = ms_since(t0);
+  } catch (const LimitError&) {
+    throw;
+  } catch (const std::exception&) {
+    // A remeshing precondition the lift did not meet (a degenerate patch, say): the lift is
+    // a valid, embedded answer, so give that rather than fail the drawing.
+    rep.remesh_failed = true;
+    rep.fell_back = true;
+    return fallback;
+  }
   deadline.check("the surface stage's smoothing");
   // Keep the last state without self-intersections: smoothed, remeshed, else the lift itself
   // (embedded by construction).
   t0 = Clock::now();
   TriMesh result;
-  if (count_self_intersections(current) == 0) {
+  if (!same_surface(rm.mesh, input)) {
+    rep.remesh_failed = true;
+    rep.fell_back = true;
+    result = std::move(fallback);
+  } else if (count_self_intersections(current) == 0) {
     result = std::move(current);
   } else if (deadline.check("the surface stage's self-intersection test"), count_self_intersections(rm.mesh) == 0) {
     rep.fell_back = true;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/self_intersections.hpp"
@@ -171,6 +172,83 @@ TEST(Remesh, KeepsFoldsAndTopology) {
       EXPECT_NEAR(std::hypot(r.mesh.vertices[v][0], r.mesh.vertices[v][1]), 0.9, 0.01);
     }
   EXPECT_GE(folds, 113);  // every original fold vertex survives (2 pi 0.9 / 0.05)
+}
+
+}  // namespace
+}  // namespace smoothsketch
+
+namespace smoothsketch {
+namespace {
+
+// Sum over edges of the squared difference between a vertex's base and its neighbours' mean:
+// the kinks the order-keeping smoothing is there to relax.
+double roughness(const std::vector<double>& base, const surface::EdgeTable& t) {
+  std::vector<double> sum(base.size(), 0.0), n(base.size(), 0.0);
+  for (const auto& e : t.edges)
+    for (int k = 0; k < 2; ++k) sum[e[k]] += base[e[1 - k]], n[e[k]] += 1;
+  double r = 0;
+  for (size_t v = 0; v < base.size(); ++v)
+    if (n[v] > 0) r += std::pow(base[v] - sum[v] / n[v], 2);
+  return r;
+}
+
+TEST(OrderByEmbedding, SmoothedBaseKeepsEveryStackInOrder) {
+  const Embedding e = fixtures::stacked_spheres();
+  const auto edges = surface::edge_table(e.mesh);
+  const auto patches = surface::fold_patches(e, edges);
+  surface::LiftOptions li;
+  li.inflation_only = true;
+  const auto u = surface::lift_embedding(e, edges, patches, li);
+  const auto raw = surface::lift_by_embedding_order(e, edges, u, 1.0, 0.05, 60, 0);
+  const auto smooth = surface::lift_by_embedding_order(e, edges, u, 1.0, 0.05, 60, 100);
+  EXPECT_EQ(raw.max_order_violation, 0);
+  EXPECT_EQ(smooth.max_order_violation, 0);
+  EXPECT_LT(roughness(smooth.base, edges), 0.5 * roughness(raw.base, edges));
+  // Every site's vertices keep the embedding's front-to-back order on the lifted surface.
+  std::map<int, std::vector<int>> by_site;
+  for (size_t v = 0; v < e.mesh.vertices.size(); ++v) by_site[e.vertex_site[v]].push_back(static_cast<int>(v));
+  for (auto& [site, vs] : by_site) {
+    std::sort(vs.begin(), vs.end(), [&](int a, int b) { return e.mesh.vertices[a][2] > e.mesh.vertices[b][2]; });
+    for (size_t i = 0; i + 1 < vs.size(); ++i) {
+      if (e.mesh.vertices[vs[i]][2] > e.mesh.vertices[vs[i + 1]][2]) {
+        EXPECT_GT(smooth.mesh.vertices[vs[i]][2], smooth.mesh.vertices[vs[i + 1]][2]) << "site " << site;
+      }
+    }
+  }
+  expect_closed_embedded(smooth.mesh, 2, 0);
+}
+
+TEST(Remesh, PerFaceTargetsGradeTheMesh) {
+  Embedding e = fixtures::sphere(0.9, 0.05);
+  const auto edges = surface::edge_table(e.mesh);
+  const auto patches = surface::fold_patches(e, edges);
+  const auto lifted = surface::lift_embedding(e, edges, patches);
+  // Finer on the left half of the drawing.
+  std::vector<double> target(e.mesh.faces.size(), 0.08);
+  for (size_t f = 0; f < e.mesh.faces.size(); ++f)
+    if (e.mesh.vertices[e.mesh.faces[f][0]][0] < 0) target[f] = 0.04;
+  const auto r = surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, target, 2);
+  expect_closed_embedded(r.mesh, 1, 0);
+  double left = 0, right = 0;
+  int nl = 0, nr = 0;
+  for (const auto& ed : surface::edge_table(r.mesh).edges) {
+    const Vec3 &a = r.mesh.vertices[ed[0]], &b = r.mesh.vertices[ed[1]];
+    const double len = std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+    if (a[0] < -0.3 && b[0] < -0.3) left += len, ++nl;
+    if (a[0] > 0.3 && b[0] > 0.3) right += len, ++nr;
+  }
+  ASSERT_GT(nl, 0);
+  ASSERT_GT(nr, 0);
+  EXPECT_LT(left / nl, 0.75 * (right / nr));
+}
+
+TEST(SmoothSurface, StackedDrawingTakesTheEmbeddingOrderAndStaysEmbedded) {
+  SurfaceReport rep;
+  const TriMesh m = smooth_surface(fixtures::stacked_spheres(), {}, &rep);
+  EXPECT_TRUE(rep.used_embedding_order);
+  EXPECT_FALSE(rep.remesh_failed);
+  EXPECT_EQ(rep.max_order_violation, 0);
+  expect_closed_embedded(m, 2, 0);
 }
 
 }  // namespace
