@@ -61,7 +61,8 @@ constexpr int kRemeshIterations = 2;
 // Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
 constexpr double kCornerZoneScale = 0.5;
 constexpr double kCornerZoneRadius = 0.25;
-// Levels of 1-to-4 splits next to folds in the surface the remesher projects onto.
+// Levels of 1-to-4 splits next to folds in the surface the remesher projects onto, at the
+// default resolution (one fewer per halving of the resolution: coarser output needs less).
 constexpr int kReferenceFoldLevels = 4;
 
 void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>& on_fold,
@@ -274,8 +275,9 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   TriMesh current;
   try {
     const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
-    const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation,
-                                                                   kReferenceFoldLevels);
+    const int levels = std::clamp(static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(std::max(o.resolution, 0.1)))), 1,
+                                  kReferenceFoldLevels + 2);
+    const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
     deadline.check("the surface stage's remeshing");
     rep.stage_ms["reference"] = ms_since(t0);
     t0 = Clock::now();
