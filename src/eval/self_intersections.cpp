@@ -2,8 +2,6 @@
 #include "smoothsketch/self_intersections.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -39,16 +37,18 @@ struct PairSink {
 
 std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& tri, size_t max_pairs) {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  std::vector<Point> points;
-  points.reserve(tri.vertices.size());
-  for (const Vec3& v : tri.vertices) points.emplace_back(v[0], v[1], v[2]);
-  std::vector<std::vector<std::size_t>> polygons;
-  polygons.reserve(tri.faces.size());
-  for (const Tri& f : tri.faces) polygons.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Error("self-intersection test needs a manifold, consistently oriented mesh");
+  // Built face by face (Surface_mesh refuses a non-manifold or misoriented face), which costs
+  // far less than going through a polygon soup and its validity test.
   Mesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  mesh.reserve(tri.vertices.size(), 3 * tri.faces.size() / 2, tri.faces.size());
+  for (const Vec3& v : tri.vertices) mesh.add_vertex(Point(v[0], v[1], v[2]));
+  const auto nv = static_cast<int>(tri.vertices.size());
+  for (const Tri& f : tri.faces) {
+    for (int k : f)
+      if (k < 0 || k >= nv) throw Error("self-intersection test: a face refers to a vertex that does not exist");
+    if (mesh.add_face(Mesh::Vertex_index(f[0]), Mesh::Vertex_index(f[1]), Mesh::Vertex_index(f[2])) == Mesh::null_face())
+      throw Error("self-intersection test needs a manifold, consistently oriented mesh");
+  }
   std::vector<std::pair<int, int>> pairs;
   try {
     PMP::self_intersections(CGAL::faces(mesh), mesh, PairSink{&pairs, max_pairs});

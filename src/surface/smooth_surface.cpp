@@ -95,6 +95,7 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
 }
 
 size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
+bool self_intersects(const TriMesh& m) { return !self_intersecting_pairs(m, 1).empty(); }
 
 // Remeshing and smoothing must not change what the embedding is: closed, manifold, oriented,
 // the same Euler characteristic and components.
@@ -208,7 +209,7 @@ TriMesh xy_fixed_surface(const Embedding& input, const SurfaceOptions& o, const 
   nudge_off_contours(current, e, patches.vertex_on_fold, edges, kContourNudge);
   nudge_off_contours(best, e, patches.vertex_on_fold, edges, kContourNudge);
   t0 = Clock::now();
-  if (count_self_intersections(current) == 0) {
+  if (!self_intersects(current)) {
     best = std::move(current);
   } else {
     rep.fell_back = true;
@@ -310,9 +311,9 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     rep.remesh_failed = true;
     rep.fell_back = true;
     result = std::move(fallback);
-  } else if (count_self_intersections(current) == 0) {
+  } else if (!self_intersects(current)) {
     result = std::move(current);
-  } else if (deadline.check("the surface stage's self-intersection test"), count_self_intersections(rm.mesh) == 0) {
+  } else if (deadline.check("the surface stage's self-intersection test"), !self_intersects(rm.mesh)) {
     rep.fell_back = true;
     result = std::move(rm.mesh);
   } else {
