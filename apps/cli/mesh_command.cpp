@@ -97,7 +97,10 @@ void add_mesh_command(CLI::App& app, Action& action) {
         // Reading and meshing run under the watchdog; writing happens here, after it.
         const PipelineResult result = run_with_watchdog(args->time_limit, cancel, [&] {
           check_input_size(args->input, args->max_input_mb);
-          const Sketch sketch = read_sketch_file(args->input);
+          // One deadline from the start of reading; the pipeline polls it through `cancelled`
+          // so reading and meshing together get the time limit.
+          const Deadline whole_run(args->time_limit, [&cancel] { return cancel.load(); });
+          const Sketch sketch = read_sketch_file(args->input, whole_run);
           PipelineOptions opt;
           opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
           opt.alternative = args->alternative;
@@ -109,7 +112,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.limits = args->limits;
           opt.prepare.max_strokes = args->limits.max_strokes;  // one limit, checked where it applies
           opt.prepare.max_total_points = args->limits.max_points;
-          opt.cancelled = [&cancel] { return cancel.load(); };
+          opt.cancelled = [&whole_run] { return whole_run.expired(); };
           return run_pipeline(sketch, opt);
         });
         write_mesh(result.mesh, args->output);

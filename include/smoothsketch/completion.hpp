@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/labeled_drawing.hpp"
 #include "smoothsketch/sketch.hpp"
 
@@ -76,6 +77,7 @@ struct CompletionOptions {
   double extra_cusp_penalty = 1.0;  // topology prior per hidden cusp beyond the minimum
   int candidates_per_endpoint = 8;  // nearest S endpoints scored for each E endpoint
   double cusp_opening_degrees = 10;  // hidden branch opening at every cusp (5-10; varied up to 1.5x)
+  Deadline deadline;  // polled by the pair scoring and the configuration search (and labeling)
 };
 
 // Throws smoothsketch::NotCompletableError with the reason and place when no consistent

@@ -28,6 +28,10 @@ class Deadline {
   void poll(const std::string& where, unsigned every = 1024) const {
     if (++counter_ % every == 0) check(where);
   }
+  // Same, without building a string on every call.
+  void poll(const char* where, unsigned every = 1024) const {
+    if (++counter_ % every == 0) check(where);
+  }
   double limit_seconds() const { return limit_seconds_; }
 
  private:

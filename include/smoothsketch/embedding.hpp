@@ -2,6 +2,7 @@
 #pragma once
 #include <vector>
 
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/geometry.hpp"
 #include "smoothsketch/panels.hpp"
 
@@ -46,6 +47,7 @@ struct EmbeddingOptions {
   // Panels of one stack are separated inside by +-panel_bump x (a bump of the face's inradius
   // scale) per sheet, so panels with identical boundaries (a sphere's two halves) come apart.
   double panel_bump = 1.0;
+  Deadline deadline;  // polled by the spring relaxation, the meshing and the stitching
 };
 
 Embedding embed(const PanelComplex& complex, const EmbeddingOptions& options = {});

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/labeled_drawing.hpp"
 
 namespace smoothsketch {
@@ -20,6 +21,7 @@ struct LabelingOptions {
   long max_search_steps = 2'000'000;  // depth-first search budget over the unknowns
   double min_crossing_degrees = 0;    // reject crossings at a smaller angle (not transverse)
   bool face_samples = true;           // compute LabelingFace::sample (costs a grid search per face)
+  Deadline deadline;                  // polled by the search (LimitError once it passes)
 };
 
 struct LabelingResult {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/labeled_drawing.hpp"
 
 namespace smoothsketch {
@@ -96,7 +97,9 @@ struct PanelComplex {
   int genus = 0;  // total
 };
 
-struct PanelOptions {};
+struct PanelOptions {
+  Deadline deadline;  // polled between the paneling steps (LimitError once it passes)
+};
 
 // Throws smoothsketch::Error when the labeling is inconsistent (e.g. a negative sheet count).
 PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions& options = {});

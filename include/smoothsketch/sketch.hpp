@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/geometry.hpp"
 
 namespace smoothsketch {
@@ -23,6 +24,10 @@ struct Sketch {
 Sketch read_sketch_json(const std::string& text);
 Sketch read_sketch_svg(const std::string& text);
 Sketch read_sketch_file(const std::string& path);  // by extension: .json or .svg
+// The same, polling `deadline` while reading (LimitError naming the reader once it passes).
+Sketch read_sketch_json(const std::string& text, const Deadline& deadline);
+Sketch read_sketch_svg(const std::string& text, const Deadline& deadline);
+Sketch read_sketch_file(const std::string& path, const Deadline& deadline);
 std::string write_sketch_json(const Sketch& sketch);
 
 // Maps screen coordinates to the normalized world frame (y up, drawing in [-1,1]^2, the
@@ -58,6 +63,7 @@ struct PrepareOptions {
   std::size_t max_points_per_stroke = 2000000;
   std::size_t max_total_points = 4000000;
   std::size_t max_prepared_points = 500000;  // after resampling
+  Deadline deadline;  // polled by the long loops (never expires by default)
 };
 
 // The drawing ready for completion: normalized world frame, resampled, lightly smoothed,

@@ -37,16 +37,18 @@ struct Config {
 
 class PairCache {
  public:
-  PairCache(const PathContext& ctx) : ctx_(ctx) {}
+  PairCache(const PathContext& ctx, const Deadline& deadline) : ctx_(ctx), deadline_(deadline) {}
   const std::vector<PathOption>& get(int e, int s) {
     auto it = cache_.find({e, s});
     if (it != cache_.end()) return it->second;
+    deadline_.check("completion: scoring hidden paths");  // a pair costs ~20 path builds
     return cache_[{e, s}] = completion::path_options(e, s, ctx_);
   }
   const std::map<std::pair<int, int>, std::vector<PathOption>>& all() const { return cache_; }
 
  private:
   const PathContext& ctx_;
+  const Deadline& deadline_;
   std::map<std::pair<int, int>, std::vector<PathOption>> cache_;
 };
 
@@ -132,7 +134,7 @@ struct Checked {
 };
 
 Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std::vector<HiddenPath> paths,
-              bool face_samples = false) {
+              const Deadline& deadline, bool face_samples = false) {
   Checked out;
   std::vector<const HiddenPath*> from_end(s.strokes.size(), nullptr);
   for (const auto& p : paths) from_end[eps[p.from_endpoint].stroke] = &p;
@@ -142,7 +144,12 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std
     LabelingOptions lo;
     lo.face_samples = face_samples;
     lo.min_crossing_degrees = 2;  // hidden paths must cross transversally
+    lo.deadline = deadline;
     r = label_drawing(d, lo);
+  } catch (const LimitError&) {
+    // The time limit is not a reason to try the next configuration; say it hit the completion.
+    deadline.check("completion: labeling a configuration");
+    throw;
   } catch (const Error& e) {
     out.reason = e.message();
     return out;
@@ -174,9 +181,11 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std
 // Beam search over E endpoints in a fixed order (most confident first): each state extends by
 // one pair (s, option) from the E's candidates; the `width` best partial configurations are kept.
 std::vector<Config> beam_search(const std::vector<int>& order, const std::vector<std::vector<int>>& candidates,
-                                const std::vector<int>& all_s, PairCache& cache, int width, size_t n_endpoints) {
+                                const std::vector<int>& all_s, PairCache& cache, int width, size_t n_endpoints,
+                                const Deadline& deadline) {
   std::vector<std::pair<Config, std::vector<bool>>> beam{{Config{}, std::vector<bool>(n_endpoints, false)}};
   for (int e : order) {
+    deadline.check("completion: configuration search");
     std::vector<std::pair<Config, std::vector<bool>>> next;
     for (auto& [cfg, used] : beam) {
       bool any = false;
@@ -249,7 +258,9 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   ctx.extra_cusp_penalty = options.extra_cusp_penalty;
   const completion::OuterRegion outer(sketch);
   ctx.outer = &outer;
-  PairCache cache(ctx);
+  const Deadline& deadline = options.deadline;
+  deadline.check("completion: endpoint table");
+  PairCache cache(ctx, deadline);
 
   // Candidates: the nearest S endpoints of each E (all of them for small drawings); the list
   // doubles each time the beam is widened.
@@ -286,8 +297,9 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   int width = std::max(1, options.keep_configurations);
   for (int round = 0; round < 3 && good.empty(); ++round, width *= 4) {
     if (round > 0) K *= 2, take_candidates();
-    for (const Config& cfg : beam_search(order, candidates, S, cache, width, eps.size())) {
+    for (const Config& cfg : beam_search(order, candidates, S, cache, width, eps.size(), deadline)) {
       if (cfg.choice.size() != order.size() || !seen.insert(cfg.choice).second) continue;
+      deadline.check("completion: configuration search (labeling a configuration)");
       ++result.configurations_checked;
       std::vector<HiddenPath> paths;
       double prior = 0;
@@ -296,7 +308,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
         paths.push_back(o.path);
         prior += o.prior;
       }
-      Checked c = check(sketch, eps, std::move(paths));
+      Checked c = check(sketch, eps, std::move(paths), deadline);
       if (!c.ok) {
         if (!have_reason) last_reason = c.reason, last_where = c.where, have_reason = true;
         continue;
@@ -307,7 +319,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   }
   if (E.empty() && good.empty()) {
     // No endpoints: the drawing is its closed strokes; only the labeling check applies.
-    Checked c = check(sketch, eps, {});
+    Checked c = check(sketch, eps, {}, deadline);
     if (c.ok) good.push_back(std::move(c));
     else last_reason = c.reason, last_where = c.where;
   }
@@ -316,7 +328,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   for (auto& c : good) {
     if (static_cast<int>(result.alternatives.size()) >= std::max(1, options.max_alternatives)) break;
     // Region sample points (for the picture and the JSON faces) only for the kept alternatives.
-    Checked full = check(sketch, eps, c.alt.paths, true);
+    Checked full = check(sketch, eps, c.alt.paths, deadline, true);
     full.alt.score = c.alt.score;
     result.alternatives.push_back(full.ok ? std::move(full.alt) : std::move(c.alt));
   }

@@ -56,6 +56,7 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
     return 0.5 * (lo + hi);
   };
   for (r.iterations = 0; r.iterations < o.spring_max_iterations; ++r.iterations) {
+    o.deadline.poll("embedding: mass-spring relaxation", 16);  // a sweep is linear in the springs
     double moved = 0;
     for (int s = 0; s < ns; ++s) {
       const auto& st = stacks[s];

@@ -57,7 +57,9 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
   out.spring_iterations = cd.iterations;
   out.spring_converged = cd.converged;
   out.stacks_resorted = cd.stacks_resorted;
+  options.deadline.check("embedding: mass-spring relaxation");
   const PanelMesh pm = embedding::build_panel_mesh(pc, options.max_triangle_edge, options.triangle_shape_bound);
+  options.deadline.check("embedding: constrained Delaunay mesh of the faces");
 
   // Harmonic depths: one matrix over all interior sites, one right-hand side per sheet index
   // plus one for the separating bump. Weights are mean-value weights symmetrized over each edge,
@@ -71,6 +73,7 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
   trip.reserve(9 * pm.triangles.size());
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(ni, max_sheets + 1);  // last column: bump
   for (size_t t = 0; t < pm.triangles.size(); ++t) {
+    options.deadline.poll("embedding: harmonic panel system");
     const auto& tri = pm.triangles[t];
     const int n = pc.faces[pm.triangle_face[t]].sheets;
     Vec2 x[3];
@@ -103,8 +106,10 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
     L.setFromTriplets(trip.begin(), trip.end());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(L);
     if (ldlt.info() != Eigen::Success) throw Error("internal: the panel depth system is singular");
+    options.deadline.check("embedding: harmonic solve");
     z = ldlt.solve(rhs);
   }
+  options.deadline.check("embedding: harmonic solve");
   // Bump scale per face: sqrt(max u) ~ the face's inradius.
   std::vector<double> umax(pc.faces.size(), 0.0);
   for (const Site& s : pm.sites)
@@ -140,6 +145,7 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
   vertex_of.reserve(4 * pm.sites.size());
   for (size_t p = 0; p < pc.panels.size(); ++p) {
     const Panel& panel = pc.panels[p];
+    options.deadline.check("embedding: stitching the panels");
     for (int t : face_triangles[panel.face]) {
       Tri tri;
       for (int j = 0; j < 3; ++j) tri[j] = mesh_vertex(pm.triangles[t][j], static_cast<int>(p), panel.sheet, panel.face);

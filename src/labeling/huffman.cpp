@@ -32,7 +32,8 @@ struct Step {
 
 class Solver {
  public:
-  Solver(const Arrangement& A, long max_steps) : A_(A), max_steps_(max_steps) {
+  Solver(const Arrangement& A, long max_steps, const Deadline& deadline)
+      : A_(A), max_steps_(max_steps), deadline_(deadline) {
     label_.assign(A.runs.size(), -1);
     front_.assign(A.nodes.size(), -1);
     max_sheets_ = 0;
@@ -90,6 +91,7 @@ class Solver {
   // k: position in seq_; label: the label of run seq_[k]; start: the curve's start label.
   bool go(size_t k, int label, int start) {
     if (++steps_ > max_steps_) return false;
+    deadline_.poll("labeling: Huffman label search");
     const int r = seq_[k].run;
     const Run& run = A_.runs[r];
     const int n_right = A_.faces[run.right_face].sheets;
@@ -160,6 +162,7 @@ class Solver {
 
   const Arrangement& A_;
   long max_steps_;
+  const Deadline& deadline_;
   long steps_ = 0;
   int max_sheets_;
   std::vector<int> label_, front_;
@@ -177,7 +180,7 @@ int find(std::vector<int>& p, int x) { return p[x] == x ? x : p[x] = find(p, p[x
 
 }  // namespace
 
-HuffmanResult solve_labels(const Arrangement& A, long max_steps) {
+HuffmanResult solve_labels(const Arrangement& A, long max_steps, const Deadline& deadline) {
   HuffmanResult res;
   // R0 first: a negative sheet count has no labeling at all.
   for (const Run& run : A.runs)
@@ -200,7 +203,7 @@ HuffmanResult solve_labels(const Arrangement& A, long max_steps) {
   }
   std::map<int, std::vector<int>> groups;
   for (int c = 0; c < nc; ++c) groups[find(parent, c)].push_back(c);
-  Solver solver(A, max_steps);
+  Solver solver(A, max_steps, deadline);
   for (auto& [root, curves] : groups) {
     if (!solver.solve_group(curves)) {
       res.reason = solver.exhausted() ? "the labeling search exceeded its budget" : solver.reason();

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "labeling/arrangement.hpp"
+#include "smoothsketch/deadline.hpp"
 
 namespace smoothsketch::labeling {
 
@@ -18,6 +19,7 @@ struct HuffmanResult {
 // hidden cusp, front strand at each hidden/hidden crossing) are searched depth-first in the
 // order the walk meets them, pruning on R1, R2, R5 and on curves that do not close. Curves
 // coupled by hidden/hidden crossings are solved together, others independently.
-HuffmanResult solve_labels(const Arrangement& A, long max_steps);
+// `deadline` is polled by the search (LimitError once it passes).
+HuffmanResult solve_labels(const Arrangement& A, long max_steps, const Deadline& deadline = {});
 
 }  // namespace smoothsketch::labeling

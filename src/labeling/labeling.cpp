@@ -95,6 +95,7 @@ int morse_euler_characteristic(const LabeledDrawing& drawing) {
 LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOptions& options) {
   const Arrangement A =
       labeling::build_arrangement(unlabeled, std::sin(options.min_crossing_degrees * 3.14159265358979 / 180));
+  options.deadline.check("labeling: arrangement");
   LabelingResult res;
   res.drawing = A.drawing;
   for (const auto& f : A.faces) {
@@ -102,11 +103,14 @@ LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOpti
     lf.sheets = f.sheets;
     lf.boundary_walks = static_cast<int>(f.walks.size());
     lf.unbounded = f.unbounded;
-    if (options.face_samples && !f.unbounded && !f.walks.empty()) lf.sample = face_sample(A, f);
+    if (options.face_samples && !f.unbounded && !f.walks.empty()) {
+      options.deadline.poll("labeling: face samples", 64);
+      lf.sample = face_sample(A, f);
+    }
     res.faces.push_back(lf);
   }
   res.morse_euler_characteristic = morse_euler_characteristic(A.drawing);
-  const auto h = labeling::solve_labels(A, options.max_search_steps);
+  const auto h = labeling::solve_labels(A, options.max_search_steps, options.deadline);
   if (!h.ok) {
     res.reason = h.reason;
     res.where = h.where;

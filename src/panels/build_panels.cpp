@@ -27,12 +27,16 @@ int middle_point(PlanarEdge& e) {
 }
 }  // namespace
 
-PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions&) {
+PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions& options) {
+  // The steps are each near-linear (the arrangement is CGAL's); the deadline is checked between them.
+  const Deadline& deadline = options.deadline;
   panels::PlanarGraph g = panels::build_planar_graph(drawing);
+  deadline.check("panels: planar arrangement");
   PanelComplex pc;
   panels::derive_paneling(g, pc);
   int extra = 0;
   for (int round = 0; round < 4; ++round) {
+    deadline.check("panels: paneling");
     const std::vector<int> split = panels::edges_needing_extra_vertex(pc);
     if (split.empty()) break;
     for (int e : split) panels::split_edge(g, e, middle_point(g.edges[e]), PlanarVertex::Kind::Extra);

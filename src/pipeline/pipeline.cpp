@@ -67,7 +67,13 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
   PipelineResult r;
   StageClock clock(r, options);
   check_sketch_limits(sketch, options.limits);
-  clock.run("prepare", [&] { r.prepared = prepare_sketch(sketch, options.prepare); });
+  // Every stage polls the run's one deadline from inside its long loops.
+  const Deadline& deadline = clock.deadline();
+  clock.run("prepare", [&] {
+    PrepareOptions po = options.prepare;
+    po.deadline = deadline;
+    r.prepared = prepare_sketch(sketch, po);
+  });
   if (r.prepared.endpoints.size() > options.limits.max_endpoints)
     throw LimitError("the drawing has " + std::to_string(r.prepared.endpoints.size()) +
                          " open-stroke ends, more than the limit of " +
@@ -78,17 +84,24 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
       r.labeled = closed_strokes_as_labeled_drawing(closed_strokes(r.prepared));
       return;
     }
-    r.completion = complete_drawing(r.prepared, options.completion);
+    CompletionOptions co = options.completion;
+    co.deadline = deadline;
+    r.completion = complete_drawing(r.prepared, co);
     const int n = static_cast<int>(r.completion.alternatives.size());
     if (options.alternative >= n)
       throw Error("there are only " + std::to_string(n) + " completions; --alternative " +
                   std::to_string(options.alternative) + " does not exist");
     r.labeled = r.completion.alternatives[options.alternative].labeled;
   });
-  clock.run("panels", [&] { r.panels = build_panels(r.labeled); });
+  clock.run("panels", [&] {
+    PanelOptions po;
+    po.deadline = deadline;
+    r.panels = build_panels(r.labeled, po);
+  });
   clock.run("embedding", [&] {
     EmbeddingOptions eo = options.embedding;
     eo.max_triangle_edge /= std::max(0.1, options.surface.resolution);
+    eo.deadline = deadline;
     r.embedding = embed(r.panels, eo);
   });
   check_triangles(r.embedding.mesh.faces.size(), options.limits, "the embedding");

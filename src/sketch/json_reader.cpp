@@ -1,9 +1,11 @@
 // The smoothsketch-strokes JSON format: a streaming (SAX) reader with precise errors, so a
 // 10^6-point file is read without building a document tree; and the writer.
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <exception>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sketch/input_checks.hpp"
@@ -33,7 +35,7 @@ bool looks_like_nonfinite_literal(const std::string& text, std::size_t byte) {
 
 class StrokesSax {
  public:
-  explicit StrokesSax(const std::string& text) : text_(text) {}
+  StrokesSax(const std::string& text, const Deadline& deadline) : text_(text), deadline_(deadline) {}
 
   Sketch finish() {
     if (first_error_) std::rethrow_exception(first_error_);
@@ -58,14 +60,22 @@ class StrokesSax {
   bool binary(json::binary_t& b) { return guard([&] { return on_binary(b); }); }
   bool start_object(std::size_t n) { return guard([&] { return on_start_object(n); }); }
   bool end_object() { return guard([&] { return on_end_object(); }); }
-  bool start_array(std::size_t n) { return guard([&] { return on_start_array(n); }); }
+  bool start_array(std::size_t n) {
+    deadline_.poll("reading the JSON");  // once per point; outside guard() so it stops the read at once
+    return guard([&] { return on_start_array(n); });
+  }
   bool end_array() { return guard([&] { return on_end_array(); }); }
   bool key(json::string_t& k) { return guard([&] { return on_key(k); }); }
   bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) {
     if (text_.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("malformed JSON: the file is empty");
-    if (e.id == 406)  // number overflow
-      throw Error("malformed JSON: " + plain(e) + " (a number is too large)", -1, -1,
+    if (e.id == 406) {  // number overflow: name the point when it is a coordinate
+      const bool in_point = !first_error_ && skip_ == 0 && !stack_.empty() && stack_.back() == Ctx::Point;
+      const std::string what = in_point ? std::string(coords_ == 0 ? "the x" : "the y") + " coordinate" : "a number";
+      throw Error("malformed JSON: " + plain(e) + " at " + line_col(number_start(byte)) + ": " + what +
+                      " is beyond the range of a double",
+                  in_point ? stroke_index() : -1, in_point ? point_index() : -1,
                   "every coordinate must be a finite number");
+    }
     if (looks_like_nonfinite_literal(text_, byte))
       throw Error("malformed JSON: " + plain(e) + " (NaN and Infinity are not valid coordinates)", -1, -1,
                   "every coordinate must be a finite number");
@@ -74,6 +84,25 @@ class StrokesSax {
 
  private:
   enum class Ctx { Top, Strokes, Stroke, Points, Point };
+
+  // "line L, column C" (1-based) of the character at byte offset `byte`.
+  std::string line_col(std::size_t byte) const {
+    std::size_t line = 1, col = 1;
+    byte = std::min(byte, text_.size());
+    for (std::size_t i = 0; i < byte; ++i) {
+      if (text_[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+  }
+  // Start of the number literal that ends at `end` (nlohmann reports the offset past the token,
+  // possibly one further when it had to read the next character).
+  std::size_t number_start(std::size_t end) const {
+    std::size_t b = std::min(end, text_.size());
+    while (b > 0 && std::string_view("0123456789").find(text_[b - 1]) == std::string_view::npos) --b;
+    while (b > 0 && std::string_view("0123456789+-.eE").find(text_[b - 1]) != std::string_view::npos) --b;
+    return b;
+  }
 
   template <class F>
   bool guard(F&& f) {
@@ -221,6 +250,7 @@ class StrokesSax {
   }
 
   const std::string& text_;
+  const Deadline& deadline_;
   Sketch sketch_;
   std::vector<Ctx> stack_;
   std::string key_;
@@ -234,10 +264,12 @@ class StrokesSax {
 
 }  // namespace
 
-Sketch read_sketch_json(const std::string& text) {
-  StrokesSax sax(text);
-  json::sax_parse(text, &sax);  // throws on a syntax error
+Sketch read_sketch_json(const std::string& text) { return read_sketch_json(text, Deadline()); }
 
+Sketch read_sketch_json(const std::string& text, const Deadline& deadline) {
+  StrokesSax sax(text, deadline);
+  json::sax_parse(text, &sax);  // throws on a syntax error
+  deadline.check("reading the JSON");
   return sax.finish();
 }
 

@@ -82,11 +82,13 @@ Frame fit_frame(const Sketch& sketch) {
 PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options) {
   using namespace sketch_detail;
   check_limits(sketch, options);
+  const Deadline& deadline = options.deadline;
   Work w;
   w.input = &sketch;
   w.frame = fit_frame(sketch);
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (int k = 0; k < static_cast<int>(sketch.strokes.size()); ++k) {
+    deadline.poll("preparing the drawing: normalizing", 64);
     const Stroke& s = sketch.strokes[k];
     if (s.closed && s.points.size() < 3) throw Error("closed stroke has fewer than 3 points", k);
     if (s.points.size() < 2) throw Error("stroke has fewer than 2 points", k);
@@ -111,7 +113,9 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   // Keep the resampling fine enough to resolve the snap tolerance.
   w.spacing = std::min(options.resample_spacing, std::max(w.tol, 1e-6));
 
+  deadline.check("preparing the drawing: normalizing");
   merge_touching_endpoints(w);
+  deadline.check("preparing the drawing: joining strokes");
 
   // Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
   // strokes get a finer spacing so they keep their shape). Count first, allocate after.
@@ -126,6 +130,7 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
                      std::to_string(options.max_prepared_points) + " points", -1, -1,
                      "PrepareOptions::max_prepared_points, or a larger resample_spacing");
   for (std::size_t k = 0; k < w.strokes.size(); ++k) {
+    deadline.poll("preparing the drawing: resampling", 64);
     const bool c = w.closed[k];
     const double L = length(w.strokes[k], c);
     w.strokes[k] = resample(w.strokes[k], c, spacing_of(L, c), c ? 12 : 5);
@@ -134,8 +139,11 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
 
   if (options.orient == PrepareOptions::Orient::Auto) orient_by_nesting(w.strokes, w.closed, false);
 
+  deadline.check("preparing the drawing: resampling");
   std::vector<Endpoint> endpoints = classify_endpoints(w);
+  deadline.check("preparing the drawing: classifying endpoints");
   check_contacts(w, endpoints);
+  deadline.check("preparing the drawing: checking crossings");
   check_outer_orientation(w);
   const double span = 2 * w.tol;
   for (Endpoint& e : endpoints) {

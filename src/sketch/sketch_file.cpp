@@ -23,7 +23,9 @@ std::string lower_extension(const std::string& path) {
 }
 }  // namespace
 
-Sketch read_sketch_file(const std::string& path) {
+Sketch read_sketch_file(const std::string& path) { return read_sketch_file(path, Deadline()); }
+
+Sketch read_sketch_file(const std::string& path, const Deadline& deadline) {
   const std::string ext = lower_extension(path);
   if (ext != "json" && ext != "svg")
     throw IoError("cannot tell the format of '" + path + "' from its extension", -1, -1,
@@ -37,7 +39,8 @@ Sketch read_sketch_file(const std::string& path) {
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
   if (!in) throw IoError("cannot read sketch file '" + path + "'");
-  return ext == "json" ? read_sketch_json(text) : read_sketch_svg(text);
+  deadline.check("reading the sketch file");
+  return ext == "json" ? read_sketch_json(text, deadline) : read_sketch_svg(text, deadline);
 }
 
 }  // namespace smoothsketch

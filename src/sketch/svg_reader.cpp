@@ -43,13 +43,14 @@ std::string local_name(const pugi::xml_node& n) {
 
 class SvgReader {
  public:
-  explicit SvgReader(const std::string& text) : text_(text) {}
+  SvgReader(const std::string& text, const Deadline& deadline) : text_(text), deadline_(deadline) {}
 
   Sketch read() {
     reject_entities();
     const pugi::xml_parse_result r =
         doc_.load_buffer(text_.data(), text_.size(), pugi::parse_default | pugi::parse_doctype | pugi::parse_pi);
     if (!r) throw Error("malformed SVG (XML) at " + line_col(static_cast<std::size_t>(r.offset)) + ": " + r.description());
+    deadline_.check("reading the SVG: XML parse");
     pugi::xml_node root = doc_.document_element();
     if (local_name(root) != "svg")
       throw Error("not an SVG file: the root element is <" + std::string(root.name()) + ">, expected <svg>");
@@ -58,8 +59,11 @@ class SvgReader {
     const Affine m = viewport(root, nullptr);
     walk_children(root, m, 0);
     if (sketch_.strokes.empty()) throw Error("the SVG has no strokes (no path, rect, circle, ellipse, line, polyline or polygon to draw)");
+    deadline_.check("reading the SVG: shapes");
     orient_shapes();
+    deadline_.check("reading the SVG: nesting of the shapes");
     for (int k = 0; k < static_cast<int>(sketch_.strokes.size()); ++k) {
+      deadline_.poll("reading the SVG: checking coordinates", 64);
       const Stroke& s = sketch_.strokes[k];
       for (int i = 0; i < static_cast<int>(s.points.size()); ++i) {
         sketch_detail::check_coordinate(s.points[i].x, k, i);
@@ -251,6 +255,7 @@ class SvgReader {
   }
 
   void element(const pugi::xml_node& n, const Affine& parent, int use_depth) {
+    deadline_.poll("reading the SVG: elements", 256);
     if (++visited_ > kMaxElementVisits)
       throw LimitError("the SVG expands to more than 200000 elements (through <use>)", -1, -1,
                        "reduce nested <use> references");
@@ -392,6 +397,7 @@ class SvgReader {
 
   const std::string& text_;
   pugi::xml_document doc_;
+  const Deadline& deadline_;
   std::map<std::string, pugi::xml_node> ids_;
   Sketch sketch_;
   std::vector<bool> is_shape_;
@@ -403,6 +409,7 @@ class SvgReader {
 
 }  // namespace
 
-Sketch read_sketch_svg(const std::string& text) { return SvgReader(text).read(); }
+Sketch read_sketch_svg(const std::string& text) { return read_sketch_svg(text, Deadline()); }
+Sketch read_sketch_svg(const std::string& text, const Deadline& deadline) { return SvgReader(text, deadline).read(); }
 
 }  // namespace smoothsketch

@@ -45,7 +45,7 @@ const BadCase kCases[] = {
     {"closed_not_bool.json", "\"closed\" must be true or false, got string", 0},
     {"nan_coordinate.json", "NaN and Infinity are not valid coordinates", -1},
     {"infinity_coordinate.json", "NaN and Infinity are not valid coordinates", -1},
-    {"overflow_coordinate.json", "number overflow parsing '1e999'", -1},
+    {"overflow_coordinate.json", "point 1: malformed JSON: number overflow parsing '1e999'", 0},
     {"huge_coordinate.json", "point 1: coordinate is too large", 0},
     {"single_point_stroke.json", "stroke has fewer than 2 points", 1},
     {"closed_two_points.json", "closed stroke has fewer than 3 points", 0},
