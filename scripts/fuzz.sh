@@ -3,6 +3,7 @@
 #   scripts/fuzz.sh            short run (CI): ~45 s per reader, 60 s pipeline
 #   scripts/fuzz.sh --long     long run: 20 min per reader, 40 min pipeline (>= 1e6 / 1e5 runs)
 #   scripts/fuzz.sh --seconds N [TARGET...]   N seconds per target; TARGET in json_reader svg_reader pipeline
+#   scripts/fuzz.sh --runs N [--seconds S] [TARGET...]   stop after N executions (or S seconds, default 4 h)
 # The corpus grows in build-fuzz/corpus/<target>; seeds come from tests/data and fuzz/seeds.
 # A crash, leak or hang stops with the input in build-fuzz/artifacts/<target>/: copy it into
 # tests/data/fuzz-regressions/<target>/ (test_cli replays that folder) and fix the bug.
@@ -17,12 +18,14 @@ declare -A MAX_LEN=([json_reader]=2048 [svg_reader]=2048 [pipeline]=4096)
 # ASan+UBSan is several times slower than a release build (and its own limit is 5 s there).
 declare -A TIMEOUT_FOR=([json_reader]=10 [svg_reader]=10 [pipeline]=60)
 TARGETS=()
+RUNS=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --long) SECONDS_FOR=([json_reader]=1200 [svg_reader]=1200 [pipeline]=2400); shift ;;
-    --seconds) for t in json_reader svg_reader pipeline; do SECONDS_FOR[$t]=$2; done; shift 2 ;;
+    --seconds) for t in json_reader svg_reader pipeline; do SECONDS_FOR[$t]=$2; done; seconds_given=1; shift 2 ;;
+    --runs) RUNS=(-runs="$2"); [ -n "${seconds_given:-}" ] || for t in json_reader svg_reader pipeline; do SECONDS_FOR[$t]=14400; done; shift 2 ;;
     json_reader|svg_reader|pipeline) TARGETS+=("$1"); shift ;;
-    *) echo "usage: $0 [--long | --seconds N] [json_reader|svg_reader|pipeline]..." >&2; exit 2 ;;
+    *) echo "usage: $0 [--long | --seconds N | --runs N] [json_reader|svg_reader|pipeline]..." >&2; exit 2 ;;
   esac
 done
 [ ${#TARGETS[@]} -gt 0 ] || TARGETS=(json_reader svg_reader pipeline)
@@ -57,7 +60,7 @@ for t in "${TARGETS[@]}"; do
   [ "$t" = pipeline ] && [ -f fuzz/json_reader.dict ] && dict=(-dict=fuzz/json_reader.dict)
   echo "== fuzz_$t for ${SECONDS_FOR[$t]} s"
   log="$BUILD/fuzz_$t.log"
-  if ! "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="${SECONDS_FOR[$t]}" -timeout="${TIMEOUT_FOR[$t]}" -max_len="${MAX_LEN[$t]}" \
+  if ! "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="${SECONDS_FOR[$t]}" "${RUNS[@]}" -timeout="${TIMEOUT_FOR[$t]}" -max_len="${MAX_LEN[$t]}" \
       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" > "$log" 2>&1; then
     status=1
     echo "fuzz_$t FAILED; input in $artifacts; log $log:"; tail -60 "$log"

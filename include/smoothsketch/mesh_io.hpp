@@ -7,7 +7,10 @@
 namespace smoothsketch {
 
 // Writes to a temporary file beside `path` and renames it over `path` only on success.
-// Throws smoothsketch::Error for an unknown extension or an I/O failure.
+// Throws smoothsketch::Error for an unknown extension or an I/O failure. OBJ keeps full double
+// precision; PLY, STL and GLB store 32-bit floats: a coordinate beyond their range (|x| > 3.4e38,
+// or not finite) throws IoError naming the vertex and the format (nothing is written), and a
+// coordinate below ~1.2e-38 loses precision (below ~1.4e-45 it is written as 0).
 void write_mesh(const TriMesh& mesh, const std::string& path);
 TriMesh read_mesh(const std::string& path);  // OBJ or PLY (ascii/binary)
 bool is_supported_mesh_extension(const std::string& path);

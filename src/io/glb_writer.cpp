@@ -2,6 +2,7 @@
 #include <sstream>
 #include <tiny_gltf.h>
 
+#include "io/float_coords.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/geometry.hpp"
 
@@ -18,7 +19,7 @@ std::string encode_glb(const TriMesh& mesh) {
   float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      const float c = static_cast<float>(mesh.vertices[i][k]);
+      const float c = io_detail::checked_float(mesh.vertices[i][k], i, k, "GLB");
       if (i == 0 || c < lo[k]) lo[k] = c;
       if (i == 0 || c > hi[k]) hi[k] = c;
       append(&c, sizeof c);

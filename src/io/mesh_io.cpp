@@ -8,6 +8,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "io/float_coords.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {
@@ -42,8 +43,8 @@ std::string encode_ply(const TriMesh& m) {
                     std::to_string(m.vertices.size()) +
                     "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
                     std::to_string(m.faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Vec3& v : m.vertices)
-    for (double c : v) put(out, static_cast<float>(c));
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) put(out, io_detail::checked_float(m.vertices[i][k], i, k, "PLY"));
   for (const Tri& f : m.faces) {
     put(out, static_cast<unsigned char>(3));
     for (int i : f) put(out, static_cast<int32_t>(i));
@@ -56,6 +57,9 @@ std::string encode_stl(const TriMesh& m) {
   std::memcpy(out.data(), "smoothsketch binary STL", 23);
   put(out, static_cast<uint32_t>(m.faces.size()));
   for (const Tri& f : m.faces) {
+    float corners[3][3];  // checked first: the normal of an out-of-range triangle is meaningless
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) corners[j][k] = io_detail::checked_float(m.vertices[f[j]][k], f[j], k, "STL");
     const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
     double u[3], v[3], n[3];
     for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
@@ -64,8 +68,8 @@ std::string encode_stl(const TriMesh& m) {
     n[2] = u[0] * v[1] - u[1] * v[0];
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (double c3 : n) put(out, static_cast<float>(len > 0 ? c3 / len : 0));
-    for (const Vec3* p : {&a, &b, &c})
-      for (double c3 : *p) put(out, static_cast<float>(c3));
+    for (const auto& corner : corners)
+      for (float x : corner) put(out, x);
     put(out, static_cast<uint16_t>(0));
   }
   return out;
@@ -116,7 +120,13 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
 void write_mesh(const TriMesh& mesh, const std::string& path) {
   if (!is_supported_mesh_extension(path))
     throw Error("unsupported mesh extension in '" + path + "'", -1, -1, "use .obj, .ply, .stl or .glb");
-  write_file_atomically(path, encode_mesh(mesh, extension_of(path)));
+  std::string bytes;
+  try {
+    bytes = encode_mesh(mesh, extension_of(path));
+  } catch (const IoError& e) {
+    throw IoError("cannot write '" + path + "': " + e.message(), -1, -1, e.hint());  // nothing written
+  }
+  write_file_atomically(path, bytes);
 }
 
 }  // namespace smoothsketch
