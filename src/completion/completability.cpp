@@ -5,6 +5,9 @@
 #include <deque>
 #include <vector>
 
+#include "smoothsketch/labeled_drawing.hpp"
+#include "smoothsketch/labeling.hpp"
+
 namespace smoothsketch::completion {
 
 OuterRegion::OuterRegion(const PreparedSketch& s) {
@@ -96,6 +99,26 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& s) {
       return Explanation{"runs clockwise on the outside of the drawing: an outermost contour must run "
                          "counter-clockwise, with the surface on its left (paper figure 3b)",
                          static_cast<int>(k), where};
+  }
+  // A cusp inside a hole: a bounded region the closed contours enclose but give no surface (a
+  // torus's hole). Its hidden branch would have nothing in front of it. Such a drawing has
+  // neither figure-3a nor figure-3b's problem and still no surface, like figure 3c.
+  std::vector<std::vector<Vec2>> closed;
+  for (const auto& st : s.strokes)
+    if (st.closed) closed.push_back(st.points);
+  const LabeledDrawing contours = closed_strokes_as_labeled_drawing(closed);
+  for (const Endpoint& e : s.endpoints) {
+    if (e.kind != EndpointKind::Cusp) continue;
+    const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
+    if (R.outer(beyond) || sheets_at(contours, beyond) != 0) continue;
+    bool enclosed = false;
+    for (const LabeledCurve& c : contours.curves) enclosed = enclosed || sheets_at(LabeledDrawing{{c}}, beyond) != 0;
+    if (enclosed)
+      return Explanation{std::string("ends in a cusp inside a hole of the drawing (at its ") + (e.is_start ? "start" : "end") +
+                             "): the closed contours around it leave no surface there for the cusp's hidden branch "
+                             "to lie behind (paper figure 3c: no cusp in the outer region, no clockwise outer "
+                             "contour, and still no surface)",
+                         e.stroke, e.position};
   }
   return std::nullopt;
 }

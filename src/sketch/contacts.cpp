@@ -17,6 +17,39 @@ bool adjacent(const Work& w, SegmentRef s, SegmentRef t) {
   const int d = std::abs(s.index - t.index);
   return d == 1 || (w.closed[s.stroke] && d == m - 1);
 }
+
+double distance_to_stroke(const Polyline& p, bool closed, Vec2 q) {
+  double d2 = INFINITY;
+  for (int i = 0; i < segment_count(p, closed); ++i) d2 = std::min(d2, point_segment_distance2(q, p[i], p[(i + 1) % p.size()]));
+  return std::sqrt(d2);
+}
+
+// Length of stroke s.stroke, walking both ways from segment s, that stays within eps of stroke
+// `other`; *mid is the middle point of that run. Resampling and smoothing make two strokes drawn
+// along one line cross at a shallow angle somewhere, so a crossing is looked at this way before
+// it is reported: a long run means the strokes overlap along a segment.
+double run_along(const Work& w, SegmentRef s, int other, double eps, Vec2* mid) {
+  const Polyline& p = w.strokes[s.stroke];
+  const bool closed = w.closed[s.stroke];
+  const int n = static_cast<int>(p.size());
+  auto near = [&](int i) { return distance_to_stroke(w.strokes[other], w.closed[other], p[i]) < eps; };
+  std::vector<int> run;  // point indices in stroke order
+  for (int i = s.index, steps = 0; steps < n && near(i); ++steps) {
+    run.insert(run.begin(), i);
+    if (!closed && i == 0) break;
+    i = (i + n - 1) % n;
+  }
+  for (int i = (s.index + 1) % n, steps = 0; steps < n && near(i); ++steps) {
+    if (!run.empty() && i == run.front()) break;  // went all the way round
+    run.push_back(i);
+    if (!closed && i == n - 1) break;
+    i = (i + 1) % n;
+  }
+  double length = 0;
+  for (std::size_t k = 1; k < run.size(); ++k) length += norm(p[run[k]] - p[run[k - 1]]);
+  if (!run.empty()) *mid = p[run[run.size() / 2]];
+  return length;
+}
 }  // namespace
 
 void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
@@ -52,6 +85,10 @@ void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
       const bool at_ends = (x == a0 || x == a1) && (x == b0 || x == b1);
       if (at_ends && is_t_point(x)) return;
     }
+    Vec2 mid = x;
+    if (!same && run_along(w, s, t.stroke, 0.25 * w.spacing, &mid) >= 3 * w.spacing)
+      throw Error("overlaps stroke " + std::to_string(std::max(ks, kt)) + " along a segment near " + w.where(mid),
+                  std::min(ks, kt), w.input_point(std::min(ks, kt), mid), "strokes may not run along each other");
     if (same)
       throw Error(std::string(w.closed[s.stroke] ? "closed stroke" : "stroke") + " crosses itself at " + w.where(x),
                   ks, w.input_point(ks, x), "a contour may not cross itself; split it where it passes behind itself");
