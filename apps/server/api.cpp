@@ -59,10 +59,10 @@ bool is_svg(const std::string& content_type, const std::string& body) {
   return first != std::string::npos && body[first] == '<';
 }
 
-Sketch parse_sketch(const std::string& body, const std::string& content_type) {
+Sketch parse_sketch(const std::string& body, const std::string& content_type, const Deadline& deadline = {}) {
   if (body.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error("the request body is empty", -1, -1, "send a smoothsketch-strokes JSON document");
-  return is_svg(content_type, body) ? read_sketch_svg(body) : read_sketch_json(body);
+  return is_svg(content_type, body) ? read_sketch_svg(body, deadline) : read_sketch_json(body, deadline);
 }
 
 PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
@@ -115,7 +115,7 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
       throw BadParam{"parameter 'format' must be json, glb, obj, ply or stl"};
     PipelineOptions opt = options_from(params, limits);
     opt.cancelled = std::move(cancelled);
-    const Sketch sketch = parse_sketch(body, content_type);
+    const Sketch sketch = parse_sketch(body, content_type, pipeline_deadline(opt));
     const PipelineResult result = run_pipeline(sketch, opt);
     json report = report_json(sketch, result, opt);
     Reply r;
@@ -147,7 +147,9 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
     PipelineOptions opt = options_from(params, limits);
     opt.cancelled = std::move(cancelled);
     const Deadline deadline = pipeline_deadline(opt);
-    const Sketch sketch = parse_sketch(body, content_type);
+    opt.prepare.deadline = deadline;  // the stages poll it from inside
+    opt.completion.deadline = deadline;
+    const Sketch sketch = parse_sketch(body, content_type, deadline);
     check_sketch_limits(sketch, opt.limits);
     const auto t0 = std::chrono::steady_clock::now();
     const PreparedSketch prepared = prepare_sketch(sketch, opt.prepare);
