@@ -24,6 +24,7 @@ struct MeshArgs {
   std::string input, output, report, stage = "final", orient = "as-drawn";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
+  int anisotropic = 0;
   PipelineLimits limits;
   double max_input_mb = 256;
 };
@@ -85,6 +86,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0.1, 8.0));
   cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")->check(CLI::Range(0.0, 4.0));
   cmd->add_option("--smoothing", args->smoothing, "Smoothing strength, 0 = none")->check(CLI::Range(0.0, 4.0));
+  cmd->add_option("--anisotropic", args->anisotropic, "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
+      ->check(CLI::Range(0, 20));
   cmd->add_option("--time-limit", args->time_limit, "Seconds before giving up on one drawing")
       ->check(CLI::Range(0.1, 3600.0));
   cmd->add_option("--max-points", args->limits.max_points, "Most input points over all strokes")
@@ -117,6 +120,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.resolution = args->resolution;
           opt.surface.inflation = args->inflation;
           opt.surface.smoothing = args->smoothing;
+          opt.surface.anisotropic_iterations = args->anisotropic;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;
           opt.prepare.max_strokes = args->limits.max_strokes;  // one limit, checked where it applies
