@@ -17,6 +17,9 @@ struct SurfaceOptions {
   int refine_rounds = 1;          // at most this many refinement rounds (more amplifies noise)
   bool remesh = true;             // the paper's isotropic remeshing (CGAL); false: the x,y-fixed lift
   int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)
+  // Remeshed faces (estimated, x resolution^2) past which every target edge grows alike, so a
+  // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
+  double face_budget = 40000;
   Deadline deadline;              // polled between steps (the pipeline sets its own)
 };
 

@@ -116,49 +116,70 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
     for (int v : mesh.faces[f]) umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lift.height[v]));
   const double k = std::max(o.inflation, 0.25);
   const double res = std::max(o.resolution, 0.1);
-  // The finest patch sets the target everywhere (per-patch targets would need zone borders,
-  // which cost more quality than a finer uniform mesh does): a strip of half-width r lifts to
-  // sqrt(2) r k, and a flatter inflation sharpens the rim (an ellipse's is b^2 / a).
-  double rmin = 1e300;
+  // Each patch its own target (patch borders are folds, constrained anyway, so this adds no
+  // zone border): a strip of half-width r lifts to sqrt(2) r k, and a flatter inflation
+  // sharpens the rim (an ellipse's is b^2 / a).
+  std::vector<double> radius(patches.count, 1e300);
   for (int p = 0; p < patches.count; ++p)
-    if (umax[p] > 0) rmin = std::min(rmin, umax[p] / std::sqrt(2.0) * std::min(1.0, k));
+    if (umax[p] > 0) radius[p] = umax[p] / std::sqrt(2.0) * std::min(1.0, k);
   // Folds: z = 2 k sqrt(g d) across a fold where h grows as g d is a parabola of tip radius
-  // 2 k^2 g, tight where a two-sheet patch is narrow. A low percentile over the faces along
-  // folds, so a few sliver faces do not decide. (In stacked drawings h is nearly flat along
-  // hidden folds near cusps while the base ramps steeply there, so the parabola says nothing.)
-  std::vector<double> fold_radius;
-  for (size_t f = 0; f < mesh.faces.size(); ++f) {
-    const Tri& tri = mesh.faces[f];
-    if (!(patches.vertex_on_fold[tri[0]] || patches.vertex_on_fold[tri[1]] || patches.vertex_on_fold[tri[2]])) continue;
-    const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
-    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-    const double det = ux * vy - uy * vx;
-    if (std::abs(det) < 1e-300) continue;
-    const double dh1 = lift.h[tri[1]] - lift.h[tri[0]], dh2 = lift.h[tri[2]] - lift.h[tri[0]];
-    const double gx = (dh1 * vy - dh2 * uy) / det, gy = (dh2 * ux - dh1 * vx) / det;
-    fold_radius.push_back(2 * k * k * std::hypot(gx, gy));
+  // 2 k^2 g, tight where a two-sheet patch is narrow. A low percentile over each patch's faces
+  // along folds, so a few sliver faces do not decide. (In stacked drawings h is nearly flat
+  // along hidden folds near cusps while the base ramps steeply there: the parabola says
+  // nothing, and the stacked cap below does the work.)
+  if (!stacked) {
+    std::vector<std::vector<double>> fold_radius(patches.count);
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+      const Tri& tri = mesh.faces[f];
+      if (!(patches.vertex_on_fold[tri[0]] || patches.vertex_on_fold[tri[1]] || patches.vertex_on_fold[tri[2]])) continue;
+      const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
+      const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+      const double det = ux * vy - uy * vx;
+      if (std::abs(det) < 1e-300) continue;
+      const double dh1 = lift.h[tri[1]] - lift.h[tri[0]], dh2 = lift.h[tri[2]] - lift.h[tri[0]];
+      const double gx = (dh1 * vy - dh2 * uy) / det, gy = (dh2 * ux - dh1 * vx) / det;
+      fold_radius[patches.face_patch[f]].push_back(2 * k * k * std::hypot(gx, gy));
+    }
+    for (int p = 0; p < patches.count; ++p) {
+      auto& r = fold_radius[p];
+      if (r.empty()) continue;
+      const size_t q = static_cast<size_t>(kFoldRadiusQuantile * static_cast<double>(r.size() - 1));
+      std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(q), r.end());
+      radius[p] = std::min(radius[p], r[q]);
+    }
   }
-  if (!fold_radius.empty() && !stacked) {
-    const size_t q = static_cast<size_t>(kFoldRadiusQuantile * static_cast<double>(fold_radius.size() - 1));
-    std::nth_element(fold_radius.begin(), fold_radius.begin() + q, fold_radius.end());
-    rmin = std::min(rmin, fold_radius[q]);
-  }
-  const double t = std::clamp(kTargetPerRadius * rmin, kMinTarget, stacked ? kStackedMaxTarget : kMaxTarget) / res;
-  std::vector<double> target(mesh.faces.size(), t);
+  std::vector<double> patch_target(patches.count);
+  for (int p = 0; p < patches.count; ++p)
+    patch_target[p] = std::clamp(kTargetPerRadius * radius[p], kMinTarget, stacked ? kStackedMaxTarget : kMaxTarget) / res;
+  std::vector<double> target(mesh.faces.size());
+  for (size_t f = 0; f < mesh.faces.size(); ++f) target[f] = patch_target[patches.face_patch[f]];
   // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
   // turn sharply: a finer zone there, graded into the rest.
   std::vector<Vec2> corners;
   for (size_t v = 0; v < mesh.vertices.size(); ++v)
     if (v < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0) corners.push_back({mesh.vertices[v][0], mesh.vertices[v][1]});
-  const double reach = kCornerZoneRadius / res;
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const Vec3& a = mesh.vertices[mesh.faces[f][0]];
     for (const Vec2& c : corners)
-      if (std::hypot(a[0] - c.x, a[1] - c.y) < reach) {
-        target[f] = t * kCornerZoneScale;
+      if (std::hypot(a[0] - c.x, a[1] - c.y) < kCornerZoneRadius) {
+        target[f] *= kCornerZoneScale;
         break;
       }
   }
+  // A face budget keeps big, busy drawings inside the time limit: the lift's area over the
+  // area of an equilateral triangle of the target edge estimates the remeshed face count;
+  // past the budget every target grows by the same factor.
+  double estimate = 0;
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Vec3 &a = lift.mesh.vertices[mesh.faces[f][0]], &b = lift.mesh.vertices[mesh.faces[f][1]],
+               &c = lift.mesh.vertices[mesh.faces[f][2]];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2], vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+    const double area = 0.5 * std::sqrt(std::pow(uy * vz - uz * vy, 2) + std::pow(uz * vx - ux * vz, 2) + std::pow(ux * vy - uy * vx, 2));
+    estimate += area / (std::sqrt(3.0) / 4 * target[f] * target[f]);
+  }
+  const double budget = std::max(o.face_budget, 100.0) * res * res;
+  if (estimate > budget)
+    for (double& x : target) x *= std::sqrt(estimate / budget);
   return target;
 }
 

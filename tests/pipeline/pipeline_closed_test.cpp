@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "pipeline/pipeline_check.hpp"
+#include "smoothsketch/mesh_topology.hpp"
+#include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/sketch.hpp"
 
 using namespace smoothsketch;
@@ -61,4 +63,24 @@ TEST(PipelineClosed, CorpusDrawings) {
     SCOPED_TRACE(c.file);
     check(read_sketch_file(data(c.file)), c.e);
   }
+}
+
+TEST(PipelineClosed, TinyShapeBesideABigOne) {
+  // Each body is meshed at its own size: the big sphere does not make the small one coarse.
+  check(merged(circle(200, 200, 150, true), circle(420, 200, 8, true)), {0, 2});
+}
+
+TEST(PipelineClosed, FaceBudgetBoundsTheMesh) {
+  // Past the budget every target edge grows alike: fewer faces, the same surface.
+  const Sketch s = merged(circle(200, 200, 150, true), circle(420, 200, 8, true));
+  PipelineOptions options;
+  options.time_limit_seconds = 300;
+  const size_t full = run_pipeline(s, options).mesh.faces.size();
+  options.surface.face_budget = 2000;
+  const PipelineResult r = run_pipeline(s, options);
+  EXPECT_GT(full, 8000u);
+  EXPECT_LT(r.mesh.faces.size(), 4000u);
+  const MeshTopology t = mesh_topology(r.mesh);
+  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
+  EXPECT_EQ(t.components, 2);
 }
