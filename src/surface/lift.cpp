@@ -197,38 +197,43 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
   }
 
   // base: thin-plate smooth (L M^-1 L), anchored weakly at 0, with the front vertex of every
-  // violated pair pulled up to its target; rounds until no pair is out of order.
-  std::vector<Trip> lt;
-  for (size_t i = 0; i < t.edges.size(); ++i) {
-    const auto [a, b] = t.edges[i];
-    lt.emplace_back(a, a, w[i]), lt.emplace_back(b, b, w[i]);
-    lt.emplace_back(a, b, -w[i]), lt.emplace_back(b, a, -w[i]);
-  }
-  SpMat L(nv, nv), Minv(nv, nv), M(nv, nv);
-  L.setFromTriplets(lt.begin(), lt.end());
-  {
-    std::vector<Trip> mi, mm;
-    for (int v = 0; v < nv; ++v) mi.emplace_back(v, v, 1.0 / mass[v]), mm.emplace_back(v, v, mass[v]);
-    Minv.setFromTriplets(mi.begin(), mi.end());
-    M.setFromTriplets(mm.begin(), mm.end());
-  }
-  SpMat Q = SpMat(L * Minv * L) + 1e-3 * M;
-  double qmax = 0;
-  for (int v = 0; v < nv; ++v) qmax = std::max(qmax, Q.coeff(v, v));
-  const double rho = 1e4 * qmax;
-  // The two sheets of one fold share their base at every site: base is the body's mid-surface,
-  // so a body pushed forward moves as a whole instead of being squashed.
-  {
-    std::vector<Trip> ct;
-    for (const Order& c : orders)
-      if (c.gap == 0.0) {
-        ct.emplace_back(c.front, c.front, rho), ct.emplace_back(c.back, c.back, rho);
-        ct.emplace_back(c.front, c.back, -rho), ct.emplace_back(c.back, c.front, -rho);
-      }
-    SpMat C(nv, nv);
-    C.setFromTriplets(ct.begin(), ct.end());
-    Q += C;
-  }
+  // violated pair pulled up to its target; rounds until no pair is out of order. Built only
+  // when a round needs it (a drawing without stacks is in order at base = 0).
+  SpMat Q;
+  double rho = 0;
+  auto build_q = [&] {
+    std::vector<Trip> lt;
+    for (size_t i = 0; i < t.edges.size(); ++i) {
+      const auto [a, b] = t.edges[i];
+      lt.emplace_back(a, a, w[i]), lt.emplace_back(b, b, w[i]);
+      lt.emplace_back(a, b, -w[i]), lt.emplace_back(b, a, -w[i]);
+    }
+    SpMat L(nv, nv), Minv(nv, nv), M(nv, nv);
+    L.setFromTriplets(lt.begin(), lt.end());
+    {
+      std::vector<Trip> mi, mm;
+      for (int v = 0; v < nv; ++v) mi.emplace_back(v, v, 1.0 / mass[v]), mm.emplace_back(v, v, mass[v]);
+      Minv.setFromTriplets(mi.begin(), mi.end());
+      M.setFromTriplets(mm.begin(), mm.end());
+    }
+    Q = SpMat(L * Minv * L) + 1e-3 * M;
+    double qmax = 0;
+    for (int v = 0; v < nv; ++v) qmax = std::max(qmax, Q.coeff(v, v));
+    rho = 1e4 * qmax;
+    // The two sheets of one fold share their base at every site: base is the body's mid-surface,
+    // so a body pushed forward moves as a whole instead of being squashed.
+    {
+      std::vector<Trip> ct;
+      for (const Order& c : orders)
+        if (c.gap == 0.0) {
+          ct.emplace_back(c.front, c.front, rho), ct.emplace_back(c.back, c.back, rho);
+          ct.emplace_back(c.front, c.back, -rho), ct.emplace_back(c.back, c.front, -rho);
+        }
+      SpMat C(nv, nv);
+      C.setFromTriplets(ct.begin(), ct.end());
+      Q += C;
+    }
+  };
 
   // No body needs to sit further forward than a full stack of the thickest bodies: a cap
   // that stops runaway pushing when the order constraints are inconsistent (a cycle).
@@ -267,6 +272,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
       if (need[v] > base[v] + std::max(tol, (r.rounds < 5 ? 0.9 : 0.0) * worst_need)) active[v] = true;
       if (active[v]) target[v] = std::min(cap, std::max(target[v], need[v] + 0.1 * o.gap));
     }
+    if (Q.rows() == 0) build_q();
     SpMat A = Q;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
     for (int v = 0; v < nv; ++v)
