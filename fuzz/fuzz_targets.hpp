@@ -72,7 +72,7 @@ inline void pipeline(const std::uint8_t* data, std::size_t size) {
   for (const Stroke& s : sketch.strokes) points += s.points.size();
   if (sketch.strokes.size() > 16 || points > 2000) return;
   PipelineOptions opt;
-  opt.surface.resolution = 0.25;
+  opt.surface.resolution = 0.1;  // the lowest resolution: the surface stage dominates a run
   opt.time_limit_seconds = 5;
   try {
     (void)run_pipeline(sketch, opt);

@@ -18,7 +18,7 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
   h_ = ext / 500;
   ox_ = x0 - 8 * h_, oy_ = y0 - 8 * h_;
   nx_ = static_cast<int>((x1 - ox_) / h_) + 9, ny_ = static_cast<int>((y1 - oy_) / h_) + 9;
-  wall_.assign(static_cast<size_t>(nx_) * ny_, false);
+  wall_.assign(static_cast<size_t>(nx_) * ny_, 0);
   for (const auto& st : s.strokes) {
     const size_t n = st.points.size();
     if (n < 2) continue;
@@ -28,13 +28,13 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
       const int steps = static_cast<int>(std::ceil(norm(b - a) / (0.25 * h_))) + 1;
       for (int k = 0; k <= steps; ++k) {
         const Vec2 p = a + (static_cast<double>(k) / steps) * (b - a);
-        wall_[index(cell_x(p.x), cell_y(p.y))] = true;
+        wall_[index(cell_x(p.x), cell_y(p.y))] = 1;
       }
     }
   }
-  outer_.assign(wall_.size(), false);
+  outer_.assign(wall_.size(), 0);
   std::deque<int> q{0};
-  outer_[0] = true;
+  outer_[0] = 1;
   while (!q.empty()) {
     const int c = q.front();
     q.pop_front();
@@ -44,7 +44,7 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
       const int x = cx + d[0], y = cy + d[1];
       if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
       const int k = index(x, y);
-      if (!outer_[k] && !wall_[k]) outer_[k] = true, q.push_back(k);
+      if (!outer_[k] && !wall_[k]) outer_[k] = 1, q.push_back(k);
     }
   }
 }
@@ -52,12 +52,14 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
 bool OuterRegion::outer(Vec2 p) const {
   const int x = static_cast<int>(std::floor((p.x - ox_) / h_)), y = static_cast<int>(std::floor((p.y - oy_) / h_));
   if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return true;
-  return outer_[index(x, y)];
+  return outer_[index(x, y)] != 0;
 }
 
-std::optional<Explanation> explain_outer_region(const PreparedSketch& s) {
+std::optional<Explanation> explain_outer_region(const PreparedSketch& s, const OuterRegion* region) {
   if (s.strokes.empty()) return std::nullopt;
-  const OuterRegion R(s);
+  std::optional<OuterRegion> built;
+  if (!region) region = &built.emplace(s);
+  const OuterRegion& R = *region;
   const double off = 4 * R.cell();
   // A cusp is in the outer region when the point just beyond its tip is.
   std::vector<int> outer_cusps(s.strokes.size(), 0);

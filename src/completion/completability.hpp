@@ -32,11 +32,12 @@ class OuterRegion {
   int index(int x, int y) const { return y * nx_ + x; }
   double h_ = 1, ox_ = 0, oy_ = 0;
   int nx_ = 0, ny_ = 0;
-  std::vector<bool> wall_, outer_;
+  std::vector<unsigned char> wall_, outer_;  // bytes, not bits: the fill is the hot loop
 };
 
 // The first figure-3 problem found: a lone open stroke, a cusp in the outer region, or a
 // contour with the outer region on its left (a clockwise outermost contour).
-std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch);
+// `region`: the sketch's OuterRegion when the caller has it already (else it is built).
+std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch, const OuterRegion* region = nullptr);
 
 }  // namespace smoothsketch::completion

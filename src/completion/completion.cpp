@@ -242,8 +242,9 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
       if (sketch.strokes[k].points.size() < 2) throw Error("a stroke has fewer than 2 points", static_cast<int>(k));
     }
   }
+  const completion::OuterRegion* outer_region = nullptr;  // built once, below
   auto fail = [&](const std::string& why, Vec2 where) -> Completion {
-    if (auto ex = completion::explain_outer_region(sketch))
+    if (auto ex = completion::explain_outer_region(sketch, outer_region))
       throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where), ex->stroke);
     throw NotCompletableError("no consistent Huffman labeling found: " + why +
                               (std::isfinite(where.x) ? " near " + at_screen(sketch, where) : std::string()),
@@ -257,7 +258,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   ctx.opening = std::clamp(options.cusp_opening_degrees, 5.0, 10.0) * std::numbers::pi / 180;
   ctx.extra_cusp_penalty = options.extra_cusp_penalty;
   const completion::OuterRegion outer(sketch);
-  ctx.outer = &outer;
+  ctx.outer = outer_region = &outer;
   const Deadline& deadline = options.deadline;
   deadline.check("completion: endpoint table");
   PairCache cache(ctx, deadline);
