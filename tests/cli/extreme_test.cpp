@@ -111,7 +111,8 @@ TEST_F(Extreme, MillionPointStroke) {
 }
 
 TEST_F(Extreme, TriangleLimit) {
-  const Meshed tris = mesh_file(kExtreme / "circle-tame.json", {"--max-triangles", "10"});
+  // A generous time limit: this is about the triangle limit, and sanitizer builds are slow.
+  const Meshed tris = mesh_file(kExtreme / "circle-tame.json", {"--max-triangles", "10", "--time-limit", "120"});
   EXPECT_EQ(tris.run.exit_code, 5) << tris.run.err;
   EXPECT_TRUE(contains_ci(tris.run.err, "limit of 10")) << tris.run.err;
   EXPECT_TRUE(contains_ci(tris.run.err, "triangles")) << tris.run.err;
