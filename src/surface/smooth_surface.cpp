@@ -291,8 +291,12 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   // The paper's chain: isotropic remeshing (CGAL, folds constrained, every vertex projected
   // onto the smooth lift of its own patch), then Taubin smoothing with folds moving in z only.
   t0 = Clock::now();
-  TriMesh fallback = lifted.mesh;
-  nudge_off_contours(fallback, input, in_patches.vertex_on_fold, in_edges, kContourNudge);
+  // The last resort, built only when needed: the lift, nudged off the contours it passes over.
+  auto lift_fallback = [&] {
+    TriMesh m = lifted.mesh;
+    nudge_off_contours(m, input, in_patches.vertex_on_fold, in_edges, kContourNudge);
+    return m;
+  };
   surface::RemeshResult rm;
   TriMesh current;
   try {
@@ -321,7 +325,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // a valid, embedded answer, so give that rather than fail the drawing.
     rep.remesh_failed = true;
     rep.fell_back = true;
-    return fallback;
+    return lift_fallback();
   }
   deadline.check("the surface stage's smoothing");
   // Keep the last state without self-intersections: smoothed, remeshed, else the lift itself
@@ -331,7 +335,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   if (!same_surface(rm.mesh, input)) {
     rep.remesh_failed = true;
     rep.fell_back = true;
-    result = std::move(fallback);
+    result = lift_fallback();
   } else if (!self_intersects(current)) {
     result = std::move(current);
   } else if (deadline.check("the surface stage's self-intersection test"), !self_intersects(rm.mesh)) {
@@ -339,8 +343,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     result = std::move(rm.mesh);
   } else {
     rep.fell_back = true;
-    rep.self_intersections = static_cast<int>(count_self_intersections(fallback));
-    result = std::move(fallback);
+    result = lift_fallback();
+    rep.self_intersections = static_cast<int>(count_self_intersections(result));
   }
   rep.stage_ms["check"] = ms_since(t0);
   return result;
