@@ -89,6 +89,9 @@ Reply guarded(F&& body) {
     return error_reply(422, "not_completable", e.what(), e.stroke(), e.point(), e.message(), e.hint());
   } catch (const LimitError& e) {
     return error_reply(422, "limit", e.what(), e.stroke(), e.point(), e.message(), e.hint());
+  } catch (const IoError& e) {
+    // The drawing was fine but the result cannot be encoded as asked (float range).
+    return error_reply(422, "output", e.what(), e.stroke(), e.point(), e.message(), e.hint());
   } catch (const Error& e) {
     return error_reply(400, "invalid_input", e.what(), e.stroke(), e.point(), e.message(), e.hint());
   } catch (const std::bad_alloc&) {
@@ -101,8 +104,9 @@ Reply guarded(F&& body) {
 std::string float_json_array_vertices(const TriMesh& m) {
   // Single precision is plenty for display and keeps the reply small.
   json v = json::array();
-  for (const Vec3& p : m.vertices)
-    for (double c : p) v.push_back(static_cast<float>(c));
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      v.push_back(checked_float(m.vertices[i][k], i, k, "JSON mesh reply", "ask for format=obj (full double precision) or scale the drawing down"));
   return v.dump();
 }
 }  // namespace

@@ -2,7 +2,7 @@
 #include <sstream>
 #include <tiny_gltf.h>
 
-#include "io/float_coords.hpp"
+#include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/geometry.hpp"
 
@@ -19,7 +19,7 @@ std::string encode_glb(const TriMesh& mesh) {
   float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      const float c = io_detail::checked_float(mesh.vertices[i][k], i, k, "GLB");
+      const float c = checked_float(mesh.vertices[i][k], i, k, "GLB file");
       if (i == 0 || c < lo[k]) lo[k] = c;
       if (i == 0 || c > hi[k]) hi[k] = c;
       append(&c, sizeof c);

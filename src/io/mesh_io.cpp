@@ -1,17 +1,30 @@
 #include "smoothsketch/mesh_io.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <unistd.h>
 
-#include "io/float_coords.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {
+
+// A cast beyond float range is undefined and would write inf; tiny values may lose precision
+// or flush to 0, which is fine.
+float checked_float(double v, std::size_t vertex, int axis, const std::string& format, const std::string& hint) {
+  if (std::isfinite(v) && std::fabs(v) <= static_cast<double>(std::numeric_limits<float>::max()))
+    return static_cast<float>(v);
+  char value[32];
+  std::snprintf(value, sizeof value, "%.6g", v);
+  throw IoError("vertex " + std::to_string(vertex) + " has " + "xyz"[axis] + " = " + value + ", which a " + format +
+                    " cannot store (32-bit floats: |value| <= 3.4e38)",
+                -1, -1, hint);
+}
 
 std::string encode_glb(const TriMesh& mesh);  // glb_writer.cpp
 
@@ -44,7 +57,7 @@ std::string encode_ply(const TriMesh& m) {
                     "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
                     std::to_string(m.faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
-    for (int k = 0; k < 3; ++k) put(out, io_detail::checked_float(m.vertices[i][k], i, k, "PLY"));
+    for (int k = 0; k < 3; ++k) put(out, checked_float(m.vertices[i][k], i, k, "PLY file"));
   for (const Tri& f : m.faces) {
     put(out, static_cast<unsigned char>(3));
     for (int i : f) put(out, static_cast<int32_t>(i));
@@ -59,7 +72,7 @@ std::string encode_stl(const TriMesh& m) {
   for (const Tri& f : m.faces) {
     float corners[3][3];  // checked first: the normal of an out-of-range triangle is meaningless
     for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) corners[j][k] = io_detail::checked_float(m.vertices[f[j]][k], f[j], k, "STL");
+      for (int k = 0; k < 3; ++k) corners[j][k] = checked_float(m.vertices[f[j]][k], f[j], k, "STL file");
     const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
     double u[3], v[3], n[3];
     for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];

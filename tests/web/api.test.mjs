@@ -105,6 +105,15 @@ test('malformed JSON is a 400 JSON error', async () => {
   assertJsonError(await post('/api/mesh', ''), [400], 'invalid_input');
 });
 
+test('coordinates near 1e308 are a 422 limit naming stroke and point; the server stays up', async () => {
+  const huge = readFileSync(join(repo, 'tests', 'data', 'extreme', 'circle-near-1e308.json'), 'utf8');
+  const err = assertJsonError(await post('/api/mesh', huge), [422], 'limit');
+  assert.match(err.message, /coordinate is too large/);
+  assert.equal(err.stroke, 0);
+  assert.equal(err.point, 0);
+  assert.equal((await post('/api/mesh?resolution=0.25', example('circle'))).status, 200);
+});
+
 test('a bad parameter is a 400 that names it', async () => {
   const e = assertJsonError(await post('/api/mesh?resolution=abc', example('circle')), [400], 'bad_parameter');
   assert.match(e.message, /resolution/);
