@@ -25,6 +25,7 @@ struct MeshArgs {
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
   int anisotropic = 0;
+  int spring_steps = SurfaceOptions{}.spring_steps;
   PipelineLimits limits;
   double max_input_mb = 256;
 };
@@ -63,6 +64,7 @@ nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
                   {"depth_order", s.used_embedding_order ? "embedding" : "smooth solve"},
                   {"order_rounds", s.order_rounds},
                   {"max_order_violation", s.max_order_violation},
+                  {"spring_steps", s.spring_steps},
                   {"fell_back", s.fell_back},
                   {"remesh_failed", s.remesh_failed},
                   {"self_intersections", s.self_intersections}};
@@ -86,6 +88,10 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0.1, 8.0));
   cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")->check(CLI::Range(0.0, 4.0));
   cmd->add_option("--smoothing", args->smoothing, "Smoothing strength, 0 = none")->check(CLI::Range(0.0, 4.0));
+  cmd->add_option("--spring-steps", args->spring_steps,
+                  "Mass-spring inflation steps after Taubin smoothing (paper section 6; 0 = off)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   cmd->add_option("--anisotropic", args->anisotropic, "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
       ->check(CLI::Range(0, 20));
   cmd->add_option("--time-limit", args->time_limit, "Seconds before giving up on one drawing")
@@ -121,6 +127,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.inflation = args->inflation;
           opt.surface.smoothing = args->smoothing;
           opt.surface.anisotropic_iterations = args->anisotropic;
+          opt.surface.spring_steps = args->spring_steps;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;
           opt.prepare.max_strokes = args->limits.max_strokes;  // one limit, checked where it applies

@@ -16,6 +16,10 @@ struct SurfaceOptions {
   double max_bend_deg = 6;        // refine where adjacent faces of the inflated lift bend more
   int refine_rounds = 1;          // at most this many refinement rounds (more amplifies noise)
   bool remesh = true;             // the paper's isotropic remeshing (CGAL); false: the x,y-fixed lift
+  // The paper's mass-spring inflation after Taubin smoothing, at the pressure that balances the
+  // mesh as it is (so it evens out curvature rather than grows): at most this many damped
+  // steps, fewer once the largest move is below 1e-3 mean edge lengths (0 = off).
+  int spring_steps = 30;
   int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)
   // Remeshed faces (estimated, x resolution^2) past which every target edge grows alike, so a
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
@@ -29,6 +33,7 @@ struct SurfaceReport {
   int patches = 0;
   int order_rounds = 0;
   int refine_rounds = 0;
+  int spring_steps = 0;  // mass-spring inflation steps taken
   double max_order_violation = 0;
   int self_intersections = 0;     // in the returned mesh
   bool fell_back = false;  // a later step self-intersected; an earlier state was returned

@@ -12,7 +12,61 @@ Vec3 crossp(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 double len(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+// Spring and unit-pressure forces per vertex (the two terms of mass_spring_inflate).
+struct Forces {
+  std::vector<Vec3> spring, pressure;
+};
+void compute_forces(const TriMesh& mesh, const EdgeTable& t, double mean, Forces& f) {
+  f.spring.assign(mesh.vertices.size(), Vec3{0, 0, 0});
+  f.pressure.assign(mesh.vertices.size(), Vec3{0, 0, 0});
+  for (const auto& e : t.edges) {
+    const Vec3 d = sub(mesh.vertices[e[1]], mesh.vertices[e[0]]);
+    for (int c = 0; c < 3; ++c) f.spring[e[0]][c] += d[c], f.spring[e[1]][c] -= d[c];
+  }
+  for (const Tri& tri : mesh.faces) {
+    const Vec3 an = crossp(sub(mesh.vertices[tri[1]], mesh.vertices[tri[0]]), sub(mesh.vertices[tri[2]], mesh.vertices[tri[0]]));
+    for (int v : tri)
+      for (int c = 0; c < 3; ++c) f.pressure[v][c] += an[c] / (6.0 * mean);
+  }
+}
+
+double signed_volume(const TriMesh& m) {
+  double v = 0;
+  for (const Tri& f : m.faces) {
+    const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return v / 6.0;
+}
+
+double mean_edge(const TriMesh& mesh, const EdgeTable& t) {
+  double mean = 0;
+  for (const auto& e : t.edges) mean += len(sub(mesh.vertices[e[0]], mesh.vertices[e[1]]));
+  return mean / static_cast<double>(std::max<size_t>(t.edges.size(), 1));
+}
 }  // namespace
+
+double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline) {
+  const EdgeTable t = edge_table(mesh);
+  if (t.edges.empty()) return 0;
+  Forces f;
+  compute_forces(mesh, t, mean_edge(mesh, t), f);
+  // Along each vertex normal (the pressure force's own direction), over the vertices that
+  // move in every direction: fold vertices move in z only and carry the outline, not the balance.
+  double pull = 0, push = 0;
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+    if (!mask.free.empty() && !(mask.free[v][0] && mask.free[v][1] && mask.free[v][2])) continue;
+    const double l = len(f.pressure[v]);
+    if (!(l > 0)) continue;
+    double along = 0;
+    for (int c = 0; c < 3; ++c) along += f.spring[v][c] * f.pressure[v][c] / l;
+    // With the outline kept, a side-facing vertex hardly moves: it weighs as little here.
+    const double w = keep_outline ? std::pow(f.pressure[v][2] / l, 2) : 1.0;
+    pull += w * along, push += w * l;
+  }
+  return push > 0 ? std::max(0.0, -pull / push) : 0.0;
+}
 
 // Forces per vertex: sum over edges of (x_j - x_i) (rest length zero, unit stiffness) plus
 // pressure * (area-weighted normal)/3 from each incident face, scaled so that both terms
@@ -22,29 +76,31 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOption
   const EdgeTable t = edge_table(mesh);
   const size_t n = mesh.vertices.size();
   if (n == 0 || t.edges.empty()) return 0;
-  double mean = 0;
-  for (const auto& e : t.edges) mean += len(sub(mesh.vertices[e[0]], mesh.vertices[e[1]]));
-  mean /= static_cast<double>(t.edges.size());
+  const double mean = mean_edge(mesh, t);
   std::vector<int> degree(n, 0);
   for (const auto& e : t.edges) degree[e[0]]++, degree[e[1]]++;
   int steps = 0;
-  std::vector<Vec3> force(n);
+  Forces f;
+  const double volume0 = signed_volume(mesh);
   for (; steps < o.max_steps; ++steps) {
-    std::fill(force.begin(), force.end(), Vec3{0, 0, 0});
-    for (const auto& e : t.edges) {
-      const Vec3 d = sub(mesh.vertices[e[1]], mesh.vertices[e[0]]);
-      for (int c = 0; c < 3; ++c) force[e[0]][c] += d[c], force[e[1]][c] -= d[c];
-    }
-    for (const Tri& f : mesh.faces) {
-      const Vec3 an = crossp(sub(mesh.vertices[f[1]], mesh.vertices[f[0]]), sub(mesh.vertices[f[2]], mesh.vertices[f[0]]));
-      for (int v : f)
-        for (int c = 0; c < 3; ++c) force[v][c] += o.pressure * an[c] / (6.0 * mean);
-    }
+    compute_forces(mesh, t, mean, f);
+    // Zero-length springs pull in proportion to size and the push grows with area: at a fixed
+    // pressure the balance is unstable (a balloon past it grows without end). A gas (pressure
+    // times volume constant) makes it stable.
+    const double volume = signed_volume(mesh);
+    const double pressure = o.gas_law && volume0 > 0 && volume > 0 ? o.pressure * volume0 / volume : o.pressure;
     double biggest = 0;
     for (size_t v = 0; v < n; ++v) {
       Vec3 d{};
       for (int c = 0; c < 3; ++c)
-        d[c] = (mask.free.empty() || mask.free[v][c]) ? force[v][c] / (2.0 * degree[v] + 1e-12) : 0.0;
+        d[c] = (mask.free.empty() || mask.free[v][c]) ? (f.spring[v][c] + pressure * f.pressure[v][c]) / (2.0 * degree[v] + 1e-12) : 0.0;
+      if (o.keep_outline) {
+        // Where the surface turns to the side (normal near horizontal) a move in x, y would
+        // carry the vertex past the drawn outline: scale it down by |n_z|.
+        const double l = len(f.pressure[v]);
+        const double nz = l > 0 ? std::abs(f.pressure[v][2]) / l : 1.0;
+        d[0] *= nz, d[1] *= nz;
+      }
       const double l = len(d), cap = o.step * mean;
       const double s = l > cap ? cap / l : 1.0;
       for (int c = 0; c < 3; ++c) mesh.vertices[v][c] += s * d[c];

@@ -316,6 +316,14 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     const int iters = static_cast<int>(std::lround(10 * o.smoothing));
     const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
     if (iters > 0) surface::taubin_smooth(current, mask, iters);
+    if (o.spring_steps > 0) {
+      surface::InflateOptions io;
+      io.pressure = surface::equilibrium_pressure(current, mask, true);
+      io.max_steps = o.spring_steps;
+      io.keep_outline = true;
+      io.gas_law = true;
+      rep.spring_steps = surface::mass_spring_inflate(current, mask, io);
+    }
     if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
     rep.stage_ms["smooth"] = ms_since(t0);
   } catch (const LimitError&) {

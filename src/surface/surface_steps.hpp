@@ -90,8 +90,15 @@ struct InflateOptions {
   double step = 0.1;         // fraction of the mean edge length moved per step at most
   double tol = 1e-3;
   int max_steps = 200;
+  bool gas_law = false;       // pressure x volume held constant (a stable balance; see inflate.cpp)
+  bool keep_outline = false;  // x, y moves scaled by |n_z|, so side-facing parts stay over the outline
 };
 int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& options = {});
+// The pressure at which `mesh` is in equilibrium on average: the springs' pull along the
+// vertex normals, summed over movable vertices, balanced by the pressure's push. Relaxing at
+// that pressure keeps the overall size and evens out curvature (flat parts swell, creases
+// relax), with no constant tied to the drawing's size or mesh density.
+double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline = false);
 
 // The smooth surface the remesher projects onto: the lift's triangles with those touching a
 // fold split 1-to-4 `levels` times, h / sigma / base interpolated linearly and z recomputed

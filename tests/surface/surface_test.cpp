@@ -158,6 +158,41 @@ TEST(MassSpring, InflatesAFlatMeshWithFoldsZOnly) {
   expect_closed_embedded(m, 1, 0);
 }
 
+// The default chain's use: at the pressure that balances the mesh as it is, a sphere with a
+// flattened front swells back toward round, the outline stays where it was drawn.
+TEST(MassSpring, EquilibriumPressureEvensOutAFlattenedSphere) {
+  const Embedding e = fixtures::sphere(0.9, 0.05);
+  const auto edges = surface::edge_table(e.mesh);
+  const auto patches = surface::fold_patches(e, edges);
+  TriMesh m = surface::lift_embedding(e, edges, patches).mesh;
+  for (Vec3& v : m.vertices)
+    if (v[2] > 0) v[2] *= 0.6;
+  surface::MoveMask mask = surface::MoveMask::all(m.vertices.size());
+  for (size_t v = 0; v < m.vertices.size(); ++v)
+    if (patches.vertex_on_fold[v]) mask.free[v] = {false, false, true};
+  surface::InflateOptions io;
+  io.pressure = surface::equilibrium_pressure(m, mask, true);
+  io.max_steps = 1000;
+  io.keep_outline = true;
+  io.gas_law = true;
+  EXPECT_GT(io.pressure, 0);
+  const Extent before = extent(m);
+  const int steps = surface::mass_spring_inflate(m, mask, io);
+  EXPECT_GT(steps, 0);
+  EXPECT_LT(steps, 1000);  // converged: the largest move fell below tol x the mean edge
+  const Extent after = extent(m);
+  EXPECT_GT(after.zmax, before.zmax + 0.1);  // the flat front swelled
+  EXPECT_LT(std::abs(after.zmax + after.zmin), 0.8 * std::abs(before.zmax + before.zmin));  // more symmetric
+  EXPECT_LT(after.zmax - after.zmin, 1.25 * (before.zmax - before.zmin));  // and did not run away
+  EXPECT_LT(after.rmax, 0.9 + 0.005);  // nothing bulged past the outline
+  for (size_t v = 0; v < m.vertices.size(); ++v) {
+    if (patches.vertex_on_fold[v]) {
+      EXPECT_NEAR(std::hypot(m.vertices[v][0], m.vertices[v][1]), 0.9, 1e-9);
+    }
+  }
+  expect_closed_embedded(m, 1, 0);
+}
+
 TEST(Remesh, KeepsFoldsAndTopology) {
   Embedding e = fixtures::sphere(0.9, 0.05);
   const auto edges = surface::edge_table(e.mesh);
