@@ -13,9 +13,6 @@ struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer
   double inflation = 1.0;   // 1 = round (a circle becomes a sphere)
   double smoothing = 1.0;   // 0 = none
-  double max_bend_deg = 6;        // refine where adjacent faces of the inflated lift bend more
-  int refine_rounds = 1;          // at most this many refinement rounds (more amplifies noise)
-  bool remesh = true;             // the paper's isotropic remeshing (CGAL); false: the x,y-fixed lift
   // The paper's mass-spring inflation after Taubin smoothing, at the pressure that balances the
   // mesh as it is (so it evens out curvature rather than grows): at most this many damped
   // steps, fewer once the largest move is below 1e-3 mean edge lengths (0 = off).
@@ -29,15 +26,14 @@ struct SurfaceOptions {
 
 // What the stage did, for reports and benchmarks.
 struct SurfaceReport {
-  std::map<std::string, double> stage_ms;  // refine, lift, remesh, smooth, check
+  std::map<std::string, double> stage_ms;  // order, reference, remesh, smooth, check
   int patches = 0;
   int order_rounds = 0;
-  int refine_rounds = 0;
   int spring_steps = 0;  // mass-spring inflation steps taken
   double max_order_violation = 0;
   int self_intersections = 0;     // in the returned mesh
   bool fell_back = false;  // a later step self-intersected; an earlier state was returned
-  bool remesh_failed = false;  // remeshing threw; the (x, y-fixed) lift was returned
+  bool remesh_failed = false;  // remeshing threw or changed the topology; the lift was returned
   bool used_embedding_order = false;  // depth order from the embedding (cusp / T drawings)
 };
 

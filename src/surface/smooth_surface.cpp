@@ -183,62 +183,6 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   return target;
 }
 
-// The previous chain, kept for comparison (remesh = false): the lift refined in the plane
-// where it bends, the base smoothed in z, x and y fixed on the embedding's sites.
-TriMesh xy_fixed_surface(const Embedding& input, const SurfaceOptions& o, const surface::LiftOptions& lo,
-                         const surface::LiftResult& coarse, bool embedding_order, SurfaceReport& rep) {
-  auto t0 = Clock::now();
-  int refine_rounds = 0;
-  Embedding based = input;
-  for (size_t v = 0; v < based.mesh.vertices.size(); ++v) based.mesh.vertices[v][2] = coarse.base[v];
-  const Embedding e = surface::refine_by_bending(based, o.inflation, o.max_bend_deg, o.refine_rounds, &refine_rounds);
-  rep.refine_rounds = refine_rounds;
-  rep.stage_ms["refine"] = ms_since(t0);
-  t0 = Clock::now();
-  const surface::EdgeTable edges = surface::edge_table(e.mesh);
-  const surface::Patches patches = surface::fold_patches(e, edges);
-  surface::LiftResult lifted = coarse;
-  if (refine_rounds > 0) {
-    surface::LiftOptions li = lo;
-    li.inflation_only = true;
-    lifted = surface::lift_embedding(e, edges, patches, li);
-    lifted.base.resize(e.mesh.vertices.size());
-    for (size_t v = 0; v < e.mesh.vertices.size(); ++v) {
-      lifted.base[v] = e.mesh.vertices[v][2];
-      lifted.mesh.vertices[v][2] = lifted.base[v] + lifted.height[v];
-    }
-    lifted.rounds = coarse.rounds, lifted.max_order_violation = coarse.max_order_violation;
-    // The refined mesh carries the embedding-order base in z: scale its new inflation term
-    // against that order again.
-    if (embedding_order) lifted = surface::lift_by_embedding_order(e, edges, lifted, 1.0, 2 * lo.gap);
-  }
-  rep.stage_ms["lift"] = ms_since(t0);
-  TriMesh current = lifted.mesh;
-  TriMesh best = current;
-  const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-  if (iters > 0) {
-    t0 = Clock::now();
-    // The inflation term is already smooth; smooth the depth-order base in z only.
-    surface::MoveMask mask = surface::MoveMask::all(current.vertices.size());
-    for (auto& f : mask.free) f = {false, false, true};
-    TriMesh base = current;
-    for (size_t v = 0; v < base.vertices.size(); ++v) base.vertices[v][2] = lifted.base[v];
-    surface::taubin_smooth(base, mask, iters);
-    for (size_t v = 0; v < base.vertices.size(); ++v) current.vertices[v][2] = base.vertices[v][2] + lifted.height[v];
-    rep.stage_ms["smooth"] = ms_since(t0);
-  }
-  nudge_off_contours(current, e, patches.vertex_on_fold, edges, kContourNudge);
-  nudge_off_contours(best, e, patches.vertex_on_fold, edges, kContourNudge);
-  t0 = Clock::now();
-  if (!self_intersects(current)) {
-    best = std::move(current);
-  } else {
-    rep.fell_back = true;
-    rep.self_intersections = static_cast<int>(count_self_intersections(best));
-  }
-  rep.stage_ms["check"] = ms_since(t0);
-  return best;
-}
 }  // namespace
 
 TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
@@ -286,7 +230,6 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   rep.patches = in_patches.count;
   rep.stage_ms["order"] = ms_since(t0);
   deadline.check("the surface stage's depth order");
-  if (!o.remesh) return xy_fixed_surface(input, o, lo, lifted, embedding_order, rep);
 
   // The paper's chain: isotropic remeshing (CGAL, folds constrained, every vertex projected
   // onto the smooth lift of its own patch), then Taubin smoothing with folds moving in z only.

@@ -25,18 +25,6 @@ struct Patches {
 // A fold edge joins two faces whose panels have opposite sheet parity.
 Patches fold_patches(const Embedding& embedding, const EdgeTable& edges);
 
-// Graded refinement at the folds, in the plane: every edge of a face touching a fold is split
-// at its midpoint (faces then split 1-to-4, 1-to-3 or 1-to-2, so the mesh stays conforming),
-// `levels` times. The fold's vertical tangent (z ~ sqrt(distance)) is then resolved by thin
-// strips (widths w/2^levels, ..., w/2) instead of one crease. New vertices get new sites;
-// midpoints of fold edges lie on the fold (on the drawn stroke), so the outline is unchanged.
-Embedding refine_folds(const Embedding& embedding, int levels);
-// Adaptive version: splits the faces next to edges whose dihedral angle on the inflated
-// surface (inflation term only) exceeds max_dihedral_deg; rounds until no edge does or
-// max_rounds. Returns the rounds used.
-Embedding refine_by_bending(const Embedding& embedding, double inflation, double max_dihedral_deg, int max_rounds,
-                            int* rounds = nullptr);
-
 // z only: x, y stay on their sites. Solves -Lap h = 1 (h = 0 on folds) and a harmonic sign
 // field per patch (+1 where the patch is the front sheet of its fold, -1 where it is behind),
 // then z = base + k sigma sqrt(h) with k = 2 * inflation (a disc becomes a sphere) and a

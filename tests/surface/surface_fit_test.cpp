@@ -57,11 +57,8 @@ TEST(SurfaceFit, Sphere) {
 TEST(SurfaceFit, SmallSphere) {
   Sketch s;
   s.strokes = {circle(0.2, 0.1, 0.25)};
-  // Only 5 edges across: the default single refinement round is not enough (p99 ~26); three
-  // rounds bring it under the bar.
-  SurfaceOptions o;
-  o.refine_rounds = 3;
-  expect_bar(s, smooth_surface(fixtures::sphere(0.25, 0.05, {0.2, 0.1}), o), 1, 0, "small_sphere");
+  // Only 5 embedding edges across: the remesher's per-patch target follows the radius.
+  expect_bar(s, smooth_surface(fixtures::sphere(0.25, 0.05, {0.2, 0.1})), 1, 0, "small_sphere");
 }
 
 TEST(SurfaceFit, FrontTorus) {
@@ -73,9 +70,7 @@ TEST(SurfaceFit, FrontTorus) {
 TEST(SurfaceFit, StackedSpheres) {
   Sketch s;
   s.strokes = {circle(0, 0, 0.9), circle(0, 0, 0.4)};
-  // Known gap: the pushed-forward body's base still bends where it clears the body behind
-  // (p99 about 24 degrees here); the bar of 20 is not met on this fixture yet.
-  expect_bar(s, smooth_surface(fixtures::stacked_spheres(0.4, 0.9, 0.05)), 2, 0, "stacked", 26.0);
+  expect_bar(s, smooth_surface(fixtures::stacked_spheres(0.4, 0.9, 0.05)), 2, 0, "stacked");
 }
 
 }  // namespace
