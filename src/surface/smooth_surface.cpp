@@ -57,7 +57,7 @@ constexpr double kMinTarget = 0.015;
 constexpr double kMaxTarget = 0.05;
 constexpr double kStackedMaxTarget = 0.04;  // cusps, T-junctions, bodies in front of others
 constexpr double kFoldRadiusQuantile = 0.05;
-constexpr int kRemeshIterations = 2;
+constexpr int kRemeshIterations = 1;  // 2 doubles the remeshing time; no gain measured on the corpus
 // Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
 constexpr double kCornerZoneScale = 0.5;
 constexpr double kCornerZoneRadius = 0.25;
