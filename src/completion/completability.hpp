@@ -1,6 +1,7 @@
 // The paper's completability criterion (4.1), part (a) made concrete (design note 7.3): the
 // outermost red curve passes no endpoint and every edge on the outer region has it on its
-// right. Sufficient, not necessary: used only to explain why no completion was found.
+// right. Sufficient, not necessary: used only to explain why no completion was found. Part (b)
+// is in red_curves.hpp.
 #pragma once
 #include <optional>
 #include <algorithm>

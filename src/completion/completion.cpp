@@ -10,6 +10,7 @@
 #include <set>
 
 #include "completion/completability.hpp"
+#include "completion/red_curves.hpp"
 #include "completion/pairs.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/labeling.hpp"
@@ -246,6 +247,11 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   auto fail = [&](const std::string& why, Vec2 where) -> Completion {
     if (auto ex = completion::explain_outer_region(sketch, outer_region))
       throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where), ex->stroke);
+    if (outer_region)
+      if (auto ex = completion::explain_unbalanced_region(sketch, *outer_region))
+        throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where) +
+                                      "; no consistent Huffman labeling was found",
+                                  ex->stroke, -1, "check each stroke's direction (surface on its left) and its T-junctions");
     throw NotCompletableError("no consistent Huffman labeling found: " + why +
                               (std::isfinite(where.x) ? " near " + at_screen(sketch, where) : std::string()),
                               -1, -1, "check each stroke's direction (surface on its left) and its T-junctions");
