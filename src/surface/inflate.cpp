@@ -83,6 +83,7 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOption
   Forces f;
   const double volume0 = signed_volume(mesh);
   for (; steps < o.max_steps; ++steps) {
+    o.deadline.check("the surface stage's mass-spring inflation");
     compute_forces(mesh, t, mean, f);
     // Zero-length springs pull in proportion to size and the push grows with area: at a fixed
     // pressure the balance is unstable (a balloon past it grows without end). A gas (pressure

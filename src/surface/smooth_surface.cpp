@@ -265,6 +265,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       io.max_steps = o.spring_steps;
       io.keep_outline = true;
       io.gas_law = true;
+      io.deadline = deadline;
       rep.spring_steps = surface::mass_spring_inflate(current, mask, io);
     }
     if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);

@@ -2,6 +2,7 @@
 #pragma once
 #include <vector>
 
+#include "smoothsketch/deadline.hpp"
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/geometry.hpp"
 
@@ -80,6 +81,7 @@ struct InflateOptions {
   int max_steps = 200;
   bool gas_law = false;       // pressure x volume held constant (a stable balance; see inflate.cpp)
   bool keep_outline = false;  // x, y moves scaled by |n_z|, so side-facing parts stay over the outline
+  Deadline deadline;          // checked every step (a step is a pass over the whole mesh)
 };
 int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& options = {});
 // The pressure at which `mesh` is in equilibrium on average: the springs' pull along the

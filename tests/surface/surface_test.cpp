@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "smoothsketch/error.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/surface.hpp"
@@ -191,6 +192,13 @@ TEST(MassSpring, EquilibriumPressureEvensOutAFlattenedSphere) {
     }
   }
   expect_closed_embedded(m, 1, 0);
+}
+
+TEST(MassSpring, StopsAtTheDeadline) {
+  TriMesh m = fixtures::sphere(0.9, 0.1).mesh;
+  surface::InflateOptions io;
+  io.deadline = Deadline(0.0);  // already expired
+  EXPECT_THROW(surface::mass_spring_inflate(m, surface::MoveMask::all(m.vertices.size()), io), LimitError);
 }
 
 TEST(Remesh, KeepsFoldsAndTopology) {
