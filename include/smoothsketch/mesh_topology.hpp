@@ -17,5 +17,7 @@ struct MeshTopology {
 };
 
 MeshTopology mesh_topology(const TriMesh& mesh);
+// Signed enclosed volume (> 0 for a closed mesh with outward normals); cheap, no topology.
+double signed_volume(const TriMesh& mesh);
 
 }  // namespace smoothsketch

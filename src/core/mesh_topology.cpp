@@ -13,6 +13,15 @@ int find_root(std::vector<int>& parent, int x) {
 }
 }  // namespace
 
+double signed_volume(const TriMesh& mesh) {
+  double v = 0;
+  for (const Tri& f : mesh.faces) {
+    const Vec3 &p = mesh.vertices[f[0]], &q = mesh.vertices[f[1]], &r = mesh.vertices[f[2]];
+    v += p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) + p[2] * (q[0] * r[1] - q[1] * r[0]);
+  }
+  return v / 6.0;
+}
+
 MeshTopology mesh_topology(const TriMesh& mesh) {
   MeshTopology t;
   t.faces = static_cast<int>(mesh.faces.size());
@@ -30,10 +39,8 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
       (a < b ? u.first : u.second)++;
       parent[find_root(parent, a)] = find_root(parent, b);
     }
-    const Vec3 &p = mesh.vertices[f[0]], &q = mesh.vertices[f[1]], &r = mesh.vertices[f[2]];
-    t.signed_volume += (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
-                        p[2] * (q[0] * r[1] - q[1] * r[0])) / 6.0;
   }
+  t.signed_volume = signed_volume(mesh);
   t.edges = static_cast<int>(edge_uses.size());
   for (const auto& [e, u] : edge_uses) {
     int total = u.first + u.second;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "smoothsketch/mesh_topology.hpp"
 #include "surface/surface_steps.hpp"
 
 namespace smoothsketch::surface {
@@ -29,15 +30,6 @@ void compute_forces(const TriMesh& mesh, const EdgeTable& t, double mean, Forces
     for (int v : tri)
       for (int c = 0; c < 3; ++c) f.pressure[v][c] += an[c] / (6.0 * mean);
   }
-}
-
-double signed_volume(const TriMesh& m) {
-  double v = 0;
-  for (const Tri& f : m.faces) {
-    const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
-    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-  }
-  return v / 6.0;
 }
 
 double mean_edge(const TriMesh& mesh, const EdgeTable& t) {

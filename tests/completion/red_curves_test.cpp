@@ -18,24 +18,20 @@ PreparedSketch corpus(const std::string& rel) {
   return prepare_sketch(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel));
 }
 
-// The sequences of walks that pass any endpoint, each rotated to its smallest form.
-std::vector<std::string> sequences(const PreparedSketch& s) {
-  std::vector<std::string> out;
-  for (const auto& c : completion::red_curves(s)) {
-    const std::string q = completion::passage_sequence(c);
-    if (q.empty()) continue;
-    std::string best = q;
-    for (size_t i = 2; i < q.size(); i += 2) best = std::min(best, q.substr(i) + q.substr(0, i));
-    out.push_back(best);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string rotated_min(std::string q) {
+// A cyclic sequence in its smallest rotation (passages are two letters each).
+std::string rotated_min(const std::string& q) {
   std::string best = q;
   for (size_t i = 2; i < q.size(); i += 2) best = std::min(best, q.substr(i) + q.substr(0, i));
   return best;
+}
+
+// The sequences of walks that pass any endpoint, each in its smallest rotation.
+std::vector<std::string> sequences(const PreparedSketch& s) {
+  std::vector<std::string> out;
+  for (const auto& c : completion::red_curves(s))
+    if (const std::string q = completion::passage_sequence(c); !q.empty()) out.push_back(rotated_min(q));
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 TEST(RedCurves, TheDesignNotesSequences) {
