@@ -21,7 +21,7 @@ namespace smoothsketch::cli {
 
 namespace {
 struct MeshArgs {
-  std::string input, output, report, stage = "final", orient = "as-drawn";
+  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "adaptive";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
   int anisotropic = 0;
@@ -65,9 +65,12 @@ nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
                   {"order_rounds", s.order_rounds},
                   {"max_order_violation", s.max_order_violation},
                   {"spring_steps", s.spring_steps},
+                  {"remesh_operations",
+                   {{"splits", s.remesh_splits}, {"collapses", s.remesh_collapses}, {"flips", s.remesh_flips}}},
                   {"fell_back", s.fell_back},
                   {"remesh_failed", s.remesh_failed},
-                  {"self_intersections", s.self_intersections}};
+                  {"self_intersections", s.self_intersections},
+                  {"reverted_vertices", s.reverted_vertices}};
   return j;
 }
 }  // namespace
@@ -91,6 +94,10 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_option("--spring-steps", args->spring_steps,
                   "Mass-spring inflation steps after Taubin smoothing (paper section 6; 0 = off)")
       ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  cmd->add_option("--remesher", args->remesher,
+                  "adaptive (graded by the surface's curvature) | cgal (CGAL's isotropic remeshing, slower)")
+      ->check(CLI::IsMember({"adaptive", "cgal"}))
       ->capture_default_str();
   cmd->add_option("--anisotropic", args->anisotropic, "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
       ->check(CLI::Range(0, 20));
@@ -128,6 +135,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.smoothing = args->smoothing;
           opt.surface.anisotropic_iterations = args->anisotropic;
           opt.surface.spring_steps = args->spring_steps;
+          opt.surface.remesher = args->remesher == "cgal" ? Remesher::Cgal : Remesher::Adaptive;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;
           opt.prepare.max_strokes = args->limits.max_strokes;  // one limit, checked where it applies

@@ -9,6 +9,11 @@
 
 namespace smoothsketch {
 
+// Which remesher puts the surface's triangles on the lift: our adaptive one (a sizing field
+// from the lift's curvature, refined where the result still bends; the default), or CGAL's
+// isotropic remeshing with one target per zone (the paper's tool; about ten times slower).
+enum class Remesher { Adaptive, Cgal };
+
 struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer
   double inflation = 1.0;   // 1 = round (a circle becomes a sphere)
@@ -21,6 +26,7 @@ struct SurfaceOptions {
   // Remeshed faces (estimated, x resolution^2) past which every target edge grows alike, so a
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
   double face_budget = 40000;
+  Remesher remesher = Remesher::Adaptive;
   Deadline deadline;              // polled between steps (the pipeline sets its own)
 };
 
@@ -30,8 +36,10 @@ struct SurfaceReport {
   int patches = 0;
   int order_rounds = 0;
   int spring_steps = 0;  // mass-spring inflation steps taken
+  int remesh_splits = 0, remesh_collapses = 0, remesh_flips = 0;  // adaptive remesher only
   double max_order_violation = 0;
   int self_intersections = 0;     // in the returned mesh
+  int reverted_vertices = 0;      // put back to their remeshed positions where smoothing made the mesh intersect
   bool fell_back = false;  // a later step self-intersected; an earlier state was returned
   bool remesh_failed = false;  // remeshing threw or changed the topology; the lift was returned
   bool used_embedding_order = false;  // depth order from the embedding (cusp / T drawings)

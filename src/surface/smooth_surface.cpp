@@ -2,11 +2,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/surface.hpp"
+#include "surface/adaptive_remesh.hpp"
 #include "surface/surface_steps.hpp"
 
 namespace smoothsketch {
@@ -92,6 +95,37 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
     m.vertices[v][0] = before.vertices[v][0] + amount * (cx - before.vertices[v][0]);
     m.vertices[v][1] = before.vertices[v][1] + amount * (cy - before.vertices[v][1]);
   }
+}
+
+// Where `m` intersects itself, its vertices (and a ring more each round) take the positions
+// of `safe` (same connectivity, embedded): true once nothing intersects.
+bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted) {
+  constexpr int kRounds = 4;
+  std::vector<std::vector<int>> nbr;
+  std::vector<char> done(m.vertices.size(), 0);
+  for (int round = 0; round <= kRounds; ++round) {
+    const auto pairs = self_intersecting_pairs(m, 0);
+    if (pairs.empty()) return true;
+    if (round == kRounds) return false;
+    if (nbr.empty()) {
+      nbr.resize(m.vertices.size());
+      for (const Tri& t : m.faces)
+        for (int k = 0; k < 3; ++k) nbr[t[k]].push_back(t[(k + 1) % 3]), nbr[t[(k + 1) % 3]].push_back(t[k]);
+    }
+    std::vector<int> front;
+    for (auto [f, g] : pairs)
+      for (int face : {f, g})
+        for (int v : m.faces[face]) front.push_back(v);
+    for (int ring = 0; ring <= round + 1; ++ring) {
+      std::vector<int> next;
+      for (int v : front) {
+        if (!done[v]) done[v] = 1, m.vertices[v] = safe.vertices[v], ++reverted;
+        if (ring <= round) next.insert(next.end(), nbr[v].begin(), nbr[v].end());
+      }
+      front.swap(next);
+    }
+  }
+  return false;
 }
 
 size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
@@ -244,14 +278,31 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   TriMesh current;
   try {
     const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
-    const int levels = std::clamp(static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(std::max(o.resolution, 0.1)))), 1,
-                                  kReferenceFoldLevels + 2);
-    const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
-    deadline.check("the surface stage's remeshing");
-    rep.stage_ms["reference"] = ms_since(t0);
-    t0 = Clock::now();
-    rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold, in_edges, targets,
-                                   kRemeshIterations, &ref);
+    if (o.remesher == Remesher::Adaptive) {
+      // The per-face targets become a field over the embedding's vertices (the finest of
+      // their faces); the remesher grades and refines it.
+      std::vector<double> field(lifted.mesh.vertices.size(), 1e300);
+      for (size_t f = 0; f < lifted.mesh.faces.size(); ++f)
+        for (int v : lifted.mesh.faces[f]) field[v] = std::min(field[v], targets[f]);
+      const surface::LiftSurface lift_surface(lifted.mesh, lifted, in_patches, in_edges, o.inflation);
+      surface::AdaptiveRemeshOptions ao;
+      ao.deadline = deadline;
+      ao.min_target = kMinTarget / std::max(o.resolution, 0.1) / 4;
+      surface::AdaptiveRemeshStats st;
+      rep.stage_ms["reference"] = ms_since(t0);
+      t0 = Clock::now();
+      rm = surface::adaptive_remesh(lifted.mesh, lift_surface, in_patches, in_edges, std::move(field), ao, &st);
+      rep.remesh_splits = st.splits, rep.remesh_collapses = st.collapses, rep.remesh_flips = st.flips;
+    } else {
+      const int levels = std::clamp(static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(std::max(o.resolution, 0.1)))), 1,
+                                    kReferenceFoldLevels + 2);
+      const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
+      deadline.check("the surface stage's remeshing");
+      rep.stage_ms["reference"] = ms_since(t0);
+      t0 = Clock::now();
+      rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold, in_edges, targets,
+                                     kRemeshIterations, &ref);
+    }
     rep.stage_ms["remesh"] = ms_since(t0);
     deadline.check("the surface stage's remeshing");
     t0 = Clock::now();
@@ -288,7 +339,10 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     rep.remesh_failed = true;
     rep.fell_back = true;
     result = lift_fallback();
-  } else if (!self_intersects(current)) {
+  } else if (int reverted = 0; revert_where_intersecting(current, rm.mesh, reverted)) {
+    // Smoothing moved some sheets into each other (thin lips next to cusps): there, and a few
+    // rings around, the remeshed positions (embedded) come back.
+    rep.reverted_vertices = reverted;
     result = std::move(current);
   } else if (deadline.check("the surface stage's self-intersection test"), !self_intersects(rm.mesh)) {
     rep.fell_back = true;

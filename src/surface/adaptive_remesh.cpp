@@ -1,0 +1,438 @@
+// Adaptive isotropic remeshing onto the smooth lift (see adaptive_remesh.hpp).
+#include "surface/adaptive_remesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "smoothsketch/error.hpp"
+#include "surface/halfedge_mesh.hpp"
+
+namespace smoothsketch::surface {
+
+namespace {
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 cross3(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dist3(const Vec3& a, const Vec3& b) { return std::sqrt(dot3(sub(a, b), sub(a, b))); }
+Vec3 tri_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return cross3(sub(b, a), sub(c, a)); }
+// 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0 for a flat one.
+double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = tri_normal(a, b, c);
+  const double s = dot3(sub(b, a), sub(b, a)) + dot3(sub(c, b), sub(c, b)) + dot3(sub(a, c), sub(a, c));
+  return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot3(n, n)) / s : 0.0;
+}
+// The angle at corner c of triangle (a, b, c).
+double angle_at(const Vec3& c, const Vec3& a, const Vec3& b) {
+  const Vec3 u = sub(a, c), v = sub(b, c);
+  const Vec3 w = cross3(u, v);
+  return std::atan2(std::sqrt(dot3(w, w)), dot3(u, v));
+}
+
+// Split above 4/3 of the target, collapse below 4/5 (Botsch & Kobbelt 2004).
+constexpr double kSplitRatio = 4.0 / 3.0;
+constexpr double kCollapseRatio = 4.0 / 5.0;
+// A step may not turn a face by more than this against its old normal (cos of ~84 degrees).
+constexpr double kMinNormalCos = 0.5;
+// A new position this much farther than the straight way is on another layer of the patch.
+constexpr double kMaxDetour = 1.5;
+// A split point closer than this (times the edge) to an opposite corner is refused.
+constexpr double kMinSplitClearance = 0.1;
+// A move may not leave a face of worse quality than this (unless it was worse before).
+constexpr double kMinQuality = 0.1;
+// Split sweeps per remeshing round (each halves the longest edges once more).
+constexpr int kMaxSplitSweeps = 12;
+// Bisection steps for the point that halves an edge in 3D.
+constexpr int kSplitSearchSteps = 8;
+constexpr double kPi = 3.14159265358979323846;
+
+class Remesher {
+ public:
+  Remesher(const TriMesh& lifted, const LiftSurface& s, const Patches& pt, const EdgeTable& edges,
+           std::vector<double> field, const AdaptiveRemeshOptions& o)
+      : s_(s), m_(lifted.faces, static_cast<int>(lifted.vertices.size()), halfedge_flags(lifted, pt, edges)),
+        field_(std::move(field)), o_(o), fpatch_(pt.face_patch), lifted_(lifted), edges_(edges) {
+    const size_t nv = lifted.vertices.size();
+    pos_ = lifted.vertices;
+    loc_.assign(nv, {});
+    fold_.assign(nv, 0);
+    for (size_t v = 0; v < nv; ++v) fold_[v] = pt.vertex_on_fold[v] ? 1 : 0;
+    for (size_t f = 0; f < lifted.faces.size(); ++f)
+      for (int i = 0; i < 3; ++i) {
+        const int v = lifted.faces[f][i];
+        if (loc_[v].face < 0) loc_[v] = s.at_corner(static_cast<int>(f), i);
+      }
+    normal_.resize(nv);
+    for (size_t v = 0; v < nv; ++v) normal_[v] = s_.normal(loc_[v]);
+    grade_field();
+    target_.resize(nv);
+    for (size_t v = 0; v < nv; ++v) target_[v] = s_.interpolate(field_, loc_[v]);
+  }
+
+  void run(AdaptiveRemeshStats& st) {
+    for (int round = 0; round <= o_.refinement_rounds; ++round) {
+      if (round > 0 && !refine_sizing()) break;
+      const int iters = round == 0 ? o_.iterations : std::max(1, o_.iterations - 1);
+      for (int it = 0; it < iters; ++it) {
+        st.splits += split_long_edges();
+        st.collapses += collapse_short_edges();
+        st.flips += flip_for_valence();
+        relax();
+        o_.deadline.check("the surface stage's remeshing");
+      }
+    }
+    st.max_dihedral_deg = 0;
+    for (double a : vertex_dihedral()) st.max_dihedral_deg = std::max(st.max_dihedral_deg, a);
+  }
+
+  RemeshResult result() const {
+    RemeshResult r;
+    std::vector<int> id(m_.vertex_count(), -1);
+    for (int v = 0; v < m_.vertex_count(); ++v)
+      if (m_.vertex_alive(v)) {
+        id[v] = static_cast<int>(r.mesh.vertices.size());
+        r.mesh.vertices.push_back(pos_[v]);
+        r.vertex_on_fold.push_back(fold_[v] != 0);
+      }
+    for (int f = 0; f < m_.face_count(); ++f) {
+      if (!m_.face_alive(f)) continue;
+      const Tri& t = m_.corners(f);
+      r.mesh.faces.push_back({id[t[0]], id[t[1]], id[t[2]]});
+      r.face_patch.push_back(fpatch_[f]);
+    }
+    return r;
+  }
+
+ private:
+  static std::vector<char> halfedge_flags(const TriMesh& m, const Patches& pt, const EdgeTable& edges) {
+    std::vector<char> flags(3 * m.faces.size(), 0);
+    for (size_t f = 0; f < m.faces.size(); ++f)
+      for (int i = 0; i < 3; ++i) flags[3 * f + i] = pt.edge_is_fold[edges.face_edges[f][i]] ? 1 : 0;
+    return flags;
+  }
+
+  double length(int h) const { return dist3(pos_[m_.origin(h)], pos_[m_.target(h)]); }
+  double edge_target(int h) const { return std::min(target_[m_.origin(h)], target_[m_.target(h)]); }
+  Vec3 face_normal(int f) const {
+    const Tri& t = m_.corners(f);
+    return tri_normal(pos_[t[0]], pos_[t[1]], pos_[t[2]]);
+  }
+
+  // A triangle of `patch` to start a walk from at vertex v (fold vertices sit on two patches).
+  int start_face(int v, int patch) const {
+    const SurfacePoint& p = loc_[v];
+    if (s_.patch(p.face) == patch) return p.face;
+    for (int i = 0; i < 3; ++i)
+      if (p.bary[i] > 1e-9) {
+        const int f = s_.face_at_vertex(s_.mesh().faces[p.face][i], patch);
+        if (f >= 0) return f;
+      }
+    return -1;
+  }
+
+  bool split(int h) {
+    const int a = m_.origin(h), b = m_.target(h);
+    const Vec2 mid{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1])};
+    SurfacePoint p;
+    Vec3 q;
+    bool on_fold = m_.flagged(h);
+    if (on_fold) {
+      // Both ends lie on one straight fold segment of the embedding (fold vertices are never
+      // moved or removed), where h = 0 and z = base varies linearly: the chord's midpoint.
+      p = s_.locate(loc_[a], mid, nullptr);
+      q = {mid.x, mid.y, 0.5 * (pos_[a][2] + pos_[b][2])};
+    } else {
+      const int patch = fpatch_[HalfedgeMesh::face(h)];
+      const int f = !fold_[a] ? loc_[a].face : !fold_[b] ? loc_[b].face : start_face(a, patch);
+      if (f < 0) return false;
+      // The lift's point nearest the edge's 3D midpoint: where the lift is steep (next to a
+      // fold) the point above the planar midpoint would leave one half nearly as long as
+      // the whole.
+      const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]), 0.5 * (pos_[a][2] + pos_[b][2])};
+      bool inside = false;
+      p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside);
+      if (!inside) return false;  // a chord leaving its patch
+      q = s_.position(p);
+      // A patch can wind around a cusp more than once over the plane: a walk that went
+      // round the other way lands on another layer, far from the edge in 3D.
+      const double ab = dist3(pos_[a], pos_[b]);
+      if (dist3(q, pos_[a]) + dist3(q, pos_[b]) > kMaxDetour * ab) return false;
+      // The lift over the segment may pass through an opposite corner (a triangle flat in
+      // 3D): that edge wants a flip, not a split.
+      const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
+      if (std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) < kMinSplitClearance * ab) {
+        if (!(fold_[c] && fold_[d]) && m_.flip_ok(h) && agrees(a, d, c) && agrees(d, b, c)) {
+          m_.flip(h);
+          return true;
+        }
+        return false;
+      }
+      const Vec3 nq = s_.normal(p);
+      if (!agrees(pos_[a], q, pos_[c], normal_[a], nq, normal_[c]) || !agrees(q, pos_[b], pos_[c], nq, normal_[b], normal_[c]) ||
+          !agrees(q, pos_[a], pos_[d], nq, normal_[a], normal_[d]) || !agrees(pos_[b], q, pos_[d], normal_[b], nq, normal_[d]))
+        return false;
+    }
+    const int f0 = HalfedgeMesh::face(h), f1 = HalfedgeMesh::face(m_.opposite(h));
+    const int v = m_.split(h);
+    pos_.push_back(q);
+    loc_.push_back(p);
+    fold_.push_back(on_fold ? 1 : 0);
+    normal_.push_back(s_.normal(p));
+    target_.push_back(s_.interpolate(field_, p));
+    fpatch_.push_back(fpatch_[f0]);
+    fpatch_.push_back(fpatch_[f1]);
+    (void)v;
+    return true;
+  }
+
+  // Longest-edge bisection (Rivara): each face splits its longest edge when that is long,
+  // sweep after sweep. Splitting whichever long edge comes first instead grows fans of
+  // slivers where the lift is steep (next to folds).
+  int split_long_edges() {
+    int n = 0;
+    for (int sweep = 0; sweep < kMaxSplitSweeps; ++sweep) {
+      int in_sweep = 0;
+      for (int f = 0; f < m_.face_count(); ++f) {
+        o_.deadline.poll("the surface stage's remeshing");
+        if (!m_.face_alive(f)) continue;
+        int h = 3 * f;
+        for (int i = 1; i < 3; ++i)
+          if (length(3 * f + i) > length(h)) h = 3 * f + i;
+        if (length(h) <= kSplitRatio * edge_target(h)) continue;
+        if (static_cast<size_t>(m_.vertex_count()) >= o_.max_vertices) return n + in_sweep;
+        if (split(h)) ++in_sweep;
+      }
+      n += in_sweep;
+      if (in_sweep == 0) break;
+    }
+    return n;
+  }
+
+  bool collapse(int h) {
+    const int a = m_.origin(h), b = m_.target(h);
+    if (fold_[a] || !m_.collapse_ok(h)) return false;
+    const int fa = HalfedgeMesh::face(h), fb = HalfedgeMesh::face(m_.opposite(h));
+    const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
+    for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
+      const int x = m_.target(g);
+      if (x != b && dist3(pos_[b], pos_[x]) > kSplitRatio * std::min(target_[b], target_[x])) return false;
+      // No new chord between two fold vertices (see flip).
+      if (fold_[b] && fold_[x] && x != c && x != d) return false;
+      const int f = HalfedgeMesh::face(g);
+      if (f == fa || f == fb) continue;
+      Tri t = m_.corners(f);
+      t[g % 3] = b;
+      if (!agrees(t[0], t[1], t[2])) return false;
+    }
+    m_.collapse(h);
+    return true;
+  }
+
+  int collapse_short_edges() {
+    int n = 0;
+    for (int f = 0; f < m_.face_count(); ++f) {
+      o_.deadline.poll("the surface stage's remeshing");
+      for (int i = 0; i < 3 && m_.face_alive(f); ++i) {
+        const int h = 3 * f + i;
+        if (length(h) >= kCollapseRatio * edge_target(h)) continue;
+        if (collapse(h) || collapse(m_.opposite(h))) {
+          ++n;
+          break;
+        }
+      }
+    }
+    return n;
+  }
+
+  bool flip(int h) {
+    if (m_.flagged(h)) return false;
+    const int o = m_.opposite(h);
+    if (fpatch_[HalfedgeMesh::face(h)] != fpatch_[HalfedgeMesh::face(o)]) return false;
+    const int a = m_.origin(h), b = m_.target(h), c = m_.origin(HalfedgeMesh::prev(h)),
+              d = m_.origin(HalfedgeMesh::prev(o));
+    // A chord between two fold vertices lies at the fold's depth over the patch: the other
+    // sheet's chord over the same spot would meet it (the two sheets touch along the fold).
+    if (fold_[c] && fold_[d]) return false;
+    const int va = m_.valence(a), vb = m_.valence(b), vc = m_.valence(c), vd = m_.valence(d);
+    auto dev = [](int x) { return (x - 6) * (x - 6); };
+    const bool valence_gain =
+        dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1) < dev(va) + dev(vb) + dev(vc) + dev(vd);
+    // Also flip edges opposite two angles summing past pi (not Delaunay): the slivers the
+    // steep parts of the lift produce, which valence alone leaves in place.
+    const double opposite_angles = angle_at(pos_[c], pos_[a], pos_[b]) + angle_at(pos_[d], pos_[b], pos_[a]);
+    const bool delaunay_gain = opposite_angles > kPi * (1 + 1e-3);
+    if (!valence_gain && !delaunay_gain) return false;
+    if (!m_.flip_ok(h)) return false;
+    const double q_old = std::min(quality(pos_[a], pos_[b], pos_[c]), quality(pos_[b], pos_[a], pos_[d]));
+    const double q_new = std::min(quality(pos_[a], pos_[d], pos_[c]), quality(pos_[d], pos_[b], pos_[c]));
+    if (!delaunay_gain && q_new < std::min(q_old, kMinQuality)) return false;
+    if (delaunay_gain && q_new < q_old) return false;
+    if (!agrees(a, d, c) || !agrees(d, b, c)) return false;
+    m_.flip(h);
+    return true;
+  }
+
+  int flip_for_valence() {
+    int n = 0;
+    for (int f = 0; f < m_.face_count(); ++f) {
+      if (!m_.face_alive(f)) continue;
+      for (int i = 0; i < 3; ++i) {
+        const int h = 3 * f + i;
+        if (h < m_.opposite(h) && flip(h)) ++n;
+      }
+    }
+    return n;
+  }
+
+  // Tangential relaxation: each free vertex toward the area-weighted centroid of its faces,
+  // within its tangent plane, then back onto the lift over the new (x, y).
+  void relax() {
+    for (int v = 0; v < m_.vertex_count(); ++v) {
+      o_.deadline.poll("the surface stage's remeshing");
+      if (!m_.vertex_alive(v) || fold_[v]) continue;
+      Vec3 c{0, 0, 0}, n{0, 0, 0};
+      double area = 0;
+      const int h0 = m_.outgoing(v);
+      int h = h0;
+      do {
+        const Tri& t = m_.corners(HalfedgeMesh::face(h));
+        const Vec3 fn = tri_normal(pos_[t[0]], pos_[t[1]], pos_[t[2]]);
+        const double w = std::sqrt(dot3(fn, fn));
+        for (int k = 0; k < 3; ++k) {
+          n[k] += fn[k];
+          c[k] += w * (pos_[t[0]][k] + pos_[t[1]][k] + pos_[t[2]][k]) / 3;
+        }
+        area += w;
+        h = m_.rotate(h);
+      } while (h != h0);
+      const double nl = std::sqrt(dot3(n, n));
+      if (!(area > 0) || !(nl > 0)) continue;
+      for (int k = 0; k < 3; ++k) c[k] /= area, n[k] /= nl;
+      const double off = dot3(n, sub(pos_[v], c));
+      Vec3 goal{c[0] + off * n[0], c[1] + off * n[1], c[2] + off * n[2]};
+      for (int attempt = 0; attempt < 3; ++attempt) {
+        bool inside = false;
+        const SurfacePoint p = s_.project(loc_[v], goal, &inside);
+        const Vec3 q = inside ? s_.position(p) : pos_[v];
+        const Vec3 nq = inside ? s_.normal(p) : normal_[v];
+        // Off the goal by more than the move itself: the walk changed layer (see split).
+        if (inside && dist3(q, goal) <= kMaxDetour * dist3(goal, pos_[v]) && move_keeps_faces(v, q, nq)) {
+          pos_[v] = q;
+          normal_[v] = nq;
+          loc_[v] = p;
+          target_[v] = s_.interpolate(field_, p);
+          break;
+        }
+        for (int k = 0; k < 3; ++k) goal[k] = 0.5 * (goal[k] + pos_[v][k]);
+      }
+    }
+  }
+
+  // A face agrees with the lift when its normal is within ~80 degrees of the lift's normals at
+  // its corners: the test that catches a fold-over anywhere, including the steep parts next
+  // to folds where a face's shadow on the plane is nearly a line.
+  static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb, const Vec3& nc) {
+    const Vec3 n = tri_normal(a, b, c);
+    const Vec3 m{na[0] + nb[0] + nc[0], na[1] + nb[1] + nc[1], na[2] + nb[2] + nc[2]};
+    const double l = std::sqrt(dot3(n, n) * dot3(m, m));
+    return l > 0 && dot3(n, m) > kMinNormalCos * l;
+  }
+  bool agrees(int a, int b, int c) const { return agrees(pos_[a], pos_[b], pos_[c], normal_[a], normal_[b], normal_[c]); }
+
+  bool move_keeps_faces(int v, const Vec3& q, const Vec3& nq) const {
+    const int h0 = m_.outgoing(v);
+    int h = h0;
+    do {
+      const Tri& t = m_.corners(HalfedgeMesh::face(h));
+      Vec3 p[3] = {pos_[t[0]], pos_[t[1]], pos_[t[2]]};
+      Vec3 n[3] = {normal_[t[0]], normal_[t[1]], normal_[t[2]]};
+      p[h % 3] = q, n[h % 3] = nq;
+      if (!agrees(p[0], p[1], p[2], n[0], n[1], n[2])) return false;
+      const double qa = quality(p[0], p[1], p[2]);
+      if (qa < kMinQuality && qa < quality(pos_[t[0]], pos_[t[1]], pos_[t[2]])) return false;
+      h = m_.rotate(h);
+    } while (h != h0);
+    return true;
+  }
+
+  // Per vertex, the largest angle (degrees) between the normals of the two faces of an edge.
+  std::vector<double> vertex_dihedral() const {
+    std::vector<double> out(m_.vertex_count(), 0.0);
+    for (int f = 0; f < m_.face_count(); ++f) {
+      if (!m_.face_alive(f)) continue;
+      const Vec3 nf = face_normal(f);
+      for (int i = 0; i < 3; ++i) {
+        const int h = 3 * f + i, o = m_.opposite(h);
+        if (h > o) continue;
+        const Vec3 ng = face_normal(HalfedgeMesh::face(o));
+        const double c = dot3(nf, ng) / std::sqrt(std::max(dot3(nf, nf) * dot3(ng, ng), 1e-300));
+        const double deg = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / kPi;
+        for (int v : {m_.origin(h), m_.target(h)}) out[v] = std::max(out[v], deg);
+      }
+    }
+    return out;
+  }
+
+  // Shrinks the sizing field where the surface bends more than the aim; false when nowhere.
+  bool refine_sizing() {
+    const std::vector<double> angle = vertex_dihedral();
+    bool changed = false;
+    for (int v = 0; v < m_.vertex_count(); ++v) {
+      if (!m_.vertex_alive(v) || angle[v] <= o_.aim_dihedral_deg) continue;
+      const double want = std::max(o_.min_target, target_[v] * std::max(0.5, o_.aim_dihedral_deg / angle[v]));
+      const Tri& t = s_.mesh().faces[loc_[v].face];
+      for (int i = 0; i < 3; ++i)
+        if (loc_[v].bary[i] > 1e-9 && field_[t[i]] > want * 1.001) field_[t[i]] = want, changed = true;
+    }
+    if (!changed) return false;
+    grade_field();
+    for (int v = 0; v < m_.vertex_count(); ++v)
+      if (m_.vertex_alive(v)) target_[v] = s_.interpolate(field_, loc_[v]);
+    return true;
+  }
+
+  // The target may grow by at most `grading` per unit of distance (along the lift's edges).
+  void grade_field() {
+    for (int pass = 0; pass < 64; ++pass) {
+      bool changed = false;
+      for (const auto& e : edges_.edges) {
+        const double l = o_.grading * dist3(lifted_.vertices[e[0]], lifted_.vertices[e[1]]);
+        double &a = field_[e[0]], &b = field_[e[1]];
+        if (a > b + l) a = b + l, changed = true;
+        if (b > a + l) b = a + l, changed = true;
+      }
+      if (!changed) break;
+    }
+    for (double& x : field_) x = std::max(x, o_.min_target);
+  }
+
+  const LiftSurface& s_;
+  HalfedgeMesh m_;
+  std::vector<double> field_;
+  AdaptiveRemeshOptions o_;
+  std::vector<int> fpatch_;
+  const TriMesh& lifted_;
+  const EdgeTable& edges_;
+  std::vector<Vec3> pos_;
+  std::vector<SurfacePoint> loc_;
+  std::vector<char> fold_;
+  std::vector<double> target_;
+  std::vector<Vec3> normal_;  // the lift's normal at each vertex
+};
+}  // namespace
+
+RemeshResult adaptive_remesh(const TriMesh& lifted, const LiftSurface& surface, const Patches& patches,
+                             const EdgeTable& edges, std::vector<double> vertex_target,
+                             const AdaptiveRemeshOptions& options, AdaptiveRemeshStats* stats) {
+  if (vertex_target.size() != lifted.vertices.size()) throw Error("remeshing: one target per vertex is needed");
+  for (double t : vertex_target)
+    if (!(t > 0)) throw Error("surface: remeshing needs a positive target edge length");
+  AdaptiveRemeshStats local;
+  Remesher r(lifted, surface, patches, edges, std::move(vertex_target), options);
+  r.run(stats ? *stats : local);
+  RemeshResult out = r.result();
+  return out;
+}
+
+}  // namespace smoothsketch::surface

@@ -1,0 +1,183 @@
+// Implicit half-edge mesh: construction and the split / collapse / flip operations.
+#include "surface/halfedge_mesh.hpp"
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch::surface {
+
+HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, const std::vector<char>& flags)
+    : faces_(faces), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1) {
+  if (flag_.size() != opp_.size()) flag_.assign(opp_.size(), 0);
+  std::unordered_map<long long, int> open;
+  open.reserve(opp_.size());
+  const long long n = vertex_count;
+  for (int h = 0; h < static_cast<int>(opp_.size()); ++h) {
+    const int a = origin(h), b = target(h);
+    if (a < 0 || b < 0 || a >= vertex_count || b >= vertex_count || a == b)
+      throw Error("remeshing: a face refers to a vertex that does not exist or repeats one");
+    out_[a] = h;
+    const auto it = open.find(b * n + a);
+    if (it != open.end()) {
+      opp_[h] = it->second, opp_[it->second] = h;
+      flag_[h] = flag_[it->second] = static_cast<char>(flag_[h] || flag_[it->second]);
+      open.erase(it);
+    } else if (!open.emplace(a * n + b, h).second) {
+      throw Error("remeshing needs a manifold, consistently oriented mesh");
+    }
+  }
+  if (!open.empty()) throw Error("remeshing needs a closed mesh (an edge has one face)");
+}
+
+int HalfedgeMesh::valence(int v) const {
+  int n = 0;
+  const int h0 = out_[v];
+  int h = h0;
+  do {
+    ++n;
+    h = rotate(h);
+  } while (h != h0 && n < 1 << 20);
+  return n;
+}
+
+void HalfedgeMesh::ring(int v, std::vector<int>& out) const {
+  out.clear();
+  const int h0 = out_[v];
+  int h = h0;
+  do {
+    out.push_back(target(h));
+    h = rotate(h);
+  } while (h != h0 && out.size() < (1u << 20));
+}
+
+int HalfedgeMesh::find_halfedge(int a, int b) const {
+  const int h0 = out_[a];
+  int h = h0, n = 0;
+  do {
+    if (target(h) == b) return h;
+    h = rotate(h);
+  } while (h != h0 && ++n < 1 << 20);
+  return -1;
+}
+
+void HalfedgeMesh::set_face(int f, Tri v, std::array<int, 3> outer, std::array<char, 3> flag) {
+  faces_[f] = v;
+  for (int i = 0; i < 3; ++i) {
+    const int h = 3 * f + i;
+    flag_[h] = flag[i];
+    opp_[h] = outer[i];
+    if (outer[i] >= 0) opp_[outer[i]] = h;
+    out_[v[i]] = h;
+  }
+}
+
+int HalfedgeMesh::split(int h) {
+  const int o = opp_[h];
+  const int a = origin(h), b = target(h), c = origin(prev(h)), d = origin(prev(o));
+  const int bc = opp_[next(h)], ca = opp_[prev(h)], ad = opp_[next(o)], db = opp_[prev(o)];
+  const char fab = flag_[h], fbc = flag_[next(h)], fca = flag_[prev(h)], fad = flag_[next(o)],
+             fdb = flag_[prev(o)];
+  const int m = static_cast<int>(out_.size());
+  out_.push_back(-1);
+  const int f0 = face(h), f1 = face(o), f2 = face_count(), f3 = f2 + 1;
+  faces_.resize(faces_.size() + 2);
+  opp_.resize(opp_.size() + 6, -1);
+  flag_.resize(flag_.size() + 6, 0);
+  // f0 = (a, m, c), f2 = (m, b, c), f1 = (m, a, d), f3 = (b, m, d).
+  set_face(f0, {a, m, c}, {-1, -1, ca}, {fab, 0, fca});
+  set_face(f2, {m, b, c}, {-1, bc, -1}, {fab, fbc, 0});
+  set_face(f1, {m, a, d}, {-1, ad, -1}, {fab, fad, 0});
+  set_face(f3, {b, m, d}, {-1, -1, db}, {fab, 0, fdb});
+  auto link = [&](int x, int y) { opp_[x] = y, opp_[y] = x; };
+  link(3 * f0 + 0, 3 * f1 + 0);  // a-m
+  link(3 * f2 + 0, 3 * f3 + 0);  // m-b
+  link(3 * f0 + 1, 3 * f2 + 2);  // m-c
+  link(3 * f1 + 2, 3 * f3 + 1);  // m-d
+  return m;
+}
+
+bool HalfedgeMesh::collapse_ok(int h) const {
+  const int a = origin(h), b = target(h);
+  const int c = origin(prev(h)), d = origin(prev(opp_[h]));
+  if (c == d) return false;
+  std::vector<int> ra, rb;
+  ring(a, ra);
+  ring(b, rb);
+  if (ra.size() < 3 || rb.size() < 3) return false;
+  // After the collapse c and d lose an edge: both must keep at least three.
+  if (valence(c) <= 3 || valence(d) <= 3) return false;
+  int shared = 0;
+  for (int x : ra)
+    if (std::find(rb.begin(), rb.end(), x) != rb.end()) {
+      if (x != c && x != d) return false;
+      ++shared;
+    }
+  return shared == 2 && ra.size() + rb.size() > 6;
+}
+
+void HalfedgeMesh::collapse(int h) {
+  const int o = opp_[h];
+  const int a = origin(h), b = target(h), c = origin(prev(h)), d = origin(prev(o));
+  // Every face around a (but the two on the edge) now uses b.
+  for (int g = rotate(h); g != h; g = rotate(g)) {
+    const int f = face(g);
+    if (f == face(o)) continue;
+    faces_[f][g % 3] = b;
+  }
+  // The two faces on the edge go; their outer edges are glued pairwise.
+  const int x1 = opp_[next(h)], x2 = opp_[prev(h)];  // c->b and a->c (now b->c)
+  const int y1 = opp_[next(o)], y2 = opp_[prev(o)];  // d->a (now d->b) and b->d
+  const char fx = static_cast<char>(flag_[next(h)] || flag_[prev(h)]);
+  const char fy = static_cast<char>(flag_[next(o)] || flag_[prev(o)]);
+  opp_[x1] = x2, opp_[x2] = x1, flag_[x1] = flag_[x2] = fx;
+  opp_[y1] = y2, opp_[y2] = y1, flag_[y1] = flag_[y2] = fy;
+  out_[b] = x2, out_[c] = x1, out_[d] = y1;
+  out_[a] = -1;
+  for (int f : {face(h), face(o)}) faces_[f] = {-1, -1, -1};
+}
+
+bool HalfedgeMesh::flip_ok(int h) const {
+  const int o = opp_[h];
+  const int c = origin(prev(h)), d = origin(prev(o));
+  if (c == d) return false;
+  if (valence(origin(h)) <= 3 || valence(target(h)) <= 3) return false;
+  return find_halfedge(c, d) < 0;
+}
+
+void HalfedgeMesh::flip(int h) {
+  const int o = opp_[h];
+  const int a = origin(h), b = target(h), c = origin(prev(h)), d = origin(prev(o));
+  const int bc = opp_[next(h)], ca = opp_[prev(h)], ad = opp_[next(o)], db = opp_[prev(o)];
+  const char fbc = flag_[next(h)], fca = flag_[prev(h)], fad = flag_[next(o)], fdb = flag_[prev(o)];
+  const int f0 = face(h), f1 = face(o);
+  // f0 = (a, d, c), f1 = (d, b, c): the quad a d b c cut along d-c.
+  set_face(f0, {a, d, c}, {ad, -1, ca}, {fad, 0, fca});
+  set_face(f1, {d, b, c}, {db, bc, -1}, {fdb, fbc, 0});
+  opp_[3 * f0 + 1] = 3 * f1 + 2, opp_[3 * f1 + 2] = 3 * f0 + 1;
+}
+
+std::string HalfedgeMesh::check() const {
+  for (int f = 0; f < face_count(); ++f) {
+    if (!face_alive(f)) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * f + i, o = opp_[h];
+      if (o < 0 || !face_alive(face(o))) return "face " + std::to_string(f) + ": edge " + std::to_string(i) + " has no live twin";
+      if (opp_[o] != h) return "twin of twin differs at half-edge " + std::to_string(h);
+      if (origin(o) != target(h) || target(o) != origin(h)) return "twin runs the wrong way at " + std::to_string(h);
+      if (flag_[o] != flag_[h]) return "flag differs on the two halves of " + std::to_string(h);
+      if (out_[origin(h)] < 0) return "vertex " + std::to_string(origin(h)) + " in a face but dead";
+    }
+  }
+  for (int v = 0; v < vertex_count(); ++v) {
+    if (out_[v] < 0) continue;
+    if (!face_alive(face(out_[v])) || origin(out_[v]) != v) return "vertex " + std::to_string(v) + ": bad outgoing";
+    int n = 0;
+    for (int h = rotate(out_[v]); h != out_[v]; h = rotate(h))
+      if (origin(h) != v || ++n > 1000) return "vertex " + std::to_string(v) + ": broken fan";
+  }
+  return "";
+}
+
+}  // namespace smoothsketch::surface

@@ -1,0 +1,196 @@
+// The lift as a function over the embedding's triangles (see lift_surface.hpp).
+#include "surface/lift_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace smoothsketch::surface {
+
+namespace {
+std::array<double, 3> barycentric(const TriMesh& m, int f, Vec2 p) {
+  const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double det = ux * vy - uy * vx;
+  if (std::abs(det) < 1e-300) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  const double px = p.x - a[0], py = p.y - a[1];
+  const double s = (px * vy - py * vx) / det, t = (ux * py - uy * px) / det;
+  return {1 - s - t, s, t};
+}
+}  // namespace
+
+LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches& pt, const EdgeTable& edges,
+                         double inflation)
+    : mesh_(&m), lift_(&lift), k_(2.0 * inflation), face_patch_(pt.face_patch) {
+  const size_t nf = m.faces.size();
+  neighbour_.assign(nf, {-1, -1, -1});
+  for (size_t f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int e = edges.face_edges[f][i];
+      if (pt.edge_is_fold[e]) continue;
+      const auto [f0, f1] = edges.edge_faces[e];
+      neighbour_[f][i] = f0 == static_cast<int>(f) ? f1 : f0;
+    }
+  // A fold corner has sigma = 0 (h = 0 there too): it takes the mean sign of its non-fold
+  // neighbours in the same patch (one value per vertex and patch, so z stays continuous
+  // across the patch's triangles), and the interpolated sign does not shrink toward the
+  // fold (only the square root should).
+  std::unordered_map<long long, std::array<double, 2>> fold_sigma;  // (vertex, patch) -> sum, count
+  const long long np = pt.count + 1;
+  for (size_t f = 0; f < nf; ++f)
+    for (int v : m.faces[f]) {
+      if (!pt.vertex_on_fold[v]) continue;
+      auto& acc = fold_sigma[v * np + pt.face_patch[f]];
+      for (int w : m.faces[f])
+        if (!pt.vertex_on_fold[w]) acc[0] += lift.sigma[w], acc[1] += 1;
+    }
+  std::vector<std::array<double, 2>> patch_sigma(pt.count, {0.0, 0.0});
+  for (size_t f = 0; f < nf; ++f)
+    for (int v : m.faces[f])
+      if (!pt.vertex_on_fold[v]) patch_sigma[pt.face_patch[f]][0] += lift.sigma[v], patch_sigma[pt.face_patch[f]][1] += 1;
+  sigma_.resize(nf);
+  for (size_t f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int v = m.faces[f][i];
+      if (!pt.vertex_on_fold[v]) {
+        sigma_[f][i] = lift.sigma[v];
+        continue;
+      }
+      const auto& acc = fold_sigma[v * np + pt.face_patch[f]];
+      const auto& ps = patch_sigma[pt.face_patch[f]];
+      sigma_[f][i] = acc[1] > 0 ? acc[0] / acc[1] : ps[1] > 0 && ps[0] < 0 ? -1.0 : 1.0;
+    }
+  std::vector<double> turn(pt.count, 0.0);
+  for (size_t f = 0; f < nf; ++f) {
+    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+    turn[pt.face_patch[f]] += (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  }
+  patch_sign_.resize(pt.count);
+  for (int p = 0; p < pt.count; ++p) patch_sign_[p] = turn[p] < 0 ? -1.0 : 1.0;
+  vertex_face_start_.assign(m.vertices.size() + 1, 0);
+  for (const Tri& t : m.faces)
+    for (int v : t) ++vertex_face_start_[v + 1];
+  for (size_t v = 0; v < m.vertices.size(); ++v) vertex_face_start_[v + 1] += vertex_face_start_[v];
+  vertex_faces_.resize(3 * nf);
+  std::vector<int> fill(vertex_face_start_.begin(), vertex_face_start_.end() - 1);
+  for (size_t f = 0; f < nf; ++f)
+    for (int v : m.faces[f]) vertex_faces_[fill[v]++] = static_cast<int>(f);
+}
+
+Vec3 LiftSurface::position(const SurfacePoint& p) const {
+  const Tri& t = mesh_->faces[p.face];
+  double x = 0, y = 0, h = 0, base = 0, sigma = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& q = mesh_->vertices[t[i]];
+    x += p.bary[i] * q[0], y += p.bary[i] * q[1];
+    h += p.bary[i] * lift_->h[t[i]];
+    base += p.bary[i] * lift_->base[t[i]];
+    sigma += p.bary[i] * sigma_[p.face][i];
+  }
+  return {x, y, base + k_ * sigma * std::sqrt(std::max(h, 0.0))};
+}
+
+double LiftSurface::interpolate(const std::vector<double>& field, const SurfacePoint& p) const {
+  const Tri& t = mesh_->faces[p.face];
+  return p.bary[0] * field[t[0]] + p.bary[1] * field[t[1]] + p.bary[2] * field[t[2]];
+}
+
+SurfacePoint LiftSurface::locate(const SurfacePoint& from, Vec2 xy, bool* inside) const {
+  int f = from.face;
+  // A visibility walk; the bound only guards against cycling on degenerate triangles.
+  const int max_steps = 64 + static_cast<int>(std::sqrt(static_cast<double>(mesh_->faces.size()))) * 4;
+  for (int step = 0; step < max_steps; ++step) {
+    const std::array<double, 3> b = barycentric(*mesh_, f, xy);
+    int worst = 0;
+    for (int i = 1; i < 3; ++i)
+      if (b[i] < b[worst]) worst = i;
+    if (b[worst] >= -1e-12) {
+      if (inside) *inside = true;
+      return {f, b};
+    }
+    // The edge opposite the most negative corner is (worst + 1, worst + 2).
+    const int across = neighbour_[f][(worst + 1) % 3];
+    if (across < 0) {
+      // Blocked by the patch's border: the nearest point of that edge.
+      const int i = (worst + 1) % 3, j = (worst + 2) % 3;
+      const Vec3 &a = mesh_->vertices[mesh_->faces[f][i]], &c = mesh_->vertices[mesh_->faces[f][j]];
+      const Vec2 ab{c[0] - a[0], c[1] - a[1]};
+      const double t = std::clamp(dot(xy - Vec2{a[0], a[1]}, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+      SurfacePoint r{f, {0, 0, 0}};
+      r.bary[i] = 1 - t, r.bary[j] = t;
+      if (inside) *inside = false;
+      return r;
+    }
+    f = across;
+  }
+  if (inside) *inside = false;
+  return from;
+}
+
+int LiftSurface::face_at_vertex(int v, int patch) const {
+  for (int i = vertex_face_start_[v]; i < vertex_face_start_[v + 1]; ++i)
+    if (face_patch_[vertex_faces_[i]] == patch) return vertex_faces_[i];
+  return -1;
+}
+
+SurfacePoint LiftSurface::at_corner(int face, int corner) const {
+  SurfacePoint p{face, {0, 0, 0}};
+  p.bary[corner] = 1;
+  return p;
+}
+
+std::array<double, 2> LiftSurface::slope(const SurfacePoint& p) const {
+  const Tri& t = mesh_->faces[p.face];
+  const Vec3 &a = mesh_->vertices[t[0]], &b = mesh_->vertices[t[1]], &c = mesh_->vertices[t[2]];
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double det = ux * vy - uy * vx;
+  if (std::abs(det) < 1e-300) return {0, 0};
+  // Gradient of a linear field with corner values f0, f1, f2.
+  auto grad = [&](double f0, double f1, double f2) -> std::array<double, 2> {
+    const double d1 = f1 - f0, d2 = f2 - f0;
+    return {(d1 * vy - d2 * uy) / det, (d2 * ux - d1 * vx) / det};
+  };
+  const auto gh = grad(lift_->h[t[0]], lift_->h[t[1]], lift_->h[t[2]]);
+  const auto gb = grad(lift_->base[t[0]], lift_->base[t[1]], lift_->base[t[2]]);
+  const auto gs = grad(sigma_[p.face][0], sigma_[p.face][1], sigma_[p.face][2]);
+  double h = 0, sigma = 0, hmax = 0;
+  for (int i = 0; i < 3; ++i) {
+    h += p.bary[i] * lift_->h[t[i]];
+    sigma += p.bary[i] * sigma_[p.face][i];
+    hmax = std::max(hmax, lift_->h[t[i]]);
+  }
+  const double sq = std::sqrt(std::max(h, 1e-6 * hmax + 1e-300));
+  std::array<double, 2> g;
+  for (int i = 0; i < 2; ++i) g[i] = gb[i] + k_ * (sigma * gh[i] / (2 * sq) + gs[i] * sq);
+  return g;
+}
+
+SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bool* inside) const {
+  bool in = false;
+  SurfacePoint p = locate(from, {goal[0], goal[1]}, &in);
+  for (int it = 0; it < 6 && in; ++it) {
+    const Vec3 s = position(p);
+    const auto [zx, zy] = slope(p);
+    const double r0 = goal[0] - s[0], r1 = goal[1] - s[1], r2 = goal[2] - s[2];
+    // Gauss-Newton on |goal - S(x, y)|^2 with J = [1 0; 0 1; zx zy].
+    const double a = 1 + zx * zx, b = zx * zy, c = 1 + zy * zy;
+    const double g0 = r0 + zx * r2, g1 = r1 + zy * r2;
+    const double det = a * c - b * b;
+    const double dx = (c * g0 - b * g1) / det, dy = (a * g1 - b * g0) / det;
+    if (!std::isfinite(dx) || !std::isfinite(dy)) break;
+    p = locate(p, {s[0] + dx, s[1] + dy}, &in);
+    if (dx * dx + dy * dy < 1e-20 * (1 + goal[0] * goal[0] + goal[1] * goal[1])) break;
+  }
+  if (inside) *inside = in;
+  return p;
+}
+
+Vec3 LiftSurface::normal(const SurfacePoint& p) const {
+  const auto [zx, zy] = slope(p);
+  const double sgn = patch_sign_[face_patch_[p.face]];
+  const double l = std::sqrt(1 + zx * zx + zy * zy);
+  if (!std::isfinite(l)) return {0, 0, sgn};
+  return {-sgn * zx / l, -sgn * zy / l, sgn / l};
+}
+
+}  // namespace smoothsketch::surface

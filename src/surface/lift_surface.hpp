@@ -1,0 +1,60 @@
+// The smooth lift as a function over the embedding's triangles, for the remesher to put its
+// vertices on. A point of patch P is (triangle of P, barycentric coordinates); its position is
+// x, y interpolated and z = base + k sigma sqrt(h) with base, sigma and h interpolated, so the
+// fold's vertical tangent is exact rather than a chord (k = 2 x inflation, as in the lift).
+// Points move by walking across the patch's triangles (never across a fold), so a patch that
+// overlaps itself in the drawing's plane is still followed correctly.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "smoothsketch/geometry.hpp"
+#include "surface/surface_steps.hpp"
+
+namespace smoothsketch::surface {
+
+struct SurfacePoint {
+  int face = -1;                  // triangle of the embedding
+  std::array<double, 3> bary{};   // in that triangle
+};
+
+class LiftSurface {
+ public:
+  LiftSurface(const TriMesh& embedding_mesh, const LiftResult& lift, const Patches& patches, const EdgeTable& edges,
+              double inflation);
+
+  Vec3 position(const SurfacePoint& p) const;
+  // Interpolates a per-vertex field of the embedding at p.
+  double interpolate(const std::vector<double>& field, const SurfacePoint& p) const;
+  // The point over (x, y) reached by walking from `from` inside its patch. `inside` is false
+  // when a fold (the patch's border) was in the way; the point is then the nearest one on
+  // that border triangle.
+  SurfacePoint locate(const SurfacePoint& from, Vec2 xy, bool* inside) const;
+  // The point of the patch nearest to `goal` in 3D (Gauss-Newton over (x, y), starting above
+  // the goal): where the lift is steep, next to a fold, the point straight below the goal can
+  // be far from it. `inside` as for locate.
+  SurfacePoint project(const SurfacePoint& from, const Vec3& goal, bool* inside) const;
+  // The lift's unit normal at p, pointing out of the body (the patch's triangles turn
+  // counter-clockwise in the plane where it faces the viewer). Horizontal on a fold.
+  Vec3 normal(const SurfacePoint& p) const;
+  // A triangle of `patch` with the embedding vertex v as a corner, or -1.
+  int face_at_vertex(int v, int patch) const;
+  SurfacePoint at_corner(int face, int corner) const;
+
+  int patch(int face) const { return face_patch_[face]; }
+  const TriMesh& mesh() const { return *mesh_; }
+
+ private:
+  // dz/dx, dz/dy at p (h kept off zero: the slope is infinite on the fold itself).
+  std::array<double, 2> slope(const SurfacePoint& p) const;
+  const TriMesh* mesh_;
+  const LiftResult* lift_;
+  double k_;
+  std::vector<int> face_patch_;
+  std::vector<double> patch_sign_;  // +1 where the patch faces the viewer
+  std::vector<std::array<int, 3>> neighbour_;  // across edge (i, i + 1) inside the patch, else -1
+  std::vector<std::array<double, 3>> sigma_;   // per face corner (fold corners take the face's sign)
+  std::vector<int> vertex_face_start_, vertex_faces_;  // faces around each vertex (CSR)
+};
+
+}  // namespace smoothsketch::surface
