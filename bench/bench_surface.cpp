@@ -6,7 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "../src/surface/surface_steps.hpp"
+#include "surface/adaptive_remesh.hpp"
+#include "surface/surface_steps.hpp"
 #include "../tests/surface/embedding_fixtures.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/self_intersections.hpp"
@@ -56,15 +57,36 @@ void BM_Lift(benchmark::State& state, Example ex) {
   }
 }
 
+// The lift of an example, what both remeshers start from.
+struct Lifted {
+  ss::surface::EdgeTable edges;
+  ss::surface::Patches patches;
+  ss::surface::LiftResult lift;
+  explicit Lifted(const ss::Embedding& e)
+      : edges(ss::surface::edge_table(e.mesh)), patches(ss::surface::fold_patches(e, edges)),
+        lift(ss::surface::lift_embedding(e, edges, patches)) {}
+};
+
 void BM_Remesh(benchmark::State& state, Example ex) {
   ss::Embedding e;
   if (!get(ex, e, state)) return;
-  const auto edges = ss::surface::edge_table(e.mesh);
-  const auto patches = ss::surface::fold_patches(e, edges);
-  const auto lifted = ss::surface::lift_embedding(e, edges, patches);
+  const Lifted l(e);
   for (auto _ : state) {
-    const auto ref = ss::surface::fold_refined_reference(lifted.mesh, lifted, patches, 1.0, 4);
-    benchmark::DoNotOptimize(ss::surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, 0.05, 3, &ref));
+    const auto ref = ss::surface::fold_refined_reference(l.lift.mesh, l.lift, l.patches, 1.0, 4);
+    benchmark::DoNotOptimize(
+        ss::surface::isotropic_remesh(l.lift.mesh, l.patches.face_patch, l.patches.edge_is_fold, l.edges, 0.05, 3, &ref));
+  }
+}
+
+// The same target with the adaptive remesher onto the analytic lift (no reference to build).
+void BM_AdaptiveRemesh(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  const Lifted l(e);
+  for (auto _ : state) {
+    const ss::surface::LiftSurface ls(l.lift.mesh, l.lift, l.patches, l.edges, 1.0);
+    benchmark::DoNotOptimize(ss::surface::adaptive_remesh(l.lift.mesh, ls, l.patches, l.edges,
+                                                          std::vector<double>(l.lift.mesh.vertices.size(), 0.05)));
   }
 }
 
@@ -111,6 +133,7 @@ const bool registered = [] {
   for (const Example& ex : examples()) {
     benchmark::RegisterBenchmark(("Lift/" + ex.name).c_str(), BM_Lift, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Remesh/" + ex.name).c_str(), BM_Remesh, ex)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("AdaptiveRemesh/" + ex.name).c_str(), BM_AdaptiveRemesh, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Taubin/" + ex.name).c_str(), BM_Taubin, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SelfIntersections/" + ex.name).c_str(), BM_SelfIntersections, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SmoothSurface/" + ex.name).c_str(), BM_SmoothSurface, ex)->Unit(benchmark::kMillisecond);

@@ -21,7 +21,7 @@ namespace smoothsketch::cli {
 
 namespace {
 struct MeshArgs {
-  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "adaptive";
+  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "cgal";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
   int anisotropic = 0;
@@ -96,7 +96,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--remesher", args->remesher,
-                  "adaptive (graded by the surface's curvature) | cgal (CGAL's isotropic remeshing, slower)")
+                  "cgal (CGAL's isotropic remeshing) | adaptive (our graded remesher onto the analytic lift)")
       ->check(CLI::IsMember({"adaptive", "cgal"}))
       ->capture_default_str();
   cmd->add_option("--anisotropic", args->anisotropic, "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
@@ -135,7 +135,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.smoothing = args->smoothing;
           opt.surface.anisotropic_iterations = args->anisotropic;
           opt.surface.spring_steps = args->spring_steps;
-          opt.surface.remesher = args->remesher == "cgal" ? Remesher::Cgal : Remesher::Adaptive;
+          opt.surface.remesher = args->remesher == "adaptive" ? Remesher::Adaptive : Remesher::Cgal;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;
           opt.prepare.max_strokes = args->limits.max_strokes;  // one limit, checked where it applies

@@ -9,10 +9,11 @@
 
 namespace smoothsketch {
 
-// Which remesher puts the surface's triangles on the lift: our adaptive one (a sizing field
-// from the lift's curvature, refined where the result still bends; the default), or CGAL's
-// isotropic remeshing with one target per zone (the paper's tool; about ten times slower).
-enum class Remesher { Adaptive, Cgal };
+// Which remesher puts the surface's triangles on the lift: CGAL's isotropic remeshing (the
+// paper's tool, zone by zone, projecting onto a refined copy of the lift; the default), or our
+// adaptive one (a graded sizing field, vertices placed on the lift's analytic form; about 20 %
+// faster at --resolution 0.5, the same at the default).
+enum class Remesher { Cgal, Adaptive };
 
 struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer
@@ -26,7 +27,7 @@ struct SurfaceOptions {
   // Remeshed faces (estimated, x resolution^2) past which every target edge grows alike, so a
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
   double face_budget = 40000;
-  Remesher remesher = Remesher::Adaptive;
+  Remesher remesher = Remesher::Cgal;
   Deadline deadline;              // polled between steps (the pipeline sets its own)
 };
 

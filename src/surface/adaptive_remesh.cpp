@@ -71,19 +71,13 @@ class Remesher {
   }
 
   void run(AdaptiveRemeshStats& st) {
-    for (int round = 0; round <= o_.refinement_rounds; ++round) {
-      if (round > 0 && !refine_sizing()) break;
-      const int iters = round == 0 ? o_.iterations : std::max(1, o_.iterations - 1);
-      for (int it = 0; it < iters; ++it) {
-        st.splits += split_long_edges();
-        st.collapses += collapse_short_edges();
-        st.flips += flip_for_valence();
-        relax();
-        o_.deadline.check("the surface stage's remeshing");
-      }
+    for (int it = 0; it < o_.iterations; ++it) {
+      st.splits += split_long_edges();
+      st.collapses += collapse_short_edges();
+      st.flips += flip_for_valence();
+      relax();
+      o_.deadline.check("the surface stage's remeshing");
     }
-    st.max_dihedral_deg = 0;
-    for (double a : vertex_dihedral()) st.max_dihedral_deg = std::max(st.max_dihedral_deg, a);
   }
 
   RemeshResult result() const {
@@ -353,42 +347,6 @@ class Remesher {
       if (qa < kMinQuality && qa < quality(pos_[t[0]], pos_[t[1]], pos_[t[2]])) return false;
       h = m_.rotate(h);
     } while (h != h0);
-    return true;
-  }
-
-  // Per vertex, the largest angle (degrees) between the normals of the two faces of an edge.
-  std::vector<double> vertex_dihedral() const {
-    std::vector<double> out(m_.vertex_count(), 0.0);
-    for (int f = 0; f < m_.face_count(); ++f) {
-      if (!m_.face_alive(f)) continue;
-      const Vec3 nf = face_normal(f);
-      for (int i = 0; i < 3; ++i) {
-        const int h = 3 * f + i, o = m_.opposite(h);
-        if (h > o) continue;
-        const Vec3 ng = face_normal(HalfedgeMesh::face(o));
-        const double c = dot3(nf, ng) / std::sqrt(std::max(dot3(nf, nf) * dot3(ng, ng), 1e-300));
-        const double deg = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / kPi;
-        for (int v : {m_.origin(h), m_.target(h)}) out[v] = std::max(out[v], deg);
-      }
-    }
-    return out;
-  }
-
-  // Shrinks the sizing field where the surface bends more than the aim; false when nowhere.
-  bool refine_sizing() {
-    const std::vector<double> angle = vertex_dihedral();
-    bool changed = false;
-    for (int v = 0; v < m_.vertex_count(); ++v) {
-      if (!m_.vertex_alive(v) || angle[v] <= o_.aim_dihedral_deg) continue;
-      const double want = std::max(o_.min_target, target_[v] * std::max(0.5, o_.aim_dihedral_deg / angle[v]));
-      const Tri& t = s_.mesh().faces[loc_[v].face];
-      for (int i = 0; i < 3; ++i)
-        if (loc_[v].bary[i] > 1e-9 && field_[t[i]] > want * 1.001) field_[t[i]] = want, changed = true;
-    }
-    if (!changed) return false;
-    grade_field();
-    for (int v = 0; v < m_.vertex_count(); ++v)
-      if (m_.vertex_alive(v)) target_[v] = s_.interpolate(field_, loc_[v]);
     return true;
   }
 

@@ -280,7 +280,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
     if (o.remesher == Remesher::Adaptive) {
       // The per-face targets become a field over the embedding's vertices (the finest of
-      // their faces); the remesher grades and refines it.
+      // their faces); the remesher grades it.
       std::vector<double> field(lifted.mesh.vertices.size(), 1e300);
       for (size_t f = 0; f < lifted.mesh.faces.size(); ++f)
         for (int v : lifted.mesh.faces[f]) field[v] = std::min(field[v], targets[f]);

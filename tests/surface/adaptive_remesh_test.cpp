@@ -1,0 +1,161 @@
+// The adaptive remesher and its parts: half-edge operations, the analytic lift, the remesh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "smoothsketch/mesh_topology.hpp"
+#include "smoothsketch/self_intersections.hpp"
+#include "smoothsketch/surface.hpp"
+#include "surface/adaptive_remesh.hpp"
+#include "surface/embedding_fixtures.hpp"
+#include "surface/halfedge_mesh.hpp"
+#include "surface/lift_surface.hpp"
+
+namespace smoothsketch {
+namespace {
+
+std::vector<Tri> octahedron() {
+  return {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+}
+
+int euler(const surface::HalfedgeMesh& m) {
+  int v = 0, f = 0;
+  for (int i = 0; i < m.vertex_count(); ++i) v += m.vertex_alive(i);
+  for (int i = 0; i < m.face_count(); ++i) f += m.face_alive(i);
+  return v - 3 * f / 2 + f;  // closed: E = 3F / 2
+}
+
+TEST(HalfedgeMesh, SplitCollapseFlipKeepAClosedSphere) {
+  surface::HalfedgeMesh m(octahedron(), 6, {});
+  ASSERT_EQ(m.check(), "");
+  // Split every original edge once (half-edge ids move as faces are rewritten: go by ends).
+  std::vector<std::array<int, 2>> edges;
+  for (int h = 0; h < 24; ++h)
+    if (h < m.opposite(h)) edges.push_back({m.origin(h), m.target(h)});
+  for (auto [a, b] : edges) m.split(m.find_halfedge(a, b));
+  EXPECT_EQ(m.check(), "");
+  EXPECT_EQ(euler(m), 2);
+  EXPECT_EQ(m.vertex_count(), 18);
+  int flipped = 0, collapsed = 0;
+  for (int h = 0; h < 3 * m.face_count() && flipped < 3; ++h)
+    if (m.face_alive(h / 3) && m.flip_ok(h)) m.flip(h), ++flipped;
+  EXPECT_EQ(m.check(), "");
+  for (int h = 0; h < 3 * m.face_count() && collapsed < 3; ++h)
+    if (m.face_alive(h / 3) && m.collapse_ok(h)) m.collapse(h), ++collapsed;
+  EXPECT_EQ(collapsed, 3);
+  EXPECT_EQ(m.check(), "");
+  EXPECT_EQ(euler(m), 2);
+}
+
+TEST(HalfedgeMesh, RefusesCollapsesAndFlipsThatWouldDegenerateATetrahedron) {
+  surface::HalfedgeMesh m({{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, 4, {});
+  ASSERT_EQ(m.check(), "");
+  for (int h = 0; h < 12; ++h) {
+    EXPECT_FALSE(m.collapse_ok(h));  // two triangles glued back to back
+    EXPECT_FALSE(m.flip_ok(h));      // the new edge exists already
+  }
+}
+
+TEST(HalfedgeMesh, RejectsAnOpenMesh) {
+  std::vector<Tri> open = octahedron();
+  open.pop_back();
+  EXPECT_THROW(surface::HalfedgeMesh(open, 6, {}), Error);
+}
+
+struct LiftedSphere {
+  Embedding e = fixtures::sphere(0.9, 0.05);
+  surface::EdgeTable edges = surface::edge_table(e.mesh);
+  surface::Patches patches = surface::fold_patches(e, edges);
+  surface::LiftResult lift = surface::lift_embedding(e, edges, patches);
+};
+
+TEST(LiftSurface, ProjectsOntoTheRoundLiftIncludingItsSteepRim) {
+  const LiftedSphere s;
+  const surface::LiftSurface ls(s.lift.mesh, s.lift, s.patches, s.edges, 1.0);
+  const double r0 = 0.9;
+  int checked = 0;
+  for (size_t f = 0; f < s.lift.mesh.faces.size(); f += 7) {
+    const surface::SurfacePoint start = ls.at_corner(static_cast<int>(f), 0);
+    const Vec3 p = ls.position(start);
+    // A goal off the surface along its normal, near the rim too: projection comes back to it.
+    const Vec3 n = ls.normal(start);
+    const Vec3 goal{p[0] + 0.02 * n[0], p[1] + 0.02 * n[1], p[2] + 0.02 * n[2]};
+    bool inside = false;
+    const surface::SurfacePoint q = ls.project(start, goal, &inside);
+    if (!inside) continue;  // pushed past the fold: the nearest point is on the rim
+    const Vec3 x = ls.position(q);
+    EXPECT_LT(std::hypot(x[0] - p[0], x[1] - p[1], x[2] - p[2]), 0.01) << "face " << f;
+    // The lift of a disc of radius 0.9 at inflation 1 is the sphere of radius 0.9 (to the
+    // embedding's resolution).
+    EXPECT_NEAR(std::hypot(x[0], x[1], x[2]), r0, 0.03);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+// Per-edge angle between face normals, in degrees.
+std::vector<double> dihedral_angles(const TriMesh& m) {
+  const surface::EdgeTable t = surface::edge_table(m);
+  auto normal = [&](int f) {
+    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+    const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    Vec3 n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double l = std::hypot(n[0], n[1], n[2]);
+    return Vec3{n[0] / l, n[1] / l, n[2] / l};
+  };
+  std::vector<double> out;
+  for (const auto& ef : t.edge_faces) {
+    const Vec3 a = normal(ef[0]), b = normal(ef[1]);
+    out.push_back(std::acos(std::clamp(a[0] * b[0] + a[1] * b[1] + a[2] * b[2], -1.0, 1.0)) * 180 / M_PI);
+  }
+  return out;
+}
+
+TEST(AdaptiveRemesh, SphereComesOutIsotropicWithItsFoldInPlace) {
+  const LiftedSphere s;
+  const surface::LiftSurface ls(s.lift.mesh, s.lift, s.patches, s.edges, 1.0);
+  const double target = 0.06;
+  const auto r = surface::adaptive_remesh(s.lift.mesh, ls, s.patches, s.edges,
+                                          std::vector<double>(s.lift.mesh.vertices.size(), target));
+  const MeshTopology t = mesh_topology(r.mesh);
+  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
+  EXPECT_EQ(t.genus, 0);
+  EXPECT_EQ(self_intersecting_pairs(r.mesh, 10).size(), 0u);
+  // Faces of edge ~target over the sphere's area, within a factor of two.
+  const double expected = 4 * M_PI * 0.81 / (std::sqrt(3.0) / 4 * target * target);
+  EXPECT_GT(static_cast<double>(r.mesh.faces.size()), 0.5 * expected);
+  EXPECT_LT(static_cast<double>(r.mesh.faces.size()), 2.0 * expected);
+  std::vector<double> d = dihedral_angles(r.mesh);
+  std::sort(d.begin(), d.end());
+  EXPECT_LT(d[d.size() * 99 / 100], 8.0);  // 0.06 / 0.9 rad is 3.8 degrees per edge
+  EXPECT_LT(d.back(), 25.0);
+  for (size_t v = 0; v < r.mesh.vertices.size(); ++v) {
+    const Vec3& p = r.mesh.vertices[v];
+    EXPECT_NEAR(std::hypot(p[0], p[1], p[2]), 0.9, 0.03);
+    if (r.vertex_on_fold[v]) {
+      EXPECT_NEAR(std::hypot(p[0], p[1]), 0.9, 1e-9);  // folds stay on the outline
+    }
+  }
+}
+
+TEST(AdaptiveRemesh, DefaultChainWithItKeepsTopologyAndOrder) {
+  SurfaceOptions o;
+  o.remesher = Remesher::Adaptive;
+  SurfaceReport rep;
+  const TriMesh torus = smooth_surface(fixtures::front_torus(), o, &rep);
+  EXPECT_FALSE(rep.remesh_failed);
+  EXPECT_GT(rep.remesh_splits, 0);
+  MeshTopology t = mesh_topology(torus);
+  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
+  EXPECT_EQ(t.genus, 1);
+  EXPECT_EQ(self_intersecting_pairs(torus, 10).size(), 0u);
+  const TriMesh stacked = smooth_surface(fixtures::stacked_spheres(), o, &rep);
+  t = mesh_topology(stacked);
+  EXPECT_EQ(t.components, 2);
+  EXPECT_EQ(self_intersecting_pairs(stacked, 10).size(), 0u);
+  EXPECT_LT(rep.max_order_violation, 1e-3);
+}
+
+}  // namespace
+}  // namespace smoothsketch
