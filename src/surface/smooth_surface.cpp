@@ -97,37 +97,6 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
   }
 }
 
-// Where `m` intersects itself, its vertices (and a ring more each round) take the positions
-// of `safe` (same connectivity, embedded): true once nothing intersects.
-bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted) {
-  constexpr int kRounds = 4;
-  std::vector<std::vector<int>> nbr;
-  std::vector<char> done(m.vertices.size(), 0);
-  for (int round = 0; round <= kRounds; ++round) {
-    const auto pairs = self_intersecting_pairs(m, 0);
-    if (pairs.empty()) return true;
-    if (round == kRounds) return false;
-    if (nbr.empty()) {
-      nbr.resize(m.vertices.size());
-      for (const Tri& t : m.faces)
-        for (int k = 0; k < 3; ++k) nbr[t[k]].push_back(t[(k + 1) % 3]), nbr[t[(k + 1) % 3]].push_back(t[k]);
-    }
-    std::vector<int> front;
-    for (auto [f, g] : pairs)
-      for (int face : {f, g})
-        for (int v : m.faces[face]) front.push_back(v);
-    for (int ring = 0; ring <= round + 1; ++ring) {
-      std::vector<int> next;
-      for (int v : front) {
-        if (!done[v]) done[v] = 1, m.vertices[v] = safe.vertices[v], ++reverted;
-        if (ring <= round) next.insert(next.end(), nbr[v].begin(), nbr[v].end());
-      }
-      front.swap(next);
-    }
-  }
-  return false;
-}
-
 size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
 bool self_intersects(const TriMesh& m) { return !self_intersecting_pairs(m, 1).empty(); }
 
@@ -339,7 +308,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     rep.remesh_failed = true;
     rep.fell_back = true;
     result = lift_fallback();
-  } else if (int reverted = 0; revert_where_intersecting(current, rm.mesh, reverted)) {
+  } else if (int reverted = 0; surface::revert_where_intersecting(current, rm.mesh, reverted, deadline)) {
     // Smoothing moved some sheets into each other (thin lips next to cusps): there, and a few
     // rings around, the remeshed positions (embedded) come back.
     rep.reverted_vertices = reverted;

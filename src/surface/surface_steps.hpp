@@ -90,6 +90,11 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOption
 // relax), with no constant tied to the drawing's size or mesh density.
 double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline = false);
 
+// Where `m` intersects itself, the vertices of the intersecting faces and (round r) r + 1
+// rings around them take their positions in `safe` (same connectivity, embedded), up to 4
+// rounds: true once nothing intersects; false past that or for a non-local tangle.
+bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, const Deadline& deadline = {});
+
 // The smooth surface the remesher projects onto: the lift's triangles with those touching a
 // fold split 1-to-4 `levels` times, h / sigma / base interpolated linearly and z recomputed
 // as base + k sigma sqrt(h), so the fold's vertical tangent is resolved (a triangle soup:

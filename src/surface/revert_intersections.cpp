@@ -1,0 +1,42 @@
+// Local mending of self-intersections that smoothing introduced (see surface_steps.hpp).
+#include "smoothsketch/self_intersections.hpp"
+#include "surface/surface_steps.hpp"
+
+namespace smoothsketch::surface {
+
+namespace {
+// More intersecting pairs than this: not a local defect, so not mended locally.
+constexpr size_t kMaxLocalPairs = 20000;
+}  // namespace
+
+bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, const Deadline& deadline) {
+  constexpr int kRounds = 4;
+  std::vector<std::vector<int>> nbr;
+  std::vector<char> done(m.vertices.size(), 0);
+  for (int round = 0; round <= kRounds; ++round) {
+    deadline.check("the surface stage's self-intersection test");
+    const auto pairs = self_intersecting_pairs(m, kMaxLocalPairs);
+    if (pairs.empty()) return true;
+    if (round == kRounds || pairs.size() >= kMaxLocalPairs) return false;
+    if (nbr.empty()) {
+      nbr.resize(m.vertices.size());
+      for (const Tri& t : m.faces)
+        for (int k = 0; k < 3; ++k) nbr[t[k]].push_back(t[(k + 1) % 3]), nbr[t[(k + 1) % 3]].push_back(t[k]);
+    }
+    std::vector<int> front;
+    for (auto [f, g] : pairs)
+      for (int face : {f, g})
+        for (int v : m.faces[face]) front.push_back(v);
+    for (int ring = 0; ring <= round + 1; ++ring) {
+      std::vector<int> next;
+      for (int v : front) {
+        if (!done[v]) done[v] = 1, m.vertices[v] = safe.vertices[v], ++reverted;
+        if (ring <= round) next.insert(next.end(), nbr[v].begin(), nbr[v].end());
+      }
+      front.swap(next);
+    }
+  }
+  return false;
+}
+
+}  // namespace smoothsketch::surface
