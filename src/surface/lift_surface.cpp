@@ -8,6 +8,51 @@
 namespace smoothsketch::surface {
 
 namespace {
+// Gradients of the barycentric coordinates of triangle f (constant over it).
+std::array<Vec2, 3> bary_gradients(const TriMesh& m, int f) {
+  const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double det = ux * vy - uy * vx;
+  if (std::abs(det) < 1e-300) return {Vec2{0, 0}, Vec2{0, 0}, Vec2{0, 0}};
+  const Vec2 g1{vy / det, -vx / det}, g2{-uy / det, ux / det};
+  return {Vec2{-g1.x - g2.x, -g1.y - g2.y}, g1, g2};
+}
+
+// Corner values plus edge corrections from area-weighted per-(vertex, patch) gradients.
+PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable& edges,
+                           std::vector<std::array<double, 3>> corner) {
+  const size_t nf = m.faces.size();
+  const long long np = pt.count + 1;
+  std::unordered_map<long long, std::array<double, 3>> grad;  // gx, gy, weight
+  grad.reserve(3 * nf);
+  for (size_t f = 0; f < nf; ++f) {
+    const auto gb = bary_gradients(m, static_cast<int>(f));
+    Vec2 g{0, 0};
+    for (int i = 0; i < 3; ++i) g = g + corner[f][i] * gb[i];
+    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+    const double area = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    for (int v : m.faces[f]) {
+      auto& acc = grad[v * np + pt.face_patch[f]];
+      acc[0] += area * g.x, acc[1] += area * g.y, acc[2] += area;
+    }
+  }
+  PatchField out;
+  out.bubble.assign(nf, {0, 0, 0});
+  for (size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      // Folds stay straight in every field (their split points are chord midpoints).
+      if (pt.edge_is_fold[edges.face_edges[f][k]]) continue;
+      const int i = m.faces[f][k], j = m.faces[f][(k + 1) % 3];
+      const auto& gi = grad[i * np + pt.face_patch[f]];
+      const auto& gj = grad[j * np + pt.face_patch[f]];
+      if (!(gi[2] > 0) || !(gj[2] > 0)) continue;
+      const double ex = m.vertices[j][0] - m.vertices[i][0], ey = m.vertices[j][1] - m.vertices[i][1];
+      out.bubble[f][k] = ((gi[0] / gi[2] - gj[0] / gj[2]) * ex + (gi[1] / gi[2] - gj[1] / gj[2]) * ey) / 8;
+    }
+  out.corner = std::move(corner);
+  return out;
+}
+
 std::array<double, 3> barycentric(const TriMesh& m, int f, Vec2 p) {
   const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
   const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
@@ -19,9 +64,24 @@ std::array<double, 3> barycentric(const TriMesh& m, int f, Vec2 p) {
 }
 }  // namespace
 
+double PatchField::value(int f, const std::array<double, 3>& b) const {
+  double x = 0;
+  for (int i = 0; i < 3; ++i) x += b[i] * corner[f][i] + 4 * b[i] * b[(i + 1) % 3] * bubble[f][i];
+  return x;
+}
+
+Vec2 PatchField::gradient(int f, const std::array<double, 3>& b, const std::array<Vec2, 3>& gb) const {
+  Vec2 g{0, 0};
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    g = g + corner[f][i] * gb[i] + 4 * bubble[f][i] * (b[i] * gb[j] + b[j] * gb[i]);
+  }
+  return g;
+}
+
 LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches& pt, const EdgeTable& edges,
                          double inflation)
-    : mesh_(&m), lift_(&lift), k_(2.0 * inflation), face_patch_(pt.face_patch) {
+    : mesh_(&m), k_(2.0 * inflation), face_patch_(pt.face_patch) {
   const size_t nf = m.faces.size();
   neighbour_.assign(nf, {-1, -1, -1});
   for (size_t f = 0; f < nf; ++f)
@@ -48,18 +108,22 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
   for (size_t f = 0; f < nf; ++f)
     for (int v : m.faces[f])
       if (!pt.vertex_on_fold[v]) patch_sigma[pt.face_patch[f]][0] += lift.sigma[v], patch_sigma[pt.face_patch[f]][1] += 1;
-  sigma_.resize(nf);
+  std::vector<std::array<double, 3>> sigma(nf), h(nf), base(nf);
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
       const int v = m.faces[f][i];
+      h[f][i] = lift.h[v], base[f][i] = lift.base[v];
       if (!pt.vertex_on_fold[v]) {
-        sigma_[f][i] = lift.sigma[v];
+        sigma[f][i] = lift.sigma[v];
         continue;
       }
       const auto& acc = fold_sigma[v * np + pt.face_patch[f]];
       const auto& ps = patch_sigma[pt.face_patch[f]];
-      sigma_[f][i] = acc[1] > 0 ? acc[0] / acc[1] : ps[1] > 0 && ps[0] < 0 ? -1.0 : 1.0;
+      sigma[f][i] = acc[1] > 0 ? acc[0] / acc[1] : ps[1] > 0 && ps[0] < 0 ? -1.0 : 1.0;
     }
+  h_ = quadratic_field(m, pt, edges, std::move(h));
+  base_ = quadratic_field(m, pt, edges, std::move(base));
+  sigma_ = quadratic_field(m, pt, edges, std::move(sigma));
   std::vector<double> turn(pt.count, 0.0);
   for (size_t f = 0; f < nf; ++f) {
     const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
@@ -79,15 +143,10 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
 
 Vec3 LiftSurface::position(const SurfacePoint& p) const {
   const Tri& t = mesh_->faces[p.face];
-  double x = 0, y = 0, h = 0, base = 0, sigma = 0;
-  for (int i = 0; i < 3; ++i) {
-    const Vec3& q = mesh_->vertices[t[i]];
-    x += p.bary[i] * q[0], y += p.bary[i] * q[1];
-    h += p.bary[i] * lift_->h[t[i]];
-    base += p.bary[i] * lift_->base[t[i]];
-    sigma += p.bary[i] * sigma_[p.face][i];
-  }
-  return {x, y, base + k_ * sigma * std::sqrt(std::max(h, 0.0))};
+  double x = 0, y = 0;
+  for (int i = 0; i < 3; ++i) x += p.bary[i] * mesh_->vertices[t[i]][0], y += p.bary[i] * mesh_->vertices[t[i]][1];
+  const double h = h_.value(p.face, p.bary);
+  return {x, y, base_.value(p.face, p.bary) + k_ * sigma_.value(p.face, p.bary) * std::sqrt(std::max(h, 0.0))};
 }
 
 double LiftSurface::interpolate(const std::vector<double>& field, const SurfacePoint& p) const {
@@ -140,29 +199,14 @@ SurfacePoint LiftSurface::at_corner(int face, int corner) const {
 }
 
 std::array<double, 2> LiftSurface::slope(const SurfacePoint& p) const {
-  const Tri& t = mesh_->faces[p.face];
-  const Vec3 &a = mesh_->vertices[t[0]], &b = mesh_->vertices[t[1]], &c = mesh_->vertices[t[2]];
-  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-  const double det = ux * vy - uy * vx;
-  if (std::abs(det) < 1e-300) return {0, 0};
-  // Gradient of a linear field with corner values f0, f1, f2.
-  auto grad = [&](double f0, double f1, double f2) -> std::array<double, 2> {
-    const double d1 = f1 - f0, d2 = f2 - f0;
-    return {(d1 * vy - d2 * uy) / det, (d2 * ux - d1 * vx) / det};
-  };
-  const auto gh = grad(lift_->h[t[0]], lift_->h[t[1]], lift_->h[t[2]]);
-  const auto gb = grad(lift_->base[t[0]], lift_->base[t[1]], lift_->base[t[2]]);
-  const auto gs = grad(sigma_[p.face][0], sigma_[p.face][1], sigma_[p.face][2]);
-  double h = 0, sigma = 0, hmax = 0;
-  for (int i = 0; i < 3; ++i) {
-    h += p.bary[i] * lift_->h[t[i]];
-    sigma += p.bary[i] * sigma_[p.face][i];
-    hmax = std::max(hmax, lift_->h[t[i]]);
-  }
+  const auto gb = bary_gradients(*mesh_, p.face);
+  const Vec2 gh = h_.gradient(p.face, p.bary, gb), gbase = base_.gradient(p.face, p.bary, gb),
+             gs = sigma_.gradient(p.face, p.bary, gb);
+  const double h = h_.value(p.face, p.bary), sigma = sigma_.value(p.face, p.bary);
+  const auto& hc = h_.corner[p.face];
+  const double hmax = std::max({hc[0], hc[1], hc[2]});
   const double sq = std::sqrt(std::max(h, 1e-6 * hmax + 1e-300));
-  std::array<double, 2> g;
-  for (int i = 0; i < 2; ++i) g[i] = gb[i] + k_ * (sigma * gh[i] / (2 * sq) + gs[i] * sq);
-  return g;
+  return {gbase.x + k_ * (sigma * gh.x / (2 * sq) + gs.x * sq), gbase.y + k_ * (sigma * gh.y / (2 * sq) + gs.y * sq)};
 }
 
 SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bool* inside) const {

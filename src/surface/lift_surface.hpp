@@ -2,6 +2,11 @@
 // vertices on. A point of patch P is (triangle of P, barycentric coordinates); its position is
 // x, y interpolated and z = base + k sigma sqrt(h) with base, sigma and h interpolated, so the
 // fold's vertical tangent is exact rather than a chord (k = 2 x inflation, as in the lift).
+// The fields (h, base, sigma) are not interpolated linearly but quadratically: each edge's
+// midpoint is corrected by (g_i - g_j).(x_j - x_i) / 8 from per-vertex gradients (one per
+// patch). A linear field's gradient jumps between triangles; near a fold z grows like sqrt(h)
+// and stacked sheets ramp steeply in base, which turns those jumps into visible creases
+// spaced like the embedding's triangles.
 // Points move by walking across the patch's triangles (never across a fold), so a patch that
 // overlaps itself in the drawing's plane is still followed correctly.
 #pragma once
@@ -16,6 +21,14 @@ namespace smoothsketch::surface {
 struct SurfacePoint {
   int face = -1;                  // triangle of the embedding
   std::array<double, 3> bary{};   // in that triangle
+};
+
+// A field over the embedding's triangles: values at the face corners (a corner may differ per
+// patch) and a quadratic correction per face edge (zero along folds).
+struct PatchField {
+  std::vector<std::array<double, 3>> corner, bubble;
+  double value(int face, const std::array<double, 3>& bary) const;
+  Vec2 gradient(int face, const std::array<double, 3>& bary, const std::array<Vec2, 3>& bary_gradients) const;
 };
 
 class LiftSurface {
@@ -48,12 +61,11 @@ class LiftSurface {
   // dz/dx, dz/dy at p (h kept off zero: the slope is infinite on the fold itself).
   std::array<double, 2> slope(const SurfacePoint& p) const;
   const TriMesh* mesh_;
-  const LiftResult* lift_;
   double k_;
   std::vector<int> face_patch_;
   std::vector<double> patch_sign_;  // +1 where the patch faces the viewer
   std::vector<std::array<int, 3>> neighbour_;  // across edge (i, i + 1) inside the patch, else -1
-  std::vector<std::array<double, 3>> sigma_;   // per face corner (fold corners take the face's sign)
+  PatchField h_, base_, sigma_;  // sigma: fold corners take the patch's sign near them
   std::vector<int> vertex_face_start_, vertex_faces_;  // faces around each vertex (CSR)
 };
 

@@ -2,8 +2,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/mesh_topology.hpp"
