@@ -33,7 +33,7 @@ double angle_at(const Vec3& c, const Vec3& a, const Vec3& b) {
 // Split above 4/3 of the target, collapse below 4/5 (Botsch & Kobbelt 2004).
 constexpr double kSplitRatio = 4.0 / 3.0;
 constexpr double kCollapseRatio = 4.0 / 5.0;
-// A step may not turn a face by more than this against its old normal (cos of ~84 degrees).
+// A face's normal must be within 60 degrees of the lift's (summed over its corners).
 constexpr double kMinNormalCos = 0.5;
 // A new position this much farther than the straight way is on another layer of the patch.
 constexpr double kMaxDetour = 1.5;
@@ -43,8 +43,6 @@ constexpr double kMinSplitClearance = 0.1;
 constexpr double kMinQuality = 0.1;
 // Split sweeps per remeshing round (each halves the longest edges once more).
 constexpr int kMaxSplitSweeps = 12;
-// Bisection steps for the point that halves an edge in 3D.
-constexpr int kSplitSearchSteps = 8;
 constexpr double kPi = 3.14159265358979323846;
 
 class Remesher {
@@ -323,7 +321,7 @@ class Remesher {
     }
   }
 
-  // A face agrees with the lift when its normal is within ~80 degrees of the lift's normals at
+  // A face agrees with the lift when its normal is within 60 degrees of the lift's normals at
   // its corners: the test that catches a fold-over anywhere, including the steep parts next
   // to folds where a face's shadow on the plane is nearly a line.
   static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb, const Vec3& nc) {
