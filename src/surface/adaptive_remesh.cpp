@@ -37,7 +37,7 @@ constexpr double kCollapseRatio = 4.0 / 5.0;
 constexpr double kMinNormalCos = 0.5;
 // A new position this much farther than the straight way is on another layer of the patch.
 constexpr double kMaxDetour = 1.5;
-// A split point closer than this (times the edge) to an opposite corner is refused.
+// A split point closer than this (times the edge) to an opposite corner: flip instead.
 constexpr double kMinSplitClearance = 0.1;
 // A move may not leave a face of worse quality than this (unless it was worse before).
 constexpr double kMinQuality = 0.1;
@@ -61,16 +61,19 @@ class Remesher {
         const int v = lifted.faces[f][i];
         if (loc_[v].face < 0) loc_[v] = s.at_corner(static_cast<int>(f), i);
       }
-    normal_.resize(nv);
-    for (size_t v = 0; v < nv; ++v) normal_[v] = s_.normal(loc_[v]);
+    // A vertex in no face is dead in the half-edge mesh and never touched again.
+    normal_.assign(nv, {0, 0, 1});
+    for (size_t v = 0; v < nv; ++v)
+      if (loc_[v].face >= 0) normal_[v] = s_.normal(loc_[v]), ++live_vertices_;
     grade_field();
-    target_.resize(nv);
-    for (size_t v = 0; v < nv; ++v) target_[v] = s_.interpolate(field_, loc_[v]);
+    target_ = field_;
+    for (size_t v = 0; v < nv; ++v)
+      if (loc_[v].face >= 0) target_[v] = s_.interpolate(field_, loc_[v]);
   }
 
   void run(AdaptiveRemeshStats& st) {
     for (int it = 0; it < o_.iterations; ++it) {
-      st.splits += split_long_edges();
+      split_long_edges(st);
       st.collapses += collapse_short_edges();
       st.flips += flip_for_valence();
       relax();
@@ -123,7 +126,8 @@ class Remesher {
     return -1;
   }
 
-  bool split(int h) {
+  enum class Step { None, Split, Flip };
+  Step split(int h) {
     const int a = m_.origin(h), b = m_.target(h);
     const Vec2 mid{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1])};
     SurfacePoint p;
@@ -132,41 +136,45 @@ class Remesher {
     if (on_fold) {
       // Both ends lie on one straight fold segment of the embedding (fold vertices are never
       // moved or removed), where h = 0 and z = base varies linearly: the chord's midpoint.
-      p = s_.locate(loc_[a], mid, nullptr);
+      bool inside = false;
+      p = s_.locate(loc_[a], mid, &inside);
+      if (!inside) p = s_.locate(loc_[b], mid, &inside);
+      if (!inside) return Step::None;  // the walk went round the wrong side of a corner
       q = {mid.x, mid.y, 0.5 * (pos_[a][2] + pos_[b][2])};
     } else {
       const int patch = fpatch_[HalfedgeMesh::face(h)];
       const int f = !fold_[a] ? loc_[a].face : !fold_[b] ? loc_[b].face : start_face(a, patch);
-      if (f < 0) return false;
+      if (f < 0) return Step::None;
       // The lift's point nearest the edge's 3D midpoint: where the lift is steep (next to a
       // fold) the point above the planar midpoint would leave one half nearly as long as
       // the whole.
       const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]), 0.5 * (pos_[a][2] + pos_[b][2])};
       bool inside = false;
       p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside);
-      if (!inside) return false;  // a chord leaving its patch
+      if (!inside) return Step::None;  // a chord leaving its patch
       q = s_.position(p);
       // A patch can wind around a cusp more than once over the plane: a walk that went
       // round the other way lands on another layer, far from the edge in 3D.
       const double ab = dist3(pos_[a], pos_[b]);
-      if (dist3(q, pos_[a]) + dist3(q, pos_[b]) > kMaxDetour * ab) return false;
+      if (dist3(q, pos_[a]) + dist3(q, pos_[b]) > kMaxDetour * ab) return Step::None;
       // The lift over the segment may pass through an opposite corner (a triangle flat in
-      // 3D): that edge wants a flip, not a split.
+      // 3D): that edge is flipped instead of split, when the flip is valid.
       const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
       if (std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) < kMinSplitClearance * ab) {
         if (!(fold_[c] && fold_[d]) && m_.flip_ok(h) && agrees(a, d, c) && agrees(d, b, c)) {
           m_.flip(h);
-          return true;
+          return Step::Flip;
         }
-        return false;
+        return Step::None;
       }
       const Vec3 nq = s_.normal(p);
       if (!agrees(pos_[a], q, pos_[c], normal_[a], nq, normal_[c]) || !agrees(q, pos_[b], pos_[c], nq, normal_[b], normal_[c]) ||
           !agrees(q, pos_[a], pos_[d], nq, normal_[a], normal_[d]) || !agrees(pos_[b], q, pos_[d], normal_[b], nq, normal_[d]))
-        return false;
+        return Step::None;
     }
     const int f0 = HalfedgeMesh::face(h), f1 = HalfedgeMesh::face(m_.opposite(h));
-    const int v = m_.split(h);
+    m_.split(h);
+    ++live_vertices_;
     pos_.push_back(q);
     loc_.push_back(p);
     fold_.push_back(on_fold ? 1 : 0);
@@ -174,15 +182,13 @@ class Remesher {
     target_.push_back(s_.interpolate(field_, p));
     fpatch_.push_back(fpatch_[f0]);
     fpatch_.push_back(fpatch_[f1]);
-    (void)v;
-    return true;
+    return Step::Split;
   }
 
   // Longest-edge bisection (Rivara): each face splits its longest edge when that is long,
   // sweep after sweep. Splitting whichever long edge comes first instead grows fans of
   // slivers where the lift is steep (next to folds).
-  int split_long_edges() {
-    int n = 0;
+  void split_long_edges(AdaptiveRemeshStats& st) {
     for (int sweep = 0; sweep < kMaxSplitSweeps; ++sweep) {
       int in_sweep = 0;
       for (int f = 0; f < m_.face_count(); ++f) {
@@ -192,13 +198,14 @@ class Remesher {
         for (int i = 1; i < 3; ++i)
           if (length(3 * f + i) > length(h)) h = 3 * f + i;
         if (length(h) <= kSplitRatio * edge_target(h)) continue;
-        if (static_cast<size_t>(m_.vertex_count()) >= o_.max_vertices) return n + in_sweep;
-        if (split(h)) ++in_sweep;
+        if (live_vertices_ >= o_.max_vertices) return;
+        const Step done = split(h);
+        if (done == Step::None) continue;
+        ++in_sweep;
+        ++(done == Step::Split ? st.splits : st.flips);
       }
-      n += in_sweep;
       if (in_sweep == 0) break;
     }
-    return n;
   }
 
   bool collapse(int h) {
@@ -218,6 +225,7 @@ class Remesher {
       if (!agrees(t[0], t[1], t[2])) return false;
     }
     m_.collapse(h);
+    --live_vertices_;
     return true;
   }
 
@@ -375,6 +383,7 @@ class Remesher {
   std::vector<char> fold_;
   std::vector<double> target_;
   std::vector<Vec3> normal_;  // the lift's normal at each vertex
+  size_t live_vertices_ = 0;
 };
 }  // namespace
 

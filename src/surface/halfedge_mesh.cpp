@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "smoothsketch/error.hpp"
 
@@ -12,6 +13,7 @@ HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, cons
     : faces_(faces), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1) {
   if (flag_.size() != opp_.size()) flag_.assign(opp_.size(), 0);
   std::unordered_map<long long, int> open;
+  std::unordered_set<long long> paired;  // directed edges already matched with their twin
   open.reserve(opp_.size());
   const long long n = vertex_count;
   for (int h = 0; h < static_cast<int>(opp_.size()); ++h) {
@@ -19,16 +21,25 @@ HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, cons
     if (a < 0 || b < 0 || a >= vertex_count || b >= vertex_count || a == b)
       throw Error("remeshing: a face refers to a vertex that does not exist or repeats one");
     out_[a] = h;
+    if (paired.count(a * n + b)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
     const auto it = open.find(b * n + a);
     if (it != open.end()) {
       opp_[h] = it->second, opp_[it->second] = h;
       flag_[h] = flag_[it->second] = static_cast<char>(flag_[h] || flag_[it->second]);
       open.erase(it);
+      paired.insert(a * n + b), paired.insert(b * n + a);
     } else if (!open.emplace(a * n + b, h).second) {
       throw Error("remeshing needs a manifold, consistently oriented mesh");
     }
   }
   if (!open.empty()) throw Error("remeshing needs a closed mesh (an edge has one face)");
+  // One fan per vertex: turning round it from out_ meets every face it is a corner of.
+  std::vector<int> corners(vertex_count, 0);
+  for (const Tri& t : faces_)
+    for (int v : t) ++corners[v];
+  for (int v = 0; v < vertex_count; ++v)
+    if (out_[v] >= 0 && valence(v) != corners[v])
+      throw Error("remeshing needs a manifold mesh (vertex " + std::to_string(v) + " joins two fans)");
 }
 
 int HalfedgeMesh::valence(int v) const {

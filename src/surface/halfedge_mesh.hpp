@@ -13,7 +13,8 @@ namespace smoothsketch::surface {
 
 class HalfedgeMesh {
  public:
-  // Throws Error unless every edge has exactly two faces of opposite direction.
+  // Throws Error unless every edge has exactly two faces of opposite direction and every
+  // vertex's faces form one fan (vertices in no face are dead).
   HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, const std::vector<char>& edge_flag_of_halfedge);
 
   static int next(int h) { return h % 3 == 2 ? h - 2 : h + 1; }

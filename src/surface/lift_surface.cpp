@@ -233,7 +233,10 @@ Vec3 LiftSurface::normal(const SurfacePoint& p) const {
   const auto [zx, zy] = slope(p);
   const double sgn = patch_sign_[face_patch_[p.face]];
   const double l = std::sqrt(1 + zx * zx + zy * zy);
-  if (!std::isfinite(l)) return {0, 0, sgn};
+  if (!std::isfinite(l)) {  // on a fold: the slope is infinite, the normal horizontal
+    const double m = std::hypot(zx, zy);
+    return std::isfinite(m) && m > 0 ? Vec3{-sgn * zx / m, -sgn * zy / m, 0} : Vec3{0, 0, sgn};
+  }
   return {-sgn * zx / l, -sgn * zy / l, sgn / l};
 }
 

@@ -20,18 +20,25 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, c
     if (round == kRounds || pairs.size() >= kMaxLocalPairs) return false;
     if (nbr.empty()) {
       nbr.resize(m.vertices.size());
+      // Each edge once per end (a closed mesh lists it in two faces, once each way).
       for (const Tri& t : m.faces)
-        for (int k = 0; k < 3; ++k) nbr[t[k]].push_back(t[(k + 1) % 3]), nbr[t[(k + 1) % 3]].push_back(t[k]);
+        for (int k = 0; k < 3; ++k) nbr[t[k]].push_back(t[(k + 1) % 3]);
     }
+    // Breadth-first from the intersecting faces' vertices, round + 1 rings out, each vertex
+    // visited once.
+    std::vector<char> seen(m.vertices.size(), 0);
     std::vector<int> front;
     for (auto [f, g] : pairs)
       for (int face : {f, g})
-        for (int v : m.faces[face]) front.push_back(v);
-    for (int ring = 0; ring <= round + 1; ++ring) {
+        for (int v : m.faces[face])
+          if (!seen[v]) seen[v] = 1, front.push_back(v);
+    for (int ring = 0; ring <= round + 1 && !front.empty(); ++ring) {
       std::vector<int> next;
       for (int v : front) {
         if (!done[v]) done[v] = 1, m.vertices[v] = safe.vertices[v], ++reverted;
-        if (ring <= round) next.insert(next.end(), nbr[v].begin(), nbr[v].end());
+        if (ring <= round)
+          for (int w : nbr[v])
+            if (!seen[w]) seen[w] = 1, next.push_back(w);
       }
       front.swap(next);
     }

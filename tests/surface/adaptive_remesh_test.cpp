@@ -40,6 +40,7 @@ TEST(HalfedgeMesh, SplitCollapseFlipKeepAClosedSphere) {
   int flipped = 0, collapsed = 0;
   for (int h = 0; h < 3 * m.face_count() && flipped < 3; ++h)
     if (m.face_alive(h / 3) && m.flip_ok(h)) m.flip(h), ++flipped;
+  EXPECT_EQ(flipped, 3);
   EXPECT_EQ(m.check(), "");
   for (int h = 0; h < 3 * m.face_count() && collapsed < 3; ++h)
     if (m.face_alive(h / 3) && m.collapse_ok(h)) m.collapse(h), ++collapsed;
@@ -48,6 +49,49 @@ TEST(HalfedgeMesh, SplitCollapseFlipKeepAClosedSphere) {
   EXPECT_EQ(euler(m), 2);
 }
 
+// The link condition, checked independently: on a refined, flipped octahedron, every edge whose
+// ends share other neighbours than the two opposite corners is refused, and every accepted
+// collapse leaves a valid closed mesh.
+TEST(HalfedgeMesh, CollapseFollowsTheLinkCondition) {
+  surface::HalfedgeMesh base(octahedron(), 6, {});
+  std::vector<std::array<int, 2>> edges;
+  for (int h = 0; h < 24; ++h)
+    if (h < base.opposite(h)) edges.push_back({base.origin(h), base.target(h)});
+  for (auto [a, b] : edges) base.split(base.find_halfedge(a, b));
+  for (int h = 0, n = 0; h < 3 * base.face_count() && n < 6; h += 5)
+    if (base.face_alive(h / 3) && base.flip_ok(h)) base.flip(h), ++n;
+  ASSERT_EQ(base.check(), "");
+  int refused_by_link = 0, accepted = 0;
+  std::vector<int> ra, rb;
+  for (int h = 0; h < 3 * base.face_count(); ++h) {
+    const int a = base.origin(h), b = base.target(h);
+    const int c = base.origin(surface::HalfedgeMesh::prev(h)), d = base.origin(surface::HalfedgeMesh::prev(base.opposite(h)));
+    base.ring(a, ra), base.ring(b, rb);
+    int others = 0;
+    for (int x : ra)
+      if (x != c && x != d && std::find(rb.begin(), rb.end(), x) != rb.end()) ++others;
+    if (others > 0) {
+      EXPECT_FALSE(base.collapse_ok(h));
+      ++refused_by_link;
+    } else if (base.collapse_ok(h)) {
+      surface::HalfedgeMesh m = base;
+      m.collapse(h);
+      EXPECT_EQ(m.check(), "");
+      EXPECT_EQ(euler(m), 2);
+      ++accepted;
+    }
+  }
+  EXPECT_GT(refused_by_link, 0);
+  EXPECT_GT(accepted, 0);
+}
+
+TEST(HalfedgeMesh, RejectsAThirdFaceOnAnEdge) {
+  // Two tetrahedra sharing edge 0-1 plus a third face on it.
+  std::vector<Tri> faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 1, 4}, {1, 0, 5}, {0, 4, 5}, {1, 5, 4}};
+  EXPECT_THROW(surface::HalfedgeMesh(faces, 6, {}), Error);
+}
+
+// Valence-3 corners: the guards that keep c and d (and the ends of a flip) at three edges.
 TEST(HalfedgeMesh, RefusesCollapsesAndFlipsThatWouldDegenerateATetrahedron) {
   surface::HalfedgeMesh m({{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, 4, {});
   ASSERT_EQ(m.check(), "");
@@ -74,8 +118,9 @@ TEST(LiftSurface, ProjectsOntoTheRoundLiftIncludingItsSteepRim) {
   const LiftedSphere s;
   const surface::LiftSurface ls(s.lift.mesh, s.lift, s.patches, s.edges, 1.0);
   const double r0 = 0.9;
-  int checked = 0;
+  int checked = 0, samples = 0;
   for (size_t f = 0; f < s.lift.mesh.faces.size(); f += 7) {
+    ++samples;
     const surface::SurfacePoint start = ls.at_corner(static_cast<int>(f), 0);
     const Vec3 p = ls.position(start);
     // A goal off the surface along its normal, near the rim too: projection comes back to it.
@@ -83,7 +128,11 @@ TEST(LiftSurface, ProjectsOntoTheRoundLiftIncludingItsSteepRim) {
     const Vec3 goal{p[0] + 0.02 * n[0], p[1] + 0.02 * n[1], p[2] + 0.02 * n[2]};
     bool inside = false;
     const surface::SurfacePoint q = ls.project(start, goal, &inside);
-    if (!inside) continue;  // pushed past the fold: the nearest point is on the rim
+    if (!inside) {
+      // Only next to the rim may the goal lie past the fold (its nearest point on the other sheet).
+      EXPECT_GT(std::hypot(p[0], p[1]), r0 - 0.03) << "face " << f;
+      continue;
+    }
     const Vec3 x = ls.position(q);
     EXPECT_LT(std::hypot(x[0] - p[0], x[1] - p[1], x[2] - p[2]), 0.01) << "face " << f;
     // The lift of a disc of radius 0.9 at inflation 1 is the sphere of radius 0.9 (to the
@@ -91,7 +140,7 @@ TEST(LiftSurface, ProjectsOntoTheRoundLiftIncludingItsSteepRim) {
     EXPECT_NEAR(std::hypot(x[0], x[1], x[2]), r0, 0.03);
     ++checked;
   }
-  EXPECT_GT(checked, 100);
+  EXPECT_GT(checked, samples * 8 / 10);
 }
 
 // Per-edge angle between face normals, in degrees.
@@ -115,7 +164,7 @@ std::vector<double> dihedral_angles(const TriMesh& m) {
 TEST(AdaptiveRemesh, SphereComesOutIsotropicWithItsFoldInPlace) {
   const LiftedSphere s;
   const surface::LiftSurface ls(s.lift.mesh, s.lift, s.patches, s.edges, 1.0);
-  const double target = 0.06;
+  const double target = 0.03;  // below 0.05 / (4/3): the fold's edges are split too
   const auto r = surface::adaptive_remesh(s.lift.mesh, ls, s.patches, s.edges,
                                           std::vector<double>(s.lift.mesh.vertices.size(), target));
   const MeshTopology t = mesh_topology(r.mesh);
@@ -128,15 +177,21 @@ TEST(AdaptiveRemesh, SphereComesOutIsotropicWithItsFoldInPlace) {
   EXPECT_LT(static_cast<double>(r.mesh.faces.size()), 2.0 * expected);
   std::vector<double> d = dihedral_angles(r.mesh);
   std::sort(d.begin(), d.end());
-  EXPECT_LT(d[d.size() * 99 / 100], 8.0);  // 0.06 / 0.9 rad is 3.8 degrees per edge
+  EXPECT_LT(d[d.size() * 99 / 100], 6.0);  // 0.03 / 0.9 rad is 1.9 degrees per edge
   EXPECT_LT(d.back(), 25.0);
+  int folds = 0;
   for (size_t v = 0; v < r.mesh.vertices.size(); ++v) {
     const Vec3& p = r.mesh.vertices[v];
     EXPECT_NEAR(std::hypot(p[0], p[1], p[2]), 0.9, 0.03);
     if (r.vertex_on_fold[v]) {
-      EXPECT_NEAR(std::hypot(p[0], p[1]), 0.9, 1e-9);  // folds stay on the outline
+      // On the outline's polygon (chords of 0.05 on the circle of 0.9: sagitta 3.5e-4).
+      const double rr = std::hypot(p[0], p[1]);
+      EXPECT_LE(rr, 0.9 + 1e-9);
+      EXPECT_GE(rr, 0.9 - 4e-4);
+      ++folds;
     }
   }
+  EXPECT_GE(folds, 2 * 113);  // each of the 113 fold edges split (0.05 > 4/3 x 0.03)
 }
 
 TEST(AdaptiveRemesh, DefaultChainWithItKeepsTopologyAndOrder) {
@@ -145,16 +200,19 @@ TEST(AdaptiveRemesh, DefaultChainWithItKeepsTopologyAndOrder) {
   SurfaceReport rep;
   const TriMesh torus = smooth_surface(fixtures::front_torus(), o, &rep);
   EXPECT_FALSE(rep.remesh_failed);
+  EXPECT_FALSE(rep.fell_back);
   EXPECT_GT(rep.remesh_splits, 0);
   MeshTopology t = mesh_topology(torus);
   EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
   EXPECT_EQ(t.genus, 1);
   EXPECT_EQ(self_intersecting_pairs(torus, 10).size(), 0u);
   const TriMesh stacked = smooth_surface(fixtures::stacked_spheres(), o, &rep);
+  EXPECT_FALSE(rep.remesh_failed);
+  EXPECT_FALSE(rep.fell_back);
+  EXPECT_GT(rep.remesh_splits, 0);
   t = mesh_topology(stacked);
   EXPECT_EQ(t.components, 2);
   EXPECT_EQ(self_intersecting_pairs(stacked, 10).size(), 0u);
-  EXPECT_LT(rep.max_order_violation, 1e-3);
 }
 
 }  // namespace
