@@ -35,6 +35,13 @@ inline double point_segment_distance2(Vec2 p, Vec2 a, Vec2 b) {
 using Vec3 = std::array<double, 3>;
 using Tri = std::array<int, 3>;
 
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
 // Indexed triangle mesh, counter-clockwise faces seen from outside.
 struct TriMesh {
   std::vector<Vec3> vertices;

@@ -204,9 +204,6 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
   return s;
 }
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 crs(const Vec3& a, const Vec3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-double len3(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 }  // namespace
 
 FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOptions& o) {
@@ -271,15 +268,15 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   std::vector<double> fnl(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const Tri& t = mesh.faces[f];
-    fn[f] = crs(sub(mesh.vertices[t[1]], mesh.vertices[t[0]]), sub(mesh.vertices[t[2]], mesh.vertices[t[0]]));
-    fnl[f] = len3(fn[f]);
+    fn[f] = cross(sub(mesh.vertices[t[1]], mesh.vertices[t[0]]), sub(mesh.vertices[t[2]], mesh.vertices[t[0]]));
+    fnl[f] = norm(fn[f]);
   }
   std::vector<double> elen;
   std::vector<std::array<int, 2>> contour;
   std::vector<double> dihedral;
   for (const auto& [key, e] : emap) {
     const int a = static_cast<int>(key / nv), b = static_cast<int>(key % nv);
-    elen.push_back(len3(sub(mesh.vertices[a], mesh.vertices[b])));
+    elen.push_back(norm(sub(mesh.vertices[a], mesh.vertices[b])));
     if (e[2] == 1) {
       contour.push_back({a, b});
       continue;
@@ -389,7 +386,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     double a[3];
     for (int k = 0; k < 3; ++k) {
       const Vec3 u = sub(mesh.vertices[t[(k + 1) % 3]], mesh.vertices[t[k]]), v = sub(mesh.vertices[t[(k + 2) % 3]], mesh.vertices[t[k]]);
-      const double c = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / std::max(len3(u) * len3(v), 1e-300);
+      const double c = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / std::max(norm(u) * norm(v), 1e-300);
       a[k] = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI;
     }
     a[2] = 180 - a[0] - a[1];

@@ -10,24 +10,19 @@
 namespace smoothsketch::surface {
 
 namespace {
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 cross3(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double dist3(const Vec3& a, const Vec3& b) { return std::sqrt(dot3(sub(a, b), sub(a, b))); }
-Vec3 tri_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return cross3(sub(b, a), sub(c, a)); }
+double dist3(const Vec3& a, const Vec3& b) { return norm(sub(a, b)); }
+Vec3 tri_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return cross(sub(b, a), sub(c, a)); }
 // 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0 for a flat one.
 double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 n = tri_normal(a, b, c);
-  const double s = dot3(sub(b, a), sub(b, a)) + dot3(sub(c, b), sub(c, b)) + dot3(sub(a, c), sub(a, c));
-  return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot3(n, n)) / s : 0.0;
+  const double s = dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
+  return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot(n, n)) / s : 0.0;
 }
 // The angle at corner c of triangle (a, b, c).
 double angle_at(const Vec3& c, const Vec3& a, const Vec3& b) {
   const Vec3 u = sub(a, c), v = sub(b, c);
-  const Vec3 w = cross3(u, v);
-  return std::atan2(std::sqrt(dot3(w, w)), dot3(u, v));
+  const Vec3 w = cross(u, v);
+  return std::atan2(std::sqrt(dot(w, w)), dot(u, v));
 }
 
 // Split above 4/3 of the target, collapse below 4/5 (Botsch & Kobbelt 2004).
@@ -298,7 +293,7 @@ class Remesher {
       do {
         const Tri& t = m_.corners(HalfedgeMesh::face(h));
         const Vec3 fn = tri_normal(pos_[t[0]], pos_[t[1]], pos_[t[2]]);
-        const double w = std::sqrt(dot3(fn, fn));
+        const double w = std::sqrt(dot(fn, fn));
         for (int k = 0; k < 3; ++k) {
           n[k] += fn[k];
           c[k] += w * (pos_[t[0]][k] + pos_[t[1]][k] + pos_[t[2]][k]) / 3;
@@ -306,10 +301,10 @@ class Remesher {
         area += w;
         h = m_.rotate(h);
       } while (h != h0);
-      const double nl = std::sqrt(dot3(n, n));
+      const double nl = std::sqrt(dot(n, n));
       if (!(area > 0) || !(nl > 0)) continue;
       for (int k = 0; k < 3; ++k) c[k] /= area, n[k] /= nl;
-      const double off = dot3(n, sub(pos_[v], c));
+      const double off = dot(n, sub(pos_[v], c));
       Vec3 goal{c[0] + off * n[0], c[1] + off * n[1], c[2] + off * n[2]};
       for (int attempt = 0; attempt < 3; ++attempt) {
         bool inside = false;
@@ -335,8 +330,8 @@ class Remesher {
   static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb, const Vec3& nc) {
     const Vec3 n = tri_normal(a, b, c);
     const Vec3 m{na[0] + nb[0] + nc[0], na[1] + nb[1] + nc[1], na[2] + nb[2] + nc[2]};
-    const double l = std::sqrt(dot3(n, n) * dot3(m, m));
-    return l > 0 && dot3(n, m) > kMinNormalCos * l;
+    const double l = std::sqrt(dot(n, n) * dot(m, m));
+    return l > 0 && dot(n, m) > kMinNormalCos * l;
   }
   bool agrees(int a, int b, int c) const { return agrees(pos_[a], pos_[b], pos_[c], normal_[a], normal_[b], normal_[c]); }
 

@@ -8,11 +8,6 @@
 namespace smoothsketch::surface {
 
 namespace {
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 crossp(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double len(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
 // Spring and unit-pressure forces per vertex (the two terms of mass_spring_inflate).
 struct Forces {
@@ -26,7 +21,7 @@ void compute_forces(const TriMesh& mesh, const EdgeTable& t, double mean, Forces
     for (int c = 0; c < 3; ++c) f.spring[e[0]][c] += d[c], f.spring[e[1]][c] -= d[c];
   }
   for (const Tri& tri : mesh.faces) {
-    const Vec3 an = crossp(sub(mesh.vertices[tri[1]], mesh.vertices[tri[0]]), sub(mesh.vertices[tri[2]], mesh.vertices[tri[0]]));
+    const Vec3 an = cross(sub(mesh.vertices[tri[1]], mesh.vertices[tri[0]]), sub(mesh.vertices[tri[2]], mesh.vertices[tri[0]]));
     for (int v : tri)
       for (int c = 0; c < 3; ++c) f.pressure[v][c] += an[c] / (6.0 * mean);
   }
@@ -34,7 +29,7 @@ void compute_forces(const TriMesh& mesh, const EdgeTable& t, double mean, Forces
 
 double mean_edge(const TriMesh& mesh, const EdgeTable& t) {
   double mean = 0;
-  for (const auto& e : t.edges) mean += len(sub(mesh.vertices[e[0]], mesh.vertices[e[1]]));
+  for (const auto& e : t.edges) mean += norm(sub(mesh.vertices[e[0]], mesh.vertices[e[1]]));
   return mean / static_cast<double>(std::max<size_t>(t.edges.size(), 1));
 }
 }  // namespace
@@ -49,7 +44,7 @@ double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep
   double pull = 0, push = 0;
   for (size_t v = 0; v < mesh.vertices.size(); ++v) {
     if (!mask.free.empty() && !(mask.free[v][0] && mask.free[v][1] && mask.free[v][2])) continue;
-    const double l = len(f.pressure[v]);
+    const double l = norm(f.pressure[v]);
     if (!(l > 0)) continue;
     double along = 0;
     for (int c = 0; c < 3; ++c) along += f.spring[v][c] * f.pressure[v][c] / l;
@@ -90,11 +85,11 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOption
       if (o.keep_outline) {
         // Where the surface turns to the side (normal near horizontal) a move in x, y would
         // carry the vertex past the drawn outline: scale it down by |n_z|.
-        const double l = len(f.pressure[v]);
+        const double l = norm(f.pressure[v]);
         const double nz = l > 0 ? std::abs(f.pressure[v][2]) / l : 1.0;
         d[0] *= nz, d[1] *= nz;
       }
-      const double l = len(d), cap = o.step * mean;
+      const double l = norm(d), cap = o.step * mean;
       const double s = l > cap ? cap / l : 1.0;
       for (int c = 0; c < 3; ++c) mesh.vertices[v][c] += s * d[c];
       biggest = std::max(biggest, s * l);

@@ -298,7 +298,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     return lift_fallback();
   }
   deadline.check("the surface stage's smoothing");
-  // Keep the last state without self-intersections: smoothed, remeshed, else the lift itself
+  // Keep the last state without self-intersections: smoothed (mended locally where it
+  // intersects), remeshed, else the lift itself
   // (embedded by construction).
   t0 = Clock::now();
   TriMesh result;

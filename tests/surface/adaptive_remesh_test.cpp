@@ -148,15 +148,14 @@ std::vector<double> dihedral_angles(const TriMesh& m) {
   const surface::EdgeTable t = surface::edge_table(m);
   auto normal = [&](int f) {
     const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
-    const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    Vec3 n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double l = std::hypot(n[0], n[1], n[2]);
+    const Vec3 n = cross(sub(b, a), sub(c, a));
+    const double l = norm(n);
     return Vec3{n[0] / l, n[1] / l, n[2] / l};
   };
   std::vector<double> out;
   for (const auto& ef : t.edge_faces) {
     const Vec3 a = normal(ef[0]), b = normal(ef[1]);
-    out.push_back(std::acos(std::clamp(a[0] * b[0] + a[1] * b[1] + a[2] * b[2], -1.0, 1.0)) * 180 / M_PI);
+    out.push_back(std::acos(std::clamp(dot(a, b), -1.0, 1.0)) * 180 / M_PI);
   }
   return out;
 }
