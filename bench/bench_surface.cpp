@@ -117,6 +117,27 @@ void BM_SmoothSurface(benchmark::State& state, Example ex) {
   for (const auto& [k, v] : rep.stage_ms) state.counters[k + "_ms"] = v;
 }
 
+// The whole stage with the adaptive remesher at a resolution (what `mesh --remesher adaptive
+// --resolution R` runs); remesh_ms is the remesh step alone, averaged over the iterations.
+void BM_SmoothSurfaceAdaptive(benchmark::State& state, std::string file, double resolution) {
+  ss::Embedding e;
+  if (!get({file, [&] { return from_corpus(file); }}, e, state)) return;
+  ss::SurfaceOptions o;
+  o.remesher = ss::Remesher::Adaptive;
+  o.resolution = resolution;
+  double remesh_ms = 0;
+  size_t faces = 0;
+  for (auto _ : state) {
+    ss::SurfaceReport rep;
+    const ss::TriMesh m = ss::smooth_surface(e, o, &rep);
+    remesh_ms += rep.stage_ms["remesh"];
+    faces = m.faces.size();
+    benchmark::DoNotOptimize(m);
+  }
+  state.counters["remesh_ms"] = benchmark::Counter(remesh_ms, benchmark::Counter::kAvgIterations);
+  state.counters["faces"] = static_cast<double>(faces);
+}
+
 void BM_MeshEndToEnd(benchmark::State& state, std::string file) {
   ss::Sketch s;
   try {
@@ -138,6 +159,11 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("SelfIntersections/" + ex.name).c_str(), BM_SelfIntersections, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SmoothSurface/" + ex.name).c_str(), BM_SmoothSurface, ex)->Unit(benchmark::kMillisecond);
   }
+  for (const char* f : {"circle.json", "torus_front.json", "bean.json"})
+    for (double r : {0.4, 1.0})
+      benchmark::RegisterBenchmark((std::string("SmoothSurfaceAdaptive/") + f + "@" + std::to_string(r).substr(0, 3)).c_str(),
+                                   BM_SmoothSurfaceAdaptive, std::string(f), r)
+          ->Unit(benchmark::kMillisecond);
   for (const char* f : {"circle.json", "torus_front.json", "bean.json"})
     benchmark::RegisterBenchmark((std::string("MeshEndToEnd/") + f).c_str(), BM_MeshEndToEnd, std::string(f))->Unit(benchmark::kMillisecond);
   return true;

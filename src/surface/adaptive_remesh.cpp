@@ -2,6 +2,7 @@
 #include "surface/adaptive_remesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "smoothsketch/error.hpp"
@@ -121,6 +122,12 @@ class Remesher {
     return -1;
   }
 
+  // An edge's ends and opposite corners: what a split attempt depends on.
+  using Quad = std::array<int, 4>;
+  Quad quad(int h) const {
+    return {m_.origin(h), m_.target(h), m_.origin(HalfedgeMesh::prev(h)), m_.origin(HalfedgeMesh::prev(m_.opposite(h)))};
+  }
+
   enum class Step { None, Split, Flip };
   Step split(int h) {
     const int a = m_.origin(h), b = m_.target(h);
@@ -156,9 +163,12 @@ class Remesher {
       // 3D): that edge is flipped instead of split, when the flip is valid.
       const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
       if (std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) < kMinSplitClearance * ab) {
-        if (!(fold_[c] && fold_[d]) && m_.flip_ok(h) && agrees(a, d, c) && agrees(d, b, c)) {
-          m_.flip(h);
-          return Step::Flip;
+        if (!(fold_[c] && fold_[d]) && agrees(a, d, c) && agrees(d, b, c)) {
+          if (m_.flip_ok(h)) {
+            m_.flip(h);
+            return Step::Flip;
+          }
+          lasting_refusal_ = false;  // flip_ok depends on valences, which later splits change
         }
         return Step::None;
       }
@@ -177,6 +187,7 @@ class Remesher {
     target_.push_back(s_.interpolate(field_, p));
     fpatch_.push_back(fpatch_[f0]);
     fpatch_.push_back(fpatch_[f1]);
+    refused_.resize(3 * static_cast<size_t>(m_.face_count()), Quad{-1, -1, -1, -1});
     return Step::Split;
   }
 
@@ -184,9 +195,15 @@ class Remesher {
   // sweep after sweep. Splitting whichever long edge comes first instead grows fans of
   // slivers where the lift is steep (next to folds).
   void split_long_edges(AdaptiveRemeshStats& st) {
+    refused_.assign(3 * static_cast<size_t>(m_.face_count()), Quad{-1, -1, -1, -1});
+    // Splits move no vertex: a face that did nothing stays idle until it or a neighbour (its
+    // edges' opposite corners) changes, so a sweep looks only at the faces marked since.
+    dirty_.assign(m_.face_count(), 1);
     for (int sweep = 0; sweep < kMaxSplitSweeps; ++sweep) {
       int in_sweep = 0;
       for (int f = 0; f < m_.face_count(); ++f) {
+        if (!dirty_[f]) continue;
+        dirty_[f] = 0;
         o_.deadline.poll("the surface stage's remeshing");
         if (!m_.face_alive(f)) continue;
         int h = 3 * f;
@@ -194,25 +211,49 @@ class Remesher {
           if (length(3 * f + i) > length(h)) h = 3 * f + i;
         if (length(h) <= kSplitRatio * edge_target(h)) continue;
         if (live_vertices_ >= o_.max_vertices) return;
+        // A refused split stays refused while the edge keeps its four corners: the walk, the
+        // projection and the face tests would all repeat.
+        const Quad corners = quad(h);
+        if (refused_[h] == corners) continue;
+        lasting_refusal_ = true;
+        const int f0 = HalfedgeMesh::face(h), f1 = HalfedgeMesh::face(m_.opposite(h));
         const Step done = split(h);
-        if (done == Step::None) continue;
+        if (done == Step::None) {
+          if (lasting_refusal_)
+            refused_[h] = corners;
+          else
+            dirty_[f] = 1;
+          continue;
+        }
+        mark_around(f0), mark_around(f1);
+        if (done == Step::Split) mark_around(m_.face_count() - 2), mark_around(m_.face_count() - 1);
         ++in_sweep;
         ++(done == Step::Split ? st.splits : st.flips);
       }
       if (in_sweep == 0) break;
     }
   }
+  // Face f and the faces across its edges need another look.
+  void mark_around(int f) {
+    if (dirty_.size() < static_cast<size_t>(m_.face_count())) dirty_.resize(m_.face_count(), 1);
+    dirty_[f] = 1;
+    for (int i = 0; i < 3; ++i) dirty_[HalfedgeMesh::face(m_.opposite(3 * f + i))] = 1;
+  }
 
   bool collapse(int h) {
     const int a = m_.origin(h), b = m_.target(h);
-    if (fold_[a] || !m_.collapse_ok(h)) return false;
+    if (fold_[a]) return false;
     const int fa = HalfedgeMesh::face(h), fb = HalfedgeMesh::face(m_.opposite(h));
     const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
+    // The cheap tests first (all must hold; their order does not change the answer).
     for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
       const int x = m_.target(g);
       if (x != b && dist3(pos_[b], pos_[x]) > kSplitRatio * std::min(target_[b], target_[x])) return false;
       // No new chord between two fold vertices (see flip).
       if (fold_[b] && fold_[x] && x != c && x != d) return false;
+    }
+    if (!m_.collapse_ok(h)) return false;
+    for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
       const int f = HalfedgeMesh::face(g);
       if (f == fa || f == fb) continue;
       Tri t = m_.corners(f);
@@ -379,6 +420,9 @@ class Remesher {
   std::vector<double> target_;
   std::vector<Vec3> normal_;  // the lift's normal at each vertex
   size_t live_vertices_ = 0;
+  std::vector<Quad> refused_;  // per half-edge: the corners of its last lasting split refusal
+  bool lasting_refusal_ = true;
+  std::vector<char> dirty_;  // per face, during the split sweeps
 };
 }  // namespace
 

@@ -113,19 +113,39 @@ bool HalfedgeMesh::collapse_ok(int h) const {
   const int a = origin(h), b = target(h);
   const int c = origin(prev(h)), d = origin(prev(opp_[h]));
   if (c == d) return false;
-  std::vector<int> ra, rb;
-  ring(a, ra);
-  ring(b, rb);
-  if (ra.size() < 3 || rb.size() < 3) return false;
+  // b's ring on the stack (no allocation in the remesher's inner loop); a huge fan takes a vector.
+  constexpr size_t kSmall = 64;
+  std::array<int, kSmall> small;
+  std::vector<int> large;
+  size_t nb = 0;
+  const int hb = out_[b];
+  int g = hb;
+  do {
+    if (nb == kSmall) {
+      ring(b, large);
+      break;
+    }
+    small[nb++] = target(g);
+    g = rotate(g);
+  } while (g != hb);
+  const int* rb = large.empty() ? small.data() : large.data();
+  if (!large.empty()) nb = large.size();
+  const size_t na = static_cast<size_t>(valence(a));
+  if (na < 3 || nb < 3) return false;
   // After the collapse c and d lose an edge: both must keep at least three.
   if (valence(c) <= 3 || valence(d) <= 3) return false;
   int shared = 0;
-  for (int x : ra)
-    if (std::find(rb.begin(), rb.end(), x) != rb.end()) {
+  const int ha = out_[a];
+  g = ha;
+  do {
+    const int x = target(g);
+    if (std::find(rb, rb + nb, x) != rb + nb) {
       if (x != c && x != d) return false;
       ++shared;
     }
-  return shared == 2 && ra.size() + rb.size() > 6;
+    g = rotate(g);
+  } while (g != ha);
+  return shared == 2 && na + nb > 6;
 }
 
 void HalfedgeMesh::collapse(int h) {
