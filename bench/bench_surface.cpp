@@ -120,11 +120,19 @@ void BM_SmoothSurface(benchmark::State& state, Example ex) {
 // The whole stage with the adaptive remesher at a resolution (what `mesh --remesher adaptive
 // --resolution R` runs); remesh_ms is the remesh step alone, averaged over the iterations.
 void BM_SmoothSurfaceAdaptive(benchmark::State& state, std::string file, double resolution) {
-  ss::Embedding e;
-  if (!get({file, [&] { return from_corpus(file); }}, e, state)) return;
   ss::SurfaceOptions o;
   o.remesher = ss::Remesher::Adaptive;
   o.resolution = resolution;
+  // The embedding's density follows the resolution too (as in the pipeline).
+  const auto make = [&] {
+    ss::PipelineOptions po;
+    po.stop_after = ss::Stage::Embedding;
+    po.surface = o;
+    return ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/" + file), po)
+        .embedding;
+  };
+  ss::Embedding e;
+  if (!get({file, make}, e, state)) return;
   double remesh_ms = 0;
   size_t faces = 0;
   for (auto _ : state) {

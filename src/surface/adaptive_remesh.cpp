@@ -133,7 +133,7 @@ class Remesher {
     const int a = m_.origin(h), b = m_.target(h);
     const Vec2 mid{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1])};
     SurfacePoint p;
-    Vec3 q;
+    Vec3 q, nq;
     bool on_fold = m_.flagged(h);
     if (on_fold) {
       // Both ends lie on one straight fold segment of the embedding (fold vertices are never
@@ -143,6 +143,7 @@ class Remesher {
       if (!inside) p = s_.locate(loc_[b], mid, &inside);
       if (!inside) return Step::None;  // the walk went round the wrong side of a corner
       q = {mid.x, mid.y, 0.5 * (pos_[a][2] + pos_[b][2])};
+      nq = s_.normal(p);
     } else {
       const int patch = fpatch_[HalfedgeMesh::face(h)];
       const int f = !fold_[a] ? loc_[a].face : !fold_[b] ? loc_[b].face : start_face(a, patch);
@@ -154,7 +155,9 @@ class Remesher {
       bool inside = false;
       p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside);
       if (!inside) return Step::None;  // a chord leaving its patch
-      q = s_.position(p);
+      const LiftSurface::Sample smp = s_.sample(p);
+      q = smp.position;
+      nq = smp.normal;
       // A patch can wind around a cusp more than once over the plane: a walk that went
       // round the other way lands on another layer, far from the edge in 3D.
       const double ab = dist3(pos_[a], pos_[b]);
@@ -172,7 +175,6 @@ class Remesher {
         }
         return Step::None;
       }
-      const Vec3 nq = s_.normal(p);
       if (!agrees(pos_[a], q, pos_[c], normal_[a], nq, normal_[c]) || !agrees(q, pos_[b], pos_[c], nq, normal_[b], normal_[c]) ||
           !agrees(q, pos_[a], pos_[d], nq, normal_[a], normal_[d]) || !agrees(pos_[b], q, pos_[d], normal_[b], nq, normal_[d]))
         return Step::None;
@@ -183,7 +185,7 @@ class Remesher {
     pos_.push_back(q);
     loc_.push_back(p);
     fold_.push_back(on_fold ? 1 : 0);
-    normal_.push_back(s_.normal(p));
+    normal_.push_back(nq);
     target_.push_back(s_.interpolate(field_, p));
     fpatch_.push_back(fpatch_[f0]);
     fpatch_.push_back(fpatch_[f1]);
@@ -350,8 +352,8 @@ class Remesher {
       for (int attempt = 0; attempt < 3; ++attempt) {
         bool inside = false;
         const SurfacePoint p = s_.project(loc_[v], goal, &inside);
-        const Vec3 q = inside ? s_.position(p) : pos_[v];
-        const Vec3 nq = inside ? s_.normal(p) : normal_[v];
+        const LiftSurface::Sample smp = inside ? s_.sample(p) : LiftSurface::Sample{pos_[v], normal_[v]};
+        const Vec3 &q = smp.position, &nq = smp.normal;
         // Off the goal by more than the move itself: the walk changed layer (see split).
         if (inside && dist3(q, goal) <= kMaxDetour * dist3(goal, pos_[v]) && move_keeps_faces(v, q, nq)) {
           pos_[v] = q;
@@ -394,10 +396,14 @@ class Remesher {
 
   // The target may grow by at most `grading` per unit of distance (along the lift's edges).
   void grade_field() {
+    std::vector<double> step(edges_.edges.size());
+    for (size_t i = 0; i < step.size(); ++i)
+      step[i] = o_.grading * dist3(lifted_.vertices[edges_.edges[i][0]], lifted_.vertices[edges_.edges[i][1]]);
     for (int pass = 0; pass < 64; ++pass) {
       bool changed = false;
-      for (const auto& e : edges_.edges) {
-        const double l = o_.grading * dist3(lifted_.vertices[e[0]], lifted_.vertices[e[1]]);
+      for (size_t i = 0; i < step.size(); ++i) {
+        const auto& e = edges_.edges[i];
+        const double l = step[i];
         double &a = field_[e[0]], &b = field_[e[1]];
         if (a > b + l) a = b + l, changed = true;
         if (b > a + l) b = a + l, changed = true;

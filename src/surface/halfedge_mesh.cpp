@@ -2,47 +2,49 @@
 #include "surface/halfedge_mesh.hpp"
 
 #include <algorithm>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch::surface {
 
 HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, const std::vector<char>& flags)
-    : faces_(faces), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1) {
+    : faces_(faces), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1), valence_(vertex_count, 0) {
   if (flag_.size() != opp_.size()) flag_.assign(opp_.size(), 0);
-  std::unordered_map<long long, int> open;
-  std::unordered_set<long long> paired;  // directed edges already matched with their twin
-  open.reserve(opp_.size());
-  const long long n = vertex_count;
-  for (int h = 0; h < static_cast<int>(opp_.size()); ++h) {
+  const int nh = static_cast<int>(opp_.size());
+  for (int h = 0; h < nh; ++h) {
     const int a = origin(h), b = target(h);
     if (a < 0 || b < 0 || a >= vertex_count || b >= vertex_count || a == b)
       throw Error("remeshing: a face refers to a vertex that does not exist or repeats one");
-    out_[a] = h;
-    if (paired.count(a * n + b)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
-    const auto it = open.find(b * n + a);
-    if (it != open.end()) {
-      opp_[h] = it->second, opp_[it->second] = h;
-      flag_[h] = flag_[it->second] = static_cast<char>(flag_[h] || flag_[it->second]);
-      open.erase(it);
-      paired.insert(a * n + b), paired.insert(b * n + a);
-    } else if (!open.emplace(a * n + b, h).second) {
-      throw Error("remeshing needs a manifold, consistently oriented mesh");
-    }
   }
-  if (!open.empty()) throw Error("remeshing needs a closed mesh (an edge has one face)");
+  // The half-edges leaving each vertex (CSR): a twin is found among its target's few.
+  std::vector<int> start(vertex_count + 1, 0), leaving(nh);
+  for (int h = 0; h < nh; ++h) ++start[origin(h) + 1];
+  for (int v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int h = 0; h < nh; ++h) leaving[fill[origin(h)]++] = h;
+  for (int h = 0; h < nh; ++h) {
+    const int a = origin(h), b = target(h);
+    out_[a] = h;  // the last half-edge leaving a, as the rotations below expect nothing else
+    int same = 0, twin = -1, twins = 0;
+    for (int i = start[a]; i < start[a + 1]; ++i) same += target(leaving[i]) == b;
+    for (int i = start[b]; i < start[b + 1]; ++i)
+      if (target(leaving[i]) == a) twin = leaving[i], ++twins;
+    if (twins > 1 || (same > 1 && twins > 0)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
+    if (same > 1) throw Error("remeshing needs a manifold, consistently oriented mesh");
+    if (twins == 0) throw Error("remeshing needs a closed mesh (an edge has one face)");
+    opp_[h] = twin;
+  }
+  for (int h = 0; h < nh; ++h) flag_[h] = static_cast<char>(flag_[h] || flag_[opp_[h]]);
   // One fan per vertex: turning round it from out_ meets every face it is a corner of.
-  std::vector<int> corners(vertex_count, 0);
-  for (const Tri& t : faces_)
-    for (int v : t) ++corners[v];
-  for (int v = 0; v < vertex_count; ++v)
-    if (out_[v] >= 0 && valence(v) != corners[v])
+  for (int v = 0; v < vertex_count; ++v) {
+    if (out_[v] < 0) continue;
+    valence_[v] = fan_size(v);
+    if (valence_[v] != start[v + 1] - start[v])
       throw Error("remeshing needs a manifold mesh (vertex " + std::to_string(v) + " joins two fans)");
+  }
 }
 
-int HalfedgeMesh::valence(int v) const {
+int HalfedgeMesh::fan_size(int v) const {
   int n = 0;
   const int h0 = out_[v];
   int h = h0;
@@ -92,6 +94,8 @@ int HalfedgeMesh::split(int h) {
              fdb = flag_[prev(o)];
   const int m = static_cast<int>(out_.size());
   out_.push_back(-1);
+  valence_.push_back(4);
+  ++valence_[c], ++valence_[d];
   const int f0 = face(h), f1 = face(o), f2 = face_count(), f3 = f2 + 1;
   faces_.resize(faces_.size() + 2);
   opp_.resize(opp_.size() + 6, -1);
@@ -166,6 +170,9 @@ void HalfedgeMesh::collapse(int h) {
   opp_[y1] = y2, opp_[y2] = y1, flag_[y1] = flag_[y2] = fy;
   out_[b] = x2, out_[c] = x1, out_[d] = y1;
   out_[a] = -1;
+  valence_[b] += valence_[a] - 4;
+  --valence_[c], --valence_[d];
+  valence_[a] = 0;
   for (int f : {face(h), face(o)}) faces_[f] = {-1, -1, -1};
 }
 
@@ -184,6 +191,7 @@ void HalfedgeMesh::flip(int h) {
   const char fbc = flag_[next(h)], fca = flag_[prev(h)], fad = flag_[next(o)], fdb = flag_[prev(o)];
   const int f0 = face(h), f1 = face(o);
   // f0 = (a, d, c), f1 = (d, b, c): the quad a d b c cut along d-c.
+  --valence_[a], --valence_[b], ++valence_[c], ++valence_[d];
   set_face(f0, {a, d, c}, {ad, -1, ca}, {fad, 0, fca});
   set_face(f1, {d, b, c}, {db, bc, -1}, {fdb, fbc, 0});
   opp_[3 * f0 + 1] = 3 * f1 + 2, opp_[3 * f1 + 2] = 3 * f0 + 1;
@@ -207,6 +215,7 @@ std::string HalfedgeMesh::check() const {
     int n = 0;
     for (int h = rotate(out_[v]); h != out_[v]; h = rotate(h))
       if (origin(h) != v || ++n > 1000) return "vertex " + std::to_string(v) + ": broken fan";
+    if (n + 1 != valence_[v]) return "vertex " + std::to_string(v) + ": kept valence differs from its fan";
   }
   return "";
 }

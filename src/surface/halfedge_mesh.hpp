@@ -34,7 +34,7 @@ class HalfedgeMesh {
   bool face_alive(int f) const { return faces_[f][0] >= 0; }
   bool vertex_alive(int v) const { return out_[v] >= 0; }
   const Tri& corners(int f) const { return faces_[f]; }
-  int valence(int v) const;
+  int valence(int v) const { return valence_[v]; }  // kept up to date by the operations
   // Vertices joined to v by an edge, in turning order.
   void ring(int v, std::vector<int>& out) const;
   // Half-edge a -> b, or -1.
@@ -56,10 +56,12 @@ class HalfedgeMesh {
 
  private:
   void set_face(int f, Tri v, std::array<int, 3> outer, std::array<char, 3> flag);
+  int fan_size(int v) const;  // v's valence, counted by turning round it
   std::vector<Tri> faces_;
   std::vector<int> opp_;
   std::vector<char> flag_;
   std::vector<int> out_;
+  std::vector<int> valence_;
 };
 
 }  // namespace smoothsketch::surface

@@ -53,15 +53,6 @@ PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable&
   return out;
 }
 
-std::array<double, 3> barycentric(const TriMesh& m, int f, Vec2 p) {
-  const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
-  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-  const double det = ux * vy - uy * vx;
-  if (std::abs(det) < 1e-300) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
-  const double px = p.x - a[0], py = p.y - a[1];
-  const double s = (px * vy - py * vx) / det, t = (ux * py - uy * px) / det;
-  return {1 - s - t, s, t};
-}
 }  // namespace
 
 double PatchField::value(int f, const std::array<double, 3>& b) const {
@@ -139,6 +130,47 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
   std::vector<int> fill(vertex_face_start_.begin(), vertex_face_start_.end() - 1);
   for (size_t f = 0; f < nf; ++f)
     for (int v : m.faces[f]) vertex_faces_[fill[v]++] = static_cast<int>(f);
+  frame_.resize(nf);
+  for (size_t f = 0; f < nf; ++f) {
+    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+    FaceFrame& fr = frame_[f];
+    fr.ax = a[0], fr.ay = a[1];
+    fr.ux = b[0] - a[0], fr.uy = b[1] - a[1], fr.vx = c[0] - a[0], fr.vy = c[1] - a[1];
+    fr.det = fr.ux * fr.vy - fr.uy * fr.vx;
+    fr.bary_gradients = bary_gradients(m, static_cast<int>(f));
+  }
+}
+
+std::array<double, 3> LiftSurface::barycentric(int f, Vec2 p) const {
+  const FaceFrame& fr = frame_[f];
+  if (std::abs(fr.det) < 1e-300) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  const double px = p.x - fr.ax, py = p.y - fr.ay;
+  const double s = (px * fr.vy - py * fr.vx) / fr.det, t = (fr.ux * py - fr.uy * px) / fr.det;
+  return {1 - s - t, s, t};
+}
+
+LiftSurface::Local LiftSurface::local(const SurfacePoint& p) const {
+  const Tri& t = mesh_->faces[p.face];
+  Local l;
+  l.x = 0, l.y = 0;
+  for (int i = 0; i < 3; ++i) l.x += p.bary[i] * mesh_->vertices[t[i]][0], l.y += p.bary[i] * mesh_->vertices[t[i]][1];
+  l.h = h_.value(p.face, p.bary);
+  l.base = base_.value(p.face, p.bary);
+  l.sigma = sigma_.value(p.face, p.bary);
+  const auto& gb = frame_[p.face].bary_gradients;
+  l.gh = h_.gradient(p.face, p.bary, gb);
+  l.gbase = base_.gradient(p.face, p.bary, gb);
+  l.gsigma = sigma_.gradient(p.face, p.bary, gb);
+  return l;
+}
+
+Vec3 LiftSurface::position(const Local& l) const {
+  return {l.x, l.y, l.base + k_ * l.sigma * std::sqrt(std::max(l.h, 0.0))};
+}
+
+LiftSurface::Sample LiftSurface::sample(const SurfacePoint& p) const {
+  const Local l = local(p);
+  return {position(l), normal(p.face, l)};
 }
 
 Vec3 LiftSurface::position(const SurfacePoint& p) const {
@@ -159,7 +191,7 @@ SurfacePoint LiftSurface::locate(const SurfacePoint& from, Vec2 xy, bool* inside
   // A visibility walk; the bound only guards against cycling on degenerate triangles.
   const int max_steps = 64 + static_cast<int>(std::sqrt(static_cast<double>(mesh_->faces.size()))) * 4;
   for (int step = 0; step < max_steps; ++step) {
-    const std::array<double, 3> b = barycentric(*mesh_, f, xy);
+    const std::array<double, 3> b = barycentric(f, xy);
     int worst = 0;
     for (int i = 1; i < 3; ++i)
       if (b[i] < b[worst]) worst = i;
@@ -198,23 +230,21 @@ SurfacePoint LiftSurface::at_corner(int face, int corner) const {
   return p;
 }
 
-std::array<double, 2> LiftSurface::slope(const SurfacePoint& p) const {
-  const auto gb = bary_gradients(*mesh_, p.face);
-  const Vec2 gh = h_.gradient(p.face, p.bary, gb), gbase = base_.gradient(p.face, p.bary, gb),
-             gs = sigma_.gradient(p.face, p.bary, gb);
-  const double h = h_.value(p.face, p.bary), sigma = sigma_.value(p.face, p.bary);
-  const auto& hc = h_.corner[p.face];
+std::array<double, 2> LiftSurface::slope(int face, const Local& l) const {
+  const auto& hc = h_.corner[face];
   const double hmax = std::max({hc[0], hc[1], hc[2]});
-  const double sq = std::sqrt(std::max(h, 1e-6 * hmax + 1e-300));
-  return {gbase.x + k_ * (sigma * gh.x / (2 * sq) + gs.x * sq), gbase.y + k_ * (sigma * gh.y / (2 * sq) + gs.y * sq)};
+  const double sq = std::sqrt(std::max(l.h, 1e-6 * hmax + 1e-300));
+  return {l.gbase.x + k_ * (l.sigma * l.gh.x / (2 * sq) + l.gsigma.x * sq),
+          l.gbase.y + k_ * (l.sigma * l.gh.y / (2 * sq) + l.gsigma.y * sq)};
 }
 
 SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bool* inside) const {
   bool in = false;
   SurfacePoint p = locate(from, {goal[0], goal[1]}, &in);
   for (int it = 0; it < 6 && in; ++it) {
-    const Vec3 s = position(p);
-    const auto [zx, zy] = slope(p);
+    const Local l = local(p);
+    const Vec3 s = position(l);
+    const auto [zx, zy] = slope(p.face, l);
     const double r0 = goal[0] - s[0], r1 = goal[1] - s[1], r2 = goal[2] - s[2];
     // Gauss-Newton on |goal - S(x, y)|^2 with J = [1 0; 0 1; zx zy].
     const double a = 1 + zx * zx, b = zx * zy, c = 1 + zy * zy;
@@ -229,9 +259,11 @@ SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bo
   return p;
 }
 
-Vec3 LiftSurface::normal(const SurfacePoint& p) const {
-  const auto [zx, zy] = slope(p);
-  const double sgn = patch_sign_[face_patch_[p.face]];
+Vec3 LiftSurface::normal(const SurfacePoint& p) const { return normal(p.face, local(p)); }
+
+Vec3 LiftSurface::normal(int face, const Local& at) const {
+  const auto [zx, zy] = slope(face, at);
+  const double sgn = patch_sign_[face_patch_[face]];
   const double l = std::sqrt(1 + zx * zx + zy * zy);
   if (!std::isfinite(l)) {  // on a fold: the slope is infinite, the normal horizontal
     const double m = std::hypot(zx, zy);

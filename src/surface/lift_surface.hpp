@@ -37,6 +37,11 @@ class LiftSurface {
               double inflation);
 
   Vec3 position(const SurfacePoint& p) const;
+  // Position and normal together (the remesher's every new point needs both).
+  struct Sample {
+    Vec3 position, normal;
+  };
+  Sample sample(const SurfacePoint& p) const;
   // Interpolates a per-vertex field of the embedding at p.
   double interpolate(const std::vector<double>& field, const SurfacePoint& p) const;
   // The point over (x, y) reached by walking from `from` inside its patch. `inside` is false
@@ -58,8 +63,25 @@ class LiftSurface {
   const TriMesh& mesh() const { return *mesh_; }
 
  private:
+  // The fields and their gradients at p, each evaluated once.
+  struct Local {
+    double x, y, h, base, sigma;
+    Vec2 gh, gbase, gsigma;
+  };
+  Local local(const SurfacePoint& p) const;
+  Vec3 position(const Local& l) const;
   // dz/dx, dz/dy at p (h kept off zero: the slope is infinite on the fold itself).
-  std::array<double, 2> slope(const SurfacePoint& p) const;
+  std::array<double, 2> slope(const SurfacePoint& p) const { return slope(p.face, local(p)); }
+  std::array<double, 2> slope(int face, const Local& l) const;
+  Vec3 normal(int face, const Local& l) const;
+  std::array<double, 3> barycentric(int face, Vec2 xy) const;
+  // Per face: corner 0's (x, y), the edges to corners 1 and 2, their determinant and the
+  // barycentric coordinates' gradients (walks and slopes need them at every step).
+  struct FaceFrame {
+    double ax, ay, ux, uy, vx, vy, det;
+    std::array<Vec2, 3> bary_gradients;
+  };
+  std::vector<FaceFrame> frame_;
   const TriMesh* mesh_;
   double k_;
   std::vector<int> face_patch_;
