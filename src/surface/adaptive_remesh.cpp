@@ -19,13 +19,6 @@ double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double s = dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
   return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot(n, n)) / s : 0.0;
 }
-// The angle at corner c of triangle (a, b, c).
-double angle_at(const Vec3& c, const Vec3& a, const Vec3& b) {
-  const Vec3 u = sub(a, c), v = sub(b, c);
-  const Vec3 w = cross(u, v);
-  return std::atan2(std::sqrt(dot(w, w)), dot(u, v));
-}
-
 // Split above 4/3 of the target, collapse below 4/5 (Botsch & Kobbelt 2004).
 constexpr double kSplitRatio = 4.0 / 3.0;
 constexpr double kCollapseRatio = 4.0 / 5.0;
@@ -40,6 +33,17 @@ constexpr double kMinQuality = 0.1;
 // Split sweeps per remeshing round (each halves the longest edges once more).
 constexpr int kMaxSplitSweeps = 12;
 constexpr double kPi = 3.14159265358979323846;
+
+// Whether the angles at c (in a, b, c) and at d (in b, a, d) sum past pi (1 + 1e-3). Most
+// edges are clearly Delaunay: sin(alpha + beta) > 1e-9 settles them without the two atan2.
+bool angles_past_pi(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) {
+  const Vec3 u1 = sub(a, c), v1 = sub(b, c), u2 = sub(b, d), v2 = sub(a, d);
+  const Vec3 w1 = cross(u1, v1), w2 = cross(u2, v2);
+  const double s1 = std::sqrt(dot(w1, w1)), c1 = dot(u1, v1), s2 = std::sqrt(dot(w2, w2)), c2 = dot(u2, v2);
+  const double sin_sum = s1 * c2 + c1 * s2;  // times |u1| |v1| |u2| |v2|
+  if (sin_sum > 0 && sin_sum * sin_sum > 1e-18 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2)) return false;
+  return std::atan2(s1, c1) + std::atan2(s2, c2) > kPi * (1 + 1e-3);
+}
 
 class Remesher {
  public:
@@ -266,7 +270,6 @@ class Remesher {
     --live_vertices_;
     return true;
   }
-
   int collapse_short_edges() {
     int n = 0;
     for (int f = 0; f < m_.face_count(); ++f) {
@@ -298,8 +301,7 @@ class Remesher {
         dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1) < dev(va) + dev(vb) + dev(vc) + dev(vd);
     // Also flip edges opposite two angles summing past pi (not Delaunay): the slivers the
     // steep parts of the lift produce, which valence alone leaves in place.
-    const double opposite_angles = angle_at(pos_[c], pos_[a], pos_[b]) + angle_at(pos_[d], pos_[b], pos_[a]);
-    const bool delaunay_gain = opposite_angles > kPi * (1 + 1e-3);
+    const bool delaunay_gain = angles_past_pi(pos_[c], pos_[a], pos_[b], pos_[d]);
     if (!valence_gain && !delaunay_gain) return false;
     if (!m_.flip_ok(h)) return false;
     const double q_old = std::min(quality(pos_[a], pos_[b], pos_[c]), quality(pos_[b], pos_[a], pos_[d]));

@@ -8,8 +8,10 @@
 namespace smoothsketch::surface {
 
 HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, const std::vector<char>& flags)
-    : faces_(faces), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1), valence_(vertex_count, 0) {
+    : corner_(3 * faces.size()), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1), valence_(vertex_count, 0) {
   if (flag_.size() != opp_.size()) flag_.assign(opp_.size(), 0);
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int i = 0; i < 3; ++i) corner_[3 * f + i] = faces[f][i];
   const int nh = static_cast<int>(opp_.size());
   for (int h = 0; h < nh; ++h) {
     const int a = origin(h), b = target(h);
@@ -22,13 +24,15 @@ HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, cons
   for (int v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (int h = 0; h < nh; ++h) leaving[fill[origin(h)]++] = h;
+  std::vector<int> leaving_to(nh);
+  for (int i = 0; i < nh; ++i) leaving_to[i] = target(leaving[i]);
   for (int h = 0; h < nh; ++h) {
     const int a = origin(h), b = target(h);
     out_[a] = h;  // the last half-edge leaving a, as the rotations below expect nothing else
     int same = 0, twin = -1, twins = 0;
-    for (int i = start[a]; i < start[a + 1]; ++i) same += target(leaving[i]) == b;
+    for (int i = start[a]; i < start[a + 1]; ++i) same += leaving_to[i] == b;
     for (int i = start[b]; i < start[b + 1]; ++i)
-      if (target(leaving[i]) == a) twin = leaving[i], ++twins;
+      if (leaving_to[i] == a) twin = leaving[i], ++twins;
     if (twins > 1 || (same > 1 && twins > 0)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
     if (same > 1) throw Error("remeshing needs a manifold, consistently oriented mesh");
     if (twins == 0) throw Error("remeshing needs a closed mesh (an edge has one face)");
@@ -76,7 +80,7 @@ int HalfedgeMesh::find_halfedge(int a, int b) const {
 }
 
 void HalfedgeMesh::set_face(int f, Tri v, std::array<int, 3> outer, std::array<char, 3> flag) {
-  faces_[f] = v;
+  for (int i = 0; i < 3; ++i) corner_[3 * f + i] = v[i];
   for (int i = 0; i < 3; ++i) {
     const int h = 3 * f + i;
     flag_[h] = flag[i];
@@ -97,7 +101,7 @@ int HalfedgeMesh::split(int h) {
   valence_.push_back(4);
   ++valence_[c], ++valence_[d];
   const int f0 = face(h), f1 = face(o), f2 = face_count(), f3 = f2 + 1;
-  faces_.resize(faces_.size() + 2);
+  corner_.resize(corner_.size() + 6);
   opp_.resize(opp_.size() + 6, -1);
   flag_.resize(flag_.size() + 6, 0);
   // f0 = (a, m, c), f2 = (m, b, c), f1 = (m, a, d), f3 = (b, m, d).
@@ -159,7 +163,7 @@ void HalfedgeMesh::collapse(int h) {
   for (int g = rotate(h); g != h; g = rotate(g)) {
     const int f = face(g);
     if (f == face(o)) continue;
-    faces_[f][g % 3] = b;
+    corner_[g] = b;
   }
   // The two faces on the edge go; their outer edges are glued pairwise.
   const int x1 = opp_[next(h)], x2 = opp_[prev(h)];  // c->b and a->c (now b->c)
@@ -173,7 +177,8 @@ void HalfedgeMesh::collapse(int h) {
   valence_[b] += valence_[a] - 4;
   --valence_[c], --valence_[d];
   valence_[a] = 0;
-  for (int f : {face(h), face(o)}) faces_[f] = {-1, -1, -1};
+  for (int f : {face(h), face(o)})
+    for (int i = 0; i < 3; ++i) corner_[3 * f + i] = -1;
 }
 
 bool HalfedgeMesh::flip_ok(int h) const {

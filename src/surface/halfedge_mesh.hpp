@@ -20,7 +20,7 @@ class HalfedgeMesh {
   static int next(int h) { return h % 3 == 2 ? h - 2 : h + 1; }
   static int prev(int h) { return h % 3 == 0 ? h + 2 : h - 1; }
   static int face(int h) { return h / 3; }
-  int origin(int h) const { return faces_[h / 3][h % 3]; }
+  int origin(int h) const { return corner_[h]; }
   int target(int h) const { return origin(next(h)); }
   int opposite(int h) const { return opp_[h]; }
   // A flagged edge (a fold) is flagged on both of its half-edges.
@@ -29,11 +29,11 @@ class HalfedgeMesh {
   // The next outgoing half-edge of origin(h), turning one face on.
   int rotate(int h) const { return opp_[prev(h)]; }
 
-  int face_count() const { return static_cast<int>(faces_.size()); }
+  int face_count() const { return static_cast<int>(corner_.size() / 3); }
   int vertex_count() const { return static_cast<int>(out_.size()); }
-  bool face_alive(int f) const { return faces_[f][0] >= 0; }
+  bool face_alive(int f) const { return corner_[3 * f] >= 0; }
   bool vertex_alive(int v) const { return out_[v] >= 0; }
-  const Tri& corners(int f) const { return faces_[f]; }
+  Tri corners(int f) const { return {corner_[3 * f], corner_[3 * f + 1], corner_[3 * f + 2]}; }
   int valence(int v) const { return valence_[v]; }  // kept up to date by the operations
   // Vertices joined to v by an edge, in turning order.
   void ring(int v, std::vector<int>& out) const;
@@ -57,7 +57,7 @@ class HalfedgeMesh {
  private:
   void set_face(int f, Tri v, std::array<int, 3> outer, std::array<char, 3> flag);
   int fan_size(int v) const;  // v's valence, counted by turning round it
-  std::vector<Tri> faces_;
+  std::vector<int> corner_;  // corner i of face f at 3 f + i: the origin of half-edge 3 f + i
   std::vector<int> opp_;
   std::vector<char> flag_;
   std::vector<int> out_;

@@ -139,6 +139,15 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
     fr.det = fr.ux * fr.vy - fr.uy * fr.vx;
     fr.bary_gradients = bary_gradients(m, static_cast<int>(f));
   }
+  fields_.resize(nf);
+  for (size_t f = 0; f < nf; ++f) {
+    FaceFields& ff = fields_[f];
+    const PatchField* field[3] = {&h_, &base_, &sigma_};
+    for (int i = 0; i < 3; ++i) {
+      ff.x[i] = m.vertices[m.faces[f][i]][0], ff.y[i] = m.vertices[m.faces[f][i]][1];
+      for (int k = 0; k < 3; ++k) ff.corner[k][i] = field[k]->corner[f][i], ff.bubble[k][i] = field[k]->bubble[f][i];
+    }
+  }
 }
 
 std::array<double, 3> LiftSurface::barycentric(int f, Vec2 p) const {
@@ -149,18 +158,37 @@ std::array<double, 3> LiftSurface::barycentric(int f, Vec2 p) const {
   return {1 - s - t, s, t};
 }
 
+// PatchField::value and ::gradient for the three fields at once, the same arithmetic in the
+// same order (so the same bits), sharing what does not depend on the field.
 LiftSurface::Local LiftSurface::local(const SurfacePoint& p) const {
-  const Tri& t = mesh_->faces[p.face];
+  const FaceFields& ff = fields_[p.face];
+  const auto& gb = frame_[p.face].bary_gradients;
+  const auto& b = p.bary;
   Local l;
   l.x = 0, l.y = 0;
-  for (int i = 0; i < 3; ++i) l.x += p.bary[i] * mesh_->vertices[t[i]][0], l.y += p.bary[i] * mesh_->vertices[t[i]][1];
-  l.h = h_.value(p.face, p.bary);
-  l.base = base_.value(p.face, p.bary);
-  l.sigma = sigma_.value(p.face, p.bary);
-  const auto& gb = frame_[p.face].bary_gradients;
-  l.gh = h_.gradient(p.face, p.bary, gb);
-  l.gbase = base_.gradient(p.face, p.bary, gb);
-  l.gsigma = sigma_.gradient(p.face, p.bary, gb);
+  for (int i = 0; i < 3; ++i) l.x += b[i] * ff.x[i], l.y += b[i] * ff.y[i];
+  double w[3], px[3], py[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = i == 2 ? 0 : i + 1;
+    w[i] = 4 * b[i] * b[j];
+    px[i] = b[i] * gb[j].x + b[j] * gb[i].x;
+    py[i] = b[i] * gb[j].y + b[j] * gb[i].y;
+  }
+  double value[3];
+  Vec2 grad[3];
+  for (int k = 0; k < 3; ++k) {
+    const double* c = ff.corner[k];
+    const double* u = ff.bubble[k];
+    double v = 0, gx = 0, gy = 0;
+    for (int i = 0; i < 3; ++i) {
+      v += b[i] * c[i] + w[i] * u[i];
+      gx = gx + c[i] * gb[i].x + 4 * u[i] * px[i];
+      gy = gy + c[i] * gb[i].y + 4 * u[i] * py[i];
+    }
+    value[k] = v, grad[k] = {gx, gy};
+  }
+  l.h = value[0], l.base = value[1], l.sigma = value[2];
+  l.gh = grad[0], l.gbase = grad[1], l.gsigma = grad[2];
   return l;
 }
 

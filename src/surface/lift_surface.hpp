@@ -82,6 +82,13 @@ class LiftSurface {
     std::array<Vec2, 3> bary_gradients;
   };
   std::vector<FaceFrame> frame_;
+  // Per face, next to each other for local(): the corners' (x, y) and the three fields'
+  // corner values and edge corrections (copies of h_, base_ and sigma_).
+  struct FaceFields {
+    double x[3], y[3];
+    double corner[3][3], bubble[3][3];  // [field: h, base, sigma][corner or edge]
+  };
+  std::vector<FaceFields> fields_;
   const TriMesh* mesh_;
   double k_;
   std::vector<int> face_patch_;
