@@ -14,11 +14,12 @@ namespace {
 double dist3(const Vec3& a, const Vec3& b) { return norm(sub(a, b)); }
 Vec3 tri_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return cross(sub(b, a), sub(c, a)); }
 // 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0 for a flat one.
-double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = tri_normal(a, b, c);
+// n is the triangle's tri_normal.
+double quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
   const double s = dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
   return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot(n, n)) / s : 0.0;
 }
+double quality(const Vec3& a, const Vec3& b, const Vec3& c) { return quality(a, b, c, tri_normal(a, b, c)); }
 // Split above 4/3 of the target, collapse below 4/5 (Botsch & Kobbelt 2004).
 constexpr double kSplitRatio = 4.0 / 3.0;
 constexpr double kCollapseRatio = 4.0 / 5.0;
@@ -38,8 +39,10 @@ constexpr double kPi = 3.14159265358979323846;
 // edges are clearly Delaunay: sin(alpha + beta) > 1e-9 settles them without the two atan2.
 bool angles_past_pi(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) {
   const Vec3 u1 = sub(a, c), v1 = sub(b, c), u2 = sub(b, d), v2 = sub(a, d);
+  const double c1 = dot(u1, v1), c2 = dot(u2, v2);
+  if (c1 >= 0 && c2 >= 0) return false;  // two angles of at most pi / 2
   const Vec3 w1 = cross(u1, v1), w2 = cross(u2, v2);
-  const double s1 = std::sqrt(dot(w1, w1)), c1 = dot(u1, v1), s2 = std::sqrt(dot(w2, w2)), c2 = dot(u2, v2);
+  const double s1 = std::sqrt(dot(w1, w1)), s2 = std::sqrt(dot(w2, w2));
   const double sin_sum = s1 * c2 + c1 * s2;  // times |u1| |v1| |u2| |v2|
   if (sin_sum > 0 && sin_sum * sin_sum > 1e-18 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2)) return false;
   return std::atan2(s1, c1) + std::atan2(s2, c2) > kPi * (1 + 1e-3);
@@ -373,7 +376,10 @@ class Remesher {
   // its corners: the test that catches a fold-over anywhere, including the steep parts next
   // to folds where a face's shadow on the plane is nearly a line.
   static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb, const Vec3& nc) {
-    const Vec3 n = tri_normal(a, b, c);
+    return agrees(tri_normal(a, b, c), na, nb, nc);
+  }
+  // The same for a face of tri_normal n.
+  static bool agrees(const Vec3& n, const Vec3& na, const Vec3& nb, const Vec3& nc) {
     const Vec3 m{na[0] + nb[0] + nc[0], na[1] + nb[1] + nc[1], na[2] + nb[2] + nc[2]};
     const double l = std::sqrt(dot(n, n) * dot(m, m));
     return l > 0 && dot(n, m) > kMinNormalCos * l;
@@ -384,12 +390,13 @@ class Remesher {
     const int h0 = m_.outgoing(v);
     int h = h0;
     do {
-      const Tri& t = m_.corners(HalfedgeMesh::face(h));
-      Vec3 p[3] = {pos_[t[0]], pos_[t[1]], pos_[t[2]]};
-      Vec3 n[3] = {normal_[t[0]], normal_[t[1]], normal_[t[2]]};
-      p[h % 3] = q, n[h % 3] = nq;
-      if (!agrees(p[0], p[1], p[2], n[0], n[1], n[2])) return false;
-      const double qa = quality(p[0], p[1], p[2]);
+      const Tri t = m_.corners(HalfedgeMesh::face(h));
+      const Vec3* p[3] = {&pos_[t[0]], &pos_[t[1]], &pos_[t[2]]};
+      const Vec3* n[3] = {&normal_[t[0]], &normal_[t[1]], &normal_[t[2]]};
+      p[h % 3] = &q, n[h % 3] = &nq;
+      const Vec3 fn = tri_normal(*p[0], *p[1], *p[2]);
+      if (!agrees(fn, *n[0], *n[1], *n[2])) return false;
+      const double qa = quality(*p[0], *p[1], *p[2], fn);
       if (qa < kMinQuality && qa < quality(pos_[t[0]], pos_[t[1]], pos_[t[2]])) return false;
       h = m_.rotate(h);
     } while (h != h0);

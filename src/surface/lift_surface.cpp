@@ -281,7 +281,7 @@ SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bo
     const double dx = (c * g0 - b * g1) / det, dy = (a * g1 - b * g0) / det;
     if (!std::isfinite(dx) || !std::isfinite(dy)) break;
     p = locate(p, {s[0] + dx, s[1] + dy}, &in);
-    if (dx * dx + dy * dy < 1e-20 * (1 + goal[0] * goal[0] + goal[1] * goal[1])) break;
+    if (dx * dx + dy * dy < kGnTol * (1 + goal[0] * goal[0] + goal[1] * goal[1])) break;
   }
   if (inside) *inside = in;
   return p;
