@@ -8,6 +8,8 @@
 namespace smoothsketch::surface {
 
 namespace {
+// Gauss-Newton stops once a step is below this, squared, relative to the goal's position.
+constexpr double kStepTolerance = 1e-20;
 // Gradients of the barycentric coordinates of triangle f (constant over it).
 std::array<Vec2, 3> bary_gradients(const TriMesh& m, int f) {
   const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
@@ -281,7 +283,7 @@ SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bo
     const double dx = (c * g0 - b * g1) / det, dy = (a * g1 - b * g0) / det;
     if (!std::isfinite(dx) || !std::isfinite(dy)) break;
     p = locate(p, {s[0] + dx, s[1] + dy}, &in);
-    if (dx * dx + dy * dy < kGnTol * (1 + goal[0] * goal[0] + goal[1] * goal[1])) break;
+    if (dx * dx + dy * dy < kStepTolerance * (1 + goal[0] * goal[0] + goal[1] * goal[1])) break;
   }
   if (inside) *inside = in;
   return p;
