@@ -160,9 +160,9 @@ class Remesher {
       // the whole.
       const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]), 0.5 * (pos_[a][2] + pos_[b][2])};
       bool inside = false;
-      p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside);
+      LiftSurface::Sample smp;
+      p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside, &smp);
       if (!inside) return Step::None;  // a chord leaving its patch
-      const LiftSurface::Sample smp = s_.sample(p);
       q = smp.position;
       nq = smp.normal;
       // A patch can wind around a cusp more than once over the plane: a walk that went
@@ -356,8 +356,8 @@ class Remesher {
       Vec3 goal{c[0] + off * n[0], c[1] + off * n[1], c[2] + off * n[2]};
       for (int attempt = 0; attempt < 3; ++attempt) {
         bool inside = false;
-        const SurfacePoint p = s_.project(loc_[v], goal, &inside);
-        const LiftSurface::Sample smp = inside ? s_.sample(p) : LiftSurface::Sample{pos_[v], normal_[v]};
+        LiftSurface::Sample smp{pos_[v], normal_[v]};
+        const SurfacePoint p = s_.project(loc_[v], goal, &inside, &smp);
         const Vec3 &q = smp.position, &nq = smp.normal;
         // Off the goal by more than the move itself: the walk changed layer (see split).
         if (inside && dist3(q, goal) <= kMaxDetour * dist3(goal, pos_[v]) && move_keeps_faces(v, q, nq)) {

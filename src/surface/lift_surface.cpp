@@ -8,8 +8,9 @@
 namespace smoothsketch::surface {
 
 namespace {
-// Gauss-Newton stops once a step is below this, squared, relative to the goal's position.
-constexpr double kStepTolerance = 1e-20;
+// Gauss-Newton stops once a step is below this, squared, relative to the goal's position (a
+// step of 1e-7 in the normalized frame, a ten-thousandth of a pixel in the drawing).
+constexpr double kStepTolerance = 1e-14;
 // Gradients of the barycentric coordinates of triangle f (constant over it).
 std::array<Vec2, 3> bary_gradients(const TriMesh& m, int f) {
   const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
@@ -132,6 +133,7 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
   std::vector<int> fill(vertex_face_start_.begin(), vertex_face_start_.end() - 1);
   for (size_t f = 0; f < nf; ++f)
     for (int v : m.faces[f]) vertex_faces_[fill[v]++] = static_cast<int>(f);
+  max_walk_ = 64 + static_cast<int>(std::sqrt(static_cast<double>(nf))) * 4;
   frame_.resize(nf);
   for (size_t f = 0; f < nf; ++f) {
     const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
@@ -219,8 +221,7 @@ double LiftSurface::interpolate(const std::vector<double>& field, const SurfaceP
 SurfacePoint LiftSurface::locate(const SurfacePoint& from, Vec2 xy, bool* inside) const {
   int f = from.face;
   // A visibility walk; the bound only guards against cycling on degenerate triangles.
-  const int max_steps = 64 + static_cast<int>(std::sqrt(static_cast<double>(mesh_->faces.size()))) * 4;
-  for (int step = 0; step < max_steps; ++step) {
+  for (int step = 0; step < max_walk_; ++step) {
     const std::array<double, 3> b = barycentric(f, xy);
     int worst = 0;
     for (int i = 1; i < 3; ++i)
@@ -268,7 +269,7 @@ std::array<double, 2> LiftSurface::slope(int face, const Local& l) const {
           l.gbase.y + k_ * (l.sigma * l.gh.y / (2 * sq) + l.gsigma.y * sq)};
 }
 
-SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bool* inside) const {
+SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bool* inside, Sample* at) const {
   bool in = false;
   SurfacePoint p = locate(from, {goal[0], goal[1]}, &in);
   for (int it = 0; it < 6 && in; ++it) {
@@ -281,11 +282,16 @@ SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bo
     const double g0 = r0 + zx * r2, g1 = r1 + zy * r2;
     const double det = a * c - b * b;
     const double dx = (c * g0 - b * g1) / det, dy = (a * g1 - b * g0) / det;
-    if (!std::isfinite(dx) || !std::isfinite(dy)) break;
+    // Converged (or no step to take): p is the answer, and its position and normal are known.
+    if (!std::isfinite(dx) || !std::isfinite(dy) || dx * dx + dy * dy < kStepTolerance * (1 + goal[0] * goal[0] + goal[1] * goal[1])) {
+      if (inside) *inside = true;
+      if (at) *at = {s, normal(p.face, l)};
+      return p;
+    }
     p = locate(p, {s[0] + dx, s[1] + dy}, &in);
-    if (dx * dx + dy * dy < kStepTolerance * (1 + goal[0] * goal[0] + goal[1] * goal[1])) break;
   }
   if (inside) *inside = in;
+  if (at && in) *at = sample(p);
   return p;
 }
 

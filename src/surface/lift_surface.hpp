@@ -36,11 +36,12 @@ class LiftSurface {
   LiftSurface(const TriMesh& embedding_mesh, const LiftResult& lift, const Patches& patches, const EdgeTable& edges,
               double inflation);
 
-  Vec3 position(const SurfacePoint& p) const;
-  // Position and normal together (the remesher's every new point needs both).
   struct Sample {
     Vec3 position, normal;
   };
+
+  Vec3 position(const SurfacePoint& p) const;
+  // Position and normal together (the remesher's every new point needs both).
   Sample sample(const SurfacePoint& p) const;
   // Interpolates a per-vertex field of the embedding at p.
   double interpolate(const std::vector<double>& field, const SurfacePoint& p) const;
@@ -50,8 +51,9 @@ class LiftSurface {
   SurfacePoint locate(const SurfacePoint& from, Vec2 xy, bool* inside) const;
   // The point of the patch nearest to `goal` in 3D (Gauss-Newton over (x, y), starting above
   // the goal): where the lift is steep, next to a fold, the point straight below the goal can
-  // be far from it. `inside` as for locate.
-  SurfacePoint project(const SurfacePoint& from, const Vec3& goal, bool* inside) const;
+  // be far from it. `inside` as for locate; `at`, when given, receives the point's position
+  // and normal when inside.
+  SurfacePoint project(const SurfacePoint& from, const Vec3& goal, bool* inside, Sample* at = nullptr) const;
   // The lift's unit normal at p, pointing out of the body (the patch's triangles turn
   // counter-clockwise in the plane where it faces the viewer). Horizontal on a fold.
   Vec3 normal(const SurfacePoint& p) const;
@@ -89,6 +91,7 @@ class LiftSurface {
     double corner[3][3], bubble[3][3];  // [field: h, base, sigma][corner or edge]
   };
   std::vector<FaceFields> fields_;
+  int max_walk_ = 0;  // steps of a walk (only guards against cycling on degenerate triangles)
   const TriMesh* mesh_;
   double k_;
   std::vector<int> face_patch_;
