@@ -18,25 +18,27 @@ HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, cons
     if (a < 0 || b < 0 || a >= vertex_count || b >= vertex_count || a == b)
       throw Error("remeshing: a face refers to a vertex that does not exist or repeats one");
   }
-  // The half-edges leaving each vertex (CSR): a twin is found among its target's few.
-  std::vector<int> start(vertex_count + 1, 0), leaving(nh);
+  // The half-edges leaving each vertex (CSR), sorted by target: a twin is found by binary
+  // search among its target's few, duplicates sit next to each other.
+  std::vector<int> start(vertex_count + 1, 0);
   for (int h = 0; h < nh; ++h) ++start[origin(h) + 1];
   for (int v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
   std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int h = 0; h < nh; ++h) leaving[fill[origin(h)]++] = h;
-  std::vector<int> leaving_to(nh);
-  for (int i = 0; i < nh; ++i) leaving_to[i] = target(leaving[i]);
+  std::vector<std::pair<int, int>> leaving(nh);  // (target, half-edge)
+  for (int h = 0; h < nh; ++h) leaving[fill[origin(h)]++] = {target(h), h};
+  for (int v = 0; v < vertex_count; ++v) std::sort(leaving.begin() + start[v], leaving.begin() + start[v + 1]);
   for (int h = 0; h < nh; ++h) {
     const int a = origin(h), b = target(h);
     out_[a] = h;  // the last half-edge leaving a, as the rotations below expect nothing else
-    int same = 0, twin = -1, twins = 0;
-    for (int i = start[a]; i < start[a + 1]; ++i) same += leaving_to[i] == b;
-    for (int i = start[b]; i < start[b + 1]; ++i)
-      if (leaving_to[i] == a) twin = leaving[i], ++twins;
-    if (twins > 1 || (same > 1 && twins > 0)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
+    const auto mine = std::equal_range(leaving.begin() + start[a], leaving.begin() + start[a + 1], std::pair{b, -1},
+                                       [](const auto& x, const auto& y) { return x.first < y.first; });
+    const auto twins = std::equal_range(leaving.begin() + start[b], leaving.begin() + start[b + 1], std::pair{a, -1},
+                                        [](const auto& x, const auto& y) { return x.first < y.first; });
+    const auto same = mine.second - mine.first, found = twins.second - twins.first;
+    if (found > 1 || (same > 1 && found > 0)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
     if (same > 1) throw Error("remeshing needs a manifold, consistently oriented mesh");
-    if (twins == 0) throw Error("remeshing needs a closed mesh (an edge has one face)");
-    opp_[h] = twin;
+    if (found == 0) throw Error("remeshing needs a closed mesh (an edge has one face)");
+    opp_[h] = twins.first->second;
   }
   for (int h = 0; h < nh; ++h) flag_[h] = static_cast<char>(flag_[h] || flag_[opp_[h]]);
   // One fan per vertex: turning round it from out_ meets every face it is a corner of.

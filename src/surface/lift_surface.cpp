@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace smoothsketch::surface {
 
@@ -21,21 +20,20 @@ std::array<Vec2, 3> bary_gradients(const TriMesh& m, int f) {
   return {Vec2{-g1.x - g2.x, -g1.y - g2.y}, g1, g2};
 }
 
-// Corner values plus edge corrections from area-weighted per-(vertex, patch) gradients.
-PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable& edges,
-                           std::vector<std::array<double, 3>> corner) {
+// Corner values plus edge corrections from area-weighted per-(vertex, patch) gradients;
+// slot[3 f + i] numbers face f's corner i's (vertex, patch).
+PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable& edges, const std::vector<int>& slot,
+                           int slots, std::vector<std::array<double, 3>> corner) {
   const size_t nf = m.faces.size();
-  const long long np = pt.count + 1;
-  std::unordered_map<long long, std::array<double, 3>> grad;  // gx, gy, weight
-  grad.reserve(3 * nf);
+  std::vector<std::array<double, 3>> grad(slots, {0.0, 0.0, 0.0});  // gx, gy, weight
   for (size_t f = 0; f < nf; ++f) {
     const auto gb = bary_gradients(m, static_cast<int>(f));
     Vec2 g{0, 0};
     for (int i = 0; i < 3; ++i) g = g + corner[f][i] * gb[i];
     const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
     const double area = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-    for (int v : m.faces[f]) {
-      auto& acc = grad[v * np + pt.face_patch[f]];
+    for (int i = 0; i < 3; ++i) {
+      auto& acc = grad[slot[3 * f + i]];
       acc[0] += area * g.x, acc[1] += area * g.y, acc[2] += area;
     }
   }
@@ -46,8 +44,8 @@ PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable&
       // Folds stay straight in every field (their split points are chord midpoints).
       if (pt.edge_is_fold[edges.face_edges[f][k]]) continue;
       const int i = m.faces[f][k], j = m.faces[f][(k + 1) % 3];
-      const auto& gi = grad[i * np + pt.face_patch[f]];
-      const auto& gj = grad[j * np + pt.face_patch[f]];
+      const auto& gi = grad[slot[3 * f + k]];
+      const auto& gj = grad[slot[3 * f + (k + 1) % 3]];
       if (!(gi[2] > 0) || !(gj[2] > 0)) continue;
       const double ex = m.vertices[j][0] - m.vertices[i][0], ey = m.vertices[j][1] - m.vertices[i][1];
       out.bubble[f][k] = ((gi[0] / gi[2] - gj[0] / gj[2]) * ex + (gi[1] / gi[2] - gj[1] / gj[2]) * ey) / 8;
@@ -85,16 +83,38 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
       const auto [f0, f1] = edges.edge_faces[e];
       neighbour_[f][i] = f0 == static_cast<int>(f) ? f1 : f0;
     }
+  vertex_face_start_.assign(m.vertices.size() + 1, 0);
+  for (const Tri& t : m.faces)
+    for (int v : t) ++vertex_face_start_[v + 1];
+  for (size_t v = 0; v < m.vertices.size(); ++v) vertex_face_start_[v + 1] += vertex_face_start_[v];
+  vertex_faces_.resize(3 * nf);
+  std::vector<int> fill(vertex_face_start_.begin(), vertex_face_start_.end() - 1);
+  for (size_t f = 0; f < nf; ++f)
+    for (int v : m.faces[f]) vertex_faces_[fill[v]++] = static_cast<int>(f);
+  // One slot per (vertex, patch) the corners meet: the fields' per-vertex gradients and the
+  // fold corners' signs are kept per slot.
+  std::vector<int> slot(3 * nf, -1), slot_patch;
+  for (size_t v = 0; v < m.vertices.size(); ++v) {
+    const int first = static_cast<int>(slot_patch.size());
+    for (int k = vertex_face_start_[v]; k < vertex_face_start_[v + 1]; ++k) {
+      const int f = vertex_faces_[k];
+      int s = first;
+      while (s < static_cast<int>(slot_patch.size()) && slot_patch[s] != pt.face_patch[f]) ++s;
+      if (s == static_cast<int>(slot_patch.size())) slot_patch.push_back(pt.face_patch[f]);
+      for (int i = 0; i < 3; ++i)
+        if (m.faces[f][i] == static_cast<int>(v)) slot[3 * f + i] = s;
+    }
+  }
+  const int slots = static_cast<int>(slot_patch.size());
   // A fold corner has sigma = 0 (h = 0 there too): it takes the mean sign of its non-fold
   // neighbours in the same patch (one value per vertex and patch, so z stays continuous
   // across the patch's triangles), and the interpolated sign does not shrink toward the
   // fold (only the square root should).
-  std::unordered_map<long long, std::array<double, 2>> fold_sigma;  // (vertex, patch) -> sum, count
-  const long long np = pt.count + 1;
+  std::vector<std::array<double, 2>> fold_sigma(slots, {0.0, 0.0});  // per slot: sum, count
   for (size_t f = 0; f < nf; ++f)
-    for (int v : m.faces[f]) {
-      if (!pt.vertex_on_fold[v]) continue;
-      auto& acc = fold_sigma[v * np + pt.face_patch[f]];
+    for (int i = 0; i < 3; ++i) {
+      if (!pt.vertex_on_fold[m.faces[f][i]]) continue;
+      auto& acc = fold_sigma[slot[3 * f + i]];
       for (int w : m.faces[f])
         if (!pt.vertex_on_fold[w]) acc[0] += lift.sigma[w], acc[1] += 1;
     }
@@ -111,13 +131,13 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
         sigma[f][i] = lift.sigma[v];
         continue;
       }
-      const auto& acc = fold_sigma[v * np + pt.face_patch[f]];
+      const auto& acc = fold_sigma[slot[3 * f + i]];
       const auto& ps = patch_sigma[pt.face_patch[f]];
       sigma[f][i] = acc[1] > 0 ? acc[0] / acc[1] : ps[1] > 0 && ps[0] < 0 ? -1.0 : 1.0;
     }
-  h_ = quadratic_field(m, pt, edges, std::move(h));
-  base_ = quadratic_field(m, pt, edges, std::move(base));
-  sigma_ = quadratic_field(m, pt, edges, std::move(sigma));
+  h_ = quadratic_field(m, pt, edges, slot, slots, std::move(h));
+  base_ = quadratic_field(m, pt, edges, slot, slots, std::move(base));
+  sigma_ = quadratic_field(m, pt, edges, slot, slots, std::move(sigma));
   std::vector<double> turn(pt.count, 0.0);
   for (size_t f = 0; f < nf; ++f) {
     const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
@@ -125,14 +145,6 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
   }
   patch_sign_.resize(pt.count);
   for (int p = 0; p < pt.count; ++p) patch_sign_[p] = turn[p] < 0 ? -1.0 : 1.0;
-  vertex_face_start_.assign(m.vertices.size() + 1, 0);
-  for (const Tri& t : m.faces)
-    for (int v : t) ++vertex_face_start_[v + 1];
-  for (size_t v = 0; v < m.vertices.size(); ++v) vertex_face_start_[v + 1] += vertex_face_start_[v];
-  vertex_faces_.resize(3 * nf);
-  std::vector<int> fill(vertex_face_start_.begin(), vertex_face_start_.end() - 1);
-  for (size_t f = 0; f < nf; ++f)
-    for (int v : m.faces[f]) vertex_faces_[fill[v]++] = static_cast<int>(f);
   max_walk_ = 64 + static_cast<int>(std::sqrt(static_cast<double>(nf))) * 4;
   frame_.resize(nf);
   for (size_t f = 0; f < nf; ++f) {
