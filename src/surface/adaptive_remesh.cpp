@@ -38,6 +38,8 @@ constexpr double kMinSplitClearance = 0.1;
 constexpr double kMinQuality = 0.1;
 // Split sweeps per remeshing round (each halves the longest edges once more).
 constexpr int kMaxSplitSweeps = 12;
+// A fold vertex goes only where the fold turns by less than this there (cos of ~8 degrees).
+constexpr double kFoldCollapseCos = 0.99;
 constexpr double kPi = 3.14159265358979323846;
 
 class Remesher {
@@ -203,16 +205,43 @@ class Remesher {
     }
   }
 
+  // A fold vertex may go into its neighbour along the fold where the fold runs nearly
+  // straight through it: the outline keeps its shape (the fold polygon loses a vertex whose
+  // chord error is tiny) and the fold is no longer finer than the faces beside it (a fine
+  // fold under coarse faces leaves fans of slivers at the rim that smoothing folds over).
+  // Returns the fold's other neighbour of a, or -1 when a must stay.
+  int fold_collapse_partner(int h) const {
+    if (!m_.flagged(h) || pinned(m_.origin(h))) return -1;
+    const int a = m_.origin(h), b = m_.target(h);
+    int other = -1, folds = 0;
+    const int h0 = m_.outgoing(a);
+    int g = h0;
+    do {
+      if (m_.flagged(g)) {
+        ++folds;
+        if (m_.target(g) != b) other = m_.target(g);
+      }
+      g = m_.rotate(g);
+    } while (g != h0);
+    if (folds != 2 || other < 0) return -1;
+    const Vec3 u = sub(pos_[a], pos_[b]), w = sub(pos_[other], pos_[a]);
+    const double nu = norm(u), nw = norm(w);
+    if (!(nu > 0 && nw > 0) || dot(u, w) < kFoldCollapseCos * nu * nw) return -1;
+    return other;
+  }
+  bool pinned(int v) const { return static_cast<size_t>(v) < o_.pinned.size() && o_.pinned[v]; }
+
   bool collapse(int h) {
     const int a = m_.origin(h), b = m_.target(h);
-    if (fold_[a] || !m_.collapse_ok(h)) return false;
+    const int along = fold_[a] ? fold_collapse_partner(h) : -1;
+    if ((fold_[a] && along < 0) || !m_.collapse_ok(h)) return false;
     const int fa = HalfedgeMesh::face(h), fb = HalfedgeMesh::face(m_.opposite(h));
     const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
     for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
       const int x = m_.target(g);
       if (x != b && dist3(pos_[b], pos_[x]) > kSplitRatio * std::min(target_[b], target_[x])) return false;
-      // No new chord between two fold vertices (see flip).
-      if (fold_[b] && fold_[x] && x != c && x != d) return false;
+      // No new chord between two fold vertices (see flip); the fold itself continues.
+      if (fold_[b] && fold_[x] && x != c && x != d && x != along) return false;
       const int f = HalfedgeMesh::face(g);
       if (f == fa || f == fb) continue;
       Tri t = m_.corners(f);

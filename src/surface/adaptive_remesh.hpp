@@ -23,6 +23,7 @@ struct AdaptiveRemeshOptions {
   double min_target = 1e-3;     // smallest target edge (normalized frame)
   double grading = 0.35;        // most growth of the target per unit of distance
   size_t max_vertices = 400000; // splits stop past this
+  std::vector<bool> pinned;     // per input vertex: never removed (over a cusp or T-junction)
   Deadline deadline;
 };
 

@@ -13,18 +13,25 @@ namespace {
 struct Forces {
   std::vector<Vec3> spring, pressure;
 };
-void compute_forces(const TriMesh& mesh, const EdgeTable& t, double mean, Forces& f) {
-  f.spring.assign(mesh.vertices.size(), Vec3{0, 0, 0});
-  f.pressure.assign(mesh.vertices.size(), Vec3{0, 0, 0});
-  for (const auto& e : t.edges) {
-    const Vec3 d = sub(mesh.vertices[e[1]], mesh.vertices[e[0]]);
-    for (int c = 0; c < 3; ++c) f.spring[e[0]][c] += d[c], f.spring[e[1]][c] -= d[c];
-  }
+// Springs: degree x (balanced neighbour average - x), which off the folds is the plain sum of
+// the edge vectors. A fold vertex's pressure has no z part: the surface is vertical there, so
+// its normal is horizontal (the fans' imbalance would otherwise tilt it up or down).
+void compute_forces(const TriMesh& mesh, const NeighbourAverage& avg, const MoveMask& mask, double mean, Forces& f) {
+  const size_t n = mesh.vertices.size();
+  f.spring.assign(n, Vec3{0, 0, 0});
+  f.pressure.assign(n, Vec3{0, 0, 0});
+  for (size_t v = 0; v < n; ++v)
+    for (int k = avg.start[v]; k < avg.start[v + 1]; ++k) {
+      const Vec3 d = sub(mesh.vertices[avg.neighbour[k]], mesh.vertices[v]);
+      for (int c = 0; c < 3; ++c) f.spring[v][c] += avg.degree[v] * avg.weight[k] * d[c];
+    }
   for (const Tri& tri : mesh.faces) {
     const Vec3 an = cross(sub(mesh.vertices[tri[1]], mesh.vertices[tri[0]]), sub(mesh.vertices[tri[2]], mesh.vertices[tri[0]]));
     for (int v : tri)
       for (int c = 0; c < 3; ++c) f.pressure[v][c] += an[c] / (6.0 * mean);
   }
+  for (size_t v = 0; v < n; ++v)
+    if (mask.on_fold(v)) f.pressure[v][2] = 0;
 }
 
 double mean_edge(const TriMesh& mesh, const EdgeTable& t) {
@@ -38,7 +45,7 @@ double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep
   const EdgeTable t = edge_table(mesh);
   if (t.edges.empty()) return 0;
   Forces f;
-  compute_forces(mesh, t, mean_edge(mesh, t), f);
+  compute_forces(mesh, neighbour_average(mesh, t, mask), mask, mean_edge(mesh, t), f);
   // Along each vertex normal (the pressure force's own direction), over the vertices that
   // move in every direction: fold vertices move in z only and carry the outline, not the balance.
   double pull = 0, push = 0;
@@ -64,14 +71,14 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOption
   const size_t n = mesh.vertices.size();
   if (n == 0 || t.edges.empty()) return 0;
   const double mean = mean_edge(mesh, t);
-  std::vector<int> degree(n, 0);
-  for (const auto& e : t.edges) degree[e[0]]++, degree[e[1]]++;
+  const NeighbourAverage avg = neighbour_average(mesh, t, mask);
+  const std::vector<int>& degree = avg.degree;
   int steps = 0;
   Forces f;
   const double volume0 = signed_volume(mesh);
   for (; steps < o.max_steps; ++steps) {
     o.deadline.check("the surface stage's mass-spring inflation");
-    compute_forces(mesh, t, mean, f);
+    compute_forces(mesh, avg, mask, mean, f);
     // Zero-length springs pull in proportion to size and the push grows with area: at a fixed
     // pressure the balance is unstable (a balloon past it grows without end). A gas (pressure
     // times volume constant) makes it stable.

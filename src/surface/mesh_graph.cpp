@@ -71,4 +71,37 @@ Patches fold_patches(const Embedding& e, const EdgeTable& t) {
   return out;
 }
 
+NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& t, const MoveMask& mask) {
+  const size_t n = mesh.vertices.size();
+  NeighbourAverage a;
+  a.degree.assign(n, 0);
+  for (const auto& e : t.edges) a.degree[e[0]]++, a.degree[e[1]]++;
+  a.start.assign(n + 1, 0);
+  for (size_t v = 0; v < n; ++v) a.start[v + 1] = a.start[v] + a.degree[v];
+  a.neighbour.resize(a.start[n]);
+  a.weight.resize(a.start[n]);
+  std::vector<int> fill(a.start.begin(), a.start.end() - 1);
+  for (const auto& e : t.edges) a.neighbour[fill[e[0]]++] = e[1], a.neighbour[fill[e[1]]++] = e[0];
+  for (size_t v = 0; v < n; ++v) {
+    const int b = a.start[v], end = a.start[v + 1];
+    if (!mask.on_fold(v)) {
+      for (int k = b; k < end; ++k) a.weight[k] = 1.0 / (end - b);
+      continue;
+    }
+    // Fold vertex: one unit per neighbour along the fold, one per sheet.
+    int along = 0, above = 0, below = 0;
+    auto side = [&](int w) { return mask.on_fold(w) ? 0 : mesh.vertices[w][2] > mesh.vertices[v][2] ? 1 : -1; };
+    for (int k = b; k < end; ++k) {
+      const int s = side(a.neighbour[k]);
+      (s == 0 ? along : s > 0 ? above : below)++;
+    }
+    const double units = along + (above > 0) + (below > 0);
+    for (int k = b; k < end; ++k) {
+      const int s = side(a.neighbour[k]);
+      a.weight[k] = (s == 0 ? 1.0 : 1.0 / (s > 0 ? above : below)) / units;
+    }
+  }
+  return a;
+}
+
 }  // namespace smoothsketch::surface

@@ -32,6 +32,7 @@ surface::MoveMask folds_z_only(const std::vector<bool>& on_fold) {
   surface::MoveMask m = surface::MoveMask::all(on_fold.size());
   for (size_t v = 0; v < on_fold.size(); ++v)
     if (on_fold[v]) m.free[v] = {false, false, true};
+  m.fold = on_fold;
   return m;
 }
 
@@ -255,6 +256,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       surface::AdaptiveRemeshOptions ao;
       ao.deadline = deadline;
       ao.min_target = kMinTarget / std::max(o.resolution, 0.1) / 4;
+      ao.pinned.assign(lifted.mesh.vertices.size(), false);
+      for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v) ao.pinned[v] = input.vertex_cluster[v] >= 0;
       surface::AdaptiveRemeshStats st;
       rep.stage_ms["reference"] = ms_since(t0);
       t0 = Clock::now();

@@ -56,11 +56,29 @@ LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& 
                                    double base_scale, double gap, int max_rounds = 60,
                                    int smoothing_iterations = 0);
 
-// Per vertex: which coordinates may move (fold vertices: z only).
+// Per vertex: which coordinates may move (fold vertices: z only), and which vertices lie on
+// folds (the smoothing steps balance a fold vertex between its two sheets; empty: none).
 struct MoveMask {
   std::vector<std::array<bool, 3>> free;
-  static MoveMask all(size_t n) { return {std::vector<std::array<bool, 3>>(n, {true, true, true})}; }
+  std::vector<bool> fold;
+  static MoveMask all(size_t n) { return {std::vector<std::array<bool, 3>>(n, {true, true, true}), {}}; }
+  bool on_fold(size_t v) const { return v < fold.size() && fold[v]; }
 };
+
+// The neighbour average the smoothing steps pull each vertex toward, row by row (CSR):
+// uniform over the neighbours, except at a fold vertex (`mask.fold`), whose neighbours
+// off the fold form two sheets, one above it in z and one below (a fold is where the surface
+// turns back; sides taken from `mesh` as given). Each sheet weighs as much as one neighbour
+// along the fold, however many vertices it has there: with the uniform average, a fold
+// vertex with three neighbours in front and one behind is pulled toward the front sheet,
+// and the outline zigzags in depth wherever the remesh left the fans unbalanced.
+struct NeighbourAverage {
+  std::vector<int> start;  // row v is [start[v], start[v + 1])
+  std::vector<int> neighbour;
+  std::vector<double> weight;  // each row sums to 1 (empty row: an isolated vertex)
+  std::vector<int> degree;
+};
+NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& edges, const MoveMask& mask);
 
 // Taubin lambda/mu smoothing (1995) on the uniform (umbrella) graph Laplacian.
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 10, double lambda = 0.5,

@@ -6,18 +6,14 @@
 namespace smoothsketch::surface {
 
 namespace {
-// Row-stochastic neighbour-average operator W; the umbrella Laplacian is W - I.
-Eigen::SparseMatrix<double> neighbour_average(const TriMesh& mesh) {
-  const EdgeTable t = edge_table(mesh);
+// Row-stochastic neighbour-average operator W (folds balanced); the Laplacian is W - I.
+Eigen::SparseMatrix<double> average_operator(const TriMesh& mesh, const MoveMask& mask) {
+  const NeighbourAverage a = neighbour_average(mesh, edge_table(mesh), mask);
   const int n = static_cast<int>(mesh.vertices.size());
-  std::vector<int> degree(n, 0);
-  for (const auto& e : t.edges) degree[e[0]]++, degree[e[1]]++;
   std::vector<Eigen::Triplet<double>> trips;
-  trips.reserve(t.edges.size() * 2);
-  for (const auto& e : t.edges) {
-    trips.emplace_back(e[0], e[1], 1.0 / degree[e[0]]);
-    trips.emplace_back(e[1], e[0], 1.0 / degree[e[1]]);
-  }
+  trips.reserve(a.neighbour.size());
+  for (int v = 0; v < n; ++v)
+    for (int k = a.start[v]; k < a.start[v + 1]; ++k) trips.emplace_back(v, a.neighbour[k], a.weight[k]);
   Eigen::SparseMatrix<double> W(n, n);
   W.setFromTriplets(trips.begin(), trips.end());
   return W;
@@ -27,7 +23,7 @@ Eigen::SparseMatrix<double> neighbour_average(const TriMesh& mesh) {
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations, double lambda, double mu) {
   const int n = static_cast<int>(mesh.vertices.size());
   if (n == 0 || iterations <= 0) return;
-  const Eigen::SparseMatrix<double> W = neighbour_average(mesh);
+  const Eigen::SparseMatrix<double> W = average_operator(mesh, mask);
   Eigen::MatrixXd X(n, 3);
   for (int v = 0; v < n; ++v)
     for (int c = 0; c < 3; ++c) X(v, c) = mesh.vertices[v][c];

@@ -160,16 +160,20 @@ std::vector<double> dihedral_angles(const TriMesh& m) {
   return out;
 }
 
-TEST(AdaptiveRemesh, SphereComesOutIsotropicWithItsFoldInPlace) {
-  const LiftedSphere s;
+// The lifted sphere remeshed at one target everywhere, checked closed, embedded, genus 0.
+surface::RemeshResult remesh_sphere(const LiftedSphere& s, double target) {
   const surface::LiftSurface ls(s.lift.mesh, s.lift, s.patches, s.edges, 1.0);
-  const double target = 0.03;  // below 0.05 / (4/3): the fold's edges are split too
-  const auto r = surface::adaptive_remesh(s.lift.mesh, ls, s.patches, s.edges,
-                                          std::vector<double>(s.lift.mesh.vertices.size(), target));
+  auto r = surface::adaptive_remesh(s.lift.mesh, ls, s.patches, s.edges, std::vector<double>(s.lift.mesh.vertices.size(), target));
   const MeshTopology t = mesh_topology(r.mesh);
   EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
   EXPECT_EQ(t.genus, 0);
   EXPECT_EQ(self_intersecting_pairs(r.mesh, 10).size(), 0u);
+  return r;
+}
+
+TEST(AdaptiveRemesh, SphereComesOutIsotropicWithItsFoldInPlace) {
+  const double target = 0.03;  // below 0.05 / (4/3): the fold's edges are split too
+  const auto r = remesh_sphere(LiftedSphere{}, target);
   // Faces of edge ~target over the sphere's area, within a factor of two.
   const double expected = 4 * M_PI * 0.81 / (std::sqrt(3.0) / 4 * target * target);
   EXPECT_GT(static_cast<double>(r.mesh.faces.size()), 0.5 * expected);
@@ -191,6 +195,61 @@ TEST(AdaptiveRemesh, SphereComesOutIsotropicWithItsFoldInPlace) {
     }
   }
   EXPECT_GE(folds, 2 * 113);  // each of the 113 fold edges split (0.05 > 4/3 x 0.03)
+}
+
+// A target coarser than the outline's spacing: fold vertices go where the fold runs straight
+// (the outline is a circle, turning 3.2 degrees per 0.05 edge), so the fold ends near the
+// target instead of leaving fans of slivers at the rim; what stays is on the outline.
+TEST(AdaptiveRemesh, CoarsensTheFoldAlongTheOutline) {
+  const auto r = remesh_sphere(LiftedSphere{}, 0.15);
+  int folds = 0;
+  for (size_t v = 0; v < r.mesh.vertices.size(); ++v)
+    if (r.vertex_on_fold[v]) {
+      EXPECT_NEAR(std::hypot(r.mesh.vertices[v][0], r.mesh.vertices[v][1]), 0.9, 1e-9);
+      EXPECT_NEAR(r.mesh.vertices[v][2], 0.0, 1e-9);
+      ++folds;
+    }
+  // 113 fold vertices before; the circumference over the target is 38.
+  EXPECT_LT(folds, 80);
+  EXPECT_GT(folds, 25);
+  std::vector<double> d = dihedral_angles(r.mesh);
+  std::sort(d.begin(), d.end());
+  EXPECT_LT(d.back(), 30.0);  // 0.15 / 0.9 rad is 9.5 degrees per edge
+}
+
+// Smoothing a sphere whose fold vertices have more neighbours on one sheet than the other:
+// the outline stays at the depth between the sheets (the plain neighbour average pulls each
+// such vertex toward its busier side, a zigzag in depth along the rim).
+TEST(Taubin, KeepsTheOutlineBetweenItsTwoSheets) {
+  const auto r = remesh_sphere(LiftedSphere{}, 0.15);
+  surface::MoveMask mask = surface::MoveMask::all(r.mesh.vertices.size());
+  for (size_t v = 0; v < r.mesh.vertices.size(); ++v)
+    if (r.vertex_on_fold[v]) mask.free[v] = {false, false, true};
+  const surface::EdgeTable t = surface::edge_table(r.mesh);
+  int unbalanced = 0;
+  for (size_t v = 0; v < r.mesh.vertices.size(); ++v) {
+    if (!r.vertex_on_fold[v]) continue;
+    int above = 0, below = 0;
+    for (const auto& e : t.edges)
+      if (e[0] == static_cast<int>(v) || e[1] == static_cast<int>(v)) {
+        const int w = e[0] == static_cast<int>(v) ? e[1] : e[0];
+        if (!r.vertex_on_fold[w]) (r.mesh.vertices[w][2] > 0 ? above : below)++;
+      }
+    unbalanced += above != below;
+  }
+  ASSERT_GT(unbalanced, 5);  // the case this is about
+  auto rim_depth = [&](const TriMesh& m) {
+    double worst = 0;
+    for (size_t v = 0; v < m.vertices.size(); ++v)
+      if (r.vertex_on_fold[v]) worst = std::max(worst, std::abs(m.vertices[v][2]));
+    return worst;
+  };
+  TriMesh plain = r.mesh, balanced = r.mesh;
+  surface::taubin_smooth(plain, mask, 10);
+  mask.fold = r.vertex_on_fold;
+  surface::taubin_smooth(balanced, mask, 10);
+  EXPECT_LT(rim_depth(balanced), 0.02);
+  EXPECT_LT(rim_depth(balanced), 0.5 * rim_depth(plain));
 }
 
 TEST(AdaptiveRemesh, DefaultChainWithItKeepsTopologyAndOrder) {

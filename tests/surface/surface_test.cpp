@@ -148,7 +148,7 @@ TEST(MassSpring, InflatesAFlatMeshWithFoldsZOnly) {
   for (size_t v = 0; v < e.mesh.vertices.size(); ++v) e.mesh.vertices[v][2] = e.vertex_on_fold[v] ? 0 : e.mesh.vertices[v][2] * 0.1;
   // z only everywhere: each sheet stays a graph over its face, so the balloon cannot bulge
   // past its outline.
-  surface::MoveMask mask{std::vector<std::array<bool, 3>>(e.mesh.vertices.size(), {false, false, true})};
+  surface::MoveMask mask{std::vector<std::array<bool, 3>>(e.mesh.vertices.size(), {false, false, true}), {}};
   const double before = extent(e.mesh).zmax - extent(e.mesh).zmin;
   TriMesh m = e.mesh;
   const int steps = surface::mass_spring_inflate(m, mask, {});
