@@ -12,4 +12,10 @@ namespace smoothsketch {
 // a polygon mesh CGAL can build (e.g. non-manifold edges).
 std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& mesh, size_t max_pairs = 0);
 
+// The same, restricted to pairs with at least one face in `faces`: for a mesh known to be
+// free of intersections except where those faces moved, at the cost of testing those faces
+// and the ones their bounding boxes overlap, not the whole mesh.
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& mesh, const std::vector<int>& faces,
+                                                                  size_t max_pairs = 0);
+
 }  // namespace smoothsketch

@@ -1,7 +1,9 @@
 // The CGAL PMP translation unit for self-intersection tests.
 #include "smoothsketch/self_intersections.hpp"
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -33,12 +35,10 @@ struct PairSink {
     return *this;
   }
 };
-}  // namespace
 
-std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& tri, size_t max_pairs) {
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  // Built face by face (Surface_mesh refuses a non-manifold or misoriented face), which costs
-  // far less than going through a polygon soup and its validity test.
+// Built face by face (Surface_mesh refuses a non-manifold or misoriented face), which costs
+// far less than going through a polygon soup and its validity test.
+Mesh surface_mesh(const TriMesh& tri) {
   Mesh mesh;
   mesh.reserve(tri.vertices.size(), 3 * tri.faces.size() / 2, tri.faces.size());
   for (const Vec3& v : tri.vertices) mesh.add_vertex(Point(v[0], v[1], v[2]));
@@ -49,12 +49,56 @@ std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& tri, siz
     if (mesh.add_face(Mesh::Vertex_index(f[0]), Mesh::Vertex_index(f[1]), Mesh::Vertex_index(f[2])) == Mesh::null_face())
       throw Error("self-intersection test needs a manifold, consistently oriented mesh");
   }
+  return mesh;
+}
+
+template <class FaceRange>
+std::vector<std::pair<int, int>> pairs_within(const FaceRange& faces, const Mesh& mesh, size_t max_pairs) {
   std::vector<std::pair<int, int>> pairs;
   try {
-    PMP::self_intersections(CGAL::faces(mesh), mesh, PairSink{&pairs, max_pairs});
+    CGAL::Polygon_mesh_processing::self_intersections(faces, mesh, PairSink{&pairs, max_pairs});
   } catch (const StopAfter&) {
   }
   return pairs;
+}
+}  // namespace
+
+std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& tri, size_t max_pairs) {
+  const Mesh mesh = surface_mesh(tri);
+  return pairs_within(CGAL::faces(mesh), mesh, max_pairs);
+}
+
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& tri, const std::vector<int>& faces,
+                                                                  size_t max_pairs) {
+  const Mesh mesh = surface_mesh(tri);
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
+  auto box_of = [&](int f) {
+    CGAL::Bbox_3 b;
+    for (int v : tri.faces[f]) b += CGAL::Bbox_3(tri.vertices[v][0], tri.vertices[v][1], tri.vertices[v][2],
+                                                 tri.vertices[v][0], tri.vertices[v][1], tri.vertices[v][2]);
+    return Box(b, f);
+  };
+  std::vector<char> chosen(tri.faces.size(), 0);
+  std::vector<Box> moved, all;
+  for (int f : faces)
+    if (f >= 0 && static_cast<size_t>(f) < tri.faces.size() && !chosen[f]) chosen[f] = 1, moved.push_back(box_of(f));
+  if (moved.empty()) return {};
+  all.reserve(tri.faces.size());
+  for (size_t f = 0; f < tri.faces.size(); ++f) all.push_back(box_of(static_cast<int>(f)));
+  // Every face a moved face's box overlaps may meet it; pairs among those are tested exactly.
+  std::vector<char> near = chosen;
+  CGAL::box_intersection_d(moved.begin(), moved.end(), all.begin(), all.end(),
+                           [&](const Box&, const Box& b) { near[b.info()] = 1; });
+  std::vector<Face> range;
+  for (size_t f = 0; f < near.size(); ++f)
+    if (near[f]) range.push_back(Face(static_cast<Mesh::size_type>(f)));
+  std::vector<std::pair<int, int>> out;
+  for (auto [f, g] : pairs_within(range, mesh, 0)) {
+    if (!chosen[f] && !chosen[g]) continue;  // both unmoved: outside the question asked
+    out.emplace_back(f, g);
+    if (max_pairs && out.size() >= max_pairs) break;
+  }
+  return out;
 }
 
 }  // namespace smoothsketch

@@ -13,9 +13,13 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, c
   constexpr int kRounds = 4;
   std::vector<std::vector<int>> nbr;
   std::vector<char> done(m.vertices.size(), 0);
+  std::vector<int> moved_faces;  // faces with a reverted corner
   for (int round = 0; round <= kRounds; ++round) {
     deadline.check("the surface stage's self-intersection test");
-    const auto pairs = self_intersecting_pairs(m, kMaxLocalPairs);
+    // After the first full test, only faces that moved back can meet anything (the rest were
+    // clear of each other, or the pairs they formed were reverted).
+    const auto pairs = round == 0 ? self_intersecting_pairs(m, kMaxLocalPairs)
+                                  : self_intersecting_pairs_touching(m, moved_faces, kMaxLocalPairs);
     if (pairs.empty()) return true;
     if (round == kRounds || pairs.size() >= kMaxLocalPairs) return false;
     if (nbr.empty()) {
@@ -42,6 +46,13 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, c
       }
       front.swap(next);
     }
+    moved_faces.clear();
+    for (size_t f = 0; f < m.faces.size(); ++f)
+      for (int v : m.faces[f])
+        if (done[v]) {
+          moved_faces.push_back(static_cast<int>(f));
+          break;
+        }
   }
   return false;
 }

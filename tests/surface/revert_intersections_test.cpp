@@ -36,6 +36,27 @@ TriMesh two_spheres(double dx) {
   return m;
 }
 
+// The restricted test finds exactly the full test's pairs that involve the given faces.
+TEST(SelfIntersections, RestrictedToSomeFacesFindsTheirPairsOnly) {
+  const TriMesh m = two_spheres(1.5);
+  const auto all = self_intersecting_pairs(m);
+  ASSERT_GT(all.size(), 10u);
+  const int half = static_cast<int>(m.faces.size() / 2);  // the first sphere's faces
+  std::vector<int> first, pole_caps;
+  for (int f = 0; f < half; ++f) first.push_back(f);
+  for (int f = 0; f < 24; ++f) pole_caps.push_back(f * 22);  // the north cap, far from the other sphere
+  const auto touching = self_intersecting_pairs_touching(m, first);
+  EXPECT_EQ(touching.size(), all.size());  // every pair has one face on each sphere
+  EXPECT_TRUE(self_intersecting_pairs_touching(m, pole_caps).empty());
+  // One intersecting face: its pairs, no more.
+  const int f = all.front().first;
+  size_t expected = 0;
+  for (auto [a, b] : all) expected += a == f || b == f;
+  const auto one = self_intersecting_pairs_touching(m, {f});
+  EXPECT_EQ(one.size(), expected);
+  for (auto [a, b] : one) EXPECT_TRUE(a == f || b == f);
+}
+
 TEST(RevertWhereIntersecting, PutsBackOnlyWhatIsNeeded) {
   const TriMesh safe = two_spheres(2.2);
   TriMesh moved = safe;
