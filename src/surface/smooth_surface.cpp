@@ -111,7 +111,8 @@ bool same_surface(const TriMesh& m, const Embedding& e) {
 // curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
 // normalized frame, divided by the resolution option.
 std::vector<double> face_targets(const surface::LiftResult& lift, const surface::Patches& patches,
-                                 const Embedding& e, bool stacked, const SurfaceOptions& o) {
+                                 const Embedding& e, bool stacked, const SurfaceOptions& o,
+                                 const std::vector<double>& vertex_radius) {
   const TriMesh& mesh = e.mesh;
   std::vector<double> umax(patches.count, 0.0);
   for (size_t f = 0; f < mesh.faces.size(); ++f)
@@ -150,11 +151,20 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
       radius[p] = std::min(radius[p], r[q]);
     }
   }
+  // A coarser resolution coarsens what can take it, not what is already at the smallest
+  // target (a thin tube at its smallest target crosses it in a few edges already).
+  const double min_target = kMinTarget / std::max(res, 1.0);
   std::vector<double> patch_target(patches.count);
   for (int p = 0; p < patches.count; ++p)
-    patch_target[p] = std::clamp(kTargetPerRadius * radius[p], kMinTarget, stacked ? kStackedMaxTarget : kMaxTarget) / res;
+    patch_target[p] = std::max(std::min(kTargetPerRadius * radius[p], stacked ? kStackedMaxTarget : kMaxTarget) / res, min_target);
   std::vector<double> target(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) target[f] = patch_target[patches.face_patch[f]];
+  // Where the lift bends tighter than its patch radius says: the same fraction of the local
+  // radius (a per-vertex field only the adaptive remesher can follow without zone borders).
+  if (!vertex_radius.empty())
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+      for (int v : mesh.faces[f])
+        target[f] = std::min(target[f], std::max(kTargetPerRadius * vertex_radius[v] / res, min_target));
   // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
   // turn sharply: a finer zone there, graded into the rest.
   std::vector<Vec2> corners;
@@ -245,7 +255,9 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   surface::RemeshResult rm;
   TriMesh current;
   try {
-    const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
+    const std::vector<double> targets =
+        face_targets(lifted, in_patches, input, stacked, o,
+                     o.remesher == Remesher::Adaptive ? surface::curvature_radius(lifted.mesh, in_edges, in_patches) : std::vector<double>{});
     if (o.remesher == Remesher::Adaptive) {
       // The per-face targets become a field over the embedding's vertices (the finest of
       // their faces); the remesher grades it.

@@ -56,6 +56,13 @@ LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& 
                                    double base_scale, double gap, int max_rounds = 60,
                                    int smoothing_iterations = 0);
 
+// Radius of curvature of the lift at each vertex, from the turn of the vertex normals along
+// its edges (the largest turn per unit length over the 1-ring); infinite on and next to folds,
+// where the lift's square-root rim is not sampled finely enough to say (the fold parabola
+// there is handled in face_targets). Catches what the patch radius misses: narrow bands
+// between a hole and the outline, saddles, a lip over a body.
+std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges, const Patches& patches);
+
 // Per vertex: which coordinates may move (fold vertices: z only), and which vertices lie on
 // folds (the smoothing steps balance a fold vertex between its two sheets; empty: none).
 struct MoveMask {

@@ -57,6 +57,29 @@ TEST(Lift, DiskBecomesSphere) {
   expect_closed_embedded(lifted.mesh, 1, 0);
 }
 
+// The lift's radius of curvature: a sphere's is its radius; the front torus's tube (half
+// the ring's width, 0.275) bends tighter than its patch radius would say, and the estimate
+// sees it.
+TEST(Lift, CurvatureRadiusMatchesTheShape) {
+  auto radii = [](const Embedding& e) {
+    const auto edges = surface::edge_table(e.mesh);
+    const auto patches = surface::fold_patches(e, edges);
+    const auto lift = surface::lift_embedding(e, edges, patches);
+    std::vector<double> r;
+    for (double x : surface::curvature_radius(lift.mesh, edges, patches))
+      if (x < 1e300) r.push_back(x);
+    std::sort(r.begin(), r.end());
+    return r;
+  };
+  const auto sphere = radii(fixtures::sphere(0.9, 0.05));
+  ASSERT_GT(sphere.size(), 500u);
+  EXPECT_NEAR(sphere[sphere.size() / 2], 0.9, 0.15);
+  EXPECT_GT(sphere[sphere.size() / 20], 0.6);
+  const auto torus = radii(fixtures::front_torus());
+  ASSERT_GT(torus.size(), 200u);
+  EXPECT_NEAR(torus[torus.size() / 2], 0.275, 0.08);
+}
+
 TEST(Lift, StackedSpheresKeepDepthOrder) {
   const Embedding e = fixtures::stacked_spheres();
   const auto edges = surface::edge_table(e.mesh);

@@ -1,0 +1,35 @@
+// Radius of curvature of the lift per vertex (see surface_steps.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "surface/surface_steps.hpp"
+
+namespace smoothsketch::surface {
+
+std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges, const Patches& patches) {
+  const size_t n = lift.vertices.size();
+  std::vector<Vec3> normal(n, Vec3{0, 0, 0});
+  for (const Tri& t : lift.faces) {
+    const Vec3 an = cross(sub(lift.vertices[t[1]], lift.vertices[t[0]]), sub(lift.vertices[t[2]], lift.vertices[t[0]]));
+    for (int v : t)
+      for (int k = 0; k < 3; ++k) normal[v][k] += an[k];
+  }
+  for (Vec3& nv : normal)
+    if (const double l = norm(nv); l > 0)
+      for (double& x : nv) x /= l;
+  std::vector<char> near_fold(n, 0);
+  for (const auto& e : edges.edges)
+    if (patches.vertex_on_fold[e[0]] || patches.vertex_on_fold[e[1]]) near_fold[e[0]] = near_fold[e[1]] = 1;
+  std::vector<double> kappa(n, 0.0);
+  for (const auto& e : edges.edges) {
+    if (near_fold[e[0]] || near_fold[e[1]]) continue;
+    const double turn = std::acos(std::clamp(dot(normal[e[0]], normal[e[1]]), -1.0, 1.0));
+    const double k = turn / std::max(norm(sub(lift.vertices[e[0]], lift.vertices[e[1]])), 1e-12);
+    kappa[e[0]] = std::max(kappa[e[0]], k), kappa[e[1]] = std::max(kappa[e[1]], k);
+  }
+  std::vector<double> radius(n);
+  for (size_t v = 0; v < n; ++v) radius[v] = kappa[v] > 0 ? 1.0 / kappa[v] : 1e300;
+  return radius;
+}
+
+}  // namespace smoothsketch::surface
