@@ -1,6 +1,6 @@
 #include "smoothsketch/mesh_topology.hpp"
 
-#include <map>
+#include <algorithm>
 #include <numeric>
 #include <utility>
 
@@ -26,27 +26,33 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
   MeshTopology t;
   t.faces = static_cast<int>(mesh.faces.size());
   const int nv = static_cast<int>(mesh.vertices.size());
-  // Directed edge counts tell boundary, non-manifold and misoriented edges apart.
-  std::map<std::pair<int, int>, std::pair<int, int>> edge_uses;  // (min,max) -> (#forward, #backward)
+  // Directed edge counts tell boundary, non-manifold and misoriented edges apart: every
+  // directed edge as (min, max, forward?), sorted, so each undirected edge is one run.
+  std::vector<std::pair<long long, bool>> uses;
+  uses.reserve(3 * mesh.faces.size());
   std::vector<int> parent(nv);
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<bool> used(nv, false);
   for (const Tri& f : mesh.faces) {
     for (int k = 0; k < 3; ++k) {
-      int a = f[k], b = f[(k + 1) % 3];
+      const int a = f[k], b = f[(k + 1) % 3];
       used[a] = true;
-      auto& u = edge_uses[{std::min(a, b), std::max(a, b)}];
-      (a < b ? u.first : u.second)++;
+      uses.emplace_back(static_cast<long long>(std::min(a, b)) * nv + std::max(a, b), a < b);
       parent[find_root(parent, a)] = find_root(parent, b);
     }
   }
+  std::sort(uses.begin(), uses.end());
   t.signed_volume = signed_volume(mesh);
-  t.edges = static_cast<int>(edge_uses.size());
-  for (const auto& [e, u] : edge_uses) {
-    int total = u.first + u.second;
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    int forward = 0;
+    while (j < uses.size() && uses[j].first == uses[i].first) forward += uses[j++].second;
+    const int total = static_cast<int>(j - i);
+    ++t.edges;
     if (total == 1) ++t.boundary_edges;
     else if (total > 2) ++t.nonmanifold_edges;
-    else if (u.first != 1) ++t.misoriented_edges;
+    else if (forward != 1) ++t.misoriented_edges;
+    i = j;
   }
   for (int v = 0; v < nv; ++v) {
     if (!used[v]) continue;

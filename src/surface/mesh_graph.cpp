@@ -1,6 +1,6 @@
 // Edge table and the cut of the embedding along its folds.
+#include <algorithm>
 #include <numeric>
-#include <unordered_map>
 
 #include "smoothsketch/error.hpp"
 #include "surface/surface_steps.hpp"
@@ -8,25 +8,38 @@
 namespace smoothsketch::surface {
 
 EdgeTable edge_table(const TriMesh& mesh) {
+  // Each undirected edge is kept in the bucket of its smaller end (buckets are a few entries
+  // long): linear time, no hashing.
+  const size_t n = mesh.vertices.size();
+  std::vector<int> start(n + 1, 0);
+  for (const Tri& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = std::min(f[k], f[(k + 1) % 3]);
+      if (a < 0 || static_cast<size_t>(std::max(f[k], f[(k + 1) % 3])) >= n) throw Error("surface: a face refers to a vertex that does not exist");
+      ++start[a + 1];
+    }
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<int> fill(start.begin(), start.end() - 1), bucket(start[n], -1);  // edge ids
   EdgeTable t;
-  std::unordered_map<long long, int> index;
-  index.reserve(mesh.faces.size() * 2);
-  const long long n = static_cast<long long>(mesh.vertices.size());
   t.face_edges.resize(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     for (int k = 0; k < 3; ++k) {
       int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
       if (a > b) std::swap(a, b);
-      auto [it, inserted] = index.emplace(a * n + b, static_cast<int>(t.edges.size()));
-      if (inserted) {
+      int id = -1;
+      for (int i = start[a]; i < fill[a]; ++i)
+        if (t.edges[bucket[i]][1] == b) id = bucket[i];
+      if (id < 0) {
+        id = static_cast<int>(t.edges.size());
+        bucket[fill[a]++] = id;
         t.edges.push_back({a, b});
         t.edge_faces.push_back({static_cast<int>(f), -1});
       } else {
-        auto& ef = t.edge_faces[it->second];
+        auto& ef = t.edge_faces[id];
         if (ef[1] != -1) throw Error("surface: the embedding has a non-manifold edge");
         ef[1] = static_cast<int>(f);
       }
-      t.face_edges[f][k] = it->second;
+      t.face_edges[f][k] = id;
     }
   }
   return t;
