@@ -6,34 +6,39 @@
 namespace smoothsketch::surface {
 
 namespace {
-// Row-stochastic neighbour-average operator W (folds balanced); the Laplacian is W - I.
-Eigen::SparseMatrix<double> average_operator(const TriMesh& mesh, const MoveMask& mask) {
+// The Laplacian W - I of the row-stochastic neighbour average W (folds balanced), row-major:
+// with positions as an n x 3 row-major block, each step is one pass over the rows.
+using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+using Positions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+RowSparse laplacian(const TriMesh& mesh, const MoveMask& mask) {
   const NeighbourAverage a = neighbour_average(mesh, edge_table(mesh), mask);
   const int n = static_cast<int>(mesh.vertices.size());
   std::vector<Eigen::Triplet<double>> trips;
-  trips.reserve(a.neighbour.size());
-  for (int v = 0; v < n; ++v)
+  trips.reserve(a.neighbour.size() + n);
+  for (int v = 0; v < n; ++v) {
+    if (a.start[v + 1] > a.start[v]) trips.emplace_back(v, v, -1.0);
     for (int k = a.start[v]; k < a.start[v + 1]; ++k) trips.emplace_back(v, a.neighbour[k], a.weight[k]);
-  Eigen::SparseMatrix<double> W(n, n);
-  W.setFromTriplets(trips.begin(), trips.end());
-  return W;
+  }
+  RowSparse L(n, n);
+  L.setFromTriplets(trips.begin(), trips.end());
+  return L;
 }
 }  // namespace
 
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations, double lambda, double mu) {
   const int n = static_cast<int>(mesh.vertices.size());
   if (n == 0 || iterations <= 0) return;
-  const Eigen::SparseMatrix<double> W = average_operator(mesh, mask);
-  Eigen::MatrixXd X(n, 3);
+  const RowSparse L = laplacian(mesh, mask);
+  Positions X(n, 3), D(n, 3);
   for (int v = 0; v < n; ++v)
     for (int c = 0; c < 3; ++c) X(v, c) = mesh.vertices[v][c];
-  Eigen::MatrixXd F(n, 3);  // 1 where the coordinate may move
+  Positions F(n, 3);  // 1 where the coordinate may move
   for (int v = 0; v < n; ++v)
     for (int c = 0; c < 3; ++c) F(v, c) = mask.free.empty() || mask.free[v][c] ? 1.0 : 0.0;
   for (int it = 0; it < iterations; ++it) {
     for (double step : {lambda, mu}) {
-      const Eigen::MatrixXd delta = W * X - X;
-      X += step * delta.cwiseProduct(F);
+      D.noalias() = L * X;
+      X += step * D.cwiseProduct(F);
     }
   }
   for (int v = 0; v < n; ++v)
