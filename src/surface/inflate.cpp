@@ -9,27 +9,38 @@ namespace smoothsketch::surface {
 
 namespace {
 
-// Spring and unit-pressure forces per vertex (the two terms of mass_spring_inflate).
+// Spring and unit-pressure forces per vertex (the two terms of mass_spring_inflate), and the
+// enclosed volume, from the same cross products (p0 . ((p1 - p0) x (p2 - p0)) = p0 . (p1 x p2)).
 struct Forces {
   std::vector<Vec3> spring, pressure;
+  double volume = 0;
 };
 // Springs: degree x (balanced neighbour average - x), which off the folds is the plain sum of
 // the edge vectors. A fold vertex's pressure has no z part: the surface is vertical there, so
 // its normal is horizontal (the fans' imbalance would otherwise tilt it up or down).
 void compute_forces(const TriMesh& mesh, const NeighbourAverage& avg, const MoveMask& mask, double mean, Forces& f) {
   const size_t n = mesh.vertices.size();
-  f.spring.assign(n, Vec3{0, 0, 0});
+  f.spring.resize(n);
   f.pressure.assign(n, Vec3{0, 0, 0});
-  for (size_t v = 0; v < n; ++v)
+  for (size_t v = 0; v < n; ++v) {
+    const Vec3& x = mesh.vertices[v];
+    Vec3 s{0, 0, 0};
     for (int k = avg.start[v]; k < avg.start[v + 1]; ++k) {
-      const Vec3 d = sub(mesh.vertices[avg.neighbour[k]], mesh.vertices[v]);
-      for (int c = 0; c < 3; ++c) f.spring[v][c] += avg.degree[v] * avg.weight[k] * d[c];
+      const Vec3& y = mesh.vertices[avg.neighbour[k]];
+      for (int c = 0; c < 3; ++c) s[c] += avg.weight[k] * (y[c] - x[c]);
     }
-  for (const Tri& tri : mesh.faces) {
-    const Vec3 an = cross(sub(mesh.vertices[tri[1]], mesh.vertices[tri[0]]), sub(mesh.vertices[tri[2]], mesh.vertices[tri[0]]));
-    for (int v : tri)
-      for (int c = 0; c < 3; ++c) f.pressure[v][c] += an[c] / (6.0 * mean);
+    for (int c = 0; c < 3; ++c) f.spring[v][c] = avg.degree[v] * s[c];
   }
+  const double to_force = 1.0 / (6.0 * mean);
+  double six_volume = 0;
+  for (const Tri& tri : mesh.faces) {
+    const Vec3& p = mesh.vertices[tri[0]];
+    const Vec3 an = cross(sub(mesh.vertices[tri[1]], p), sub(mesh.vertices[tri[2]], p));
+    six_volume += dot(p, an);
+    for (int v : tri)
+      for (int c = 0; c < 3; ++c) f.pressure[v][c] += an[c] * to_force;
+  }
+  f.volume = six_volume / 6.0;
   for (size_t v = 0; v < n; ++v)
     if (mask.on_fold(v)) f.pressure[v][2] = 0;
 }
@@ -82,7 +93,7 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOption
     // Zero-length springs pull in proportion to size and the push grows with area: at a fixed
     // pressure the balance is unstable (a balloon past it grows without end). A gas (pressure
     // times volume constant) makes it stable.
-    const double volume = signed_volume(mesh);
+    const double volume = f.volume;
     const double pressure = o.gas_law && volume0 > 0 && volume > 0 ? o.pressure * volume0 / volume : o.pressure;
     double biggest = 0;
     for (size_t v = 0; v < n; ++v) {
