@@ -6,11 +6,15 @@
 // inflation term u = k sigma sqrt(h) is added scaled by a per-vertex factor alpha in [0, 1],
 // lowered only where it would break that order. alpha = 0 everywhere is always valid, so the
 // loop cannot fail; in practice alpha stays 1 on most of the surface and bodies stay round.
+// Before that, the base is relaxed toward the smoothest one that keeps the order (umbrella
+// steps with push-apart, or a thin-plate solve under the order, thin_plate_base.hpp); kept,
+// with alpha = 1 everywhere, when every pair ends in order.
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
 #include "surface/surface_steps.hpp"
+#include "surface/thin_plate_base.hpp"
 
 namespace smoothsketch::surface {
 
@@ -77,6 +81,15 @@ void smooth_base_keeping_order(std::vector<double>& base, const std::vector<doub
 
 LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const LiftResult& lift,
                                    double base_scale, double gap, int max_rounds, int smoothing_iterations) {
+  EmbeddingOrderOptions o;
+  o.max_rounds = max_rounds;
+  o.smoothing_iterations = smoothing_iterations;
+  return lift_by_embedding_order(e, t, lift, base_scale, gap, o);
+}
+
+LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const LiftResult& lift,
+                                   double base_scale, double gap, const EmbeddingOrderOptions& o) {
+  const int max_rounds = o.max_rounds;
   const TriMesh& m = e.mesh;
   const int nv = static_cast<int>(m.vertices.size());
   std::vector<double> base(nv), alpha(nv, 1.0);
@@ -102,9 +115,22 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
   LiftResult r = lift;
   r.rounds = 0;
   bool clean = false;
-  if (smoothing_iterations > 0) {
+  if (o.thin_plate || o.smoothing_iterations > 0) {
     std::vector<double> smooth = base;
-    smooth_base_keeping_order(smooth, u, nbr, orders, smoothing_iterations);
+    if (o.thin_plate) {
+      // On z = base + u: base[front] - base[back] >= gap + u[back] - u[front]; aimed a little
+      // past, so the penalty's residual needs no push below.
+      std::vector<PairBound> bounds;
+      bounds.reserve(orders.size());
+      for (const Order& c : orders) bounds.push_back({c.front, c.back, c.gap + u[c.back] - u[c.front]});
+      ThinPlateBaseOptions to;
+      to.pull_length = o.pull_length;
+      to.max_rounds = o.thin_plate_rounds;
+      to.margin = 0.02 * gap;
+      smooth = thin_plate_base(m, t, base, bounds, to);
+    } else {
+      smooth_base_keeping_order(smooth, u, nbr, orders, o.smoothing_iterations);
+    }
     clean = push_apart(smooth, u, orders, 400);
     if (clean) base.swap(smooth);  // full inflation everywhere (alpha = 1)
   }

@@ -48,8 +48,12 @@ constexpr double kContourNudge = 0.3;
 // Unrelated sheets of a stack (a body behind another) keep this fraction of the thickest
 // inflation height between them.
 constexpr double kStackGapPerThickness = 0.2;
-// Order-keeping umbrella steps that relax the embedding's depth kinks (about sqrt(n) rings).
-constexpr int kBaseSmoothingIterations = 100;
+// The base under the inflation: the smoothest (thin-plate) base that keeps the embedding's
+// order, pulled toward the embedding's depths over this length (normalized frame; 1.0 tilts
+// stacked bodies further and measured no better on the corpus's dihedral angles), in at most
+// this many active-set rounds (each holds one more pair; 1-4 pairs are held on the corpus).
+constexpr double kBasePullLength = 0.5;
+constexpr int kBaseActiveSetRounds = 30;
 // Remeshing: target edge = kTargetPerRadius x the patch radius within [kMinTarget, kMaxTarget]
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
 constexpr double kTargetPerRadius = 0.25;
@@ -223,8 +227,11 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // Unrelated sheets of a stack keep a fifth of the thickest body between them: clearly
     // behind, and room for the smoothing steps below.
     const double gap = std::max(2 * lo.gap, kStackGapPerThickness * umax);
-    lifted = surface::lift_by_embedding_order(input, in_edges, lifted, kEmbeddingDepthScale * std::max(umax, w), gap,
-                                              60, kBaseSmoothingIterations);
+    surface::EmbeddingOrderOptions eo;
+    eo.thin_plate = true;
+    eo.pull_length = kBasePullLength;
+    eo.thin_plate_rounds = kBaseActiveSetRounds;
+    lifted = surface::lift_by_embedding_order(input, in_edges, lifted, kEmbeddingDepthScale * std::max(umax, w), gap, eo);
   }
   rep.used_embedding_order = embedding_order;
   rep.order_rounds = lifted.rounds;

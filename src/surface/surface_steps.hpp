@@ -55,6 +55,20 @@ LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges, co
 LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
                                    double base_scale, double gap, int max_rounds = 60,
                                    int smoothing_iterations = 0);
+// The same with the base relaxation chosen: umbrella steps as above, or (thin_plate) the
+// smoothest base that keeps the order: a thin-plate (bi-Laplacian) solve with a weak pull
+// toward the scaled embedding depths, under every pair's order as an inequality (an
+// active-set loop, thin_plate_base.hpp). Creases where a front sheet drapes over a body
+// behind it become smooth bends. The order guarantee is the same.
+struct EmbeddingOrderOptions {
+  int max_rounds = 60;            // alpha rounds of the fallback
+  int smoothing_iterations = 0;   // umbrella steps (when !thin_plate)
+  bool thin_plate = false;
+  double pull_length = 0.5;       // features of the embedding depths larger than this survive
+  int thin_plate_rounds = 8;      // active-set rounds, one factorization each
+};
+LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
+                                   double base_scale, double gap, const EmbeddingOrderOptions& options);
 
 // Per vertex: which coordinates may move (fold vertices: z only), and which vertices lie on
 // folds (the smoothing steps balance a fold vertex between its two sheets; empty: none).

@@ -1,0 +1,147 @@
+// Thin-plate base under order constraints: where a front sheet lies over another body, the
+// base rises over it smoothly (C1), where the membrane relaxation (umbrella steps with
+// push-apart) left a crease along the border of the contact region.
+//
+// The energy's matrix factors as (L + beta M) M^-1 (L + beta M) (bending, a membrane term
+// 2 beta L and the pull beta^2 M), so one Cholesky factorization of a Laplacian-sized matrix
+// serves every round; the few held pairs enter through their Schur complement (a small dense
+// system), exactly rather than by a penalty.
+#include "surface/thin_plate_base.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "smoothsketch/error.hpp"
+
+namespace smoothsketch::surface {
+
+namespace {
+using SpMat = Eigen::SparseMatrix<double>;
+using Trip = Eigen::Triplet<double>;
+
+// Cotangent of the corner at a between b and c over the planar (x, y) geometry, clamped
+// positive (an M-matrix Laplacian: no wiggles from obtuse triangles).
+double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double cr = std::abs(ux * vy - uy * vx);
+  const double d = ux * vx + uy * vy;
+  if (cr < 1e-14 * (std::abs(d) + 1e-300)) return 1e-2;
+  return std::max(d / cr, 1e-2);
+}
+}  // namespace
+
+std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t, const std::vector<double>& b0,
+                                    const std::vector<PairBound>& bounds, const ThinPlateBaseOptions& o,
+                                    ThinPlateBaseStats* stats) {
+  const int nv = static_cast<int>(m.vertices.size());
+  std::vector<double> w(t.edges.size(), 0.0);
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
+  for (size_t f = 0; f < m.faces.size(); ++f) {
+    const Tri& tri = m.faces[f];
+    const Vec3 &p = m.vertices[tri[0]], &q = m.vertices[tri[1]], &r = m.vertices[tri[2]];
+    const double area = 0.5 * std::abs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+    for (int k = 0; k < 3; ++k) {
+      mass[tri[k]] += area / 3;
+      w[t.face_edges[f][k]] += 0.5 * planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]], m.vertices[tri[(k + 1) % 3]]);
+    }
+  }
+  const double mean_mass = std::max(mass.sum() / std::max(nv, 1), 1e-300);
+  for (int v = 0; v < nv; ++v) mass[v] = std::max(mass[v], 1e-3 * mean_mass);  // sliver triangles only
+
+  const double beta = 1.0 / (o.pull_length * o.pull_length);
+  SpMat S(nv, nv);  // L + beta M
+  {
+    std::vector<Trip> lt;
+    lt.reserve(4 * t.edges.size() + nv);
+    for (size_t i = 0; i < t.edges.size(); ++i) {
+      const auto [a, b] = t.edges[i];
+      lt.emplace_back(a, a, w[i]), lt.emplace_back(b, b, w[i]);
+      lt.emplace_back(a, b, -w[i]), lt.emplace_back(b, a, -w[i]);
+    }
+    for (int v = 0; v < nv; ++v) lt.emplace_back(v, v, beta * mass[v]);
+    S.setFromTriplets(lt.begin(), lt.end());
+  }
+  Eigen::SimplicialLDLT<SpMat> solver(S);
+  if (solver.info() != Eigen::Success) throw Error("surface: the thin-plate base system failed to factorize");
+  // A^-1 x with A = S M^-1 S.
+  auto apply_inverse = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    Eigen::VectorXd y = solver.solve(x);
+    return solver.solve(mass.cwiseProduct(y));
+  };
+  const Eigen::Map<const Eigen::VectorXd> start(b0.data(), nv);
+  const Eigen::VectorXd unheld = apply_inverse(beta * beta * mass.cwiseProduct(start));
+
+  // A held pair i moves the base by lambda_i g_i, g_i = A^-1 (e_front - e_back): computed
+  // once per pair.
+  std::unordered_map<int, Eigen::VectorXd> response;
+  auto resp = [&](int i) -> const Eigen::VectorXd& {
+    auto it = response.find(i);
+    if (it == response.end()) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(nv);
+      e[bounds[i].front] = 1, e[bounds[i].back] = -1;
+      it = response.emplace(i, apply_inverse(e)).first;
+    }
+    return it->second;
+  };
+
+  ThinPlateBaseStats st;
+  Eigen::VectorXd b = unheld;
+  auto diff = [&](const PairBound& c) { return b[c.front] - b[c.back]; };
+  std::vector<int> held;  // indices into bounds
+  std::vector<char> is_held(bounds.size(), 0);
+  // The worst violations first: holding one lifts its surroundings smoothly, which usually
+  // clears the milder ones nearby (each held pair costs two solves).
+  auto add_violated = [&](std::vector<int>& to, std::vector<char>& in) {
+    double worst = 0;
+    for (size_t i = 0; i < bounds.size(); ++i)
+      if (!in[i]) worst = std::max(worst, bounds[i].min_diff - diff(bounds[i]));
+    const double cut = o.add_fraction * worst;
+    for (size_t i = 0; i < bounds.size(); ++i) {
+      const double short_by = bounds[i].min_diff - diff(bounds[i]);
+      if (!in[i] && short_by > 0 && short_by >= cut) to.push_back(static_cast<int>(i)), in[i] = 1;
+    }
+  };
+  add_violated(held, is_held);
+  for (st.rounds = 0; st.rounds < o.max_rounds && !held.empty();) {
+    if (static_cast<int>(response.size()) > o.max_columns) break;
+    ++st.rounds;
+    const int k = static_cast<int>(held.size());
+    std::vector<const Eigen::VectorXd*> gp(k);
+    for (int j = 0; j < k; ++j) gp[j] = &resp(held[j]);
+    auto g = [&](int j) -> const Eigen::VectorXd& { return *gp[j]; };
+    Eigen::MatrixXd K(k, k);
+    Eigen::VectorXd rhs(k);
+    for (int i = 0; i < k; ++i) {
+      const PairBound& c = bounds[held[i]];
+      rhs[i] = c.min_diff + o.margin - (unheld[c.front] - unheld[c.back]);
+      for (int j = 0; j < k; ++j) K(i, j) = g(j)[c.front] - g(j)[c.back];
+    }
+    const Eigen::VectorXd lambda = K.ldlt().solve(rhs);
+    b = unheld;
+    for (int j = 0; j < k; ++j) b += lambda[j] * g(j);
+    // Primal-dual active set: keep a held pair while it pushes (lambda > 0), hold every pair
+    // the new base leaves short of its bound.
+    std::vector<int> next;
+    for (int j = 0; j < k; ++j)
+      if (lambda[j] > 0) next.push_back(held[j]);
+    std::vector<char> in_next(bounds.size(), 0);
+    for (int i : next) in_next[i] = 1;
+    add_violated(next, in_next);
+    const bool same = in_next == is_held;
+    held.swap(next);
+    is_held.swap(in_next);
+    if (same) break;
+  }
+  st.active = static_cast<int>(held.size());
+  std::vector<double> out(b.data(), b.data() + nv);
+  st.worst_violation = 0;
+  for (const PairBound& c : bounds) st.worst_violation = std::max(st.worst_violation, c.min_diff - (out[c.front] - out[c.back]));
+  if (stats) *stats = st;
+  return out;
+}
+
+}  // namespace smoothsketch::surface
