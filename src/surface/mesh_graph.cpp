@@ -1,6 +1,6 @@
 // Edge table and the cut of the embedding along its folds.
+#include <algorithm>
 #include <numeric>
-#include <unordered_map>
 
 #include "smoothsketch/error.hpp"
 #include "surface/surface_steps.hpp"
@@ -8,25 +8,38 @@
 namespace smoothsketch::surface {
 
 EdgeTable edge_table(const TriMesh& mesh) {
+  // Each undirected edge is kept in the bucket of its smaller end (buckets are a few entries
+  // long): linear time, no hashing.
+  const size_t n = mesh.vertices.size();
+  std::vector<int> start(n + 1, 0);
+  for (const Tri& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = std::min(f[k], f[(k + 1) % 3]);
+      if (a < 0 || static_cast<size_t>(std::max(f[k], f[(k + 1) % 3])) >= n) throw Error("surface: a face refers to a vertex that does not exist");
+      ++start[a + 1];
+    }
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<int> fill(start.begin(), start.end() - 1), bucket(start[n], -1);  // edge ids
   EdgeTable t;
-  std::unordered_map<long long, int> index;
-  index.reserve(mesh.faces.size() * 2);
-  const long long n = static_cast<long long>(mesh.vertices.size());
   t.face_edges.resize(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     for (int k = 0; k < 3; ++k) {
       int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
       if (a > b) std::swap(a, b);
-      auto [it, inserted] = index.emplace(a * n + b, static_cast<int>(t.edges.size()));
-      if (inserted) {
+      int id = -1;
+      for (int i = start[a]; i < fill[a]; ++i)
+        if (t.edges[bucket[i]][1] == b) id = bucket[i];
+      if (id < 0) {
+        id = static_cast<int>(t.edges.size());
+        bucket[fill[a]++] = id;
         t.edges.push_back({a, b});
         t.edge_faces.push_back({static_cast<int>(f), -1});
       } else {
-        auto& ef = t.edge_faces[it->second];
+        auto& ef = t.edge_faces[id];
         if (ef[1] != -1) throw Error("surface: the embedding has a non-manifold edge");
         ef[1] = static_cast<int>(f);
       }
-      t.face_edges[f][k] = it->second;
+      t.face_edges[f][k] = id;
     }
   }
   return t;
@@ -69,6 +82,39 @@ Patches fold_patches(const Embedding& e, const EdgeTable& t) {
     out.face_patch[f] = id[r];
   }
   return out;
+}
+
+NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& t, const MoveMask& mask) {
+  const size_t n = mesh.vertices.size();
+  NeighbourAverage a;
+  a.degree.assign(n, 0);
+  for (const auto& e : t.edges) a.degree[e[0]]++, a.degree[e[1]]++;
+  a.start.assign(n + 1, 0);
+  for (size_t v = 0; v < n; ++v) a.start[v + 1] = a.start[v] + a.degree[v];
+  a.neighbour.resize(a.start[n]);
+  a.weight.resize(a.start[n]);
+  std::vector<int> fill(a.start.begin(), a.start.end() - 1);
+  for (const auto& e : t.edges) a.neighbour[fill[e[0]]++] = e[1], a.neighbour[fill[e[1]]++] = e[0];
+  for (size_t v = 0; v < n; ++v) {
+    const int b = a.start[v], end = a.start[v + 1];
+    if (!mask.on_fold(v)) {
+      for (int k = b; k < end; ++k) a.weight[k] = 1.0 / (end - b);
+      continue;
+    }
+    // Fold vertex: one unit per neighbour along the fold, one per sheet.
+    int along = 0, above = 0, below = 0;
+    auto side = [&](int w) { return mask.on_fold(w) ? 0 : mesh.vertices[w][2] > mesh.vertices[v][2] ? 1 : -1; };
+    for (int k = b; k < end; ++k) {
+      const int s = side(a.neighbour[k]);
+      (s == 0 ? along : s > 0 ? above : below)++;
+    }
+    const double units = along + (above > 0) + (below > 0);
+    for (int k = b; k < end; ++k) {
+      const int s = side(a.neighbour[k]);
+      a.weight[k] = (s == 0 ? 1.0 : 1.0 / (s > 0 ? above : below)) / units;
+    }
+  }
+  return a;
 }
 
 }  // namespace smoothsketch::surface

@@ -32,6 +32,7 @@ surface::MoveMask folds_z_only(const std::vector<bool>& on_fold) {
   surface::MoveMask m = surface::MoveMask::all(on_fold.size());
   for (size_t v = 0; v < on_fold.size(); ++v)
     if (on_fold[v]) m.free[v] = {false, false, true};
+  m.fold = on_fold;
   return m;
 }
 
@@ -47,8 +48,12 @@ constexpr double kContourNudge = 0.3;
 // Unrelated sheets of a stack (a body behind another) keep this fraction of the thickest
 // inflation height between them.
 constexpr double kStackGapPerThickness = 0.2;
-// Order-keeping umbrella steps that relax the embedding's depth kinks (about sqrt(n) rings).
-constexpr int kBaseSmoothingIterations = 100;
+// The base under the inflation: the smoothest (thin-plate) base that keeps the embedding's
+// order, pulled toward the embedding's depths over this length (normalized frame; 1.0 tilts
+// stacked bodies further and measured no better on the corpus's dihedral angles), in at most
+// this many active-set rounds (each holds one more pair; 1-4 pairs are held on the corpus).
+constexpr double kBasePullLength = 0.5;
+constexpr int kBaseActiveSetRounds = 30;
 // Remeshing: target edge = kTargetPerRadius x the patch radius within [kMinTarget, kMaxTarget]
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
 constexpr double kTargetPerRadius = 0.25;
@@ -110,7 +115,8 @@ bool same_surface(const TriMesh& m, const Embedding& e) {
 // curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
 // normalized frame, divided by the resolution option.
 std::vector<double> face_targets(const surface::LiftResult& lift, const surface::Patches& patches,
-                                 const Embedding& e, bool stacked, const SurfaceOptions& o) {
+                                 const Embedding& e, bool stacked, const SurfaceOptions& o,
+                                 const std::vector<double>& vertex_radius) {
   const TriMesh& mesh = e.mesh;
   std::vector<double> umax(patches.count, 0.0);
   for (size_t f = 0; f < mesh.faces.size(); ++f)
@@ -149,11 +155,20 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
       radius[p] = std::min(radius[p], r[q]);
     }
   }
+  // A coarser resolution coarsens what can take it, not what is already at the smallest
+  // target (a thin tube at its smallest target crosses it in a few edges already).
+  const double min_target = kMinTarget / std::max(res, 1.0);
   std::vector<double> patch_target(patches.count);
   for (int p = 0; p < patches.count; ++p)
-    patch_target[p] = std::clamp(kTargetPerRadius * radius[p], kMinTarget, stacked ? kStackedMaxTarget : kMaxTarget) / res;
+    patch_target[p] = std::max(std::min(kTargetPerRadius * radius[p], stacked ? kStackedMaxTarget : kMaxTarget) / res, min_target);
   std::vector<double> target(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) target[f] = patch_target[patches.face_patch[f]];
+  // Where the lift bends tighter than its patch radius says: the same fraction of the local
+  // radius (a per-vertex field only the adaptive remesher can follow without zone borders).
+  if (!vertex_radius.empty())
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+      for (int v : mesh.faces[f])
+        target[f] = std::min(target[f], std::max(kTargetPerRadius * vertex_radius[v] / res, min_target));
   // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
   // turn sharply: a finer zone there, graded into the rest.
   std::vector<Vec2> corners;
@@ -222,8 +237,11 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // Unrelated sheets of a stack keep a fifth of the thickest body between them: clearly
     // behind, and room for the smoothing steps below.
     const double gap = std::max(2 * lo.gap, kStackGapPerThickness * umax);
-    lifted = surface::lift_by_embedding_order(input, in_edges, lifted, kEmbeddingDepthScale * std::max(umax, w), gap,
-                                              60, kBaseSmoothingIterations);
+    surface::EmbeddingOrderOptions eo;
+    eo.thin_plate = true;
+    eo.pull_length = kBasePullLength;
+    eo.thin_plate_rounds = kBaseActiveSetRounds;
+    lifted = surface::lift_by_embedding_order(input, in_edges, lifted, kEmbeddingDepthScale * std::max(umax, w), gap, eo);
   }
   rep.used_embedding_order = embedding_order;
   rep.order_rounds = lifted.rounds;
@@ -244,7 +262,9 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   surface::RemeshResult rm;
   TriMesh current;
   try {
-    const std::vector<double> targets = face_targets(lifted, in_patches, input, stacked, o);
+    const std::vector<double> targets =
+        face_targets(lifted, in_patches, input, stacked, o,
+                     o.remesher == Remesher::Adaptive ? surface::curvature_radius(lifted.mesh, in_edges, in_patches) : std::vector<double>{});
     if (o.remesher == Remesher::Adaptive) {
       // The per-face targets become a field over the embedding's vertices (the finest of
       // their faces); the remesher grades it.
@@ -255,6 +275,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       surface::AdaptiveRemeshOptions ao;
       ao.deadline = deadline;
       ao.min_target = kMinTarget / std::max(o.resolution, 0.1) / 4;
+      ao.pinned.assign(lifted.mesh.vertices.size(), false);
+      for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v) ao.pinned[v] = input.vertex_cluster[v] >= 0;
       surface::AdaptiveRemeshStats st;
       rep.stage_ms["reference"] = ms_since(t0);
       t0 = Clock::now();

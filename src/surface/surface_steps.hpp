@@ -55,12 +55,51 @@ LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges, co
 LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
                                    double base_scale, double gap, int max_rounds = 60,
                                    int smoothing_iterations = 0);
+// The same with the base relaxation chosen: umbrella steps as above, or (thin_plate) the
+// smoothest base that keeps the order: a thin-plate (bi-Laplacian) solve with a weak pull
+// toward the scaled embedding depths, under every pair's order as an inequality (an
+// active-set loop, thin_plate_base.hpp). Creases where a front sheet drapes over a body
+// behind it become smooth bends. The order guarantee is the same.
+struct EmbeddingOrderOptions {
+  int max_rounds = 60;            // alpha rounds of the fallback
+  int smoothing_iterations = 0;   // umbrella steps (when !thin_plate)
+  bool thin_plate = false;
+  double pull_length = 0.5;       // features of the embedding depths larger than this survive
+  int thin_plate_rounds = 8;      // active-set rounds, one factorization each
+};
+LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
+                                   double base_scale, double gap, const EmbeddingOrderOptions& options);
 
-// Per vertex: which coordinates may move (fold vertices: z only).
+// Radius of curvature of the lift at each vertex, from the turn of the vertex normals along
+// its edges (the largest turn per unit length over the 1-ring); infinite on and next to folds,
+// where the lift's square-root rim is not sampled finely enough to say (the fold parabola
+// there is handled in face_targets). Catches what the patch radius misses: narrow bands
+// between a hole and the outline, saddles, a lip over a body.
+std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges, const Patches& patches);
+
+// Per vertex: which coordinates may move (fold vertices: z only), and which vertices lie on
+// folds (the smoothing steps balance a fold vertex between its two sheets; empty: none).
 struct MoveMask {
   std::vector<std::array<bool, 3>> free;
-  static MoveMask all(size_t n) { return {std::vector<std::array<bool, 3>>(n, {true, true, true})}; }
+  std::vector<bool> fold;
+  static MoveMask all(size_t n) { return {std::vector<std::array<bool, 3>>(n, {true, true, true}), {}}; }
+  bool on_fold(size_t v) const { return v < fold.size() && fold[v]; }
 };
+
+// The neighbour average the smoothing steps pull each vertex toward, row by row (CSR):
+// uniform over the neighbours, except at a fold vertex (`mask.fold`), whose neighbours
+// off the fold form two sheets, one above it in z and one below (a fold is where the surface
+// turns back; sides taken from `mesh` as given). Each sheet weighs as much as one neighbour
+// along the fold, however many vertices it has there: with the uniform average, a fold
+// vertex with three neighbours in front and one behind is pulled toward the front sheet,
+// and the outline zigzags in depth wherever the remesh left the fans unbalanced.
+struct NeighbourAverage {
+  std::vector<int> start;  // row v is [start[v], start[v + 1])
+  std::vector<int> neighbour;
+  std::vector<double> weight;  // each row sums to 1 (empty row: an isolated vertex)
+  std::vector<int> degree;
+};
+NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& edges, const MoveMask& mask);
 
 // Taubin lambda/mu smoothing (1995) on the uniform (umbrella) graph Laplacian.
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 10, double lambda = 0.5,
