@@ -20,6 +20,9 @@ double quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
   return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot(n, n)) / s : 0.0;
 }
 double quality(const Vec3& a, const Vec3& b, const Vec3& c) { return quality(a, b, c, tri_normal(a, b, c)); }
+// Whether quality(a, b, c, n) >= kMinQuality for sure (squared, with a margin far above
+// rounding): most faces, settled without a root and a division.
+bool clearly_fine(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n);
 // Split above 4/3 of the target, collapse below 4/5 (Botsch & Kobbelt 2004).
 constexpr double kSplitRatio = 4.0 / 3.0;
 constexpr double kCollapseRatio = 4.0 / 5.0;
@@ -48,6 +51,11 @@ bool angles_past_pi(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) 
   const double sin_sum = s1 * c2 + c1 * s2;  // times |u1| |v1| |u2| |v2|
   if (sin_sum > 0 && sin_sum * sin_sum > 1e-18 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2)) return false;
   return std::atan2(s1, c1) + std::atan2(s2, c2) > kPi * (1 + 1e-3);
+}
+
+bool clearly_fine(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
+  const double s = dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
+  return s > 0 && 12 * dot(n, n) > kMinQuality * kMinQuality * s * s * (1 + 1e-9);
 }
 
 class Remesher {
@@ -410,8 +418,14 @@ class Remesher {
   // The same for a face of tri_normal n.
   static bool agrees(const Vec3& n, const Vec3& na, const Vec3& nb, const Vec3& nc) {
     const Vec3 m{na[0] + nb[0] + nc[0], na[1] + nb[1] + nc[1], na[2] + nb[2] + nc[2]};
-    const double l = std::sqrt(dot(n, n) * dot(m, m));
-    return l > 0 && dot(n, m) > kMinNormalCos * l;
+    const double nm = dot(n, m);
+    if (!(nm > 0)) return false;
+    // Squared, off the boundary by far more than rounding: the same answer without the root.
+    const double nn_mm = dot(n, n) * dot(m, m), nm2 = nm * nm, bound = kMinNormalCos * kMinNormalCos * nn_mm;
+    if (nm2 > bound * (1 + 1e-12)) return nn_mm > 0;
+    if (nm2 < bound * (1 - 1e-12)) return false;
+    const double l = std::sqrt(nn_mm);
+    return l > 0 && nm > kMinNormalCos * l;
   }
   bool agrees(int a, int b, int c) const { return agrees(pos_[a], pos_[b], pos_[c], normal_[a], normal_[b], normal_[c]); }
 
@@ -425,8 +439,10 @@ class Remesher {
       p[h % 3] = &q, n[h % 3] = &nq;
       const Vec3 fn = tri_normal(*p[0], *p[1], *p[2]);
       if (!agrees(fn, *n[0], *n[1], *n[2])) return false;
-      const double qa = quality(*p[0], *p[1], *p[2], fn);
-      if (qa < kMinQuality && qa < quality(pos_[t[0]], pos_[t[1]], pos_[t[2]])) return false;
+      if (!clearly_fine(*p[0], *p[1], *p[2], fn)) {
+        const double qa = quality(*p[0], *p[1], *p[2], fn);
+        if (qa < kMinQuality && qa < quality(pos_[t[0]], pos_[t[1]], pos_[t[2]])) return false;
+      }
       h = m_.rotate(h);
     } while (h != h0);
     return true;

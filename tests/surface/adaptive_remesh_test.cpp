@@ -107,6 +107,65 @@ TEST(HalfedgeMesh, RejectsAnOpenMesh) {
   EXPECT_THROW(surface::HalfedgeMesh(open, 6, {}), Error);
 }
 
+TEST(HalfedgeMesh, RejectsAFlippedFaceAndAVertexJoiningTwoFans) {
+  std::vector<Tri> flipped = octahedron();
+  std::swap(flipped[0][0], flipped[0][1]);
+  EXPECT_THROW(surface::HalfedgeMesh(flipped, 6, {}), Error);
+  // Two octahedra sharing vertex 0 (the second one's vertices 6..10): closed, but 0 has two fans.
+  std::vector<Tri> two = octahedron();
+  for (Tri t : octahedron()) {
+    for (int& v : t) v = v == 0 ? 0 : v + 5;
+    two.push_back(t);
+  }
+  EXPECT_THROW(surface::HalfedgeMesh(two, 11, {}), Error);
+}
+
+// Apexes of valence 80 (b's ring does not fit collapse_ok's stack buffer) down to a
+// triangular bipyramid, one equator collapse at a time: the link condition, checked
+// independently on every half-edge, and the kept valences (check()) stay right.
+TEST(HalfedgeMesh, LinkConditionAndValencesRoundHighValenceVertices) {
+  const int n = 80;
+  std::vector<Tri> faces;
+  for (int i = 0; i < n; ++i) {
+    const int a = 2 + i, b = 2 + (i + 1) % n;
+    faces.push_back({0, a, b});  // top apex 0
+    faces.push_back({1, b, a});  // bottom apex 1
+  }
+  surface::HalfedgeMesh m(faces, n + 2, {});
+  ASSERT_EQ(m.check(), "");
+  EXPECT_EQ(m.valence(0), n);
+  EXPECT_EQ(m.valence(2), 4);
+  std::vector<int> ra, rb;
+  int accepted = 0, refused = 0, equator = n;
+  for (bool collapsed = true; collapsed;) {
+    int along_equator = -1;
+    for (int h = 0; h < 3 * m.face_count(); ++h) {
+      if (!m.face_alive(h / 3)) continue;
+      const int a = m.origin(h), b = m.target(h);
+      const int c = m.origin(surface::HalfedgeMesh::prev(h)), d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
+      m.ring(a, ra), m.ring(b, rb);
+      int others = 0;
+      for (int x : ra)
+        if (x != c && x != d && std::find(rb.begin(), rb.end(), x) != rb.end()) ++others;
+      const bool ok = others == 0 && m.valence(c) > 3 && m.valence(d) > 3;
+      ASSERT_EQ(m.collapse_ok(h), ok) << "half-edge " << h << " with " << equator << " on the equator";
+      ++(ok ? accepted : refused);
+      if (ok && a > 1 && b > 1 && along_equator < 0) along_equator = h;
+    }
+    collapsed = along_equator >= 0;
+    if (collapsed) {
+      m.collapse(along_equator);
+      --equator;
+      ASSERT_EQ(m.check(), "");  // includes every kept valence against its fan
+      EXPECT_EQ(euler(m), 2);
+      EXPECT_EQ(m.valence(0), equator);
+    }
+  }
+  EXPECT_EQ(equator, 3);
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
+}
+
 struct LiftedSphere {
   Embedding e = fixtures::sphere(0.9, 0.05);
   surface::EdgeTable edges = surface::edge_table(e.mesh);
@@ -138,6 +197,14 @@ TEST(LiftSurface, ProjectsOntoTheRoundLiftIncludingItsSteepRim) {
     // The lift of a disc of radius 0.9 at inflation 1 is the sphere of radius 0.9 (to the
     // embedding's resolution).
     EXPECT_NEAR(std::hypot(x[0], x[1], x[2]), r0, 0.03);
+    // The position and normal handed back with the point are the surface's there.
+    surface::LiftSurface::Sample at;
+    ls.project(start, goal, &inside, &at);
+    const Vec3 n_q = ls.normal(q);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_DOUBLE_EQ(at.position[k], x[k]);
+      EXPECT_DOUBLE_EQ(at.normal[k], n_q[k]);
+    }
     ++checked;
   }
   EXPECT_GT(checked, samples * 8 / 10);
