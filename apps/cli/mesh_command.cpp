@@ -21,7 +21,7 @@ namespace smoothsketch::cli {
 
 namespace {
 struct MeshArgs {
-  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "cgal";
+  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "adaptive";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
   int anisotropic = 0;
@@ -96,7 +96,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--remesher", args->remesher,
-                  "cgal (CGAL's isotropic remeshing) | adaptive (our graded remesher onto the analytic lift)")
+                  "adaptive (our graded remesher onto the analytic lift) | cgal (CGAL's isotropic remeshing)")
       ->check(CLI::IsMember({"adaptive", "cgal"}))
       ->capture_default_str();
   cmd->add_option("--anisotropic", args->anisotropic, "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")

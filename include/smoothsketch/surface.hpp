@@ -9,11 +9,18 @@
 
 namespace smoothsketch {
 
-// Which remesher puts the surface's triangles on the lift: CGAL's isotropic remeshing (the
-// paper's tool, zone by zone, projecting onto a refined copy of the lift; the default), or our
-// adaptive one (a graded sizing field, vertices placed on the lift's analytic form; about 20 %
-// faster at --resolution 0.5, the same at the default).
+// Which remesher puts the surface's triangles on the lift: our adaptive one (the default: a
+// graded sizing field from the lift's curvature, vertices placed on the lift's analytic form),
+// or CGAL's isotropic remeshing (the paper's tool, zone by zone, projecting onto a refined copy
+// of the lift).
 enum class Remesher { Cgal, Adaptive };
+
+struct SurfaceOptions;
+// The triangle density the stages work at: the resolution option, scaled for the remesher.
+// The adaptive remesher grades its field (local curvature, corner zones) where CGAL's has one
+// target per zone, so it reaches the same dihedral angles with targets 1 / 0.7 as long
+// (measured on the corpus: every drawing within the angle bar at 0.7, as CGAL at 1).
+double mesh_density(const SurfaceOptions& options);
 
 struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer
@@ -27,7 +34,7 @@ struct SurfaceOptions {
   // Remeshed faces (estimated, x resolution^2) past which every target edge grows alike, so a
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
   double face_budget = 40000;
-  Remesher remesher = Remesher::Cgal;
+  Remesher remesher = Remesher::Adaptive;
   Deadline deadline;              // polled between steps (the pipeline sets its own)
 };
 

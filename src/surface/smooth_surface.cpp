@@ -58,6 +58,7 @@ constexpr int kBaseActiveSetRounds = 30;
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
 constexpr double kTargetPerRadius = 0.25;
 constexpr double kMinTarget = 0.015;
+constexpr double kAdaptiveDensity = 0.7;  // see mesh_density in surface.hpp
 // The caps are set by what saddles (genus 2, a peanut's waist) and cusp lips need: their
 // curvature shows in neither the patch radius nor the fold parabola.
 constexpr double kMaxTarget = 0.05;
@@ -122,7 +123,7 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   for (size_t f = 0; f < mesh.faces.size(); ++f)
     for (int v : mesh.faces[f]) umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lift.height[v]));
   const double k = std::max(o.inflation, 0.25);
-  const double res = std::max(o.resolution, 0.1);
+  const double res = mesh_density(o);
   // Each patch its own target (patch borders are folds, constrained anyway, so this adds no
   // zone border): a strip of half-width r lifts to sqrt(2) r k, and a flatter inflation
   // sharpens the rim (an ellipse's is b^2 / a).
@@ -201,6 +202,10 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
 
 }  // namespace
 
+double mesh_density(const SurfaceOptions& o) {
+  return std::max(o.resolution, 0.1) * (o.remesher == Remesher::Adaptive ? kAdaptiveDensity : 1.0);
+}
+
 TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
 
 TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceReport* report) {
@@ -274,7 +279,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       const surface::LiftSurface lift_surface(lifted.mesh, lifted, in_patches, in_edges, o.inflation);
       surface::AdaptiveRemeshOptions ao;
       ao.deadline = deadline;
-      ao.min_target = kMinTarget / std::max(o.resolution, 0.1) / 4;
+      ao.min_target = kMinTarget / mesh_density(o) / 4;
       ao.pinned.assign(lifted.mesh.vertices.size(), false);
       for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v) ao.pinned[v] = input.vertex_cluster[v] >= 0;
       surface::AdaptiveRemeshStats st;
@@ -283,7 +288,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       rm = surface::adaptive_remesh(lifted.mesh, lift_surface, in_patches, in_edges, std::move(field), ao, &st);
       rep.remesh_splits = st.splits, rep.remesh_collapses = st.collapses, rep.remesh_flips = st.flips;
     } else {
-      const int levels = std::clamp(static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(std::max(o.resolution, 0.1)))), 1,
+      const int levels = std::clamp(static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(mesh_density(o)))), 1,
                                     kReferenceFoldLevels + 2);
       const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
       deadline.check("the surface stage's remeshing");

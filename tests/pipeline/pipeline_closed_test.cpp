@@ -78,7 +78,7 @@ TEST(PipelineClosed, FaceBudgetBoundsTheMesh) {
   const size_t full = run_pipeline(s, options).mesh.faces.size();
   options.surface.face_budget = 2000;
   const PipelineResult r = run_pipeline(s, options);
-  EXPECT_GT(full, 8000u);
+  EXPECT_GT(full, 5000u);
   EXPECT_LT(r.mesh.faces.size(), 4000u);
   const MeshTopology t = mesh_topology(r.mesh);
   EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
