@@ -4,11 +4,14 @@
 // isotropic remeshing takes one target per call (graded sizes go zone by zone, borders frozen)
 // and projects by closest points onto a refined copy of the lift.
 //
-// Measured (bean.json, default sizes): 34k faces in ~0.45 s, the same as CGAL's remesher for
-// the same count; 20 % faster and with better angles at --resolution 0.5. What keeps either
-// from coarser meshes is the lift itself (a sharp rim along the lips next to cusps), not the
-// remesher: a posteriori refinement where the remeshed surface bent most did not lower the
-// dihedral p99, so it is not here.
+// What keeps it from coarser meshes is the lift itself (a sharp rim along the lips next to
+// cusps), not the remesher: a posteriori refinement where the remeshed surface bent most did
+// not lower the dihedral p99, so it is not here.
+//
+// Cost (bean.json at --resolution 0.4, 6.3k faces): ~100M instructions, 3.7x fewer than a
+// plain loop, because split sweeps look only at faces changed since the last sweep, refusals
+// are not retried unchanged, and the lift's fields are evaluated once per Gauss-Newton step
+// from packed per-face data.
 #pragma once
 #include <vector>
 
