@@ -3,6 +3,8 @@
 // earlier stages can build them.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -90,6 +92,26 @@ void BM_AdaptiveRemesh(benchmark::State& state, Example ex) {
   }
 }
 
+// The stacked drawings' depth order from the embedding: the inflation-only lift once, then
+// the base relaxation, umbrella steps (range 0) or the thin-plate solve (range 1), timed.
+void BM_EmbeddingOrder(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  const auto edges = ss::surface::edge_table(e.mesh);
+  const auto patches = ss::surface::fold_patches(e, edges);
+  ss::surface::LiftOptions li;
+  li.inflation_only = true;
+  const auto u = ss::surface::lift_embedding(e, edges, patches, li);
+  double umax = 0;
+  for (double h : u.height) umax = std::max(umax, std::abs(h));
+  ss::surface::EmbeddingOrderOptions o;
+  o.thin_plate = state.range(0) == 1;
+  o.smoothing_iterations = o.thin_plate ? 0 : 100;
+  o.thin_plate_rounds = 30;
+  for (auto _ : state) benchmark::DoNotOptimize(ss::surface::lift_by_embedding_order(e, edges, u, umax, 0.2 * umax, o));
+  state.counters["vertices"] = static_cast<double>(e.mesh.vertices.size());
+}
+
 void BM_Taubin(benchmark::State& state, Example ex) {
   ss::Embedding e;
   if (!get(ex, e, state)) return;
@@ -135,6 +157,9 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("Remesh/" + ex.name).c_str(), BM_Remesh, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("AdaptiveRemesh/" + ex.name).c_str(), BM_AdaptiveRemesh, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Taubin/" + ex.name).c_str(), BM_Taubin, ex)->Unit(benchmark::kMillisecond);
+    if (ex.name == "stacked" || ex.name == "bean.json")
+      benchmark::RegisterBenchmark(("EmbeddingOrder/" + ex.name).c_str(), BM_EmbeddingOrder, ex)
+          ->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SelfIntersections/" + ex.name).c_str(), BM_SelfIntersections, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SmoothSurface/" + ex.name).c_str(), BM_SmoothSurface, ex)->Unit(benchmark::kMillisecond);
   }

@@ -52,8 +52,13 @@ constexpr double kStackGapPerThickness = 0.2;
 // order, pulled toward the embedding's depths over this length (normalized frame; 1.0 tilts
 // stacked bodies further and measured no better on the corpus's dihedral angles), in at most
 // this many active-set rounds (each holds one more pair; 1-4 pairs are held on the corpus).
+// Off: umbrella steps with push-apart instead, which leave a crease where a front sheet
+// clears a body behind it (the curvature-following targets then spend ~30% more faces on
+// bean, leg_front at --resolution 0.6) and fold a torus behind a sphere into a dented blob.
+constexpr bool kThinPlateBase = true;
 constexpr double kBasePullLength = 0.5;
 constexpr int kBaseActiveSetRounds = 30;
+constexpr int kBaseSmoothingIterations = 100;  // umbrella steps, when !kThinPlateBase
 // Remeshing: target edge = kTargetPerRadius x the patch radius within [kMinTarget, kMaxTarget]
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
 constexpr double kTargetPerRadius = 0.25;
@@ -238,7 +243,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // behind, and room for the smoothing steps below.
     const double gap = std::max(2 * lo.gap, kStackGapPerThickness * umax);
     surface::EmbeddingOrderOptions eo;
-    eo.thin_plate = true;
+    eo.thin_plate = kThinPlateBase;
+    eo.smoothing_iterations = kBaseSmoothingIterations;
     eo.pull_length = kBasePullLength;
     eo.thin_plate_rounds = kBaseActiveSetRounds;
     lifted = surface::lift_by_embedding_order(input, in_edges, lifted, kEmbeddingDepthScale * std::max(umax, w), gap, eo);
