@@ -2,6 +2,7 @@
 #include "surface/adaptive_remesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "smoothsketch/error.hpp"
@@ -13,18 +14,12 @@ namespace {
 double dist3(const Vec3& a, const Vec3& b) { return norm(sub(a, b)); }
 Vec3 tri_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return cross(sub(b, a), sub(c, a)); }
 // 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0 for a flat one.
-double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = tri_normal(a, b, c);
+// n is the triangle's tri_normal.
+double quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
   const double s = dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
   return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot(n, n)) / s : 0.0;
 }
-// The angle at corner c of triangle (a, b, c).
-double angle_at(const Vec3& c, const Vec3& a, const Vec3& b) {
-  const Vec3 u = sub(a, c), v = sub(b, c);
-  const Vec3 w = cross(u, v);
-  return std::atan2(std::sqrt(dot(w, w)), dot(u, v));
-}
-
+double quality(const Vec3& a, const Vec3& b, const Vec3& c) { return quality(a, b, c, tri_normal(a, b, c)); }
 // Split above 4/3 of the target, collapse below 4/5 (Botsch & Kobbelt 2004).
 constexpr double kSplitRatio = 4.0 / 3.0;
 constexpr double kCollapseRatio = 4.0 / 5.0;
@@ -41,6 +36,19 @@ constexpr int kMaxSplitSweeps = 12;
 // A fold vertex goes only where the fold turns by less than this there (cos of ~8 degrees).
 constexpr double kFoldCollapseCos = 0.99;
 constexpr double kPi = 3.14159265358979323846;
+
+// Whether the angles at c (in a, b, c) and at d (in b, a, d) sum past pi (1 + 1e-3). Most
+// edges are clearly Delaunay: sin(alpha + beta) > 1e-9 settles them without the two atan2.
+bool angles_past_pi(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) {
+  const Vec3 u1 = sub(a, c), v1 = sub(b, c), u2 = sub(b, d), v2 = sub(a, d);
+  const double c1 = dot(u1, v1), c2 = dot(u2, v2);
+  if (c1 >= 0 && c2 >= 0) return false;  // two angles of at most pi / 2
+  const Vec3 w1 = cross(u1, v1), w2 = cross(u2, v2);
+  const double s1 = std::sqrt(dot(w1, w1)), s2 = std::sqrt(dot(w2, w2));
+  const double sin_sum = s1 * c2 + c1 * s2;  // times |u1| |v1| |u2| |v2|
+  if (sin_sum > 0 && sin_sum * sin_sum > 1e-18 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2)) return false;
+  return std::atan2(s1, c1) + std::atan2(s2, c2) > kPi * (1 + 1e-3);
+}
 
 class Remesher {
  public:
@@ -123,12 +131,18 @@ class Remesher {
     return -1;
   }
 
+  // An edge's ends and opposite corners: what a split attempt depends on.
+  using Quad = std::array<int, 4>;
+  Quad quad(int h) const {
+    return {m_.origin(h), m_.target(h), m_.origin(HalfedgeMesh::prev(h)), m_.origin(HalfedgeMesh::prev(m_.opposite(h)))};
+  }
+
   enum class Step { None, Split, Flip };
   Step split(int h) {
     const int a = m_.origin(h), b = m_.target(h);
     const Vec2 mid{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1])};
     SurfacePoint p;
-    Vec3 q;
+    Vec3 q, nq;
     bool on_fold = m_.flagged(h);
     if (on_fold) {
       // Both ends lie on one straight fold segment of the embedding (fold vertices are never
@@ -138,6 +152,7 @@ class Remesher {
       if (!inside) p = s_.locate(loc_[b], mid, &inside);
       if (!inside) return Step::None;  // the walk went round the wrong side of a corner
       q = {mid.x, mid.y, 0.5 * (pos_[a][2] + pos_[b][2])};
+      nq = s_.normal(p);
     } else {
       const int patch = fpatch_[HalfedgeMesh::face(h)];
       const int f = !fold_[a] ? loc_[a].face : !fold_[b] ? loc_[b].face : start_face(a, patch);
@@ -147,9 +162,11 @@ class Remesher {
       // the whole.
       const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]), 0.5 * (pos_[a][2] + pos_[b][2])};
       bool inside = false;
-      p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside);
+      LiftSurface::Sample smp;
+      p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside, &smp);
       if (!inside) return Step::None;  // a chord leaving its patch
-      q = s_.position(p);
+      q = smp.position;
+      nq = smp.normal;
       // A patch can wind around a cusp more than once over the plane: a walk that went
       // round the other way lands on another layer, far from the edge in 3D.
       const double ab = dist3(pos_[a], pos_[b]);
@@ -158,13 +175,15 @@ class Remesher {
       // 3D): that edge is flipped instead of split, when the flip is valid.
       const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
       if (std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) < kMinSplitClearance * ab) {
-        if (!(fold_[c] && fold_[d]) && m_.flip_ok(h) && agrees(a, d, c) && agrees(d, b, c)) {
-          m_.flip(h);
-          return Step::Flip;
+        if (!(fold_[c] && fold_[d]) && agrees(a, d, c) && agrees(d, b, c)) {
+          if (m_.flip_ok(h)) {
+            m_.flip(h);
+            return Step::Flip;
+          }
+          lasting_refusal_ = false;  // flip_ok depends on valences, which later splits change
         }
         return Step::None;
       }
-      const Vec3 nq = s_.normal(p);
       if (!agrees(pos_[a], q, pos_[c], normal_[a], nq, normal_[c]) || !agrees(q, pos_[b], pos_[c], nq, normal_[b], normal_[c]) ||
           !agrees(q, pos_[a], pos_[d], nq, normal_[a], normal_[d]) || !agrees(pos_[b], q, pos_[d], normal_[b], nq, normal_[d]))
         return Step::None;
@@ -175,10 +194,11 @@ class Remesher {
     pos_.push_back(q);
     loc_.push_back(p);
     fold_.push_back(on_fold ? 1 : 0);
-    normal_.push_back(s_.normal(p));
+    normal_.push_back(nq);
     target_.push_back(s_.interpolate(field_, p));
     fpatch_.push_back(fpatch_[f0]);
     fpatch_.push_back(fpatch_[f1]);
+    refused_.resize(3 * static_cast<size_t>(m_.face_count()), Quad{-1, -1, -1, -1});
     return Step::Split;
   }
 
@@ -186,9 +206,15 @@ class Remesher {
   // sweep after sweep. Splitting whichever long edge comes first instead grows fans of
   // slivers where the lift is steep (next to folds).
   void split_long_edges(AdaptiveRemeshStats& st) {
+    refused_.assign(3 * static_cast<size_t>(m_.face_count()), Quad{-1, -1, -1, -1});
+    // Splits move no vertex: a face that did nothing stays idle until it or a neighbour (its
+    // edges' opposite corners) changes, so a sweep looks only at the faces marked since.
+    dirty_.assign(m_.face_count(), 1);
     for (int sweep = 0; sweep < kMaxSplitSweeps; ++sweep) {
       int in_sweep = 0;
       for (int f = 0; f < m_.face_count(); ++f) {
+        if (!dirty_[f]) continue;
+        dirty_[f] = 0;
         o_.deadline.poll("the surface stage's remeshing");
         if (!m_.face_alive(f)) continue;
         int h = 3 * f;
@@ -196,13 +222,33 @@ class Remesher {
           if (length(3 * f + i) > length(h)) h = 3 * f + i;
         if (length(h) <= kSplitRatio * edge_target(h)) continue;
         if (live_vertices_ >= o_.max_vertices) return;
+        // A refused split stays refused while the edge keeps its four corners: the walk, the
+        // projection and the face tests would all repeat.
+        const Quad corners = quad(h);
+        if (refused_[h] == corners) continue;
+        lasting_refusal_ = true;
+        const int f0 = HalfedgeMesh::face(h), f1 = HalfedgeMesh::face(m_.opposite(h));
         const Step done = split(h);
-        if (done == Step::None) continue;
+        if (done == Step::None) {
+          if (lasting_refusal_)
+            refused_[h] = corners;
+          else
+            dirty_[f] = 1;
+          continue;
+        }
+        mark_around(f0), mark_around(f1);
+        if (done == Step::Split) mark_around(m_.face_count() - 2), mark_around(m_.face_count() - 1);
         ++in_sweep;
         ++(done == Step::Split ? st.splits : st.flips);
       }
       if (in_sweep == 0) break;
     }
+  }
+  // Face f and the faces across its edges need another look.
+  void mark_around(int f) {
+    if (dirty_.size() < static_cast<size_t>(m_.face_count())) dirty_.resize(m_.face_count(), 1);
+    dirty_[f] = 1;
+    for (int i = 0; i < 3; ++i) dirty_[HalfedgeMesh::face(m_.opposite(3 * f + i))] = 1;
   }
 
   // A fold vertex may go into its neighbour along the fold where the fold runs nearly
@@ -234,14 +280,18 @@ class Remesher {
   bool collapse(int h) {
     const int a = m_.origin(h), b = m_.target(h);
     const int along = fold_[a] ? fold_collapse_partner(h) : -1;
-    if ((fold_[a] && along < 0) || !m_.collapse_ok(h)) return false;
+    if (fold_[a] && along < 0) return false;
     const int fa = HalfedgeMesh::face(h), fb = HalfedgeMesh::face(m_.opposite(h));
     const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
+    // The cheap tests first (all must hold; their order does not change the answer).
     for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
       const int x = m_.target(g);
       if (x != b && dist3(pos_[b], pos_[x]) > kSplitRatio * std::min(target_[b], target_[x])) return false;
       // No new chord between two fold vertices (see flip); the fold itself continues.
       if (fold_[b] && fold_[x] && x != c && x != d && x != along) return false;
+    }
+    if (!m_.collapse_ok(h)) return false;
+    for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
       const int f = HalfedgeMesh::face(g);
       if (f == fa || f == fb) continue;
       Tri t = m_.corners(f);
@@ -252,7 +302,6 @@ class Remesher {
     --live_vertices_;
     return true;
   }
-
   int collapse_short_edges() {
     int n = 0;
     for (int f = 0; f < m_.face_count(); ++f) {
@@ -284,8 +333,7 @@ class Remesher {
         dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1) < dev(va) + dev(vb) + dev(vc) + dev(vd);
     // Also flip edges opposite two angles summing past pi (not Delaunay): the slivers the
     // steep parts of the lift produce, which valence alone leaves in place.
-    const double opposite_angles = angle_at(pos_[c], pos_[a], pos_[b]) + angle_at(pos_[d], pos_[b], pos_[a]);
-    const bool delaunay_gain = opposite_angles > kPi * (1 + 1e-3);
+    const bool delaunay_gain = angles_past_pi(pos_[c], pos_[a], pos_[b], pos_[d]);
     if (!valence_gain && !delaunay_gain) return false;
     if (!m_.flip_ok(h)) return false;
     const double q_old = std::min(quality(pos_[a], pos_[b], pos_[c]), quality(pos_[b], pos_[a], pos_[d]));
@@ -337,9 +385,9 @@ class Remesher {
       Vec3 goal{c[0] + off * n[0], c[1] + off * n[1], c[2] + off * n[2]};
       for (int attempt = 0; attempt < 3; ++attempt) {
         bool inside = false;
-        const SurfacePoint p = s_.project(loc_[v], goal, &inside);
-        const Vec3 q = inside ? s_.position(p) : pos_[v];
-        const Vec3 nq = inside ? s_.normal(p) : normal_[v];
+        LiftSurface::Sample smp{pos_[v], normal_[v]};
+        const SurfacePoint p = s_.project(loc_[v], goal, &inside, &smp);
+        const Vec3 &q = smp.position, &nq = smp.normal;
         // Off the goal by more than the move itself: the walk changed layer (see split).
         if (inside && dist3(q, goal) <= kMaxDetour * dist3(goal, pos_[v]) && move_keeps_faces(v, q, nq)) {
           pos_[v] = q;
@@ -357,7 +405,10 @@ class Remesher {
   // its corners: the test that catches a fold-over anywhere, including the steep parts next
   // to folds where a face's shadow on the plane is nearly a line.
   static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb, const Vec3& nc) {
-    const Vec3 n = tri_normal(a, b, c);
+    return agrees(tri_normal(a, b, c), na, nb, nc);
+  }
+  // The same for a face of tri_normal n.
+  static bool agrees(const Vec3& n, const Vec3& na, const Vec3& nb, const Vec3& nc) {
     const Vec3 m{na[0] + nb[0] + nc[0], na[1] + nb[1] + nc[1], na[2] + nb[2] + nc[2]};
     const double l = std::sqrt(dot(n, n) * dot(m, m));
     return l > 0 && dot(n, m) > kMinNormalCos * l;
@@ -368,12 +419,13 @@ class Remesher {
     const int h0 = m_.outgoing(v);
     int h = h0;
     do {
-      const Tri& t = m_.corners(HalfedgeMesh::face(h));
-      Vec3 p[3] = {pos_[t[0]], pos_[t[1]], pos_[t[2]]};
-      Vec3 n[3] = {normal_[t[0]], normal_[t[1]], normal_[t[2]]};
-      p[h % 3] = q, n[h % 3] = nq;
-      if (!agrees(p[0], p[1], p[2], n[0], n[1], n[2])) return false;
-      const double qa = quality(p[0], p[1], p[2]);
+      const Tri t = m_.corners(HalfedgeMesh::face(h));
+      const Vec3* p[3] = {&pos_[t[0]], &pos_[t[1]], &pos_[t[2]]};
+      const Vec3* n[3] = {&normal_[t[0]], &normal_[t[1]], &normal_[t[2]]};
+      p[h % 3] = &q, n[h % 3] = &nq;
+      const Vec3 fn = tri_normal(*p[0], *p[1], *p[2]);
+      if (!agrees(fn, *n[0], *n[1], *n[2])) return false;
+      const double qa = quality(*p[0], *p[1], *p[2], fn);
       if (qa < kMinQuality && qa < quality(pos_[t[0]], pos_[t[1]], pos_[t[2]])) return false;
       h = m_.rotate(h);
     } while (h != h0);
@@ -382,10 +434,14 @@ class Remesher {
 
   // The target may grow by at most `grading` per unit of distance (along the lift's edges).
   void grade_field() {
+    std::vector<double> step(edges_.edges.size());
+    for (size_t i = 0; i < step.size(); ++i)
+      step[i] = o_.grading * dist3(lifted_.vertices[edges_.edges[i][0]], lifted_.vertices[edges_.edges[i][1]]);
     for (int pass = 0; pass < 64; ++pass) {
       bool changed = false;
-      for (const auto& e : edges_.edges) {
-        const double l = o_.grading * dist3(lifted_.vertices[e[0]], lifted_.vertices[e[1]]);
+      for (size_t i = 0; i < step.size(); ++i) {
+        const auto& e = edges_.edges[i];
+        const double l = step[i];
         double &a = field_[e[0]], &b = field_[e[1]];
         if (a > b + l) a = b + l, changed = true;
         if (b > a + l) b = a + l, changed = true;
@@ -408,6 +464,9 @@ class Remesher {
   std::vector<double> target_;
   std::vector<Vec3> normal_;  // the lift's normal at each vertex
   size_t live_vertices_ = 0;
+  std::vector<Quad> refused_;  // per half-edge: the corners of its last lasting split refusal
+  bool lasting_refusal_ = true;
+  std::vector<char> dirty_;  // per face, during the split sweeps
 };
 }  // namespace
 

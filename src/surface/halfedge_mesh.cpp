@@ -2,47 +2,55 @@
 #include "surface/halfedge_mesh.hpp"
 
 #include <algorithm>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch::surface {
 
 HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, const std::vector<char>& flags)
-    : faces_(faces), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1) {
+    : corner_(3 * faces.size()), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1), valence_(vertex_count, 0) {
   if (flag_.size() != opp_.size()) flag_.assign(opp_.size(), 0);
-  std::unordered_map<long long, int> open;
-  std::unordered_set<long long> paired;  // directed edges already matched with their twin
-  open.reserve(opp_.size());
-  const long long n = vertex_count;
-  for (int h = 0; h < static_cast<int>(opp_.size()); ++h) {
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int i = 0; i < 3; ++i) corner_[3 * f + i] = faces[f][i];
+  const int nh = static_cast<int>(opp_.size());
+  for (int h = 0; h < nh; ++h) {
     const int a = origin(h), b = target(h);
     if (a < 0 || b < 0 || a >= vertex_count || b >= vertex_count || a == b)
       throw Error("remeshing: a face refers to a vertex that does not exist or repeats one");
-    out_[a] = h;
-    if (paired.count(a * n + b)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
-    const auto it = open.find(b * n + a);
-    if (it != open.end()) {
-      opp_[h] = it->second, opp_[it->second] = h;
-      flag_[h] = flag_[it->second] = static_cast<char>(flag_[h] || flag_[it->second]);
-      open.erase(it);
-      paired.insert(a * n + b), paired.insert(b * n + a);
-    } else if (!open.emplace(a * n + b, h).second) {
-      throw Error("remeshing needs a manifold, consistently oriented mesh");
-    }
   }
-  if (!open.empty()) throw Error("remeshing needs a closed mesh (an edge has one face)");
+  // The half-edges leaving each vertex (CSR), sorted by target: a twin is found by binary
+  // search among its target's few, duplicates sit next to each other.
+  std::vector<int> start(vertex_count + 1, 0);
+  for (int h = 0; h < nh; ++h) ++start[origin(h) + 1];
+  for (int v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  std::vector<std::pair<int, int>> leaving(nh);  // (target, half-edge)
+  for (int h = 0; h < nh; ++h) leaving[fill[origin(h)]++] = {target(h), h};
+  for (int v = 0; v < vertex_count; ++v) std::sort(leaving.begin() + start[v], leaving.begin() + start[v + 1]);
+  for (int h = 0; h < nh; ++h) {
+    const int a = origin(h), b = target(h);
+    out_[a] = h;  // the last half-edge leaving a, as the rotations below expect nothing else
+    const auto mine = std::equal_range(leaving.begin() + start[a], leaving.begin() + start[a + 1], std::pair{b, -1},
+                                       [](const auto& x, const auto& y) { return x.first < y.first; });
+    const auto twins = std::equal_range(leaving.begin() + start[b], leaving.begin() + start[b + 1], std::pair{a, -1},
+                                        [](const auto& x, const auto& y) { return x.first < y.first; });
+    const auto same = mine.second - mine.first, found = twins.second - twins.first;
+    if (found > 1 || (same > 1 && found > 0)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
+    if (same > 1) throw Error("remeshing needs a manifold, consistently oriented mesh");
+    if (found == 0) throw Error("remeshing needs a closed mesh (an edge has one face)");
+    opp_[h] = twins.first->second;
+  }
+  for (int h = 0; h < nh; ++h) flag_[h] = static_cast<char>(flag_[h] || flag_[opp_[h]]);
   // One fan per vertex: turning round it from out_ meets every face it is a corner of.
-  std::vector<int> corners(vertex_count, 0);
-  for (const Tri& t : faces_)
-    for (int v : t) ++corners[v];
-  for (int v = 0; v < vertex_count; ++v)
-    if (out_[v] >= 0 && valence(v) != corners[v])
+  for (int v = 0; v < vertex_count; ++v) {
+    if (out_[v] < 0) continue;
+    valence_[v] = fan_size(v);
+    if (valence_[v] != start[v + 1] - start[v])
       throw Error("remeshing needs a manifold mesh (vertex " + std::to_string(v) + " joins two fans)");
+  }
 }
 
-int HalfedgeMesh::valence(int v) const {
+int HalfedgeMesh::fan_size(int v) const {
   int n = 0;
   const int h0 = out_[v];
   int h = h0;
@@ -74,7 +82,7 @@ int HalfedgeMesh::find_halfedge(int a, int b) const {
 }
 
 void HalfedgeMesh::set_face(int f, Tri v, std::array<int, 3> outer, std::array<char, 3> flag) {
-  faces_[f] = v;
+  for (int i = 0; i < 3; ++i) corner_[3 * f + i] = v[i];
   for (int i = 0; i < 3; ++i) {
     const int h = 3 * f + i;
     flag_[h] = flag[i];
@@ -92,8 +100,10 @@ int HalfedgeMesh::split(int h) {
              fdb = flag_[prev(o)];
   const int m = static_cast<int>(out_.size());
   out_.push_back(-1);
+  valence_.push_back(4);
+  ++valence_[c], ++valence_[d];
   const int f0 = face(h), f1 = face(o), f2 = face_count(), f3 = f2 + 1;
-  faces_.resize(faces_.size() + 2);
+  corner_.resize(corner_.size() + 6);
   opp_.resize(opp_.size() + 6, -1);
   flag_.resize(flag_.size() + 6, 0);
   // f0 = (a, m, c), f2 = (m, b, c), f1 = (m, a, d), f3 = (b, m, d).
@@ -113,19 +123,39 @@ bool HalfedgeMesh::collapse_ok(int h) const {
   const int a = origin(h), b = target(h);
   const int c = origin(prev(h)), d = origin(prev(opp_[h]));
   if (c == d) return false;
-  std::vector<int> ra, rb;
-  ring(a, ra);
-  ring(b, rb);
-  if (ra.size() < 3 || rb.size() < 3) return false;
+  // b's ring on the stack (no allocation in the remesher's inner loop); a huge fan takes a vector.
+  constexpr size_t kSmall = 64;
+  std::array<int, kSmall> small;
+  std::vector<int> large;
+  size_t nb = 0;
+  const int hb = out_[b];
+  int g = hb;
+  do {
+    if (nb == kSmall) {
+      ring(b, large);
+      break;
+    }
+    small[nb++] = target(g);
+    g = rotate(g);
+  } while (g != hb);
+  const int* rb = large.empty() ? small.data() : large.data();
+  if (!large.empty()) nb = large.size();
+  const size_t na = static_cast<size_t>(valence(a));
+  if (na < 3 || nb < 3) return false;
   // After the collapse c and d lose an edge: both must keep at least three.
   if (valence(c) <= 3 || valence(d) <= 3) return false;
   int shared = 0;
-  for (int x : ra)
-    if (std::find(rb.begin(), rb.end(), x) != rb.end()) {
+  const int ha = out_[a];
+  g = ha;
+  do {
+    const int x = target(g);
+    if (std::find(rb, rb + nb, x) != rb + nb) {
       if (x != c && x != d) return false;
       ++shared;
     }
-  return shared == 2 && ra.size() + rb.size() > 6;
+    g = rotate(g);
+  } while (g != ha);
+  return shared == 2 && na + nb > 6;
 }
 
 void HalfedgeMesh::collapse(int h) {
@@ -135,7 +165,7 @@ void HalfedgeMesh::collapse(int h) {
   for (int g = rotate(h); g != h; g = rotate(g)) {
     const int f = face(g);
     if (f == face(o)) continue;
-    faces_[f][g % 3] = b;
+    corner_[g] = b;
   }
   // The two faces on the edge go; their outer edges are glued pairwise.
   const int x1 = opp_[next(h)], x2 = opp_[prev(h)];  // c->b and a->c (now b->c)
@@ -146,7 +176,11 @@ void HalfedgeMesh::collapse(int h) {
   opp_[y1] = y2, opp_[y2] = y1, flag_[y1] = flag_[y2] = fy;
   out_[b] = x2, out_[c] = x1, out_[d] = y1;
   out_[a] = -1;
-  for (int f : {face(h), face(o)}) faces_[f] = {-1, -1, -1};
+  valence_[b] += valence_[a] - 4;
+  --valence_[c], --valence_[d];
+  valence_[a] = 0;
+  for (int f : {face(h), face(o)})
+    for (int i = 0; i < 3; ++i) corner_[3 * f + i] = -1;
 }
 
 bool HalfedgeMesh::flip_ok(int h) const {
@@ -164,6 +198,7 @@ void HalfedgeMesh::flip(int h) {
   const char fbc = flag_[next(h)], fca = flag_[prev(h)], fad = flag_[next(o)], fdb = flag_[prev(o)];
   const int f0 = face(h), f1 = face(o);
   // f0 = (a, d, c), f1 = (d, b, c): the quad a d b c cut along d-c.
+  --valence_[a], --valence_[b], ++valence_[c], ++valence_[d];
   set_face(f0, {a, d, c}, {ad, -1, ca}, {fad, 0, fca});
   set_face(f1, {d, b, c}, {db, bc, -1}, {fdb, fbc, 0});
   opp_[3 * f0 + 1] = 3 * f1 + 2, opp_[3 * f1 + 2] = 3 * f0 + 1;
@@ -187,6 +222,7 @@ std::string HalfedgeMesh::check() const {
     int n = 0;
     for (int h = rotate(out_[v]); h != out_[v]; h = rotate(h))
       if (origin(h) != v || ++n > 1000) return "vertex " + std::to_string(v) + ": broken fan";
+    if (n + 1 != valence_[v]) return "vertex " + std::to_string(v) + ": kept valence differs from its fan";
   }
   return "";
 }

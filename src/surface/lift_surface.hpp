@@ -36,7 +36,13 @@ class LiftSurface {
   LiftSurface(const TriMesh& embedding_mesh, const LiftResult& lift, const Patches& patches, const EdgeTable& edges,
               double inflation);
 
+  struct Sample {
+    Vec3 position, normal;
+  };
+
   Vec3 position(const SurfacePoint& p) const;
+  // Position and normal together (the remesher's every new point needs both).
+  Sample sample(const SurfacePoint& p) const;
   // Interpolates a per-vertex field of the embedding at p.
   double interpolate(const std::vector<double>& field, const SurfacePoint& p) const;
   // The point over (x, y) reached by walking from `from` inside its patch. `inside` is false
@@ -45,8 +51,9 @@ class LiftSurface {
   SurfacePoint locate(const SurfacePoint& from, Vec2 xy, bool* inside) const;
   // The point of the patch nearest to `goal` in 3D (Gauss-Newton over (x, y), starting above
   // the goal): where the lift is steep, next to a fold, the point straight below the goal can
-  // be far from it. `inside` as for locate.
-  SurfacePoint project(const SurfacePoint& from, const Vec3& goal, bool* inside) const;
+  // be far from it. `inside` as for locate; `at`, when given, receives the point's position
+  // and normal when inside.
+  SurfacePoint project(const SurfacePoint& from, const Vec3& goal, bool* inside, Sample* at = nullptr) const;
   // The lift's unit normal at p, pointing out of the body (the patch's triangles turn
   // counter-clockwise in the plane where it faces the viewer). Horizontal on a fold.
   Vec3 normal(const SurfacePoint& p) const;
@@ -58,8 +65,33 @@ class LiftSurface {
   const TriMesh& mesh() const { return *mesh_; }
 
  private:
+  // The fields and their gradients at p, each evaluated once.
+  struct Local {
+    double x, y, h, base, sigma;
+    Vec2 gh, gbase, gsigma;
+  };
+  Local local(const SurfacePoint& p) const;
+  Vec3 position(const Local& l) const;
   // dz/dx, dz/dy at p (h kept off zero: the slope is infinite on the fold itself).
-  std::array<double, 2> slope(const SurfacePoint& p) const;
+  std::array<double, 2> slope(const SurfacePoint& p) const { return slope(p.face, local(p)); }
+  std::array<double, 2> slope(int face, const Local& l) const;
+  Vec3 normal(int face, const Local& l) const;
+  std::array<double, 3> barycentric(int face, Vec2 xy) const;
+  // Per face: corner 0's (x, y), the edges to corners 1 and 2, their determinant and the
+  // barycentric coordinates' gradients (walks and slopes need them at every step).
+  struct FaceFrame {
+    double ax, ay, ux, uy, vx, vy, det;
+    std::array<Vec2, 3> bary_gradients;
+  };
+  std::vector<FaceFrame> frame_;
+  // Per face, next to each other for local(): the corners' (x, y) and the three fields'
+  // corner values and edge corrections (copies of h_, base_ and sigma_).
+  struct FaceFields {
+    double x[3], y[3];
+    double corner[3][3], bubble[3][3];  // [field: h, base, sigma][corner or edge]
+  };
+  std::vector<FaceFields> fields_;
+  int max_walk_ = 0;  // steps of a walk (only guards against cycling on degenerate triangles)
   const TriMesh* mesh_;
   double k_;
   std::vector<int> face_patch_;
