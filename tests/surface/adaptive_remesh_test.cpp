@@ -26,6 +26,18 @@ int euler(const surface::HalfedgeMesh& m) {
   return v - 3 * f / 2 + f;  // closed: E = 3F / 2
 }
 
+// Neighbours the two ends of h share besides its two opposite corners, counted directly from
+// their rings (independent of collapse_ok's own test).
+int shared_besides_opposite(const surface::HalfedgeMesh& m, int h) {
+  std::vector<int> ra, rb;
+  const int c = m.origin(surface::HalfedgeMesh::prev(h)), d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
+  m.ring(m.origin(h), ra), m.ring(m.target(h), rb);
+  int others = 0;
+  for (int x : ra)
+    if (x != c && x != d && std::find(rb.begin(), rb.end(), x) != rb.end()) ++others;
+  return others;
+}
+
 TEST(HalfedgeMesh, SplitCollapseFlipKeepAClosedSphere) {
   surface::HalfedgeMesh m(octahedron(), 6, {});
   ASSERT_EQ(m.check(), "");
@@ -62,15 +74,8 @@ TEST(HalfedgeMesh, CollapseFollowsTheLinkCondition) {
     if (base.face_alive(h / 3) && base.flip_ok(h)) base.flip(h), ++n;
   ASSERT_EQ(base.check(), "");
   int refused_by_link = 0, accepted = 0;
-  std::vector<int> ra, rb;
   for (int h = 0; h < 3 * base.face_count(); ++h) {
-    const int a = base.origin(h), b = base.target(h);
-    const int c = base.origin(surface::HalfedgeMesh::prev(h)), d = base.origin(surface::HalfedgeMesh::prev(base.opposite(h)));
-    base.ring(a, ra), base.ring(b, rb);
-    int others = 0;
-    for (int x : ra)
-      if (x != c && x != d && std::find(rb.begin(), rb.end(), x) != rb.end()) ++others;
-    if (others > 0) {
+    if (shared_besides_opposite(base, h) > 0) {
       EXPECT_FALSE(base.collapse_ok(h));
       ++refused_by_link;
     } else if (base.collapse_ok(h)) {
@@ -135,7 +140,6 @@ TEST(HalfedgeMesh, LinkConditionAndValencesRoundHighValenceVertices) {
   ASSERT_EQ(m.check(), "");
   EXPECT_EQ(m.valence(0), n);
   EXPECT_EQ(m.valence(2), 4);
-  std::vector<int> ra, rb;
   int accepted = 0, refused = 0, equator = n;
   for (bool collapsed = true; collapsed;) {
     int along_equator = -1;
@@ -143,11 +147,7 @@ TEST(HalfedgeMesh, LinkConditionAndValencesRoundHighValenceVertices) {
       if (!m.face_alive(h / 3)) continue;
       const int a = m.origin(h), b = m.target(h);
       const int c = m.origin(surface::HalfedgeMesh::prev(h)), d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
-      m.ring(a, ra), m.ring(b, rb);
-      int others = 0;
-      for (int x : ra)
-        if (x != c && x != d && std::find(rb.begin(), rb.end(), x) != rb.end()) ++others;
-      const bool ok = others == 0 && m.valence(c) > 3 && m.valence(d) > 3;
+      const bool ok = shared_besides_opposite(m, h) == 0 && m.valence(c) > 3 && m.valence(d) > 3;
       ASSERT_EQ(m.collapse_ok(h), ok) << "half-edge " << h << " with " << equator << " on the equator";
       ++(ok ? accepted : refused);
       if (ok && a > 1 && b > 1 && along_equator < 0) along_equator = h;

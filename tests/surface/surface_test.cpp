@@ -10,6 +10,7 @@
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/surface.hpp"
 #include "surface/embedding_fixtures.hpp"
+#include "surface/stacked_lift.hpp"
 #include "surface/surface_steps.hpp"
 
 namespace smoothsketch {
@@ -259,28 +260,16 @@ double roughness(const std::vector<double>& base, const surface::EdgeTable& t) {
 }
 
 TEST(OrderByEmbedding, SmoothedBaseKeepsEveryStackInOrder) {
-  const Embedding e = fixtures::stacked_spheres();
-  const auto edges = surface::edge_table(e.mesh);
-  const auto patches = surface::fold_patches(e, edges);
-  surface::LiftOptions li;
-  li.inflation_only = true;
-  const auto u = surface::lift_embedding(e, edges, patches, li);
+  const fixtures::StackedLift s;
+  const auto& e = s.e;
+  const auto& u = s.u;
+  const auto& edges = s.edges;
   const auto raw = surface::lift_by_embedding_order(e, edges, u, 1.0, 0.05, 60, 0);
   const auto smooth = surface::lift_by_embedding_order(e, edges, u, 1.0, 0.05, 60, 100);
   EXPECT_EQ(raw.max_order_violation, 0);
   EXPECT_EQ(smooth.max_order_violation, 0);
   EXPECT_LT(roughness(smooth.base, edges), 0.5 * roughness(raw.base, edges));
-  // Every site's vertices keep the embedding's front-to-back order on the lifted surface.
-  std::map<int, std::vector<int>> by_site;
-  for (size_t v = 0; v < e.mesh.vertices.size(); ++v) by_site[e.vertex_site[v]].push_back(static_cast<int>(v));
-  for (auto& [site, vs] : by_site) {
-    std::sort(vs.begin(), vs.end(), [&](int a, int b) { return e.mesh.vertices[a][2] > e.mesh.vertices[b][2]; });
-    for (size_t i = 0; i + 1 < vs.size(); ++i) {
-      if (e.mesh.vertices[vs[i]][2] > e.mesh.vertices[vs[i + 1]][2]) {
-        EXPECT_GT(smooth.mesh.vertices[vs[i]][2], smooth.mesh.vertices[vs[i + 1]][2]) << "site " << site;
-      }
-    }
-  }
+  EXPECT_GT(fixtures::expect_embedding_order(e, smooth.mesh), 0);
   expect_closed_embedded(smooth.mesh, 2, 0);
 }
 

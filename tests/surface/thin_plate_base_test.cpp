@@ -8,6 +8,7 @@
 
 #include "smoothsketch/self_intersections.hpp"
 #include "surface/embedding_fixtures.hpp"
+#include "surface/stacked_lift.hpp"
 #include "surface/surface_steps.hpp"
 #include "surface/thin_plate_base.hpp"
 
@@ -37,31 +38,14 @@ double largest_gradient_jump(const TriMesh& m, const surface::EdgeTable& t, cons
   return worst;
 }
 
-// Every site's vertices keep the embedding's front-to-back order on the lifted surface.
-void expect_embedding_order(const Embedding& e, const TriMesh& lifted) {
-  std::map<int, std::vector<int>> by_site;
-  for (size_t v = 0; v < e.mesh.vertices.size(); ++v) by_site[e.vertex_site[v]].push_back(static_cast<int>(v));
-  int pairs = 0;
-  for (auto& [site, vs] : by_site) {
-    std::sort(vs.begin(), vs.end(), [&](int a, int b) { return e.mesh.vertices[a][2] > e.mesh.vertices[b][2]; });
-    for (size_t i = 0; i + 1 < vs.size(); ++i)
-      if (e.mesh.vertices[vs[i]][2] > e.mesh.vertices[vs[i + 1]][2]) {
-        ++pairs;
-        EXPECT_GT(lifted.vertices[vs[i]][2], lifted.vertices[vs[i + 1]][2]) << "site " << site;
-      }
-  }
-  EXPECT_GT(pairs, 100);
-}
-
 TEST(OrderByEmbedding, ThinPlateBaseKeepsEveryStackInOrderWithoutACrease) {
   // A small sphere in front of a big one: inside the small one's outline the big one's front
   // sheet must stay behind it, and the base bends there.
-  const Embedding e = fixtures::stacked_spheres();
-  const auto edges = surface::edge_table(e.mesh);
-  const auto patches = surface::fold_patches(e, edges);
-  surface::LiftOptions li;
-  li.inflation_only = true;
-  const auto u = surface::lift_embedding(e, edges, patches, li);
+  const fixtures::StackedLift s;
+  const auto& e = s.e;
+  const auto& u = s.u;
+  const auto& edges = s.edges;
+  const auto& patches = s.patches;
   double umax = 0;
   for (double h : u.height) umax = std::max(umax, std::abs(h));
   const double gap = 0.2 * umax;
@@ -72,7 +56,7 @@ TEST(OrderByEmbedding, ThinPlateBaseKeepsEveryStackInOrderWithoutACrease) {
   const auto umbrella = surface::lift_by_embedding_order(e, edges, u, umax, gap, umbrella_options);
   const auto thin = surface::lift_by_embedding_order(e, edges, u, umax, gap, thin_options);
   EXPECT_EQ(thin.max_order_violation, 0);
-  expect_embedding_order(e, thin.mesh);
+  EXPECT_GT(fixtures::expect_embedding_order(e, thin.mesh), 100);
   // Kept with the full inflation (alpha = 1): the base alone did the ordering.
   for (size_t v = 0; v < u.height.size(); ++v) ASSERT_DOUBLE_EQ(thin.height[v], u.height[v]) << v;
   // The umbrella base has a crease along the small sphere's outline on the big front sheet;
