@@ -119,7 +119,7 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
     std::vector<double> smooth = base;
     if (o.thin_plate) {
       // On z = base + u: base[front] - base[back] >= gap + u[back] - u[front]; aimed a little
-      // past, so the penalty's residual needs no push below.
+      // past, so a round limit's residual rarely needs the push-apart below.
       std::vector<PairBound> bounds;
       bounds.reserve(orders.size());
       for (const Order& c : orders) bounds.push_back({c.front, c.back, c.gap + u[c.back] - u[c.front]});

@@ -60,12 +60,13 @@ constexpr double kBasePullLength = 0.5;
 constexpr int kBaseActiveSetRounds = 30;
 constexpr int kBaseSmoothingIterations = 100;  // umbrella steps, when !kThinPlateBase
 // Remeshing: target edge = kTargetPerRadius x the patch radius within [kMinTarget, kMaxTarget]
-// (normalized frame, drawing fitted in [-1, 1]^2), divided by the resolution option.
+// (normalized frame, drawing fitted in [-1, 1]^2), divided by the density (mesh_density).
 constexpr double kTargetPerRadius = 0.25;
 constexpr double kMinTarget = 0.015;
 constexpr double kAdaptiveDensity = 0.7;  // see mesh_density in surface.hpp
 // The caps are set by what saddles (genus 2, a peanut's waist) and cusp lips need: their
-// curvature shows in neither the patch radius nor the fold parabola.
+// curvature shows in neither the patch radius nor the fold parabola (the adaptive remesher's
+// curvature targets see some of it; raising the caps to 0.1 still failed the peanut's small lobe).
 constexpr double kMaxTarget = 0.05;
 constexpr double kStackedMaxTarget = 0.04;  // cusps, T-junctions, bodies in front of others
 constexpr double kFoldRadiusQuantile = 0.05;
