@@ -117,9 +117,10 @@ class StrokesSax {
 
   bool on_null() { return scalar("null"); }
   bool on_boolean(bool v) { return scalar("boolean", nullptr, &v); }
-  bool on_number_integer(json::number_integer_t v) { return number(static_cast<double>(v), nullptr); }
-  bool on_number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), nullptr); }
-  bool on_number_float(json::number_float_t v, const json::string_t& s) { return number(v, &s); }
+  // Integers keep their own spelling: a version past long long's range must not go through a cast.
+  bool on_number_integer(json::number_integer_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
+  bool on_number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
+  bool on_number_float(json::number_float_t v, const json::string_t& s) { return number(v, s, false); }
   bool on_string(json::string_t& s) { return scalar("string", nullptr, nullptr, &s); }
   bool on_binary(json::binary_t&) { return scalar("binary"); }
 
@@ -216,8 +217,8 @@ class StrokesSax {
     throw Error("unexpected JSON value");
   }
 
-  // `text` is the literal of a non-integer number, null for integers.
-  bool number(double v, const std::string* text) {
+  // `text` is the number as written (integers as their exact decimal value).
+  bool number(double v, const std::string& text, bool integer) {
     if (skip_ > 0) return true;
     if (!stack_.empty() && stack_.back() == Ctx::Point) {
       if (coords_ >= 2) throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
@@ -226,7 +227,7 @@ class StrokesSax {
       return true;
     }
     if (!stack_.empty() && stack_.back() == Ctx::Top && key_ == "version") {
-      version_ = text ? *text + " (not an integer)" : std::to_string(static_cast<long long>(v));
+      version_ = integer ? text : text + " (not an integer)";
       return true;
     }
     return scalar("number");

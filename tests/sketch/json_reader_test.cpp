@@ -65,6 +65,11 @@ INSTANTIATE_TEST_SUITE_P(
         JsonCase{"no_format", R"({"version":1,"strokes":[]})", "missing \"format\"", -1, -1},
         JsonCase{"bad_format", R"({"format":"other","version":1,"strokes":[]})", "unknown format \"other\"", -1, -1},
         JsonCase{"bad_version", R"({"format":"smoothsketch-strokes","version":2,"strokes":[]})", "unsupported version 2", -1, -1},
+        // Past long long's range (a fuzzer's find: the version went through a cast that overflowed).
+        JsonCase{"huge_version", R"({"format":"smoothsketch-strokes","version":16666666666666666666,"strokes":[]})",
+                 "unsupported version 16666666666666666666", -1, -1},
+        JsonCase{"negative_version", R"({"format":"smoothsketch-strokes","version":-9223372036854775808,"strokes":[]})",
+                 "unsupported version -9223372036854775808", -1, -1},
         JsonCase{"no_strokes", sketch_json(""), "no strokes", -1, -1},
         JsonCase{"strokes_not_array", R"({"format":"smoothsketch-strokes","version":1,"strokes":{}})", "\"strokes\" must be an array", -1, -1},
         JsonCase{"stroke_not_object", sketch_json(R"({"points":[[0,0],[1,1]]},3)"), "stroke must be an object", 1, -1},
