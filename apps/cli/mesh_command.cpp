@@ -26,6 +26,7 @@ struct MeshArgs {
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
   int anisotropic = 0;
   int spring_steps = SurfaceOptions{}.spring_steps;
+  int subdivisions = SurfaceOptions{}.subdivisions;
   PipelineLimits limits;
   double max_input_mb = 256;
 };
@@ -99,6 +100,10 @@ void add_mesh_command(CLI::App& app, Action& action) {
                   "adaptive (our graded remesher onto the analytic lift) | cgal (CGAL's isotropic remeshing)")
       ->check(CLI::IsMember({"adaptive", "cgal"}))
       ->capture_default_str();
+  cmd->add_option("--subdivisions", args->subdivisions,
+                  "Loop subdivision levels after smoothing (each: 4x the faces; the steps before work coarser)")
+      ->check(CLI::Range(0, 3))
+      ->capture_default_str();
   cmd->add_option("--anisotropic", args->anisotropic, "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
       ->check(CLI::Range(0, 20));
   cmd->add_option("--time-limit", args->time_limit, "Seconds before giving up on one drawing")
@@ -135,6 +140,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.smoothing = args->smoothing;
           opt.surface.anisotropic_iterations = args->anisotropic;
           opt.surface.spring_steps = args->spring_steps;
+          opt.surface.subdivisions = args->subdivisions;
           opt.surface.remesher = args->remesher == "adaptive" ? Remesher::Adaptive : Remesher::Cgal;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;

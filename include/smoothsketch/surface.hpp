@@ -35,6 +35,9 @@ struct SurfaceOptions {
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
   double face_budget = 40000;
   Remesher remesher = Remesher::Adaptive;
+  // Loop subdivision levels after smoothing (each: 4x the faces, angles between faces about
+  // halved). The stages before work at half the density per level (see mesh_density).
+  int subdivisions = 1;
   Deadline deadline;              // polled between steps (the pipeline sets its own)
 };
 

@@ -27,32 +27,42 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
   t.faces = static_cast<int>(mesh.faces.size());
   const int nv = static_cast<int>(mesh.vertices.size());
   // Directed edge counts tell boundary, non-manifold and misoriented edges apart: every
-  // directed edge as (min, max, forward?), sorted, so each undirected edge is one run.
-  std::vector<std::pair<long long, bool>> uses;
-  uses.reserve(3 * mesh.faces.size());
+  // directed edge goes to the bucket of its smaller end as (larger end, forward?); a bucket
+  // holds a few entries, so each undirected edge is found by a short scan (no sort, no map).
+  std::vector<int> start(nv + 1, 0);
   std::vector<int> parent(nv);
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<bool> used(nv, false);
-  for (const Tri& f : mesh.faces) {
+  for (const Tri& f : mesh.faces)
     for (int k = 0; k < 3; ++k) {
       const int a = f[k], b = f[(k + 1) % 3];
       used[a] = true;
-      uses.emplace_back(static_cast<long long>(std::min(a, b)) * nv + std::max(a, b), a < b);
+      ++start[std::min(a, b) + 1];
       parent[find_root(parent, a)] = find_root(parent, b);
     }
-  }
-  std::sort(uses.begin(), uses.end());
+  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<std::pair<int, bool>> bucket(start[nv]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (const Tri& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[k], b = f[(k + 1) % 3];
+      bucket[fill[std::min(a, b)]++] = {std::max(a, b), a < b};
+    }
   t.signed_volume = signed_volume(mesh);
-  for (size_t i = 0; i < uses.size();) {
-    size_t j = i;
-    int forward = 0;
-    while (j < uses.size() && uses[j].first == uses[i].first) forward += uses[j++].second;
-    const int total = static_cast<int>(j - i);
-    ++t.edges;
-    if (total == 1) ++t.boundary_edges;
-    else if (total > 2) ++t.nonmanifold_edges;
-    else if (forward != 1) ++t.misoriented_edges;
-    i = j;
+  for (int v = 0; v < nv; ++v) {
+    const auto first = bucket.begin() + start[v], last = bucket.begin() + start[v + 1];
+    std::sort(first, last);  // a handful of entries
+    for (auto i = first; i != last;) {
+      auto j = i;
+      int forward = 0;
+      while (j != last && j->first == i->first) forward += (j++)->second;
+      const auto total = j - i;
+      ++t.edges;
+      if (total == 1) ++t.boundary_edges;
+      else if (total > 2) ++t.nonmanifold_edges;
+      else if (forward != 1) ++t.misoriented_edges;
+      i = j;
+    }
   }
   for (int v = 0; v < nv; ++v) {
     if (!used[v]) continue;

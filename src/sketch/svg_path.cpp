@@ -75,6 +75,8 @@ class PathScanner {
   std::size_t i_ = 0;
 };
 
+constexpr int kMaxCubicDepth = 13;
+
 struct Flattener {
   const Affine& m;
   double tol;
@@ -97,7 +99,10 @@ struct Flattener {
     } else {
       dev = std::max(norm(p1 - p0), norm(p2 - p0));
     }
-    if (dev <= tol || depth >= 18) {
+    // Not finite (control points near 1e308 overflow): no amount of splitting helps, and
+    // each level doubles the points; such points are refused later with the stroke and point.
+    // 2^13 segments per curve at most, as arcs (far more than a tolerance ever asks for).
+    if (!(dev > tol) || depth >= kMaxCubicDepth) {
       add(p3);
       return;
     }
@@ -276,7 +281,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
     }
     prev = cmd;
   }
-  return f.out;
+  return std::move(f.out);
 }
 
 }  // namespace smoothsketch::svg

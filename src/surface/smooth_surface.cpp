@@ -64,6 +64,10 @@ constexpr int kBaseSmoothingIterations = 100;  // umbrella steps, when !kThinPla
 constexpr double kTargetPerRadius = 0.25;
 constexpr double kMinTarget = 0.015;
 constexpr double kAdaptiveDensity = 0.7;  // see mesh_density in surface.hpp
+// With Loop subdivision after smoothing, the stages before it work this much coarser.
+constexpr double kSubdividedDensity = 0.57;
+// Rings over which the subdivision's fold correction fades into the sheets.
+constexpr int kFoldFadeRings = 4;
 // The caps are set by what saddles (genus 2, a peanut's waist) and cusp lips need: their
 // curvature shows in neither the patch radius nor the fold parabola (the adaptive remesher's
 // curvature targets see some of it; raising the caps to 0.1 still failed the peanut's small lobe).
@@ -209,7 +213,9 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
 }  // namespace
 
 double mesh_density(const SurfaceOptions& o) {
-  return std::max(o.resolution, 0.1) * (o.remesher == Remesher::Adaptive ? kAdaptiveDensity : 1.0);
+  // Each level past the first halves the density again (it doubles it back).
+  const double subdivided = o.subdivisions > 0 ? kSubdividedDensity * std::ldexp(1.0, 1 - o.subdivisions) : 1.0;
+  return std::max(o.resolution, 0.1) * (o.remesher == Remesher::Adaptive ? kAdaptiveDensity : 1.0) * subdivided;
 }
 
 TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
@@ -336,8 +342,27 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   // intersects), remeshed, else the lift itself
   // (embedded by construction).
   t0 = Clock::now();
+  // Loop subdivision: four times the faces at a fraction of remeshing that fine, the
+  // angles between faces about halved. The remeshed mesh, split linearly alike, stays the
+  // embedded state to fall back to.
+  // (Splitting 1-to-4 keeps the topology: one test, before.)
+  const bool remesh_kept_surface = same_surface(rm.mesh, input);
+  if (o.subdivisions > 0 && remesh_kept_surface) {
+    std::vector<int> patch = rm.face_patch;
+    for (int level = 0; level < o.subdivisions; ++level) {
+      surface::Subdivision sd = surface::loop_subdivide(current, patch, kFoldFadeRings, &rm.mesh);
+      current = std::move(sd.mesh);
+      rm.mesh = std::move(sd.linear);
+      rm.vertex_on_fold = std::move(sd.vertex_on_fold);
+      patch = std::move(sd.face_patch);
+    }
+    rm.face_patch = std::move(patch);
+    deadline.check("the surface stage's subdivision");
+  }
+  rep.stage_ms["subdivide"] = ms_since(t0);
+  t0 = Clock::now();
   TriMesh result;
-  if (!same_surface(rm.mesh, input)) {
+  if (!remesh_kept_surface) {
     rep.remesh_failed = true;
     rep.fell_back = true;
     result = lift_fallback();

@@ -134,6 +134,21 @@ double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep
 // rounds: true once nothing intersects; false past that or for a non-local tangle.
 bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, const Deadline& deadline = {});
 
+// One level of Loop subdivision (1-to-4) of a closed mesh cut into patches by its folds:
+// Loop's rules off the folds; fold vertices keep x, y over the drawing (a new one at its
+// edge's midpoint) and take z by the crease rule; the shift that puts a fold back fades over
+// `fade_rings` rings into its sheets. `linear` is the same connectivity with every new vertex
+// at its edge's midpoint in `safe` (same faces as `mesh`; default `mesh`): that mesh's very
+// geometry, so embedded when it was (the fallback where the subdivided mesh intersects).
+struct Subdivision {
+  TriMesh mesh;
+  TriMesh linear;
+  std::vector<int> face_patch;
+  std::vector<bool> vertex_on_fold;
+};
+Subdivision loop_subdivide(const TriMesh& mesh, const std::vector<int>& face_patch, int fade_rings = 4,
+                           const TriMesh* safe = nullptr);
+
 // The smooth surface the remesher projects onto: the lift's triangles with those touching a
 // fold split 1-to-4 `levels` times, h / sigma / base interpolated linearly and z recomputed
 // as base + k sigma sqrt(h), so the fold's vertical tangent is resolved (a triangle soup:

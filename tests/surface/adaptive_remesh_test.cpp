@@ -9,6 +9,7 @@
 #include "smoothsketch/surface.hpp"
 #include "surface/adaptive_remesh.hpp"
 #include "surface/embedding_fixtures.hpp"
+#include "surface/face_angles.hpp"
 #include "surface/halfedge_mesh.hpp"
 #include "surface/lift_surface.hpp"
 
@@ -213,17 +214,8 @@ TEST(LiftSurface, ProjectsOntoTheRoundLiftIncludingItsSteepRim) {
 // Per-edge angle between face normals, in degrees.
 std::vector<double> dihedral_angles(const TriMesh& m) {
   const surface::EdgeTable t = surface::edge_table(m);
-  auto normal = [&](int f) {
-    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
-    const Vec3 n = cross(sub(b, a), sub(c, a));
-    const double l = norm(n);
-    return Vec3{n[0] / l, n[1] / l, n[2] / l};
-  };
   std::vector<double> out;
-  for (const auto& ef : t.edge_faces) {
-    const Vec3 a = normal(ef[0]), b = normal(ef[1]);
-    out.push_back(std::acos(std::clamp(dot(a, b), -1.0, 1.0)) * 180 / M_PI);
-  }
+  for (const auto& ef : t.edge_faces) out.push_back(fixtures::face_angle(m, ef[0], ef[1]));
   return out;
 }
 
