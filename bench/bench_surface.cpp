@@ -1,6 +1,6 @@
-// Surface stage timings per example and per step: lift, reference + remesh, smoothing, the
-// self-intersection check, the whole stage; plus `mesh` end to end on corpus drawings when the
-// earlier stages can build them.
+// Surface stage timings per example and per step: lift, reference + remesh, smoothing, Loop
+// subdivision, the self-intersection check, the whole stage; plus `mesh` end to end on corpus
+// drawings when the earlier stages can build them.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -90,6 +90,18 @@ void BM_AdaptiveRemesh(benchmark::State& state, Example ex) {
     benchmark::DoNotOptimize(ss::surface::adaptive_remesh(l.lift.mesh, ls, l.patches, l.edges,
                                                           std::vector<double>(l.lift.mesh.vertices.size(), 0.05)));
   }
+}
+
+// One level of Loop subdivision of the adaptive remesh at 0.05 (what follows smoothing).
+void BM_LoopSubdivide(benchmark::State& state, Example ex) {
+  ss::Embedding e;
+  if (!get(ex, e, state)) return;
+  const Lifted l(e);
+  const ss::surface::LiftSurface ls(l.lift.mesh, l.lift, l.patches, l.edges, 1.0);
+  const auto r = ss::surface::adaptive_remesh(l.lift.mesh, ls, l.patches, l.edges,
+                                              std::vector<double>(l.lift.mesh.vertices.size(), 0.05));
+  for (auto _ : state) benchmark::DoNotOptimize(ss::surface::loop_subdivide(r.mesh, r.face_patch));
+  state.counters["faces_out"] = static_cast<double>(4 * r.mesh.faces.size());
 }
 
 // The stacked drawings' depth order from the embedding: the inflation-only lift once, then
@@ -186,6 +198,7 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("Remesh/" + ex.name).c_str(), BM_Remesh, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("AdaptiveRemesh/" + ex.name).c_str(), BM_AdaptiveRemesh, ex)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Taubin/" + ex.name).c_str(), BM_Taubin, ex)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("LoopSubdivide/" + ex.name).c_str(), BM_LoopSubdivide, ex)->Unit(benchmark::kMillisecond);
     if (ex.name == "stacked" || ex.name == "bean.json")
       benchmark::RegisterBenchmark(("EmbeddingOrder/" + ex.name).c_str(), BM_EmbeddingOrder, ex)
           ->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
