@@ -64,7 +64,10 @@ constexpr int kBaseSmoothingIterations = 100;  // umbrella steps, when !kThinPla
 constexpr double kTargetPerRadius = 0.25;
 constexpr double kMinTarget = 0.015;
 constexpr double kAdaptiveDensity = 0.7;  // see mesh_density in surface.hpp
-// With Loop subdivision after smoothing, the stages before it work this much coarser.
+// With Loop subdivision after smoothing, the stages before it work this much coarser. Less
+// is not safe: at 0.5 a thin tube (snake.json) gets one or two embedding triangles across and
+// its lift ripples (dihedral p99 27 in the end), and a sphere a quarter of the drawing wide
+// is remeshed to ~150 faces (p99 21 after subdivision; 16 at 0.57).
 constexpr double kSubdividedDensity = 0.57;
 // Rings over which the subdivision's fold correction fades into the sheets.
 constexpr int kFoldFadeRings = 4;
