@@ -45,18 +45,23 @@ void compute_forces(const TriMesh& mesh, const NeighbourAverage& avg, const Move
     if (mask.on_fold(v)) f.pressure[v][2] = 0;
 }
 
-double mean_edge(const TriMesh& mesh, const EdgeTable& t) {
+// Over the neighbour lists (each edge twice: the same mean).
+double mean_edge(const TriMesh& mesh, const NeighbourAverage& a) {
   double mean = 0;
-  for (const auto& e : t.edges) mean += norm(sub(mesh.vertices[e[0]], mesh.vertices[e[1]]));
-  return mean / static_cast<double>(std::max<size_t>(t.edges.size(), 1));
+  for (size_t v = 0; v + 1 < a.start.size(); ++v)
+    for (int k = a.start[v]; k < a.start[v + 1]; ++k) mean += norm(sub(mesh.vertices[v], mesh.vertices[a.neighbour[k]]));
+  return mean / static_cast<double>(std::max<size_t>(a.neighbour.size(), 1));
 }
 }  // namespace
 
 double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline) {
-  const EdgeTable t = edge_table(mesh);
-  if (t.edges.empty()) return 0;
+  return equilibrium_pressure(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask), keep_outline);
+}
+
+double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, bool keep_outline) {
+  if (avg.neighbour.empty()) return 0;
   Forces f;
-  compute_forces(mesh, neighbour_average(mesh, t, mask), mask, mean_edge(mesh, t), f);
+  compute_forces(mesh, avg, mask, mean_edge(mesh, avg), f);
   // Along each vertex normal (the pressure force's own direction), over the vertices that
   // move in every direction: fold vertices move in z only and carry the outline, not the balance.
   double pull = 0, push = 0;
@@ -78,11 +83,14 @@ double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep
 // have the units of length: pressure / mean edge length. Damped explicit steps (overdamped
 // dynamics); each step is clamped to `step` mean edge lengths so it never tangles.
 int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& o) {
-  const EdgeTable t = edge_table(mesh);
+  if (mesh.vertices.empty()) return 0;
+  return mass_spring_inflate(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask), o);
+}
+
+int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, const InflateOptions& o) {
   const size_t n = mesh.vertices.size();
-  if (n == 0 || t.edges.empty()) return 0;
-  const double mean = mean_edge(mesh, t);
-  const NeighbourAverage avg = neighbour_average(mesh, t, mask);
+  if (n == 0 || avg.neighbour.empty()) return 0;
+  const double mean = mean_edge(mesh, avg);
   const std::vector<int>& degree = avg.degree;
   int steps = 0;
   Forces f;

@@ -22,6 +22,8 @@ EdgeTable edge_table(const TriMesh& mesh) {
   std::vector<int> fill(start.begin(), start.end() - 1), bucket(start[n], -1);  // edge ids
   EdgeTable t;
   t.face_edges.resize(mesh.faces.size());
+  t.edges.reserve(3 * mesh.faces.size() / 2 + 1);  // exact for a closed mesh
+  t.edge_faces.reserve(3 * mesh.faces.size() / 2 + 1);
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     for (int k = 0; k < 3; ++k) {
       int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];

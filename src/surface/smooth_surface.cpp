@@ -319,15 +319,18 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     current = rm.mesh;
     const int iters = static_cast<int>(std::lround(10 * o.smoothing));
     const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
-    if (iters > 0) surface::taubin_smooth(current, mask, iters);
+    // One neighbour average for both steps (the fold vertices' sheets, above or below them in
+    // z, as remeshed: smoothing does not swap them).
+    const surface::NeighbourAverage avg = surface::neighbour_average(current, surface::edge_table(current), mask);
+    if (iters > 0) surface::taubin_smooth(current, mask, avg, iters);
     if (o.spring_steps > 0) {
       surface::InflateOptions io;
-      io.pressure = surface::equilibrium_pressure(current, mask, true);
+      io.pressure = surface::equilibrium_pressure(current, mask, avg, true);
       io.max_steps = o.spring_steps;
       io.keep_outline = true;
       io.gas_law = true;
       io.deadline = deadline;
-      rep.spring_steps = surface::mass_spring_inflate(current, mask, io);
+      rep.spring_steps = surface::mass_spring_inflate(current, mask, avg, io);
     }
     if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
     rep.stage_ms["smooth"] = ms_since(t0);

@@ -104,6 +104,9 @@ NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& edges, 
 // Taubin lambda/mu smoothing (1995) on the uniform (umbrella) graph Laplacian.
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 10, double lambda = 0.5,
                    double mu = -0.53);
+// The same over a neighbour average built once (and shared with the steps after it).
+void taubin_smooth(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, int iterations,
+                   double lambda = 0.5, double mu = -0.53);
 
 // Taubin 2001 anisotropic smoothing: face normals filtered by lambda/mu over face neighbours,
 // then vertices fitted to the new normals in least squares (gradient steps on the normal
@@ -123,11 +126,13 @@ struct InflateOptions {
   Deadline deadline;          // checked every step (a step is a pass over the whole mesh)
 };
 int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& options = {});
+int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, const InflateOptions& options);
 // The pressure at which `mesh` is in equilibrium on average: the springs' pull along the
 // vertex normals, summed over movable vertices, balanced by the pressure's push. Relaxing at
 // that pressure keeps the overall size and evens out curvature (flat parts swell, creases
 // relax), with no constant tied to the drawing's size or mesh density.
 double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline = false);
+double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, bool keep_outline);
 
 // Where `m` intersects itself, the vertices of the intersecting faces and (round r) r + 1
 // rings around them take their positions in `safe` (same connectivity, embedded), up to 4

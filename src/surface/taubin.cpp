@@ -10,8 +10,7 @@ namespace {
 // with positions as an n x 3 row-major block, each step is one pass over the rows.
 using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 using Positions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-RowSparse laplacian(const TriMesh& mesh, const MoveMask& mask) {
-  const NeighbourAverage a = neighbour_average(mesh, edge_table(mesh), mask);
+RowSparse laplacian(const TriMesh& mesh, const NeighbourAverage& a) {
   const int n = static_cast<int>(mesh.vertices.size());
   std::vector<Eigen::Triplet<double>> trips;
   trips.reserve(a.neighbour.size() + n);
@@ -26,9 +25,15 @@ RowSparse laplacian(const TriMesh& mesh, const MoveMask& mask) {
 }  // namespace
 
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations, double lambda, double mu) {
+  if (mesh.vertices.empty() || iterations <= 0) return;
+  taubin_smooth(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask), iterations, lambda, mu);
+}
+
+void taubin_smooth(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, int iterations, double lambda,
+                   double mu) {
   const int n = static_cast<int>(mesh.vertices.size());
   if (n == 0 || iterations <= 0) return;
-  const RowSparse L = laplacian(mesh, mask);
+  const RowSparse L = laplacian(mesh, avg);
   Positions X(n, 3), D(n, 3);
   for (int v = 0; v < n; ++v)
     for (int c = 0; c < 3; ++c) X(v, c) = mesh.vertices[v][c];
