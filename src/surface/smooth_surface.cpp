@@ -79,7 +79,9 @@ constexpr double kStackedMaxTarget = 0.04;  // cusps, T-junctions, bodies in fro
 constexpr double kFoldRadiusQuantile = 0.05;
 constexpr int kRemeshIterations = 1;  // 2 doubles the remeshing time; no gain measured on the corpus
 // Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
-constexpr double kCornerZoneScale = 0.5;
+// With the subdivision after smoothing 0.7 does (measured on the corpus: every drawing
+// within the angle bar, bean.json 27k faces instead of 39k at 0.5); 1 (no zone) does not.
+constexpr double kCornerZoneScale = 0.7;
 constexpr double kCornerZoneRadius = 0.25;
 // Levels of 1-to-4 splits next to folds in the surface the remesher projects onto, at the
 // default resolution (one fewer per halving of the resolution: coarser output needs less).
