@@ -78,6 +78,9 @@ constexpr double kMaxTarget = 0.05;
 constexpr double kStackedMaxTarget = 0.04;  // cusps, T-junctions, bodies in front of others
 constexpr double kFoldRadiusQuantile = 0.05;
 constexpr int kRemeshIterations = 1;  // 2 doubles the remeshing time; no gain measured on the corpus
+// The adaptive remesher's split / collapse / flip / relax rounds: 2, not 3, before the
+// subdivision (bean.json: remesh 43 -> 34 ms; the corpus stays within the angle bar).
+constexpr int kAdaptiveRemeshRounds = 2;
 // Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
 // With the subdivision after smoothing 0.7 does (measured on the corpus: every drawing
 // within the angle bar, bean.json 27k faces instead of 39k at 0.5); 1 (no zone) does not.
@@ -298,6 +301,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       surface::AdaptiveRemeshOptions ao;
       ao.deadline = deadline;
       ao.min_target = kMinTarget / mesh_density(o) / 4;
+      ao.iterations = kAdaptiveRemeshRounds;
       ao.pinned.assign(lifted.mesh.vertices.size(), false);
       for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v) ao.pinned[v] = input.vertex_cluster[v] >= 0;
       surface::AdaptiveRemeshStats st;
