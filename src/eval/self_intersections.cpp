@@ -1,4 +1,5 @@
-// The CGAL PMP translation unit for self-intersection tests.
+// The CGAL translation unit for self-intersection tests: the CGAL PMP reference and the exact
+// pair predicates the fast test (self_intersections_fast.cpp) uses.
 #include "smoothsketch/self_intersections.hpp"
 
 #include <CGAL/Bbox_3.h>
@@ -10,6 +11,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "eval/exact_face_pairs.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {
@@ -63,13 +65,13 @@ std::vector<std::pair<int, int>> pairs_within(const FaceRange& faces, const Mesh
 }
 }  // namespace
 
-std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& tri, size_t max_pairs) {
+std::vector<std::pair<int, int>> self_intersecting_pairs_reference(const TriMesh& tri, size_t max_pairs) {
   const Mesh mesh = surface_mesh(tri);
   return pairs_within(CGAL::faces(mesh), mesh, max_pairs);
 }
 
-std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& tri, const std::vector<int>& faces,
-                                                                  size_t max_pairs) {
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching_reference(const TriMesh& tri, const std::vector<int>& faces,
+                                                                            size_t max_pairs) {
   const Mesh mesh = surface_mesh(tri);
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
   auto box_of = [&](int f) {
@@ -100,5 +102,26 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh&
   }
   return out;
 }
+
+namespace eval {
+namespace {
+Point point(const Vec3& p) { return Point(p[0], p[1], p[2]); }
+Kernel::Triangle_3 triangle(const Vec3 t[3]) { return Kernel::Triangle_3(point(t[0]), point(t[1]), point(t[2])); }
+}  // namespace
+
+bool collinear_exact(const Vec3& p, const Vec3& q, const Vec3& r) { return CGAL::collinear(point(p), point(q), point(r)); }
+
+bool edge_pair_overlaps(const Vec3& x, const Vec3& y, const Vec3& r, const Vec3& s) {
+  const Point px = point(x), py = point(y), pr = point(r), ps = point(s);
+  return CGAL::coplanar(px, py, pr, ps) && CGAL::coplanar_orientation(px, py, pr, ps) == CGAL::POSITIVE;
+}
+
+bool vertex_pair_intersects(const Vec3 f[3], const Vec3 fo[2], const Vec3 g[3], const Vec3 go[2]) {
+  return CGAL::do_intersect(triangle(f), Kernel::Segment_3(point(go[0]), point(go[1]))) ||
+         CGAL::do_intersect(triangle(g), Kernel::Segment_3(point(fo[0]), point(fo[1])));
+}
+
+bool triangles_intersect(const Vec3 f[3], const Vec3 g[3]) { return CGAL::do_intersect(triangle(f), triangle(g)); }
+}  // namespace eval
 
 }  // namespace smoothsketch

@@ -1,0 +1,125 @@
+// The self-intersection test (see self_intersections.hpp): the answers of CGAL PMP's
+// self_intersections without testing every pair of faces around each vertex.
+//
+// CGAL tests every pair of non-degenerate faces whose closed boxes overlap, so its pairs are
+// (f, f) for each face with collinear corners, then the face pairs its exact test accepts. Here:
+// - pairs sharing a vertex: only where no shared vertex has a certified star (vertex_stars.hpp:
+//   such a star projects one-to-one, so its faces meet only along the edges / the vertex they
+//   share, which CGAL's test accepts as no intersection); the others get CGAL's own test;
+// - pairs sharing no vertex: the face hierarchy's box overlaps, then the exact triangle test.
+#include <algorithm>
+#include <cmath>
+
+#include "eval/exact_face_pairs.hpp"
+#include "eval/face_bvh.hpp"
+#include "eval/vertex_stars.hpp"
+#include "smoothsketch/self_intersections.hpp"
+
+namespace smoothsketch {
+
+namespace {
+using Pairs = std::vector<std::pair<int, int>>;
+
+struct Found {
+  Pairs pairs;
+  size_t max_pairs;
+  bool add(int f, int g) {  // false once there are enough
+    pairs.emplace_back(f, g);
+    return !(max_pairs && pairs.size() >= max_pairs);
+  }
+};
+
+// CGAL's test of two faces sharing one vertex or an edge (do_faces_intersect).
+bool adjacent_faces_intersect(const TriMesh& m, const Tri& f, const Tri& g) {
+  const auto& p = m.vertices;
+  for (int i = 0; i < 3; ++i)  // a shared edge: f holds x -> y, g holds y -> x
+    for (int j = 0; j < 3; ++j)
+      if (f[i] == g[(j + 1) % 3] && f[(i + 1) % 3] == g[j])
+        return eval::edge_pair_overlaps(p[f[i]], p[f[(i + 1) % 3]], p[f[(i + 2) % 3]], p[g[(j + 2) % 3]]);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (f[i] == g[j]) {
+        const Vec3 tf[3] = {p[f[0]], p[f[1]], p[f[2]]}, tg[3] = {p[g[0]], p[g[1]], p[g[2]]};
+        const Vec3 of[2] = {p[f[(i + 1) % 3]], p[f[(i + 2) % 3]]}, og[2] = {p[g[(j + 1) % 3]], p[g[(j + 2) % 3]]};
+        return eval::vertex_pair_intersects(tf, of, tg, og);
+      }
+  return false;
+}
+
+// The pairs, of which at least one face is chosen when `chosen` is not empty (indexed by face).
+Pairs find_pairs(const TriMesh& m, const eval::VertexStars& stars, const std::vector<char>& chosen, size_t max_pairs) {
+  const size_t nf = m.faces.size();
+  auto wanted = [&](int f) { return chosen.empty() || chosen[f]; };
+  Found found{{}, max_pairs};
+  // Degenerate faces. A face in a certified star projects to a proper triangle: not degenerate.
+  std::vector<char> degenerate(nf, 0);
+  for (size_t f = 0; f < nf; ++f) {
+    const Tri& t = m.faces[f];
+    if (stars.certified[t[0]] || stars.certified[t[1]] || stars.certified[t[2]]) continue;
+    if (!eval::collinear_exact(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]])) continue;
+    degenerate[f] = 1;
+    if (wanted(static_cast<int>(f)) && !found.add(static_cast<int>(f), static_cast<int>(f))) return found.pairs;
+  }
+  // Pairs sharing a vertex, none of their shared vertices certified: tested at the least one.
+  const auto nv = static_cast<int>(m.vertices.size());
+  for (int v = 0; v < nv; ++v) {
+    if (stars.certified[v]) continue;
+    for (int a = stars.first[v]; a < stars.first[v + 1]; ++a)
+      for (int b = a + 1; b < stars.first[v + 1]; ++b) {
+        const int f = stars.face[a], g = stars.face[b];
+        if (degenerate[f] || degenerate[g] || !(wanted(f) || wanted(g))) continue;
+        const Tri& tf = m.faces[f];
+        const Tri& tg = m.faces[g];
+        bool skip = false;
+        for (int x : tf)
+          if (x != v && std::find(tg.begin(), tg.end(), x) != tg.end()) skip = skip || stars.certified[x] || x < v;
+        if (skip) continue;
+        if (adjacent_faces_intersect(m, tf, tg) && !found.add(f, g)) return found.pairs;
+      }
+  }
+  // Pairs sharing no vertex.
+  std::vector<int> held;
+  held.reserve(nf);
+  for (size_t f = 0; f < nf; ++f)
+    if (!degenerate[f]) held.push_back(static_cast<int>(f));
+  const eval::FaceBvh bvh(m, held);
+  bvh.disjoint_overlapping_pairs(chosen, [&](int f, int g) {
+    const Tri& a = m.faces[f];
+    const Tri& b = m.faces[g];
+    const Vec3 ta[3] = {m.vertices[a[0]], m.vertices[a[1]], m.vertices[a[2]]};
+    const Vec3 tb[3] = {m.vertices[b[0]], m.vertices[b[1]], m.vertices[b[2]]};
+    return !eval::triangles_intersect(ta, tb) || found.add(f, g);
+  });
+  return found.pairs;
+}
+
+// The fast test applies: coordinates the float boxes hold, and an oriented manifold (else CGAL
+// decides what it accepts, and says why it does not).
+bool fast_test_applies(const TriMesh& mesh, const eval::VertexStars& stars) {
+  if (!stars.manifold) return false;
+  for (const Vec3& p : mesh.vertices)
+    for (double x : p)
+      if (!(std::abs(x) < 1e30)) return false;
+  return true;
+}
+}  // namespace
+
+std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& mesh, size_t max_pairs) {
+  const eval::VertexStars stars = eval::vertex_stars(mesh);
+  if (!fast_test_applies(mesh, stars)) return self_intersecting_pairs_reference(mesh, max_pairs);
+  return find_pairs(mesh, stars, {}, max_pairs);
+}
+
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& mesh, const std::vector<int>& faces,
+                                                                  size_t max_pairs) {
+  const eval::VertexStars stars = eval::vertex_stars(mesh);
+  if (!fast_test_applies(mesh, stars)) return self_intersecting_pairs_touching_reference(mesh, faces, max_pairs);
+  std::vector<char> chosen(mesh.faces.size(), 0);
+  bool any = false;
+  for (int f : faces)
+    if (f >= 0 && static_cast<size_t>(f) < mesh.faces.size()) chosen[f] = 1, any = true;
+  if (!any) return {};
+  return find_pairs(mesh, stars, chosen, max_pairs);
+}
+
+}  // namespace smoothsketch
