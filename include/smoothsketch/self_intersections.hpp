@@ -15,7 +15,8 @@ namespace smoothsketch {
 //
 // Pairs sharing a vertex whose star is certified embedded (see eval/vertex_stars.hpp) are not
 // tested; the rest go through a bounding-volume hierarchy and CGAL's exact predicates. A mesh
-// that is not an oriented manifold (with or without boundary) goes to the reference below.
+// that is not an oriented manifold (with or without boundary), or has a coordinate that is not
+// finite or not below 1e30 in magnitude, goes to the reference below.
 std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& mesh, size_t max_pairs = 0);
 
 // The same, restricted to pairs with at least one face in `faces` (indices out of range are

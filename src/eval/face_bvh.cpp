@@ -75,14 +75,14 @@ std::vector<int> sorted_order(const std::vector<uint64_t>& key) {
 }
 
 // The leaf's faces whose boxes overlap the box lo..hi, as bits.
-unsigned overlap_mask(const float (&llo)[3][kW], const float (&lhi)[3][kW], const std::array<float, 3>& lo,
+unsigned overlap_mask(const float (&llo)[3][kW], const float (&lhi)[3][kW], int count, const std::array<float, 3>& lo,
                       const std::array<float, 3>& hi) {
 #if defined(__SSE2__)
   static_assert(kW % 4 == 0);
   unsigned mask = 0;
   const __m128 h0 = _mm_set1_ps(hi[0]), h1 = _mm_set1_ps(hi[1]), h2 = _mm_set1_ps(hi[2]);
   const __m128 l0 = _mm_set1_ps(lo[0]), l1 = _mm_set1_ps(lo[1]), l2 = _mm_set1_ps(lo[2]);
-  for (int k = 0; k < kW; k += 4) {
+  for (int k = 0; k < count; k += 4) {  // slots past count hold empty boxes
     const __m128 x = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[0][k]), h0), _mm_cmpge_ps(_mm_load_ps(&lhi[0][k]), l0));
     const __m128 y = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[1][k]), h1), _mm_cmpge_ps(_mm_load_ps(&lhi[1][k]), l1));
     const __m128 z = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[2][k]), h2), _mm_cmpge_ps(_mm_load_ps(&lhi[2][k]), l2));
@@ -91,7 +91,7 @@ unsigned overlap_mask(const float (&llo)[3][kW], const float (&lhi)[3][kW], cons
   return mask;
 #else
   unsigned mask = 0;
-  for (int k = 0; k < kW; ++k)
+  for (int k = 0; k < count; ++k)
     mask |= static_cast<unsigned>(llo[0][k] <= hi[0] && lhi[0][k] >= lo[0] && llo[1][k] <= hi[1] && lhi[1][k] >= lo[1] &&
                                   llo[2][k] <= hi[2] && lhi[2][k] >= lo[2])
             << k;
@@ -190,7 +190,8 @@ bool FaceBvh::leaf_pairs(const Node& na, const Node& nb, const std::vector<char>
   if (&na == &nb) {
     for (int i = 0; i + 1 < a.count; ++i) {
       const bool mi = marked && (*marked)[a.face[i]];
-      unsigned m = overlap_mask(a.lo, a.hi, {a.lo[0][i], a.lo[1][i], a.lo[2][i]}, {a.hi[0][i], a.hi[1][i], a.hi[2][i]});
+      unsigned m =
+          overlap_mask(a.lo, a.hi, a.count, {a.lo[0][i], a.lo[1][i], a.lo[2][i]}, {a.hi[0][i], a.hi[1][i], a.hi[2][i]});
       for (m &= ~((2u << i) - 1); m; m &= m - 1) {
         const int j = __builtin_ctz(m);
         if ((a.vertices[i] & a.vertices[j]) || (marked && !mi && !(*marked)[a.face[j]])) continue;
@@ -200,22 +201,18 @@ bool FaceBvh::leaf_pairs(const Node& na, const Node& nb, const std::vector<char>
     return true;
   }
   // Only faces reaching into the other leaf's box can meet a face of it.
-  unsigned ma = overlap_mask(a.lo, a.hi, nb.lo, nb.hi);
+  unsigned ma = overlap_mask(a.lo, a.hi, a.count, nb.lo, nb.hi);
   if (!ma) return true;
-  unsigned mb = overlap_mask(b.lo, b.hi, na.lo, na.hi);
-  if (!mb) return true;
-  const bool swap = __builtin_popcount(ma) > __builtin_popcount(mb);  // the fewer against the leaf
-  const Leaf& p = swap ? b : a;
-  const Leaf& q = swap ? a : b;
-  if (swap) std::swap(ma, mb);
-  for (; ma; ma &= ma - 1) {
+  const unsigned mb = overlap_mask(b.lo, b.hi, b.count, na.lo, na.hi);
+  for (; ma && mb; ma &= ma - 1) {
     const int i = __builtin_ctz(ma);
-    const bool mi = marked && (*marked)[p.face[i]];
-    unsigned m = overlap_mask(q.lo, q.hi, {p.lo[0][i], p.lo[1][i], p.lo[2][i]}, {p.hi[0][i], p.hi[1][i], p.hi[2][i]}) & mb;
+    const bool mi = marked && (*marked)[a.face[i]];
+    unsigned m =
+        overlap_mask(b.lo, b.hi, b.count, {a.lo[0][i], a.lo[1][i], a.lo[2][i]}, {a.hi[0][i], a.hi[1][i], a.hi[2][i]}) & mb;
     for (; m; m &= m - 1) {
       const int j = __builtin_ctz(m);
-      if (share_vertex(p.corner[i], q.corner[j]) || (marked && !mi && !(*marked)[q.face[j]])) continue;
-      if (!call(visit, p.face[i], q.face[j])) return false;
+      if (share_vertex(a.corner[i], b.corner[j]) || (marked && !mi && !(*marked)[b.face[j]])) continue;
+      if (!call(visit, a.face[i], b.face[j])) return false;
     }
   }
   return true;
@@ -238,38 +235,41 @@ void FaceBvh::traverse(const std::vector<char>& marked, void* visit, Visitor cal
       }
     }
   }
-  // Pairs of nodes still to visit (a == b: within a), last in first out.
+  // Pairs of nodes still to visit, their boxes known to overlap (a == b: within a), last in
+  // first out.
   std::vector<std::pair<int, int>> stack(64);
   size_t top = 0;
   auto push = [&](int a, int b) {
     if (top == stack.size()) stack.resize(2 * top);
     stack[top++] = {a, b};
   };
+  auto push_if = [&](int a, int b) {
+    const Node& na = nodes_[a];
+    const Node& nb = nodes_[b];
+    if (overlap(na.lo, na.hi, nb.lo, nb.hi) && (!mark || live[a] || live[b])) push(a, b);
+  };
   push(0, 0);
   while (top) {
     const auto [a, b] = stack[--top];
-    if (mark && !live[a] && !live[b]) continue;
     const Node& na = nodes_[a];
     const Node& nb = nodes_[b];
     if (a == b) {
+      if (mark && !live[a]) continue;
       if (na.child < 0) {
         if (!leaf_pairs(na, na, mark, visit, call)) return;
       } else {
         push(na.child, na.child);
         push(na.child + 1, na.child + 1);
-        push(na.child, na.child + 1);
+        push_if(na.child, na.child + 1);
       }
-      continue;
-    }
-    if (!overlap(na.lo, na.hi, nb.lo, nb.hi)) continue;
-    if (na.child < 0 && nb.child < 0) {
+    } else if (na.child < 0 && nb.child < 0) {
       if (!leaf_pairs(na, nb, mark, visit, call)) return;
     } else if (nb.child < 0 || (na.child >= 0 && extent(na) >= extent(nb))) {  // open the larger
-      push(na.child, b);
-      push(na.child + 1, b);
+      push_if(na.child, b);
+      push_if(na.child + 1, b);
     } else {
-      push(a, nb.child);
-      push(a, nb.child + 1);
+      push_if(a, nb.child);
+      push_if(a, nb.child + 1);
     }
   }
 }

@@ -13,7 +13,7 @@ struct VertexStars {
   // the faces around each vertex form one fan (closed, or open at a boundary). Only then are
   // the fields below filled.
   bool manifold = false;
-  // The faces around v, counter-clockwise seen from outside: face[first[v] .. first[v + 1]).
+  // The faces around v: face[first[v] .. first[v + 1]), in the mesh's order.
   std::vector<int> first, face;
   // v's star projects one-to-one along some direction: its fan is closed, and seen along the
   // direction every face of it turns counter-clockwise by a clear margin and the fan winds once

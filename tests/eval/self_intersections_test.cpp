@@ -246,7 +246,9 @@ TEST(FastSelfIntersections, AgreesOnRandomlyPerturbedSpheres) {
     for (Vec3& p : m.vertices)
       for (double& x : p) x += amount * d(rng);
     const auto k = expect_same_pairs(m, "seed " + std::to_string(seed), seed >= 3 ? 10 : 0);
-    if (seed == 4) EXPECT_GT(k[1], 100);
+    if (seed == 4) {
+      EXPECT_GT(k[1], 100);
+    }
   }
 }
 
