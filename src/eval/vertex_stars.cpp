@@ -12,40 +12,39 @@ double norm1(const Vec3& a) { return std::abs(a[0]) + std::abs(a[1]) + std::abs(
 // Scratch space for one star (sized for the highest valence), kept across vertices.
 struct Scratch {
   std::vector<int> succ;
-  std::vector<Vec3> da, db, c;
-  std::vector<double> len;
+  std::vector<Vec3> da, c;
+  std::vector<double> len, y;
 };
 
-// The closed fan around p = pos[v], faces (v, next[k], prev[k]), projects one-to-one (see the
-// header) along n, the sum of its faces' normals. Let L be the map x -> (e1.x, e2.x) with the
-// computed e1, e2 (e1 x e2 along n within a few ulp). The exact image of face k, (0, L a, L b) with a, b its corners
-// less p, has orientation (e1 x e2).(a x b); the computed n.c[k] is within ~20 ulp of
-// |n| |a| |b| of it (scaled), far inside the margin. The winding count uses the computed y = e2.a: replacing the
-// exact y's by them moves each projected point by a few ulp of |a|, which keeps every face's
-// orientation positive, so neither the ring's winding around 0 nor the count (valid for a ring
-// turning counter-clockwise by less than half a turn at each step) changes. Neither needs the
-// faces in fan order: both are sums over the faces.
-bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const int* prev, int valence, Scratch& s) {
+// The closed fan around p = pos[v] projects one-to-one (see the header) along n, the sum of its
+// faces' normals. Face k is (v, next[k], next[succ[k]]). Let L be the map x -> (e1.x, e2.x)
+// with the computed e1, e2 (e1 x e2 along n within a few ulp). The exact image of face k,
+// (0, L a, L b) with a, b its corners less p, has orientation (e1 x e2).(a x b); the computed
+// n.c[k] is within ~20 ulp of |n| |a| |b| of it (scaled alike), far inside the margin. The
+// winding count uses the computed y = e2.a: replacing the exact y's by them moves each
+// projected point by a few ulp of |a|, which keeps every face's orientation positive, so neither
+// the ring's winding around 0 nor the count (valid for a ring turning counter-clockwise by less
+// than half a turn at each step) changes.
+bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const int* succ, int valence, Scratch& s) {
   constexpr double kMargin = 1e-10;
   const auto m = static_cast<size_t>(valence);
   if (m < 3) return false;
-  Vec3* da = s.da.data();
-  Vec3* db = s.db.data();
+  Vec3* d = s.da.data();  // ring vertex next[k] less p (face k's second corner; its third is d[succ[k]])
   Vec3* c = s.c.data();
   double* len = s.len.data();
+  double* y = s.y.data();
   const Vec3& p = pos[v];
+  for (size_t k = 0; k < m; ++k) d[k] = sub(pos[next[k]], p), len[k] = norm1(d[k]);
   Vec3 n{0, 0, 0};
   for (size_t k = 0; k < m; ++k) {
-    da[k] = sub(pos[next[k]], p), db[k] = sub(pos[prev[k]], p);
-    len[k] = norm1(da[k]) * norm1(db[k]);
-    c[k] = cross(da[k], db[k]);
+    c[k] = cross(d[k], d[succ[k]]);
     n[0] += c[k][0], n[1] += c[k][1], n[2] += c[k][2];
   }
   // No normalising: the tests below only need signs, and n's length for the margin.
   const double nn = norm(n);
   if (!(nn > 0) || !std::isfinite(nn)) return false;
   bool positive = true;
-  for (size_t k = 0; k < m; ++k) positive &= dot(n, c[k]) > kMargin * nn * len[k];
+  for (size_t k = 0; k < m; ++k) positive &= dot(n, c[k]) > kMargin * nn * len[k] * len[succ[k]];
   if (!positive) return false;
   // Any e1 across n (n x the axis n is least along: at least 0.8 |n| long), e2 = n x e1.
   const int axis = std::abs(n[0]) <= std::abs(n[1]) && std::abs(n[0]) <= std::abs(n[2]) ? 0
@@ -57,7 +56,8 @@ bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const 
   // Every step turns counter-clockwise by less than half a turn, so the ring winds once around
   // 0 exactly when one step goes from below the e1 axis to on or above it.
   int winding = 0;
-  for (size_t k = 0; k < m; ++k) winding += (dot(e2, da[k]) < 0) & (dot(e2, db[k]) >= 0);
+  for (size_t k = 0; k < m; ++k) y[k] = dot(e2, d[k]);
+  for (size_t k = 0; k < m; ++k) winding += (y[k] < 0) & (y[succ[k]] >= 0);
   return winding == 1;
 }
 
@@ -129,8 +129,8 @@ VertexStars vertex_stars(const TriMesh& mesh) {
   Scratch scratch;
   int valence = 0;
   for (size_t v = 0; v < nv; ++v) valence = std::max(valence, s.first[v + 1] - s.first[v]);
-  scratch.succ.resize(valence), scratch.da.resize(valence), scratch.db.resize(valence), scratch.c.resize(valence);
-  scratch.len.resize(valence);
+  scratch.succ.resize(valence), scratch.da.resize(valence), scratch.c.resize(valence);
+  scratch.len.resize(valence), scratch.y.resize(valence);
   std::vector<int> next(valence), prev(valence);
   for (size_t v = 0; v < nv; ++v) {
     const int b = s.first[v], m = s.first[v + 1] - b;
@@ -139,7 +139,7 @@ VertexStars vertex_stars(const TriMesh& mesh) {
     const Fan fan = fan_of(next.data(), prev.data(), m, scratch.succ.data());
     if (fan == Fan::None) return VertexStars{};
     // At a boundary: not certified.
-    if (fan == Fan::Closed) s.certified[v] = star_certified(mesh.vertices, static_cast<int>(v), next.data(), prev.data(), m, scratch);
+    if (fan == Fan::Closed) s.certified[v] = star_certified(mesh.vertices, static_cast<int>(v), next.data(), scratch.succ.data(), m, scratch);
   }
   s.manifold = true;
   return s;
