@@ -26,6 +26,7 @@ class FaceBvh {
   void disjoint_overlapping_pairs(const std::vector<char>& marked, Visit&& visit) const;
 
   static constexpr int kLeafFaces = 16;  // at most 48 vertices: the bits of vertices[] fit
+  static_assert(3 * kLeafFaces <= 64 && kLeafFaces < 32);
 
  private:
   struct Node {
