@@ -104,6 +104,9 @@ NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& edges, 
 // Taubin lambda/mu smoothing (1995) on the uniform (umbrella) graph Laplacian.
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 10, double lambda = 0.5,
                    double mu = -0.53);
+// The same over a neighbour average built once (and shared with the steps after it).
+void taubin_smooth(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, int iterations,
+                   double lambda = 0.5, double mu = -0.53);
 
 // Taubin 2001 anisotropic smoothing: face normals filtered by lambda/mu over face neighbours,
 // then vertices fitted to the new normals in least squares (gradient steps on the normal
@@ -123,16 +126,33 @@ struct InflateOptions {
   Deadline deadline;          // checked every step (a step is a pass over the whole mesh)
 };
 int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& options = {});
+int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, const InflateOptions& options);
 // The pressure at which `mesh` is in equilibrium on average: the springs' pull along the
 // vertex normals, summed over movable vertices, balanced by the pressure's push. Relaxing at
 // that pressure keeps the overall size and evens out curvature (flat parts swell, creases
 // relax), with no constant tied to the drawing's size or mesh density.
 double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline = false);
+double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, bool keep_outline);
 
 // Where `m` intersects itself, the vertices of the intersecting faces and (round r) r + 1
 // rings around them take their positions in `safe` (same connectivity, embedded), up to 4
 // rounds: true once nothing intersects; false past that or for a non-local tangle.
 bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, const Deadline& deadline = {});
+
+// One level of Loop subdivision (1-to-4) of a closed mesh cut into patches by its folds:
+// Loop's rules off the folds; fold vertices keep x, y over the drawing (a new one at its
+// edge's midpoint) and take z by the crease rule; the shift that puts a fold back fades over
+// `fade_rings` rings into its sheets. `linear` is the same connectivity with every new vertex
+// at its edge's midpoint in `safe` (same faces as `mesh`; default `mesh`): that mesh's very
+// geometry, so embedded when it was (the fallback where the subdivided mesh intersects).
+struct Subdivision {
+  TriMesh mesh;
+  TriMesh linear;
+  std::vector<int> face_patch;
+  std::vector<bool> vertex_on_fold;
+};
+Subdivision loop_subdivide(const TriMesh& mesh, const std::vector<int>& face_patch, int fade_rings = 4,
+                           const TriMesh* safe = nullptr);
 
 // The smooth surface the remesher projects onto: the lift's triangles with those touching a
 // fold split 1-to-4 `levels` times, h / sigma / base interpolated linearly and z recomputed
