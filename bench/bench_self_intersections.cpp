@@ -61,6 +61,17 @@ std::vector<int> some_faces(const ss::TriMesh& m) {
   for (size_t k = 0; k < m.faces.size(); k += 10) f.push_back(static_cast<int>(k));
   return f;
 }
+// The faces within a small ball, as after mending one spot (what the surface stage asks).
+std::vector<int> faces_in_a_ball(const ss::TriMesh& m) {
+  std::vector<int> f;
+  const ss::Vec3 c = m.vertices[m.faces[m.faces.size() / 2][0]];
+  for (size_t k = 0; k < m.faces.size(); ++k)
+    if (ss::norm(ss::sub(m.vertices[m.faces[k][0]], c)) < 0.05 * 300) f.push_back(static_cast<int>(k));
+  return f;
+}
+void BM_TouchingLocal(benchmark::State& state, std::string file) {
+  run(state, file, [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_touching(m, faces_in_a_ball(m)); });
+}
 void BM_TouchingFast(benchmark::State& state, std::string file) {
   run(state, file, [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_touching(m, some_faces(m)); });
 }
@@ -87,6 +98,7 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("SelfIntersections/fast/" + n).c_str(), BM_Fast, n)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SelfIntersections/reference/" + n).c_str(), BM_Reference, n)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SelfIntersectionsTouching/fast/" + n).c_str(), BM_TouchingFast, n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SelfIntersectionsTouching/local/" + n).c_str(), BM_TouchingLocal, n)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("SelfIntersectionsTouching/reference/" + n).c_str(), BM_TouchingReference, n)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("VertexStars/" + n).c_str(), BM_Stars, n)->Unit(benchmark::kMillisecond);

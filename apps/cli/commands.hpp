@@ -14,6 +14,10 @@ void add_eval_command(CLI::App& app, Action& action);
 void add_render_command(CLI::App& app, Action& action);
 void add_serve_command(CLI::App& app, Action& action);
 
+// For commands that run once and exit (not `serve`): freed memory is kept for reuse, not
+// returned to the system (keep_freed_memory.cpp).
+void keep_freed_memory();
+
 // Exit codes (documented in the README).
 enum ExitCode : int {
   kOk = 0,

@@ -8,6 +8,7 @@
 //   share, which CGAL's test accepts as no intersection); the others get CGAL's own test;
 // - pairs sharing no vertex: the face hierarchy's box overlaps, then the exact triangle test.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "eval/exact_face_pairs.hpp"
@@ -93,6 +94,70 @@ Pairs find_pairs(const TriMesh& m, const eval::VertexStars& stars, const std::ve
   return found.pairs;
 }
 
+// The faces whose closed boxes overlap the box of a chosen face (the chosen ones included):
+// chosen boxes hashed into a uniform grid of cells as large as the largest of them, then
+// every face's box looked up in the cells it covers.
+std::vector<int> faces_near(const TriMesh& m, const std::vector<int>& chosen) {
+  using Box = std::array<double, 6>;
+  auto box_of = [&](int f) {
+    Box b{1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+    for (int v : m.faces[f])
+      for (int k = 0; k < 3; ++k) b[k] = std::min(b[k], m.vertices[v][k]), b[3 + k] = std::max(b[3 + k], m.vertices[v][k]);
+    return b;
+  };
+  std::vector<Box> boxes;
+  boxes.reserve(chosen.size());
+  double cell = 0;
+  for (int f : chosen) {
+    boxes.push_back(box_of(f));
+    for (int k = 0; k < 3; ++k) cell = std::max(cell, boxes.back()[3 + k] - boxes.back()[k]);
+  }
+  const size_t nf = m.faces.size();
+  std::vector<int> near;
+  auto overlaps = [](const Box& a, const Box& b) {
+    return a[0] <= b[3] && b[0] <= a[3] && a[1] <= b[4] && b[1] <= a[4] && a[2] <= b[5] && b[2] <= a[5];
+  };
+  if (!(cell > 0) || !std::isfinite(cell) || boxes.size() < 8) {
+    for (size_t f = 0; f < nf; ++f) {
+      const Box b = box_of(static_cast<int>(f));
+      for (const Box& c : boxes)
+        if (overlaps(b, c)) {
+          near.push_back(static_cast<int>(f));
+          break;
+        }
+    }
+    return near;
+  }
+  // Cells keyed by their integer coordinates, sorted (no hashing); a chosen box covers at most
+  // 2 cells per axis, a face's box as many as its size asks for (capped: then every box is tried).
+  auto cell_of = [&](double x) { return static_cast<long long>(std::floor(x / cell)); };
+  using Key = std::array<long long, 3>;
+  std::vector<std::pair<Key, int>> grid;
+  for (size_t i = 0; i < boxes.size(); ++i)
+    for (long long x = cell_of(boxes[i][0]); x <= cell_of(boxes[i][3]); ++x)
+      for (long long y = cell_of(boxes[i][1]); y <= cell_of(boxes[i][4]); ++y)
+        for (long long z = cell_of(boxes[i][2]); z <= cell_of(boxes[i][5]); ++z) grid.push_back({{x, y, z}, static_cast<int>(i)});
+  std::sort(grid.begin(), grid.end());
+  for (size_t f = 0; f < nf; ++f) {
+    const Box b = box_of(static_cast<int>(f));
+    const long long x0 = cell_of(b[0]), x1 = cell_of(b[3]), y0 = cell_of(b[1]), y1 = cell_of(b[4]), z0 = cell_of(b[2]),
+                    z1 = cell_of(b[5]);
+    bool hit = false;
+    if ((x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) > 64) {
+      for (const Box& c : boxes) hit = hit || overlaps(b, c);
+    } else {
+      for (long long x = x0; x <= x1 && !hit; ++x)
+        for (long long y = y0; y <= y1 && !hit; ++y)
+          for (long long z = z0; z <= z1 && !hit; ++z) {
+            auto it = std::lower_bound(grid.begin(), grid.end(), std::pair<Key, int>{{x, y, z}, -1});
+            for (; it != grid.end() && it->first == Key{x, y, z} && !hit; ++it) hit = overlaps(b, boxes[it->second]);
+          }
+    }
+    if (hit) near.push_back(static_cast<int>(f));
+  }
+  return near;
+}
+
 // The fast test applies: coordinates the float boxes hold, and an oriented manifold (else CGAL
 // decides what it accepts, and says why it does not).
 bool fast_test_applies(const TriMesh& mesh, const eval::VertexStars& stars) {
@@ -112,14 +177,49 @@ std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& mesh, si
 
 std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& mesh, const std::vector<int>& faces,
                                                                   size_t max_pairs) {
+  // Only faces whose boxes overlap a chosen face's box can meet one: the test runs on the
+  // mesh cut down to those (a few hundred faces where mending moved some back, not the whole
+  // mesh). Their vertices on the cut have open fans, which are never certified, so pairs there
+  // get the exact test: the same answers, found locally.
+  const size_t nf = mesh.faces.size();
+  std::vector<int> chosen;
+  std::vector<char> is_chosen(nf, 0);
+  for (int f : faces)
+    if (f >= 0 && static_cast<size_t>(f) < nf && !is_chosen[f]) is_chosen[f] = 1, chosen.push_back(f);
+  if (chosen.empty()) return {};
+  const std::vector<int> near = faces_near(mesh, chosen);
+  if (2 * near.size() < nf) {
+    TriMesh local;
+    std::vector<int> local_vertex(mesh.vertices.size(), -1);
+    std::vector<char> local_chosen(near.size(), 0);
+    local.faces.reserve(near.size());
+    bool valid = true;
+    for (size_t i = 0; i < near.size() && valid; ++i) {
+      Tri t = mesh.faces[near[i]];
+      for (int& v : t) {
+        if (v < 0 || static_cast<size_t>(v) >= mesh.vertices.size()) {
+          valid = false;
+          break;
+        }
+        if (local_vertex[v] < 0) local_vertex[v] = static_cast<int>(local.vertices.size()), local.vertices.push_back(mesh.vertices[v]);
+        v = local_vertex[v];
+      }
+      local.faces.push_back(t);
+      local_chosen[i] = is_chosen[near[i]];
+    }
+    // (A cut that leaves a vertex two separate fans is not a manifold: the whole mesh then.)
+    if (valid) {
+      const eval::VertexStars stars = eval::vertex_stars(local);
+      if (fast_test_applies(local, stars)) {
+        Pairs out = find_pairs(local, stars, local_chosen, max_pairs);
+        for (auto& [f, g] : out) f = near[f], g = near[g];
+        return out;
+      }
+    }
+  }
   const eval::VertexStars stars = eval::vertex_stars(mesh);
   if (!fast_test_applies(mesh, stars)) return self_intersecting_pairs_touching_reference(mesh, faces, max_pairs);
-  std::vector<char> chosen(mesh.faces.size(), 0);
-  bool any = false;
-  for (int f : faces)
-    if (f >= 0 && static_cast<size_t>(f) < mesh.faces.size()) chosen[f] = 1, any = true;
-  if (!any) return {};
-  return find_pairs(mesh, stars, chosen, max_pairs);
+  return find_pairs(mesh, stars, is_chosen, max_pairs);
 }
 
 }  // namespace smoothsketch
