@@ -131,11 +131,22 @@ std::array<int, 4> expect_same_pairs(const TriMesh& m, const std::string& what, 
   EXPECT_GE(ref.size(), at_least);
   // Restricted to a few faces: the reference's pairs holding one of them.
   std::mt19937 rng(7);
-  for (int round = 0; round < 3; ++round) {
+  double extent = 0;
+  for (const Vec3& p : m.vertices) extent = std::max({extent, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for (int round = 0; round < 5; ++round) {
     std::vector<int> chosen;
     std::vector<char> is(m.faces.size(), 0);
-    for (size_t f = 0; f < m.faces.size(); ++f)
-      if (rng() % 7 == 0) chosen.push_back(static_cast<int>(f)), is[f] = 1;
+    if (round < 3) {
+      for (size_t f = 0; f < m.faces.size(); ++f)
+        if (rng() % 7 == 0) chosen.push_back(static_cast<int>(f)), is[f] = 1;
+    } else {
+      // A small ball of faces (what mending moves back), around a pair's face or any face:
+      // the test then runs on the mesh cut down around them.
+      const int at = !ref.empty() && round == 3 ? ref[0].first : static_cast<int>(rng() % m.faces.size());
+      const Vec3 c = m.vertices[m.faces[at][0]];
+      for (size_t f = 0; f < m.faces.size(); ++f)
+        if (norm(sub(m.vertices[m.faces[f][0]], c)) < 0.2 * extent) chosen.push_back(static_cast<int>(f)), is[f] = 1;
+    }
     if (round == 0)
       for (auto [a, b] : ref) chosen.push_back(a), is[a] = 1;  // every face of a pair's one side
     Pairs expected;
