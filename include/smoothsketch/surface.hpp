@@ -29,7 +29,7 @@ struct SurfaceOptions {
   // The paper's mass-spring inflation after Taubin smoothing, at the pressure that balances the
   // mesh as it is (so it evens out curvature rather than grows): at most this many damped
   // steps, fewer once the largest move is below 1e-3 mean edge lengths (0 = off).
-  int spring_steps = 30;
+  int spring_steps = 15;  // 15: the subdivision after smooths too (30 measured no better on the corpus)
   int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)
   // Remeshed faces (estimated, x resolution^2) past which every target edge grows alike, so a
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
