@@ -158,14 +158,20 @@ std::vector<int> faces_near(const TriMesh& m, const std::vector<int>& chosen) {
   return near;
 }
 
-// The fast test applies: coordinates the float boxes hold, and an oriented manifold (else CGAL
-// decides what it accepts, and says why it does not).
+// The fast test applies: coordinates the float boxes hold, a mesh not so small that the
+// certificates' products of coordinate differences underflow (a drawing near 1e-300: every
+// star would fail, and each adjacent pair go to exact arithmetic, 100x slower than CGAL's
+// own order of tests), and an oriented manifold (else CGAL decides what it accepts, and
+// says why it does not).
 bool fast_test_applies(const TriMesh& mesh, const eval::VertexStars& stars) {
   if (!stars.manifold) return false;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for (const Vec3& p : mesh.vertices)
-    for (double x : p)
-      if (!(std::abs(x) < 1e30)) return false;
-  return true;
+    for (int k = 0; k < 3; ++k) {
+      if (!(std::abs(p[k]) < 1e30)) return false;
+      lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    }
+  return mesh.vertices.empty() || std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) > 1e-30;
 }
 }  // namespace
 
