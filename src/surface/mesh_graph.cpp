@@ -86,6 +86,19 @@ Patches fold_patches(const Embedding& e, const EdgeTable& t) {
   return out;
 }
 
+VertexNeighbours vertex_neighbours(const TriMesh& mesh) {
+  VertexNeighbours n;
+  n.start.assign(mesh.vertices.size() + 1, 0);
+  for (const Tri& t : mesh.faces)
+    for (int v : t) ++n.start[v + 1];
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) n.start[v + 1] += n.start[v];
+  n.neighbour.resize(n.start.back());
+  std::vector<int> fill(n.start.begin(), n.start.end() - 1);
+  for (const Tri& t : mesh.faces)
+    for (int k = 0; k < 3; ++k) n.neighbour[fill[t[k]]++] = t[(k + 1) % 3];
+  return n;
+}
+
 NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& t, const MoveMask& mask) {
   const size_t n = mesh.vertices.size();
   NeighbourAverage a;

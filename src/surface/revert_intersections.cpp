@@ -11,7 +11,7 @@ constexpr size_t kMaxLocalPairs = 20000;
 
 bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, const Deadline& deadline) {
   constexpr int kRounds = 4;
-  std::vector<int> nbr_start, nbr;  // neighbours, CSR (built at the first intersection)
+  VertexNeighbours nbr;  // built at the first intersection
   std::vector<char> done(m.vertices.size(), 0);
   std::vector<int> moved_faces;  // faces with a reverted corner
   for (int round = 0; round <= kRounds; ++round) {
@@ -22,17 +22,7 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, c
                                   : self_intersecting_pairs_touching(m, moved_faces, kMaxLocalPairs);
     if (pairs.empty()) return true;
     if (round == kRounds || pairs.size() >= kMaxLocalPairs) return false;
-    if (nbr_start.empty()) {
-      // Each edge once per end (a closed mesh lists it in two faces, once each way).
-      nbr_start.assign(m.vertices.size() + 1, 0);
-      for (const Tri& t : m.faces)
-        for (int v : t) ++nbr_start[v + 1];
-      for (size_t v = 0; v < m.vertices.size(); ++v) nbr_start[v + 1] += nbr_start[v];
-      nbr.resize(nbr_start.back());
-      std::vector<int> fill(nbr_start.begin(), nbr_start.end() - 1);
-      for (const Tri& t : m.faces)
-        for (int k = 0; k < 3; ++k) nbr[fill[t[k]]++] = t[(k + 1) % 3];
-    }
+    if (nbr.start.empty()) nbr = vertex_neighbours(m);
     // Breadth-first from the intersecting faces' vertices, round + 1 rings out, each vertex
     // visited once.
     std::vector<char> seen(m.vertices.size(), 0);
@@ -46,8 +36,8 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, c
       for (int v : front) {
         if (!done[v]) done[v] = 1, m.vertices[v] = safe.vertices[v], ++reverted;
         if (ring <= round)
-          for (int i = nbr_start[v]; i < nbr_start[v + 1]; ++i)
-            if (!seen[nbr[i]]) seen[nbr[i]] = 1, next.push_back(nbr[i]);
+          for (int i = nbr.start[v]; i < nbr.start[v + 1]; ++i)
+            if (const int w = nbr.neighbour[i]; !seen[w]) seen[w] = 1, next.push_back(w);
       }
       front.swap(next);
     }

@@ -367,9 +367,9 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       rm.mesh = std::move(sd.linear);
       rm.vertex_on_fold = std::move(sd.vertex_on_fold);
       patch = std::move(sd.face_patch);
+      deadline.check("the surface stage's subdivision");  // each level has 4x the faces
     }
     rm.face_patch = std::move(patch);
-    deadline.check("the surface stage's subdivision");
   }
   rep.stage_ms["subdivide"] = ms_since(t0);
   t0 = Clock::now();

@@ -28,14 +28,14 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
   // A fold edge parts two patches (patches are the faces of one facing between folds).
   std::vector<char> edge_fold(ne, 0), vertex_fold(nv, 0);
   std::vector<int> fold_degree(nv, 0);
-  std::vector<std::array<double, 2>> fold_z_sum(nv, {0, 0});
+  std::vector<double> fold_z_sum(nv, 0.0);  // z of the fold neighbours
   for (size_t e = 0; e < ne; ++e)
     if (face_patch[t.edge_faces[e][0]] != face_patch[t.edge_faces[e][1]]) {
       edge_fold[e] = 1;
       for (int k = 0; k < 2; ++k) {
         const int v = t.edges[e][k];
         vertex_fold[v] = 1, ++fold_degree[v];
-        fold_z_sum[v][0] += m.vertices[t.edges[e][1 - k]][2];
+        fold_z_sum[v] += m.vertices[t.edges[e][1 - k]][2];
       }
     }
 
@@ -86,7 +86,7 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
     Vec3& q = s.vertices[v];
     shift[v] = {p[0] - q[0], p[1] - q[1], 0};
     q[0] = p[0], q[1] = p[1];
-    q[2] = fold_degree[v] == 2 ? 0.75 * p[2] + 0.125 * fold_z_sum[v][0] : p[2];
+    q[2] = fold_degree[v] == 2 ? 0.75 * p[2] + 0.125 * fold_z_sum[v] : p[2];
     out.vertex_on_fold[v] = true;
   }
   for (size_t e = 0; e < ne; ++e) {
@@ -116,29 +116,22 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
   // radius); putting only the fold back would crease the rim. The same shift, fading to zero
   // over `fade_rings` rings, moves the sheets next to it along: the rounded rim, moved out.
   if (fade_rings > 0) {
-    // Neighbours from the faces (CSR; each edge twice, harmless to a breadth-first walk).
     const size_t n = s.vertices.size();
-    std::vector<int> start(n + 1, 0), nbr(6 * s.faces.size());
-    for (const Tri& f : s.faces)
-      for (int v : f) start[v + 1] += 2;
-    for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const Tri& f : s.faces)
-      for (int k = 0; k < 3; ++k) nbr[fill[f[k]]++] = f[(k + 1) % 3], nbr[fill[f[k]]++] = f[(k + 2) % 3];
+    const VertexNeighbours nb = vertex_neighbours(s);
     std::vector<int> ring(n, -1), front;
     for (size_t v = 0; v < n; ++v)
       if (out.vertex_on_fold[v]) ring[v] = 0, front.push_back(static_cast<int>(v));
     for (int r = 1; r <= fade_rings && !front.empty(); ++r) {
       std::vector<int> next;
       for (int v : front)
-        for (int i = start[v]; i < start[v + 1]; ++i)
-          if (ring[nbr[i]] < 0) ring[nbr[i]] = r, next.push_back(nbr[i]);
+        for (int i = nb.start[v]; i < nb.start[v + 1]; ++i)
+          if (const int w = nb.neighbour[i]; ring[w] < 0) ring[w] = r, next.push_back(w);
       const double fade = (1.0 - r / (fade_rings + 1.0)) / (1.0 - (r - 1) / (fade_rings + 1.0));
       for (int w : next) {
         double sx = 0, sy = 0;
         int k = 0;
-        for (int i = start[w]; i < start[w + 1]; ++i)
-          if (ring[nbr[i]] == r - 1) sx += shift[nbr[i]][0], sy += shift[nbr[i]][1], ++k;
+        for (int i = nb.start[w]; i < nb.start[w + 1]; ++i)
+          if (const int u = nb.neighbour[i]; ring[u] == r - 1) sx += shift[u][0], sy += shift[u][1], ++k;
         shift[w] = {fade * sx / k, fade * sy / k, 0};
         s.vertices[w][0] += shift[w][0], s.vertices[w][1] += shift[w][1];
       }

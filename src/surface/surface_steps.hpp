@@ -101,6 +101,13 @@ struct NeighbourAverage {
 };
 NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& edges, const MoveMask& mask);
 
+// Each vertex's neighbours from the faces alone, CSR (row v is [start[v], start[v + 1])): each
+// face gives a corner its successor, so a closed oriented mesh lists every neighbour once.
+struct VertexNeighbours {
+  std::vector<int> start, neighbour;
+};
+VertexNeighbours vertex_neighbours(const TriMesh& mesh);
+
 // Taubin lambda/mu smoothing (1995) on the uniform (umbrella) graph Laplacian.
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 10, double lambda = 0.5,
                    double mu = -0.53);
