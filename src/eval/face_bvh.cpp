@@ -42,8 +42,9 @@ float extent(const Node& n) {
 }
 
 bool share_vertex(const Tri& a, const Tri& b) {  // without branches: the answer is data, not a pattern
-  return (a[0] == b[0]) | (a[0] == b[1]) | (a[0] == b[2]) | (a[1] == b[0]) | (a[1] == b[1]) | (a[1] == b[2]) |
-         (a[2] == b[0]) | (a[2] == b[1]) | (a[2] == b[2]);
+  int any = 0;  // ints, not bools: a bitwise or of bools is what clang warns about
+  for (int i = 0; i < 3; ++i) any |= int(a[i] == b[0]) | int(a[i] == b[1]) | int(a[i] == b[2]);
+  return any != 0;
 }
 
 // 16 bits of x spread to every third bit.
