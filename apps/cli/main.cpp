@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? 0 : kUsage;
   }
-  if (!app.got_subcommand("serve")) keep_freed_memory();
+  keep_freed_memory();
   try {
     return action ? action() : kUsage;
   } catch (const std::exception& e) {
