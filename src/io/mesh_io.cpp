@@ -56,7 +56,7 @@ void append_number(std::string& out, int v) {
 
 std::string encode_obj(const TriMesh& m) {
   std::string out = "# smoothsketch\n";
-  out.reserve(out.size() + 40 * m.vertices.size() + 24 * m.faces.size());
+  out.reserve(out.size() + 64 * m.vertices.size() + 24 * m.faces.size());  // a double is at most 24 characters
   for (const Vec3& v : m.vertices) {
     out += 'v';
     for (double c : v) out += ' ', append_number(out, c);

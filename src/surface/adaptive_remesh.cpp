@@ -12,6 +12,11 @@ namespace smoothsketch::surface {
 
 namespace {
 double dist3(const Vec3& a, const Vec3& b) { return norm(sub(a, b)); }
+// Squared: the length tests of the sweeps compare squares (no root per edge looked at).
+double dist3_sq(const Vec3& a, const Vec3& b) {
+  const Vec3 d = sub(a, b);
+  return dot(d, d);
+}
 Vec3 tri_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return cross(sub(b, a), sub(c, a)); }
 // 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0 for a flat one.
 // n is the triangle's tri_normal.
@@ -120,7 +125,7 @@ class Remesher {
     return flags;
   }
 
-  double length(int h) const { return dist3(pos_[m_.origin(h)], pos_[m_.target(h)]); }
+  double length_sq(int h) const { return dist3_sq(pos_[m_.origin(h)], pos_[m_.target(h)]); }
   double edge_target(int h) const { return std::min(target_[m_.origin(h)], target_[m_.target(h)]); }
   Vec3 face_normal(int f) const {
     const Tri& t = m_.corners(f);
@@ -226,9 +231,11 @@ class Remesher {
         o_.deadline.poll("the surface stage's remeshing");
         if (!m_.face_alive(f)) continue;
         int h = 3 * f;
+        double longest = length_sq(h);
         for (int i = 1; i < 3; ++i)
-          if (length(3 * f + i) > length(h)) h = 3 * f + i;
-        if (length(h) <= kSplitRatio * edge_target(h)) continue;
+          if (const double l = length_sq(3 * f + i); l > longest) h = 3 * f + i, longest = l;
+        const double split_at = kSplitRatio * edge_target(h);
+        if (longest <= split_at * split_at) continue;
         if (live_vertices_ >= o_.max_vertices) return;
         // A refused split stays refused while the edge keeps its four corners: the walk, the
         // projection and the face tests would all repeat.
@@ -294,7 +301,8 @@ class Remesher {
     // The cheap tests first (all must hold; their order does not change the answer).
     for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
       const int x = m_.target(g);
-      if (x != b && dist3(pos_[b], pos_[x]) > kSplitRatio * std::min(target_[b], target_[x])) return false;
+      const double longest = kSplitRatio * std::min(target_[b], target_[x]);
+      if (x != b && dist3_sq(pos_[b], pos_[x]) > longest * longest) return false;
       // No new chord between two fold vertices (see flip); the fold itself continues.
       if (fold_[b] && fold_[x] && x != c && x != d && x != along) return false;
     }
@@ -316,7 +324,8 @@ class Remesher {
       o_.deadline.poll("the surface stage's remeshing");
       for (int i = 0; i < 3 && m_.face_alive(f); ++i) {
         const int h = 3 * f + i;
-        if (length(h) >= kCollapseRatio * edge_target(h)) continue;
+        const double shortest = kCollapseRatio * edge_target(h);
+        if (length_sq(h) >= shortest * shortest) continue;
         if (collapse(h) || collapse(m_.opposite(h))) {
           ++n;
           break;
