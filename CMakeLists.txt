@@ -61,7 +61,7 @@ smoothsketch_stage(sketch     DIRS sketch     DEPS smoothsketch_core PkgConfig::
 smoothsketch_stage(panels     DIRS panels     DEPS smoothsketch_core CGAL::CGAL)
 smoothsketch_stage(labeling   DIRS labeling   DEPS smoothsketch_core)
 smoothsketch_stage(completion DIRS completion DEPS smoothsketch_sketch smoothsketch_labeling smoothsketch_panels)
-smoothsketch_stage(embedding  DIRS embedding  DEPS smoothsketch_panels CGAL::CGAL Eigen3::Eigen)
+smoothsketch_stage(embedding  DIRS embedding  DEPS smoothsketch_panels smoothsketch_sketch CGAL::CGAL Eigen3::Eigen)
 smoothsketch_stage(surface    DIRS surface    DEPS smoothsketch_embedding CGAL::CGAL Eigen3::Eigen)
 smoothsketch_stage(io         DIRS io         DEPS smoothsketch_core smoothsketch_sketch smoothsketch_labeling smoothsketch_completion TinyGLTF::TinyGLTF)
 smoothsketch_stage(eval       DIRS eval       DEPS smoothsketch_sketch smoothsketch_io CGAL::CGAL PNG::PNG)

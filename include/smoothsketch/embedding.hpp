@@ -38,6 +38,9 @@ struct EmbeddingOptions {
   // stages remesh, and the depth interpolation needs no quality, so this is kept low: the
   // drawing's dense polylines then grade into far fewer triangles.
   double triangle_shape_bound = 0.02;
+  // The contours may be thinned for meshing by this fraction of max_triangle_edge (how far a
+  // dropped drawing point may be from the mesh's contour); 0 keeps every drawing point.
+  double contour_tolerance = 0.01;
   double inter_stack_spring = 1.3;  // the paper's constant
   double ordering_spring = 13.0;    // C in F(d) = C e^(1-d); >= 10 x inter-stack so order wins
   // Relaxation (coordinate descent on the springs' energy) stops when no coordinate moves more

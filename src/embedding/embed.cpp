@@ -58,7 +58,7 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
   out.spring_converged = cd.converged;
   out.stacks_resorted = cd.stacks_resorted;
   options.deadline.check("embedding: mass-spring relaxation");
-  const PanelMesh pm = embedding::build_panel_mesh(pc, options.max_triangle_edge, options.triangle_shape_bound);
+  const PanelMesh pm = embedding::build_panel_mesh(pc, options.max_triangle_edge, options.triangle_shape_bound, options.contour_tolerance);
   options.deadline.check("embedding: constrained Delaunay mesh of the faces");
 
   // Harmonic depths: one matrix over all interior sites, one right-hand side per sheet index

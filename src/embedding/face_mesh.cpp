@@ -80,6 +80,9 @@ MeshOutput mesh_regions(const MeshInput& in) {
   for (const auto& s : in.segments) cdt.insert_constraint(handles[s[0]], handles[s[1]]);
   if (cdt.number_of_vertices() != in.points.size())
     throw Error("contour segments intersect where the paneling has no vertex");
+  if (in.segments_must_be_edges)
+    for (const auto& s : in.segments)
+      if (!cdt.is_edge(handles[s[0]], handles[s[1]])) throw Error("a contour segment passes through another contour point");
 
   // Mark the meshed regions: flood from each constraint's sides across unconstrained edges.
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);

@@ -6,6 +6,7 @@
 #include <deque>
 #include <unordered_map>
 
+#include "embedding/contour_thinning.hpp"
 #include "embedding/face_mesh.hpp"
 #include "smoothsketch/error.hpp"
 
@@ -13,14 +14,31 @@ namespace smoothsketch::embedding {
 
 namespace {
 uint64_t key(int a, int b) { return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b); }
+
+// The mesh over contours thinned to chord_tolerance (absolute; 0: as drawn).
+PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double shape_bound, double chord_tolerance);
 }  // namespace
 
-PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound) {
+PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound, double contour_tolerance) {
+  // Thinned contours can meet where the drawing's do not (two curves closer than the
+  // tolerance): then the drawing's own polylines.
+  if (contour_tolerance > 0) try {
+      return mesh_over_contours(pc, max_edge, shape_bound, contour_tolerance * max_edge);
+    } catch (const LimitError&) {
+      throw;
+    } catch (const Error&) {
+    }
+  return mesh_over_contours(pc, max_edge, shape_bound, 0.0);
+}
+
+namespace {
+PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double shape_bound, double chord_tolerance) {
   PanelMesh pm;
   const int nv = static_cast<int>(pc.vertices.size());
   MeshInput in;
   in.max_edge = max_edge;
   in.shape_bound = shape_bound;
+  in.segments_must_be_edges = chord_tolerance > 0;
   for (int v = 0; v < nv; ++v) {
     in.points.push_back(pc.vertices[v].position);
     Site s;
@@ -35,15 +53,20 @@ PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape
   std::vector<std::vector<double>> arc(pc.edges.size());
   std::vector<std::vector<Vec2>> poly(pc.edges.size());
   std::vector<std::pair<int, int>> segment_origin;  // (edge, segment of poly[edge])
+  std::vector<std::vector<Vec2>> lines;
+  lines.reserve(pc.edges.size());
+  for (const PlanarEdge& pe : pc.edges) lines.push_back(pe.polyline);
+  lines = thinned_contours(lines, max_edge, chord_tolerance);
   for (size_t e = 0; e < pc.edges.size(); ++e) {
     const PlanarEdge& pe = pc.edges[e];
     auto& mp = poly[e];
-    for (size_t k = 0; k + 1 < pe.polyline.size(); ++k) {
-      const Vec2 a = pe.polyline[k], b = pe.polyline[k + 1];
+    const std::vector<Vec2>& line = lines[e];
+    for (size_t k = 0; k + 1 < line.size(); ++k) {
+      const Vec2 a = line[k], b = line[k + 1];
       const int pieces = std::max(1, static_cast<int>(std::ceil(norm(b - a) / max_edge)));
       for (int j = 0; j < pieces; ++j) mp.push_back(j == 0 ? a : a + (static_cast<double>(j) / pieces) * (b - a));
     }
-    mp.push_back(pe.polyline.back());
+    mp.push_back(line.back());
     arc[e].push_back(0);
     for (size_t k = 1; k < mp.size(); ++k) arc[e].push_back(arc[e].back() + norm(mp[k] - mp[k - 1]));
     edge_sites[e].push_back(pe.from);
@@ -207,5 +230,7 @@ PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape
   }
   return pm;
 }
+
+}  // namespace
 
 }  // namespace smoothsketch::embedding

@@ -66,14 +66,39 @@ TEST_P(EmbeddingCorpus, ClosedManifoldOutwardEmbeddingOfTheRightTopology) {
     EXPECT_EQ(panel_sites[p], panel_sites[first]) << "panel " << p;
     EXPECT_FALSE(panel_sites[p].empty());
   }
-  // Folds project onto the drawing, and every drawing point is a fold vertex.
-  std::vector<Vec2> folds;
+  // Folds project onto the drawing, and every drawing point is on a fold: within the
+  // tolerance the contours were thinned by (every mesh edge with both ends on the drawing runs
+  // along it: the others were split).
+  const double tol = EmbeddingOptions{}.contour_tolerance * EmbeddingOptions{}.max_triangle_edge + 1e-9;
   for (size_t v = 0; v < nv; ++v)
     if (e.vertex_on_fold[v]) {
-      const Vec2 p{e.mesh.vertices[v][0], e.mesh.vertices[v][1]};
-      folds.push_back(p);
-      EXPECT_LT(distance_to_drawing(p, drawing), 1e-9);
+      EXPECT_LT(distance_to_drawing({e.mesh.vertices[v][0], e.mesh.vertices[v][1]}, drawing), tol);
     }
+  std::vector<std::array<Vec2, 2>> fold_edges;
+  for (const Tri& f : e.mesh.faces)
+    for (int j = 0; j < 3; ++j) {
+      const int a = f[j], b = f[(j + 1) % 3];
+      if (e.vertex_on_fold[a] && e.vertex_on_fold[b])
+        fold_edges.push_back({Vec2{e.mesh.vertices[a][0], e.mesh.vertices[a][1]}, Vec2{e.mesh.vertices[b][0], e.mesh.vertices[b][1]}});
+    }
+  for (const auto& curve : drawing.curves)
+    for (Vec2 p : curve.points) {
+      double best = INFINITY;
+      for (const auto& s : fold_edges) best = std::min(best, distance_to_segment(p, s[0], s[1]));
+      EXPECT_LT(best, tol);
+    }
+}
+
+// With thinning off, every drawing point is a fold vertex.
+TEST_P(EmbeddingCorpus, UnthinnedContoursKeepEveryDrawingPoint) {
+  const LabeledDrawing drawing = testdata::load_completed(GetParam().name);
+  EmbeddingOptions o;
+  o.contour_tolerance = 0;
+  const Embedding e = embed(build_panels(drawing), o);
+  EXPECT_TRUE(mesh_topology(e.mesh).closed());
+  std::vector<Vec2> folds;
+  for (size_t v = 0; v < e.mesh.vertices.size(); ++v)
+    if (e.vertex_on_fold[v]) folds.push_back({e.mesh.vertices[v][0], e.mesh.vertices[v][1]});
   for (const auto& curve : drawing.curves)
     for (Vec2 p : curve.points) {
       double best = INFINITY;
