@@ -27,7 +27,8 @@ int exec_server(const std::string& argv0, const std::vector<std::string>& args) 
   argv.push_back(nullptr);
   std::cout.flush();
   ::execv(server.c_str(), argv.data());
-  std::cerr << "smoothsketch: cannot start the web server " << server << ": " << std::strerror(errno) << "\n";
+  const int error = errno;
+  std::cerr << "smoothsketch: cannot start the web server " << server << ": " << std::strerror(error) << "\n";
   return kFailure;
 }
 }  // namespace

@@ -15,6 +15,9 @@ namespace {
 constexpr double kChordPerWidth = 1.0;
 // Points one chord may skip: bounds the work on very dense input (a second pass thins again).
 constexpr size_t kMaxSkipped = 64;
+// More points than this after the light pass (a jittery pen the light pass cannot thin): the
+// width queries would cost points x neighbours, so the polylines stay as drawn.
+constexpr size_t kMaxPointsForWidths = 200000;
 
 // Greedy: from each kept point, the farthest point (at most kMaxSkipped on) whose chord is no
 // longer than limit() at either end and within tolerance of every point it skips.
@@ -52,7 +55,12 @@ std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Ve
   // A light pass first (half the tolerance, short chords): few enough points to measure the
   // widths at, and close enough to the drawing that the widths hold for it too.
   std::vector<std::vector<Vec2>> light(lines.size());
-  for (size_t e = 0; e < lines.size(); ++e) light[e] = thinned(lines[e], 0.5 * tolerance, [&](size_t) { return 0.25 * max_chord; });
+  size_t light_points = 0;
+  for (size_t e = 0; e < lines.size(); ++e) {
+    light[e] = thinned(lines[e], 0.5 * tolerance, [&](size_t) { return 0.25 * max_chord; });
+    light_points += light[e].size();
+  }
+  if (light_points > kMaxPointsForWidths) return lines;
   const double reach = max_chord / kChordPerWidth;  // wider than this does not limit a chord
   const sketch_detail::SegmentGrid grid(light, std::vector<bool>(light.size(), false), 0.5 * max_chord);
   std::vector<std::vector<Vec2>> out(lines.size());

@@ -13,7 +13,8 @@ namespace smoothsketch::embedding {
 // distance to the other polylines or to far parts of the same one, and to the polyline's own
 // ends: thin regions and the surroundings of the points where contours meet stay denser),
 // down to max_chord / 4 (a light first pass). Kept points are drawing points; the ends are kept.
-// A tolerance of 0 returns the polylines as they are.
+// A tolerance of 0 (or more than 200k points left after the light pass) returns the polylines
+// as they are.
 std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Vec2>>& lines, double max_chord,
                                                 double tolerance);
 

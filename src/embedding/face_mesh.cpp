@@ -12,6 +12,7 @@
 #include <CGAL/spatial_sort.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 
+#include <algorithm>
 #include <map>
 #include <unordered_map>
 
@@ -29,9 +30,9 @@ using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
-// The drawing's segments are never split: they stay mesh edges, so the folds are exactly the
-// drawing's polylines, and the cost of refining along its dense polylines is saved (the caller
-// subdivides segments longer than the target size beforehand).
+// The contour segments are never split: they stay mesh edges, so the folds are exactly the
+// given polylines (the drawing's, thinned: panel_mesh.cpp), and the cost of refining along them
+// is saved (the caller subdivides segments longer than the target size beforehand).
 using Mesher = CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria>;
 using VH = CDT::Vertex_handle;
 using FH = CDT::Face_handle;
@@ -80,9 +81,18 @@ MeshOutput mesh_regions(const MeshInput& in) {
   for (const auto& s : in.segments) cdt.insert_constraint(handles[s[0]], handles[s[1]]);
   if (cdt.number_of_vertices() != in.points.size())
     throw Error("contour segments intersect where the paneling has no vertex");
-  if (in.segments_must_be_edges)
-    for (const auto& s : in.segments)
+  if (in.segments_must_be_edges) {
+    std::vector<std::pair<int, int>> ends;
+    ends.reserve(in.segments.size());
+    for (const auto& s : in.segments) {
       if (!cdt.is_edge(handles[s[0]], handles[s[1]])) throw Error("a contour segment passes through another contour point");
+      ends.push_back(std::minmax(s[0], s[1]));
+    }
+    // Two contours thinned onto one segment (a thin lens between two crossings) would share
+    // that edge, and the face between them would get no triangles.
+    std::sort(ends.begin(), ends.end());
+    if (std::adjacent_find(ends.begin(), ends.end()) != ends.end()) throw Error("two contour segments coincide");
+  }
 
   // Mark the meshed regions: flood from each constraint's sides across unconstrained edges.
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);

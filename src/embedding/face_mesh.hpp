@@ -14,7 +14,8 @@ struct MeshInput {
   std::vector<std::array<bool, 2>> meshed;    // per segment: is its left / right side meshed
   double max_edge = 0.05;
   double shape_bound = 0.02;                  // CGAL's B = sin^2(smallest angle wanted)
-  // Also refuse segments that pass through another input point (CGAL would split them there).
+  // Also refuse segments that pass through another input point (CGAL would split them there)
+  // and segments that join the same two points.
   bool segments_must_be_edges = false;
 };
 

@@ -21,7 +21,7 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
 
 PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound, double contour_tolerance) {
   // Thinned contours can meet where the drawing's do not (two curves closer than the
-  // tolerance): then the drawing's own polylines.
+  // tolerance): then the whole drawing is meshed again over its own polylines.
   if (contour_tolerance > 0) try {
       return mesh_over_contours(pc, max_edge, shape_bound, contour_tolerance * max_edge);
     } catch (const LimitError&) {
@@ -47,8 +47,8 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
     s.vertex = v;
     pm.sites.push_back(s);
   }
-  // Sites along each edge (its polyline, with long segments subdivided to max_edge since the
-  // mesher leaves the drawing's segments alone), and the edge's constraint segments.
+  // Sites along each edge (its polyline, thinned, with long segments subdivided to max_edge
+  // since the mesher leaves the contour segments alone), and the edge's constraint segments.
   std::vector<std::vector<int>> edge_sites(pc.edges.size());
   std::vector<std::vector<double>> arc(pc.edges.size());
   std::vector<std::vector<Vec2>> poly(pc.edges.size());

@@ -38,8 +38,8 @@ struct PanelMesh {
 // Meshes the faces with sheets, then splits every unconstrained edge whose two ends lie on the
 // drawing and every triangle bounded by the drawing alone, so that each triangle has a point
 // inside its face (panels of one stack then never share an edge they should not). The
-// contours are thinned first (contour_thinning.hpp, to contour_tolerance x max_edge; where that
-// makes them meet, or at 0, they are the drawing's own polylines).
+// contours are thinned first (contour_thinning.hpp, to contour_tolerance x max_edge; at 0, or
+// when thinned contours would meet anywhere, every contour is the drawing's own polyline).
 PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound, double contour_tolerance = 0);
 
 }  // namespace smoothsketch::embedding

@@ -56,7 +56,8 @@ void append_number(std::string& out, int v) {
 
 std::string encode_obj(const TriMesh& m) {
   std::string out = "# smoothsketch\n";
-  out.reserve(out.size() + 64 * m.vertices.size() + 24 * m.faces.size());  // a double is at most 24 characters
+  // A number at 9 digits is at most 16 characters, an index below 1M at most 6: no regrowth.
+  out.reserve(out.size() + 64 * m.vertices.size() + 24 * m.faces.size());
   for (const Vec3& v : m.vertices) {
     out += 'v';
     for (double c : v) out += ' ', append_number(out, c);

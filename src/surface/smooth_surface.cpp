@@ -260,11 +260,11 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     double umax = 0;
     for (double h : lifted.height) umax = std::max(umax, std::abs(h));
     // Unrelated sheets of a stack keep a fifth of the thickest body between them: clearly
-    // behind, and room for the smoothing steps below; at least an edge of the remeshed
-    // stacked zones (a fixed length at a given resolution, not one the embedding's
-    // triangles decide).
+    // behind, and room for the smoothing steps below; at least the remesher's target edge in
+    // stacked zones next to cusps (before any face budget: a length fixed by the resolution,
+    // not one the embedding's triangles decide), and never less than twice the default gap.
     const double stacked_edge = kStackedMaxTarget * kCornerZoneScale / mesh_density(o);
-    const double gap = std::max(stacked_edge, kStackGapPerThickness * umax);
+    const double gap = std::max({2 * surface::LiftOptions{}.gap, stacked_edge, kStackGapPerThickness * umax});
     surface::EmbeddingOrderOptions eo;
     eo.thin_plate = kThinPlateBase;
     eo.smoothing_iterations = kBaseSmoothingIterations;

@@ -59,4 +59,15 @@ TEST(CliOutput, UnsupportedExtensionAndMissingInputWriteNothing) {
   EXPECT_TRUE(list_files(dir.path()).empty());
 }
 
+// `serve` hands its arguments to smoothsketch-serve as they are: its own help, its own errors.
+TEST(CliServe, RunsTheServerExecutableWithTheSameArguments) {
+  const CliResult help = run_cli({"serve", "--help"});
+  EXPECT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_TRUE(contains_ci(help.out, "--port")) << help.out;
+  EXPECT_TRUE(contains_ci(help.out, "--max-concurrent")) << help.out;
+  const CliResult bad = run_cli({"serve", "--port", "70000"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_TRUE(contains_ci(bad.out + bad.err, "--port")) << bad.out << bad.err;
+}
+
 }  // namespace

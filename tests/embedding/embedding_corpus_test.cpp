@@ -8,6 +8,8 @@
 #include "panels/drawings.hpp"
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/mesh_topology.hpp"
+#include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/sketch.hpp"
 #include "smoothsketch/self_intersections.hpp"
 
 using namespace smoothsketch;
@@ -89,22 +91,39 @@ TEST_P(EmbeddingCorpus, ClosedManifoldOutwardEmbeddingOfTheRightTopology) {
     }
 }
 
-// With thinning off, every drawing point is a fold vertex.
+// With thinning off, every drawing point is a fold vertex; with it, no more (these reference
+// drawings are sparse already; see DensePenSamplesAreThinned for a drawn one).
 TEST_P(EmbeddingCorpus, UnthinnedContoursKeepEveryDrawingPoint) {
   const LabeledDrawing drawing = testdata::load_completed(GetParam().name);
+  const PanelComplex pc = build_panels(drawing);
   EmbeddingOptions o;
   o.contour_tolerance = 0;
-  const Embedding e = embed(build_panels(drawing), o);
+  const Embedding e = embed(pc, o);
   EXPECT_TRUE(mesh_topology(e.mesh).closed());
   std::vector<Vec2> folds;
   for (size_t v = 0; v < e.mesh.vertices.size(); ++v)
     if (e.vertex_on_fold[v]) folds.push_back({e.mesh.vertices[v][0], e.mesh.vertices[v][1]});
+  const Embedding thinned = embed(pc);
+  const auto on_fold = [](const Embedding& x) { return std::count(x.vertex_on_fold.begin(), x.vertex_on_fold.end(), true); };
+  EXPECT_LE(on_fold(thinned), on_fold(e));
   for (const auto& curve : drawing.curves)
     for (Vec2 p : curve.points) {
       double best = INFINITY;
       for (Vec2 q : folds) best = std::min(best, norm(p - q));
       EXPECT_LT(best, 1e-9);
     }
+}
+
+// A drawing as a pen gives it (bean.json: a sample every few pixels): the thinned contours
+// mesh into markedly fewer triangles at the pipeline's density.
+TEST(EmbeddingThinning, DensePenSamplesAreThinned) {
+  const Sketch bean = read_sketch_file(std::string(SMOOTHSKETCH_SHARED_DIR) + "/sketches/bean.json");
+  PipelineOptions o;
+  o.stop_after = Stage::Embedding;
+  const size_t thinned = run_pipeline(bean, o).embedding.mesh.faces.size();
+  o.embedding.contour_tolerance = 0;
+  const size_t as_drawn = run_pipeline(bean, o).embedding.mesh.faces.size();
+  EXPECT_LT(static_cast<double>(thinned), 0.8 * static_cast<double>(as_drawn)) << thinned << " vs " << as_drawn;
 }
 
 INSTANTIATE_TEST_SUITE_P(Completed, EmbeddingCorpus, ::testing::ValuesIn(testdata::corpus()),
