@@ -117,7 +117,7 @@ TEST_P(EmbeddingCorpus, UnthinnedContoursKeepEveryDrawingPoint) {
 // A drawing as a pen gives it (bean.json: a sample every few pixels): the thinned contours
 // mesh into markedly fewer triangles at the pipeline's density.
 TEST(EmbeddingThinning, DensePenSamplesAreThinned) {
-  const Sketch bean = read_sketch_file(std::string(SMOOTHSKETCH_SHARED_DIR) + "/sketches/bean.json");
+  const Sketch bean = read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/sketches/bean.json");
   PipelineOptions o;
   o.stop_after = Stage::Embedding;
   const size_t thinned = run_pipeline(bean, o).embedding.mesh.faces.size();
