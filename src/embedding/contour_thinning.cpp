@@ -79,8 +79,6 @@ std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Ve
         }
         width[k] = d;
       });
-    // The ends too: a cusp's or T-junction's neighbourhood is where the folds turn sharply.
-    for (size_t k = 0; k < p.size(); ++k) width[k] = std::min({width[k], norm(p[k] - p.front()), norm(p[k] - p.back())});
     out[e] = thinned(p, 0.5 * tolerance, [&](size_t k) { return std::min(max_chord, kChordPerWidth * width[k]); });
   }
   return out;

@@ -10,8 +10,8 @@ namespace smoothsketch::embedding {
 
 // Each polyline with points dropped where the chord over them stays within `tolerance` of
 // every point it skips and is no longer than `max_chord`, nor than the local width there (the
-// distance to the other polylines or to far parts of the same one, and to the polyline's own
-// ends: thin regions and the surroundings of the points where contours meet stay denser),
+// distance to the other polylines or to far parts of the same one: thin regions and the
+// surroundings of the points where contours meet stay denser),
 // down to max_chord / 4 (a light first pass). Kept points are drawing points; the ends are kept.
 // A tolerance of 0 (or more than 200k points left after the light pass) returns the polylines
 // as they are.
