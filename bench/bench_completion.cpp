@@ -8,7 +8,8 @@
 namespace {
 
 smoothsketch::PreparedSketch drawing(int rows, int per_row) {
-  return smoothsketch::testing::prepare_world(smoothsketch::testing::chains(rows, per_row, 0.11, 0.01));
+  return smoothsketch::testing::prepare_world(
+      smoothsketch::testing::chains(rows, per_row, 0.11, 0.01));
 }
 
 void BM_Complete(benchmark::State& state) {
@@ -29,13 +30,15 @@ namespace {
 // cusps) on a 5 x 5 grid: 100 endpoints of mixed kinds.
 void BM_CompleteSwallowtailGrid(benchmark::State& state) {
   using namespace smoothsketch;
-  const PreparedSketch one = prepare_sketch(
-      read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/torus_swallowtail.json"));
+  const PreparedSketch one = prepare_sketch(read_sketch_file(
+      std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/torus_swallowtail.json"));
   const int n = static_cast<int>(state.range(0));
   // Copies prepared once, then placed side by side and scaled back into [-1,1]^2.
   PreparedSketch ps;
   const double scale = 1.0 / n;
-  auto place = [&](Vec2 p, int i, int j) { return scale * (p + Vec2{2.2 * i - 1.1 * (n - 1), 2.2 * j - 1.1 * (n - 1)}); };
+  auto place = [&](Vec2 p, int i, int j) {
+    return scale * (p + Vec2{2.2 * i - 1.1 * (n - 1), 2.2 * j - 1.1 * (n - 1)});
+  };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const int base = static_cast<int>(ps.strokes.size());
@@ -56,6 +59,11 @@ void BM_CompleteSwallowtailGrid(benchmark::State& state) {
   }
   state.counters["endpoints"] = static_cast<double>(ps.endpoints.size());
 }
-BENCHMARK(BM_CompleteSwallowtailGrid)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompleteSwallowtailGrid)
+    ->Arg(2)
+    ->Arg(3)
+    ->Arg(4)
+    ->Arg(5)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

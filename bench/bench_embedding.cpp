@@ -14,15 +14,18 @@ using namespace smoothsketch;
 
 namespace {
 LabeledDrawing load(const std::string& name) {
-  std::ifstream in(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/completed/" + name + ".json");
+  std::ifstream in(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/completed/" + name +
+                   ".json");
   std::stringstream ss;
   ss << in.rdbuf();
   LabeledDrawing d = read_labeled_drawing_json(ss.str());
   double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
   for (const auto& c : d.curves)
     for (auto p : c.points) {
-      lo_x = std::min(lo_x, p.x); hi_x = std::max(hi_x, p.x);
-      lo_y = std::min(lo_y, p.y); hi_y = std::max(hi_y, p.y);
+      lo_x = std::min(lo_x, p.x);
+      hi_x = std::max(hi_x, p.x);
+      lo_y = std::min(lo_y, p.y);
+      hi_y = std::max(hi_y, p.y);
     }
   const double s = 2.0 / std::max(hi_x - lo_x, hi_y - lo_y);
   for (auto& c : d.curves)
@@ -52,7 +55,8 @@ void panels_and_embedding(benchmark::State& state, const std::string& name) {
 void contour_thinning(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::vector<Vec2> circle;
-  for (int i = 0; i <= n; ++i) circle.push_back({std::cos(6.283185307179586 * i / n), std::sin(6.283185307179586 * i / n)});
+  for (int i = 0; i <= n; ++i)
+    circle.push_back({std::cos(6.283185307179586 * i / n), std::sin(6.283185307179586 * i / n)});
   size_t kept = 0;
   for (auto _ : state) kept = embedding::thinned_contours({circle}, 0.125, 0.01 * 0.125)[0].size();
   state.counters["kept"] = static_cast<double>(kept);
@@ -65,10 +69,19 @@ void embedding_only(benchmark::State& state, const std::string& name) {
 }  // namespace
 
 BENCHMARK_CAPTURE(panels_only, bean, std::string("bean"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(panels_only, torus_sphere, std::string("torus_sphere"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(panels_only, torus_sphere, std::string("torus_sphere"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(embedding_only, bean, std::string("bean"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(embedding_only, torus_sphere, std::string("torus_sphere"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(panels_and_embedding, bean, std::string("bean"))->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(panels_and_embedding, torus_sphere, std::string("torus_sphere"))->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(embedding_only, torus_sphere, std::string("torus_sphere"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(panels_and_embedding, bean, std::string("bean"))
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(panels_and_embedding, torus_sphere, std::string("torus_sphere"))
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(contour_thinning)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(embedding_only, torus_oblique, std::string("torus_oblique"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(embedding_only, torus_oblique, std::string("torus_oblique"))
+    ->Unit(benchmark::kMillisecond);

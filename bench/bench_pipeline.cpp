@@ -24,13 +24,18 @@ void run(benchmark::State& state, const char* file) {
     for (const auto& [step, ms] : r.surface.stage_ms) total["surface." + step + "_ms"] += ms;
     faces = static_cast<double>(r.mesh.faces.size());
   }
-  for (const auto& [name, ms] : total) state.counters[name] = ms / static_cast<double>(state.iterations());
+  for (const auto& [name, ms] : total)
+    state.counters[name] = ms / static_cast<double>(state.iterations());
   state.counters["faces"] = faces;
 }
 }  // namespace
 
 #define SMOOTHSKETCH_EXAMPLE(name, file) \
-  BENCHMARK_CAPTURE(run, name, file)->Arg(100)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()
+  BENCHMARK_CAPTURE(run, name, file)     \
+      ->Arg(100)                         \
+      ->Unit(benchmark::kMillisecond)    \
+      ->MeasureProcessCPUTime()          \
+      ->UseRealTime()
 
 SMOOTHSKETCH_EXAMPLE(circle, "tests/data/sketches/circle.json");
 SMOOTHSKETCH_EXAMPLE(torus_front, "tests/data/sketches/torus_front.json");

@@ -18,9 +18,10 @@ const ss::TriMesh& corpus_mesh(const std::string& file) {
   static std::map<std::string, ss::TriMesh> made;
   auto it = made.find(file);
   if (it == made.end())
-    it = made.emplace(file, ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) +
-                                                                   "/tests/data/sketches/" + file))
-                                .mesh)
+    it = made.emplace(file,
+                      ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) +
+                                                            "/tests/data/sketches/" + file))
+                          .mesh)
              .first;
   return it->second;
 }
@@ -53,7 +54,8 @@ void BM_Fast(benchmark::State& state, std::string file) {
   run(state, file, [](const ss::TriMesh& m) { return ss::self_intersecting_pairs(m, 1); });
 }
 void BM_Reference(benchmark::State& state, std::string file) {
-  run(state, file, [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_reference(m, 1); });
+  run(state, file,
+      [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_reference(m, 1); });
 }
 // A tenth of the faces, spread over the mesh.
 std::vector<int> some_faces(const ss::TriMesh& m) {
@@ -66,17 +68,23 @@ std::vector<int> faces_in_a_ball(const ss::TriMesh& m) {
   std::vector<int> f;
   const ss::Vec3 c = m.vertices[m.faces[m.faces.size() / 2][0]];
   for (size_t k = 0; k < m.faces.size(); ++k)
-    if (ss::norm(ss::sub(m.vertices[m.faces[k][0]], c)) < 0.05 * 300) f.push_back(static_cast<int>(k));
+    if (ss::norm(ss::sub(m.vertices[m.faces[k][0]], c)) < 0.05 * 300)
+      f.push_back(static_cast<int>(k));
   return f;
 }
 void BM_TouchingLocal(benchmark::State& state, std::string file) {
-  run(state, file, [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_touching(m, faces_in_a_ball(m)); });
+  run(state, file, [](const ss::TriMesh& m) {
+    return ss::self_intersecting_pairs_touching(m, faces_in_a_ball(m));
+  });
 }
 void BM_TouchingFast(benchmark::State& state, std::string file) {
-  run(state, file, [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_touching(m, some_faces(m)); });
+  run(state, file,
+      [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_touching(m, some_faces(m)); });
 }
 void BM_TouchingReference(benchmark::State& state, std::string file) {
-  run(state, file, [](const ss::TriMesh& m) { return ss::self_intersecting_pairs_touching_reference(m, some_faces(m)); });
+  run(state, file, [](const ss::TriMesh& m) {
+    return ss::self_intersecting_pairs_touching_reference(m, some_faces(m));
+  });
 }
 // The stars alone (fans + certificates), and the share of certified vertices.
 void BM_Stars(benchmark::State& state, std::string file) {
@@ -95,13 +103,21 @@ void BM_Stars(benchmark::State& state, std::string file) {
 const bool registered = [] {
   for (const char* f : {"bean.json", "circle.json", "torus_front.json"}) {
     const std::string n = f;
-    benchmark::RegisterBenchmark(("SelfIntersections/fast/" + n).c_str(), BM_Fast, n)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("SelfIntersections/reference/" + n).c_str(), BM_Reference, n)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("SelfIntersectionsTouching/fast/" + n).c_str(), BM_TouchingFast, n)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("SelfIntersectionsTouching/local/" + n).c_str(), BM_TouchingLocal, n)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("SelfIntersectionsTouching/reference/" + n).c_str(), BM_TouchingReference, n)
+    benchmark::RegisterBenchmark(("SelfIntersections/fast/" + n).c_str(), BM_Fast, n)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("VertexStars/" + n).c_str(), BM_Stars, n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SelfIntersections/reference/" + n).c_str(), BM_Reference, n)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SelfIntersectionsTouching/fast/" + n).c_str(), BM_TouchingFast,
+                                 n)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SelfIntersectionsTouching/local/" + n).c_str(), BM_TouchingLocal,
+                                 n)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SelfIntersectionsTouching/reference/" + n).c_str(),
+                                 BM_TouchingReference, n)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("VertexStars/" + n).c_str(), BM_Stars, n)
+        ->Unit(benchmark::kMillisecond);
   }
   return true;
 }();

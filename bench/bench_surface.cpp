@@ -8,13 +8,13 @@
 #include <functional>
 #include <string>
 
-#include "surface/adaptive_remesh.hpp"
-#include "surface/surface_steps.hpp"
 #include "../tests/surface/embedding_fixtures.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/sketch.hpp"
 #include "smoothsketch/surface.hpp"
+#include "surface/adaptive_remesh.hpp"
+#include "surface/surface_steps.hpp"
 
 namespace ss = smoothsketch;
 
@@ -27,7 +27,10 @@ struct Example {
 ss::Embedding from_corpus(const std::string& file) {
   ss::PipelineOptions o;
   o.stop_after = ss::Stage::Embedding;
-  return ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/" + file), o).embedding;
+  return ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) +
+                                               "/tests/data/sketches/" + file),
+                          o)
+      .embedding;
 }
 
 std::vector<Example> examples() {
@@ -65,7 +68,8 @@ struct Lifted {
   ss::surface::Patches patches;
   ss::surface::LiftResult lift;
   explicit Lifted(const ss::Embedding& e)
-      : edges(ss::surface::edge_table(e.mesh)), patches(ss::surface::fold_patches(e, edges)),
+      : edges(ss::surface::edge_table(e.mesh)),
+        patches(ss::surface::fold_patches(e, edges)),
         lift(ss::surface::lift_embedding(e, edges, patches)) {}
 };
 
@@ -75,8 +79,8 @@ void BM_Remesh(benchmark::State& state, Example ex) {
   const Lifted l(e);
   for (auto _ : state) {
     const auto ref = ss::surface::fold_refined_reference(l.lift.mesh, l.lift, l.patches, 1.0, 4);
-    benchmark::DoNotOptimize(
-        ss::surface::isotropic_remesh(l.lift.mesh, l.patches.face_patch, l.patches.edge_is_fold, l.edges, 0.05, 3, &ref));
+    benchmark::DoNotOptimize(ss::surface::isotropic_remesh(
+        l.lift.mesh, l.patches.face_patch, l.patches.edge_is_fold, l.edges, 0.05, 3, &ref));
   }
 }
 
@@ -87,8 +91,9 @@ void BM_AdaptiveRemesh(benchmark::State& state, Example ex) {
   const Lifted l(e);
   for (auto _ : state) {
     const ss::surface::LiftSurface ls(l.lift.mesh, l.lift, l.patches, l.edges, 1.0);
-    benchmark::DoNotOptimize(ss::surface::adaptive_remesh(l.lift.mesh, ls, l.patches, l.edges,
-                                                          std::vector<double>(l.lift.mesh.vertices.size(), 0.05)));
+    benchmark::DoNotOptimize(
+        ss::surface::adaptive_remesh(l.lift.mesh, ls, l.patches, l.edges,
+                                     std::vector<double>(l.lift.mesh.vertices.size(), 0.05)));
   }
 }
 
@@ -98,8 +103,8 @@ void BM_LoopSubdivide(benchmark::State& state, Example ex) {
   if (!get(ex, e, state)) return;
   const Lifted l(e);
   const ss::surface::LiftSurface ls(l.lift.mesh, l.lift, l.patches, l.edges, 1.0);
-  const auto r = ss::surface::adaptive_remesh(l.lift.mesh, ls, l.patches, l.edges,
-                                              std::vector<double>(l.lift.mesh.vertices.size(), 0.05));
+  const auto r = ss::surface::adaptive_remesh(
+      l.lift.mesh, ls, l.patches, l.edges, std::vector<double>(l.lift.mesh.vertices.size(), 0.05));
   for (auto _ : state) benchmark::DoNotOptimize(ss::surface::loop_subdivide(r.mesh, r.face_patch));
   state.counters["faces_out"] = static_cast<double>(4 * r.mesh.faces.size());
 }
@@ -120,7 +125,9 @@ void BM_EmbeddingOrder(benchmark::State& state, Example ex) {
   o.thin_plate = state.range(0) == 1;
   o.smoothing_iterations = o.thin_plate ? 0 : 100;
   o.thin_plate_rounds = 30;
-  for (auto _ : state) benchmark::DoNotOptimize(ss::surface::lift_by_embedding_order(e, edges, u, umax, 0.2 * umax, o));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        ss::surface::lift_by_embedding_order(e, edges, u, umax, 0.2 * umax, o));
   state.counters["vertices"] = static_cast<double>(e.mesh.vertices.size());
 }
 
@@ -162,7 +169,9 @@ void BM_SmoothSurfaceAdaptive(benchmark::State& state, std::string file, double 
     ss::PipelineOptions po;
     po.stop_after = ss::Stage::Embedding;
     po.surface = o;
-    return ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/" + file), po)
+    return ss::run_pipeline(ss::read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) +
+                                                 "/tests/data/sketches/" + file),
+                            po)
         .embedding;
   };
   ss::Embedding e;
@@ -194,24 +203,37 @@ void BM_MeshEndToEnd(benchmark::State& state, std::string file) {
 
 const bool registered = [] {
   for (const Example& ex : examples()) {
-    benchmark::RegisterBenchmark(("Lift/" + ex.name).c_str(), BM_Lift, ex)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("Remesh/" + ex.name).c_str(), BM_Remesh, ex)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("AdaptiveRemesh/" + ex.name).c_str(), BM_AdaptiveRemesh, ex)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("Taubin/" + ex.name).c_str(), BM_Taubin, ex)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("LoopSubdivide/" + ex.name).c_str(), BM_LoopSubdivide, ex)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Lift/" + ex.name).c_str(), BM_Lift, ex)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Remesh/" + ex.name).c_str(), BM_Remesh, ex)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("AdaptiveRemesh/" + ex.name).c_str(), BM_AdaptiveRemesh, ex)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Taubin/" + ex.name).c_str(), BM_Taubin, ex)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("LoopSubdivide/" + ex.name).c_str(), BM_LoopSubdivide, ex)
+        ->Unit(benchmark::kMillisecond);
     if (ex.name == "stacked" || ex.name == "bean.json")
       benchmark::RegisterBenchmark(("EmbeddingOrder/" + ex.name).c_str(), BM_EmbeddingOrder, ex)
-          ->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("SelfIntersections/" + ex.name).c_str(), BM_SelfIntersections, ex)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("SmoothSurface/" + ex.name).c_str(), BM_SmoothSurface, ex)->Unit(benchmark::kMillisecond);
+          ->Arg(0)
+          ->Arg(1)
+          ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SelfIntersections/" + ex.name).c_str(), BM_SelfIntersections, ex)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("SmoothSurface/" + ex.name).c_str(), BM_SmoothSurface, ex)
+        ->Unit(benchmark::kMillisecond);
   }
   for (const char* f : {"circle.json", "torus_front.json", "bean.json"})
     for (double r : {0.4, 1.0})
-      benchmark::RegisterBenchmark((std::string("SmoothSurfaceAdaptive/") + f + "@" + std::to_string(r).substr(0, 3)).c_str(),
-                                   BM_SmoothSurfaceAdaptive, std::string(f), r)
+      benchmark::RegisterBenchmark(
+          (std::string("SmoothSurfaceAdaptive/") + f + "@" + std::to_string(r).substr(0, 3))
+              .c_str(),
+          BM_SmoothSurfaceAdaptive, std::string(f), r)
           ->Unit(benchmark::kMillisecond);
   for (const char* f : {"circle.json", "torus_front.json", "bean.json"})
-    benchmark::RegisterBenchmark((std::string("MeshEndToEnd/") + f).c_str(), BM_MeshEndToEnd, std::string(f))->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("MeshEndToEnd/") + f).c_str(), BM_MeshEndToEnd,
+                                 std::string(f))
+        ->Unit(benchmark::kMillisecond);
   return true;
 }();
 }  // namespace

@@ -21,12 +21,12 @@ void keep_freed_memory();
 // Exit codes (documented in the README).
 enum ExitCode : int {
   kOk = 0,
-  kFailure = 1,        // a check failed (eval --check) or an internal error
-  kUsage = 2,          // bad command line
-  kBadInput = 3,       // the drawing or file is invalid; the message names the place
-  kNotCompletable = 4, // a valid drawing that no surface can have, or not supported
-  kLimit = 5,          // a configured limit (size, time) was reached
-  kIo = 6,             // cannot read or write a file
+  kFailure = 1,         // a check failed (eval --check) or an internal error
+  kUsage = 2,           // bad command line
+  kBadInput = 3,        // the drawing or file is invalid; the message names the place
+  kNotCompletable = 4,  // a valid drawing that no surface can have, or not supported
+  kLimit = 5,           // a configured limit (size, time) was reached
+  kIo = 6,              // cannot read or write a file
 };
 
 }  // namespace smoothsketch::cli

@@ -28,10 +28,12 @@ std::string base_name(const std::string& path) {
 
 void add_complete_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<CompleteArgs>();
-  CLI::App* cmd = app.add_subcommand("complete", "Infer hidden contours and Huffman labels; draw them as SVG");
+  CLI::App* cmd =
+      app.add_subcommand("complete", "Infer hidden contours and Huffman labels; draw them as SVG");
   cmd->add_option("sketch", args->input, "Input drawing (.json or .svg)")->required();
   cmd->add_option("-o,--output", args->svg, "Output SVG picture")->required();
-  cmd->add_option("--json", args->json, "Also write the completed drawing (smoothsketch-completed JSON)");
+  cmd->add_option("--json", args->json,
+                  "Also write the completed drawing (smoothsketch-completed JSON)");
   cmd->add_option("--alternative", args->alternative, "Show the K-th ranked completion (0 = best)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--orient", args->orient, "as-drawn | auto (re-orient closed strokes by nesting)")
@@ -40,15 +42,18 @@ void add_complete_command(CLI::App& app, Action& action) {
     action = [args] {
       return run_guarded([&] {
         PrepareOptions po;
-        po.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+        po.orient =
+            args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
         const PreparedSketch prepared = prepare_sketch(read_sketch_file(args->input), po);
         const Completion c = complete_drawing(prepared);
         write_file_atomically(args->svg, completion_svg(prepared, c, args->alternative));
         if (!args->json.empty())
-          write_file_atomically(args->json, completion_json(prepared, c, args->alternative, base_name(args->input)));
+          write_file_atomically(
+              args->json, completion_json(prepared, c, args->alternative, base_name(args->input)));
         const auto& a = c.alternatives[args->alternative];
-        std::cout << "completion " << args->alternative << " of " << c.alternatives.size() << ": energy " << a.energy
-                  << ", score " << a.score << ", genus " << a.genus << ", components " << a.components << "\n";
+        std::cout << "completion " << args->alternative << " of " << c.alternatives.size()
+                  << ": energy " << a.energy << ", score " << a.score << ", genus " << a.genus
+                  << ", components " << a.components << "\n";
         return int(kOk);
       });
     };

@@ -6,8 +6,9 @@
 
 int main(int argc, char** argv) {
   using namespace smoothsketch::cli;
-  CLI::App app{"smoothsketch: smooth closed 3D surfaces from drawings of visible contours "
-               "(Karpenko & Hughes 2006)"};
+  CLI::App app{
+      "smoothsketch: smooth closed 3D surfaces from drawings of visible contours "
+      "(Karpenko & Hughes 2006)"};
   app.set_version_flag("--version", std::string("smoothsketch ") + SMOOTHSKETCH_VERSION);
   app.require_subcommand(1);
   Action action;

@@ -60,27 +60,30 @@ nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
   j["complex_euler_characteristic"] = r.panels.euler_characteristic;
   j["stage_ms"] = r.stage_ms;
   const SurfaceReport& s = r.surface;
-  j["surface"] = {{"step_ms", s.stage_ms},
-                  {"patches", s.patches},
-                  {"depth_order", s.used_embedding_order ? "embedding" : "smooth solve"},
-                  {"order_rounds", s.order_rounds},
-                  {"max_order_violation", s.max_order_violation},
-                  {"spring_steps", s.spring_steps},
-                  {"remesh_operations",
-                   {{"splits", s.remesh_splits}, {"collapses", s.remesh_collapses}, {"flips", s.remesh_flips}}},
-                  {"fell_back", s.fell_back},
-                  {"remesh_failed", s.remesh_failed},
-                  {"self_intersections", s.self_intersections},
-                  {"reverted_vertices", s.reverted_vertices}};
+  j["surface"] = {
+      {"step_ms", s.stage_ms},
+      {"patches", s.patches},
+      {"depth_order", s.used_embedding_order ? "embedding" : "smooth solve"},
+      {"order_rounds", s.order_rounds},
+      {"max_order_violation", s.max_order_violation},
+      {"spring_steps", s.spring_steps},
+      {"remesh_operations",
+       {{"splits", s.remesh_splits}, {"collapses", s.remesh_collapses}, {"flips", s.remesh_flips}}},
+      {"fell_back", s.fell_back},
+      {"remesh_failed", s.remesh_failed},
+      {"self_intersections", s.self_intersections},
+      {"reverted_vertices", s.reverted_vertices}};
   return j;
 }
 }  // namespace
 
 void add_mesh_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<MeshArgs>();
-  CLI::App* cmd = app.add_subcommand("mesh", "Turn a drawing (.json or .svg) into a closed mesh (.obj .ply .stl .glb)");
+  CLI::App* cmd = app.add_subcommand(
+      "mesh", "Turn a drawing (.json or .svg) into a closed mesh (.obj .ply .stl .glb)");
   cmd->add_option("sketch", args->input, "Input drawing")->required();
-  cmd->add_option("-o,--output", args->output, "Output mesh; format from the extension")->required();
+  cmd->add_option("-o,--output", args->output, "Output mesh; format from the extension")
+      ->required();
   cmd->add_option("--report", args->report, "Write a JSON report (counts, topology, per-stage ms)");
   cmd->add_option("--stage", args->stage, "Stop after this stage: embedding | final")
       ->check(CLI::IsMember({"embedding", "final"}));
@@ -90,33 +93,40 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"as-drawn", "auto"}));
   cmd->add_option("--resolution", args->resolution, "Mesh resolution, 1 = default, larger is finer")
       ->check(CLI::Range(0.1, 8.0));
-  cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")->check(CLI::Range(0.0, 4.0));
-  cmd->add_option("--smoothing", args->smoothing, "Smoothing strength, 0 = none")->check(CLI::Range(0.0, 4.0));
+  cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")
+      ->check(CLI::Range(0.0, 4.0));
+  cmd->add_option("--smoothing", args->smoothing, "Smoothing strength, 0 = none")
+      ->check(CLI::Range(0.0, 4.0));
   cmd->add_option("--spring-steps", args->spring_steps,
                   "Mass-spring inflation steps after Taubin smoothing (paper section 6; 0 = off)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--remesher", args->remesher,
-                  "adaptive (our graded remesher onto the analytic lift) | cgal (CGAL's isotropic remeshing)")
+                  "adaptive (our graded remesher onto the analytic lift) | cgal (CGAL's isotropic "
+                  "remeshing)")
       ->check(CLI::IsMember({"adaptive", "cgal"}))
       ->capture_default_str();
   cmd->add_option("--subdivisions", args->subdivisions,
-                  "Loop subdivision levels after smoothing (each: 4x the faces; the steps before work coarser)")
+                  "Loop subdivision levels after smoothing (each: 4x the faces; the steps before "
+                  "work coarser)")
       ->check(CLI::Range(0, 3))
       ->capture_default_str();
-  cmd->add_option("--anisotropic", args->anisotropic, "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
+  cmd->add_option("--anisotropic", args->anisotropic,
+                  "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
       ->check(CLI::Range(0, 20));
   cmd->add_option("--time-limit", args->time_limit, "Seconds before giving up on one drawing")
       ->check(CLI::Range(0.1, 3600.0));
   cmd->add_option("--max-points", args->limits.max_points, "Most input points over all strokes")
       ->capture_default_str();
-  cmd->add_option("--max-strokes", args->limits.max_strokes, "Most input strokes")->capture_default_str();
+  cmd->add_option("--max-strokes", args->limits.max_strokes, "Most input strokes")
+      ->capture_default_str();
   cmd->add_option("--max-endpoints", args->limits.max_endpoints, "Most open-stroke ends")
       ->capture_default_str();
   cmd->add_option("--max-triangles", args->limits.max_triangles, "Most triangles in the mesh")
       ->capture_default_str();
   cmd->add_option("--max-input-mb", args->max_input_mb, "Largest input file, MiB")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->callback([&action, args] {
     action = [args] {
       return run_guarded([&] {
@@ -132,7 +142,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
           const Deadline whole_run(args->time_limit, [&cancel] { return cancel.load(); });
           const Sketch sketch = read_sketch_file(args->input, whole_run);
           PipelineOptions opt;
-          opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+          opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto
+                                                      : PrepareOptions::Orient::AsDrawn;
           opt.alternative = args->alternative;
           opt.stop_after = args->stage == "embedding" ? Stage::Embedding : Stage::Final;
           opt.surface.resolution = args->resolution;
@@ -144,7 +155,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.remesher = args->remesher == "adaptive" ? Remesher::Adaptive : Remesher::Cgal;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;
-          opt.prepare.max_strokes = args->limits.max_strokes;  // one limit, checked where it applies
+          opt.prepare.max_strokes =
+              args->limits.max_strokes;  // one limit, checked where it applies
           opt.prepare.max_total_points = args->limits.max_points;
           opt.cancelled = [&whole_run] { return whole_run.expired(); };
           return run_pipeline(sketch, opt);
@@ -155,7 +167,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
           // The same fit figures `smoothsketch eval` prints, for the mesh just written.
           // Extreme coordinates (near 1e308) can defeat the rasterizer: the mesh still counts.
           try {
-            j["fit"] = nlohmann::json::parse(fit_report_json(evaluate_fit(read_sketch_file(args->input), result.mesh)));
+            j["fit"] = nlohmann::json::parse(
+                fit_report_json(evaluate_fit(read_sketch_file(args->input), result.mesh)));
           } catch (const std::exception& e) {
             j["fit"] = {{"error", e.what()}};
           }

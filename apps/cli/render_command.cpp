@@ -14,7 +14,8 @@ void add_render_command(CLI::App& app, Action& action) {
     int size = 512;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("render", "Picture of a mesh: front view (strokes overlaid) and oblique view, shaded");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Picture of a mesh: front view (strokes overlaid) and oblique view, shaded");
   cmd->add_option("mesh", a->mesh, "The mesh (.obj or .ply)")->required();
   cmd->add_option("-o,--output", a->output, "Output .png")->required();
   cmd->add_option("--sketch", a->sketch, "Overlay this drawing's strokes on the front view");

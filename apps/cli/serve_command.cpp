@@ -28,14 +28,16 @@ int exec_server(const std::string& argv0, const std::vector<std::string>& args) 
   std::cout.flush();
   ::execv(server.c_str(), argv.data());
   const int error = errno;
-  std::cerr << "smoothsketch: cannot start the web server " << server << ": " << std::strerror(error) << "\n";
+  std::cerr << "smoothsketch: cannot start the web server " << server << ": "
+            << std::strerror(error) << "\n";
   return kFailure;
 }
 }  // namespace
 
 void add_serve_command(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand(
-      "serve", "Serve the web app and the JSON API (POST /api/mesh, /api/complete); `serve --help` for its options");
+  CLI::App* cmd = app.add_subcommand("serve",
+                                     "Serve the web app and the JSON API (POST /api/mesh, "
+                                     "/api/complete); `serve --help` for its options");
   // Everything after `serve` goes to the server as it is, --help included.
   cmd->prefix_command();
   cmd->set_help_flag();

@@ -15,11 +15,14 @@ namespace smoothsketch::server {
 
 using nlohmann::json;
 
-Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke, int point,
-                  const std::string& what, const std::string& hint) {
-  json e = {{"kind", kind}, {"message", message}, {"what", what.empty() ? message : what},
+Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke,
+                  int point, const std::string& what, const std::string& hint) {
+  json e = {{"kind", kind},
+            {"message", message},
+            {"what", what.empty() ? message : what},
             {"stroke", stroke >= 0 ? json(stroke) : json(nullptr)},
-            {"point", point >= 0 ? json(point) : json(nullptr)}, {"hint", hint}};
+            {"point", point >= 0 ? json(point) : json(nullptr)},
+            {"hint", hint}};
   Reply r;
   r.status = status;
   r.body = json{{"error", e}}.dump();
@@ -37,7 +40,8 @@ std::string param(const Params& p, const std::string& key, const std::string& fa
   return it == p.end() ? fallback : it->second;
 }
 
-double number_param(const Params& p, const std::string& key, double fallback, double lo, double hi) {
+double number_param(const Params& p, const std::string& key, double fallback, double lo,
+                    double hi) {
   auto it = p.find(key);
   if (it == p.end() || it->second.empty()) return fallback;
   size_t used = 0;
@@ -59,10 +63,12 @@ bool is_svg(const std::string& content_type, const std::string& body) {
   return first != std::string::npos && body[first] == '<';
 }
 
-Sketch parse_sketch(const std::string& body, const std::string& content_type, const Deadline& deadline = {}) {
+Sketch parse_sketch(const std::string& body, const std::string& content_type,
+                    const Deadline& deadline = {}) {
   if (body.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error("the request body is empty", -1, -1, "send a smoothsketch-strokes JSON document");
-  return is_svg(content_type, body) ? read_sketch_svg(body, deadline) : read_sketch_json(body, deadline);
+  return is_svg(content_type, body) ? read_sketch_svg(body, deadline)
+                                    : read_sketch_json(body, deadline);
 }
 
 PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
@@ -71,10 +77,13 @@ PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
   o.surface.inflation = number_param(p, "inflation", 1.0, 0.0, 4.0);
   o.surface.smoothing = number_param(p, "smoothing", 1.0, 0.0, 4.0);
   o.alternative = static_cast<int>(number_param(p, "alternative", 0, 0, 20));
-  o.time_limit_seconds = number_param(p, "time_limit", limits.time_limit_seconds, 0.1, limits.time_limit_seconds);
+  o.time_limit_seconds =
+      number_param(p, "time_limit", limits.time_limit_seconds, 0.1, limits.time_limit_seconds);
   const std::string orient = param(p, "orient", "as-drawn");
-  if (orient != "as-drawn" && orient != "auto") throw BadParam{"parameter 'orient' must be 'as-drawn' or 'auto'"};
-  o.prepare.orient = orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+  if (orient != "as-drawn" && orient != "auto")
+    throw BadParam{"parameter 'orient' must be 'as-drawn' or 'auto'"};
+  o.prepare.orient =
+      orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
   return o;
 }
 
@@ -86,14 +95,16 @@ Reply guarded(F&& body) {
   } catch (const BadParam& e) {
     return error_reply(400, "bad_parameter", e.message);
   } catch (const NotCompletableError& e) {
-    return error_reply(422, "not_completable", e.what(), e.stroke(), e.point(), e.message(), e.hint());
+    return error_reply(422, "not_completable", e.what(), e.stroke(), e.point(), e.message(),
+                       e.hint());
   } catch (const LimitError& e) {
     return error_reply(422, "limit", e.what(), e.stroke(), e.point(), e.message(), e.hint());
   } catch (const IoError& e) {
     // The drawing was fine but the result cannot be encoded as asked (float range).
     return error_reply(422, "output", e.what(), e.stroke(), e.point(), e.message(), e.hint());
   } catch (const Error& e) {
-    return error_reply(400, "invalid_input", e.what(), e.stroke(), e.point(), e.message(), e.hint());
+    return error_reply(400, "invalid_input", e.what(), e.stroke(), e.point(), e.message(),
+                       e.hint());
   } catch (const std::bad_alloc&) {
     return error_reply(422, "limit", "out of memory (the drawing is too large)");
   } catch (const std::exception& e) {
@@ -106,16 +117,19 @@ std::string float_json_array_vertices(const TriMesh& m) {
   json v = json::array();
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k)
-      v.push_back(checked_float(m.vertices[i][k], i, k, "JSON mesh reply", "ask for format=obj (full double precision) or scale the drawing down"));
+      v.push_back(
+          checked_float(m.vertices[i][k], i, k, "JSON mesh reply",
+                        "ask for format=obj (full double precision) or scale the drawing down"));
   return v.dump();
 }
 }  // namespace
 
-Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
-               std::function<bool()> cancelled) {
+Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params,
+               const ApiLimits& limits, std::function<bool()> cancelled) {
   return guarded([&] {
     const std::string format = param(params, "format", "json");
-    if (format != "json" && format != "glb" && format != "obj" && format != "ply" && format != "stl")
+    if (format != "json" && format != "glb" && format != "obj" && format != "ply" &&
+        format != "stl")
       throw BadParam{"parameter 'format' must be json, glb, obj, ply or stl"};
     PipelineOptions opt = options_from(params, limits);
     opt.cancelled = std::move(cancelled);
@@ -125,19 +139,22 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
     Reply r;
     if (format != "json") {
       r.body = encode_mesh(result.mesh, format);
-      r.content_type = format == "glb" ? "model/gltf-binary" : format == "obj" ? "text/plain; charset=utf-8"
-                                                                               : "application/octet-stream";
+      r.content_type = format == "glb"   ? "model/gltf-binary"
+                       : format == "obj" ? "text/plain; charset=utf-8"
+                                         : "application/octet-stream";
       r.headers["X-Smoothsketch-Report"] = report.dump();
       r.headers["Content-Disposition"] = "attachment; filename=\"smoothsketch." + format + "\"";
       return r;
     }
     const CompletionAlternative* alt = result.completion.alternatives.empty()
-        ? nullptr : &result.completion.alternatives[opt.alternative];
+                                           ? nullptr
+                                           : &result.completion.alternatives[opt.alternative];
     json faces = json::array();
     for (const Tri& f : result.mesh.faces)
       for (int i : f) faces.push_back(i);
     // Splice the big vertex array in as text so it is serialized once, in single precision.
-    json rest = {{"report", report}, {"overlay", overlay_json(result.prepared, result.labeled, alt)}};
+    json rest = {{"report", report},
+                 {"overlay", overlay_json(result.prepared, result.labeled, alt)}};
     r.body = "{\"format\":\"smoothsketch-mesh-reply\",\"version\":1,\"mesh\":{\"vertices\":" +
              float_json_array_vertices(result.mesh) + ",\"faces\":" + faces.dump() + "}," +
              rest.dump().substr(1);
@@ -145,8 +162,8 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
   });
 }
 
-Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
-                   std::function<bool()> cancelled) {
+Reply api_complete(const std::string& body, const std::string& content_type, const Params& params,
+                   const ApiLimits& limits, std::function<bool()> cancelled) {
   return guarded([&] {
     PipelineOptions opt = options_from(params, limits);
     opt.cancelled = std::move(cancelled);
@@ -160,7 +177,8 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
     deadline.check("completing the drawing");
     if (prepared.endpoints.size() > opt.limits.max_endpoints)
       throw LimitError("the drawing has " + std::to_string(prepared.endpoints.size()) +
-                       " open-stroke ends, more than the limit of " + std::to_string(opt.limits.max_endpoints));
+                       " open-stroke ends, more than the limit of " +
+                       std::to_string(opt.limits.max_endpoints));
     const auto t1 = std::chrono::steady_clock::now();
     json j = {{"format", "smoothsketch-complete-reply"}, {"version", 1}};
     if (!prepared.has_endpoints()) {
@@ -171,7 +189,8 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
       j["alternatives"] = json::array();
     } else {
       const Completion c = complete_drawing(prepared, opt.completion);
-      if (c.alternatives.empty()) throw NotCompletableError("no consistent completion of the drawing exists");
+      if (c.alternatives.empty())
+        throw NotCompletableError("no consistent completion of the drawing exists");
       const int k = std::min<int>(opt.alternative, static_cast<int>(c.alternatives.size()) - 1);
       j["overlay"] = overlay_json(prepared, c.alternatives[k].labeled, &c.alternatives[k]);
       j["alternatives"] = alternatives_json(prepared, c);

@@ -11,7 +11,8 @@ using Params = std::multimap<std::string, std::string>;  // query parameters
 
 struct Reply {
   int status = 200;
-  std::string content_type = "application/json; charset=utf-8";  // "; charset" keeps httplib from brotli-compressing
+  std::string content_type =
+      "application/json; charset=utf-8";  // "; charset" keeps httplib from brotli-compressing
   std::string body;
   std::map<std::string, std::string> headers;
 };
@@ -25,12 +26,12 @@ struct ApiLimits {
 // json: {"mesh":{"vertices":[x,y,z,..],"faces":[i,j,k,..]},"report":{..},"overlay":{..}}
 // other formats: the encoded file, with the report in the X-Smoothsketch-Report header.
 // `cancelled` is polled by the pipeline (e.g. a newer request from the same page arrived).
-Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
-               std::function<bool()> cancelled = {});
+Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params,
+               const ApiLimits& limits, std::function<bool()> cancelled = {});
 
 // POST /api/complete: {"overlay":{..},"alternatives":[..],"endpoints":[..]} (drawing frame).
-Reply api_complete(const std::string& body, const std::string& content_type, const Params& params, const ApiLimits& limits,
-                   std::function<bool()> cancelled = {});
+Reply api_complete(const std::string& body, const std::string& content_type, const Params& params,
+                   const ApiLimits& limits, std::function<bool()> cancelled = {});
 
 // POST /api/sketch: a JSON or SVG drawing in, the library's canonical sketch JSON out (for
 // loading SVG files in the page with the library's own reader).

@@ -12,14 +12,21 @@ int main(int argc, char** argv) {
   using smoothsketch::server::ServerOptions;
   ServerOptions o;
   double max_body_mb = 16;
-  CLI::App app{"smoothsketch serve: the web app and the JSON API (POST /api/mesh, /api/complete)", "smoothsketch serve"};
-  app.add_option("--port", o.port, "TCP port; 0 picks a free one (printed)")->check(CLI::Range(0, 65535));
+  CLI::App app{"smoothsketch serve: the web app and the JSON API (POST /api/mesh, /api/complete)",
+               "smoothsketch serve"};
+  app.add_option("--port", o.port, "TCP port; 0 picks a free one (printed)")
+      ->check(CLI::Range(0, 65535));
   app.add_option("--host", o.host, "Address to listen on (loopback by default)");
-  app.add_option("--web-root", o.web_root, "Directory of the built web app (default: next to the executable)");
-  app.add_option("--max-body-mb", max_body_mb, "Largest request body accepted, in MiB")->check(CLI::Range(0.001, 1024.0));
-  app.add_option("--max-concurrent", o.max_concurrent, "Drawings meshed at once; more get 503")->check(CLI::Range(1, 64));
-  app.add_option("--time-limit", o.limits.time_limit_seconds, "Seconds allowed per request")->check(CLI::Range(0.1, 600.0));
-  app.add_option("--max-resolution", o.limits.max_resolution, "Largest mesh resolution a request may ask for")
+  app.add_option("--web-root", o.web_root,
+                 "Directory of the built web app (default: next to the executable)");
+  app.add_option("--max-body-mb", max_body_mb, "Largest request body accepted, in MiB")
+      ->check(CLI::Range(0.001, 1024.0));
+  app.add_option("--max-concurrent", o.max_concurrent, "Drawings meshed at once; more get 503")
+      ->check(CLI::Range(1, 64));
+  app.add_option("--time-limit", o.limits.time_limit_seconds, "Seconds allowed per request")
+      ->check(CLI::Range(0.1, 600.0));
+  app.add_option("--max-resolution", o.limits.max_resolution,
+                 "Largest mesh resolution a request may ask for")
       ->check(CLI::Range(0.1, 8.0));
   try {
     app.parse(argc, argv);

@@ -30,7 +30,8 @@ json overlay_json(const PreparedSketch& prepared, const LabeledDrawing& labeled,
   if (alternative)
     for (const HiddenPath& p : alternative->paths)
       for (int i : p.hidden_cusps)
-        if (i >= 0 && i < static_cast<int>(p.points.size())) hidden_cusp_points.push_back(p.points[i]);
+        if (i >= 0 && i < static_cast<int>(p.points.size()))
+          hidden_cusp_points.push_back(p.points[i]);
   json visible_cusps = json::array();
   for (const LabeledCurve& c : labeled.curves) {
     json pts = json::array();
@@ -41,29 +42,36 @@ json overlay_json(const PreparedSketch& prepared, const LabeledDrawing& labeled,
       // A cusp between two hidden segments is a hidden cusp (paper section 4); keep the
       // completion's own list when it has one.
       const bool hidden = !c.visible[i] && !c.visible[(i + n - 1) % n];
-      if (hidden && !alternative) hidden_cusp_points.push_back(c.points[i]);
-      else if (!hidden) visible_cusps.push_back(point_json(f, c.points[i]));
+      if (hidden && !alternative)
+        hidden_cusp_points.push_back(c.points[i]);
+      else if (!hidden)
+        visible_cusps.push_back(point_json(f, c.points[i]));
     }
     std::vector<int> labels(c.label.begin(), c.label.end());
     json visible = json::array();
     for (bool v : c.visible) visible.push_back(v);
-    curves.push_back({{"points", pts}, {"visible", visible}, {"label", labels}, {"cusps", c.cusps}});
+    curves.push_back(
+        {{"points", pts}, {"visible", visible}, {"label", labels}, {"cusps", c.cusps}});
   }
   // Dedupe (a cusp can be listed by the path and by the curve).
   std::vector<Vec2> unique;
   for (Vec2 p : hidden_cusp_points)
-    if (std::none_of(unique.begin(), unique.end(), [&](Vec2 q) { return near(p, q, 1e-9); })) unique.push_back(p);
+    if (std::none_of(unique.begin(), unique.end(), [&](Vec2 q) { return near(p, q, 1e-9); }))
+      unique.push_back(p);
   for (Vec2 p : unique) hidden_cusps.push_back(point_json(f, p));
   json endpoints = json::array();
   for (const Endpoint& e : prepared.endpoints)
-    endpoints.push_back({{"stroke", e.stroke}, {"start", e.is_start},
+    endpoints.push_back({{"stroke", e.stroke},
+                         {"start", e.is_start},
                          {"kind", e.kind == EndpointKind::TJunction ? "T" : "cusp"},
-                         {"position", point_json(f, e.position)}, {"occluder", e.occluder}});
+                         {"position", point_json(f, e.position)},
+                         {"occluder", e.occluder}});
   int hidden_segments = 0;
   for (const LabeledCurve& c : labeled.curves)
     hidden_segments += static_cast<int>(std::count(c.visible.begin(), c.visible.end(), false));
-  return {{"frame", "drawing"}, {"curves", curves}, {"hidden_cusps", hidden_cusps},
-          {"visible_cusps", visible_cusps}, {"endpoints", endpoints}, {"hidden_segments", hidden_segments}};
+  return {{"frame", "drawing"},           {"curves", curves},
+          {"hidden_cusps", hidden_cusps}, {"visible_cusps", visible_cusps},
+          {"endpoints", endpoints},       {"hidden_segments", hidden_segments}};
 }
 
 json alternatives_json(const PreparedSketch& prepared, const Completion& completion) {
@@ -73,11 +81,17 @@ json alternatives_json(const PreparedSketch& prepared, const Completion& complet
     for (const HiddenPath& p : a.paths) {
       json pts = json::array();
       for (Vec2 q : p.points) pts.push_back(point_json(prepared.frame, q));
-      paths.push_back({{"from_endpoint", p.from_endpoint}, {"to_endpoint", p.to_endpoint},
-                       {"points", pts}, {"hidden_cusps", p.hidden_cusps}, {"energy", p.energy}});
+      paths.push_back({{"from_endpoint", p.from_endpoint},
+                       {"to_endpoint", p.to_endpoint},
+                       {"points", pts},
+                       {"hidden_cusps", p.hidden_cusps},
+                       {"energy", p.energy}});
     }
-    out.push_back({{"energy", a.energy}, {"score", a.score}, {"genus", a.genus},
-                   {"components", a.components}, {"paths", paths},
+    out.push_back({{"energy", a.energy},
+                   {"score", a.score},
+                   {"genus", a.genus},
+                   {"components", a.components},
+                   {"paths", paths},
                    {"overlay", overlay_json(prepared, a.labeled, &a)}});
   }
   return out;
@@ -98,38 +112,70 @@ json fit_json(const Sketch& sketch, const TriMesh& m) {
     return nullptr;  // a figure for people: leave it out rather than fail the mesh
   }
   auto dist = [](const DistanceStats& d) {
-    return d.valid ? json{{"mean", d.mean}, {"p95", d.p95}, {"max", d.max}, {"within_1pct", d.within_1pct}} : json(nullptr);
+    return d.valid ? json{{"mean", d.mean},
+                          {"p95", d.p95},
+                          {"max", d.max},
+                          {"within_1pct", d.within_1pct}}
+                   : json(nullptr);
   };
-  return {{"iou", f.iou}, {"mesh_outside_drawing", f.mesh_outside_drawing}, {"drawing_uncovered", f.drawing_uncovered},
-          {"drawing_to_mesh", dist(f.drawing_to_mesh)}, {"mesh_to_drawing", dist(f.mesh_to_drawing)},
-          {"self_intersections", f.self_intersections}, {"roundness", f.roundness},
-          {"depth_to_diagonal", f.diagonal > 0 ? f.z_extent / f.diagonal : 0.0},
-          {"dihedral_p95", f.dihedral_p95}, {"min_angle_p5", f.min_angle_p5},
-          {"ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()},
-          {"about", "silhouette IoU and visible-contour distances (fractions of the drawing diagonal), as smoothsketch eval"}};
+  return {
+      {"iou", f.iou},
+      {"mesh_outside_drawing", f.mesh_outside_drawing},
+      {"drawing_uncovered", f.drawing_uncovered},
+      {"drawing_to_mesh", dist(f.drawing_to_mesh)},
+      {"mesh_to_drawing", dist(f.mesh_to_drawing)},
+      {"self_intersections", f.self_intersections},
+      {"roundness", f.roundness},
+      {"depth_to_diagonal", f.diagonal > 0 ? f.z_extent / f.diagonal : 0.0},
+      {"dihedral_p95", f.dihedral_p95},
+      {"min_angle_p5", f.min_angle_p5},
+      {"ms",
+       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()},
+      {"about",
+       "silhouette IoU and visible-contour distances (fractions of the drawing diagonal), as "
+       "smoothsketch eval"}};
 }
 
 json report_json(const Sketch& sketch, const PipelineResult& r, const PipelineOptions& o) {
   const MeshTopology t = mesh_topology(r.mesh);
   int tjunctions = 0, cusps = 0;
-  for (const Endpoint& e : r.prepared.endpoints) (e.kind == EndpointKind::TJunction ? tjunctions : cusps)++;
+  for (const Endpoint& e : r.prepared.endpoints)
+    (e.kind == EndpointKind::TJunction ? tjunctions : cusps)++;
   double total = 0;
   for (const auto& [k, v] : r.stage_ms) total += v;
-  json j = {{"vertices", t.vertices}, {"faces", t.faces}, {"edges", t.edges},
-            {"components", t.components}, {"euler_characteristic", t.euler_characteristic},
-            {"genus", t.genus}, {"closed", t.closed()}, {"edge_manifold", t.edge_manifold()},
-            {"oriented", t.oriented()}, {"signed_volume", t.signed_volume},
-            {"strokes", r.prepared.strokes.size()}, {"endpoints", r.prepared.endpoints.size()},
-            {"tjunctions", tjunctions}, {"cusps", cusps},
-            {"panels", r.panels.panels.size()}, {"clusters", r.panels.clusters.size()},
-            {"complex_genus", r.panels.genus}, {"complex_components", r.panels.components},
-            {"alternatives", r.completion.alternatives.size()}, {"alternative", o.alternative},
-            {"stage_ms", r.stage_ms}, {"total_ms", total},
-            {"options", {{"resolution", o.surface.resolution}, {"inflation", o.surface.inflation},
-                         {"smoothing", o.surface.smoothing}, {"time_limit_seconds", o.time_limit_seconds}}}};
+  json j = {{"vertices", t.vertices},
+            {"faces", t.faces},
+            {"edges", t.edges},
+            {"components", t.components},
+            {"euler_characteristic", t.euler_characteristic},
+            {"genus", t.genus},
+            {"closed", t.closed()},
+            {"edge_manifold", t.edge_manifold()},
+            {"oriented", t.oriented()},
+            {"signed_volume", t.signed_volume},
+            {"strokes", r.prepared.strokes.size()},
+            {"endpoints", r.prepared.endpoints.size()},
+            {"tjunctions", tjunctions},
+            {"cusps", cusps},
+            {"panels", r.panels.panels.size()},
+            {"clusters", r.panels.clusters.size()},
+            {"complex_genus", r.panels.genus},
+            {"complex_components", r.panels.components},
+            {"alternatives", r.completion.alternatives.size()},
+            {"alternative", o.alternative},
+            {"stage_ms", r.stage_ms},
+            {"total_ms", total},
+            {"options",
+             {{"resolution", o.surface.resolution},
+              {"inflation", o.surface.inflation},
+              {"smoothing", o.surface.smoothing},
+              {"time_limit_seconds", o.time_limit_seconds}}}};
   if (!r.completion.alternatives.empty()) {
-    const CompletionAlternative& a = r.completion.alternatives[std::min<size_t>(o.alternative, r.completion.alternatives.size() - 1)];
-    j["completion"] = {{"energy", a.energy}, {"score", a.score}, {"genus", a.genus}, {"components", a.components}};
+    const CompletionAlternative& a =
+        r.completion
+            .alternatives[std::min<size_t>(o.alternative, r.completion.alternatives.size() - 1)];
+    j["completion"] = {
+        {"energy", a.energy}, {"score", a.score}, {"genus", a.genus}, {"components", a.components}};
   }
   j["fit"] = fit_json(sketch, r.mesh);
   return j;

@@ -22,6 +22,7 @@ nlohmann::json alternatives_json(const PreparedSketch& prepared, const Completio
 nlohmann::json fit_json(const Sketch& sketch, const TriMesh& output_mesh);
 
 // Counts, topology, stage times and fit of one /api/mesh run.
-nlohmann::json report_json(const Sketch& sketch, const PipelineResult& result, const PipelineOptions& options);
+nlohmann::json report_json(const Sketch& sketch, const PipelineResult& result,
+                           const PipelineOptions& options);
 
 }  // namespace smoothsketch::server

@@ -1,12 +1,12 @@
 #include "server/server.hpp"
 
+#include <pthread.h>
+#include <unistd.h>
 #include <algorithm>
 #include <csignal>
 #include <functional>
-#include <map>
-#include <pthread.h>
-#include <unistd.h>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -141,29 +141,40 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
       const std::function<bool()> superseded = sessions.enter(req);  // before the slot check
       if (!slots.try_take()) {
         res.set_header("Retry-After", "1");
-        return send(res, error_reply(503, "busy", "the server is busy with other drawings; try again"));
+        return send(res,
+                    error_reply(503, "busy", "the server is busy with other drawings; try again"));
       }
-      struct Release { Slots& s; ~Release() { s.give_back(); } } release{slots};
+      struct Release {
+        Slots& s;
+        ~Release() { s.give_back(); }
+      } release{slots};
       Reply reply = api(req, superseded);
       if (reply.status != 200 && superseded && superseded())
-        reply = error_reply(409, "superseded", "a newer drawing from the same page replaced this request");
+        reply = error_reply(409, "superseded",
+                            "a newer drawing from the same page replaced this request");
       send(res, reply);
     };
   };
   const ApiLimits limits = o.limits;
-  svr.Post("/api/mesh", compute(mesh_slots, [limits](const httplib::Request& r, std::function<bool()> cancelled) {
-    return api_mesh(r.body, r.get_header_value("Content-Type"), r.params, limits, std::move(cancelled));
-  }));
-  svr.Post("/api/complete", compute(light_slots, [limits](const httplib::Request& r, std::function<bool()> cancelled) {
-    return api_complete(r.body, r.get_header_value("Content-Type"), r.params, limits, std::move(cancelled));
-  }));
-  svr.Post("/api/sketch", compute(light_slots, [](const httplib::Request& r, std::function<bool()>) {
-    return api_sketch(r.body, r.get_header_value("Content-Type"));
-  }));
+  svr.Post("/api/mesh", compute(mesh_slots, [limits](const httplib::Request& r,
+                                                     std::function<bool()> cancelled) {
+             return api_mesh(r.body, r.get_header_value("Content-Type"), r.params, limits,
+                             std::move(cancelled));
+           }));
+  svr.Post("/api/complete", compute(light_slots, [limits](const httplib::Request& r,
+                                                          std::function<bool()> cancelled) {
+             return api_complete(r.body, r.get_header_value("Content-Type"), r.params, limits,
+                                 std::move(cancelled));
+           }));
+  svr.Post("/api/sketch",
+           compute(light_slots, [](const httplib::Request& r, std::function<bool()>) {
+             return api_sketch(r.body, r.get_header_value("Content-Type"));
+           }));
   svr.Get("/api/health", [&](const httplib::Request&, httplib::Response& res) {
-    res.set_content(std::string("{\"ok\":true,\"version\":\"") + SMOOTHSKETCH_VERSION + "\",\"max_body_bytes\":" +
-                        std::to_string(o.max_body_bytes) + ",\"max_concurrent\":" +
-                        std::to_string(o.max_concurrent) + ",\"in_flight\":" + std::to_string(mesh_slots.in_use()) +
+    res.set_content(std::string("{\"ok\":true,\"version\":\"") + SMOOTHSKETCH_VERSION +
+                        "\",\"max_body_bytes\":" + std::to_string(o.max_body_bytes) +
+                        ",\"max_concurrent\":" + std::to_string(o.max_concurrent) +
+                        ",\"in_flight\":" + std::to_string(mesh_slots.in_use()) +
                         ",\"peak_in_flight\":" + std::to_string(mesh_slots.peak()) +
                         ",\"complete_in_flight\":" + std::to_string(light_slots.in_use()) +
                         ",\"complete_peak_in_flight\":" + std::to_string(light_slots.peak()) + "}",
@@ -171,30 +182,41 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   });
   if (!root.empty()) {
     // Everything the page loads comes from here: no CDN, works offline.
-    svr.set_mount_point("/", root, {{"Cache-Control", "no-cache"},
-                                    {"X-Content-Type-Options", "nosniff"},
-                                    {"Content-Security-Policy",
-                                     "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'"}});
+    svr.set_mount_point(
+        "/", root,
+        {{"Cache-Control", "no-cache"},
+         {"X-Content-Type-Options", "nosniff"},
+         {"Content-Security-Policy",
+          "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'"}});
   } else {
-    svr.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(kFallbackPage, "text/html"); });
+    svr.Get("/", [](const httplib::Request&, httplib::Response& res) {
+      res.set_content(kFallbackPage, "text/html");
+    });
   }
   // Errors httplib produces itself (413 payload too large, 404, 400) get a JSON body too.
-  svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {
+  svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req,
+                                                                httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
     // httplib parses form-encoded bodies (curl's default for -d) and caps them at 8 KiB.
-    const bool form = req.get_header_value("Content-Type").find("x-www-form-urlencoded") != std::string::npos;
-    const Reply r = res.status != 413 ? error_reply(res.status, "http", "HTTP error " + std::to_string(res.status))
-        : form ? error_reply(413, "too_large", "form-encoded bodies are limited to 8 KiB", -1, -1, {},
-                             "send the sketch with Content-Type: application/json")
-               : error_reply(413, "too_large", "the request body is larger than the server's limit");
+    const bool form =
+        req.get_header_value("Content-Type").find("x-www-form-urlencoded") != std::string::npos;
+    const Reply r =
+        res.status != 413
+            ? error_reply(res.status, "http", "HTTP error " + std::to_string(res.status))
+        : form
+            ? error_reply(413, "too_large", "form-encoded bodies are limited to 8 KiB", -1, -1, {},
+                          "send the sketch with Content-Type: application/json")
+            : error_reply(413, "too_large", "the request body is larger than the server's limit");
     res.set_content(r.body, r.content_type);
     return httplib::Server::HandlerResponse::Handled;
   }));
-  svr.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
-    send(res, error_reply(500, "internal", "internal server error"));
-  });
+  svr.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+        send(res, error_reply(500, "internal", "internal server error"));
+      });
 
-  const int port = o.port == 0 ? svr.bind_to_any_port(o.host) : (svr.bind_to_port(o.host, o.port) ? o.port : -1);
+  const int port =
+      o.port == 0 ? svr.bind_to_any_port(o.host) : (svr.bind_to_port(o.host, o.port) ? o.port : -1);
   if (port <= 0) {
     std::cerr << "smoothsketch: cannot listen on " << o.host << ":" << o.port << "\n";
     kill(getpid(), SIGTERM);  // release the signal thread
@@ -202,7 +224,8 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
     return 6;
   }
   std::cout << "smoothsketch: serving http://" << o.host << ":" << port << "/"
-            << (root.empty() ? " (web app not built: API only)" : " (web app from " + root + ")") << std::endl;
+            << (root.empty() ? " (web app not built: API only)" : " (web app from " + root + ")")
+            << std::endl;
   const bool ok = svr.listen_after_bind();
   pthread_kill(signal_thread.native_handle(), SIGTERM);
   signal_thread.join();

@@ -12,9 +12,12 @@ namespace fs = std::filesystem;
 std::string find_web_root(const std::string& explicit_dir, const std::string& argv0) {
   std::error_code ec;
   if (!explicit_dir.empty())  // asked for: that one or none
-    return fs::is_regular_file(fs::path(explicit_dir) / "index.html", ec) ? fs::weakly_canonical(explicit_dir, ec).string() : "";
+    return fs::is_regular_file(fs::path(explicit_dir) / "index.html", ec)
+               ? fs::weakly_canonical(explicit_dir, ec).string()
+               : "";
   std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("SMOOTHSKETCH_WEB_ROOT"); env && *env) candidates.push_back(env);
+  if (const char* env = std::getenv("SMOOTHSKETCH_WEB_ROOT"); env && *env)
+    candidates.push_back(env);
   fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) exe = fs::absolute(argv0, ec);
   const fs::path dir = exe.parent_path();

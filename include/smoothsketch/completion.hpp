@@ -16,21 +16,21 @@ namespace smoothsketch {
 
 // Design note 3.2: one visible endpoint as the completion sees it.
 struct CompletionEndpoint {
-  int endpoint = -1;        // index into PreparedSketch::endpoints
-  bool is_end = false;      // E (a stroke ends here) or S (a stroke starts here)
-  bool is_t = false;        // T-point or cusp
+  int endpoint = -1;    // index into PreparedSketch::endpoints
+  bool is_end = false;  // E (a stroke ends here) or S (a stroke starts here)
+  bool is_t = false;    // T-point or cusp
   Vec2 position;
-  Vec2 ray;                 // from the point into the hidden curve
-  Vec2 tangent;             // oriented tangent of the hidden curve at the point (paper 4.2)
-  int hidden_label = 0;     // 2 at a T, 1 at a cusp
+  Vec2 ray;              // from the point into the hidden curve
+  Vec2 tangent;          // oriented tangent of the hidden curve at the point (paper 4.2)
+  int hidden_label = 0;  // 2 at a T, 1 at a cusp
 };
 
 // The shape of a hidden path between an E and an S endpoint.
 enum class PathKind {
-  Arc,             // T->T or cusp->cusp: one Bezier arc (paper)
-  ThroughCusp,     // T<->cusp: two arcs through one hidden cusp (paper)
-  TwoCuspsU,       // T->T through two hidden cusps joined by a U (Fig. 13 "back leg", one body)
-  TwoCuspsTorus,   // cusp->cusp through two hidden cusps (a torus seen nearly edge-on)
+  Arc,            // T->T or cusp->cusp: one Bezier arc (paper)
+  ThroughCusp,    // T<->cusp: two arcs through one hidden cusp (paper)
+  TwoCuspsU,      // T->T through two hidden cusps joined by a U (Fig. 13 "back leg", one body)
+  TwoCuspsTorus,  // cusp->cusp through two hidden cusps (a torus seen nearly edge-on)
 };
 const char* path_kind_name(PathKind k);
 
@@ -39,21 +39,24 @@ struct HiddenPath {
   int from_endpoint = -1;  // E endpoint (index into PreparedSketch::endpoints)
   int to_endpoint = -1;    // S endpoint
   PathKind kind = PathKind::Arc;
-  std::vector<Vec2> points;        // polyline, from -> to, world frame
-  std::vector<int> hidden_cusps;   // indices into points
-  double energy = 0;               // E_curve + E_endpoints
+  std::vector<Vec2> points;       // polyline, from -> to, world frame
+  std::vector<int> hidden_cusps;  // indices into points
+  double energy = 0;              // E_curve + E_endpoints
   double e_curve = 0, e_endpoints = 0;
 };
 
 // One configuration of hidden paths with its labeling.
 struct CompletionAlternative {
   std::vector<HiddenPath> paths;
-  double energy = 0;        // sum of pair energies (likelihood = exp(-energy))
-  double score = 0;         // ranking score (energy plus topology prior); lower is better
+  double energy = 0;                // sum of pair energies (likelihood = exp(-energy))
+  double score = 0;                 // ranking score (energy plus topology prior); lower is better
   int genus = -1, components = -1;  // of the surface this completion implies
   int euler_characteristic = 0;     // Morse chi (design note 6.4)
-  LabeledDrawing labeled;   // the completed, labeled drawing
-  struct Face { Vec2 sample; int sheets = 0; };
+  LabeledDrawing labeled;           // the completed, labeled drawing
+  struct Face {
+    Vec2 sample;
+    int sheets = 0;
+  };
   std::vector<Face> faces;  // bounded faces of the completed drawing with their sheet counts
 };
 
@@ -72,11 +75,12 @@ struct Completion {
 };
 
 struct CompletionOptions {
-  int keep_configurations = 10;  // greedy search beam (the paper's 10 best)
-  int max_alternatives = 5;      // consistent completions kept
+  int keep_configurations = 10;     // greedy search beam (the paper's 10 best)
+  int max_alternatives = 5;         // consistent completions kept
   double extra_cusp_penalty = 1.0;  // topology prior per hidden cusp beyond the minimum
   int candidates_per_endpoint = 8;  // nearest S endpoints scored for each E endpoint
-  double cusp_opening_degrees = 10;  // hidden branch opening at every cusp (5-10; varied up to 1.5x)
+  double cusp_opening_degrees =
+      10;             // hidden branch opening at every cusp (5-10; varied up to 1.5x)
   Deadline deadline;  // polled by the pair scoring and the configuration search (and labeling)
 };
 

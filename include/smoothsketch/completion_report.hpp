@@ -9,11 +9,12 @@ namespace smoothsketch {
 
 // Screen frame (y down): visible strokes solid, hidden contours dashed, each arc's label at its
 // midpoint, visible cusps "C", hidden cusps "H", T-points "T", each region's sheet count.
-std::string completion_svg(const PreparedSketch& sketch, const Completion& completion, int alternative);
+std::string completion_svg(const PreparedSketch& sketch, const Completion& completion,
+                           int alternative);
 
 // smoothsketch-completed JSON of one alternative in the drawing's world frame (x, -y_screen),
 // plus "endpoints", "pairs", "alternatives" (energies, scores, topology) and "faces".
-std::string completion_json(const PreparedSketch& sketch, const Completion& completion, int alternative,
-                            const std::string& name = {});
+std::string completion_json(const PreparedSketch& sketch, const Completion& completion,
+                            int alternative, const std::string& name = {});
 
 }  // namespace smoothsketch

@@ -14,14 +14,16 @@ class Deadline {
   using Clock = std::chrono::steady_clock;
   Deadline() = default;  // never expires, never cancelled
   Deadline(double seconds, std::function<bool()> cancelled = {})
-      : limit_seconds_(seconds), at_(Clock::now() + to_duration(seconds)), cancelled_(std::move(cancelled)) {}
+      : limit_seconds_(seconds),
+        at_(Clock::now() + to_duration(seconds)),
+        cancelled_(std::move(cancelled)) {}
 
   bool expired() const { return Clock::now() >= at_ || (cancelled_ && cancelled_()); }
   // Throws LimitError naming `where` once the deadline passed or the caller cancelled.
   void check(const std::string& where) const {
     if (expired())
-      throw LimitError("the drawing took longer than the time limit of " + seconds_text() + " s (in " +
-                           where + ")",
+      throw LimitError("the drawing took longer than the time limit of " + seconds_text() +
+                           " s (in " + where + ")",
                        -1, -1, "raise --time-limit or simplify the drawing");
   }
   // Cheap polling for tight loops: only looks at the clock every `every` calls.

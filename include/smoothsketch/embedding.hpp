@@ -13,11 +13,11 @@ namespace smoothsketch {
 struct Embedding {
   TriMesh mesh;
   // Per vertex.
-  std::vector<int> vertex_site;    // planar mesh point it sits over: same site => same (x, y)
-  std::vector<int> vertex_panel;   // panel for interior vertices; -1 on contour edges
-  std::vector<int> vertex_cluster; // cluster of M for vertices over planar vertices; else -1
-  std::vector<int> vertex_edge;    // planar edge for vertices on a contour edge; else -1
-  std::vector<bool> vertex_on_fold;// lies on a fold of M (a contour generator): keeps its (x, y)
+  std::vector<int> vertex_site;      // planar mesh point it sits over: same site => same (x, y)
+  std::vector<int> vertex_panel;     // panel for interior vertices; -1 on contour edges
+  std::vector<int> vertex_cluster;   // cluster of M for vertices over planar vertices; else -1
+  std::vector<int> vertex_edge;      // planar edge for vertices on a contour edge; else -1
+  std::vector<bool> vertex_on_fold;  // lies on a fold of M (a contour generator): keeps its (x, y)
   // Per face.
   std::vector<int> face_panel;
   // Copied from the complex for later stages.

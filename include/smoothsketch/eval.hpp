@@ -13,12 +13,12 @@ namespace smoothsketch {
 
 struct DistanceStats {
   double mean = 0, p95 = 0, max = 0, within_1pct = 0;  // fractions of the drawing's diagonal
-  bool valid = false;                                   // false when one side has no samples
+  bool valid = false;                                  // false when one side has no samples
 };
 
 struct FitReport {
   MeshTopology topology;
-  int self_intersections = -1;    // intersecting face pairs (-1: mesh not testable)
+  int self_intersections = -1;  // intersecting face pairs (-1: mesh not testable)
   // Silhouette: drawing region vs projected mesh, rasterized at `raster` px.
   double iou = 0, mesh_outside_drawing = 0, drawing_uncovered = 0;
   int raster_w = 0, raster_h = 0;
@@ -28,7 +28,8 @@ struct FitReport {
   double visible_length_ratio = 0;
   int contour_edges = 0;
   // Quality.
-  double dihedral_median = 0, dihedral_p95 = 0, dihedral_p99 = 0, dihedral_max = 0, dihedral_frac_gt_30 = 0;
+  double dihedral_median = 0, dihedral_p95 = 0, dihedral_p99 = 0, dihedral_max = 0,
+         dihedral_frac_gt_30 = 0;
   double min_angle_median = 0, min_angle_p5 = 0;
   double z_extent = 0, inscribed_radius = 0, roundness = 0;
   int tjunctions = 0, cusps = 0;
@@ -36,7 +37,7 @@ struct FitReport {
 };
 
 struct EvalOptions {
-  int raster = 768;              // pixels on the long side
+  int raster = 768;  // pixels on the long side
   bool self_intersections = true;
 };
 
@@ -49,6 +50,7 @@ std::string fit_report_json(const FitReport& report, int indent = 2);
 
 // Renders the mesh shaded: the front view (strokes overlaid in red when given) and an oblique
 // view, side by side, into a PNG file. `panel` is each view's size in pixels.
-void render_png(const TriMesh& mesh, const Sketch* sketch, const std::string& path, int panel = 512);
+void render_png(const TriMesh& mesh, const Sketch* sketch, const std::string& path,
+                int panel = 512);
 
 }  // namespace smoothsketch

@@ -20,7 +20,10 @@ inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 // cross(a,b) = a_x b_y - a_y b_x, in the world frame (y up): > 0 when b turns left of a.
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
-inline Vec2 normalized(Vec2 a) { double n = norm(a); return n > 0 ? Vec2{a.x / n, a.y / n} : Vec2{0, 0}; }
+inline Vec2 normalized(Vec2 a) {
+  double n = norm(a);
+  return n > 0 ? Vec2{a.x / n, a.y / n} : Vec2{0, 0};
+}
 // Left normal J t = (-t_y, t_x) in the world frame.
 inline Vec2 left_normal(Vec2 t) { return {-t.y, t.x}; }
 

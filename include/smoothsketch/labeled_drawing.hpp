@@ -29,6 +29,7 @@ std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std:
 
 // A drawing of closed strokes only (no cusps, no T-junctions) is already complete: every
 // stroke is a visible curve with label 0.
-LabeledDrawing closed_strokes_as_labeled_drawing(const std::vector<std::vector<Vec2>>& closed_world_strokes);
+LabeledDrawing closed_strokes_as_labeled_drawing(
+    const std::vector<std::vector<Vec2>>& closed_world_strokes);
 
 }  // namespace smoothsketch

@@ -11,10 +11,10 @@ namespace smoothsketch {
 
 // One face of the completed drawing's arrangement.
 struct LabelingFace {
-  int sheets = 0;           // n(R) = 2 w(R)
-  int boundary_walks = 0;   // chi(face) = 2 - walks
+  int sheets = 0;          // n(R) = 2 w(R)
+  int boundary_walks = 0;  // chi(face) = 2 - walks
   bool unbounded = false;
-  Vec2 sample;              // a point inside the face (well inside when possible)
+  Vec2 sample;  // a point inside the face (well inside when possible)
 };
 
 struct LabelingOptions {
@@ -26,14 +26,14 @@ struct LabelingOptions {
 
 struct LabelingResult {
   bool consistent = false;
-  std::string reason;       // why no labeling exists (empty when consistent)
-  Vec2 where;               // where the first unavoidable violation was found
-  LabeledDrawing drawing;   // crossings inserted, labels filled when consistent
+  std::string reason;      // why no labeling exists (empty when consistent)
+  Vec2 where;              // where the first unavoidable violation was found
+  LabeledDrawing drawing;  // crossings inserted, labels filled when consistent
   std::vector<LabelingFace> faces;
-  int morse_euler_characteristic = 0;          // sum over turning points (6.4), no labels needed
-  int euler_characteristic = 0;                // V - E + F of the panel complex
-  int components = 0;                          // union-find over panels (needs the labels)
-  int genus = 0;                               // total: (2 components - chi) / 2
+  int morse_euler_characteristic = 0;  // sum over turning points (6.4), no labels needed
+  int euler_characteristic = 0;        // V - E + F of the panel complex
+  int components = 0;                  // union-find over panels (needs the labels)
+  int genus = 0;                       // total: (2 components - chi) / 2
 };
 
 // Input: closed oriented curves with per-segment visibility and cusps (labels and crossings are

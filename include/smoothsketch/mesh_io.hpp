@@ -19,8 +19,9 @@ bool is_supported_mesh_extension(const std::string& path);
 std::string encode_mesh(const TriMesh& mesh, const std::string& format);
 // A coordinate as the 32-bit float PLY, STL, GLB (and the server's JSON reply) store; throws
 // IoError naming the vertex, the axis and `format` when it is beyond float range or not finite.
-float checked_float(double v, std::size_t vertex, int axis, const std::string& format,
-                    const std::string& hint = "write .obj (full double precision) or scale the drawing down");
+float checked_float(
+    double v, std::size_t vertex, int axis, const std::string& format,
+    const std::string& hint = "write .obj (full double precision) or scale the drawing down");
 // Atomic write of arbitrary bytes.
 void write_file_atomically(const std::string& path, const std::string& bytes);
 

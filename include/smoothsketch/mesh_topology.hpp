@@ -9,7 +9,7 @@ struct MeshTopology {
   int boundary_edges = 0, nonmanifold_edges = 0, misoriented_edges = 0;
   int components = 0;
   int euler_characteristic = 0;
-  int genus = 0;                 // total over components, valid when closed and manifold
+  int genus = 0;  // total over components, valid when closed and manifold
   double signed_volume = 0;
   bool closed() const { return boundary_edges == 0; }
   bool edge_manifold() const { return nonmanifold_edges == 0; }

@@ -22,11 +22,11 @@ inline int halfedge_edge(int h) { return h / 2; }
 inline bool halfedge_forward(int h) { return h % 2 == 0; }
 
 struct PlanarEdge {
-  int from = -1, to = -1;       // planar vertices, in the contour's direction
-  std::vector<Vec2> polyline;   // from .. to, inclusive
-  int label = 0;                // Huffman label d
+  int from = -1, to = -1;      // planar vertices, in the contour's direction
+  std::vector<Vec2> polyline;  // from .. to, inclusive
+  int label = 0;               // Huffman label d
   bool visible = false;
-  int curve = -1;               // LabeledDrawing curve it lies on
+  int curve = -1;                       // LabeledDrawing curve it lies on
   int left_face = -1, right_face = -1;  // left face has n+2 sheets, right face n
 };
 
@@ -34,8 +34,8 @@ struct PlanarFace {
   // Boundary walks (outer first for bounded faces), each a cycle of planar half-edges walked
   // with the face on the left.
   std::vector<std::vector<int>> boundary;
-  int sheets = 0;      // n(R) = 2 w(R)
-  int euler = 1;       // chi(face) = 2 - #boundary walks; the unbounded face is not meshed
+  int sheets = 0;  // n(R) = 2 w(R)
+  int euler = 1;   // chi(face) = 2 - #boundary walks; the unbounded face is not meshed
   bool unbounded = false;
 };
 
@@ -55,20 +55,20 @@ struct Corner {
 
 // One vertex of Williams' surface M: a class of (corner, sheet) pairs over a planar vertex.
 struct Cluster {
-  int vertex = -1;           // planar vertex
-  int depth_rank = 0;        // 0 = front-most cluster of its stack
+  int vertex = -1;                           // planar vertex
+  int depth_rank = 0;                        // 0 = front-most cluster of its stack
   std::vector<std::pair<int, int>> members;  // (corner id, sheet)
-  bool fold = false;         // members of both parities: a fold or cusp point of the projection
-  int component = -1;        // connected component of M
+  bool fold = false;   // members of both parities: a fold or cusp point of the projection
+  int component = -1;  // connected component of M
 };
 
 // One edge of M over a planar edge: which panel sides it joins and its end clusters.
 struct SheetEdge {
-  int edge = -1;                     // planar edge
+  int edge = -1;  // planar edge
   enum class Kind { Fold, Over, Under } kind = Kind::Over;
-  std::array<int, 2> panels{-1, -1}; // fold: both panels on the left face; else left, right
-  std::array<int, 2> sides{-1, -1};  // the two panel sides: (planar half-edge, sheet) packed as
-                                     // half-edge * 65536 + sheet; see side_sheet_edge
+  std::array<int, 2> panels{-1, -1};  // fold: both panels on the left face; else left, right
+  std::array<int, 2> sides{-1, -1};   // the two panel sides: (planar half-edge, sheet) packed as
+                                      // half-edge * 65536 + sheet; see side_sheet_edge
   int from_cluster = -1, to_cluster = -1;
 };
 
@@ -84,13 +84,13 @@ struct PanelComplex {
   std::vector<Cluster> clusters;
   std::vector<SheetEdge> sheet_edges;
   std::vector<Corner> corners;
-  std::vector<int> corner_start, corner_end;            // per planar half-edge: its corners
-  std::vector<std::vector<int>> corner_clusters;        // per corner: cluster of each sheet
-  std::vector<std::vector<int>> side_sheet_edge;        // per planar half-edge: M-edge of each sheet
-  std::vector<int> face_first_panel;                    // panel (R, i) = face_first_panel[R] + i
+  std::vector<int> corner_start, corner_end;      // per planar half-edge: its corners
+  std::vector<std::vector<int>> corner_clusters;  // per corner: cluster of each sheet
+  std::vector<std::vector<int>> side_sheet_edge;  // per planar half-edge: M-edge of each sheet
+  std::vector<int> face_first_panel;              // panel (R, i) = face_first_panel[R] + i
   std::vector<int> panel_component;
   std::vector<ComponentTopology> component_topology;
-  int extra_vertices = 0;                               // mid-edge vertices added (paper 5)
+  int extra_vertices = 0;  // mid-edge vertices added (paper 5)
   // Combinatorial topology of M (design note 6.4).
   int euler_characteristic = 0;
   int components = 0;

@@ -19,9 +19,9 @@ enum class Stage { Embedding, Final };
 
 // Size limits on one drawing (README "Limits"); going past one throws LimitError.
 struct PipelineLimits {
-  std::size_t max_points = 2'000'000;     // input points over all strokes
-  std::size_t max_strokes = 10'000;       // input strokes
-  std::size_t max_endpoints = 200;        // open-stroke ends after preparation (T-junctions + cusps)
+  std::size_t max_points = 2'000'000;  // input points over all strokes
+  std::size_t max_strokes = 10'000;    // input strokes
+  std::size_t max_endpoints = 200;     // open-stroke ends after preparation (T-junctions + cusps)
   std::size_t max_triangles = 2'000'000;  // triangles of the embedding and of the output mesh
 };
 
@@ -31,8 +31,8 @@ struct PipelineOptions {
   EmbeddingOptions embedding;
   SurfaceOptions surface;
   Stage stop_after = Stage::Final;
-  int alternative = 0;            // which ranked completion to use
-  double time_limit_seconds = 5;  // the program's own limit on one drawing
+  int alternative = 0;                               // which ranked completion to use
+  double time_limit_seconds = 5;                     // the program's own limit on one drawing
   std::function<void(const std::string&)> progress;  // optional status callback
   PipelineLimits limits;
   // Optional: polled between stages and by long loops (through the Deadline handed to the
@@ -42,13 +42,13 @@ struct PipelineOptions {
 
 struct PipelineResult {
   PreparedSketch prepared;
-  Completion completion;          // empty alternatives for closed-stroke drawings
+  Completion completion;  // empty alternatives for closed-stroke drawings
   LabeledDrawing labeled;
   PanelComplex panels;
   Embedding embedding;
-  TriMesh mesh;                   // output frame: drawing units, (x, -y_screen, z)
+  TriMesh mesh;  // output frame: drawing units, (x, -y_screen, z)
   std::map<std::string, double> stage_ms;
-  SurfaceReport surface;          // what the surface stage did (steps, fallbacks)
+  SurfaceReport surface;  // what the surface stage did (steps, fallbacks)
 };
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options = {});

@@ -21,15 +21,16 @@ std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& mesh, si
 
 // The same, restricted to pairs with at least one face in `faces` (indices out of range are
 // ignored): for a mesh known to be free of intersections except where those faces moved.
-std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& mesh, const std::vector<int>& faces,
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& mesh,
+                                                                  const std::vector<int>& faces,
                                                                   size_t max_pairs = 0);
 
 // The slow references: CGAL PMP::self_intersections on a Surface_mesh, every pair of faces
 // whose boxes overlap tested exactly (about 8x slower on a pipeline mesh). What the two
 // functions above must agree with; tests compare them.
-std::vector<std::pair<int, int>> self_intersecting_pairs_reference(const TriMesh& mesh, size_t max_pairs = 0);
-std::vector<std::pair<int, int>> self_intersecting_pairs_touching_reference(const TriMesh& mesh,
-                                                                            const std::vector<int>& faces,
-                                                                            size_t max_pairs = 0);
+std::vector<std::pair<int, int>> self_intersecting_pairs_reference(const TriMesh& mesh,
+                                                                   size_t max_pairs = 0);
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching_reference(
+    const TriMesh& mesh, const std::vector<int>& faces, size_t max_pairs = 0);
 
 }  // namespace smoothsketch

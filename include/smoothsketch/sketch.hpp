@@ -37,15 +37,17 @@ struct Frame {
   Vec2 to_world(Vec2 s) const { return {scale * (s.x - cx), -scale * (s.y - cy)}; }
   Vec2 to_screen(Vec2 w) const { return {w.x / scale + cx, -w.y / scale + cy}; }
   // Mesh output: world (x, y, z) normalized -> drawing units with y = -y_screen.
-  Vec3 to_output(const Vec3& w) const { return {w[0] / scale + cx, w[1] / scale - cy, w[2] / scale}; }
+  Vec3 to_output(const Vec3& w) const {
+    return {w[0] / scale + cx, w[1] / scale - cy, w[2] / scale};
+  }
 };
 
 enum class EndpointKind { TJunction, Cusp };
 
 // An open stroke's free or touching end, in the normalized world frame.
 struct Endpoint {
-  int stroke = -1;          // index into PreparedSketch::strokes
-  bool is_start = false;    // S (stroke starts here) or E (stroke ends here)
+  int stroke = -1;        // index into PreparedSketch::strokes
+  bool is_start = false;  // S (stroke starts here) or E (stroke ends here)
   EndpointKind kind = EndpointKind::Cusp;
   Vec2 position;            // for a T: snapped exactly onto the occluder
   Vec2 tangent;             // unit stroke tangent at the end, in the stroke's direction
@@ -63,7 +65,7 @@ struct PrepareOptions {
   std::size_t max_points_per_stroke = 2000000;
   std::size_t max_total_points = 4000000;
   std::size_t max_prepared_points = 500000;  // after resampling
-  Deadline deadline;  // polled by the long loops (never expires by default)
+  Deadline deadline;                         // polled by the long loops (never expires by default)
 };
 
 // The drawing ready for completion: normalized world frame, resampled, lightly smoothed,

@@ -29,8 +29,9 @@ struct SurfaceOptions {
   // The paper's mass-spring inflation after Taubin smoothing, at the pressure that balances the
   // mesh as it is (so it evens out curvature rather than grows): at most this many damped
   // steps, fewer once the largest move is below 1e-3 mean edge lengths (0 = off).
-  int spring_steps = 15;  // 15: the subdivision after smooths too (30 measured no better on the corpus)
-  int anisotropic_iterations = 0; // optional Taubin 2001 polish (0 = off)
+  int spring_steps =
+      15;  // 15: the subdivision after smooths too (30 measured no better on the corpus)
+  int anisotropic_iterations = 0;  // optional Taubin 2001 polish (0 = off)
   // Remeshed faces (estimated, x resolution^2) past which every target edge grows alike, so a
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
   double face_budget = 40000;
@@ -38,7 +39,7 @@ struct SurfaceOptions {
   // Loop subdivision levels after smoothing (each: 4x the faces, angles between faces about
   // halved). The stages before work at half the density per level (see mesh_density).
   int subdivisions = 1;
-  Deadline deadline;              // polled between steps (the pipeline sets its own)
+  Deadline deadline;  // polled between steps (the pipeline sets its own)
 };
 
 // What the stage did, for reports and benchmarks.
@@ -49,14 +50,16 @@ struct SurfaceReport {
   int spring_steps = 0;  // mass-spring inflation steps taken
   int remesh_splits = 0, remesh_collapses = 0, remesh_flips = 0;  // adaptive remesher only
   double max_order_violation = 0;
-  int self_intersections = 0;     // in the returned mesh
-  int reverted_vertices = 0;      // put back to their remeshed positions where smoothing made the mesh intersect
-  bool fell_back = false;  // a later step self-intersected; an earlier state was returned
+  int self_intersections = 0;  // in the returned mesh
+  int reverted_vertices =
+      0;  // put back to their remeshed positions where smoothing made the mesh intersect
+  bool fell_back = false;      // a later step self-intersected; an earlier state was returned
   bool remesh_failed = false;  // remeshing threw or changed the topology; the lift was returned
   bool used_embedding_order = false;  // depth order from the embedding (cusp / T drawings)
 };
 
 TriMesh smooth_surface(const Embedding& embedding, const SurfaceOptions& options = {});
-TriMesh smooth_surface(const Embedding& embedding, const SurfaceOptions& options, SurfaceReport* report);
+TriMesh smooth_surface(const Embedding& embedding, const SurfaceOptions& options,
+                       SurfaceReport* report);
 
 }  // namespace smoothsketch

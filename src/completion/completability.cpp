@@ -13,7 +13,9 @@ namespace smoothsketch::completion {
 OuterRegion::OuterRegion(const PreparedSketch& s) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& st : s.strokes)
-    for (Vec2 p : st.points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    for (Vec2 p : st.points)
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
   const double ext = std::max({x1 - x0, y1 - y0, 1e-6});
   h_ = ext / 500;
   ox_ = x0 - 8 * h_, oy_ = y0 - 8 * h_;
@@ -50,12 +52,14 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
 }
 
 bool OuterRegion::outer(Vec2 p) const {
-  const int x = static_cast<int>(std::floor((p.x - ox_) / h_)), y = static_cast<int>(std::floor((p.y - oy_) / h_));
+  const int x = static_cast<int>(std::floor((p.x - ox_) / h_)),
+            y = static_cast<int>(std::floor((p.y - oy_) / h_));
   if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return true;
   return outer_[index(x, y)] != 0;
 }
 
-std::optional<Explanation> explain_outer_region(const PreparedSketch& s, const OuterRegion* region) {
+std::optional<Explanation> explain_outer_region(const PreparedSketch& s,
+                                                const OuterRegion* region) {
   if (s.strokes.empty()) return std::nullopt;
   std::optional<OuterRegion> built;
   if (!region) region = &built.emplace(s);
@@ -73,16 +77,19 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& s, const O
   }
   for (size_t k = 0; k < s.strokes.size(); ++k)
     if (!s.strokes[k].closed && outer_cusps[k] == 2 && !has_t[k])
-      return Explanation{"is a lone open stroke: both its ends are cusps in the outer region, and no closed "
-                         "surface has a single open contour (paper figure 3)", static_cast<int>(k),
-                         s.strokes[k].points[s.strokes[k].points.size() / 2]};
+      return Explanation{
+          "is a lone open stroke: both its ends are cusps in the outer region, and no closed "
+          "surface has a single open contour (paper figure 3)",
+          static_cast<int>(k), s.strokes[k].points[s.strokes[k].points.size() / 2]};
   for (const Endpoint& e : s.endpoints) {
     if (e.kind != EndpointKind::Cusp) continue;
     const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
     if (R.outer(beyond))
-      return Explanation{std::string("ends in a cusp in the outer region (at its ") + (e.is_start ? "start" : "end") +
-                             "): the cusp's hidden branch would have to lie outside the drawing (paper figure 3a)",
-                         e.stroke, e.position};
+      return Explanation{
+          std::string("ends in a cusp in the outer region (at its ") +
+              (e.is_start ? "start" : "end") +
+              "): the cusp's hidden branch would have to lie outside the drawing (paper figure 3a)",
+          e.stroke, e.position};
   }
   for (size_t k = 0; k < s.strokes.size(); ++k) {
     const auto& P = s.strokes[k].points;
@@ -98,9 +105,10 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& s, const O
     }
     // Robust to a few grid artefacts near T-points: most of the outer side must be on the left.
     if (left_outer > 2 && left_outer > right_outer / 4)
-      return Explanation{"runs clockwise on the outside of the drawing: an outermost contour must run "
-                         "counter-clockwise, with the surface on its left (paper figure 3b)",
-                         static_cast<int>(k), where};
+      return Explanation{
+          "runs clockwise on the outside of the drawing: an outermost contour must run "
+          "counter-clockwise, with the surface on its left (paper figure 3b)",
+          static_cast<int>(k), where};
   }
   // A cusp inside a hole: a bounded region the closed contours enclose but give no surface (a
   // torus's hole). Its hidden branch would have nothing in front of it. Such a drawing has
@@ -114,13 +122,17 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& s, const O
     const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
     if (R.outer(beyond) || sheets_at(contours, beyond) != 0) continue;
     bool enclosed = false;
-    for (const LabeledCurve& c : contours.curves) enclosed = enclosed || sheets_at(LabeledDrawing{{c}}, beyond) != 0;
+    for (const LabeledCurve& c : contours.curves)
+      enclosed = enclosed || sheets_at(LabeledDrawing{{c}}, beyond) != 0;
     if (enclosed)
-      return Explanation{std::string("ends in a cusp inside a hole of the drawing (at its ") + (e.is_start ? "start" : "end") +
-                             "): the closed contours around it leave no surface there for the cusp's hidden branch "
-                             "to lie behind (paper figure 3c: no cusp in the outer region, no clockwise outer "
-                             "contour, and still no surface)",
-                         e.stroke, e.position};
+      return Explanation{
+          std::string("ends in a cusp inside a hole of the drawing (at its ") +
+              (e.is_start ? "start" : "end") +
+              "): the closed contours around it leave no surface there for the cusp's hidden "
+              "branch "
+              "to lie behind (paper figure 3c: no cusp in the outer region, no clockwise outer "
+              "contour, and still no surface)",
+          e.stroke, e.position};
   }
   return std::nullopt;
 }

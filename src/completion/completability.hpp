@@ -3,8 +3,8 @@
 // right. Sufficient, not necessary: used only to explain why no completion was found. Part (b)
 // is in red_curves.hpp.
 #pragma once
-#include <optional>
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +39,7 @@ class OuterRegion {
 // The first figure-3 problem found: a lone open stroke, a cusp in the outer region, or a
 // contour with the outer region on its left (a clockwise outermost contour).
 // `region`: the sketch's OuterRegion when the caller has it already (else it is built).
-std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch, const OuterRegion* region = nullptr);
+std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
+                                                const OuterRegion* region = nullptr);
 
 }  // namespace smoothsketch::completion

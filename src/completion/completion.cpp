@@ -10,8 +10,8 @@
 #include <set>
 
 #include "completion/completability.hpp"
-#include "completion/red_curves.hpp"
 #include "completion/pairs.hpp"
+#include "completion/red_curves.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/labeling.hpp"
 
@@ -119,8 +119,10 @@ LabeledDrawing assemble(const PreparedSketch& s, const std::vector<EndpointGeom>
       k.points.push_back(c.points[i]);
       k.visible.push_back(c.visible[i]);
     }
-    while (k.points.size() > 1 && k.points.back() == k.points.front()) k.points.pop_back(), k.visible.pop_back();
-    for (int q : c.cusps) k.cusps.push_back(std::min(new_index[q], static_cast<int>(k.points.size()) - 1));
+    while (k.points.size() > 1 && k.points.back() == k.points.front())
+      k.points.pop_back(), k.visible.pop_back();
+    for (int q : c.cusps)
+      k.cusps.push_back(std::min(new_index[q], static_cast<int>(k.points.size()) - 1));
     k.label.assign(k.points.size(), 0);
     c = std::move(k);
   }
@@ -134,8 +136,8 @@ struct Checked {
   CompletionAlternative alt;
 };
 
-Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std::vector<HiddenPath> paths,
-              const Deadline& deadline, bool face_samples = false) {
+Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
+              std::vector<HiddenPath> paths, const Deadline& deadline, bool face_samples = false) {
   Checked out;
   std::vector<const HiddenPath*> from_end(s.strokes.size(), nullptr);
   for (const auto& p : paths) from_end[eps[p.from_endpoint].stroke] = &p;
@@ -163,7 +165,8 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std
   if (r.morse_euler_characteristic != r.euler_characteristic) {
     // The two counts agree for every generic labeled drawing (design note 6.4); a mismatch means
     // a hidden cusp or crossing is not where its labels say.
-    out.reason = "the completed drawing is not generic (Morse and panel Euler characteristics differ)";
+    out.reason =
+        "the completed drawing is not generic (Morse and panel Euler characteristics differ)";
     return out;
   }
   out.ok = true;
@@ -181,10 +184,12 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps, std
 
 // Beam search over E endpoints in a fixed order (most confident first): each state extends by
 // one pair (s, option) from the E's candidates; the `width` best partial configurations are kept.
-std::vector<Config> beam_search(const std::vector<int>& order, const std::vector<std::vector<int>>& candidates,
-                                const std::vector<int>& all_s, PairCache& cache, int width, size_t n_endpoints,
-                                const Deadline& deadline) {
-  std::vector<std::pair<Config, std::vector<bool>>> beam{{Config{}, std::vector<bool>(n_endpoints, false)}};
+std::vector<Config> beam_search(const std::vector<int>& order,
+                                const std::vector<std::vector<int>>& candidates,
+                                const std::vector<int>& all_s, PairCache& cache, int width,
+                                size_t n_endpoints, const Deadline& deadline) {
+  std::vector<std::pair<Config, std::vector<bool>>> beam{
+      {Config{}, std::vector<bool>(n_endpoints, false)}};
   for (int e : order) {
     deadline.check("completion: configuration search");
     std::vector<std::pair<Config, std::vector<bool>>> next;
@@ -207,7 +212,8 @@ std::vector<Config> beam_search(const std::vector<int>& order, const std::vector
         }
       }
     }
-    std::sort(next.begin(), next.end(), [](auto& a, auto& b) { return a.first.score < b.first.score; });
+    std::sort(next.begin(), next.end(),
+              [](auto& a, auto& b) { return a.first.score < b.first.score; });
     if (static_cast<int>(next.size()) > width) next.resize(width);
     beam = std::move(next);
     if (beam.empty()) break;
@@ -223,7 +229,8 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   Completion result;
   const auto eps = completion::endpoint_table(sketch);
   for (const auto& g : eps) result.endpoints.push_back(g.info);
-  if (sketch.endpoints.size() > 64 * 1024) throw LimitError("too many stroke endpoints to complete");
+  if (sketch.endpoints.size() > 64 * 1024)
+    throw LimitError("too many stroke endpoints to complete");
   std::vector<int> E, S;
   for (const auto& g : eps) (g.info.is_end ? E : S).push_back(g.info.endpoint);
   {
@@ -237,10 +244,12 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
     for (size_t k = 0; k < sketch.strokes.size(); ++k) {
       const int want = sketch.strokes[k].closed ? 0 : 1;
       if (starts[k] != want || ends[k] != want)
-        throw Error(sketch.strokes[k].closed ? "a closed stroke has endpoints"
-                                             : "an open stroke needs exactly one start and one end endpoint",
+        throw Error(sketch.strokes[k].closed
+                        ? "a closed stroke has endpoints"
+                        : "an open stroke needs exactly one start and one end endpoint",
                     static_cast<int>(k));
-      if (sketch.strokes[k].points.size() < 2) throw Error("a stroke has fewer than 2 points", static_cast<int>(k));
+      if (sketch.strokes[k].points.size() < 2)
+        throw Error("a stroke has fewer than 2 points", static_cast<int>(k));
     }
   }
   const completion::OuterRegion* outer_region = nullptr;  // built once, below
@@ -249,14 +258,18 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
       throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where), ex->stroke);
     if (outer_region)
       if (auto ex = completion::explain_unbalanced_region(sketch, *outer_region))
-        throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where) +
-                                      "; no consistent Huffman labeling was found",
-                                  ex->stroke, -1, "check each stroke's direction (surface on its left) and its T-junctions");
-    throw NotCompletableError("no consistent Huffman labeling found: " + why +
-                              (std::isfinite(where.x) ? " near " + at_screen(sketch, where) : std::string()),
-                              -1, -1, "check each stroke's direction (surface on its left) and its T-junctions");
+        throw NotCompletableError(
+            ex->message + " near " + at_screen(sketch, ex->where) +
+                "; no consistent Huffman labeling was found",
+            ex->stroke, -1,
+            "check each stroke's direction (surface on its left) and its T-junctions");
+    throw NotCompletableError(
+        "no consistent Huffman labeling found: " + why +
+            (std::isfinite(where.x) ? " near " + at_screen(sketch, where) : std::string()),
+        -1, -1, "check each stroke's direction (surface on its left) and its T-junctions");
   };
-  if (E.size() != S.size()) return fail("the drawing has different numbers of stroke starts and ends", {NAN, NAN});
+  if (E.size() != S.size())
+    return fail("the drawing has different numbers of stroke starts and ends", {NAN, NAN});
 
   PathContext ctx;
   ctx.sketch = &sketch;
@@ -276,12 +289,14 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   for (int e : E) {
     by_distance[e] = S;
     std::sort(by_distance[e].begin(), by_distance[e].end(), [&](int a, int b) {
-      return norm(eps[a].info.position - eps[e].info.position) < norm(eps[b].info.position - eps[e].info.position);
+      return norm(eps[a].info.position - eps[e].info.position) <
+             norm(eps[b].info.position - eps[e].info.position);
     });
   }
   auto take_candidates = [&] {
     for (int e : E)
-      candidates[e].assign(by_distance[e].begin(), by_distance[e].begin() + std::min<size_t>(K, by_distance[e].size()));
+      candidates[e].assign(by_distance[e].begin(),
+                           by_distance[e].begin() + std::min<size_t>(K, by_distance[e].size()));
   };
   take_candidates();
   // Most confident E endpoints first: those whose best pair is cheapest.
@@ -304,7 +319,8 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   int width = std::max(1, options.keep_configurations);
   for (int round = 0; round < 3 && good.empty(); ++round, width *= 4) {
     if (round > 0) K *= 2, take_candidates();
-    for (const Config& cfg : beam_search(order, candidates, S, cache, width, eps.size(), deadline)) {
+    for (const Config& cfg :
+         beam_search(order, candidates, S, cache, width, eps.size(), deadline)) {
       if (cfg.choice.size() != order.size() || !seen.insert(cfg.choice).second) continue;
       deadline.check("completion: configuration search (labeling a configuration)");
       ++result.configurations_checked;
@@ -327,21 +343,27 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   if (E.empty() && good.empty()) {
     // No endpoints: the drawing is its closed strokes; only the labeling check applies.
     Checked c = check(sketch, eps, {}, deadline);
-    if (c.ok) good.push_back(std::move(c));
-    else last_reason = c.reason, last_where = c.where;
+    if (c.ok)
+      good.push_back(std::move(c));
+    else
+      last_reason = c.reason, last_where = c.where;
   }
   if (good.empty()) return fail(last_reason, last_where);
-  std::stable_sort(good.begin(), good.end(), [](const Checked& a, const Checked& b) { return a.alt.score < b.alt.score; });
+  std::stable_sort(good.begin(), good.end(),
+                   [](const Checked& a, const Checked& b) { return a.alt.score < b.alt.score; });
   for (auto& c : good) {
-    if (static_cast<int>(result.alternatives.size()) >= std::max(1, options.max_alternatives)) break;
+    if (static_cast<int>(result.alternatives.size()) >= std::max(1, options.max_alternatives))
+      break;
     // Region sample points (for the picture and the JSON faces) only for the kept alternatives.
     Checked full = check(sketch, eps, c.alt.paths, deadline, true);
     full.alt.score = c.alt.score;
     result.alternatives.push_back(full.ok ? std::move(full.alt) : std::move(c.alt));
   }
   for (const auto& [key, opts] : cache.all())
-    if (!opts.empty()) result.pairs.push_back({key.first, key.second, opts[0].path.kind, opts[0].path.energy});
-  std::sort(result.pairs.begin(), result.pairs.end(), [](auto& a, auto& b) { return a.energy < b.energy; });
+    if (!opts.empty())
+      result.pairs.push_back({key.first, key.second, opts[0].path.kind, opts[0].path.energy});
+  std::sort(result.pairs.begin(), result.pairs.end(),
+            [](auto& a, auto& b) { return a.energy < b.energy; });
   return result;
 }
 

@@ -25,7 +25,8 @@ double curve_energy(const std::vector<std::vector<Vec2>>& pieces) {
   double length = 0, turning = 0;
   for (const auto& P : pieces) {
     for (size_t i = 1; i < P.size(); ++i) length += norm(P[i] - P[i - 1]);
-    for (size_t i = 2; i < P.size(); ++i) turning += angle_between(P[i - 1] - P[i - 2], P[i] - P[i - 1]);
+    for (size_t i = 2; i < P.size(); ++i)
+      turning += angle_between(P[i - 1] - P[i - 2], P[i] - P[i - 1]);
   }
   return std::exp(length) * turning;
 }
@@ -38,8 +39,12 @@ double endpoint_energy(double angle) {
   return std::exp(angle - kEpsilon2);
 }
 
-Vec2 rotate(Vec2 v, double a) { return {std::cos(a) * v.x - std::sin(a) * v.y, std::sin(a) * v.x + std::cos(a) * v.y}; }
+Vec2 rotate(Vec2 v, double a) {
+  return {std::cos(a) * v.x - std::sin(a) * v.y, std::sin(a) * v.x + std::cos(a) * v.y};
+}
 
-Vec2 leave_cusp(Vec2 arriving, double opening) { return rotate(normalized(arriving), std::numbers::pi - opening); }
+Vec2 leave_cusp(Vec2 arriving, double opening) {
+  return rotate(normalized(arriving), std::numbers::pi - opening);
+}
 
 }  // namespace smoothsketch::completion

@@ -6,9 +6,9 @@
 
 namespace smoothsketch::completion {
 
-inline constexpr double kEpsilon1 = 0.3;  // E_endpoints = 0 up to this angle
-inline constexpr double kEpsilon2 = 2.5;  // 1 up to this angle, e^(angle - eps2) beyond
-inline constexpr int kEnergySamples = 16; // uniform samples of each Bezier for E_curve
+inline constexpr double kEpsilon1 = 0.3;   // E_endpoints = 0 up to this angle
+inline constexpr double kEpsilon2 = 2.5;   // 1 up to this angle, e^(angle - eps2) beyond
+inline constexpr int kEnergySamples = 16;  // uniform samples of each Bezier for E_curve
 
 // Cubic Bezier approximating the elastica from (p0, d0) to (p3, d3): the handles are displaced
 // along the unit tangents by 1/3 of the endpoint distance.

@@ -31,7 +31,8 @@ struct Eval {
     const Vec2 d{std::cos(phi), std::sin(phi)};
     if (b_on_left) {
       // Points of both paths shortly before the meeting point: b's must be the more leftward.
-      const Vec2 qa = elastica_bezier(a, da, h, d).at(0.8), qb = elastica_bezier(b, db, h, d).at(0.8);
+      const Vec2 qa = elastica_bezier(a, da, h, d).at(0.8),
+                 qb = elastica_bezier(b, db, h, d).at(0.8);
       if (cross(d, qb - h) <= cross(d, qa - h)) return INFINITY;
     }
     return walk_energy(a, da, h, d, m, samples) + walk_energy(b, db, h, d, m, samples);
@@ -40,9 +41,11 @@ struct Eval {
 
 }  // namespace
 
-MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model, bool b_on_left) {
+MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
+                                 bool b_on_left) {
   const double D = std::max(norm(b - a), 1e-9);
-  const Eval f{a, normalized(da), b, normalized(db), model, b_on_left, model.min_distance_fraction * D};
+  const Eval f{
+      a, normalized(da), b, normalized(db), model, b_on_left, model.min_distance_fraction * D};
   const Vec2 mid = 0.5 * (a + b), u = (1 / D) * (b - a), v = left_normal(u);
   MeetingPoint best;
   best.energy = INFINITY;
@@ -67,7 +70,8 @@ MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkMod
     bool improved = true;
     for (int it = 0; it < 8 && improved; ++it) {
       improved = false;
-      const double cand[6][3] = {{sx, 0, 0}, {-sx, 0, 0}, {0, sx, 0}, {0, -sx, 0}, {0, 0, sphi}, {0, 0, -sphi}};
+      const double cand[6][3] = {{sx, 0, 0},  {-sx, 0, 0},  {0, sx, 0},
+                                 {0, -sx, 0}, {0, 0, sphi}, {0, 0, -sphi}};
       for (const auto& c : cand) {
         const double e2 = f(at(bx + c[0], by + c[1]), bphi + c[2], 16);
         if (e2 < e) e = e2, bx += c[0], by += c[1], bphi += c[2], improved = true;

@@ -19,8 +19,8 @@
 namespace smoothsketch::completion {
 
 struct WalkModel {
-  double decay = 1.0;    // per unit length of the [-1,1]^2 frame
-  double sigma2 = 2.0;   // heading variance per unit length (rad^2)
+  double decay = 1.0;   // per unit length of the [-1,1]^2 frame
+  double sigma2 = 2.0;  // heading variance per unit length (rad^2)
   double min_distance_fraction = 0.1;
 };
 
@@ -36,6 +36,7 @@ struct MeetingPoint {
 // Walks start at a heading da and at b heading db. With b_on_left, only meeting points where
 // the walk from b arrives on the left of the walk from a are allowed (a cusp's wedge is on the
 // left of both branches, design note 2.2).
-MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model, bool b_on_left);
+MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
+                                 bool b_on_left);
 
 }  // namespace smoothsketch::completion

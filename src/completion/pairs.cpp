@@ -50,17 +50,21 @@ std::vector<EndpointGeom> endpoint_table(const PreparedSketch& sketch) {
 
 namespace {
 
-int segments_for(double chord) { return std::clamp(static_cast<int>(std::ceil(chord * 1.4 / 0.01)), 16, 400); }
+int segments_for(double chord) {
+  return std::clamp(static_cast<int>(std::ceil(chord * 1.4 / 0.01)), 16, 400);
+}
 
 // Hidden polyline direction at the endpoint (leaving at E, arriving at S), opened at cusps.
 Vec2 geom_dir(const EndpointGeom& g, double opening) {
   const Vec2 t = g.stroke_tangent;
   if (g.info.is_t) return t;
-  if (g.info.is_end) return leave_cusp(t, opening);                   // visible arrives with t
-  return rotate(t, -(std::numbers::pi - opening));                     // leave_cusp(result) == t
+  if (g.info.is_end) return leave_cusp(t, opening);  // visible arrives with t
+  return rotate(t, -(std::numbers::pi - opening));   // leave_cusp(result) == t
 }
 
-Vec2 arrive_for_leave(Vec2 leave, double opening) { return rotate(leave, -(std::numbers::pi - opening)); }
+Vec2 arrive_for_leave(Vec2 leave, double opening) {
+  return rotate(leave, -(std::numbers::pi - opening));
+}
 
 struct Built {
   std::vector<std::vector<Vec2>> energy_pieces;  // 16-segment samples of each arc
@@ -97,15 +101,21 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
   const auto& eps = *ctx.endpoints;
   const auto& P = p.points;
   for (int k : p.hidden_cusps)
-    if (k <= 0 || k + 1 >= static_cast<int>(P.size()) || !cusp_turn_ok(P[k] - P[k - 1], P[k + 1] - P[k])) return false;
-  if (!eps[p.from_endpoint].info.is_t && !cusp_turn_ok(eps[p.from_endpoint].stroke_tangent, P[1] - P[0])) return false;
-  if (!eps[p.to_endpoint].info.is_t && !cusp_turn_ok(P.back() - P[P.size() - 2], eps[p.to_endpoint].stroke_tangent))
+    if (k <= 0 || k + 1 >= static_cast<int>(P.size()) ||
+        !cusp_turn_ok(P[k] - P[k - 1], P[k + 1] - P[k]))
+      return false;
+  if (!eps[p.from_endpoint].info.is_t &&
+      !cusp_turn_ok(eps[p.from_endpoint].stroke_tangent, P[1] - P[0]))
+    return false;
+  if (!eps[p.to_endpoint].info.is_t &&
+      !cusp_turn_ok(P.back() - P[P.size() - 2], eps[p.to_endpoint].stroke_tangent))
     return false;
   if (ctx.outer)
     for (size_t i = 1; i + 1 < P.size(); ++i)
       if (ctx.outer->outer(P[i])) return false;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (Vec2 q : P) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+  for (Vec2 q : P)
+    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
   const double c = ctx.endpoint_clearance, c2 = c * c;
   for (const auto& g : eps) {
     if (g.info.endpoint == p.from_endpoint || g.info.endpoint == p.to_endpoint) continue;
@@ -161,7 +171,8 @@ std::vector<PathOption> build(int e, int s, const PathContext& ctx, double openi
       add_arc(b, pe, ge, h1, te, handle);
       add_arc(b, h1, l1, h2, a2, handle);
       add_arc(b, h2, ts, ps, gs, handle);
-      out.push_back({finish(b, e, s, PathKind::TwoCuspsU, angle_between(te, ts)), 2 * ctx.extra_cusp_penalty});
+      out.push_back({finish(b, e, s, PathKind::TwoCuspsU, angle_between(te, ts)),
+                     2 * ctx.extra_cusp_penalty});
     }
     if (!E.info.is_t) {
       // A torus seen nearly edge-on: the far side of the hole, behind, through two hidden cusps.
@@ -171,7 +182,8 @@ std::vector<PathOption> build(int e, int s, const PathContext& ctx, double openi
       add_arc(b, pe, ge, h1, arrive_for_leave(te, opening), handle);
       add_arc(b, h1, te, h2, ts, handle);
       add_arc(b, h2, leave_cusp(ts, opening), ps, gs, handle);
-      out.push_back({finish(b, e, s, PathKind::TwoCuspsTorus, angle_between(te, ts)), 2 * ctx.extra_cusp_penalty});
+      out.push_back({finish(b, e, s, PathKind::TwoCuspsTorus, angle_between(te, ts)),
+                     2 * ctx.extra_cusp_penalty});
     }
   } else {
     // T<->cusp: through the most likely hidden cusp of the two random walks.
@@ -209,7 +221,8 @@ std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
       }
       first = false;
     }
-  std::sort(out.begin(), out.end(), [](const PathOption& a, const PathOption& b) { return a.score() < b.score(); });
+  std::sort(out.begin(), out.end(),
+            [](const PathOption& a, const PathOption& b) { return a.score() < b.score(); });
   return out;
 }
 

@@ -27,7 +27,8 @@ struct PathContext {
   // Hidden contours lie on the surface, and the visible drawing's outer region is where no view
   // ray meets the surface: no hidden path may enter it (optional).
   const OuterRegion* outer = nullptr;
-  double endpoint_clearance = 0.003;  // hidden paths keep this far from other endpoints (never through one)
+  double endpoint_clearance =
+      0.003;  // hidden paths keep this far from other endpoints (never through one)
 };
 
 struct PathOption {

@@ -30,10 +30,12 @@ Graph build_graph(const PreparedSketch& s) {
   g.stem_neighbour.assign(s.endpoints.size(), -1);
   for (size_t i = 0; i < s.endpoints.size(); ++i) {
     const Endpoint& e = s.endpoints[i];
-    if (e.stroke < 0 || static_cast<size_t>(e.stroke) >= node.size() || node[e.stroke].empty()) continue;
+    if (e.stroke < 0 || static_cast<size_t>(e.stroke) >= node.size() || node[e.stroke].empty())
+      continue;
     const int end = e.is_start ? node[e.stroke].front() : node[e.stroke].back();
-    if (e.kind == EndpointKind::TJunction && e.occluder >= 0 && static_cast<size_t>(e.occluder) < node.size() &&
-        e.occluder_point >= 0 && static_cast<size_t>(e.occluder_point) < node[e.occluder].size()) {
+    if (e.kind == EndpointKind::TJunction && e.occluder >= 0 &&
+        static_cast<size_t>(e.occluder) < node.size() && e.occluder_point >= 0 &&
+        static_cast<size_t>(e.occluder_point) < node[e.occluder].size()) {
       merged[end] = node[e.occluder][e.occluder_point];
       g.endpoint_at[merged[end]] = static_cast<int>(i);
     } else {
@@ -42,7 +44,8 @@ Graph build_graph(const PreparedSketch& s) {
   }
   for (size_t i = 0; i < s.endpoints.size(); ++i) {
     const Endpoint& e = s.endpoints[i];
-    if (e.stroke < 0 || static_cast<size_t>(e.stroke) >= node.size() || node[e.stroke].size() < 2) continue;
+    if (e.stroke < 0 || static_cast<size_t>(e.stroke) >= node.size() || node[e.stroke].size() < 2)
+      continue;
     const auto& n = node[e.stroke];
     g.stem_neighbour[i] = merged[e.is_start ? n[1] : n[n.size() - 2]];
   }
@@ -60,7 +63,10 @@ Graph build_graph(const PreparedSketch& s) {
     }
   }
   for (size_t v = 0; v < g.out.size(); ++v) {
-    auto angle = [&](int h) { const Vec2 d = g.pos[g.to[h]] - g.pos[v]; return std::atan2(d.y, d.x); };
+    auto angle = [&](int h) {
+      const Vec2 d = g.pos[g.to[h]] - g.pos[v];
+      return std::atan2(d.y, d.x);
+    };
     std::sort(g.out[v].begin(), g.out[v].end(), [&](int a, int b) { return angle(a) < angle(b); });
   }
   return g;
@@ -97,7 +103,8 @@ std::vector<RedCurve> red_curves(const PreparedSketch& s) {
         // occluder half-edges, on the side away from the stem (turning at the stem is no
         // passage). The stem may be part of the occluder's own stroke (the bean).
         const int stem = g.stem_neighbour[at->second];
-        const bool passes = e.kind == EndpointKind::Cusp ? nh == (h ^ 1) : g.from[h] != stem && g.to[nh] != stem;
+        const bool passes =
+            e.kind == EndpointKind::Cusp ? nh == (h ^ 1) : g.from[h] != stem && g.to[nh] != stem;
         if (passes) c.passages.push_back({at->second, e.is_start, e.kind == EndpointKind::Cusp});
       }
       h = nh;
@@ -111,11 +118,13 @@ std::vector<RedCurve> red_curves(const PreparedSketch& s) {
 
 std::string passage_sequence(const RedCurve& c) {
   std::string out;
-  for (const Passage& p : c.passages) out += std::string(p.start ? "S" : "E") + (p.cusp ? "c" : "t");
+  for (const Passage& p : c.passages)
+    out += std::string(p.start ? "S" : "E") + (p.cusp ? "c" : "t");
   return out;
 }
 
-std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& s, const OuterRegion& outer) {
+std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& s,
+                                                     const OuterRegion& outer) {
   // A walk is on the outer region when most points just to its left are (a few probes may land
   // on another stroke's cells or cross a thin face).
   auto on_outer_region = [&](const RedCurve& c) {
@@ -137,12 +146,14 @@ std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& s, co
     const Endpoint& first = s.endpoints[c.passages.front().endpoint];
     std::string strokes;
     for (int k : c.strokes) strokes += (strokes.empty() ? "" : ", ") + std::to_string(k);
-    return Explanation{"bounds a region (with stroke" + std::string(c.strokes.size() > 1 ? "s " : " ") + strokes +
-                           ") whose edge passes " + std::to_string(starts) + " stroke start" + (starts == 1 ? "" : "s") +
-                           " and " + std::to_string(ends) + " stroke end" + (ends == 1 ? "" : "s") +
-                           ": a hidden contour runs from an end to a start, so unless it passes under a visible "
-                           "contour each region needs as many of one as of the other (paper 4.1, criterion b)",
-                       first.stroke, first.position};
+    return Explanation{
+        "bounds a region (with stroke" + std::string(c.strokes.size() > 1 ? "s " : " ") + strokes +
+            ") whose edge passes " + std::to_string(starts) + " stroke start" +
+            (starts == 1 ? "" : "s") + " and " + std::to_string(ends) + " stroke end" +
+            (ends == 1 ? "" : "s") +
+            ": a hidden contour runs from an end to a start, so unless it passes under a visible "
+            "contour each region needs as many of one as of the other (paper 4.1, criterion b)",
+        first.stroke, first.position};
   }
   return std::nullopt;
 }

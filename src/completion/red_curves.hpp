@@ -20,15 +20,16 @@ struct Passage {
 };
 
 struct RedCurve {
-  std::vector<Passage> passages;  // in walking order, the face on the left
+  std::vector<Passage> passages;             // in walking order, the face on the left
   std::vector<std::pair<Vec2, Vec2>> edges;  // the walk's edges, in order
-  std::vector<int> strokes;       // the strokes the walk runs along
+  std::vector<int> strokes;                  // the strokes the walk runs along
 };
 
 std::vector<RedCurve> red_curves(const PreparedSketch& sketch);
 // "StEc" for a T start then a cusp end (design note 7.3's notation).
 std::string passage_sequence(const RedCurve& curve);
 // The first red curve off the outer region with unequal starts and ends, explained.
-std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& sketch, const OuterRegion& outer);
+std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& sketch,
+                                                     const OuterRegion& outer);
 
 }  // namespace smoothsketch::completion

@@ -16,19 +16,22 @@ LabeledDrawing read_labeled_drawing_json(const std::string& text) {
     throw Error(std::string("completed drawing is not valid JSON: ") + e.what());
   }
   if (!j.is_object() || j.value("format", "") != "smoothsketch-completed")
-    throw Error("not a smoothsketch-completed file (\"format\" must be \"smoothsketch-completed\")");
+    throw Error(
+        "not a smoothsketch-completed file (\"format\" must be \"smoothsketch-completed\")");
   LabeledDrawing d;
   try {
     for (const auto& c : j.at("curves")) {
       LabeledCurve curve;
-      for (const auto& p : c.at("points")) curve.points.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+      for (const auto& p : c.at("points"))
+        curve.points.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
       for (const auto& v : c.at("visible")) curve.visible.push_back(v.get<bool>());
       curve.label = c.at("label").get<std::vector<int>>();
       curve.cusps = c.value("cusps", std::vector<int>{});
       curve.crossings = c.value("crossings", std::vector<int>{});
       const int curve_index = static_cast<int>(d.curves.size());
       if (curve.visible.size() != curve.points.size() || curve.label.size() != curve.points.size())
-        throw Error("completed curve needs one visible flag and one label per segment", curve_index);
+        throw Error("completed curve needs one visible flag and one label per segment",
+                    curve_index);
       d.curves.push_back(std::move(curve));
     }
   } catch (const json::exception& e) {
@@ -42,10 +45,16 @@ std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std:
   for (const LabeledCurve& c : drawing.curves) {
     json pts = json::array();
     for (Vec2 p : c.points) pts.push_back({p.x, p.y});
-    curves.push_back({{"points", pts}, {"visible", c.visible}, {"label", c.label},
-                      {"cusps", c.cusps}, {"crossings", c.crossings}});
+    curves.push_back({{"points", pts},
+                      {"visible", c.visible},
+                      {"label", c.label},
+                      {"cusps", c.cusps},
+                      {"crossings", c.crossings}});
   }
-  json j = {{"format", "smoothsketch-completed"}, {"version", 1}, {"coords", "world-y-up"}, {"curves", curves}};
+  json j = {{"format", "smoothsketch-completed"},
+            {"version", 1},
+            {"coords", "world-y-up"},
+            {"curves", curves}};
   if (!name.empty()) j["name"] = name;
   return j.dump();
 }

@@ -17,7 +17,8 @@ double signed_volume(const TriMesh& mesh) {
   double v = 0;
   for (const Tri& f : mesh.faces) {
     const Vec3 &p = mesh.vertices[f[0]], &q = mesh.vertices[f[1]], &r = mesh.vertices[f[2]];
-    v += p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) + p[2] * (q[0] * r[1] - q[1] * r[0]);
+    v += p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
+         p[2] * (q[0] * r[1] - q[1] * r[0]);
   }
   return v / 6.0;
 }
@@ -58,9 +59,12 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
       while (j != last && j->first == i->first) forward += (j++)->second;
       const auto total = j - i;
       ++t.edges;
-      if (total == 1) ++t.boundary_edges;
-      else if (total > 2) ++t.nonmanifold_edges;
-      else if (forward != 1) ++t.misoriented_edges;
+      if (total == 1)
+        ++t.boundary_edges;
+      else if (total > 2)
+        ++t.nonmanifold_edges;
+      else if (forward != 1)
+        ++t.misoriented_edges;
       i = j;
     }
   }

@@ -23,14 +23,18 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
   r.z.assign(n, 0.0);
   for (int s = 0; s < ns; ++s) {
     auto& st = stacks[s];
-    std::sort(st.begin(), st.end(), [&](int a, int b) { return pc.clusters[a].depth_rank < pc.clusters[b].depth_rank; });
+    std::sort(st.begin(), st.end(),
+              [&](int a, int b) { return pc.clusters[a].depth_rank < pc.clusters[b].depth_rank; });
     for (size_t t = 0; t < st.size(); ++t) {
       rank[st[t]] = static_cast<int>(t);
       stack_of[st[t]] = s;
-      r.z[st[t]] = 0.5 * (static_cast<double>(st.size()) - 1) - static_cast<double>(t);  // gaps of 1
+      r.z[st[t]] =
+          0.5 * (static_cast<double>(st.size()) - 1) - static_cast<double>(t);  // gaps of 1
     }
   }
-  struct Link { int a, b; };
+  struct Link {
+    int a, b;
+  };
   std::vector<Link> links;
   std::vector<std::vector<int>> stack_links(ns);
   for (const SheetEdge& se : pc.sheet_edges) {
@@ -38,7 +42,8 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
     const int id = static_cast<int>(links.size());
     links.push_back({se.from_cluster, se.to_cluster});
     stack_links[stack_of[se.from_cluster]].push_back(id);
-    if (stack_of[se.to_cluster] != stack_of[se.from_cluster]) stack_links[stack_of[se.to_cluster]].push_back(id);
+    if (stack_of[se.to_cluster] != stack_of[se.from_cluster])
+      stack_links[stack_of[se.to_cluster]].push_back(id);
   }
   const double C = o.ordering_spring, k = o.inter_stack_spring;
   // Minimizes A/2 x^2 + B x + U(x) over x, U the ordering energy (with_u) or 0.
@@ -63,7 +68,9 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
       // Coordinate q = -1: the base (every cluster of the stack); q >= 0: the gap after rank q
       // (clusters of rank > q move by minus its change).
       for (int q = -1; q + 1 < static_cast<int>(st.size()); ++q) {
-        auto moves = [&](int c) { return stack_of[c] == s && rank[c] > q ? (q < 0 ? 1.0 : -1.0) : 0.0; };
+        auto moves = [&](int c) {
+          return stack_of[c] == s && rank[c] > q ? (q < 0 ? 1.0 : -1.0) : 0.0;
+        };
         double A = 0, B = 0;  // d/dx of the springs: A (x - x0) + B at x0
         for (int id : stack_links[s]) {
           const double sl = moves(links[id].a) - moves(links[id].b);
@@ -76,10 +83,15 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
         const double delta = x - x0;
         if (delta == 0) continue;
         moved = std::max(moved, std::abs(delta));
-        for (size_t t = (q < 0 ? 0 : q + 1); t < st.size(); ++t) r.z[st[t]] += q < 0 ? delta : -delta;
+        for (size_t t = (q < 0 ? 0 : q + 1); t < st.size(); ++t)
+          r.z[st[t]] += q < 0 ? delta : -delta;
       }
     }
-    if (moved < o.spring_tolerance) { r.converged = true; ++r.iterations; break; }
+    if (moved < o.spring_tolerance) {
+      r.converged = true;
+      ++r.iterations;
+      break;
+    }
   }
   double mean = 0;
   for (double z : r.z) mean += z;
@@ -95,7 +107,8 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
     std::vector<double> zs;
     for (int c : st) zs.push_back(r.z[c]);
     std::sort(zs.rbegin(), zs.rend());
-    for (size_t t = 0; t < st.size(); ++t) r.z[st[t]] = t == 0 ? zs[0] : std::min(zs[t], r.z[st[t - 1]] - gap);
+    for (size_t t = 0; t < st.size(); ++t)
+      r.z[st[t]] = t == 0 ? zs[0] : std::min(zs[t], r.z[st[t - 1]] - gap);
   }
   return r;
 }

@@ -32,7 +32,8 @@ std::vector<Vec2> thinned(const std::vector<Vec2>& p, double tolerance, Limit&& 
       const double chord = norm(p[k] - p[i]);
       if (chord > limit(i) || chord > limit(k)) break;
       bool close = true;
-      for (size_t m = i + 1; m < k && close; ++m) close = point_segment_distance2(p[m], p[i], p[k]) <= tol2;
+      for (size_t m = i + 1; m < k && close; ++m)
+        close = point_segment_distance2(p[m], p[i], p[k]) <= tol2;
       if (!close) break;
       j = k;
     }
@@ -49,8 +50,8 @@ std::vector<double> arc_lengths(const std::vector<Vec2>& p) {
 }
 }  // namespace
 
-std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Vec2>>& lines, double max_chord,
-                                                double tolerance) {
+std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Vec2>>& lines,
+                                                double max_chord, double tolerance) {
   if (!(tolerance > 0) || !(max_chord > 0)) return lines;
   // A light pass first (half the tolerance, short chords): few enough points to measure the
   // widths at, and close enough to the drawing that the widths hold for it too.
@@ -62,7 +63,8 @@ std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Ve
   }
   if (light_points > kMaxPointsForWidths) return lines;
   const double reach = max_chord / kChordPerWidth;  // wider than this does not limit a chord
-  const sketch_detail::SegmentGrid grid(light, std::vector<bool>(light.size(), false), 0.5 * max_chord);
+  const sketch_detail::SegmentGrid grid(light, std::vector<bool>(light.size(), false),
+                                        0.5 * max_chord);
   std::vector<std::vector<Vec2>> out(lines.size());
   for (size_t e = 0; e < light.size(); ++e) {
     const std::vector<Vec2>& p = light[e];
@@ -79,7 +81,8 @@ std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Ve
         }
         width[k] = d;
       });
-    out[e] = thinned(p, 0.5 * tolerance, [&](size_t k) { return std::min(max_chord, kChordPerWidth * width[k]); });
+    out[e] = thinned(p, 0.5 * tolerance,
+                     [&](size_t k) { return std::min(max_chord, kChordPerWidth * width[k]); });
   }
   return out;
 }

@@ -15,7 +15,7 @@ namespace smoothsketch::embedding {
 // down to max_chord / 4 (a light first pass). Kept points are drawing points; the ends are kept.
 // A tolerance of 0 (or more than 200k points left after the light pass) returns the polylines
 // as they are.
-std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Vec2>>& lines, double max_chord,
-                                                double tolerance);
+std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Vec2>>& lines,
+                                                double max_chord, double tolerance);
 
 }  // namespace smoothsketch::embedding

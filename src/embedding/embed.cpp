@@ -26,8 +26,8 @@ struct MPoint {
   double depth;  // known for Cluster and EdgePoint
 };
 
-MPoint resolve(const PanelComplex& pc, const PanelMesh& pm, const std::vector<double>& zc, const CornerRef& r,
-               int panel, int sheet) {
+MPoint resolve(const PanelComplex& pc, const PanelMesh& pm, const std::vector<double>& zc,
+               const CornerRef& r, int panel, int sheet) {
   const Site& s = pm.sites[r.site];
   switch (s.kind) {
     case Site::Kind::Vertex: {
@@ -37,10 +37,10 @@ MPoint resolve(const PanelComplex& pc, const PanelMesh& pm, const std::vector<do
     case Site::Kind::Edge: {
       const int m = pc.side_sheet_edge[r.halfedge][sheet];
       const SheetEdge& se = pc.sheet_edges[m];
-      return {MPoint::Kind::EdgePoint, m, (1 - s.lambda) * zc[se.from_cluster] + s.lambda * zc[se.to_cluster]};
+      return {MPoint::Kind::EdgePoint, m,
+              (1 - s.lambda) * zc[se.from_cluster] + s.lambda * zc[se.to_cluster]};
     }
-    default:
-      return {MPoint::Kind::Interior, panel, 0.0};
+    default: return {MPoint::Kind::Interior, panel, 0.0};
   }
 }
 
@@ -58,7 +58,8 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
   out.spring_converged = cd.converged;
   out.stacks_resorted = cd.stacks_resorted;
   options.deadline.check("embedding: mass-spring relaxation");
-  const PanelMesh pm = embedding::build_panel_mesh(pc, options.max_triangle_edge, options.triangle_shape_bound, options.contour_tolerance);
+  const PanelMesh pm = embedding::build_panel_mesh(
+      pc, options.max_triangle_edge, options.triangle_shape_bound, options.contour_tolerance);
   options.deadline.check("embedding: constrained Delaunay mesh of the faces");
 
   // Harmonic depths: one matrix over all interior sites, one right-hand side per sheet index
@@ -96,7 +97,8 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
         if (sq.kind == Site::Kind::Interior)
           trip.push_back({sp.interior, sq.interior, -w});
         else
-          for (int i = 0; i < n; ++i) rhs(sp.interior, i) += w * resolve(pc, pm, cd.z, tri[q], -1, i).depth;
+          for (int i = 0; i < n; ++i)
+            rhs(sp.interior, i) += w * resolve(pc, pm, cd.z, tri[q], -1, i).depth;
       }
     }
   }
@@ -141,14 +143,16 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
     return it->second;
   };
   std::vector<std::vector<int>> face_triangles(pc.faces.size());
-  for (size_t t = 0; t < pm.triangles.size(); ++t) face_triangles[pm.triangle_face[t]].push_back(static_cast<int>(t));
+  for (size_t t = 0; t < pm.triangles.size(); ++t)
+    face_triangles[pm.triangle_face[t]].push_back(static_cast<int>(t));
   vertex_of.reserve(4 * pm.sites.size());
   for (size_t p = 0; p < pc.panels.size(); ++p) {
     const Panel& panel = pc.panels[p];
     options.deadline.check("embedding: stitching the panels");
     for (int t : face_triangles[panel.face]) {
       Tri tri;
-      for (int j = 0; j < 3; ++j) tri[j] = mesh_vertex(pm.triangles[t][j], static_cast<int>(p), panel.sheet, panel.face);
+      for (int j = 0; j < 3; ++j)
+        tri[j] = mesh_vertex(pm.triangles[t][j], static_cast<int>(p), panel.sheet, panel.face);
       if (panel.sheet % 2) std::swap(tri[1], tri[2]);  // odd sheets face away from the viewer
       out.mesh.faces.push_back(tri);
       out.face_panel.push_back(static_cast<int>(p));

@@ -7,10 +7,10 @@
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
 #include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
-#include <CGAL/Spatial_sort_traits_adapter_2.h>
 
 #include <algorithm>
 #include <map>
@@ -25,7 +25,8 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct VInfo {
   int index = -1;  // input point, or -1 for a Steiner point
 };
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<VInfo, K, CGAL::Delaunay_mesh_vertex_base_2<K>>;
+using Vb =
+    CGAL::Triangulation_vertex_base_with_info_2<VInfo, K, CGAL::Delaunay_mesh_vertex_base_2<K>>;
 using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
@@ -44,9 +45,13 @@ int input_end(const CDT& cdt, VH from, VH at) {
     auto e = cdt.incident_edges(at), end = e;
     do {
       if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) {
-        VH other = e->first->vertex(CDT::cw(e->second)) == at ? e->first->vertex(CDT::ccw(e->second))
-                                                              : e->first->vertex(CDT::cw(e->second));
-        if (other != from) { next = other; break; }
+        VH other = e->first->vertex(CDT::cw(e->second)) == at
+                       ? e->first->vertex(CDT::ccw(e->second))
+                       : e->first->vertex(CDT::cw(e->second));
+        if (other != from) {
+          next = other;
+          break;
+        }
       }
     } while (++e != end);
     if (next == nullptr) return -1;
@@ -85,13 +90,15 @@ MeshOutput mesh_regions(const MeshInput& in) {
     std::vector<std::pair<int, int>> ends;
     ends.reserve(in.segments.size());
     for (const auto& s : in.segments) {
-      if (!cdt.is_edge(handles[s[0]], handles[s[1]])) throw Error("a contour segment passes through another contour point");
+      if (!cdt.is_edge(handles[s[0]], handles[s[1]]))
+        throw Error("a contour segment passes through another contour point");
       ends.push_back(std::minmax(s[0], s[1]));
     }
     // Two contours thinned onto one segment (a thin lens between two crossings) would share
     // that edge, and the face between them would get no triangles.
     std::sort(ends.begin(), ends.end());
-    if (std::adjacent_find(ends.begin(), ends.end()) != ends.end()) throw Error("two contour segments coincide");
+    if (std::adjacent_find(ends.begin(), ends.end()) != ends.end())
+      throw Error("two contour segments coincide");
   }
 
   // Mark the meshed regions: flood from each constraint's sides across unconstrained edges.
@@ -132,7 +139,9 @@ MeshOutput mesh_regions(const MeshInput& in) {
     out.points.push_back({v->point().x(), v->point().y()});
     out.on_segment.push_back(-1);
   }
-  auto index_of = [](VH v) { return v->info().index >= 0 ? v->info().index : -2 - v->info().index; };
+  auto index_of = [](VH v) {
+    return v->info().index >= 0 ? v->info().index : -2 - v->info().index;
+  };
   // Steiner points on constraints: the input segment they split.
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (v->info().index >= 0) continue;
@@ -140,13 +149,16 @@ MeshOutput mesh_regions(const MeshInput& in) {
     auto e = cdt.incident_edges(v), end = e;
     do {
       if (!cdt.is_infinite(*e) && cdt.is_constrained(*e)) {
-        VH other = e->first->vertex(CDT::cw(e->second)) == VH(v) ? e->first->vertex(CDT::ccw(e->second))
-                                                                 : e->first->vertex(CDT::cw(e->second));
+        VH other = e->first->vertex(CDT::cw(e->second)) == VH(v)
+                       ? e->first->vertex(CDT::ccw(e->second))
+                       : e->first->vertex(CDT::cw(e->second));
         ends.push_back(other);
       }
     } while (++e != end);
     if (ends.empty()) continue;
-    if (ends.size() != 2) throw Error("internal: a Steiner point lies on " + std::to_string(ends.size()) + " constraints");
+    if (ends.size() != 2)
+      throw Error("internal: a Steiner point lies on " + std::to_string(ends.size()) +
+                  " constraints");
     const int a = input_end(cdt, v, ends[0]), b = input_end(cdt, v, ends[1]);
     auto it = segment_of.find(std::minmax(a, b));
     if (it == segment_of.end()) throw Error("internal: a Steiner point on no input segment");
@@ -154,7 +166,8 @@ MeshOutput mesh_regions(const MeshInput& in) {
   }
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
     if (f->is_in_domain())
-      out.triangles.push_back({index_of(f->vertex(0)), index_of(f->vertex(1)), index_of(f->vertex(2))});
+      out.triangles.push_back(
+          {index_of(f->vertex(0)), index_of(f->vertex(1)), index_of(f->vertex(2))});
   return out;
 }
 

@@ -13,13 +13,17 @@
 namespace smoothsketch::embedding {
 
 namespace {
-uint64_t key(int a, int b) { return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b); }
+uint64_t key(int a, int b) {
+  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+}
 
 // The mesh over contours thinned to chord_tolerance (absolute; 0: as drawn).
-PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double shape_bound, double chord_tolerance);
+PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double shape_bound,
+                             double chord_tolerance);
 }  // namespace
 
-PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound, double contour_tolerance) {
+PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound,
+                           double contour_tolerance) {
   // Thinned contours can meet where the drawing's do not (two curves closer than the
   // tolerance): then the whole drawing is meshed again over its own polylines.
   if (contour_tolerance > 0) try {
@@ -32,7 +36,8 @@ PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape
 }
 
 namespace {
-PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double shape_bound, double chord_tolerance) {
+PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double shape_bound,
+                             double chord_tolerance) {
   PanelMesh pm;
   const int nv = static_cast<int>(pc.vertices.size());
   MeshInput in;
@@ -64,11 +69,13 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
     for (size_t k = 0; k + 1 < line.size(); ++k) {
       const Vec2 a = line[k], b = line[k + 1];
       const int pieces = std::max(1, static_cast<int>(std::ceil(norm(b - a) / max_edge)));
-      for (int j = 0; j < pieces; ++j) mp.push_back(j == 0 ? a : a + (static_cast<double>(j) / pieces) * (b - a));
+      for (int j = 0; j < pieces; ++j)
+        mp.push_back(j == 0 ? a : a + (static_cast<double>(j) / pieces) * (b - a));
     }
     mp.push_back(line.back());
     arc[e].push_back(0);
-    for (size_t k = 1; k < mp.size(); ++k) arc[e].push_back(arc[e].back() + norm(mp[k] - mp[k - 1]));
+    for (size_t k = 1; k < mp.size(); ++k)
+      arc[e].push_back(arc[e].back() + norm(mp[k] - mp[k - 1]));
     edge_sites[e].push_back(pe.from);
     for (size_t k = 1; k + 1 < mp.size(); ++k) {
       edge_sites[e].push_back(static_cast<int>(in.points.size()));
@@ -108,12 +115,14 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
       along[e].push_back({arc[e][k], edge_sites[e][k]});
   for (size_t p = 0; p < pm.sites.size(); ++p)
     if (pm.sites[p].kind == Site::Kind::Edge && p >= in.points.size())
-      along[pm.sites[p].edge].push_back({pm.sites[p].lambda * arc[pm.sites[p].edge].back(), static_cast<int>(p)});
+      along[pm.sites[p].edge].push_back(
+          {pm.sites[p].lambda * arc[pm.sites[p].edge].back(), static_cast<int>(p)});
   std::unordered_map<uint64_t, int> constrained;  // directed (a, b) along edge -> edge
   for (size_t e = 0; e < pc.edges.size(); ++e) {
     auto& l = along[e];
     std::sort(l.begin(), l.end());
-    for (size_t k = 0; k + 1 < l.size(); ++k) constrained[key(l[k].second, l[k + 1].second)] = static_cast<int>(e);
+    for (size_t k = 0; k + 1 < l.size(); ++k)
+      constrained[key(l[k].second, l[k + 1].second)] = static_cast<int>(e);
   }
   auto constraint = [&](int a, int b) -> std::pair<int, bool> {  // (edge, a->b runs along it)
     if (auto it = constrained.find(key(a, b)); it != constrained.end()) return {it->second, true};
@@ -124,7 +133,9 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
   // Triangles as site triples, with adjacency by directed edge.
   std::vector<Tri> tris = out.triangles;
   std::unordered_map<uint64_t, int> half;  // directed edge -> triangle
-  auto index_tri = [&](int t) { for (int j = 0; j < 3; ++j) half[key(tris[t][j], tris[t][(j + 1) % 3])] = t; };
+  auto index_tri = [&](int t) {
+    for (int j = 0; j < 3; ++j) half[key(tris[t][j], tris[t][(j + 1) % 3])] = t;
+  };
   for (size_t t = 0; t < tris.size(); ++t) index_tri(static_cast<int>(t));
   // Faces by flooding from constrained sides across unconstrained edges.
   std::vector<int> face(tris.size(), -1);
@@ -132,7 +143,10 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
   for (size_t t = 0; t < tris.size(); ++t)
     for (int j = 0; j < 3 && face[t] < 0; ++j) {
       const auto [e, fwd] = constraint(tris[t][j], tris[t][(j + 1) % 3]);
-      if (e >= 0) { face[t] = fwd ? pc.edges[e].left_face : pc.edges[e].right_face; queue.push_back(static_cast<int>(t)); }
+      if (e >= 0) {
+        face[t] = fwd ? pc.edges[e].left_face : pc.edges[e].right_face;
+        queue.push_back(static_cast<int>(t));
+      }
     }
   while (!queue.empty()) {
     const int t = queue.front();
@@ -141,7 +155,10 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
       const int a = tris[t][j], b = tris[t][(j + 1) % 3];
       if (constraint(a, b).first >= 0) continue;
       auto it = half.find(key(b, a));
-      if (it != half.end() && face[it->second] < 0) { face[it->second] = face[t]; queue.push_back(it->second); }
+      if (it != half.end() && face[it->second] < 0) {
+        face[it->second] = face[t];
+        queue.push_back(it->second);
+      }
     }
   }
   for (size_t t = 0; t < tris.size(); ++t) {
@@ -164,12 +181,14 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
   for (size_t t = 0; t < tris.size(); ++t)
     for (int j = 0; j < 3; ++j) {
       const int a = tris[t][j], b = tris[t][(j + 1) % 3];
-      if (a < b && on_drawing(a) && on_drawing(b) && constraint(a, b).first < 0) chords.push_back({a, b});
+      if (a < b && on_drawing(a) && on_drawing(b) && constraint(a, b).first < 0)
+        chords.push_back({a, b});
     }
   for (auto [a, b] : chords) {
     const int t1 = half.at(key(a, b)), t2 = half.at(key(b, a));
     auto third = [&](int t, int x, int y) {
-      for (int v : tris[t]) if (v != x && v != y) return v;
+      for (int v : tris[t])
+        if (v != x && v != y) return v;
       return -1;
     };
     const int c = third(t1, a, b), d = third(t2, a, b);
@@ -182,20 +201,24 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
     tris.push_back({m, a, d});
     face.push_back(face[t1]);
     face.push_back(face[t2]);
-    for (int t : {t1, t2, static_cast<int>(tris.size()) - 2, static_cast<int>(tris.size()) - 1}) index_tri(t);
+    for (int t : {t1, t2, static_cast<int>(tris.size()) - 2, static_cast<int>(tris.size()) - 1})
+      index_tri(t);
   }
   // Triangles bounded by the drawing alone get a centroid.
   const size_t before = tris.size();
   for (size_t t = 0; t < before; ++t) {
     const auto [a, b, c] = tris[t];
     if (!on_drawing(a) || !on_drawing(b) || !on_drawing(c)) continue;
-    const int m = new_interior((1.0 / 3) * (pm.sites[a].position + pm.sites[b].position + pm.sites[c].position), face[t]);
+    const int m = new_interior(
+        (1.0 / 3) * (pm.sites[a].position + pm.sites[b].position + pm.sites[c].position), face[t]);
     tris[t] = {a, b, m};
     tris.push_back({b, c, m});
     tris.push_back({c, a, m});
     face.push_back(face[t]);
     face.push_back(face[t]);
-    for (int u : {static_cast<int>(t), static_cast<int>(tris.size()) - 2, static_cast<int>(tris.size()) - 1}) index_tri(u);
+    for (int u : {static_cast<int>(t), static_cast<int>(tris.size()) - 2,
+                  static_cast<int>(tris.size()) - 1})
+      index_tri(u);
   }
   for (Site& s : pm.sites)
     if (s.kind == Site::Kind::Interior && s.face >= 0) s.interior = pm.interior_sites++;
@@ -222,9 +245,13 @@ PanelMesh mesh_over_contours(const PanelComplex& pc, double max_edge, double sha
           }
           u = half.at(key(p, r.site));
           for (int i = 0; i < 3; ++i)
-            if (tris[u][i] == r.site) { p = tris[u][(i + 1) % 3]; break; }
+            if (tris[u][i] == r.site) {
+              p = tris[u][(i + 1) % 3];
+              break;
+            }
         }
-        if (pc.corners[r.corner].face != face[t]) throw Error("internal: a triangle corner in the wrong face");
+        if (pc.corners[r.corner].face != face[t])
+          throw Error("internal: a triangle corner in the wrong face");
       }
     }
   }

@@ -13,11 +13,11 @@ namespace smoothsketch::embedding {
 struct Site {
   enum class Kind { Vertex, Edge, Interior } kind = Kind::Interior;
   Vec2 position;
-  int vertex = -1;         // Vertex
-  int edge = -1;           // Edge
-  double lambda = 0;       // Edge: arc-length fraction along the edge, 0 at its start
-  int face = -1;           // Interior
-  int interior = -1;       // Interior: index among interior sites
+  int vertex = -1;    // Vertex
+  int edge = -1;      // Edge
+  double lambda = 0;  // Edge: arc-length fraction along the edge, 0 at its start
+  int face = -1;      // Interior
+  int interior = -1;  // Interior: index among interior sites
 };
 
 // One corner of a triangle, resolved against the complex: for a Vertex site the corner of the
@@ -40,6 +40,7 @@ struct PanelMesh {
 // inside its face (panels of one stack then never share an edge they should not). The
 // contours are thinned first (contour_thinning.hpp, to contour_tolerance x max_edge; at 0, or
 // when thinned contours would meet anywhere, every contour is the drawing's own polyline).
-PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound, double contour_tolerance = 0);
+PanelMesh build_panel_mesh(const PanelComplex& pc, double max_edge, double shape_bound,
+                           double contour_tolerance = 0);
 
 }  // namespace smoothsketch::embedding

@@ -30,10 +30,10 @@ float up(double x) {
   return f + (std::abs(f) * 0x1p-22f + std::numeric_limits<float>::min());
 }
 
-bool overlap(const std::array<float, 3>& alo, const std::array<float, 3>& ahi, const std::array<float, 3>& blo,
-             const std::array<float, 3>& bhi) {
-  return alo[0] <= bhi[0] && blo[0] <= ahi[0] && alo[1] <= bhi[1] && blo[1] <= ahi[1] && alo[2] <= bhi[2] &&
-         blo[2] <= ahi[2];
+bool overlap(const std::array<float, 3>& alo, const std::array<float, 3>& ahi,
+             const std::array<float, 3>& blo, const std::array<float, 3>& bhi) {
+  return alo[0] <= bhi[0] && blo[0] <= ahi[0] && alo[1] <= bhi[1] && blo[1] <= ahi[1] &&
+         alo[2] <= bhi[2] && blo[2] <= ahi[2];
 }
 
 template <class Node>
@@ -41,7 +41,8 @@ float extent(const Node& n) {
   return (n.hi[0] - n.lo[0]) + (n.hi[1] - n.lo[1]) + (n.hi[2] - n.lo[2]);
 }
 
-bool share_vertex(const Tri& a, const Tri& b) {  // without branches: the answer is data, not a pattern
+bool share_vertex(const Tri& a,
+                  const Tri& b) {  // without branches: the answer is data, not a pattern
   int any = 0;  // ints, not bools: a bitwise or of bools is what clang warns about
   for (int i = 0; i < 3; ++i) any |= int(a[i] == b[0]) | int(a[i] == b[1]) | int(a[i] == b[2]);
   return any != 0;
@@ -76,25 +77,28 @@ std::vector<int> sorted_order(const std::vector<uint64_t>& key) {
 }
 
 // The leaf's faces whose boxes overlap the box lo..hi, as bits.
-unsigned overlap_mask(const float (&llo)[3][kW], const float (&lhi)[3][kW], int count, const std::array<float, 3>& lo,
-                      const std::array<float, 3>& hi) {
+unsigned overlap_mask(const float (&llo)[3][kW], const float (&lhi)[3][kW], int count,
+                      const std::array<float, 3>& lo, const std::array<float, 3>& hi) {
 #if defined(__SSE2__)
   static_assert(kW % 4 == 0);
   unsigned mask = 0;
   const __m128 h0 = _mm_set1_ps(hi[0]), h1 = _mm_set1_ps(hi[1]), h2 = _mm_set1_ps(hi[2]);
   const __m128 l0 = _mm_set1_ps(lo[0]), l1 = _mm_set1_ps(lo[1]), l2 = _mm_set1_ps(lo[2]);
   for (int k = 0; k < count; k += 4) {  // slots past count hold empty boxes
-    const __m128 x = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[0][k]), h0), _mm_cmpge_ps(_mm_load_ps(&lhi[0][k]), l0));
-    const __m128 y = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[1][k]), h1), _mm_cmpge_ps(_mm_load_ps(&lhi[1][k]), l1));
-    const __m128 z = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[2][k]), h2), _mm_cmpge_ps(_mm_load_ps(&lhi[2][k]), l2));
+    const __m128 x = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[0][k]), h0),
+                                _mm_cmpge_ps(_mm_load_ps(&lhi[0][k]), l0));
+    const __m128 y = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[1][k]), h1),
+                                _mm_cmpge_ps(_mm_load_ps(&lhi[1][k]), l1));
+    const __m128 z = _mm_and_ps(_mm_cmple_ps(_mm_load_ps(&llo[2][k]), h2),
+                                _mm_cmpge_ps(_mm_load_ps(&lhi[2][k]), l2));
     mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(x, _mm_and_ps(y, z)))) << k;
   }
   return mask;
 #else
   unsigned mask = 0;
   for (int k = 0; k < count; ++k)
-    mask |= static_cast<unsigned>(llo[0][k] <= hi[0] && lhi[0][k] >= lo[0] && llo[1][k] <= hi[1] && lhi[1][k] >= lo[1] &&
-                                  llo[2][k] <= hi[2] && lhi[2][k] >= lo[2])
+    mask |= static_cast<unsigned>(llo[0][k] <= hi[0] && lhi[0][k] >= lo[0] && llo[1][k] <= hi[1] &&
+                                  lhi[1][k] >= lo[1] && llo[2][k] <= hi[2] && lhi[2][k] >= lo[2])
             << k;
   return mask;
 #endif
@@ -135,8 +139,8 @@ FaceBvh::FaceBvh(const TriMesh& mesh, const std::vector<int>& faces) {
 
 // Fills node `index` for the sorted faces [begin, end).
 // `local` maps vertices to the leaf's numbering while the leaf is built (-1 elsewhere).
-void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& code, const std::vector<int>& face,
-                    const TriMesh& mesh, std::vector<int>& local) {
+void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& code,
+                    const std::vector<int>& face, const TriMesh& mesh, std::vector<int>& local) {
   Node node{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}, -1, -1};
   if (end - begin <= kW) {
     node.leaf = static_cast<int>(leaves_.size());
@@ -154,7 +158,8 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
       for (int k = 0; k < 3; ++k) {
         l.lo[k][s] = down(std::min(p[k], std::min(q[k], r[k])));
         l.hi[k][s] = up(std::max(p[k], std::max(q[k], r[k])));
-        node.lo[k] = std::min(node.lo[k], l.lo[k][s]), node.hi[k] = std::max(node.hi[k], l.hi[k][s]);
+        node.lo[k] = std::min(node.lo[k], l.lo[k][s]),
+        node.hi[k] = std::max(node.hi[k], l.hi[k][s]);
       }
       l.face[s] = face[begin + s], l.corner[s] = t;
       l.vertices[s] = 0;
@@ -171,28 +176,31 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
     int mid = begin + (end - begin) / 2;
     if (const uint64_t x = code[begin] ^ code[end - 1]) {
       const uint64_t bit = uint64_t{1} << (63 - __builtin_clzll(x));
-      mid = static_cast<int>(std::lower_bound(code.begin() + begin, code.begin() + end, code[end - 1] & ~(bit - 1)) -
-                             code.begin());
+      mid = static_cast<int>(
+          std::lower_bound(code.begin() + begin, code.begin() + end, code[end - 1] & ~(bit - 1)) -
+          code.begin());
     }
     node.child = static_cast<int>(nodes_.size());
     nodes_.push_back({}), nodes_.push_back({});
     build(node.child, begin, mid, code, face, mesh, local);
     build(node.child + 1, mid, end, code, face, mesh, local);
     const Node &a = nodes_[node.child], &b = nodes_[node.child + 1];
-    for (int k = 0; k < 3; ++k) node.lo[k] = std::min(a.lo[k], b.lo[k]), node.hi[k] = std::max(a.hi[k], b.hi[k]);
+    for (int k = 0; k < 3; ++k)
+      node.lo[k] = std::min(a.lo[k], b.lo[k]), node.hi[k] = std::max(a.hi[k], b.hi[k]);
   }
   nodes_[index] = node;
 }
 
 // The pairs between two leaves (the same node: within the leaf). False when visit said stop.
-bool FaceBvh::leaf_pairs(const Node& na, const Node& nb, const std::vector<char>* marked, void* visit, Visitor call) const {
+bool FaceBvh::leaf_pairs(const Node& na, const Node& nb, const std::vector<char>* marked,
+                         void* visit, Visitor call) const {
   const Leaf& a = leaves_[na.leaf];
   const Leaf& b = leaves_[nb.leaf];
   if (&na == &nb) {
     for (int i = 0; i + 1 < a.count; ++i) {
       const bool mi = marked && (*marked)[a.face[i]];
-      unsigned m =
-          overlap_mask(a.lo, a.hi, a.count, {a.lo[0][i], a.lo[1][i], a.lo[2][i]}, {a.hi[0][i], a.hi[1][i], a.hi[2][i]});
+      unsigned m = overlap_mask(a.lo, a.hi, a.count, {a.lo[0][i], a.lo[1][i], a.lo[2][i]},
+                                {a.hi[0][i], a.hi[1][i], a.hi[2][i]});
       for (m &= ~((2u << i) - 1); m; m &= m - 1) {
         const int j = __builtin_ctz(m);
         if ((a.vertices[i] & a.vertices[j]) || (marked && !mi && !(*marked)[a.face[j]])) continue;
@@ -208,11 +216,13 @@ bool FaceBvh::leaf_pairs(const Node& na, const Node& nb, const std::vector<char>
   for (; ma && mb; ma &= ma - 1) {
     const int i = __builtin_ctz(ma);
     const bool mi = marked && (*marked)[a.face[i]];
-    unsigned m =
-        overlap_mask(b.lo, b.hi, b.count, {a.lo[0][i], a.lo[1][i], a.lo[2][i]}, {a.hi[0][i], a.hi[1][i], a.hi[2][i]}) & mb;
+    unsigned m = overlap_mask(b.lo, b.hi, b.count, {a.lo[0][i], a.lo[1][i], a.lo[2][i]},
+                              {a.hi[0][i], a.hi[1][i], a.hi[2][i]}) &
+                 mb;
     for (; m; m &= m - 1) {
       const int j = __builtin_ctz(m);
-      if (share_vertex(a.corner[i], b.corner[j]) || (marked && !mi && !(*marked)[b.face[j]])) continue;
+      if (share_vertex(a.corner[i], b.corner[j]) || (marked && !mi && !(*marked)[b.face[j]]))
+        continue;
       if (!call(visit, a.face[i], b.face[j])) return false;
     }
   }

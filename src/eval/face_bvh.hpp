@@ -40,13 +40,15 @@ class FaceBvh {
     float lo[3][kLeafFaces], hi[3][kLeafFaces];
     int face[kLeafFaces];
     Tri corner[kLeafFaces];
-    uint64_t vertices[kLeafFaces];  // each face's corners as bits of the leaf's own vertex numbering
+    uint64_t
+        vertices[kLeafFaces];  // each face's corners as bits of the leaf's own vertex numbering
     int count;
   };
   using Visitor = bool (*)(void*, int, int);
-  void build(int index, int begin, int end, const std::vector<uint64_t>& code, const std::vector<int>& face,
-             const TriMesh& mesh, std::vector<int>& local);
-  bool leaf_pairs(const Node& a, const Node& b, const std::vector<char>* marked, void* visit, Visitor call) const;
+  void build(int index, int begin, int end, const std::vector<uint64_t>& code,
+             const std::vector<int>& face, const TriMesh& mesh, std::vector<int>& local);
+  bool leaf_pairs(const Node& a, const Node& b, const std::vector<char>* marked, void* visit,
+                  Visitor call) const;
   void traverse(const std::vector<char>& marked, void* visit, Visitor call) const;
 
   std::vector<Node> nodes_;  // the root first, children after their parents
@@ -55,7 +57,9 @@ class FaceBvh {
 
 template <class Visit>
 void FaceBvh::disjoint_overlapping_pairs(const std::vector<char>& marked, Visit&& visit) const {
-  traverse(marked, &visit, [](void* v, int f, int g) { return (*static_cast<std::remove_reference_t<Visit>*>(v))(f, g); });
+  traverse(marked, &visit, [](void* v, int f, int g) {
+    return (*static_cast<std::remove_reference_t<Visit>*>(v))(f, g);
+  });
 }
 
 }  // namespace smoothsketch::eval

@@ -52,7 +52,8 @@ struct Junction {
 
 // The interface rule: an open-stroke endpoint within 1% of the diagonal of another stroke,
 // or of a far part (> 3 tol of arc length away) of its own, is a T-junction; else a cusp.
-std::vector<Junction> classify_endpoints(const std::vector<WorldStroke>& s, double diag, int* cusps) {
+std::vector<Junction> classify_endpoints(const std::vector<WorldStroke>& s, double diag,
+                                         int* cusps) {
   const double tol = 0.01 * diag;
   std::vector<Junction> out;
   *cusps = 0;
@@ -80,15 +81,18 @@ std::vector<Junction> classify_endpoints(const std::vector<WorldStroke>& s, doub
           a0 = a1;
         }
       }
-      if (best <= tol) out.push_back({p, snap});
-      else ++*cusps;
+      if (best <= tol)
+        out.push_back({p, snap});
+      else
+        ++*cusps;
     }
   }
   return out;
 }
 
-std::vector<char> drawing_region(const std::vector<WorldStroke>& strokes, const std::vector<Junction>& tj,
-                                 const PixelFrame& fr, bool* outer_covered) {
+std::vector<char> drawing_region(const std::vector<WorldStroke>& strokes,
+                                 const std::vector<Junction>& tj, const PixelFrame& fr,
+                                 bool* outer_covered) {
   const int W = fr.W, H = fr.H;
   std::vector<char> bar(static_cast<size_t>(W) * H, 0);
   auto px = [&](const std::vector<Vec2>& p) {
@@ -113,10 +117,14 @@ std::vector<char> drawing_region(const std::vector<WorldStroke>& strokes, const 
     if (n < 2) continue;
     for (size_t i = 0; i < n; ++i) {
       Vec2 t;
-      if (s.closed) t = S[(i + 1) % n] - S[(i + n - 1) % n];
-      else if (i == 0) t = S[1] - S[0];
-      else if (i + 1 == n) t = S[n - 1] - S[n - 2];
-      else t = 0.5 * (S[i + 1] - S[i - 1]);
+      if (s.closed)
+        t = S[(i + 1) % n] - S[(i + n - 1) % n];
+      else if (i == 0)
+        t = S[1] - S[0];
+      else if (i + 1 == n)
+        t = S[n - 1] - S[n - 2];
+      else
+        t = 0.5 * (S[i + 1] - S[i - 1]);
       t = (1.0 / std::max(norm(t), 1e-300)) * t;
       const Vec2 nl = left_normal(t);
       int l[3];
@@ -143,9 +151,11 @@ std::vector<char> drawing_region(const std::vector<WorldStroke>& strokes, const 
     if (bar[i] && nearest[i] >= 0) region[i] = region[nearest[i]];
   *outer_covered = false;
   for (int x = 0; x < W; ++x)
-    for (int y : {0, H - 1}) *outer_covered = *outer_covered || (lab[y * W + x] > 0 && covered[lab[y * W + x]]);
+    for (int y : {0, H - 1})
+      *outer_covered = *outer_covered || (lab[y * W + x] > 0 && covered[lab[y * W + x]]);
   for (int y = 0; y < H; ++y)
-    for (int x : {0, W - 1}) *outer_covered = *outer_covered || (lab[y * W + x] > 0 && covered[lab[y * W + x]]);
+    for (int x : {0, W - 1})
+      *outer_covered = *outer_covered || (lab[y * W + x] > 0 && covered[lab[y * W + x]]);
   return region;
 }
 
@@ -159,30 +169,42 @@ double percentile(std::vector<double> v, double q) {  // linear interpolation (n
 }
 
 // Nearest-sample distances through a uniform grid.
-std::vector<double> nearest_distances(const std::vector<Vec2>& from, const std::vector<Vec2>& to, double cell) {
+std::vector<double> nearest_distances(const std::vector<Vec2>& from, const std::vector<Vec2>& to,
+                                      double cell) {
   std::vector<double> out(from.size(), std::numeric_limits<double>::infinity());
   if (to.empty()) return out;
   double x0 = to[0].x, y0 = to[0].y, x1 = x0, y1 = y0;
-  for (const Vec2& p : to) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  const int gw = static_cast<int>((x1 - x0) / cell) + 1, gh = static_cast<int>((y1 - y0) / cell) + 1;
+  for (const Vec2& p : to)
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  const int gw = static_cast<int>((x1 - x0) / cell) + 1,
+            gh = static_cast<int>((y1 - y0) / cell) + 1;
   std::vector<std::vector<int>> grid(static_cast<size_t>(gw) * gh);
   for (size_t i = 0; i < to.size(); ++i)
-    grid[static_cast<size_t>((to[i].y - y0) / cell) * gw + static_cast<size_t>((to[i].x - x0) / cell)].push_back(static_cast<int>(i));
+    grid[static_cast<size_t>((to[i].y - y0) / cell) * gw +
+         static_cast<size_t>((to[i].x - x0) / cell)]
+        .push_back(static_cast<int>(i));
   for (size_t i = 0; i < from.size(); ++i) {
     const Vec2 p = from[i];
-    const int cx = static_cast<int>(std::floor((p.x - x0) / cell)), cy = static_cast<int>(std::floor((p.y - y0) / cell));
+    const int cx = static_cast<int>(std::floor((p.x - x0) / cell)),
+              cy = static_cast<int>(std::floor((p.y - y0) / cell));
     double best = std::numeric_limits<double>::infinity();
     // Rings of cells around (cx, cy), until the ring is farther than the best so far.
-    const int rmax = std::max({std::abs(cx), std::abs(cy), std::abs(gw - 1 - cx), std::abs(gh - 1 - cy)});
+    const int rmax =
+        std::max({std::abs(cx), std::abs(cy), std::abs(gw - 1 - cx), std::abs(gh - 1 - cy)});
     auto visit = [&](int x, int y) {
       if (x < 0 || y < 0 || x >= gw || y >= gh) return;
       for (int j : grid[static_cast<size_t>(y) * gw + x]) best = std::min(best, norm(p - to[j]));
     };
     for (int r = 0; r <= rmax; ++r) {
       if (best < (r - 1) * cell) break;
-      if (r == 0) { visit(cx, cy); continue; }
-      for (int x = std::max(cx - r, 0); x <= std::min(cx + r, gw - 1); ++x) visit(x, cy - r), visit(x, cy + r);
-      for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, gh - 1); ++y) visit(cx - r, y), visit(cx + r, y);
+      if (r == 0) {
+        visit(cx, cy);
+        continue;
+      }
+      for (int x = std::max(cx - r, 0); x <= std::min(cx + r, gw - 1); ++x)
+        visit(x, cy - r), visit(x, cy + r);
+      for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, gh - 1); ++y)
+        visit(cx - r, y), visit(cx + r, y);
     }
     out[i] = best;
   }
@@ -199,7 +221,8 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
     n[i] = d[i] / diag;
     sum += n[i], mx = std::max(mx, n[i]), within += n[i] <= 0.01;
   }
-  s.mean = sum / n.size(), s.max = mx, s.p95 = percentile(n, 95), s.within_1pct = double(within) / n.size();
+  s.mean = sum / n.size(), s.max = mx, s.p95 = percentile(n, 95),
+  s.within_1pct = double(within) / n.size();
   s.valid = true;
   return s;
 }
@@ -219,7 +242,9 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   const std::vector<WorldStroke> strokes = world_strokes(sketch);
   Vec2 dmin = strokes[0].p[0], dmax = dmin;
   for (const auto& s : strokes)
-    for (const Vec2& p : s.p) dmin = {std::min(dmin.x, p.x), std::min(dmin.y, p.y)}, dmax = {std::max(dmax.x, p.x), std::max(dmax.y, p.y)};
+    for (const Vec2& p : s.p)
+      dmin = {std::min(dmin.x, p.x), std::min(dmin.y, p.y)},
+      dmax = {std::max(dmax.x, p.x), std::max(dmax.y, p.y)};
   double diag = norm(dmax - dmin);
   if (diag <= 0) diag = 1;
   r.diagonal = diag;
@@ -229,7 +254,9 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
 
   // Frame: union of drawing and mesh bounding boxes, clamped to 2 drawing sizes around it.
   Vec2 lo = dmin, hi = dmax;
-  for (const Vec3& v : mesh.vertices) lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1])}, hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1])};
+  for (const Vec3& v : mesh.vertices)
+    lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1])},
+    hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1])};
   const double size = std::max(dmax.x - dmin.x, dmax.y - dmin.y);
   lo = {std::max(lo.x, dmin.x - 2 * size), std::max(lo.y, dmin.y - 2 * size)};
   hi = {std::min(hi.x, dmax.x + 2 * size), std::min(hi.y, dmax.y + 2 * size)};
@@ -239,13 +266,15 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   std::vector<std::array<Vec2, 3>> t2;
   t2.reserve(mesh.faces.size());
   for (const Tri& f : mesh.faces)
-    t2.push_back({fr.to_px({mesh.vertices[f[0]][0], mesh.vertices[f[0]][1]}), fr.to_px({mesh.vertices[f[1]][0], mesh.vertices[f[1]][1]}),
+    t2.push_back({fr.to_px({mesh.vertices[f[0]][0], mesh.vertices[f[0]][1]}),
+                  fr.to_px({mesh.vertices[f[1]][0], mesh.vertices[f[1]][1]}),
                   fr.to_px({mesh.vertices[f[2]][0], mesh.vertices[f[2]][1]})});
   const std::vector<char> cov = eval::coverage(t2, fr.W, fr.H);
   long inter = 0, uni = 0, nreg = 0, ncov = 0, cov_out = 0, reg_unc = 0;
   for (size_t i = 0; i < cov.size(); ++i) {
     inter += region[i] && cov[i], uni += region[i] || cov[i];
-    nreg += region[i], ncov += cov[i], cov_out += cov[i] && !region[i], reg_unc += region[i] && !cov[i];
+    nreg += region[i], ncov += cov[i], cov_out += cov[i] && !region[i],
+        reg_unc += region[i] && !cov[i];
   }
   r.iou = uni ? double(inter) / uni : 0.0;
   r.mesh_outside_drawing = double(cov_out) / std::max(1L, ncov);
@@ -268,7 +297,8 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   std::vector<double> fnl(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const Tri& t = mesh.faces[f];
-    fn[f] = cross(sub(mesh.vertices[t[1]], mesh.vertices[t[0]]), sub(mesh.vertices[t[2]], mesh.vertices[t[0]]));
+    fn[f] = cross(sub(mesh.vertices[t[1]], mesh.vertices[t[0]]),
+                  sub(mesh.vertices[t[2]], mesh.vertices[t[0]]));
     fnl[f] = norm(fn[f]);
   }
   std::vector<double> elen;
@@ -290,10 +320,15 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
       return -1;
     };
     const double sgn = dir(e[0]) != dir(e[1]) ? 1.0 : -1.0;
-    const double z0 = fn[e[0]][2] / std::max(fnl[e[0]], 1e-300), z1 = sgn * fn[e[1]][2] / std::max(fnl[e[1]], 1e-300);
+    const double z0 = fn[e[0]][2] / std::max(fnl[e[0]], 1e-300),
+                 z1 = sgn * fn[e[1]][2] / std::max(fnl[e[1]], 1e-300);
     if ((z0 > 1e-9) != (z1 > 1e-9)) contour.push_back({a, b});
     if (fnl[e[0]] > 0 && fnl[e[1]] > 0) {
-      const double c = std::clamp(sgn * (fn[e[0]][0] * fn[e[1]][0] + fn[e[0]][1] * fn[e[1]][1] + fn[e[0]][2] * fn[e[1]][2]) / (fnl[e[0]] * fnl[e[1]]), -1.0, 1.0);
+      const double c = std::clamp(
+          sgn *
+              (fn[e[0]][0] * fn[e[1]][0] + fn[e[0]][1] * fn[e[1]][1] + fn[e[0]][2] * fn[e[1]][2]) /
+              (fnl[e[0]] * fnl[e[1]]),
+          -1.0, 1.0);
       dihedral.push_back(std::acos(c) * 180.0 / M_PI);
     }
   }
@@ -305,7 +340,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   // the sample more than tol nearer.
   const double spacing = 0.5 / fr.scale;
   const double tol = med_edge + 1e-3 * diag;
-  struct Sample { Vec3 p; int a, b; };
+  struct Sample {
+    Vec3 p;
+    int a, b;
+  };
   std::vector<Sample> samples;
   for (const auto& e : contour) {
     const Vec3 &A = mesh.vertices[e[0]], &B = mesh.vertices[e[1]];
@@ -313,44 +351,61 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     const int n = std::max(1, static_cast<int>(std::ceil(L / spacing)));
     for (int i = 0; i < n; ++i) {
       const double t = (i + 0.5) / n;
-      samples.push_back({{A[0] + t * (B[0] - A[0]), A[1] + t * (B[1] - A[1]), A[2] + t * (B[2] - A[2])}, e[0], e[1]});
+      samples.push_back(
+          {{A[0] + t * (B[0] - A[0]), A[1] + t * (B[1] - A[1]), A[2] + t * (B[2] - A[2])},
+           e[0],
+           e[1]});
     }
   }
   std::vector<Vec2> visible;
   if (!samples.empty()) {
     const double cell = std::max(spacing * 8, 1e-12);
     double gx = samples[0].p[0], gy = samples[0].p[1], gx1 = gx, gy1 = gy;
-    for (const Sample& s : samples) gx = std::min(gx, s.p[0]), gy = std::min(gy, s.p[1]), gx1 = std::max(gx1, s.p[0]), gy1 = std::max(gy1, s.p[1]);
+    for (const Sample& s : samples)
+      gx = std::min(gx, s.p[0]), gy = std::min(gy, s.p[1]), gx1 = std::max(gx1, s.p[0]),
+      gy1 = std::max(gy1, s.p[1]);
     gx -= cell, gy -= cell;
-    const int GW = static_cast<int>((gx1 - gx) / cell) + 2, GH = static_cast<int>((gy1 - gy) / cell) + 2;
+    const int GW = static_cast<int>((gx1 - gx) / cell) + 2,
+              GH = static_cast<int>((gy1 - gy) / cell) + 2;
     std::vector<std::vector<int>> cells(static_cast<size_t>(GW) * GH);
     for (size_t i = 0; i < samples.size(); ++i)
-      cells[static_cast<size_t>((samples[i].p[1] - gy) / cell) * GW + static_cast<size_t>((samples[i].p[0] - gx) / cell)].push_back(static_cast<int>(i));
+      cells[static_cast<size_t>((samples[i].p[1] - gy) / cell) * GW +
+            static_cast<size_t>((samples[i].p[0] - gx) / cell)]
+          .push_back(static_cast<int>(i));
     std::vector<char> hidden(samples.size(), 0);
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
       const Tri& t = mesh.faces[f];
       const Vec3 &P0 = mesh.vertices[t[0]], &P1 = mesh.vertices[t[1]], &P2 = mesh.vertices[t[2]];
       const double ar = (P1[0] - P0[0]) * (P2[1] - P0[1]) - (P1[1] - P0[1]) * (P2[0] - P0[0]);
       const Vec3 u = sub(P1, P0), v = sub(P2, P0);
-      const double scale = u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      const double scale =
+          u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
       if (!(std::abs(ar) > 1e-12 * scale)) continue;
-      const int x0 = std::clamp(static_cast<int>(std::floor((std::min({P0[0], P1[0], P2[0]}) - gx) / cell)), 0, GW - 1);
-      const int x1 = std::clamp(static_cast<int>(std::floor((std::max({P0[0], P1[0], P2[0]}) - gx) / cell)), -1, GW - 1);
-      const int y0 = std::clamp(static_cast<int>(std::floor((std::min({P0[1], P1[1], P2[1]}) - gy) / cell)), 0, GH - 1);
-      const int y1 = std::clamp(static_cast<int>(std::floor((std::max({P0[1], P1[1], P2[1]}) - gy) / cell)), -1, GH - 1);
+      const int x0 = std::clamp(
+          static_cast<int>(std::floor((std::min({P0[0], P1[0], P2[0]}) - gx) / cell)), 0, GW - 1);
+      const int x1 = std::clamp(
+          static_cast<int>(std::floor((std::max({P0[0], P1[0], P2[0]}) - gx) / cell)), -1, GW - 1);
+      const int y0 = std::clamp(
+          static_cast<int>(std::floor((std::min({P0[1], P1[1], P2[1]}) - gy) / cell)), 0, GH - 1);
+      const int y1 = std::clamp(
+          static_cast<int>(std::floor((std::max({P0[1], P1[1], P2[1]}) - gy) / cell)), -1, GH - 1);
       for (int cy = y0; cy <= y1; ++cy)
         for (int cx = x0; cx <= x1; ++cx)
           for (int si : cells[static_cast<size_t>(cy) * GW + cx]) {
             if (hidden[si]) continue;
             const Sample& s = samples[si];
             const double px = s.p[0], py = s.p[1];
-            const double w0 = ((P2[0] - P1[0]) * (py - P1[1]) - (P2[1] - P1[1]) * (px - P1[0])) / ar;
-            const double w1 = ((P0[0] - P2[0]) * (py - P2[1]) - (P0[1] - P2[1]) * (px - P2[0])) / ar;
+            const double w0 =
+                ((P2[0] - P1[0]) * (py - P1[1]) - (P2[1] - P1[1]) * (px - P1[0])) / ar;
+            const double w1 =
+                ((P0[0] - P2[0]) * (py - P2[1]) - (P0[1] - P2[1]) * (px - P2[0])) / ar;
             const double w2 = 1 - w0 - w1;
             if (!(w0 > 1e-9 && w1 > 1e-9 && w2 > 1e-9)) continue;
             const double z = w0 * P0[2] + w1 * P1[2] + w2 * P2[2];
             if (!(z > s.p[2] + tol)) continue;
-            if (t[0] == s.a || t[1] == s.a || t[2] == s.a || t[0] == s.b || t[1] == s.b || t[2] == s.b) continue;
+            if (t[0] == s.a || t[1] == s.a || t[2] == s.a || t[0] == s.b || t[1] == s.b ||
+                t[2] == s.b)
+              continue;
             hidden[si] = 1;
           }
     }
@@ -377,7 +432,9 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     r.dihedral_median = percentile(dihedral, 50), r.dihedral_p95 = percentile(dihedral, 95);
     r.dihedral_p99 = percentile(dihedral, 99);
     r.dihedral_max = *std::max_element(dihedral.begin(), dihedral.end());
-    r.dihedral_frac_gt_30 = double(std::count_if(dihedral.begin(), dihedral.end(), [](double d) { return d > 30; })) / dihedral.size();
+    r.dihedral_frac_gt_30 =
+        double(std::count_if(dihedral.begin(), dihedral.end(), [](double d) { return d > 30; })) /
+        dihedral.size();
   }
   std::vector<double> min_angle;
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
@@ -385,8 +442,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     const Tri& t = mesh.faces[f];
     double a[3];
     for (int k = 0; k < 3; ++k) {
-      const Vec3 u = sub(mesh.vertices[t[(k + 1) % 3]], mesh.vertices[t[k]]), v = sub(mesh.vertices[t[(k + 2) % 3]], mesh.vertices[t[k]]);
-      const double c = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / std::max(norm(u) * norm(v), 1e-300);
+      const Vec3 u = sub(mesh.vertices[t[(k + 1) % 3]], mesh.vertices[t[k]]),
+                 v = sub(mesh.vertices[t[(k + 2) % 3]], mesh.vertices[t[k]]);
+      const double c =
+          (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / std::max(norm(u) * norm(v), 1e-300);
       a[k] = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI;
     }
     a[2] = 180 - a[0] - a[1];
@@ -427,11 +486,14 @@ Sketch load_sketch_for_eval(const std::string& path) {
   for (size_t k = 0; k < j["strokes"].size(); ++k) {
     const auto& st = j["strokes"][k];
     if (!st.is_object() || !st.contains("points") || !st["points"].is_array())
-      throw Error("sketch '" + path + "': stroke " + std::to_string(k) + " has no 'points'", static_cast<int>(k));
+      throw Error("sketch '" + path + "': stroke " + std::to_string(k) + " has no 'points'",
+                  static_cast<int>(k));
     Stroke out;
     for (const auto& p : st["points"]) {
       if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-        throw Error("sketch '" + path + "': stroke " + std::to_string(k) + " has a point that is not [x, y]", static_cast<int>(k));
+        throw Error("sketch '" + path + "': stroke " + std::to_string(k) +
+                        " has a point that is not [x, y]",
+                    static_cast<int>(k));
       out.points.push_back({p[0].get<double>(), p[1].get<double>()});
     }
     out.closed = st.value("closed", false);
@@ -443,29 +505,49 @@ Sketch load_sketch_for_eval(const std::string& path) {
 std::string fit_report_json(const FitReport& r, int indent) {
   auto dist = [](const DistanceStats& d) {
     nlohmann::json j;
-    if (!d.valid) return nlohmann::json{{"mean", nullptr}, {"p95", nullptr}, {"max", nullptr}, {"within_1pct", 0.0}};
+    if (!d.valid)
+      return nlohmann::json{
+          {"mean", nullptr}, {"p95", nullptr}, {"max", nullptr}, {"within_1pct", 0.0}};
     j["mean"] = d.mean, j["p95"] = d.p95, j["max"] = d.max, j["within_1pct"] = d.within_1pct;
     return j;
   };
   const MeshTopology& t = r.topology;
   nlohmann::json j;
-  j["validity"] = {{"vertices", t.vertices}, {"faces", t.faces}, {"edges", t.edges},
-                   {"boundary_edges", t.boundary_edges}, {"nonmanifold_edges", t.nonmanifold_edges},
-                   {"inconsistently_oriented_edges", t.misoriented_edges}, {"closed", t.closed()},
-                   {"edge_manifold", t.edge_manifold()}, {"consistently_oriented", t.oriented()},
-                   {"signed_volume", t.signed_volume}, {"outward_normals", t.signed_volume > 0},
-                   {"components", t.components}, {"genus", t.genus}};
+  j["validity"] = {{"vertices", t.vertices},
+                   {"faces", t.faces},
+                   {"edges", t.edges},
+                   {"boundary_edges", t.boundary_edges},
+                   {"nonmanifold_edges", t.nonmanifold_edges},
+                   {"inconsistently_oriented_edges", t.misoriented_edges},
+                   {"closed", t.closed()},
+                   {"edge_manifold", t.edge_manifold()},
+                   {"consistently_oriented", t.oriented()},
+                   {"signed_volume", t.signed_volume},
+                   {"outward_normals", t.signed_volume > 0},
+                   {"components", t.components},
+                   {"genus", t.genus}};
   j["self_intersections"] = {{"intersecting_pairs", r.self_intersections}};
-  j["silhouette"] = {{"iou", r.iou}, {"mesh_outside_drawing_frac", r.mesh_outside_drawing},
-                     {"drawing_uncovered_frac", r.drawing_uncovered}, {"raster", {r.raster_w, r.raster_h}},
+  j["silhouette"] = {{"iou", r.iou},
+                     {"mesh_outside_drawing_frac", r.mesh_outside_drawing},
+                     {"drawing_uncovered_frac", r.drawing_uncovered},
+                     {"raster", {r.raster_w, r.raster_h}},
                      {"outer_region_covered", r.outer_region_covered}};
-  j["contours"] = {{"contour_edges", r.contour_edges}, {"drawing_to_mesh", dist(r.drawing_to_mesh)},
-                   {"mesh_to_drawing", dist(r.mesh_to_drawing)}, {"visible_length_ratio", r.visible_length_ratio}};
-  j["quality"] = {{"dihedral_deg", {{"median", r.dihedral_median}, {"p95", r.dihedral_p95}, {"p99", r.dihedral_p99},
-                                     {"max", r.dihedral_max}, {"frac_gt_30", r.dihedral_frac_gt_30}}},
+  j["contours"] = {{"contour_edges", r.contour_edges},
+                   {"drawing_to_mesh", dist(r.drawing_to_mesh)},
+                   {"mesh_to_drawing", dist(r.mesh_to_drawing)},
+                   {"visible_length_ratio", r.visible_length_ratio}};
+  j["quality"] = {{"dihedral_deg",
+                   {{"median", r.dihedral_median},
+                    {"p95", r.dihedral_p95},
+                    {"p99", r.dihedral_p99},
+                    {"max", r.dihedral_max},
+                    {"frac_gt_30", r.dihedral_frac_gt_30}}},
                   {"min_angle_deg", {{"median", r.min_angle_median}, {"p5", r.min_angle_p5}}},
-                  {"z_extent", r.z_extent}, {"inscribed_radius", r.inscribed_radius}, {"roundness", r.roundness}};
-  j["sketch_info"] = {{"tjunctions", r.tjunctions}, {"cusps", r.cusps}, {"bbox_diagonal", r.diagonal}};
+                  {"z_extent", r.z_extent},
+                  {"inscribed_radius", r.inscribed_radius},
+                  {"roundness", r.roundness}};
+  j["sketch_info"] = {
+      {"tjunctions", r.tjunctions}, {"cusps", r.cusps}, {"bbox_diagonal", r.diagonal}};
   return j.dump(indent);
 }
 

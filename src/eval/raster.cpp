@@ -5,7 +5,8 @@
 
 namespace smoothsketch::eval {
 
-PixelFrame::PixelFrame(double xmin, double ymin, double xmax, double ymax, int long_side, double margin) {
+PixelFrame::PixelFrame(double xmin, double ymin, double xmax, double ymax, int long_side,
+                       double margin) {
   const double w = xmax - xmin, h = ymax - ymin;
   const double size = std::max({w, h, 1e-12});
   const double pad = margin * size;
@@ -25,12 +26,15 @@ std::vector<char> coverage(const std::vector<std::array<Vec2, 3>>& tris, int W, 
     if (std::abs(area) < 1e-12) continue;
     const double mnx = std::min({t[0].x, t[1].x, t[2].x}), mxx = std::max({t[0].x, t[1].x, t[2].x});
     const double mny = std::min({t[0].y, t[1].y, t[2].y}), mxy = std::max({t[0].y, t[1].y, t[2].y});
-    const int ix0 = std::clamp(static_cast<int>(std::ceil(mnx - 0.5)), 0, W), ix1 = std::clamp(static_cast<int>(std::floor(mxx - 0.5)), -1, W - 1);
-    const int iy0 = std::clamp(static_cast<int>(std::ceil(mny - 0.5)), 0, H), iy1 = std::clamp(static_cast<int>(std::floor(mxy - 0.5)), -1, H - 1);
+    const int ix0 = std::clamp(static_cast<int>(std::ceil(mnx - 0.5)), 0, W),
+              ix1 = std::clamp(static_cast<int>(std::floor(mxx - 0.5)), -1, W - 1);
+    const int iy0 = std::clamp(static_cast<int>(std::ceil(mny - 0.5)), 0, H),
+              iy1 = std::clamp(static_cast<int>(std::floor(mxy - 0.5)), -1, H - 1);
     for (int y = iy0; y <= iy1; ++y)
       for (int x = ix0; x <= ix1; ++x) {
         const Vec2 c{x + 0.5, y + 0.5};
-        const double w0 = cross(t[2] - t[1], c - t[1]) / area, w1 = cross(t[0] - t[2], c - t[2]) / area;
+        const double w0 = cross(t[2] - t[1], c - t[1]) / area,
+                     w1 = cross(t[0] - t[2], c - t[2]) / area;
         const double w2 = 1 - w0 - w1;
         if (w0 >= -1e-9 && w1 >= -1e-9 && w2 >= -1e-9) m[static_cast<size_t>(y) * W + x] = 1;
       }
@@ -78,13 +82,17 @@ std::vector<int> label_components(const std::vector<char>& img, int W, int H, in
 
 namespace {
 // Felzenszwalb & Huttenlocher 1D squared distance transform with arg-min tracking.
-void dt1d(const std::vector<double>& f, const std::vector<int>& fi, int n, std::vector<double>& d, std::vector<int>& di) {
+void dt1d(const std::vector<double>& f, const std::vector<int>& fi, int n, std::vector<double>& d,
+          std::vector<int>& di) {
   std::vector<int> v(n);
   std::vector<double> z(n + 1);
   int k = 0;
   int first = -1;
   for (int q = 0; q < n; ++q)
-    if (f[q] < std::numeric_limits<double>::infinity()) { first = q; break; }
+    if (f[q] < std::numeric_limits<double>::infinity()) {
+      first = q;
+      break;
+    }
   d.assign(n, std::numeric_limits<double>::infinity());
   di.assign(n, -1);
   if (first < 0) return;
@@ -95,8 +103,10 @@ void dt1d(const std::vector<double>& f, const std::vector<int>& fi, int n, std::
     double s;
     while (true) {
       s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * q - 2.0 * v[k]);
-      if (s <= z[k] && k > 0) --k;
-      else break;
+      if (s <= z[k] && k > 0)
+        --k;
+      else
+        break;
     }
     if (s <= z[k]) {  // k == 0 and the new parabola dominates
       v[0] = q;
@@ -115,7 +125,8 @@ void dt1d(const std::vector<double>& f, const std::vector<int>& fi, int n, std::
 }
 }  // namespace
 
-void distance_transform(const std::vector<char>& seed, int W, int H, std::vector<double>& d2, std::vector<int>& nearest) {
+void distance_transform(const std::vector<char>& seed, int W, int H, std::vector<double>& d2,
+                        std::vector<int>& nearest) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> col(static_cast<size_t>(W) * H, inf);
   std::vector<int> coli(static_cast<size_t>(W) * H, -1);
@@ -126,14 +137,16 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
     for (int y = 0; y < H; ++y)
       if (seed[static_cast<size_t>(y) * W + x]) f[y] = 0, fi[y] = y * W + x;
     dt1d(f, fi, H, d, di);
-    for (int y = 0; y < H; ++y) col[static_cast<size_t>(y) * W + x] = d[y], coli[static_cast<size_t>(y) * W + x] = di[y];
+    for (int y = 0; y < H; ++y)
+      col[static_cast<size_t>(y) * W + x] = d[y], coli[static_cast<size_t>(y) * W + x] = di[y];
   }
   d2.assign(col.size(), inf), nearest.assign(col.size(), -1);
   for (int y = 0; y < H; ++y) {
     f.assign(col.begin() + static_cast<long>(y) * W, col.begin() + static_cast<long>(y + 1) * W);
     fi.assign(coli.begin() + static_cast<long>(y) * W, coli.begin() + static_cast<long>(y + 1) * W);
     dt1d(f, fi, W, d, di);
-    for (int x = 0; x < W; ++x) d2[static_cast<size_t>(y) * W + x] = d[x], nearest[static_cast<size_t>(y) * W + x] = di[x];
+    for (int x = 0; x < W; ++x)
+      d2[static_cast<size_t>(y) * W + x] = d[x], nearest[static_cast<size_t>(y) * W + x] = di[x];
   }
 }
 

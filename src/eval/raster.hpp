@@ -12,7 +12,8 @@ struct PixelFrame {
   double x0 = 0, y1 = 0, scale = 1;
   int W = 1, H = 1;
   PixelFrame() = default;
-  PixelFrame(double xmin, double ymin, double xmax, double ymax, int long_side, double margin = 0.04);
+  PixelFrame(double xmin, double ymin, double xmax, double ymax, int long_side,
+             double margin = 0.04);
   Vec2 to_px(Vec2 p) const { return {(p.x - x0) * scale, (y1 - p.y) * scale}; }
 };
 
@@ -24,7 +25,8 @@ void mark_polyline(std::vector<char>& img, int W, int H, const std::vector<Vec2>
 std::vector<int> label_components(const std::vector<char>& img, int W, int H, int* count);
 // Exact Euclidean distance transform: for every pixel the squared distance to the nearest
 // pixel with seed != 0, and that pixel's index.
-void distance_transform(const std::vector<char>& seed, int W, int H, std::vector<double>& d2, std::vector<int>& nearest);
+void distance_transform(const std::vector<char>& seed, int W, int H, std::vector<double>& d2,
+                        std::vector<int>& nearest);
 // Arc-length resampling (closed: the last point is dropped).
 std::vector<Vec2> resample_polyline(const std::vector<Vec2>& p, bool closed, double spacing);
 

@@ -29,7 +29,8 @@ struct Image {
 
 using M3 = std::array<std::array<double, 3>, 3>;
 Vec3 mul(const M3& m, const Vec3& v) {
-  return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2], m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+  return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
+          m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
           m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
 }
 M3 rotation(double yaw_deg, double pitch_deg) {
@@ -47,17 +48,24 @@ M3 rotation(double yaw_deg, double pitch_deg) {
 struct ViewMap {
   double cx, cy, s;
   int ox, size;
-  Vec2 px(double x, double y) const { return {ox + size / 2.0 + (x - cx) * s, size / 2.0 - (y - cy) * s}; }
+  Vec2 px(double x, double y) const {
+    return {ox + size / 2.0 + (x - cx) * s, size / 2.0 - (y - cy) * s};
+  }
 };
 
-ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int size, const Sketch* sketch) {
+ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int size,
+                  const Sketch* sketch) {
   std::vector<Vec3> v(mesh.vertices.size());
   for (size_t i = 0; i < v.size(); ++i) v[i] = mul(rot, mesh.vertices[i]);
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (const Vec3& p : v) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+  for (const Vec3& p : v)
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]),
+    y1 = std::max(y1, p[1]);
   if (sketch)
     for (const Stroke& s : sketch->strokes)
-      for (const Vec2& q : s.points) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, -q.y), y1 = std::max(y1, -q.y);
+      for (const Vec2& q : s.points)
+        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, -q.y),
+        y1 = std::max(y1, -q.y);
   if (!(x1 > x0)) x0 = -1, x1 = 1;
   if (!(y1 > y0)) y0 = -1, y1 = 1;
   ViewMap m{(x0 + x1) / 2, (y0 + y1) / 2, 0.9 * size / std::max(x1 - x0, y1 - y0), ox, size};
@@ -77,7 +85,8 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
     if (l > 0) n = {n[0] / l, n[1] / l, n[2] / l};
   }
   const Vec3 light{-0.35, 0.5, 0.79};
-  std::vector<double> zb(static_cast<size_t>(size) * size, -std::numeric_limits<double>::infinity());
+  std::vector<double> zb(static_cast<size_t>(size) * size,
+                         -std::numeric_limits<double>::infinity());
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const Tri& t = mesh.faces[f];
     Vec2 p[3];
@@ -86,26 +95,32 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
     if (std::abs(area) < 1e-12) continue;
     const bool back = fn[f][2] < 0;  // seen from behind: an open or inside-out mesh
     const int xa = std::max(ox, static_cast<int>(std::floor(std::min({p[0].x, p[1].x, p[2].x}))));
-    const int xb = std::min(ox + size - 1, static_cast<int>(std::ceil(std::max({p[0].x, p[1].x, p[2].x}))));
+    const int xb =
+        std::min(ox + size - 1, static_cast<int>(std::ceil(std::max({p[0].x, p[1].x, p[2].x}))));
     const int ya = std::max(0, static_cast<int>(std::floor(std::min({p[0].y, p[1].y, p[2].y}))));
-    const int yb = std::min(size - 1, static_cast<int>(std::ceil(std::max({p[0].y, p[1].y, p[2].y}))));
+    const int yb =
+        std::min(size - 1, static_cast<int>(std::ceil(std::max({p[0].y, p[1].y, p[2].y}))));
     for (int y = ya; y <= yb; ++y)
       for (int x = xa; x <= xb; ++x) {
         const Vec2 c{x + 0.5, y + 0.5};
-        const double w0 = cross(p[2] - p[1], c - p[1]) / area, w1 = cross(p[0] - p[2], c - p[2]) / area, w2 = 1 - w0 - w1;
+        const double w0 = cross(p[2] - p[1], c - p[1]) / area,
+                     w1 = cross(p[0] - p[2], c - p[2]) / area, w2 = 1 - w0 - w1;
         if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         const double z = w0 * v[t[0]][2] + w1 * v[t[1]][2] + w2 * v[t[2]][2];
         double& zz = zb[static_cast<size_t>(y) * size + (x - ox)];
         if (z <= zz) continue;
         zz = z;
         Vec3 n{};
-        for (int c2 = 0; c2 < 3; ++c2) n[c2] = w0 * vn[t[0]][c2] + w1 * vn[t[1]][c2] + w2 * vn[t[2]][c2];
+        for (int c2 = 0; c2 < 3; ++c2)
+          n[c2] = w0 * vn[t[0]][c2] + w1 * vn[t[1]][c2] + w2 * vn[t[2]][c2];
         const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
         double d = nl > 0 ? (n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / nl : 0;
         if (back) d = -d;
         const double shade = 0.18 + 0.72 * std::max(d, 0.0) + 0.1 * std::pow(std::max(d, 0.0), 20);
-        if (back) img.set(x, y, 0.9 * shade + 0.1, 0.25 * shade, 0.25 * shade);
-        else img.set(x, y, 0.75 * shade + 0.05, 0.8 * shade + 0.05, 0.9 * shade + 0.08);
+        if (back)
+          img.set(x, y, 0.9 * shade + 0.1, 0.25 * shade, 0.25 * shade);
+        else
+          img.set(x, y, 0.75 * shade + 0.05, 0.8 * shade + 0.05, 0.9 * shade + 0.08);
       }
   }
   return m;
@@ -136,9 +151,11 @@ void write_png(const Image& img, const std::string& path) {
     throw IoError("cannot encode PNG '" + path + "'");
   }
   png_init_io(png, fp);
-  png_set_IHDR(png, info, img.w, img.h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, img.w, img.h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < img.h; ++y) png_write_row(png, const_cast<png_bytep>(&img.rgb[static_cast<size_t>(y) * img.w * 3]));
+  for (int y = 0; y < img.h; ++y)
+    png_write_row(png, const_cast<png_bytep>(&img.rgb[static_cast<size_t>(y) * img.w * 3]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fclose(fp) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {

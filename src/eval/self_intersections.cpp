@@ -4,9 +4,9 @@
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <iterator>
 #include <stdexcept>
@@ -47,15 +47,18 @@ Mesh surface_mesh(const TriMesh& tri) {
   const auto nv = static_cast<int>(tri.vertices.size());
   for (const Tri& f : tri.faces) {
     for (int k : f)
-      if (k < 0 || k >= nv) throw Error("self-intersection test: a face refers to a vertex that does not exist");
-    if (mesh.add_face(Mesh::Vertex_index(f[0]), Mesh::Vertex_index(f[1]), Mesh::Vertex_index(f[2])) == Mesh::null_face())
+      if (k < 0 || k >= nv)
+        throw Error("self-intersection test: a face refers to a vertex that does not exist");
+    if (mesh.add_face(Mesh::Vertex_index(f[0]), Mesh::Vertex_index(f[1]),
+                      Mesh::Vertex_index(f[2])) == Mesh::null_face())
       throw Error("self-intersection test needs a manifold, consistently oriented mesh");
   }
   return mesh;
 }
 
 template <class FaceRange>
-std::vector<std::pair<int, int>> pairs_within(const FaceRange& faces, const Mesh& mesh, size_t max_pairs) {
+std::vector<std::pair<int, int>> pairs_within(const FaceRange& faces, const Mesh& mesh,
+                                              size_t max_pairs) {
   std::vector<std::pair<int, int>> pairs;
   try {
     CGAL::Polygon_mesh_processing::self_intersections(faces, mesh, PairSink{&pairs, max_pairs});
@@ -65,25 +68,28 @@ std::vector<std::pair<int, int>> pairs_within(const FaceRange& faces, const Mesh
 }
 }  // namespace
 
-std::vector<std::pair<int, int>> self_intersecting_pairs_reference(const TriMesh& tri, size_t max_pairs) {
+std::vector<std::pair<int, int>> self_intersecting_pairs_reference(const TriMesh& tri,
+                                                                   size_t max_pairs) {
   const Mesh mesh = surface_mesh(tri);
   return pairs_within(CGAL::faces(mesh), mesh, max_pairs);
 }
 
-std::vector<std::pair<int, int>> self_intersecting_pairs_touching_reference(const TriMesh& tri, const std::vector<int>& faces,
-                                                                            size_t max_pairs) {
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching_reference(
+    const TriMesh& tri, const std::vector<int>& faces, size_t max_pairs) {
   const Mesh mesh = surface_mesh(tri);
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
   auto box_of = [&](int f) {
     CGAL::Bbox_3 b;
-    for (int v : tri.faces[f]) b += CGAL::Bbox_3(tri.vertices[v][0], tri.vertices[v][1], tri.vertices[v][2],
-                                                 tri.vertices[v][0], tri.vertices[v][1], tri.vertices[v][2]);
+    for (int v : tri.faces[f])
+      b += CGAL::Bbox_3(tri.vertices[v][0], tri.vertices[v][1], tri.vertices[v][2],
+                        tri.vertices[v][0], tri.vertices[v][1], tri.vertices[v][2]);
     return Box(b, f);
   };
   std::vector<char> chosen(tri.faces.size(), 0);
   std::vector<Box> moved, all;
   for (int f : faces)
-    if (f >= 0 && static_cast<size_t>(f) < tri.faces.size() && !chosen[f]) chosen[f] = 1, moved.push_back(box_of(f));
+    if (f >= 0 && static_cast<size_t>(f) < tri.faces.size() && !chosen[f])
+      chosen[f] = 1, moved.push_back(box_of(f));
   if (moved.empty()) return {};
   all.reserve(tri.faces.size());
   for (size_t f = 0; f < tri.faces.size(); ++f) all.push_back(box_of(static_cast<int>(f)));
@@ -106,14 +112,19 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching_reference(cons
 namespace eval {
 namespace {
 Point point(const Vec3& p) { return Point(p[0], p[1], p[2]); }
-Kernel::Triangle_3 triangle(const Vec3 t[3]) { return Kernel::Triangle_3(point(t[0]), point(t[1]), point(t[2])); }
+Kernel::Triangle_3 triangle(const Vec3 t[3]) {
+  return Kernel::Triangle_3(point(t[0]), point(t[1]), point(t[2]));
+}
 }  // namespace
 
-bool collinear_exact(const Vec3& p, const Vec3& q, const Vec3& r) { return CGAL::collinear(point(p), point(q), point(r)); }
+bool collinear_exact(const Vec3& p, const Vec3& q, const Vec3& r) {
+  return CGAL::collinear(point(p), point(q), point(r));
+}
 
 bool edge_pair_overlaps(const Vec3& x, const Vec3& y, const Vec3& r, const Vec3& s) {
   const Point px = point(x), py = point(y), pr = point(r), ps = point(s);
-  return CGAL::coplanar(px, py, pr, ps) && CGAL::coplanar_orientation(px, py, pr, ps) == CGAL::POSITIVE;
+  return CGAL::coplanar(px, py, pr, ps) &&
+         CGAL::coplanar_orientation(px, py, pr, ps) == CGAL::POSITIVE;
 }
 
 bool vertex_pair_intersects(const Vec3 f[3], const Vec3 fo[2], const Vec3 g[3], const Vec3 go[2]) {
@@ -121,7 +132,9 @@ bool vertex_pair_intersects(const Vec3 f[3], const Vec3 fo[2], const Vec3 g[3], 
          CGAL::do_intersect(triangle(g), Kernel::Segment_3(point(fo[0]), point(fo[1])));
 }
 
-bool triangles_intersect(const Vec3 f[3], const Vec3 g[3]) { return CGAL::do_intersect(triangle(f), triangle(g)); }
+bool triangles_intersect(const Vec3 f[3], const Vec3 g[3]) {
+  return CGAL::do_intersect(triangle(f), triangle(g));
+}
 }  // namespace eval
 
 }  // namespace smoothsketch

@@ -36,19 +36,22 @@ bool adjacent_faces_intersect(const TriMesh& m, const Tri& f, const Tri& g) {
   for (int i = 0; i < 3; ++i)  // a shared edge: f holds x -> y, g holds y -> x
     for (int j = 0; j < 3; ++j)
       if (f[i] == g[(j + 1) % 3] && f[(i + 1) % 3] == g[j])
-        return eval::edge_pair_overlaps(p[f[i]], p[f[(i + 1) % 3]], p[f[(i + 2) % 3]], p[g[(j + 2) % 3]]);
+        return eval::edge_pair_overlaps(p[f[i]], p[f[(i + 1) % 3]], p[f[(i + 2) % 3]],
+                                        p[g[(j + 2) % 3]]);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (f[i] == g[j]) {
         const Vec3 tf[3] = {p[f[0]], p[f[1]], p[f[2]]}, tg[3] = {p[g[0]], p[g[1]], p[g[2]]};
-        const Vec3 of[2] = {p[f[(i + 1) % 3]], p[f[(i + 2) % 3]]}, og[2] = {p[g[(j + 1) % 3]], p[g[(j + 2) % 3]]};
+        const Vec3 of[2] = {p[f[(i + 1) % 3]], p[f[(i + 2) % 3]]},
+                   og[2] = {p[g[(j + 1) % 3]], p[g[(j + 2) % 3]]};
         return eval::vertex_pair_intersects(tf, of, tg, og);
       }
   return false;
 }
 
 // The pairs, of which at least one face is chosen when `chosen` is not empty (indexed by face).
-Pairs find_pairs(const TriMesh& m, const eval::VertexStars& stars, const std::vector<char>& chosen, size_t max_pairs) {
+Pairs find_pairs(const TriMesh& m, const eval::VertexStars& stars, const std::vector<char>& chosen,
+                 size_t max_pairs) {
   const size_t nf = m.faces.size();
   auto wanted = [&](int f) { return chosen.empty() || chosen[f]; };
   Found found{{}, max_pairs};
@@ -59,7 +62,8 @@ Pairs find_pairs(const TriMesh& m, const eval::VertexStars& stars, const std::ve
     if (stars.certified[t[0]] || stars.certified[t[1]] || stars.certified[t[2]]) continue;
     if (!eval::collinear_exact(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]])) continue;
     degenerate[f] = 1;
-    if (wanted(static_cast<int>(f)) && !found.add(static_cast<int>(f), static_cast<int>(f))) return found.pairs;
+    if (wanted(static_cast<int>(f)) && !found.add(static_cast<int>(f), static_cast<int>(f)))
+      return found.pairs;
   }
   // Pairs sharing a vertex, none of their shared vertices certified: tested at the least one.
   const auto nv = static_cast<int>(m.vertices.size());
@@ -73,7 +77,8 @@ Pairs find_pairs(const TriMesh& m, const eval::VertexStars& stars, const std::ve
         const Tri& tg = m.faces[g];
         bool skip = false;
         for (int x : tf)
-          if (x != v && std::find(tg.begin(), tg.end(), x) != tg.end()) skip = skip || stars.certified[x] || x < v;
+          if (x != v && std::find(tg.begin(), tg.end(), x) != tg.end())
+            skip = skip || stars.certified[x] || x < v;
         if (skip) continue;
         if (adjacent_faces_intersect(m, tf, tg) && !found.add(f, g)) return found.pairs;
       }
@@ -102,7 +107,8 @@ std::vector<int> faces_near(const TriMesh& m, const std::vector<int>& chosen) {
   auto box_of = [&](int f) {
     Box b{1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
     for (int v : m.faces[f])
-      for (int k = 0; k < 3; ++k) b[k] = std::min(b[k], m.vertices[v][k]), b[3 + k] = std::max(b[3 + k], m.vertices[v][k]);
+      for (int k = 0; k < 3; ++k)
+        b[k] = std::min(b[k], m.vertices[v][k]), b[3 + k] = std::max(b[3 + k], m.vertices[v][k]);
     return b;
   };
   std::vector<Box> boxes;
@@ -115,7 +121,8 @@ std::vector<int> faces_near(const TriMesh& m, const std::vector<int>& chosen) {
   const size_t nf = m.faces.size();
   std::vector<int> near;
   auto overlaps = [](const Box& a, const Box& b) {
-    return a[0] <= b[3] && b[0] <= a[3] && a[1] <= b[4] && b[1] <= a[4] && a[2] <= b[5] && b[2] <= a[5];
+    return a[0] <= b[3] && b[0] <= a[3] && a[1] <= b[4] && b[1] <= a[4] && a[2] <= b[5] &&
+           b[2] <= a[5];
   };
   if (!(cell > 0) || !std::isfinite(cell) || boxes.size() < 8) {
     for (size_t f = 0; f < nf; ++f) {
@@ -136,12 +143,13 @@ std::vector<int> faces_near(const TriMesh& m, const std::vector<int>& chosen) {
   for (size_t i = 0; i < boxes.size(); ++i)
     for (long long x = cell_of(boxes[i][0]); x <= cell_of(boxes[i][3]); ++x)
       for (long long y = cell_of(boxes[i][1]); y <= cell_of(boxes[i][4]); ++y)
-        for (long long z = cell_of(boxes[i][2]); z <= cell_of(boxes[i][5]); ++z) grid.push_back({{x, y, z}, static_cast<int>(i)});
+        for (long long z = cell_of(boxes[i][2]); z <= cell_of(boxes[i][5]); ++z)
+          grid.push_back({{x, y, z}, static_cast<int>(i)});
   std::sort(grid.begin(), grid.end());
   for (size_t f = 0; f < nf; ++f) {
     const Box b = box_of(static_cast<int>(f));
-    const long long x0 = cell_of(b[0]), x1 = cell_of(b[3]), y0 = cell_of(b[1]), y1 = cell_of(b[4]), z0 = cell_of(b[2]),
-                    z1 = cell_of(b[5]);
+    const long long x0 = cell_of(b[0]), x1 = cell_of(b[3]), y0 = cell_of(b[1]), y1 = cell_of(b[4]),
+                    z0 = cell_of(b[2]), z1 = cell_of(b[5]);
     bool hit = false;
     if ((x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) > 64) {
       for (const Box& c : boxes) hit = hit || overlaps(b, c);
@@ -149,8 +157,10 @@ std::vector<int> faces_near(const TriMesh& m, const std::vector<int>& chosen) {
       for (long long x = x0; x <= x1 && !hit; ++x)
         for (long long y = y0; y <= y1 && !hit; ++y)
           for (long long z = z0; z <= z1 && !hit; ++z) {
-            auto it = std::lower_bound(grid.begin(), grid.end(), std::pair<Key, int>{{x, y, z}, -1});
-            for (; it != grid.end() && it->first == Key{x, y, z} && !hit; ++it) hit = overlaps(b, boxes[it->second]);
+            auto it =
+                std::lower_bound(grid.begin(), grid.end(), std::pair<Key, int>{{x, y, z}, -1});
+            for (; it != grid.end() && it->first == Key{x, y, z} && !hit; ++it)
+              hit = overlaps(b, boxes[it->second]);
           }
     }
     if (hit) near.push_back(static_cast<int>(f));
@@ -181,7 +191,8 @@ std::vector<std::pair<int, int>> self_intersecting_pairs(const TriMesh& mesh, si
   return find_pairs(mesh, stars, {}, max_pairs);
 }
 
-std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& mesh, const std::vector<int>& faces,
+std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh& mesh,
+                                                                  const std::vector<int>& faces,
                                                                   size_t max_pairs) {
   // Only faces whose boxes overlap a chosen face's box can meet one: the test runs on the
   // mesh cut down to those (a few hundred faces where mending moved some back, not the whole
@@ -191,7 +202,8 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh&
   std::vector<int> chosen;
   std::vector<char> is_chosen(nf, 0);
   for (int f : faces)
-    if (f >= 0 && static_cast<size_t>(f) < nf && !is_chosen[f]) is_chosen[f] = 1, chosen.push_back(f);
+    if (f >= 0 && static_cast<size_t>(f) < nf && !is_chosen[f])
+      is_chosen[f] = 1, chosen.push_back(f);
   if (chosen.empty()) return {};
   const std::vector<int> near = faces_near(mesh, chosen);
   if (2 * near.size() < nf) {
@@ -207,7 +219,9 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh&
           valid = false;
           break;
         }
-        if (local_vertex[v] < 0) local_vertex[v] = static_cast<int>(local.vertices.size()), local.vertices.push_back(mesh.vertices[v]);
+        if (local_vertex[v] < 0)
+          local_vertex[v] = static_cast<int>(local.vertices.size()),
+          local.vertices.push_back(mesh.vertices[v]);
         v = local_vertex[v];
       }
       local.faces.push_back(t);
@@ -224,7 +238,8 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh&
     }
   }
   const eval::VertexStars stars = eval::vertex_stars(mesh);
-  if (!fast_test_applies(mesh, stars)) return self_intersecting_pairs_touching_reference(mesh, faces, max_pairs);
+  if (!fast_test_applies(mesh, stars))
+    return self_intersecting_pairs_touching_reference(mesh, faces, max_pairs);
   return find_pairs(mesh, stars, is_chosen, max_pairs);
 }
 

@@ -25,11 +25,13 @@ struct Scratch {
 // projected point by a few ulp of |a|, which keeps every face's orientation positive, so neither
 // the ring's winding around 0 nor the count (valid for a ring turning counter-clockwise by less
 // than half a turn at each step) changes.
-bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const int* succ, int valence, Scratch& s) {
+bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const int* succ,
+                    int valence, Scratch& s) {
   constexpr double kMargin = 1e-10;
   const auto m = static_cast<size_t>(valence);
   if (m < 3) return false;
-  Vec3* d = s.da.data();  // ring vertex next[k] less p (face k's second corner; its third is d[succ[k]])
+  Vec3* d =
+      s.da.data();  // ring vertex next[k] less p (face k's second corner; its third is d[succ[k]])
   Vec3* c = s.c.data();
   double* len = s.len.data();
   double* y = s.y.data();
@@ -48,8 +50,8 @@ bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const 
   if (!positive) return false;
   // Any e1 across n (n x the axis n is least along: at least 0.8 |n| long), e2 = n x e1.
   const int axis = std::abs(n[0]) <= std::abs(n[1]) && std::abs(n[0]) <= std::abs(n[2]) ? 0
-                   : std::abs(n[1]) <= std::abs(n[2])                                 ? 1
-                                                                                       : 2;
+                   : std::abs(n[1]) <= std::abs(n[2])                                   ? 1
+                                                                                        : 2;
   Vec3 t{0, 0, 0};
   t[axis] = 1;
   const Vec3 e2 = cross(n, cross(n, t));
@@ -139,7 +141,9 @@ VertexStars vertex_stars(const TriMesh& mesh) {
     const Fan fan = fan_of(next.data(), prev.data(), m, scratch.succ.data());
     if (fan == Fan::None) return VertexStars{};
     // At a boundary: not certified.
-    if (fan == Fan::Closed) s.certified[v] = star_certified(mesh.vertices, static_cast<int>(v), next.data(), scratch.succ.data(), m, scratch);
+    if (fan == Fan::Closed)
+      s.certified[v] = star_certified(mesh.vertices, static_cast<int>(v), next.data(),
+                                      scratch.succ.data(), m, scratch);
   }
   s.manifold = true;
   return s;

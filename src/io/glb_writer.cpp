@@ -1,10 +1,10 @@
 // GLB (binary glTF 2.0) through tinygltf: one mesh, float positions, uint32 indices.
-#include <sstream>
 #include <tiny_gltf.h>
+#include <sstream>
 
-#include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/geometry.hpp"
+#include "smoothsketch/mesh_io.hpp"
 
 namespace smoothsketch {
 
@@ -77,7 +77,8 @@ std::string encode_glb(const TriMesh& mesh) {
 
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw IoError("could not encode GLB");
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw IoError("could not encode GLB");
   return out.str();
 }
 

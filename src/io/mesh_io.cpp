@@ -1,5 +1,6 @@
 #include "smoothsketch/mesh_io.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <unistd.h>
 
 #include "smoothsketch/error.hpp"
 
@@ -17,13 +17,14 @@ namespace smoothsketch {
 
 // A cast beyond float range is undefined and would write inf; tiny values may lose precision
 // or flush to 0, which is fine.
-float checked_float(double v, std::size_t vertex, int axis, const std::string& format, const std::string& hint) {
+float checked_float(double v, std::size_t vertex, int axis, const std::string& format,
+                    const std::string& hint) {
   if (std::isfinite(v) && std::fabs(v) <= static_cast<double>(std::numeric_limits<float>::max()))
     return static_cast<float>(v);
   char value[32];
   std::snprintf(value, sizeof value, "%.6g", v);
-  throw IoError("vertex " + std::to_string(vertex) + " has " + "xyz"[axis] + " = " + value + ", which a " + format +
-                    " cannot store (32-bit floats: |value| <= 3.4e38)",
+  throw IoError("vertex " + std::to_string(vertex) + " has " + "xyz"[axis] + " = " + value +
+                    ", which a " + format + " cannot store (32-bit floats: |value| <= 3.4e38)",
                 -1, -1, hint);
 }
 
@@ -32,7 +33,8 @@ std::string encode_glb(const TriMesh& mesh);  // glb_writer.cpp
 namespace {
 std::string extension_of(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext.empty() ? ext : ext.substr(1);
 }
 
@@ -75,7 +77,8 @@ std::string encode_ply(const TriMesh& m) {
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment smoothsketch\nelement vertex " +
                     std::to_string(m.vertices.size()) +
                     "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(m.faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+                    std::to_string(m.faces.size()) +
+                    "\nproperty list uchar int vertex_indices\nend_header\n";
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k) put(out, checked_float(m.vertices[i][k], i, k, "PLY file"));
   for (const Tri& f : m.faces) {
@@ -92,7 +95,8 @@ std::string encode_stl(const TriMesh& m) {
   for (const Tri& f : m.faces) {
     float corners[3][3];  // checked first: the normal of an out-of-range triangle is meaningless
     for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) corners[j][k] = checked_float(m.vertices[f[j]][k], f[j], k, "STL file");
+      for (int k = 0; k < 3; ++k)
+        corners[j][k] = checked_float(m.vertices[f[j]][k], f[j], k, "STL file");
     const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
     double u[3], v[3], n[3];
     for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
@@ -133,7 +137,8 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
   const std::string tmp = (dir / tmp_name).string();
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw IoError("cannot write '" + path + "': cannot create a file in '" + dir.string() + "'");
+    if (!f)
+      throw IoError("cannot write '" + path + "': cannot create a file in '" + dir.string() + "'");
     f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     f.flush();
     if (!f) {
@@ -152,12 +157,14 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
 
 void write_mesh(const TriMesh& mesh, const std::string& path) {
   if (!is_supported_mesh_extension(path))
-    throw Error("unsupported mesh extension in '" + path + "'", -1, -1, "use .obj, .ply, .stl or .glb");
+    throw Error("unsupported mesh extension in '" + path + "'", -1, -1,
+                "use .obj, .ply, .stl or .glb");
   std::string bytes;
   try {
     bytes = encode_mesh(mesh, extension_of(path));
   } catch (const IoError& e) {
-    throw IoError("cannot write '" + path + "': " + e.message(), -1, -1, e.hint());  // nothing written
+    throw IoError("cannot write '" + path + "': " + e.message(), -1, -1,
+                  e.hint());  // nothing written
   }
   write_file_atomically(path, bytes);
 }

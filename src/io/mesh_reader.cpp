@@ -24,9 +24,11 @@ void add_polygon(TriMesh& m, const std::vector<long long>& poly, const std::stri
   if (poly.size() < 3) throw IoError("mesh '" + path + "': a face has fewer than 3 vertices");
   for (long long i : poly)
     if (i < 0 || i >= static_cast<long long>(m.vertices.size()))
-      throw IoError("mesh '" + path + "': a face refers to vertex " + std::to_string(i) + " which does not exist");
+      throw IoError("mesh '" + path + "': a face refers to vertex " + std::to_string(i) +
+                    " which does not exist");
   for (size_t k = 1; k + 1 < poly.size(); ++k)
-    m.faces.push_back({static_cast<int>(poly[0]), static_cast<int>(poly[k]), static_cast<int>(poly[k + 1])});
+    m.faces.push_back(
+        {static_cast<int>(poly[0]), static_cast<int>(poly[k]), static_cast<int>(poly[k + 1])});
 }
 
 TriMesh read_obj(const std::string& text, const std::string& path) {
@@ -40,7 +42,8 @@ TriMesh read_obj(const std::string& text, const std::string& path) {
     ls >> tag;
     if (tag == "v") {
       Vec3 p{};
-      if (!(ls >> p[0] >> p[1] >> p[2])) throw IoError("mesh '" + path + "': bad vertex line '" + line + "'");
+      if (!(ls >> p[0] >> p[1] >> p[2]))
+        throw IoError("mesh '" + path + "': bad vertex line '" + line + "'");
       m.vertices.push_back(p);
     } else if (tag == "f") {
       std::vector<long long> poly;
@@ -68,14 +71,16 @@ struct PlyElement {
 size_t type_size(const std::string& t) {
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32")
+    return 4;
   if (t == "double" || t == "float64") return 8;
   throw IoError("PLY: unknown property type '" + t + "'");
 }
 
 class BinaryReader {
  public:
-  BinaryReader(const std::string& d, size_t pos, bool big, const std::string& path) : d_(d), pos_(pos), big_(big), path_(path) {}
+  BinaryReader(const std::string& d, size_t pos, bool big, const std::string& path)
+      : d_(d), pos_(pos), big_(big), path_(path) {}
   double read(const std::string& t) {
     const size_t n = type_size(t);
     if (pos_ + n > d_.size()) throw IoError("mesh '" + path_ + "': the PLY data ends early");
@@ -85,12 +90,34 @@ class BinaryReader {
     if (big_ != (std::endian::native == std::endian::big)) std::reverse(b, b + n);
     if (t == "char" || t == "int8") return static_cast<int8_t>(b[0]);
     if (t == "uchar" || t == "uint8") return b[0];
-    if (t == "short" || t == "int16") { int16_t v; std::memcpy(&v, b, 2); return v; }
-    if (t == "ushort" || t == "uint16") { uint16_t v; std::memcpy(&v, b, 2); return v; }
-    if (t == "int" || t == "int32") { int32_t v; std::memcpy(&v, b, 4); return v; }
-    if (t == "uint" || t == "uint32") { uint32_t v; std::memcpy(&v, b, 4); return v; }
-    if (t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return v; }
-    double v; std::memcpy(&v, b, 8); return v;
+    if (t == "short" || t == "int16") {
+      int16_t v;
+      std::memcpy(&v, b, 2);
+      return v;
+    }
+    if (t == "ushort" || t == "uint16") {
+      uint16_t v;
+      std::memcpy(&v, b, 2);
+      return v;
+    }
+    if (t == "int" || t == "int32") {
+      int32_t v;
+      std::memcpy(&v, b, 4);
+      return v;
+    }
+    if (t == "uint" || t == "uint32") {
+      uint32_t v;
+      std::memcpy(&v, b, 4);
+      return v;
+    }
+    if (t == "float" || t == "float32") {
+      float v;
+      std::memcpy(&v, b, 4);
+      return v;
+    }
+    double v;
+    std::memcpy(&v, b, 8);
+    return v;
   }
 
  private:
@@ -113,14 +140,20 @@ TriMesh read_ply(const std::string& data, const std::string& path) {
     std::istringstream ls(line);
     std::string tag;
     ls >> tag;
-    if (tag == "format") ls >> format;
-    else if (tag == "element") { PlyElement e; ls >> e.name >> e.count; elements.push_back(e); }
-    else if (tag == "property" && !elements.empty()) {
+    if (tag == "format")
+      ls >> format;
+    else if (tag == "element") {
+      PlyElement e;
+      ls >> e.name >> e.count;
+      elements.push_back(e);
+    } else if (tag == "property" && !elements.empty()) {
       PlyProperty p;
       std::string t;
       ls >> t;
-      if (t == "list") ls >> p.count_type >> p.type >> p.name;
-      else p.type = t, ls >> p.name;
+      if (t == "list")
+        ls >> p.count_type >> p.type >> p.name;
+      else
+        p.type = t, ls >> p.name;
       elements.back().props.push_back(p);
     }
   }
@@ -145,7 +178,8 @@ TriMesh read_ply(const std::string& data, const std::string& path) {
           const auto n = static_cast<long long>(value(pr.count_type));
           std::vector<long long> list;
           for (long long k = 0; k < n; ++k) list.push_back(static_cast<long long>(value(pr.type)));
-          if (e.name == "face" && (pr.name == "vertex_indices" || pr.name == "vertex_index")) poly = list;
+          if (e.name == "face" && (pr.name == "vertex_indices" || pr.name == "vertex_index"))
+            poly = list;
         } else {
           const double v = value(pr.type);
           if (e.name == "vertex") {
@@ -165,14 +199,19 @@ TriMesh read_ply(const std::string& data, const std::string& path) {
 }  // namespace
 
 TriMesh read_mesh(const std::string& path) {
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::string ext = path.substr(
+      path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   const std::string data = read_all(path);
   TriMesh m;
   try {
-    if (ext == ".obj") m = read_obj(data, path);
-    else if (ext == ".ply") m = read_ply(data, path);
-    else throw IoError("cannot read '" + path + "': mesh input must be .obj or .ply");
+    if (ext == ".obj")
+      m = read_obj(data, path);
+    else if (ext == ".ply")
+      m = read_ply(data, path);
+    else
+      throw IoError("cannot read '" + path + "': mesh input must be .obj or .ply");
   } catch (const std::invalid_argument&) {
     throw IoError("mesh '" + path + "': a number cannot be read");
   } catch (const std::out_of_range&) {

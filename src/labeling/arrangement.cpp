@@ -49,21 +49,26 @@ int winding_number(const std::vector<Vec2>& poly, Vec2 p) {
   return w;
 }
 
-std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves, double min_sine) {
+std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves,
+                                            double min_sine) {
   std::vector<SegRef> segs;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (int c = 0; c < static_cast<int>(curves.size()); ++c)
     for (int i = 0; i < static_cast<int>(curves[c].size()); ++i) {
       segs.push_back({c, i});
       const Vec2 p = curves[c][i];
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
     }
   std::vector<SegmentCrossing> out;
   if (segs.empty()) return out;
   const double extent = std::max({x1 - x0, y1 - y0, 1e-9});
-  const int dim = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size()))), 1, 1024);
+  const int dim =
+      std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size()))), 1, 1024);
   const double h = extent / dim * (1 + 1e-9);
-  auto cell_of = [&](double v, double o) { return std::clamp(static_cast<int>((v - o) / h), 0, dim - 1); };
+  auto cell_of = [&](double v, double o) {
+    return std::clamp(static_cast<int>((v - o) / h), 0, dim - 1);
+  };
   std::vector<std::vector<int>> cells(static_cast<size_t>(dim) * dim);
   auto seg_pts = [&](int s) {
     const auto& P = curves[segs[s].curve];
@@ -93,16 +98,19 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
               const double rr = dot(r, r);
               const double a = dot(q - p, r) / rr, b = dot(q2 - p, r) / rr;
               if (std::max(a, b) > 0 && std::min(a, b) < 1)
-                throw Error("two contours overlap near " + at(p) + " (the completed drawing is not generic)");
+                throw Error("two contours overlap near " + at(p) +
+                            " (the completed drawing is not generic)");
             }
             continue;
           }
           const double t = cross(q - p, s) / den, w = cross(q - p, r) / den;
           if (t < -1e-12 || t > 1 + 1e-12 || w < -1e-12 || w > 1 + 1e-12) continue;
           const Vec2 x = p + t * r;
-          if (cell_of(x.x, x0) != cx || cell_of(x.y, y0) != cy) continue;  // counted in its own cell
+          if (cell_of(x.x, x0) != cx || cell_of(x.y, y0) != cy)
+            continue;  // counted in its own cell
           if (t < 1e-9 || t > 1 - 1e-9 || w < 1e-9 || w > 1 - 1e-9)
-            throw Error("a contour touches another one at " + at(x) + " without crossing it (not generic)");
+            throw Error("a contour touches another one at " + at(x) +
+                        " without crossing it (not generic)");
           if (den * den < min_sine * min_sine * dot(r, r) * dot(s, s))
             throw Error("two contours cross at a grazing angle at " + at(x) + " (not transverse)");
           out.push_back({segs[i].curve, segs[i].seg, segs[j].curve, segs[j].seg, t, w, x});
@@ -133,9 +141,11 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
     pts[c] = in.curves[c].points;
     const size_t n = pts[c].size();
     if (n < 3) throw Error("a completed curve has fewer than 3 points", c);
-    if (in.curves[c].visible.size() != n) throw Error("a completed curve needs one visible flag per segment", c);
+    if (in.curves[c].visible.size() != n)
+      throw Error("a completed curve needs one visible flag per segment", c);
     for (size_t i = 0; i < n; ++i)
-      if (pts[c][i] == pts[c][(i + 1) % n]) throw Error("a completed curve has a zero-length segment", c, static_cast<int>(i));
+      if (pts[c][i] == pts[c][(i + 1) % n])
+        throw Error("a completed curve has a zero-length segment", c, static_cast<int>(i));
   }
   // 1. Insert crossings into both curves.
   const auto xs = find_crossings(pts, min_sine);
@@ -157,7 +167,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
       auto& cs = cuts[c][i];
       std::sort(cs.begin(), cs.end(), [](auto& a, auto& b) { return a.first < b.first; });
       for (auto& [t, p] : cs) {
-        if (p == dst.points.back()) throw Error("two crossings coincide at " + at(p) + " (not generic)");
+        if (p == dst.points.back())
+          throw Error("two crossings coincide at " + at(p) + " (not generic)");
         dst.points.push_back(p);
         dst.visible.push_back(src.visible[i]);
       }
@@ -167,7 +178,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
   }
   // 2. Nodes: vertices shared by two strands are crossings (T-points and inserted crossings).
   A.curve_offset.resize(nc + 1, 0);
-  for (int c = 0; c < nc; ++c) A.curve_offset[c + 1] = A.curve_offset[c] + static_cast<int>(A.drawing.curves[c].points.size());
+  for (int c = 0; c < nc; ++c)
+    A.curve_offset[c + 1] = A.curve_offset[c] + static_cast<int>(A.drawing.curves[c].points.size());
   A.node_of_point_flat.assign(A.curve_offset[nc], -1);
   struct KeyHash {
     size_t operator()(const std::pair<double, double>& k) const {
@@ -184,7 +196,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
   for (auto& [key, list] : where) {
     if (list.size() < 2) continue;
     const Vec2 p{key.first, key.second};
-    if (list.size() > 2) throw Error("three contour strands meet at " + at(p) + " (a triple point is not generic)");
+    if (list.size() > 2)
+      throw Error("three contour strands meet at " + at(p) + " (a triple point is not generic)");
     Node node;
     node.p = p;
     node.kind = Node::Kind::Crossing;
@@ -204,7 +217,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
     });
     std::vector<Node> sorted;
     std::vector<int> remap(order.size());
-    for (size_t k = 0; k < order.size(); ++k) sorted.push_back(A.nodes[order[k]]), remap[order[k]] = static_cast<int>(k);
+    for (size_t k = 0; k < order.size(); ++k)
+      sorted.push_back(A.nodes[order[k]]), remap[order[k]] = static_cast<int>(k);
     A.nodes = std::move(sorted);
     for (int& v : A.node_of_point_flat)
       if (v >= 0) v = remap[v];
@@ -212,7 +226,9 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
   for (int c = 0; c < nc; ++c)
     for (int k : A.drawing.curves[c].cusps) {
       int& v = A.node_of_point_flat[A.curve_offset[c] + k];
-      if (v >= 0) throw Error("a cusp lies on a crossing at " + at(A.drawing.curves[c].points[k]) + " (not generic)");
+      if (v >= 0)
+        throw Error("a cusp lies on a crossing at " + at(A.drawing.curves[c].points[k]) +
+                    " (not generic)");
       v = static_cast<int>(A.nodes.size());
       A.nodes.push_back({A.drawing.curves[c].points[k], Node::Kind::Cusp, {{c, k, {}, -1, -1}}});
     }
@@ -247,7 +263,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
       for (int i = run.begin;; i = (i + 1) % n) {
         if (curve.visible[i] != run.visible)
           throw Error("a contour changes visibility at " + at(curve.points[i]) +
-                          ", which is neither a cusp nor a crossing", c, i);
+                          ", which is neither a cusp nor a crossing",
+                      c, i);
         if ((i + 1) % n == run.end) break;
       }
       A.curve_runs[c].push_back(static_cast<int>(A.runs.size()));
@@ -336,7 +353,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
     const Vec2 test = 0.5 * (a + b) + 1e-4 * norm(b - a) * left_normal(normalized(b - a));
     int best = -1;
     for (int v = 0; v < nw; ++v)
-      if (area[v] > 0 && (best < 0 || area[v] < area[best]) && point_in_polygon(polys[v], test)) best = v;
+      if (area[v] > 0 && (best < 0 || area[v] < area[best]) && point_in_polygon(polys[v], test))
+        best = v;
     const int f = best < 0 ? A.unbounded_face : A.walk_face[best];
     A.walk_face[w] = f;
     A.faces[f].walks.push_back(w);
@@ -363,7 +381,9 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
         A.faces[g].sheets = A.faces[f].sheets + d;
         queue.push_back(g);
       } else if (A.faces[g].sheets != A.faces[f].sheets + d) {
-        throw Error("sheet counts of the completed drawing are inconsistent (the curves are not closed or not generic)");
+        throw Error(
+            "sheet counts of the completed drawing are inconsistent (the curves are not closed or "
+            "not generic)");
       }
     }
   }

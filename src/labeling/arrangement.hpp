@@ -37,17 +37,19 @@ struct Face {
 };
 
 struct Arrangement {
-  LabeledDrawing drawing;                 // crossings inserted and listed, labels sized
+  LabeledDrawing drawing;  // crossings inserted and listed, labels sized
   std::vector<Node> nodes;
   std::vector<Run> runs;
   std::vector<std::vector<int>> curve_runs;  // runs of each curve in order
-  std::vector<std::vector<int>> walks;        // half-edges (2 r forward, 2 r + 1 backward)
+  std::vector<std::vector<int>> walks;       // half-edges (2 r forward, 2 r + 1 backward)
   std::vector<int> walk_face;
   std::vector<Face> faces;
   int unbounded_face = -1;
-  std::vector<int> node_of_point_flat;       // internal: per curve offset + index -> node or -1
+  std::vector<int> node_of_point_flat;  // internal: per curve offset + index -> node or -1
   std::vector<int> curve_offset;
-  int node_at(int curve, int index) const { return node_of_point_flat[curve_offset[curve] + index]; }
+  int node_at(int curve, int index) const {
+    return node_of_point_flat[curve_offset[curve] + index];
+  }
   // Points of a run in order (begin .. end inclusive).
   std::vector<Vec2> run_points(int r) const;
 };
@@ -64,7 +66,8 @@ struct SegmentCrossing {
   double ta, tb;
   Vec2 p;
 };
-std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves, double min_sine = 0);
+std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves,
+                                            double min_sine = 0);
 
 bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p);  // crossing-number rule
 int winding_number(const std::vector<Vec2>& closed_poly, Vec2 p);

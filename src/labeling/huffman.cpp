@@ -22,7 +22,9 @@ char strand_class(const Arrangement& A, const Pass& p) {
   return a && b ? 'V' : (!a && !b ? 'H' : 'T');
 }
 
-int side_delta(Vec2 front_dir, Vec2 occluded_dir) { return cross(front_dir, occluded_dir) > 0 ? +2 : -2; }
+int side_delta(Vec2 front_dir, Vec2 occluded_dir) {
+  return cross(front_dir, occluded_dir) > 0 ? +2 : -2;
+}
 
 struct Step {
   int run;
@@ -47,7 +49,10 @@ class Solver {
       const auto& runs = A_.curve_runs[c];
       int s = -1;
       for (size_t k = 0; k < runs.size(); ++k)
-        if (A_.runs[runs[k]].visible) { s = static_cast<int>(k); break; }
+        if (A_.runs[runs[k]].visible) {
+          s = static_cast<int>(k);
+          break;
+        }
       std::vector<int> starts;
       if (s < 0) {
         s = 0;
@@ -61,7 +66,8 @@ class Solver {
       start_label_options_.push_back(starts);
     }
     curve_index_in_group_.clear();
-    for (size_t g = 0; g < curves.size(); ++g) curve_index_in_group_[curves[g]] = static_cast<int>(g);
+    for (size_t g = 0; g < curves.size(); ++g)
+      curve_index_in_group_[curves[g]] = static_cast<int>(g);
     best_depth_ = -1;
     group_curves_ = curves;
     for (int s : start_label_options_[0])
@@ -95,11 +101,21 @@ class Solver {
     const int r = seq_[k].run;
     const Run& run = A_.runs[r];
     const int n_right = A_.faces[run.right_face].sheets;
-    if (run.visible && label != 0) return fail(k, "a visible contour would need label " + std::to_string(label), run_mid(r)), false;
-    if (!run.visible && label < 1) return fail(k, "a hidden contour would need label " + std::to_string(label) + " (it would be visible)", run_mid(r)), false;
+    if (run.visible && label != 0)
+      return fail(k, "a visible contour would need label " + std::to_string(label), run_mid(r)),
+             false;
+    if (!run.visible && label < 1)
+      return fail(k,
+                  "a hidden contour would need label " + std::to_string(label) +
+                      " (it would be visible)",
+                  run_mid(r)),
+             false;
     if (label > n_right)
-      return fail(k, "label " + std::to_string(label) + " exceeds the " + std::to_string(n_right) +
-                         " sheets on the right of the contour", run_mid(r)), false;
+      return fail(k,
+                  "label " + std::to_string(label) + " exceeds the " + std::to_string(n_right) +
+                      " sheets on the right of the contour",
+                  run_mid(r)),
+             false;
     label_[r] = label;
     const Node& node = A_.nodes[run.to_node];
     int mine = 0;
@@ -118,11 +134,13 @@ class Solver {
       return false;
     };
     switch (node.kind) {
-      case Node::Kind::Artificial:
-        return continue_with(label);
+      case Node::Kind::Artificial: return continue_with(label);
       case Node::Kind::Cusp: {
         const bool a = run.visible, b = A_.runs[node.passes[0].run_out].visible;
-        if (a && b) return fail(k, "a cusp at " + at(node.p) + " has visible contour on both branches", node.p), false;
+        if (a && b)
+          return fail(k, "a cusp at " + at(node.p) + " has visible contour on both branches",
+                      node.p),
+                 false;
         if (a != b) return continue_with(label + (a ? +1 : -1));
         return continue_with(label + 1) || continue_with(label - 1);
       }
@@ -131,9 +149,17 @@ class Solver {
         const Pass& other = node.passes[1 - mine];
         const char cm = strand_class(A_, me), co = strand_class(A_, other);
         if (cm == 'V' && co == 'V')
-          return fail(k, "two visible contours cross at " + at(node.p) + " (one must end in a T there)", node.p), false;
+          return fail(
+                     k,
+                     "two visible contours cross at " + at(node.p) + " (one must end in a T there)",
+                     node.p),
+                 false;
         if ((cm == 'T' && co != 'V') || (co == 'T' && cm != 'V'))
-          return fail(k, "a contour changes visibility at " + at(node.p) + " but the contour there is not visible", node.p), false;
+          return fail(k,
+                      "a contour changes visibility at " + at(node.p) +
+                          " but the contour there is not visible",
+                      node.p),
+                 false;
         if (co == 'V') return continue_with(label + side_delta(other.dir, me.dir));
         if (cm == 'V') return continue_with(label);
         // hidden/hidden: which strand is in front is unknown until one of them decides it.
@@ -145,7 +171,11 @@ class Solver {
           const int occluded_min = i_front ? std::min(label_[other.run_in], label_[other.run_out])
                                            : std::min(label, label + delta);
           if (occluded_min < front_label)
-            return fail(k, "at the hidden crossing " + at(node.p) + " the contour behind would be in front", node.p), false;
+            return fail(k,
+                        "at the hidden crossing " + at(node.p) +
+                            " the contour behind would be in front",
+                        node.p),
+                   false;
           return continue_with(label + delta);
         }
         for (int choice : {mine, 1 - mine}) {
@@ -187,7 +217,8 @@ HuffmanResult solve_labels(const Arrangement& A, long max_steps, const Deadline&
     for (int f : {run.left_face, run.right_face})
       if (A.faces[f].sheets < 0) {
         res.reason = "a region has " + std::to_string(A.faces[f].sheets) +
-                     " sheets: an outermost contour runs clockwise (the surface must be on each stroke's left)";
+                     " sheets: an outermost contour runs clockwise (the surface must be on each "
+                     "stroke's left)";
         const auto pts = A.run_points(static_cast<int>(&run - A.runs.data()));
         res.where = pts[pts.size() / 2];
         return res;
@@ -197,8 +228,10 @@ HuffmanResult solve_labels(const Arrangement& A, long max_steps, const Deadline&
   std::iota(parent.begin(), parent.end(), 0);
   for (const Node& node : A.nodes) {
     if (node.kind != Node::Kind::Crossing) continue;
-    const bool h0 = !A.runs[node.passes[0].run_in].visible && !A.runs[node.passes[0].run_out].visible;
-    const bool h1 = !A.runs[node.passes[1].run_in].visible && !A.runs[node.passes[1].run_out].visible;
+    const bool h0 =
+        !A.runs[node.passes[0].run_in].visible && !A.runs[node.passes[0].run_out].visible;
+    const bool h1 =
+        !A.runs[node.passes[1].run_in].visible && !A.runs[node.passes[1].run_out].visible;
     if (h0 && h1) parent[find(parent, node.passes[0].curve)] = find(parent, node.passes[1].curve);
   }
   std::map<int, std::vector<int>> groups;

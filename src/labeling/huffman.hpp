@@ -10,8 +10,8 @@ namespace smoothsketch::labeling {
 
 struct HuffmanResult {
   bool ok = false;
-  std::vector<int> run_label;   // per run
-  std::string reason;           // the deepest violation found when !ok
+  std::vector<int> run_label;  // per run
+  std::string reason;          // the deepest violation found when !ok
   Vec2 where;
 };
 

@@ -35,7 +35,8 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
   for (int w : f.walks) polys.push_back(walk_polygon(A, w));
   const auto& outer = polys[0];
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (Vec2 p : outer) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  for (Vec2 p : outer)
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   // Fallback: just left of the outer walk's first segment.
   Vec2 best = 0.5 * (outer[0] + outer[1]) + 1e-4 * left_normal(outer[1] - outer[0]);
   double best_d = -1;
@@ -45,11 +46,13 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
       const Vec2 p{x0 + (x1 - x0) * (ix + 0.5) / g, y0 + (y1 - y0) * (iy + 0.5) / g};
       if (!labeling::point_in_polygon(outer, p)) continue;
       bool in_hole = false;
-      for (size_t k = 1; k < polys.size() && !in_hole; ++k) in_hole = labeling::point_in_polygon(polys[k], p);
+      for (size_t k = 1; k < polys.size() && !in_hole; ++k)
+        in_hole = labeling::point_in_polygon(polys[k], p);
       if (in_hole) continue;
       double d = 1e300;
       for (const auto& poly : polys)
-        for (size_t i = 0; i < poly.size() && d > best_d; ++i) d = std::min(d, point_segment_distance2(p, poly[i], poly[(i + 1) % poly.size()]));
+        for (size_t i = 0; i < poly.size() && d > best_d; ++i)
+          d = std::min(d, point_segment_distance2(p, poly[i], poly[(i + 1) % poly.size()]));
       if (d > best_d) best_d = d, best = p;
     }
   return best;
@@ -93,8 +96,8 @@ int morse_euler_characteristic(const LabeledDrawing& drawing) {
 }
 
 LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOptions& options) {
-  const Arrangement A =
-      labeling::build_arrangement(unlabeled, std::sin(options.min_crossing_degrees * 3.14159265358979 / 180));
+  const Arrangement A = labeling::build_arrangement(
+      unlabeled, std::sin(options.min_crossing_degrees * 3.14159265358979 / 180));
   options.deadline.check("labeling: arrangement");
   LabelingResult res;
   res.drawing = A.drawing;
@@ -133,16 +136,23 @@ LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOpti
   for (const Node& node : A.nodes) {
     int lo = 1 << 30;
     for (const auto& p : node.passes)
-      for (int r : {p.run_in, p.run_out}) lo = std::min({lo, sheets(A.runs[r].left_face), sheets(A.runs[r].right_face)});
-    if (node.kind == Node::Kind::Crossing) V += lo + 2;
-    else if (node.kind == Node::Kind::Cusp) V += lo;
-    else V += sheets(A.runs[node.passes[0].run_out].right_face) + 1;
+      for (int r : {p.run_in, p.run_out})
+        lo = std::min({lo, sheets(A.runs[r].left_face), sheets(A.runs[r].right_face)});
+    if (node.kind == Node::Kind::Crossing)
+      V += lo + 2;
+    else if (node.kind == Node::Kind::Cusp)
+      V += lo;
+    else
+      V += sheets(A.runs[node.passes[0].run_out].right_face) + 1;
   }
   for (const auto& run : A.runs) E += sheets(run.right_face) + 1;
   std::vector<int> panel_base(A.faces.size() + 1, 0);
   for (size_t f = 0; f < A.faces.size(); ++f) {
-    if (!A.faces[f].unbounded) F += static_cast<long>(sheets(static_cast<int>(f))) * (2 - static_cast<int>(A.faces[f].walks.size()));
-    panel_base[f + 1] = panel_base[f] + std::max(0, A.faces[f].unbounded ? 0 : sheets(static_cast<int>(f)));
+    if (!A.faces[f].unbounded)
+      F += static_cast<long>(sheets(static_cast<int>(f))) *
+           (2 - static_cast<int>(A.faces[f].walks.size()));
+    panel_base[f + 1] =
+        panel_base[f] + std::max(0, A.faces[f].unbounded ? 0 : sheets(static_cast<int>(f)));
   }
   res.euler_characteristic = static_cast<int>(V - E + F);
   std::vector<int> parent(panel_base.back());

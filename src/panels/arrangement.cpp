@@ -44,10 +44,13 @@ Arrangement build_arrangement(const std::vector<Vec2>& points,
   std::unordered_map<const void*, int> vid, hid, fid;
   for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
     vid[&*v] = static_cast<int>(out.vertices.size());
-    out.vertices.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y())}, {}});
+    out.vertices.push_back(
+        {{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y())}, {}});
   }
-  for (auto h = arr.halfedges_begin(); h != arr.halfedges_end(); ++h) hid[&*h] = static_cast<int>(hid.size());
-  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) fid[&*f] = static_cast<int>(fid.size());
+  for (auto h = arr.halfedges_begin(); h != arr.halfedges_end(); ++h)
+    hid[&*h] = static_cast<int>(hid.size());
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f)
+    fid[&*f] = static_cast<int>(fid.size());
   out.halfedges.resize(hid.size());
   for (auto h = arr.halfedges_begin(); h != arr.halfedges_end(); ++h) {
     const auto& data = h->curve().data();
@@ -72,7 +75,9 @@ Arrangement build_arrangement(const std::vector<Vec2>& points,
     // incident_halfedges() runs clockwise over the half-edges ending at v; their twins leave v.
     std::vector<int> cw;
     auto c = v->incident_halfedges(), end = c;
-    if (c != nullptr) do { cw.push_back(hid[&*c->twin()]); } while (++c != end);
+    if (c != nullptr) do {
+        cw.push_back(hid[&*c->twin()]);
+      } while (++c != end);
     out.vertices[vid[&*v]].outgoing.assign(cw.rbegin(), cw.rend());
   }
   out.faces.resize(fid.size());
@@ -94,15 +99,18 @@ Arrangement build_arrangement(const std::vector<Vec2>& points,
   // Chain each segment's pieces from its source point.
   std::vector<std::vector<int>> along_pieces(segments.size());
   for (size_t h = 0; h < out.halfedges.size(); ++h)
-    if (out.halfedges[h].along) along_pieces[out.halfedges[h].segment].push_back(static_cast<int>(h));
+    if (out.halfedges[h].along)
+      along_pieces[out.halfedges[h].segment].push_back(static_cast<int>(h));
   out.segment_pieces.resize(segments.size());
   for (size_t s = 0; s < segments.size(); ++s) {
     auto& pieces = along_pieces[s];
     int at = out.point_vertex[segments[s][0]];
     const int end = out.point_vertex[segments[s][1]];
     while (at != end) {
-      auto it = std::find_if(pieces.begin(), pieces.end(), [&](int h) { return out.halfedges[h].source == at; });
-      if (it == pieces.end() || at < 0) throw Error("internal: cannot chain the pieces of segment " + std::to_string(s));
+      auto it = std::find_if(pieces.begin(), pieces.end(),
+                             [&](int h) { return out.halfedges[h].source == at; });
+      if (it == pieces.end() || at < 0)
+        throw Error("internal: cannot chain the pieces of segment " + std::to_string(s));
       out.segment_pieces[s].push_back(*it);
       at = out.halfedges[*it].target;
     }

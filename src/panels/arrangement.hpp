@@ -12,18 +12,18 @@ struct ArrHalfedge {
   int source = -1, target = -1;  // arrangement vertices
   int twin = -1, next = -1;      // next along the face boundary (face on the left)
   int face = -1;
-  int segment = -1;              // input segment it lies on
-  bool along = false;            // runs in the input segment's direction
+  int segment = -1;    // input segment it lies on
+  bool along = false;  // runs in the input segment's direction
 };
 
 struct ArrVertex {
-  Vec2 point;                    // rounded to double
-  std::vector<int> outgoing;     // outgoing half-edges in counter-clockwise order
+  Vec2 point;                 // rounded to double
+  std::vector<int> outgoing;  // outgoing half-edges in counter-clockwise order
 };
 
 struct ArrFace {
   bool unbounded = false;
-  std::vector<int> ccbs;         // one half-edge per boundary cycle (outer first if bounded)
+  std::vector<int> ccbs;  // one half-edge per boundary cycle (outer first if bounded)
 };
 
 struct Arrangement {

@@ -16,19 +16,24 @@ int middle_point(PlanarEdge& e) {
     return 1;
   }
   double total = 0;
-  for (size_t i = 0; i + 1 < e.polyline.size(); ++i) total += norm(e.polyline[i + 1] - e.polyline[i]);
+  for (size_t i = 0; i + 1 < e.polyline.size(); ++i)
+    total += norm(e.polyline[i + 1] - e.polyline[i]);
   double at = 0, best = INFINITY;
   int k = 1;
   for (size_t i = 1; i + 1 < e.polyline.size(); ++i) {
     at += norm(e.polyline[i] - e.polyline[i - 1]);
-    if (std::abs(at - total / 2) < best) { best = std::abs(at - total / 2); k = static_cast<int>(i); }
+    if (std::abs(at - total / 2) < best) {
+      best = std::abs(at - total / 2);
+      k = static_cast<int>(i);
+    }
   }
   return k;
 }
 }  // namespace
 
 PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions& options) {
-  // The steps are each near-linear (the arrangement is CGAL's); the deadline is checked between them.
+  // The steps are each near-linear (the arrangement is CGAL's); the deadline is checked between
+  // them.
   const Deadline& deadline = options.deadline;
   panels::PlanarGraph g = panels::build_planar_graph(drawing);
   deadline.check("panels: planar arrangement");
@@ -39,7 +44,8 @@ PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions& opt
     deadline.check("panels: paneling");
     const std::vector<int> split = panels::edges_needing_extra_vertex(pc);
     if (split.empty()) break;
-    for (int e : split) panels::split_edge(g, e, middle_point(g.edges[e]), PlanarVertex::Kind::Extra);
+    for (int e : split)
+      panels::split_edge(g, e, middle_point(g.edges[e]), PlanarVertex::Kind::Extra);
     extra += static_cast<int>(split.size());
     panels::derive_paneling(g, pc);
   }

@@ -29,8 +29,8 @@ int side_sheet(int side) { return side % 65536; }
 
 Error vertex_error(const PlanarGraph& g, int v, const std::string& what) {
   const Vec2 p = g.vertices[v].position;
-  return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")", g.vertex_origin[v].first,
-               g.vertex_origin[v].second, "the labeling is inconsistent");
+  return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")",
+               g.vertex_origin[v].first, g.vertex_origin[v].second, "the labeling is inconsistent");
 }
 
 }  // namespace
@@ -65,7 +65,8 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
       se.kind = kind;
       se.sides = {pack(ha, ia), pack(hb, ib)};
       se.panels = {panel_of(ha, ia), panel_of(hb, ib)};
-      pc.side_sheet_edge[ha][ia] = pc.side_sheet_edge[hb][ib] = static_cast<int>(pc.sheet_edges.size());
+      pc.side_sheet_edge[ha][ia] = pc.side_sheet_edge[hb][ib] =
+          static_cast<int>(pc.sheet_edges.size());
       pc.sheet_edges.push_back(se);
     };
     for (int i = 0; i < d; ++i) add(SheetEdge::Kind::Over, 2 * e, i, 2 * e + 1, i);
@@ -74,14 +75,17 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
   }
   for (int h = 0; h < nh; ++h)
     for (int s : pc.side_sheet_edge[h])
-      if (s < 0) throw Error("internal: an unglued panel side on contour " + std::to_string(g.edges[h / 2].curve));
+      if (s < 0)
+        throw Error("internal: an unglued panel side on contour " +
+                    std::to_string(g.edges[h / 2].curve));
   // Orientability (design note 6.4): with panel (R, i) oriented by (-1)^i, a fold joins sheets
   // of opposite parity along one half-edge and over/under joins equal parities across twins.
   for (const SheetEdge& se : pc.sheet_edges) {
     const int a = se.sides[0], b = se.sides[1];
     const bool same_halfedge = side_halfedge(a) == side_halfedge(b);
     const bool same_parity = side_sheet(a) % 2 == side_sheet(b) % 2;
-    if (same_halfedge == same_parity) throw Error("internal: a gluing reverses the panels' orientation");
+    if (same_halfedge == same_parity)
+      throw Error("internal: a gluing reverses the panels' orientation");
   }
   auto partner = [&](int h, int i) {
     const SheetEdge& se = pc.sheet_edges[pc.side_sheet_edge[h][i]];
@@ -151,12 +155,14 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
     }
     cl.fold = even && odd;
     if (std::abs(deg) > 1e-6 && std::abs(std::abs(deg) - 1) > 1e-6)
-      throw vertex_error(g, cl.vertex, "a vertex of the surface is a branch point (local degree " +
-                                           std::to_string(deg) + ")");
+      throw vertex_error(
+          g, cl.vertex,
+          "a vertex of the surface is a branch point (local degree " + std::to_string(deg) + ")");
   }
   // Depth order per stack: consecutive distinct clusters of each corner, front to back.
   std::vector<std::vector<int>> stack(g.vertices.size());
-  for (size_t c = 0; c < pc.clusters.size(); ++c) stack[pc.clusters[c].vertex].push_back(static_cast<int>(c));
+  for (size_t c = 0; c < pc.clusters.size(); ++c)
+    stack[pc.clusters[c].vertex].push_back(static_cast<int>(c));
   std::vector<std::vector<int>> behind(pc.clusters.size());
   std::vector<int> indegree(pc.clusters.size(), 0);
   for (size_t k = 0; k < pc.corners.size(); ++k) {
@@ -165,7 +171,8 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
     for (int c : seq)
       if (order.empty() || order.back() != c) {
         if (std::find(order.begin(), order.end(), c) != order.end())
-          throw vertex_error(g, pc.corners[k].vertex, "two clusters of a vertex interleave in depth");
+          throw vertex_error(g, pc.corners[k].vertex,
+                             "two clusters of a vertex interleave in depth");
         order.push_back(c);
       }
     for (size_t t = 0; t + 1 < order.size(); ++t) {
@@ -176,10 +183,12 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
   for (size_t v = 0; v < stack.size(); ++v) {
     // Kahn's algorithm; ties broken by the mean sheet index relative to the corner's depth.
     std::vector<int> ready, done;
-    for (int c : stack[v]) if (indegree[c] == 0) ready.push_back(c);
+    for (int c : stack[v])
+      if (indegree[c] == 0) ready.push_back(c);
     auto mean_sheet = [&](int c) {
       double s = 0;
-      for (auto [k, i] : pc.clusters[c].members) s += (i + 0.5) / g.faces[pc.corners[k].face].sheets;
+      for (auto [k, i] : pc.clusters[c].members)
+        s += (i + 0.5) / g.faces[pc.corners[k].face].sheets;
       return s / pc.clusters[c].members.size();
     };
     while (!ready.empty()) {
@@ -189,10 +198,12 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
       ready.erase(best);
       pc.clusters[c].depth_rank = static_cast<int>(done.size());
       done.push_back(c);
-      for (int b : behind[c]) if (--indegree[b] == 0) ready.push_back(b);
+      for (int b : behind[c])
+        if (--indegree[b] == 0) ready.push_back(b);
     }
     if (done.size() != stack[v].size())
-      throw vertex_error(g, static_cast<int>(v), "the clusters of a vertex have no consistent depth order");
+      throw vertex_error(g, static_cast<int>(v),
+                         "the clusters of a vertex have no consistent depth order");
   }
   // End clusters of M-edges: those of a side along the edge's direction.
   for (SheetEdge& se : pc.sheet_edges) {
@@ -208,7 +219,9 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
   std::map<int, int> comp_id;
   pc.panel_component.assign(pc.panels.size(), -1);
   for (size_t p = 0; p < pc.panels.size(); ++p)
-    pc.panel_component[p] = comp_id.try_emplace(comp.find(static_cast<int>(p)), static_cast<int>(comp_id.size())).first->second;
+    pc.panel_component[p] =
+        comp_id.try_emplace(comp.find(static_cast<int>(p)), static_cast<int>(comp_id.size()))
+            .first->second;
   pc.components = static_cast<int>(comp_id.size());
   std::vector<int> V(pc.components, 0), E(pc.components, 0), F(pc.components, 0);
   pc.component_topology.assign(pc.components, {});

@@ -34,7 +34,7 @@ struct CleanCurve {
   std::vector<int> original;  // original point index of each point
   std::vector<bool> visible;
   std::vector<int> label;
-  std::set<int> cusps;        // indices into points
+  std::set<int> cusps;  // indices into points
 };
 
 std::vector<CleanCurve> clean_curves(const LabeledDrawing& d) {
@@ -49,7 +49,8 @@ std::vector<CleanCurve> clean_curves(const LabeledDrawing& d) {
     std::vector<int> remap(n, -1);
     for (size_t i = 0; i < n; ++i) {
       const Vec2 p = lc.points[i];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Error("point is not finite", ci, static_cast<int>(i));
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        throw Error("point is not finite", ci, static_cast<int>(i));
       if (!cc.points.empty() && cc.points.back() == p) {  // zero-length segment: drop it
         remap[i] = static_cast<int>(cc.points.size()) - 1;
         continue;
@@ -61,8 +62,12 @@ std::vector<CleanCurve> clean_curves(const LabeledDrawing& d) {
       cc.label.push_back(lc.label[i]);
     }
     while (cc.points.size() > 1 && cc.points.back() == cc.points.front()) {
-      for (auto& r : remap) if (r == static_cast<int>(cc.points.size()) - 1) r = 0;
-      cc.points.pop_back(); cc.original.pop_back(); cc.visible.pop_back(); cc.label.pop_back();
+      for (auto& r : remap)
+        if (r == static_cast<int>(cc.points.size()) - 1) r = 0;
+      cc.points.pop_back();
+      cc.original.pop_back();
+      cc.visible.pop_back();
+      cc.label.pop_back();
     }
     if (cc.points.size() < 3) throw Error("a closed contour needs at least 3 distinct points", ci);
     for (int k : lc.cusps) {
@@ -105,11 +110,14 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
       for (int h : arr.segment_pieces[offset[c] + i]) cycle[c].push_back(h);
 
   const int nv = static_cast<int>(arr.vertices.size());
-  struct Pass { int curve, pos; };  // the curve arrives at the vertex by cycle[curve][pos]
+  struct Pass {
+    int curve, pos;
+  };  // the curve arrives at the vertex by cycle[curve][pos]
   std::vector<std::vector<Pass>> passes(nv);
   for (size_t c = 0; c < curves.size(); ++c)
     for (size_t j = 0; j < cycle[c].size(); ++j)
-      passes[arr.halfedges[cycle[c][j]].target].push_back({static_cast<int>(c), static_cast<int>(j)});
+      passes[arr.halfedges[cycle[c][j]].target].push_back(
+          {static_cast<int>(c), static_cast<int>(j)});
   std::vector<bool> is_cusp(nv, false);
   std::vector<std::pair<int, int>> origin(nv, {-1, -1});
   for (size_t c = 0; c < curves.size(); ++c) {
@@ -121,19 +129,23 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
   }
   auto where = [&](int v, const std::string& what, const std::string& hint = {}) {
     const Vec2 p = arr.vertices[v].point;
-    return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")", origin[v].first,
-                 origin[v].second, hint);
+    return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")",
+                 origin[v].first, origin[v].second, hint);
   };
   // Planar vertices: crossings, cusps, one artificial vertex per loop with neither.
   PlanarGraph g;
   std::vector<int> planar_of(nv, -1);
   for (int v = 0; v < nv; ++v) {
     const size_t k = passes[v].size();
-    if (k > 2) throw where(v, std::to_string(k) + " contour strands meet (triple point)", "contours must be generic");
-    if (k == 2 && is_cusp[v]) throw where(v, "a cusp lies on a crossing", "contours must be generic");
+    if (k > 2)
+      throw where(v, std::to_string(k) + " contour strands meet (triple point)",
+                  "contours must be generic");
+    if (k == 2 && is_cusp[v])
+      throw where(v, "a cusp lies on a crossing", "contours must be generic");
     if (k == 2 || is_cusp[v]) {
       planar_of[v] = static_cast<int>(g.vertices.size());
-      g.vertices.push_back({arr.vertices[v].point, k == 2 ? PlanarVertex::Kind::Crossing : PlanarVertex::Kind::Cusp});
+      g.vertices.push_back({arr.vertices[v].point,
+                            k == 2 ? PlanarVertex::Kind::Crossing : PlanarVertex::Kind::Cusp});
       g.vertex_origin.push_back(origin[v]);
     }
   }
@@ -162,16 +174,27 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
     for (int j = 0; j < m; ++j) {
       const int v = arr.halfedges[cy[j]].target;
       if (passes[v].size() != 1 || is_cusp[v] || piece[c][j] == piece[c][at(j + 1)]) continue;
-      const int seg_before = arr.halfedges[cy[j]].segment, seg_after = arr.halfedges[cy[at(j + 1)]].segment;
+      const int seg_before = arr.halfedges[cy[j]].segment,
+                seg_after = arr.halfedges[cy[at(j + 1)]].segment;
       int forward = -1, backward = -1;
       for (int t = j + 1; t <= j + m && arr.halfedges[cy[at(t)]].segment == seg_after; ++t)
-        if (passes[arr.halfedges[cy[at(t)]].target].size() == 2) { forward = t; break; }
+        if (passes[arr.halfedges[cy[at(t)]].target].size() == 2) {
+          forward = t;
+          break;
+        }
       for (int t = j; t > j - m && arr.halfedges[cy[at(t)]].segment == seg_before; --t)
-        if (passes[arr.halfedges[cy[at(t)]].source].size() == 2) { backward = t; break; }
+        if (passes[arr.halfedges[cy[at(t)]].source].size() == 2) {
+          backward = t;
+          break;
+        }
       if (forward < 0 && backward < 0) continue;
       const Vec2 p = arr.vertices[v].point;
-      const double df = forward < 0 ? INFINITY : norm(arr.vertices[arr.halfedges[cy[at(forward)]].target].point - p);
-      const double db = backward < 0 ? INFINITY : norm(arr.vertices[arr.halfedges[cy[at(backward)]].source].point - p);
+      const double df = forward < 0
+                            ? INFINITY
+                            : norm(arr.vertices[arr.halfedges[cy[at(forward)]].target].point - p);
+      const double db = backward < 0
+                            ? INFINITY
+                            : norm(arr.vertices[arr.halfedges[cy[at(backward)]].source].point - p);
       if (df <= db)
         for (int t = j + 1; t <= forward; ++t) piece[c][at(t)] = piece[c][j];
       else
@@ -200,8 +223,11 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
         cur.left_face = ah.face;
         cur.right_face = arr.halfedges[ah.twin].face;
       } else if (label != cur.label || vis != cur.visible) {
-        throw where(ah.source, vis != cur.visible ? "visibility changes at a point that is neither a cusp nor a crossing"
-                                                  : "the label changes at a point that is neither a cusp nor a crossing (R3)");
+        throw where(
+            ah.source,
+            vis != cur.visible
+                ? "visibility changes at a point that is neither a cusp nor a crossing"
+                : "the label changes at a point that is neither a cusp nor a crossing (R3)");
       }
       arr_edge[h] = static_cast<int>(g.edges.size());
       cur.polyline.push_back(arr.vertices[ah.target].point);
@@ -243,7 +269,8 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
     if (passes[v].size() != 2) continue;
     for (const Pass& p : passes[v]) {
       const auto& cy = cycle[p.curve];
-      g.strands[planar_of[v]].push_back({arr_edge[cy[p.pos]], arr_edge[cy[(p.pos + 1) % cy.size()]]});
+      g.strands[planar_of[v]].push_back(
+          {arr_edge[cy[p.pos]], arr_edge[cy[(p.pos + 1) % cy.size()]]});
     }
   }
 
@@ -257,34 +284,51 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
   std::vector<bool> seen(nf, false);
   std::deque<int> queue;
   for (int f = 0; f < nf; ++f)
-    if (g.faces[f].unbounded) { seen[f] = true; g.faces[f].sheets = 0; queue.push_back(f); }
+    if (g.faces[f].unbounded) {
+      seen[f] = true;
+      g.faces[f].sheets = 0;
+      queue.push_back(f);
+    }
   while (!queue.empty()) {
     const int f = queue.front();
     queue.pop_front();
     for (auto [h, delta] : adj[f]) {
       const int n = g.faces[f].sheets + delta;
-      if (!seen[h]) { seen[h] = true; g.faces[h].sheets = n; queue.push_back(h); }
-      else if (g.faces[h].sheets != n)
-        throw Error("the sheet counts of the regions are inconsistent: the labeling/orientation is inconsistent");
+      if (!seen[h]) {
+        seen[h] = true;
+        g.faces[h].sheets = n;
+        queue.push_back(h);
+      } else if (g.faces[h].sheets != n)
+        throw Error(
+            "the sheet counts of the regions are inconsistent: the labeling/orientation is "
+            "inconsistent");
     }
   }
   for (size_t e = 0; e < g.edges.size(); ++e) {
     const PlanarEdge& pe = g.edges[e];
     const int nl = g.faces[pe.left_face].sheets, nr = g.faces[pe.right_face].sheets;
     if (nr < 0 || nl < 0)
-      throw Error("a region has a negative number of surface sheets: the labeling/orientation is inconsistent (R0)",
-                  pe.curve, -1, "outer contours must run counter-clockwise as seen, holes clockwise");
+      throw Error(
+          "a region has a negative number of surface sheets: the labeling/orientation is "
+          "inconsistent (R0)",
+          pe.curve, -1, "outer contours must run counter-clockwise as seen, holes clockwise");
     // R1, R2
-    if (pe.visible && pe.label != 0) throw Error("a visible contour edge has label " + std::to_string(pe.label) + " (R1)", pe.curve);
-    if (!pe.visible && pe.label < 1) throw Error("a hidden contour edge has label " + std::to_string(pe.label) + " (R1)", pe.curve);
+    if (pe.visible && pe.label != 0)
+      throw Error("a visible contour edge has label " + std::to_string(pe.label) + " (R1)",
+                  pe.curve);
+    if (!pe.visible && pe.label < 1)
+      throw Error("a hidden contour edge has label " + std::to_string(pe.label) + " (R1)",
+                  pe.curve);
     if (pe.label < 0 || pe.label > nr)
       throw Error("label " + std::to_string(pe.label) + " exceeds the " + std::to_string(nr) +
-                  " sheets on the contour's right side (R2)", pe.curve, -1,
-                  "the labeling/orientation is inconsistent");
+                      " sheets on the contour's right side (R2)",
+                  pe.curve, -1, "the labeling/orientation is inconsistent");
   }
   // R3 at cusps; R4, R5 at crossings.
   for (size_t v = 0; v < g.vertices.size(); ++v) {
-    const auto oc = g.vertex_origin[v].first, op = g.vertex_origin[v].second;  // no structured binding: clang 14 cannot capture one
+    const auto oc = g.vertex_origin[v].first,
+               op =
+                   g.vertex_origin[v].second;  // no structured binding: clang 14 cannot capture one
     auto error_here = [&](const std::string& what) {
       const Vec2 p = g.vertices[v].position;
       return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")", oc, op);
@@ -301,19 +345,23 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
       const auto s = g.strands[v];
       // Transversality: the other strand's two half-edges separate this strand's two.
       const auto& out = g.outgoing[v];
-      auto pos = [&](int h) { return static_cast<int>(std::find(out.begin(), out.end(), h) - out.begin()); };
+      auto pos = [&](int h) {
+        return static_cast<int>(std::find(out.begin(), out.end(), h) - out.begin());
+      };
       const int a_out = pos(2 * s[0].second), a_back = pos(2 * s[0].first + 1);
       const int b_out = pos(2 * s[1].second), b_back = pos(2 * s[1].first + 1);
       auto between = [&](int x) {  // strictly ccw-between a_out and a_back
         return (x - a_out + 4) % 4 < (a_back - a_out + 4) % 4;
       };
-      if (between(b_out) == between(b_back)) throw error_here("two contours touch without crossing");
+      if (between(b_out) == between(b_back))
+        throw error_here("two contours touch without crossing");
       const int d0 = g.edges[s[0].second].label - g.edges[s[0].first].label;
       const int d1 = g.edges[s[1].second].label - g.edges[s[1].first].label;
       if (!((d0 == 0 && std::abs(d1) == 2) || (d1 == 0 && std::abs(d0) == 2))) {
-        if (g.edges[s[0].first].visible && g.edges[s[1].first].visible && g.edges[s[0].second].visible &&
-            g.edges[s[1].second].visible)
-          throw error_here("two visible contours cross (one of them must end in a T-junction there)");
+        if (g.edges[s[0].first].visible && g.edges[s[1].first].visible &&
+            g.edges[s[0].second].visible && g.edges[s[1].second].visible)
+          throw error_here(
+              "two visible contours cross (one of them must end in a T-junction there)");
         throw error_here("at a crossing exactly one contour must change its label, by 2 (R4)");
       }
       const int f = d0 == 0 ? 0 : 1;  // the occluder
@@ -321,12 +369,14 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
       const auto& und = s[1 - f];
       // u goes from the occluder's right to its left iff its outgoing half-edge is ccw-between
       // the occluder's outgoing and backward half-edges.
-      const int o_out = pos(2 * occ.second), o_back = pos(2 * occ.first + 1), u_out = pos(2 * und.second);
+      const int o_out = pos(2 * occ.second), o_back = pos(2 * occ.first + 1),
+                u_out = pos(2 * und.second);
       const bool right_to_left = (u_out - o_out + 4) % 4 < (o_back - o_out + 4) % 4;
       const int du = g.edges[und.second].label - g.edges[und.first].label;
       if (du != (right_to_left ? 2 : -2))
-        throw error_here("the occluded contour's label must rise by 2 passing from the occluder's right to its "
-                         "left and fall by 2 the other way (R4)");
+        throw error_here(
+            "the occluded contour's label must rise by 2 passing from the occluder's right to its "
+            "left and fall by 2 the other way (R4)");
       if (std::min(g.edges[und.first].label, g.edges[und.second].label) < g.edges[occ.first].label)
         throw error_here("the occluded contour is labelled in front of its occluder (R5)");
     }
@@ -350,19 +400,28 @@ int split_edge(PlanarGraph& g, int e, int k, PlanarVertex::Kind kind) {
   g.outgoing.push_back({2 * e2, 2 * e + 1});
   // The old end vertex's outgoing backward half-edge is now that of e2.
   for (int& h : g.outgoing[g.edges[e2].to])
-    if (h == 2 * e + 1) { h = 2 * e2 + 1; break; }
+    if (h == 2 * e + 1) {
+      h = 2 * e2 + 1;
+      break;
+    }
   for (PlanarFace& f : g.faces)
     for (auto& walk : f.boundary) {
       std::vector<int> w;
       for (int h : walk) {
-        if (h == 2 * e) { w.push_back(2 * e); w.push_back(2 * e2); }
-        else if (h == 2 * e + 1) { w.push_back(2 * e2 + 1); w.push_back(2 * e + 1); }
-        else w.push_back(h);
+        if (h == 2 * e) {
+          w.push_back(2 * e);
+          w.push_back(2 * e2);
+        } else if (h == 2 * e + 1) {
+          w.push_back(2 * e2 + 1);
+          w.push_back(2 * e + 1);
+        } else
+          w.push_back(h);
       }
       walk = std::move(w);
     }
   for (auto& st : g.strands)
-    for (auto& [in, out] : st) if (in == e) in = e2;
+    for (auto& [in, out] : st)
+      if (in == e) in = e2;
   return v;
 }
 

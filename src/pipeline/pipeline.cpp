@@ -10,7 +10,8 @@ namespace {
 // Times one stage into the result and enforces the program's own time limit between stages.
 class StageClock {
  public:
-  StageClock(PipelineResult& r, const PipelineOptions& o) : result_(r), options_(o), deadline_(pipeline_deadline(o)) {}
+  StageClock(PipelineResult& r, const PipelineOptions& o)
+      : result_(r), options_(o), deadline_(pipeline_deadline(o)) {}
   template <class F>
   void run(const std::string& name, F&& f) {
     deadline_.check("before stage " + name);
@@ -57,8 +58,8 @@ void check_sketch_limits(const Sketch& sketch, const PipelineLimits& limits) {
   for (std::size_t i = 0; i < sketch.strokes.size(); ++i) {
     points += sketch.strokes[i].points.size();
     if (points > limits.max_points)
-      throw LimitError("the drawing has more than the limit of " + std::to_string(limits.max_points) +
-                           " points (reached in this stroke)",
+      throw LimitError("the drawing has more than the limit of " +
+                           std::to_string(limits.max_points) + " points (reached in this stroke)",
                        static_cast<int>(i), -1, "raise --max-points or simplify the strokes");
   }
 }

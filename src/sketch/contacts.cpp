@@ -20,7 +20,8 @@ bool adjacent(const Work& w, SegmentRef s, SegmentRef t) {
 
 double distance_to_stroke(const Polyline& p, bool closed, Vec2 q) {
   double d2 = INFINITY;
-  for (int i = 0; i < segment_count(p, closed); ++i) d2 = std::min(d2, point_segment_distance2(q, p[i], p[(i + 1) % p.size()]));
+  for (int i = 0; i < segment_count(p, closed); ++i)
+    d2 = std::min(d2, point_segment_distance2(q, p[i], p[(i + 1) % p.size()]));
   return std::sqrt(d2);
 }
 
@@ -32,7 +33,9 @@ double run_along(const Work& w, SegmentRef s, int other, double eps, Vec2* mid) 
   const Polyline& p = w.strokes[s.stroke];
   const bool closed = w.closed[s.stroke];
   const int n = static_cast<int>(p.size());
-  auto near = [&](int i) { return distance_to_stroke(w.strokes[other], w.closed[other], p[i]) < eps; };
+  auto near = [&](int i) {
+    return distance_to_stroke(w.strokes[other], w.closed[other], p[i]) < eps;
+  };
   std::vector<int> run;  // point indices in stroke order
   for (int i = s.index, steps = 0; steps < n && near(i); ++steps) {
     run.insert(run.begin(), i);
@@ -57,12 +60,15 @@ void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
   for (const Endpoint& e : endpoints)
     if (e.kind == EndpointKind::TJunction)
       t_points.push_back(e.is_start ? w.strokes[e.stroke].front() : w.strokes[e.stroke].back());
-  auto is_t_point = [&](Vec2 p) { return std::find(t_points.begin(), t_points.end(), p) != t_points.end(); };
+  auto is_t_point = [&](Vec2 p) {
+    return std::find(t_points.begin(), t_points.end(), p) != t_points.end();
+  };
 
   double h = 0;
   for (std::size_t k = 0; k < w.strokes.size(); ++k) {
     const Polyline& p = w.strokes[k];
-    for (int i = 0; i < segment_count(p, w.closed[k]); ++i) h = std::max(h, norm(p[(i + 1) % p.size()] - p[i]));
+    for (int i = 0; i < segment_count(p, w.closed[k]); ++i)
+      h = std::max(h, norm(p[(i + 1) % p.size()] - p[i]));
   }
   const SegmentGrid grid(w.strokes, w.closed, std::max(h, 1e-9));
   long long tests = 0;
@@ -77,9 +83,12 @@ void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
     const bool same = s.stroke == t.stroke;
     const int ks = w.source[s.stroke], kt = w.source[t.stroke];
     if (c == Contact::Overlap)
-      throw Error(same ? std::string(w.closed[s.stroke] ? "closed " : "") + "stroke overlaps itself along a segment near " + w.where(x)
-                       : "overlaps stroke " + std::to_string(kt) + " along a segment near " + w.where(x),
-                  std::min(ks, kt), w.input_point(std::min(ks, kt), x), "strokes may not run along each other");
+      throw Error(
+          same ? std::string(w.closed[s.stroke] ? "closed " : "") +
+                     "stroke overlaps itself along a segment near " + w.where(x)
+               : "overlaps stroke " + std::to_string(kt) + " along a segment near " + w.where(x),
+          std::min(ks, kt), w.input_point(std::min(ks, kt), x),
+          "strokes may not run along each other");
     if (c == Contact::Touch) {
       if (adjacent(w, s, t)) return;  // consecutive segments share their vertex
       const bool at_ends = (x == a0 || x == a1) && (x == b0 || x == b1);
@@ -87,15 +96,20 @@ void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
     }
     Vec2 mid = x;
     if (!same && run_along(w, s, t.stroke, 0.25 * w.spacing, &mid) >= 3 * w.spacing)
-      throw Error("overlaps stroke " + std::to_string(std::max(ks, kt)) + " along a segment near " + w.where(mid),
-                  std::min(ks, kt), w.input_point(std::min(ks, kt), mid), "strokes may not run along each other");
+      throw Error("overlaps stroke " + std::to_string(std::max(ks, kt)) + " along a segment near " +
+                      w.where(mid),
+                  std::min(ks, kt), w.input_point(std::min(ks, kt), mid),
+                  "strokes may not run along each other");
     if (same)
-      throw Error(std::string(w.closed[s.stroke] ? "closed stroke" : "stroke") + " crosses itself at " + w.where(x),
-                  ks, w.input_point(ks, x), "a contour may not cross itself; split it where it passes behind itself");
-    throw Error(std::string(c == Contact::Cross ? "crosses" : "touches") + " stroke " + std::to_string(std::max(ks, kt)) +
-                    " without a T-junction at " + w.where(x),
+      throw Error(std::string(w.closed[s.stroke] ? "closed stroke" : "stroke") +
+                      " crosses itself at " + w.where(x),
+                  ks, w.input_point(ks, x),
+                  "a contour may not cross itself; split it where it passes behind itself");
+    throw Error(std::string(c == Contact::Cross ? "crosses" : "touches") + " stroke " +
+                    std::to_string(std::max(ks, kt)) + " without a T-junction at " + w.where(x),
                 std::min(ks, kt), w.input_point(std::min(ks, kt), x),
-                "visible strokes may only meet where one ends on the other; split the stroke that passes behind");
+                "visible strokes may only meet where one ends on the other; split the stroke that "
+                "passes behind");
   });
 }
 
@@ -112,10 +126,12 @@ void check_t_sides(const Work& w, const std::vector<Endpoint>& endpoints) {
     const double side = cross(dir, e.tangent);
     const bool ok = e.is_start ? side < 0 : side > 0;
     if (!ok)
-      throw Error(std::string("T-junction at its ") + (e.is_start ? "start" : "end") + " near " + w.where(e.position) +
-                      ": the stem lies on the left of stroke " + std::to_string(w.source[e.occluder]) +
+      throw Error(std::string("T-junction at its ") + (e.is_start ? "start" : "end") + " near " +
+                      w.where(e.position) + ": the stem lies on the left of stroke " +
+                      std::to_string(w.source[e.occluder]) +
                       ", the occluder; a visible stem must be on the occluder's right",
-                  w.source[e.stroke], w.input_point(w.source[e.stroke], e.position), "reverse the occluder or the stem (the surface is on each stroke's left)");
+                  w.source[e.stroke], w.input_point(w.source[e.stroke], e.position),
+                  "reverse the occluder or the stem (the surface is on each stroke's left)");
   }
 }
 

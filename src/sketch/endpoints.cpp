@@ -25,7 +25,8 @@ double max_segment(const Work& w) {
   double h = 0;
   for (std::size_t k = 0; k < w.strokes.size(); ++k) {
     const Polyline& p = w.strokes[k];
-    for (int i = 0; i < segment_count(p, w.closed[k]); ++i) h = std::max(h, norm(p[(i + 1) % p.size()] - p[i]));
+    for (int i = 0; i < segment_count(p, w.closed[k]); ++i)
+      h = std::max(h, norm(p[(i + 1) % p.size()] - p[i]));
   }
   return h;
 }
@@ -47,15 +48,15 @@ struct Plan {
 struct Candidate {
   double dist = INFINITY;  // nearest distance
   Vec2 nearest;
-  double ray = INFINITY;   // distance along the outward tangent to a hit
+  double ray = INFINITY;  // distance along the outward tangent to a hit
   Vec2 ray_point;
-  double over_arc = -1;    // overshoot: arc length from the end back to the crossing
+  double over_arc = -1;  // overshoot: arc length from the end back to the crossing
   Vec2 over_point;
   int over_seg = -1;
 };
 
-Plan classify_one(const Work& w, const SegmentGrid& grid, const std::vector<std::vector<double>>& cum, int k,
-                  bool is_start) {
+Plan classify_one(const Work& w, const SegmentGrid& grid,
+                  const std::vector<std::vector<double>>& cum, int k, bool is_start) {
   const double tol = w.tol;
   const Polyline& P = w.strokes[k];
   const Vec2 p = is_start ? P.front() : P.back();
@@ -67,10 +68,13 @@ Plan classify_one(const Work& w, const SegmentGrid& grid, const std::vector<std:
     if (s.stroke == k && !far_on_own(cum[k], s.index, is_start, tol)) return;
     near.push_back(s);
   });
-  std::sort(near.begin(), near.end(),
-            [](SegmentRef a, SegmentRef b) { return a.stroke != b.stroke ? a.stroke < b.stroke : a.index < b.index; });
+  std::sort(near.begin(), near.end(), [](SegmentRef a, SegmentRef b) {
+    return a.stroke != b.stroke ? a.stroke < b.stroke : a.index < b.index;
+  });
   near.erase(std::unique(near.begin(), near.end(),
-                         [](SegmentRef a, SegmentRef b) { return a.stroke == b.stroke && a.index == b.index; }),
+                         [](SegmentRef a, SegmentRef b) {
+                           return a.stroke == b.stroke && a.index == b.index;
+                         }),
              near.end());
 
   // The stem's own last tol of arc length, for overshooting ends.
@@ -120,9 +124,10 @@ Plan classify_one(const Work& w, const SegmentGrid& grid, const std::vector<std:
   }
   if (touched.size() > 1)
     throw Error(std::string("its ") + (is_start ? "start" : "end") + " touches several strokes (" +
-                    std::to_string(w.source[touched[0]]) + " and " + std::to_string(w.source[touched[1]]) +
-                    ") near " + w.where(p),
-                w.source[k], w.input_point(w.source[k], p), "a stroke may end on one other stroke only");
+                    std::to_string(w.source[touched[0]]) + " and " +
+                    std::to_string(w.source[touched[1]]) + ") near " + w.where(p),
+                w.source[k], w.input_point(w.source[k], p),
+                "a stroke may end on one other stroke only");
   return plan;
 }
 
@@ -171,7 +176,8 @@ std::vector<Endpoint> classify_endpoints(Work& w) {
   for (int k = 0; k < n; ++k) {
     remove_duplicates(w.strokes[k], w.closed[k]);
     if (w.strokes[k].size() < 2)
-      throw Error("stroke is too short for its T-junction", w.source[k], -1, "draw the stroke longer");
+      throw Error("stroke is too short for its T-junction", w.source[k], -1,
+                  "draw the stroke longer");
   }
 
   // Then the occluders: each T point becomes (or replaces a very near) occluder vertex.
@@ -205,8 +211,9 @@ std::vector<Endpoint> classify_endpoints(Work& w) {
   for (int j = 0; j < n; ++j) {
     auto& list = inserts[j];
     if (list.empty()) continue;
-    std::sort(list.begin(), list.end(),
-              [](const Insert& a, const Insert& b) { return a.seg != b.seg ? a.seg < b.seg : a.t < b.t; });
+    std::sort(list.begin(), list.end(), [](const Insert& a, const Insert& b) {
+      return a.seg != b.seg ? a.seg < b.seg : a.t < b.t;
+    });
     const Polyline& P = w.strokes[j];
     const int np = static_cast<int>(P.size());
     const bool closed = w.closed[j];

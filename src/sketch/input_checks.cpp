@@ -7,15 +7,20 @@
 namespace smoothsketch::sketch_detail {
 
 void check_coordinate(double v, int stroke, int point) {
-  if (std::isnan(v)) throw Error("coordinate is NaN", stroke, point, "every coordinate must be a finite number");
-  if (std::isinf(v)) throw Error("coordinate is infinite", stroke, point, "every coordinate must be a finite number");
+  if (std::isnan(v))
+    throw Error("coordinate is NaN", stroke, point, "every coordinate must be a finite number");
+  if (std::isinf(v))
+    throw Error("coordinate is infinite", stroke, point,
+                "every coordinate must be a finite number");
   if (std::fabs(v) > kMaxAbsCoordinate)
-    throw LimitError("coordinate is too large (|value| > 1e12)", stroke, point, "rescale the drawing");
+    throw LimitError("coordinate is too large (|value| > 1e12)", stroke, point,
+                     "rescale the drawing");
 }
 
 void check_point_count(const Stroke& s, int stroke) {
   if (s.closed && s.points.size() < 3)
-    throw Error("closed stroke has fewer than 3 points", stroke, -1, "a closed stroke needs at least 3 points");
+    throw Error("closed stroke has fewer than 3 points", stroke, -1,
+                "a closed stroke needs at least 3 points");
   if (s.points.size() < 2)
     throw Error("stroke has fewer than 2 points", stroke, -1, "a stroke needs at least 2 points");
 }

@@ -1,8 +1,8 @@
 // The smoothsketch-strokes JSON format: a streaming (SAX) reader with precise errors, so a
 // 10^6-point file is read without building a document tree; and the writer.
-#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <exception>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,7 +21,8 @@ using sketch_detail::check_coordinate;
 // nlohmann's message without its "[json.exception...] " prefix; it names line and column.
 std::string plain(const std::exception& e) {
   std::string m = e.what();
-  if (const auto k = m.find("] "); m.rfind("[json.exception", 0) == 0 && k != std::string::npos) m.erase(0, k + 2);
+  if (const auto k = m.find("] "); m.rfind("[json.exception", 0) == 0 && k != std::string::npos)
+    m.erase(0, k + 2);
   return m;
 }
 
@@ -35,15 +36,19 @@ bool looks_like_nonfinite_literal(const std::string& text, std::size_t byte) {
 
 class StrokesSax {
  public:
-  StrokesSax(const std::string& text, const Deadline& deadline) : text_(text), deadline_(deadline) {}
+  StrokesSax(const std::string& text, const Deadline& deadline)
+      : text_(text), deadline_(deadline) {}
 
   Sketch finish() {
     if (first_error_) std::rethrow_exception(first_error_);
-    if (!format_) throw Error("missing \"format\"", -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
+    if (!format_)
+      throw Error("missing \"format\"", -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
     if (*format_ != "\"smoothsketch-strokes\"")
-      throw Error("unknown format " + *format_, -1, -1, "expected \"format\": \"smoothsketch-strokes\"");
+      throw Error("unknown format " + *format_, -1, -1,
+                  "expected \"format\": \"smoothsketch-strokes\"");
     if (!version_) throw Error("missing \"version\"", -1, -1, "expected \"version\": 1");
-    if (*version_ != "1") throw Error("unsupported version " + *version_, -1, -1, "this program reads version 1");
+    if (*version_ != "1")
+      throw Error("unsupported version " + *version_, -1, -1, "this program reads version 1");
     if (!have_strokes_) throw Error("missing \"strokes\"", -1, -1, "expected \"strokes\": [ ... ]");
     if (sketch_.strokes.empty()) throw Error("the sketch has no strokes");
     return std::move(sketch_);
@@ -51,34 +56,60 @@ class StrokesSax {
 
   // --- SAX events. A content error is kept and parsing goes on, so that a syntax error
   // anywhere in the file is reported first (the user fixes the syntax before the content).
-  bool null() { return guard([&] { return on_null(); }); }
-  bool boolean(bool v) { return guard([&] { return on_boolean(v); }); }
-  bool number_integer(json::number_integer_t v) { return guard([&] { return on_number_integer(v); }); }
-  bool number_unsigned(json::number_unsigned_t v) { return guard([&] { return on_number_unsigned(v); }); }
-  bool number_float(json::number_float_t v, const json::string_t& s) { return guard([&] { return on_number_float(v, s); }); }
-  bool string(json::string_t& s) { return guard([&] { return on_string(s); }); }
-  bool binary(json::binary_t& b) { return guard([&] { return on_binary(b); }); }
-  bool start_object(std::size_t n) { return guard([&] { return on_start_object(n); }); }
-  bool end_object() { return guard([&] { return on_end_object(); }); }
+  bool null() {
+    return guard([&] { return on_null(); });
+  }
+  bool boolean(bool v) {
+    return guard([&] { return on_boolean(v); });
+  }
+  bool number_integer(json::number_integer_t v) {
+    return guard([&] { return on_number_integer(v); });
+  }
+  bool number_unsigned(json::number_unsigned_t v) {
+    return guard([&] { return on_number_unsigned(v); });
+  }
+  bool number_float(json::number_float_t v, const json::string_t& s) {
+    return guard([&] { return on_number_float(v, s); });
+  }
+  bool string(json::string_t& s) {
+    return guard([&] { return on_string(s); });
+  }
+  bool binary(json::binary_t& b) {
+    return guard([&] { return on_binary(b); });
+  }
+  bool start_object(std::size_t n) {
+    return guard([&] { return on_start_object(n); });
+  }
+  bool end_object() {
+    return guard([&] { return on_end_object(); });
+  }
   bool start_array(std::size_t n) {
-    deadline_.poll("reading the JSON");  // once per point; outside guard() so it stops the read at once
+    deadline_.poll(
+        "reading the JSON");  // once per point; outside guard() so it stops the read at once
     return guard([&] { return on_start_array(n); });
   }
-  bool end_array() { return guard([&] { return on_end_array(); }); }
-  bool key(json::string_t& k) { return guard([&] { return on_key(k); }); }
+  bool end_array() {
+    return guard([&] { return on_end_array(); });
+  }
+  bool key(json::string_t& k) {
+    return guard([&] { return on_key(k); });
+  }
   bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) {
-    if (text_.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("malformed JSON: the file is empty");
+    if (text_.find_first_not_of(" \t\r\n") == std::string::npos)
+      throw Error("malformed JSON: the file is empty");
     if (e.id == 406) {  // number overflow: name the point when it is a coordinate
-      const bool in_point = !first_error_ && skip_ == 0 && !stack_.empty() && stack_.back() == Ctx::Point;
-      const std::string what = in_point ? std::string(coords_ == 0 ? "the x" : "the y") + " coordinate" : "a number";
-      throw Error("malformed JSON: " + plain(e) + " at " + line_col(number_start(byte)) + ": " + what +
-                      " is beyond the range of a double",
+      const bool in_point =
+          !first_error_ && skip_ == 0 && !stack_.empty() && stack_.back() == Ctx::Point;
+      const std::string what =
+          in_point ? std::string(coords_ == 0 ? "the x" : "the y") + " coordinate" : "a number";
+      throw Error("malformed JSON: " + plain(e) + " at " + line_col(number_start(byte)) + ": " +
+                      what + " is beyond the range of a double",
                   in_point ? stroke_index() : -1, in_point ? point_index() : -1,
                   "every coordinate must be a finite number");
     }
     if (looks_like_nonfinite_literal(text_, byte))
-      throw Error("malformed JSON: " + plain(e) + " (NaN and Infinity are not valid coordinates)", -1, -1,
-                  "every coordinate must be a finite number");
+      throw Error("malformed JSON: " + plain(e) + " (NaN and Infinity are not valid coordinates)",
+                  -1, -1, "every coordinate must be a finite number");
     throw Error("malformed JSON: " + plain(e));
   }
 
@@ -90,8 +121,10 @@ class StrokesSax {
     std::size_t line = 1, col = 1;
     byte = std::min(byte, text_.size());
     for (std::size_t i = 0; i < byte; ++i) {
-      if (text_[i] == '\n') ++line, col = 1;
-      else ++col;
+      if (text_[i] == '\n')
+        ++line, col = 1;
+      else
+        ++col;
     }
     return "line " + std::to_string(line) + ", column " + std::to_string(col);
   }
@@ -99,8 +132,11 @@ class StrokesSax {
   // possibly one further when it had to read the next character).
   std::size_t number_start(std::size_t end) const {
     std::size_t b = std::min(end, text_.size());
-    while (b > 0 && std::string_view("0123456789").find(text_[b - 1]) == std::string_view::npos) --b;
-    while (b > 0 && std::string_view("0123456789+-.eE").find(text_[b - 1]) != std::string_view::npos) --b;
+    while (b > 0 && std::string_view("0123456789").find(text_[b - 1]) == std::string_view::npos)
+      --b;
+    while (b > 0 &&
+           std::string_view("0123456789+-.eE").find(text_[b - 1]) != std::string_view::npos)
+      --b;
     return b;
   }
 
@@ -118,9 +154,15 @@ class StrokesSax {
   bool on_null() { return scalar("null"); }
   bool on_boolean(bool v) { return scalar("boolean", nullptr, &v); }
   // Integers keep their own spelling: a version past long long's range must not go through a cast.
-  bool on_number_integer(json::number_integer_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
-  bool on_number_unsigned(json::number_unsigned_t v) { return number(static_cast<double>(v), std::to_string(v), true); }
-  bool on_number_float(json::number_float_t v, const json::string_t& s) { return number(v, s, false); }
+  bool on_number_integer(json::number_integer_t v) {
+    return number(static_cast<double>(v), std::to_string(v), true);
+  }
+  bool on_number_unsigned(json::number_unsigned_t v) {
+    return number(static_cast<double>(v), std::to_string(v), true);
+  }
+  bool on_number_float(json::number_float_t v, const json::string_t& s) {
+    return number(v, s, false);
+  }
   bool on_string(json::string_t& s) { return scalar("string", nullptr, nullptr, &s); }
   bool on_binary(json::binary_t&) { return scalar("binary"); }
 
@@ -133,8 +175,7 @@ class StrokesSax {
         sketch_.strokes.push_back({});
         has_points_ = false;
         return true;
-      default:
-        wrong_type("object");
+      default: wrong_type("object");
     }
   }
   bool on_end_object() {
@@ -143,7 +184,8 @@ class StrokesSax {
     stack_.pop_back();
     if (c == Ctx::Stroke) {
       const int k = stroke_index();
-      if (!has_points_) throw Error("stroke has no \"points\"", k, -1, "expected \"points\": [[x,y], ...]");
+      if (!has_points_)
+        throw Error("stroke has no \"points\"", k, -1, "expected \"points\": [[x,y], ...]");
       sketch_detail::check_point_count(sketch_.strokes.back(), k);
     }
     return true;
@@ -162,11 +204,8 @@ class StrokesSax {
         if (has_points_) throw Error("\"points\" appears twice", stroke_index());
         has_points_ = true;
         return stack_.push_back(Ctx::Points), true;
-      case Ctx::Points:
-        coords_ = 0;
-        return stack_.push_back(Ctx::Point), true;
-      default:
-        wrong_type("array");
+      case Ctx::Points: coords_ = 0; return stack_.push_back(Ctx::Point), true;
+      default: wrong_type("array");
     }
   }
   bool on_end_array() {
@@ -174,7 +213,8 @@ class StrokesSax {
     const Ctx c = stack_.back();
     stack_.pop_back();
     if (c == Ctx::Point) {
-      if (coords_ != 2) throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
+      if (coords_ != 2)
+        throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
       sketch_.strokes.back().points.push_back({xy_[0], xy_[1]});
     }
     return true;
@@ -189,7 +229,8 @@ class StrokesSax {
 
   // Values of keys this reader does not know are skipped (future fields, "meta").
   bool known_key() const {
-    if (stack_.back() == Ctx::Top) return key_ == "format" || key_ == "version" || key_ == "strokes";
+    if (stack_.back() == Ctx::Top)
+      return key_ == "format" || key_ == "version" || key_ == "strokes";
     if (stack_.back() == Ctx::Stroke) return key_ == "points" || key_ == "closed";
     return true;
   }
@@ -201,9 +242,11 @@ class StrokesSax {
     switch (stack_.back()) {
       case Ctx::Top:
         if (key_ == "strokes") throw Error("\"strokes\" must be an array" + g);
-        if (key_ == "format") throw Error("unknown format (got " + std::string(got) + ")", -1, -1,
-                                          "expected \"format\": \"smoothsketch-strokes\"");
-        throw Error("unsupported version (got " + std::string(got) + ")", -1, -1, "expected \"version\": 1");
+        if (key_ == "format")
+          throw Error("unknown format (got " + std::string(got) + ")", -1, -1,
+                      "expected \"format\": \"smoothsketch-strokes\"");
+        throw Error("unsupported version (got " + std::string(got) + ")", -1, -1,
+                    "expected \"version\": 1");
       case Ctx::Strokes:
         throw Error("stroke must be an object" + g, static_cast<int>(sketch_.strokes.size()));
       case Ctx::Stroke:
@@ -221,7 +264,8 @@ class StrokesSax {
   bool number(double v, const std::string& text, bool integer) {
     if (skip_ > 0) return true;
     if (!stack_.empty() && stack_.back() == Ctx::Point) {
-      if (coords_ >= 2) throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
+      if (coords_ >= 2)
+        throw Error("point must be an array [x, y] of two numbers", stroke_index(), point_index());
       check_coordinate(v, stroke_index(), point_index());
       xy_[coords_++] = v;
       return true;
@@ -233,7 +277,8 @@ class StrokesSax {
     return scalar("number");
   }
 
-  bool scalar(const char* type, const double* = nullptr, const bool* b = nullptr, const std::string* s = nullptr) {
+  bool scalar(const char* type, const double* = nullptr, const bool* b = nullptr,
+              const std::string* s = nullptr) {
     if (skip_ > 0) return true;
     if (stack_.empty()) wrong_type(type);
     const Ctx c = stack_.back();

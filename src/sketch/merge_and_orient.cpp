@@ -30,7 +30,8 @@ std::vector<std::pair<End, End>> touching_pairs(const Work& w) {
     for (std::size_t j = i + 1; j < ends.size() && ends[j].p.x - ends[i].p.x <= w.tol; ++j) {
       const End& u = ends[i];
       const End& v = ends[j];
-      if (u.stroke == v.stroke && length(w.strokes[u.stroke], false) <= 3 * w.tol) continue;  // a tiny stroke
+      if (u.stroke == v.stroke && length(w.strokes[u.stroke], false) <= 3 * w.tol)
+        continue;  // a tiny stroke
       if (norm(u.p - v.p) <= w.tol) pairs.push_back({u, v});
     }
   return pairs;
@@ -43,8 +44,9 @@ void merge_touching_endpoints(Work& w) {
   std::vector<int> next(n, -1), prev(n, -1);  // next[i] = j: i's end joins j's start
   for (auto [a, b] : touching_pairs(w)) {
     if (a.is_start == b.is_start)
-      throw Error(std::string("its ") + end_name(a.is_start) + " touches the " + end_name(b.is_start) +
-                      " of stroke " + std::to_string(w.source[b.stroke]) + ", and their directions disagree",
+      throw Error(std::string("its ") + end_name(a.is_start) + " touches the " +
+                      end_name(b.is_start) + " of stroke " + std::to_string(w.source[b.stroke]) +
+                      ", and their directions disagree",
                   w.source[a.stroke], w.input_point(w.source[a.stroke], a.p),
                   "strokes that meet end to end must continue each other in the same direction "
                   "(reverse one), or one must end on the other in a T-junction");
@@ -56,13 +58,15 @@ void merge_touching_endpoints(Work& w) {
     const double min_dot = a.stroke == b.stroke ? -0.5 : 0.5;
     if (dot(ta, tb) < min_dot)
       throw Error("its end touches the start of stroke " + std::to_string(w.source[b.stroke]) +
-                      " at a corner near " + w.where(a.p) + " (neither a smooth join nor a T-junction)",
+                      " at a corner near " + w.where(a.p) +
+                      " (neither a smooth join nor a T-junction)",
                   w.source[a.stroke], w.input_point(w.source[a.stroke], a.p),
                   "strokes meeting end to end must continue each other smoothly; otherwise end one "
                   "stroke on the other, or leave a gap");
     if (next[a.stroke] >= 0 || prev[b.stroke] >= 0) {
       const int other = next[a.stroke] >= 0 ? next[a.stroke] : prev[b.stroke];
-      throw Error("its end touches the ends of several strokes (" + std::to_string(w.source[b.stroke]) + " and " +
+      throw Error("its end touches the ends of several strokes (" +
+                      std::to_string(w.source[b.stroke]) + " and " +
                       std::to_string(w.source[other]) + ")",
                   w.source[a.stroke], -1, "at most two stroke ends may meet at one point");
     }
@@ -86,7 +90,8 @@ void merge_touching_endpoints(Work& w) {
     if (!is_closed && w.closed[first]) is_closed = true;
     if (is_closed && !w.closed[first]) {
       while (p.size() > 2 && p.back() == p.front()) p.pop_back();
-      if (p.size() < 3 || unsigned_area(p) < 1e-10) throw Error("closed stroke has zero area", w.source[first]);
+      if (p.size() < 3 || unsigned_area(p) < 1e-10)
+        throw Error("closed stroke has zero area", w.source[first]);
     }
     strokes.push_back(std::move(p));
     closed.push_back(is_closed);
@@ -104,19 +109,24 @@ void merge_touching_endpoints(Work& w) {
   w.source = std::move(source);
 }
 
-std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std::vector<bool>& closed) {
+std::vector<int> nesting_depths(const std::vector<Polyline>& strokes,
+                                const std::vector<bool>& closed) {
   const int n = static_cast<int>(strokes.size());
-  struct Box { double x0, y0, x1, y1; };
+  struct Box {
+    double x0, y0, x1, y1;
+  };
   std::vector<Box> box(n);
   Box all{INFINITY, INFINITY, -INFINITY, -INFINITY};
   int nclosed = 0;
   for (int k = 0; k < n; ++k) {
     Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (Vec2 p : strokes[k]) b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+    for (Vec2 p : strokes[k])
+      b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
     box[k] = b;
     if (!closed[k] || strokes[k].empty()) continue;
     ++nclosed;
-    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
+    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1),
+           std::max(all.y1, b.y1)};
   }
   std::vector<int> depth(n, -1);
   if (nclosed == 0) return depth;
@@ -124,15 +134,19 @@ std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std:
   const int g = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(nclosed))), 1, 256);
   const double wx = std::max(all.x1 - all.x0, 1e-300), wy = std::max(all.y1 - all.y0, 1e-300);
   auto cell = [&](double v, double lo, double w) {
-    const double c = (v - lo) / w * g;  // not finite for overflowing input: checked later, never cast
-    return std::isfinite(c) ? std::clamp(static_cast<int>(std::clamp(c, 0.0, double(g - 1))), 0, g - 1) : 0;
+    const double c =
+        (v - lo) / w * g;  // not finite for overflowing input: checked later, never cast
+    return std::isfinite(c)
+               ? std::clamp(static_cast<int>(std::clamp(c, 0.0, double(g - 1))), 0, g - 1)
+               : 0;
   };
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(g) * g);
   for (int k = 0; k < n; ++k) {
     if (!closed[k] || strokes[k].empty()) continue;
     const Box& b = box[k];
     for (int ix = cell(b.x0, all.x0, wx); ix <= cell(b.x1, all.x0, wx); ++ix)
-      for (int iy = cell(b.y0, all.y0, wy); iy <= cell(b.y1, all.y0, wy); ++iy) grid[ix * g + iy].push_back(k);
+      for (int iy = cell(b.y0, all.y0, wy); iy <= cell(b.y1, all.y0, wy); ++iy)
+        grid[ix * g + iy].push_back(k);
   }
   for (int i = 0; i < n; ++i) {
     if (!closed[i] || strokes[i].empty()) continue;
@@ -148,7 +162,8 @@ std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std:
   return depth;
 }
 
-void orient_by_nesting(std::vector<Polyline>& strokes, const std::vector<bool>& closed, bool y_down) {
+void orient_by_nesting(std::vector<Polyline>& strokes, const std::vector<bool>& closed,
+                       bool y_down) {
   const std::vector<int> depth = nesting_depths(strokes, closed);
   for (std::size_t k = 0; k < strokes.size(); ++k) {
     if (!closed[k]) continue;
@@ -162,9 +177,10 @@ void check_outer_orientation(const Work& w) {
   const std::vector<int> depth = nesting_depths(w.strokes, w.closed);
   for (std::size_t k = 0; k < w.strokes.size(); ++k)
     if (depth[k] == 0 && signed_area(w.strokes[k]) < 0)
-      throw Error("the outermost contour runs clockwise; outer contours must run counter-clockwise",
-                  w.source[k], -1,
-                  "the surface lies on the left of each stroke: reverse the stroke, or use --orient auto");
+      throw Error(
+          "the outermost contour runs clockwise; outer contours must run counter-clockwise",
+          w.source[k], -1,
+          "the surface lies on the left of each stroke: reverse the stroke, or use --orient auto");
 }
 
 }  // namespace smoothsketch::sketch_detail

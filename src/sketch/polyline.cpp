@@ -43,7 +43,7 @@ Polyline resample(const Polyline& p, bool closed, double spacing, int min_points
   out.reserve(segs + 1);
   out.push_back(p[0]);
   const int m = closed ? n : n - 1;  // input segments
-  double seg_start = 0;               // arc length at the start of input segment i
+  double seg_start = 0;              // arc length at the start of input segment i
   int i = 0;
   for (int k = 1; k < segs; ++k) {
     const double s = k * h;
@@ -93,7 +93,8 @@ double signed_area(const Polyline& p) {
 
 double unsigned_area(const Polyline& p) {
   double a = 0;
-  for (std::size_t i = 1; i + 1 < p.size(); ++i) a += std::fabs(cross(p[i] - p[0], p[i + 1] - p[0]));
+  for (std::size_t i = 1; i + 1 < p.size(); ++i)
+    a += std::fabs(cross(p[i] - p[0], p[i + 1] - p[0]));
   return 0.5 * a;
 }
 

@@ -37,19 +37,21 @@ void check_limits(const Sketch& sketch, const PrepareOptions& o) {
   if (n == 0) throw Error("the sketch has no strokes");
   if (n > o.max_strokes)
     throw LimitError("the sketch has " + std::to_string(n) + " strokes, more than the limit of " +
-                     std::to_string(o.max_strokes), -1, -1, "PrepareOptions::max_strokes");
+                         std::to_string(o.max_strokes),
+                     -1, -1, "PrepareOptions::max_strokes");
   std::size_t total = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t m = sketch.strokes[k].points.size();
     if (m > o.max_points_per_stroke)
       throw LimitError("stroke has " + std::to_string(m) + " points, more than the limit of " +
-                       std::to_string(o.max_points_per_stroke), static_cast<int>(k), -1,
-                       "PrepareOptions::max_points_per_stroke");
+                           std::to_string(o.max_points_per_stroke),
+                       static_cast<int>(k), -1, "PrepareOptions::max_points_per_stroke");
     total += m;
   }
   if (total > o.max_total_points)
-    throw LimitError("the sketch has " + std::to_string(total) + " points, more than the limit of " +
-                     std::to_string(o.max_total_points), -1, -1, "PrepareOptions::max_total_points");
+    throw LimitError("the sketch has " + std::to_string(total) +
+                         " points, more than the limit of " + std::to_string(o.max_total_points),
+                     -1, -1, "PrepareOptions::max_total_points");
 }
 
 Frame fit_frame(const Sketch& sketch) {
@@ -60,7 +62,8 @@ Frame fit_frame(const Sketch& sketch) {
       const Vec2 p = pts[i];
       check_coordinate(p.x, static_cast<int>(k), static_cast<int>(i));
       check_coordinate(p.y, static_cast<int>(k), static_cast<int>(i));
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+      y1 = std::max(y1, p.y);
       mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
     }
   }
@@ -127,8 +130,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   }
   if (expected_points > static_cast<double>(options.max_prepared_points))
     throw LimitError("the strokes are too long: resampling would give more than " +
-                     std::to_string(options.max_prepared_points) + " points", -1, -1,
-                     "PrepareOptions::max_prepared_points, or a larger resample_spacing");
+                         std::to_string(options.max_prepared_points) + " points",
+                     -1, -1, "PrepareOptions::max_prepared_points, or a larger resample_spacing");
   for (std::size_t k = 0; k < w.strokes.size(); ++k) {
     deadline.poll("preparing the drawing: resampling", 64);
     const bool c = w.closed[k];
@@ -156,7 +159,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   PreparedSketch out;
   out.frame = w.frame;
   out.source_stroke = w.source;
-  for (std::size_t k = 0; k < w.strokes.size(); ++k) out.strokes.push_back({std::move(w.strokes[k]), w.closed[k]});
+  for (std::size_t k = 0; k < w.strokes.size(); ++k)
+    out.strokes.push_back({std::move(w.strokes[k]), w.closed[k]});
   out.endpoints = std::move(endpoints);
   return out;
 }

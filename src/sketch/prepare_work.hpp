@@ -30,11 +30,13 @@ struct Work {
 void merge_touching_endpoints(Work& w);
 
 // Nesting depth of each closed stroke among the closed strokes (-1 for open strokes).
-std::vector<int> nesting_depths(const std::vector<Polyline>& strokes, const std::vector<bool>& closed);
+std::vector<int> nesting_depths(const std::vector<Polyline>& strokes,
+                                const std::vector<bool>& closed);
 
 // Re-orients closed strokes by nesting parity (even depth: counter-clockwise).
 // `y_down` for screen coordinates, where counter-clockwise as seen has negative area.
-void orient_by_nesting(std::vector<Polyline>& strokes, const std::vector<bool>& closed, bool y_down);
+void orient_by_nesting(std::vector<Polyline>& strokes, const std::vector<bool>& closed,
+                       bool y_down);
 
 // Throws when an outermost closed stroke runs clockwise (world frame).
 void check_outer_orientation(const Work& w);

@@ -5,7 +5,8 @@
 
 namespace smoothsketch::sketch_detail {
 
-SegmentGrid::SegmentGrid(const std::vector<Polyline>& strokes, const std::vector<bool>& closed, double cell)
+SegmentGrid::SegmentGrid(const std::vector<Polyline>& strokes, const std::vector<bool>& closed,
+                         double cell)
     : strokes_(&strokes), cell_(cell) {
   for (int k = 0; k < static_cast<int>(strokes.size()); ++k) {
     const int m = segment_count(strokes[k], closed[k]);
@@ -18,7 +19,8 @@ SegmentGrid::SegmentGrid(const std::vector<Polyline>& strokes, const std::vector
         for (auto iy = y0; iy <= y1; ++iy) entries_.push_back({key(ix, iy), s});
     }
   }
-  std::sort(entries_.begin(), entries_.end(), [](const Entry& u, const Entry& v) { return u.key < v.key; });
+  std::sort(entries_.begin(), entries_.end(),
+            [](const Entry& u, const Entry& v) { return u.key < v.key; });
 }
 
 std::int64_t SegmentGrid::cell_of(double v) const {
@@ -26,7 +28,8 @@ std::int64_t SegmentGrid::cell_of(double v) const {
 }
 
 void SegmentGrid::visit_near(Vec2 p, double r, const std::function<void(SegmentRef)>& f) const {
-  const auto x0 = cell_of(p.x - r), x1 = cell_of(p.x + r), y0 = cell_of(p.y - r), y1 = cell_of(p.y + r);
+  const auto x0 = cell_of(p.x - r), x1 = cell_of(p.x + r), y0 = cell_of(p.y - r),
+             y1 = cell_of(p.y + r);
   for (auto ix = x0; ix <= x1; ++ix)
     for (auto iy = y0; iy <= y1; ++iy) {
       const auto k = key(ix, iy);
@@ -44,7 +47,8 @@ void SegmentGrid::visit_pairs(const std::function<void(SegmentRef, SegmentRef)>&
       const Vec2 p = a(u), q = b(u);
       int n = 0;
       for (auto ix = cell_of(std::min(p.x, q.x)); ix <= cell_of(std::max(p.x, q.x)); ++ix)
-        for (auto iy = cell_of(std::min(p.y, q.y)); iy <= cell_of(std::max(p.y, q.y)) && n < 64; ++iy)
+        for (auto iy = cell_of(std::min(p.y, q.y)); iy <= cell_of(std::max(p.y, q.y)) && n < 64;
+             ++iy)
           out[n++] = key(ix, iy);
       return n;
     };
@@ -107,10 +111,22 @@ Contact segment_contact(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2* point) {
     }
     return Contact::Cross;
   }
-  if (d1 == 0 && on_segment(a0, a1, b0)) { if (point) *point = b0; return Contact::Touch; }
-  if (d2 == 0 && on_segment(a0, a1, b1)) { if (point) *point = b1; return Contact::Touch; }
-  if (d3 == 0 && on_segment(b0, b1, a0)) { if (point) *point = a0; return Contact::Touch; }
-  if (d4 == 0 && on_segment(b0, b1, a1)) { if (point) *point = a1; return Contact::Touch; }
+  if (d1 == 0 && on_segment(a0, a1, b0)) {
+    if (point) *point = b0;
+    return Contact::Touch;
+  }
+  if (d2 == 0 && on_segment(a0, a1, b1)) {
+    if (point) *point = b1;
+    return Contact::Touch;
+  }
+  if (d3 == 0 && on_segment(b0, b1, a0)) {
+    if (point) *point = a0;
+    return Contact::Touch;
+  }
+  if (d4 == 0 && on_segment(b0, b1, a1)) {
+    if (point) *point = a1;
+    return Contact::Touch;
+  }
   return Contact::None;
 }
 

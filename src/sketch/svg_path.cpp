@@ -17,7 +17,8 @@ class PathScanner {
  public:
   explicit PathScanner(const std::string& s) : s_(s) {}
   void skip_ws() {
-    while (i_ < s_.size() && (std::isspace(static_cast<unsigned char>(s_[i_])) || s_[i_] == ',')) ++i_;
+    while (i_ < s_.size() && (std::isspace(static_cast<unsigned char>(s_[i_])) || s_[i_] == ','))
+      ++i_;
   }
   bool at_end() {
     skip_ws();
@@ -25,7 +26,8 @@ class PathScanner {
   }
   bool at_command() {
     skip_ws();
-    return i_ < s_.size() && std::isalpha(static_cast<unsigned char>(s_[i_])) && s_[i_] != 'e' && s_[i_] != 'E';
+    return i_ < s_.size() && std::isalpha(static_cast<unsigned char>(s_[i_])) && s_[i_] != 'e' &&
+           s_[i_] != 'E';
   }
   bool at_number() {
     skip_ws();
@@ -114,7 +116,8 @@ struct Flattener {
 };
 
 // SVG arc (endpoint parameterization, F.6.5 of SVG 1.1) to centre form, then flattened.
-void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool large, bool sweep, Vec2 p1) {
+void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool large, bool sweep,
+         Vec2 p1) {
   if (p0 == p1) return;
   rx = std::fabs(rx), ry = std::fabs(ry);
   if (rx == 0 || ry == 0) {
@@ -148,8 +151,9 @@ void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool lar
 
 }  // namespace
 
-void flatten_ellipse_arc(std::vector<Vec2>& out, Vec2 center, double rx, double ry, double phi, double t0,
-                         double dt, const Affine& m, double tolerance, bool include_first) {
+void flatten_ellipse_arc(std::vector<Vec2>& out, Vec2 center, double rx, double ry, double phi,
+                         double t0, double dt, const Affine& m, double tolerance,
+                         bool include_first) {
   const double r = std::max(rx, ry) * m.max_scale();
   // Chord error of a segment spanning angle a on a circle of radius r: r (1 - cos(a/2)).
   double step = r > tolerance ? 2 * std::acos(std::max(-1.0, 1 - tolerance / r)) : kPi / 2;
@@ -166,7 +170,8 @@ void flatten_ellipse_arc(std::vector<Vec2>& out, Vec2 center, double rx, double 
   }
 }
 
-std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double tolerance, std::size_t max_points) {
+std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double tolerance,
+                                  std::size_t max_points) {
   PathScanner sc(d);
   Flattener f{m, tolerance, max_points, 0, {}};
   Vec2 cur{0, 0}, start{0, 0}, last_ctrl{0, 0};
@@ -254,7 +259,8 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
         }
         const Vec2 e = pt();
         // A quadratic is the cubic with control points 2/3 of the way to c.
-        f.cubic(m.apply(cur), m.apply(cur + (2.0 / 3) * (c - cur)), m.apply(e + (2.0 / 3) * (c - e)), m.apply(e), 0);
+        f.cubic(m.apply(cur), m.apply(cur + (2.0 / 3) * (c - cur)),
+                m.apply(e + (2.0 / 3) * (c - e)), m.apply(e), 0);
         last_ctrl = c;
         cur = e;
         break;
@@ -276,8 +282,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
         cur = start;
         break;
       }
-      default:
-        sc.fail(std::string("unknown path command '") + cmd + "'");
+      default: sc.fail(std::string("unknown path command '") + cmd + "'");
     }
     prev = cmd;
   }

@@ -23,17 +23,33 @@ using svg::Affine;
 constexpr std::size_t kMaxSvgPoints = 4'000'000;
 constexpr int kMaxUseDepth = 16;
 constexpr int kMaxNesting = 200;
-constexpr std::size_t kMaxElementVisits = 200'000;  // element depth; deeper files are refused, never recursed into
+constexpr std::size_t kMaxElementVisits =
+    200'000;  // element depth; deeper files are refused, never recursed into
 constexpr double kPi = 3.14159265358979323846;
 
 // Elements that draw nothing and whose content is not drawn directly.
-const std::set<std::string> kSkipped = {"defs", "symbol", "clipPath", "mask", "marker", "pattern",
-                                        "linearGradient", "radialGradient", "stop", "filter", "title",
-                                        "desc", "metadata", "style", "cursor", "font", "font-face"};
+const std::set<std::string> kSkipped = {
+    "defs",           "symbol",         "clipPath", "mask",   "marker",   "pattern",
+    "linearGradient", "radialGradient", "stop",     "filter", "title",    "desc",
+    "metadata",       "style",          "cursor",   "font",   "font-face"};
 // Elements that would draw something this reader cannot turn into strokes.
-const std::set<std::string> kUnsupported = {"text", "tspan", "textPath", "image", "foreignObject", "switch",
-                                            "video", "audio", "iframe", "canvas", "script", "animate",
-                                            "animateTransform", "animateMotion", "set", "mesh", "meshgradient"};
+const std::set<std::string> kUnsupported = {"text",
+                                            "tspan",
+                                            "textPath",
+                                            "image",
+                                            "foreignObject",
+                                            "switch",
+                                            "video",
+                                            "audio",
+                                            "iframe",
+                                            "canvas",
+                                            "script",
+                                            "animate",
+                                            "animateTransform",
+                                            "animateMotion",
+                                            "set",
+                                            "mesh",
+                                            "meshgradient"};
 
 std::string local_name(const pugi::xml_node& n) {
   std::string name = n.name();
@@ -47,18 +63,24 @@ class SvgReader {
 
   Sketch read() {
     reject_entities();
-    const pugi::xml_parse_result r =
-        doc_.load_buffer(text_.data(), text_.size(), pugi::parse_default | pugi::parse_doctype | pugi::parse_pi);
-    if (!r) throw Error("malformed SVG (XML) at " + line_col(static_cast<std::size_t>(r.offset)) + ": " + r.description());
+    const pugi::xml_parse_result r = doc_.load_buffer(
+        text_.data(), text_.size(), pugi::parse_default | pugi::parse_doctype | pugi::parse_pi);
+    if (!r)
+      throw Error("malformed SVG (XML) at " + line_col(static_cast<std::size_t>(r.offset)) + ": " +
+                  r.description());
     deadline_.check("reading the SVG: XML parse");
     pugi::xml_node root = doc_.document_element();
     if (local_name(root) != "svg")
-      throw Error("not an SVG file: the root element is <" + std::string(root.name()) + ">, expected <svg>");
+      throw Error("not an SVG file: the root element is <" + std::string(root.name()) +
+                  ">, expected <svg>");
     check_references(doc_);
     index_ids(root);
     const Affine m = viewport(root, nullptr);
     walk_children(root, m, 0);
-    if (sketch_.strokes.empty()) throw Error("the SVG has no strokes (no path, rect, circle, ellipse, line, polyline or polygon to draw)");
+    if (sketch_.strokes.empty())
+      throw Error(
+          "the SVG has no strokes (no path, rect, circle, ellipse, line, polyline or polygon to "
+          "draw)");
     deadline_.check("reading the SVG: shapes");
     orient_shapes();
     deadline_.check("reading the SVG: nesting of the shapes");
@@ -80,9 +102,11 @@ class SvgReader {
     const auto doctype = text_.find("<!DOCTYPE");
     if (text_.find("<!ENTITY") != std::string::npos ||
         (doctype != std::string::npos && text_.find('[', doctype) < text_.find('>', doctype)))
-      throw Error("the SVG declares XML entities (a DOCTYPE with an internal subset); this is not accepted", -1, -1,
-                  "remove the <!DOCTYPE ...[...]> block; entity expansion is refused to guard against "
-                  "'billion laughs' files");
+      throw Error(
+          "the SVG declares XML entities (a DOCTYPE with an internal subset); this is not accepted",
+          -1, -1,
+          "remove the <!DOCTYPE ...[...]> block; entity expansion is refused to guard against "
+          "'billion laughs' files");
   }
 
   static bool external(const std::string& ref) {
@@ -93,7 +117,8 @@ class SvgReader {
   // Any reference to another file or URL is refused: the sketch must be self-contained.
   void check_references(const pugi::xml_node& n, int depth = 0) {
     if (depth > kMaxNesting)
-      throw Error(where(n) + "elements are nested more than 200 deep", -1, -1, "flatten the groups");
+      throw Error(where(n) + "elements are nested more than 200 deep", -1, -1,
+                  "flatten the groups");
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (c.type() == pugi::node_pi) {
         throw Error(where(c) + "processing instruction <?" + std::string(c.name()) +
@@ -105,23 +130,28 @@ class SvgReader {
       for (pugi::xml_attribute a = c.first_attribute(); a; a = a.next_attribute()) {
         const std::string an = a.name();
         const std::string v = a.value();
-        const bool href = an == "href" || an == "xlink:href" || (an.size() > 5 && an.substr(an.size() - 5) == ":href");
+        const bool href = an == "href" || an == "xlink:href" ||
+                          (an.size() > 5 && an.substr(an.size() - 5) == ":href");
         if (href && name != "a" && external(v))
-          throw Error(where(c) + "<" + name + "> references an external resource \"" + v + "\"", -1, -1,
-                      "the SVG must be self-contained; only references to '#id' in the same file are allowed");
+          throw Error(where(c) + "<" + name + "> references an external resource \"" + v + "\"", -1,
+                      -1,
+                      "the SVG must be self-contained; only references to '#id' in the same file "
+                      "are allowed");
         for (std::size_t p = v.find("url("); p != std::string::npos; p = v.find("url(", p + 4)) {
           std::string inner = v.substr(p + 4);
           inner.erase(0, std::min(inner.find_first_not_of(" '\""), inner.size()));
           if (!inner.empty() && inner[0] != '#')
-            throw Error(where(c) + "<" + name + "> references an external resource in " + an + "=\"" + v + "\"", -1,
-                        -1, "the SVG must be self-contained");
+            throw Error(where(c) + "<" + name + "> references an external resource in " + an +
+                            "=\"" + v + "\"",
+                        -1, -1, "the SVG must be self-contained");
         }
       }
       if (name == "style") {
         const std::string css = c.child_value();
         if (css.find("@import") != std::string::npos ||
             (css.find("url(") != std::string::npos && css.find("url(#") == std::string::npos))
-          throw Error(where(c) + "<style> references an external resource", -1, -1, "the SVG must be self-contained");
+          throw Error(where(c) + "<style> references an external resource", -1, -1,
+                      "the SVG must be self-contained");
       }
       check_references(c, depth + 1);
     }
@@ -132,8 +162,10 @@ class SvgReader {
     offset = std::min(offset, text_.size());
     int line = 1, col = 1;
     for (std::size_t i = 0; i < offset; ++i) {
-      if (text_[i] == '\n') line++, col = 1;
-      else col++;
+      if (text_[i] == '\n')
+        line++, col = 1;
+      else
+        col++;
     }
     return "line " + std::to_string(line) + ", column " + std::to_string(col);
   }
@@ -143,13 +175,16 @@ class SvgReader {
     if (const char* id = n.attribute("id").value(); *id) s += " (id \"" + std::string(id) + "\")";
     return s + ": ";
   }
-  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what, const std::string& hint = {}) const {
-    throw Error(where(n) + "<" + local_name(n) + "> " + what, static_cast<int>(sketch_.strokes.size()), -1, hint);
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what,
+                         const std::string& hint = {}) const {
+    throw Error(where(n) + "<" + local_name(n) + "> " + what,
+                static_cast<int>(sketch_.strokes.size()), -1, hint);
   }
 
   // --- attributes ---------------------------------------------------------------------
   // A length in px; `percent_of` resolves percentages (NaN: not allowed / unknown).
-  double length(const pugi::xml_node& n, const char* attr, double fallback, double percent_of = NAN) const {
+  double length(const pugi::xml_node& n, const char* attr, double fallback,
+                double percent_of = NAN) const {
     const pugi::xml_attribute a = n.attribute(attr);
     if (!a) return fallback;
     std::string v = a.value();
@@ -160,9 +195,9 @@ class SvgReader {
     const double x = std::strtod(v.c_str(), &end);
     if (end == v.c_str()) fail(n, std::string("has a bad ") + attr + "=\"" + v + "\"");
     const std::string unit = end;
-    static const std::map<std::string, double> units = {{"", 1},          {"px", 1},       {"pt", 4.0 / 3},
-                                                         {"pc", 16},        {"mm", 96 / 25.4}, {"cm", 96 / 2.54},
-                                                         {"in", 96},        {"em", 16},      {"ex", 8}};
+    static const std::map<std::string, double> units = {
+        {"", 1},           {"px", 1},  {"pt", 4.0 / 3}, {"pc", 16}, {"mm", 96 / 25.4},
+        {"cm", 96 / 2.54}, {"in", 96}, {"em", 16},      {"ex", 8}};
     if (unit == "%") {
       if (std::isnan(percent_of)) return fallback;
       return x / 100 * percent_of;
@@ -186,7 +221,8 @@ class SvgReader {
   bool hidden(const pugi::xml_node& n) const {
     if (std::strcmp(n.attribute("display").value(), "none") == 0) return true;
     std::string style = n.attribute("style").value();
-    style.erase(std::remove_if(style.begin(), style.end(), [](char c) { return c == ' '; }), style.end());
+    style.erase(std::remove_if(style.begin(), style.end(), [](char c) { return c == ' '; }),
+                style.end());
     return style.find("display:none") != std::string::npos;
   }
 
@@ -207,9 +243,12 @@ class SvgReader {
     const double pw = parent_size ? parent_size->x : NAN, ph = parent_size ? parent_size->y : NAN;
     double w = length(n, "width", NAN, pw), h = length(n, "height", NAN, ph);
     if (!vb.empty()) {
-      if (std::isnan(w) && std::isnan(h)) w = vb[2], h = vb[3];
-      else if (std::isnan(w)) w = h * vb[2] / vb[3];
-      else if (std::isnan(h)) h = w * vb[3] / vb[2];
+      if (std::isnan(w) && std::isnan(h))
+        w = vb[2], h = vb[3];
+      else if (std::isnan(w))
+        w = h * vb[2] / vb[3];
+      else if (std::isnan(h))
+        h = w * vb[3] / vb[2];
     }
     if (std::isnan(w)) w = std::isnan(pw) ? 300 : pw;
     if (std::isnan(h)) h = std::isnan(ph) ? 150 : ph;
@@ -235,7 +274,8 @@ class SvgReader {
       if (par.find("YMin") != std::string::npos) ay = 0;
       if (par.find("YMax") != std::string::npos) ay = 1;
     }
-    const Affine fit{sx, 0, 0, sy, -vb[0] * sx + ax * (w - vb[2] * sx), -vb[1] * sy + ay * (h - vb[3] * sy)};
+    const Affine fit{
+        sx, 0, 0, sy, -vb[0] * sx + ax * (w - vb[2] * sx), -vb[1] * sy + ay * (h - vb[3] * sy)};
     return m.then_after(fit);
   }
 
@@ -280,7 +320,8 @@ class SvgReader {
     if (name == "circle" || name == "ellipse") return ellipse(n, m, name == "circle");
     if (name == "line") return line(n, m);
     if (name == "polyline" || name == "polygon") return poly(n, m, name == "polygon");
-    fail(n, "is not supported", "use path, rect, circle, ellipse, line, polyline, polygon, g, use or svg");
+    fail(n, "is not supported",
+         "use path, rect, circle, ellipse, line, polyline, polygon, g, use or svg");
   }
 
   void use(const pugi::xml_node& n, const Affine& m, int depth) {
@@ -300,7 +341,8 @@ class SvgReader {
   void add(const pugi::xml_node& n, std::vector<Vec2> pts, bool closed, bool shape) {
     total_ += pts.size();
     if (total_ > kMaxSvgPoints)
-      throw LimitError("the SVG flattens to more than 4000000 points", static_cast<int>(sketch_.strokes.size()));
+      throw LimitError("the SVG flattens to more than 4000000 points",
+                       static_cast<int>(sketch_.strokes.size()));
     if (closed && pts.size() > 2 && pts.back() == pts.front()) pts.pop_back();
     sketch_.strokes.push_back({std::move(pts), closed});
     is_shape_.push_back(shape);
@@ -311,13 +353,15 @@ class SvgReader {
     try {
       subs = svg::flatten_path(n.attribute("d").value(), m, tolerance_, kMaxSvgPoints - total_);
     } catch (const std::length_error&) {
-      throw LimitError("the SVG flattens to more than 4000000 points", static_cast<int>(sketch_.strokes.size()));
+      throw LimitError("the SVG flattens to more than 4000000 points",
+                       static_cast<int>(sketch_.strokes.size()));
     } catch (const std::runtime_error& e) {
       fail(n, std::string("has bad path data: ") + e.what());
     }
     // A lone moveto draws nothing; but a path that draws nothing at all is reported (as a
     // stroke with too few points) rather than silently dropped.
-    const bool draws = std::any_of(subs.begin(), subs.end(), [](const svg::Subpath& s) { return s.points.size() >= 2; });
+    const bool draws = std::any_of(subs.begin(), subs.end(),
+                                   [](const svg::Subpath& s) { return s.points.size() >= 2; });
     for (svg::Subpath& s : subs) {
       if (s.points.size() < 2 && draws) continue;
       add(n, std::move(s.points), s.closed, false);
@@ -328,19 +372,23 @@ class SvgReader {
   void rect(const pugi::xml_node& n, const Affine& m) {
     const double x = length(n, "x", 0, size_.x), y = length(n, "y", 0, size_.y);
     const double w = length(n, "width", 0, size_.x), h = length(n, "height", 0, size_.y);
-    if (!(w > 0 && h > 0)) fail(n, "has zero or negative width or height (it would be a zero-area stroke)");
+    if (!(w > 0 && h > 0))
+      fail(n, "has zero or negative width or height (it would be a zero-area stroke)");
     double rx = length(n, "rx", NAN, size_.x), ry = length(n, "ry", NAN, size_.y);
     if (std::isnan(rx)) rx = std::isnan(ry) ? 0 : ry;
     if (std::isnan(ry)) ry = rx;
     rx = std::clamp(rx, 0.0, w / 2), ry = std::clamp(ry, 0.0, h / 2);
     std::vector<Vec2> pts;
     if (rx == 0 || ry == 0) {
-      for (Vec2 p : {Vec2{x, y}, Vec2{x + w, y}, Vec2{x + w, y + h}, Vec2{x, y + h}}) pts.push_back(m.apply(p));
+      for (Vec2 p : {Vec2{x, y}, Vec2{x + w, y}, Vec2{x + w, y + h}, Vec2{x, y + h}})
+        pts.push_back(m.apply(p));
     } else {
       // Clockwise on screen like SVG: top edge, right, bottom, left, with quarter arcs.
-      const Vec2 corners[4] = {{x + w - rx, y + ry}, {x + w - rx, y + h - ry}, {x + rx, y + h - ry}, {x + rx, y + ry}};
+      const Vec2 corners[4] = {
+          {x + w - rx, y + ry}, {x + w - rx, y + h - ry}, {x + rx, y + h - ry}, {x + rx, y + ry}};
       for (int k = 0; k < 4; ++k)
-        svg::flatten_ellipse_arc(pts, corners[k], rx, ry, 0, -kPi / 2 + k * kPi / 2, kPi / 2, m, tolerance_, true);
+        svg::flatten_ellipse_arc(pts, corners[k], rx, ry, 0, -kPi / 2 + k * kPi / 2, kPi / 2, m,
+                                 tolerance_, true);
     }
     add(n, std::move(pts), true, true);
   }
@@ -355,7 +403,8 @@ class SvgReader {
       if (std::isnan(rx)) rx = ry;
       if (std::isnan(ry)) ry = rx;
     }
-    if (!(rx > 0 && ry > 0)) fail(n, "has a zero or negative radius (it would be a zero-area stroke)");
+    if (!(rx > 0 && ry > 0))
+      fail(n, "has a zero or negative radius (it would be a zero-area stroke)");
     std::vector<Vec2> pts;
     svg::flatten_ellipse_arc(pts, {cx, cy}, rx, ry, 0, 0, 2 * kPi, m, tolerance_, true);
     pts.pop_back();  // the full turn repeats the first point
@@ -386,12 +435,14 @@ class SvgReader {
   void orient_shapes() {
     std::vector<sketch_detail::Polyline> polys;
     std::vector<bool> closed;
-    for (const Stroke& s : sketch_.strokes) polys.push_back(s.points), closed.push_back(s.closed && s.points.size() >= 3);
+    for (const Stroke& s : sketch_.strokes)
+      polys.push_back(s.points), closed.push_back(s.closed && s.points.size() >= 3);
     const std::vector<int> depth = sketch_detail::nesting_depths(polys, closed);
     for (std::size_t k = 0; k < polys.size(); ++k) {
       if (!is_shape_[k] || !closed[k]) continue;
       const bool ccw_seen = sketch_detail::signed_area(polys[k]) < 0;  // screen: y down
-      if (ccw_seen != (depth[k] % 2 == 0)) std::reverse(sketch_.strokes[k].points.begin(), sketch_.strokes[k].points.end());
+      if (ccw_seen != (depth[k] % 2 == 0))
+        std::reverse(sketch_.strokes[k].points.begin(), sketch_.strokes[k].points.end());
     }
   }
 
@@ -410,6 +461,8 @@ class SvgReader {
 }  // namespace
 
 Sketch read_sketch_svg(const std::string& text) { return read_sketch_svg(text, Deadline()); }
-Sketch read_sketch_svg(const std::string& text, const Deadline& deadline) { return SvgReader(text, deadline).read(); }
+Sketch read_sketch_svg(const std::string& text, const Deadline& deadline) {
+  return SvgReader(text, deadline).read();
+}
 
 }  // namespace smoothsketch

@@ -31,7 +31,8 @@ struct Scanner {
     if (end == begin) return false;
     // strtod accepts "inf", "nan" and hex; SVG does not.
     for (const char* q = begin; q < end; ++q)
-      if (!(std::isdigit(static_cast<unsigned char>(*q)) || *q == '.' || *q == '-' || *q == '+' || *q == 'e' || *q == 'E'))
+      if (!(std::isdigit(static_cast<unsigned char>(*q)) || *q == '.' || *q == '-' || *q == '+' ||
+            *q == 'e' || *q == 'E'))
         return false;
     i += static_cast<std::size_t>(end - begin);
     *out = v;
@@ -49,7 +50,8 @@ std::vector<double> parse_number_list(const std::string& text) {
   double x;
   while (sc.number(&x)) v.push_back(x);
   sc.skip_ws();
-  if (sc.i != text.size()) throw std::runtime_error("expected a number at character " + std::to_string(sc.i));
+  if (sc.i != text.size())
+    throw std::runtime_error("expected a number at character " + std::to_string(sc.i));
   return v;
 }
 
@@ -64,13 +66,15 @@ Affine parse_transform(const std::string& text) {
     const std::string name = text.substr(sc.i, j - sc.i);
     sc.i = j;
     sc.skip_ws();
-    if (sc.i >= text.size() || text[sc.i] != '(') throw std::runtime_error("expected '(' after \"" + name + "\"");
+    if (sc.i >= text.size() || text[sc.i] != '(')
+      throw std::runtime_error("expected '(' after \"" + name + "\"");
     ++sc.i;
     std::vector<double> a;
     double x;
     while (sc.number(&x)) a.push_back(x);
     sc.skip_ws();
-    if (sc.i >= text.size() || text[sc.i] != ')') throw std::runtime_error("expected ')' in \"" + name + "(...)\"");
+    if (sc.i >= text.size() || text[sc.i] != ')')
+      throw std::runtime_error("expected ')' in \"" + name + "(...)\"");
     ++sc.i;
     const std::size_t n = a.size();
     Affine t;

@@ -21,10 +21,13 @@ Vec3 tri_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return cross(sub(
 // 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0 for a flat one.
 // n is the triangle's tri_normal.
 double quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
-  const double s = dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
+  const double s =
+      dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
   return s > 0 ? 2 * std::sqrt(3.0) * std::sqrt(dot(n, n)) / s : 0.0;
 }
-double quality(const Vec3& a, const Vec3& b, const Vec3& c) { return quality(a, b, c, tri_normal(a, b, c)); }
+double quality(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return quality(a, b, c, tri_normal(a, b, c));
+}
 // Whether quality(a, b, c, n) >= kMinQuality for sure (squared, with a margin far above
 // rounding): most faces, settled without a root and a division.
 bool clearly_fine(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n);
@@ -54,12 +57,14 @@ bool angles_past_pi(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) 
   const Vec3 w1 = cross(u1, v1), w2 = cross(u2, v2);
   const double s1 = std::sqrt(dot(w1, w1)), s2 = std::sqrt(dot(w2, w2));
   const double sin_sum = s1 * c2 + c1 * s2;  // times |u1| |v1| |u2| |v2|
-  if (sin_sum > 0 && sin_sum * sin_sum > 1e-18 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2)) return false;
+  if (sin_sum > 0 && sin_sum * sin_sum > 1e-18 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2))
+    return false;
   return std::atan2(s1, c1) + std::atan2(s2, c2) > kPi * (1 + 1e-3);
 }
 
 bool clearly_fine(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
-  const double s = dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
+  const double s =
+      dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
   return s > 0 && 12 * dot(n, n) > kMinQuality * kMinQuality * s * s * (1 + 1e-9);
 }
 
@@ -67,8 +72,14 @@ class Remesher {
  public:
   Remesher(const TriMesh& lifted, const LiftSurface& s, const Patches& pt, const EdgeTable& edges,
            std::vector<double> field, const AdaptiveRemeshOptions& o)
-      : s_(s), m_(lifted.faces, static_cast<int>(lifted.vertices.size()), halfedge_flags(lifted, pt, edges)),
-        field_(std::move(field)), o_(o), fpatch_(pt.face_patch), lifted_(lifted), edges_(edges) {
+      : s_(s),
+        m_(lifted.faces, static_cast<int>(lifted.vertices.size()),
+           halfedge_flags(lifted, pt, edges)),
+        field_(std::move(field)),
+        o_(o),
+        fpatch_(pt.face_patch),
+        lifted_(lifted),
+        edges_(edges) {
     const size_t nv = lifted.vertices.size();
     pos_ = lifted.vertices;
     loc_.assign(nv, {});
@@ -118,10 +129,12 @@ class Remesher {
   }
 
  private:
-  static std::vector<char> halfedge_flags(const TriMesh& m, const Patches& pt, const EdgeTable& edges) {
+  static std::vector<char> halfedge_flags(const TriMesh& m, const Patches& pt,
+                                          const EdgeTable& edges) {
     std::vector<char> flags(3 * m.faces.size(), 0);
     for (size_t f = 0; f < m.faces.size(); ++f)
-      for (int i = 0; i < 3; ++i) flags[3 * f + i] = pt.edge_is_fold[edges.face_edges[f][i]] ? 1 : 0;
+      for (int i = 0; i < 3; ++i)
+        flags[3 * f + i] = pt.edge_is_fold[edges.face_edges[f][i]] ? 1 : 0;
     return flags;
   }
 
@@ -147,7 +160,8 @@ class Remesher {
   // An edge's ends and opposite corners: what a split attempt depends on.
   using Quad = std::array<int, 4>;
   Quad quad(int h) const {
-    return {m_.origin(h), m_.target(h), m_.origin(HalfedgeMesh::prev(h)), m_.origin(HalfedgeMesh::prev(m_.opposite(h)))};
+    return {m_.origin(h), m_.target(h), m_.origin(HalfedgeMesh::prev(h)),
+            m_.origin(HalfedgeMesh::prev(m_.opposite(h)))};
   }
 
   enum class Step { None, Split, Flip };
@@ -173,7 +187,8 @@ class Remesher {
       // The lift's point nearest the edge's 3D midpoint: where the lift is steep (next to a
       // fold) the point above the planar midpoint would leave one half nearly as long as
       // the whole.
-      const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]), 0.5 * (pos_[a][2] + pos_[b][2])};
+      const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]),
+                      0.5 * (pos_[a][2] + pos_[b][2])};
       bool inside = false;
       LiftSurface::Sample smp;
       p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside, &smp);
@@ -186,7 +201,8 @@ class Remesher {
       if (dist3(q, pos_[a]) + dist3(q, pos_[b]) > kMaxDetour * ab) return Step::None;
       // The lift over the segment may pass through an opposite corner (a triangle flat in
       // 3D): that edge is flipped instead of split, when the flip is valid.
-      const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
+      const int c = m_.origin(HalfedgeMesh::prev(h)),
+                d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
       if (std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) < kMinSplitClearance * ab) {
         if (!(fold_[c] && fold_[d]) && agrees(a, d, c) && agrees(d, b, c)) {
           if (m_.flip_ok(h)) {
@@ -197,8 +213,10 @@ class Remesher {
         }
         return Step::None;
       }
-      if (!agrees(pos_[a], q, pos_[c], normal_[a], nq, normal_[c]) || !agrees(q, pos_[b], pos_[c], nq, normal_[b], normal_[c]) ||
-          !agrees(q, pos_[a], pos_[d], nq, normal_[a], normal_[d]) || !agrees(pos_[b], q, pos_[d], normal_[b], nq, normal_[d]))
+      if (!agrees(pos_[a], q, pos_[c], normal_[a], nq, normal_[c]) ||
+          !agrees(q, pos_[b], pos_[c], nq, normal_[b], normal_[c]) ||
+          !agrees(q, pos_[a], pos_[d], nq, normal_[a], normal_[d]) ||
+          !agrees(pos_[b], q, pos_[d], normal_[b], nq, normal_[d]))
         return Step::None;
     }
     const int f0 = HalfedgeMesh::face(h), f1 = HalfedgeMesh::face(m_.opposite(h));
@@ -297,7 +315,8 @@ class Remesher {
     const int along = fold_[a] ? fold_collapse_partner(h) : -1;
     if (fold_[a] && along < 0) return false;
     const int fa = HalfedgeMesh::face(h), fb = HalfedgeMesh::face(m_.opposite(h));
-    const int c = m_.origin(HalfedgeMesh::prev(h)), d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
+    const int c = m_.origin(HalfedgeMesh::prev(h)),
+              d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
     // The cheap tests first (all must hold; their order does not change the answer).
     for (int g = m_.rotate(h); g != h; g = m_.rotate(g)) {
       const int x = m_.target(g);
@@ -346,15 +365,17 @@ class Remesher {
     if (fold_[c] && fold_[d]) return false;
     const int va = m_.valence(a), vb = m_.valence(b), vc = m_.valence(c), vd = m_.valence(d);
     auto dev = [](int x) { return (x - 6) * (x - 6); };
-    const bool valence_gain =
-        dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1) < dev(va) + dev(vb) + dev(vc) + dev(vd);
+    const bool valence_gain = dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1) <
+                              dev(va) + dev(vb) + dev(vc) + dev(vd);
     // Also flip edges opposite two angles summing past pi (not Delaunay): the slivers the
     // steep parts of the lift produce, which valence alone leaves in place.
     const bool delaunay_gain = angles_past_pi(pos_[c], pos_[a], pos_[b], pos_[d]);
     if (!valence_gain && !delaunay_gain) return false;
     if (!m_.flip_ok(h)) return false;
-    const double q_old = std::min(quality(pos_[a], pos_[b], pos_[c]), quality(pos_[b], pos_[a], pos_[d]));
-    const double q_new = std::min(quality(pos_[a], pos_[d], pos_[c]), quality(pos_[d], pos_[b], pos_[c]));
+    const double q_old =
+        std::min(quality(pos_[a], pos_[b], pos_[c]), quality(pos_[b], pos_[a], pos_[d]));
+    const double q_new =
+        std::min(quality(pos_[a], pos_[d], pos_[c]), quality(pos_[d], pos_[b], pos_[c]));
     if (!delaunay_gain && q_new < std::min(q_old, kMinQuality)) return false;
     if (delaunay_gain && q_new < q_old) return false;
     if (!agrees(a, d, c) || !agrees(d, b, c)) return false;
@@ -406,7 +427,8 @@ class Remesher {
         const SurfacePoint p = s_.project(loc_[v], goal, &inside, &smp);
         const Vec3 &q = smp.position, &nq = smp.normal;
         // Off the goal by more than the move itself: the walk changed layer (see split).
-        if (inside && dist3(q, goal) <= kMaxDetour * dist3(goal, pos_[v]) && move_keeps_faces(v, q, nq)) {
+        if (inside && dist3(q, goal) <= kMaxDetour * dist3(goal, pos_[v]) &&
+            move_keeps_faces(v, q, nq)) {
           pos_[v] = q;
           normal_[v] = nq;
           loc_[v] = p;
@@ -421,7 +443,8 @@ class Remesher {
   // A face agrees with the lift when its normal is within 60 degrees of the lift's normals at
   // its corners: the test that catches a fold-over anywhere, including the steep parts next
   // to folds where a face's shadow on the plane is nearly a line.
-  static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb, const Vec3& nc) {
+  static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb,
+                     const Vec3& nc) {
     return agrees(tri_normal(a, b, c), na, nb, nc);
   }
   // The same for a face of tri_normal n.
@@ -430,13 +453,16 @@ class Remesher {
     const double nm = dot(n, m);
     if (!(nm > 0)) return false;
     // Squared, off the boundary by far more than rounding: the same answer without the root.
-    const double nn_mm = dot(n, n) * dot(m, m), nm2 = nm * nm, bound = kMinNormalCos * kMinNormalCos * nn_mm;
+    const double nn_mm = dot(n, n) * dot(m, m), nm2 = nm * nm,
+                 bound = kMinNormalCos * kMinNormalCos * nn_mm;
     if (nm2 > bound * (1 + 1e-12)) return nn_mm > 0;
     if (nm2 < bound * (1 - 1e-12)) return false;
     const double l = std::sqrt(nn_mm);
     return l > 0 && nm > kMinNormalCos * l;
   }
-  bool agrees(int a, int b, int c) const { return agrees(pos_[a], pos_[b], pos_[c], normal_[a], normal_[b], normal_[c]); }
+  bool agrees(int a, int b, int c) const {
+    return agrees(pos_[a], pos_[b], pos_[c], normal_[a], normal_[b], normal_[c]);
+  }
 
   bool move_keeps_faces(int v, const Vec3& q, const Vec3& nq) const {
     const int h0 = m_.outgoing(v);
@@ -461,7 +487,8 @@ class Remesher {
   void grade_field() {
     std::vector<double> step(edges_.edges.size());
     for (size_t i = 0; i < step.size(); ++i)
-      step[i] = o_.grading * dist3(lifted_.vertices[edges_.edges[i][0]], lifted_.vertices[edges_.edges[i][1]]);
+      step[i] = o_.grading *
+                dist3(lifted_.vertices[edges_.edges[i][0]], lifted_.vertices[edges_.edges[i][1]]);
     for (int pass = 0; pass < 64; ++pass) {
       bool changed = false;
       for (size_t i = 0; i < step.size(); ++i) {
@@ -495,10 +522,12 @@ class Remesher {
 };
 }  // namespace
 
-RemeshResult adaptive_remesh(const TriMesh& lifted, const LiftSurface& surface, const Patches& patches,
-                             const EdgeTable& edges, std::vector<double> vertex_target,
+RemeshResult adaptive_remesh(const TriMesh& lifted, const LiftSurface& surface,
+                             const Patches& patches, const EdgeTable& edges,
+                             std::vector<double> vertex_target,
                              const AdaptiveRemeshOptions& options, AdaptiveRemeshStats* stats) {
-  if (vertex_target.size() != lifted.vertices.size()) throw Error("remeshing: one target per vertex is needed");
+  if (vertex_target.size() != lifted.vertices.size())
+    throw Error("remeshing: one target per vertex is needed");
   for (double t : vertex_target)
     if (!(t > 0)) throw Error("surface: remeshing needs a positive target edge length");
   AdaptiveRemeshStats local;

@@ -22,11 +22,11 @@
 namespace smoothsketch::surface {
 
 struct AdaptiveRemeshOptions {
-  int iterations = 3;           // split / collapse / flip / relax rounds
-  double min_target = 1e-3;     // smallest target edge (normalized frame)
-  double grading = 0.35;        // most growth of the target per unit of distance
-  size_t max_vertices = 400000; // splits stop past this
-  std::vector<bool> pinned;     // per input vertex: never removed (over a cusp or T-junction)
+  int iterations = 3;            // split / collapse / flip / relax rounds
+  double min_target = 1e-3;      // smallest target edge (normalized frame)
+  double grading = 0.35;         // most growth of the target per unit of distance
+  size_t max_vertices = 400000;  // splits stop past this
+  std::vector<bool> pinned;      // per input vertex: never removed (over a cusp or T-junction)
   Deadline deadline;
 };
 
@@ -36,8 +36,10 @@ struct AdaptiveRemeshStats {
 
 // `lifted` is the lift over the embedding (its faces are the surface's triangles);
 // `vertex_target` one target edge length per embedding vertex.
-RemeshResult adaptive_remesh(const TriMesh& lifted, const LiftSurface& surface, const Patches& patches,
-                             const EdgeTable& edges, std::vector<double> vertex_target,
-                             const AdaptiveRemeshOptions& options = {}, AdaptiveRemeshStats* stats = nullptr);
+RemeshResult adaptive_remesh(const TriMesh& lifted, const LiftSurface& surface,
+                             const Patches& patches, const EdgeTable& edges,
+                             std::vector<double> vertex_target,
+                             const AdaptiveRemeshOptions& options = {},
+                             AdaptiveRemeshStats* stats = nullptr);
 
 }  // namespace smoothsketch::surface

@@ -37,7 +37,8 @@ void anisotropic_smooth(TriMesh& mesh, const MoveMask& mask, int iterations) {
     Eigen::MatrixXd N(nf, 3);
     for (int f = 0; f < nf; ++f) {
       const Tri& tr = mesh.faces[f];
-      Eigen::Vector3d n = (P(mesh.vertices[tr[1]]) - P(mesh.vertices[tr[0]])).cross(P(mesh.vertices[tr[2]]) - P(mesh.vertices[tr[0]]));
+      Eigen::Vector3d n = (P(mesh.vertices[tr[1]]) - P(mesh.vertices[tr[0]]))
+                              .cross(P(mesh.vertices[tr[2]]) - P(mesh.vertices[tr[0]]));
       const double l = n.norm();
       N.row(f) = l > 0 ? Eigen::RowVector3d((n / l).transpose()) : Eigen::RowVector3d::Zero();
     }
@@ -60,7 +61,8 @@ void anisotropic_smooth(TriMesh& mesh, const MoveMask& mask, int iterations) {
       for (int v = 0; v < nv; ++v) {
         if (vdeg[v] == 0) continue;
         for (int c = 0; c < 3; ++c)
-          if (mask.free.empty() || mask.free[v][c]) mesh.vertices[v][c] += 0.5 * d[v][c] / (2.0 * vdeg[v]);
+          if (mask.free.empty() || mask.free[v][c])
+            mesh.vertices[v][c] += 0.5 * d[v][c] / (2.0 * vdeg[v]);
       }
     }
   }

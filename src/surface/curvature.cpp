@@ -6,11 +6,13 @@
 
 namespace smoothsketch::surface {
 
-std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges, const Patches& patches) {
+std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges,
+                                     const Patches& patches) {
   const size_t n = lift.vertices.size();
   std::vector<Vec3> normal(n, Vec3{0, 0, 0});
   for (const Tri& t : lift.faces) {
-    const Vec3 an = cross(sub(lift.vertices[t[1]], lift.vertices[t[0]]), sub(lift.vertices[t[2]], lift.vertices[t[0]]));
+    const Vec3 an = cross(sub(lift.vertices[t[1]], lift.vertices[t[0]]),
+                          sub(lift.vertices[t[2]], lift.vertices[t[0]]));
     for (int v : t)
       for (int k = 0; k < 3; ++k) normal[v][k] += an[k];
   }
@@ -19,7 +21,8 @@ std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges
       for (double& x : nv) x /= l;
   std::vector<char> near_fold(n, 0);
   for (const auto& e : edges.edges)
-    if (patches.vertex_on_fold[e[0]] || patches.vertex_on_fold[e[1]]) near_fold[e[0]] = near_fold[e[1]] = 1;
+    if (patches.vertex_on_fold[e[0]] || patches.vertex_on_fold[e[1]])
+      near_fold[e[0]] = near_fold[e[1]] = 1;
   std::vector<double> kappa(n, 0.0);
   for (const auto& e : edges.edges) {
     if (near_fold[e[0]] || near_fold[e[1]]) continue;

@@ -7,8 +7,13 @@
 
 namespace smoothsketch::surface {
 
-HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, const std::vector<char>& flags)
-    : corner_(3 * faces.size()), opp_(3 * faces.size(), -1), flag_(flags), out_(vertex_count, -1), valence_(vertex_count, 0) {
+HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count,
+                           const std::vector<char>& flags)
+    : corner_(3 * faces.size()),
+      opp_(3 * faces.size(), -1),
+      flag_(flags),
+      out_(vertex_count, -1),
+      valence_(vertex_count, 0) {
   if (flag_.size() != opp_.size()) flag_.assign(opp_.size(), 0);
   for (size_t f = 0; f < faces.size(); ++f)
     for (int i = 0; i < 3; ++i) corner_[3 * f + i] = faces[f][i];
@@ -26,16 +31,20 @@ HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, cons
   std::vector<int> fill(start.begin(), start.end() - 1);
   std::vector<std::pair<int, int>> leaving(nh);  // (target, half-edge)
   for (int h = 0; h < nh; ++h) leaving[fill[origin(h)]++] = {target(h), h};
-  for (int v = 0; v < vertex_count; ++v) std::sort(leaving.begin() + start[v], leaving.begin() + start[v + 1]);
+  for (int v = 0; v < vertex_count; ++v)
+    std::sort(leaving.begin() + start[v], leaving.begin() + start[v + 1]);
   for (int h = 0; h < nh; ++h) {
     const int a = origin(h), b = target(h);
     out_[a] = h;  // the last half-edge leaving a, as the rotations below expect nothing else
-    const auto mine = std::equal_range(leaving.begin() + start[a], leaving.begin() + start[a + 1], std::pair{b, -1},
-                                       [](const auto& x, const auto& y) { return x.first < y.first; });
-    const auto twins = std::equal_range(leaving.begin() + start[b], leaving.begin() + start[b + 1], std::pair{a, -1},
-                                        [](const auto& x, const auto& y) { return x.first < y.first; });
+    const auto mine = std::equal_range(
+        leaving.begin() + start[a], leaving.begin() + start[a + 1], std::pair{b, -1},
+        [](const auto& x, const auto& y) { return x.first < y.first; });
+    const auto twins = std::equal_range(
+        leaving.begin() + start[b], leaving.begin() + start[b + 1], std::pair{a, -1},
+        [](const auto& x, const auto& y) { return x.first < y.first; });
     const auto same = mine.second - mine.first, found = twins.second - twins.first;
-    if (found > 1 || (same > 1 && found > 0)) throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
+    if (found > 1 || (same > 1 && found > 0))
+      throw Error("remeshing needs a manifold mesh (an edge has more than two faces)");
     if (same > 1) throw Error("remeshing needs a manifold, consistently oriented mesh");
     if (found == 0) throw Error("remeshing needs a closed mesh (an edge has one face)");
     opp_[h] = twins.first->second;
@@ -46,7 +55,8 @@ HalfedgeMesh::HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, cons
     if (out_[v] < 0) continue;
     valence_[v] = fan_size(v);
     if (valence_[v] != start[v + 1] - start[v])
-      throw Error("remeshing needs a manifold mesh (vertex " + std::to_string(v) + " joins two fans)");
+      throw Error("remeshing needs a manifold mesh (vertex " + std::to_string(v) +
+                  " joins two fans)");
   }
 }
 
@@ -209,20 +219,24 @@ std::string HalfedgeMesh::check() const {
     if (!face_alive(f)) continue;
     for (int i = 0; i < 3; ++i) {
       const int h = 3 * f + i, o = opp_[h];
-      if (o < 0 || !face_alive(face(o))) return "face " + std::to_string(f) + ": edge " + std::to_string(i) + " has no live twin";
+      if (o < 0 || !face_alive(face(o)))
+        return "face " + std::to_string(f) + ": edge " + std::to_string(i) + " has no live twin";
       if (opp_[o] != h) return "twin of twin differs at half-edge " + std::to_string(h);
-      if (origin(o) != target(h) || target(o) != origin(h)) return "twin runs the wrong way at " + std::to_string(h);
+      if (origin(o) != target(h) || target(o) != origin(h))
+        return "twin runs the wrong way at " + std::to_string(h);
       if (flag_[o] != flag_[h]) return "flag differs on the two halves of " + std::to_string(h);
       if (out_[origin(h)] < 0) return "vertex " + std::to_string(origin(h)) + " in a face but dead";
     }
   }
   for (int v = 0; v < vertex_count(); ++v) {
     if (out_[v] < 0) continue;
-    if (!face_alive(face(out_[v])) || origin(out_[v]) != v) return "vertex " + std::to_string(v) + ": bad outgoing";
+    if (!face_alive(face(out_[v])) || origin(out_[v]) != v)
+      return "vertex " + std::to_string(v) + ": bad outgoing";
     int n = 0;
     for (int h = rotate(out_[v]); h != out_[v]; h = rotate(h))
       if (origin(h) != v || ++n > 1000) return "vertex " + std::to_string(v) + ": broken fan";
-    if (n + 1 != valence_[v]) return "vertex " + std::to_string(v) + ": kept valence differs from its fan";
+    if (n + 1 != valence_[v])
+      return "vertex " + std::to_string(v) + ": kept valence differs from its fan";
   }
   return "";
 }

@@ -15,7 +15,8 @@ class HalfedgeMesh {
  public:
   // Throws Error unless every edge has exactly two faces of opposite direction and every
   // vertex's faces form one fan (vertices in no face are dead).
-  HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count, const std::vector<char>& edge_flag_of_halfedge);
+  HalfedgeMesh(const std::vector<Tri>& faces, int vertex_count,
+               const std::vector<char>& edge_flag_of_halfedge);
 
   static int next(int h) { return h % 3 == 2 ? h - 2 : h + 1; }
   static int prev(int h) { return h % 3 == 0 ? h + 2 : h - 1; }
@@ -57,7 +58,7 @@ class HalfedgeMesh {
  private:
   void set_face(int f, Tri v, std::array<int, 3> outer, std::array<char, 3> flag);
   int fan_size(int v) const;  // v's valence, counted by turning round it
-  std::vector<int> corner_;  // corner i of face f at 3 f + i: the origin of half-edge 3 f + i
+  std::vector<int> corner_;   // corner i of face f at 3 f + i: the origin of half-edge 3 f + i
   std::vector<int> opp_;
   std::vector<char> flag_;
   std::vector<int> out_;

@@ -18,7 +18,8 @@ struct Forces {
 // Springs: degree x (balanced neighbour average - x), which off the folds is the plain sum of
 // the edge vectors. A fold vertex's pressure has no z part: the surface is vertical there, so
 // its normal is horizontal (the fans' imbalance would otherwise tilt it up or down).
-void compute_forces(const TriMesh& mesh, const NeighbourAverage& avg, const MoveMask& mask, double mean, Forces& f) {
+void compute_forces(const TriMesh& mesh, const NeighbourAverage& avg, const MoveMask& mask,
+                    double mean, Forces& f) {
   const size_t n = mesh.vertices.size();
   f.spring.resize(n);
   f.pressure.assign(n, Vec3{0, 0, 0});
@@ -49,16 +50,19 @@ void compute_forces(const TriMesh& mesh, const NeighbourAverage& avg, const Move
 double mean_edge(const TriMesh& mesh, const NeighbourAverage& a) {
   double mean = 0;
   for (size_t v = 0; v + 1 < a.start.size(); ++v)
-    for (int k = a.start[v]; k < a.start[v + 1]; ++k) mean += norm(sub(mesh.vertices[v], mesh.vertices[a.neighbour[k]]));
+    for (int k = a.start[v]; k < a.start[v + 1]; ++k)
+      mean += norm(sub(mesh.vertices[v], mesh.vertices[a.neighbour[k]]));
   return mean / static_cast<double>(std::max<size_t>(a.neighbour.size(), 1));
 }
 }  // namespace
 
 double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline) {
-  return equilibrium_pressure(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask), keep_outline);
+  return equilibrium_pressure(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask),
+                              keep_outline);
 }
 
-double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, bool keep_outline) {
+double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg,
+                            bool keep_outline) {
   if (avg.neighbour.empty()) return 0;
   Forces f;
   compute_forces(mesh, avg, mask, mean_edge(mesh, avg), f);
@@ -87,7 +91,8 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOption
   return mass_spring_inflate(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask), o);
 }
 
-int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, const InflateOptions& o) {
+int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg,
+                        const InflateOptions& o) {
   const size_t n = mesh.vertices.size();
   if (n == 0 || avg.neighbour.empty()) return 0;
   const double mean = mean_edge(mesh, avg);
@@ -102,12 +107,15 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAver
     // pressure the balance is unstable (a balloon past it grows without end). A gas (pressure
     // times volume constant) makes it stable.
     const double volume = f.volume;
-    const double pressure = o.gas_law && volume0 > 0 && volume > 0 ? o.pressure * volume0 / volume : o.pressure;
+    const double pressure =
+        o.gas_law && volume0 > 0 && volume > 0 ? o.pressure * volume0 / volume : o.pressure;
     double biggest = 0;
     for (size_t v = 0; v < n; ++v) {
       Vec3 d{};
       for (int c = 0; c < 3; ++c)
-        d[c] = (mask.free.empty() || mask.free[v][c]) ? (f.spring[v][c] + pressure * f.pressure[v][c]) / (2.0 * degree[v] + 1e-12) : 0.0;
+        d[c] = (mask.free.empty() || mask.free[v][c])
+                   ? (f.spring[v][c] + pressure * f.pressure[v][c]) / (2.0 * degree[v] + 1e-12)
+                   : 0.0;
       if (o.keep_outline) {
         // Where the surface turns to the side (normal near horizontal) a move in x, y would
         // carry the vertex past the drawn outline: scale it down by |n_z|.

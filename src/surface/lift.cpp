@@ -35,7 +35,8 @@ struct PanelInfo {
 };
 }  // namespace
 
-LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches& pt, const LiftOptions& o) {
+LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches& pt,
+                          const LiftOptions& o) {
   const TriMesh& m = e.mesh;
   const int nv = static_cast<int>(m.vertices.size());
   const int nf = static_cast<int>(m.faces.size());
@@ -57,7 +58,8 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     for (int k = 0; k < 3; ++k) {
       mass[tri[k]] += a / 3;
       // The edge (k, k+1) is opposite corner k+2.
-      const double c = planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]], m.vertices[tri[(k + 1) % 3]]);
+      const double c = planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]],
+                                  m.vertices[tri[(k + 1) % 3]]);
       w[t.face_edges[f][k]] += 0.5 * c;
     }
   }
@@ -108,14 +110,16 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     SpMat A(ni, ni);
     A.setFromTriplets(trips.begin(), trips.end());
     Eigen::SimplicialLDLT<SpMat> solver(A);
-    if (solver.info() != Eigen::Success) throw Error("surface: the Poisson system is singular (a patch without folds?)");
+    if (solver.info() != Eigen::Success)
+      throw Error("surface: the Poisson system is singular (a patch without folds?)");
     h = solver.solve(rhs_h);
     sigma = solver.solve(rhs_s);
   }
   const double k = 2.0 * o.inflation;
   std::vector<double> u(nv, 0.0);  // signed inflation height
   for (int v = 0; v < nv; ++v)
-    if (idx[v] >= 0) u[v] = k * std::clamp(sigma[idx[v]], -1.0, 1.0) * std::sqrt(std::max(h[idx[v]], 0.0));
+    if (idx[v] >= 0)
+      u[v] = k * std::clamp(sigma[idx[v]], -1.0, 1.0) * std::sqrt(std::max(h[idx[v]], 0.0));
 
   if (o.inflation_only) {  // z = the inflation term alone (cheap: for refinement decisions)
     LiftResult q;
@@ -124,7 +128,8 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     q.height = u;
     q.h.assign(nv, 0.0), q.sigma.assign(nv, 0.0), q.base.assign(nv, 0.0);
     for (int v = 0; v < nv; ++v)
-      if (idx[v] >= 0) q.h[v] = std::max(h[idx[v]], 0.0), q.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
+      if (idx[v] >= 0)
+        q.h[v] = std::max(h[idx[v]], 0.0), q.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
     return q;
   }
 
@@ -160,11 +165,14 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
       // so face sheets do not order it: take the embedding's own depth order there.
       bool cluster_site = false;
       for (int v : vs)
-        cluster_site = cluster_site || (static_cast<size_t>(v) < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0);
+        cluster_site = cluster_site || (static_cast<size_t>(v) < e.vertex_cluster.size() &&
+                                        e.vertex_cluster[v] >= 0);
       if (cluster_site) {
         std::vector<int> byz = vs;
-        std::sort(byz.begin(), byz.end(), [&](int a, int b) { return m.vertices[a][2] > m.vertices[b][2]; });
-        for (size_t i = 0; i + 1 < byz.size(); ++i) orders.push_back({byz[i], byz[i + 1], 0.1 * o.gap});
+        std::sort(byz.begin(), byz.end(),
+                  [&](int a, int b) { return m.vertices[a][2] > m.vertices[b][2]; });
+        for (size_t i = 0; i + 1 < byz.size(); ++i)
+          orders.push_back({byz[i], byz[i + 1], 0.1 * o.gap});
         continue;
       }
       std::map<int, std::vector<std::pair<int, int>>> per_face;  // face -> (sheet, vertex)
@@ -174,11 +182,13 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
         std::sort(list.begin(), list.end());
         for (size_t i = 0; i + 1 < list.size(); ++i) {
           if (list[i].second == list[i + 1].second || list[i].first == list[i + 1].first) continue;
-          const bool partners = list[i + 1].first == list[i].first + 1 && fold_pair.count({face, list[i].first});
+          const bool partners =
+              list[i + 1].first == list[i].first + 1 && fold_pair.count({face, list[i].first});
           // Sheets that are both close to their folds may be close to each other, but never
           // closer than a tenth of the gap.
           const int f = list[i].second, b = list[i + 1].second;
-          const double g = std::max(0.1 * o.gap, std::min(o.gap, 0.5 * (std::abs(u[f]) + std::abs(u[b]))));
+          const double g =
+              std::max(0.1 * o.gap, std::min(o.gap, 0.5 * (std::abs(u[f]) + std::abs(u[b]))));
           orders.push_back({f, b, partners ? 0.0 : g});
         }
       }
@@ -212,7 +222,8 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     L.setFromTriplets(lt.begin(), lt.end());
     {
       std::vector<Trip> mi, mm;
-      for (int v = 0; v < nv; ++v) mi.emplace_back(v, v, 1.0 / mass[v]), mm.emplace_back(v, v, mass[v]);
+      for (int v = 0; v < nv; ++v)
+        mi.emplace_back(v, v, 1.0 / mass[v]), mm.emplace_back(v, v, mass[v]);
       Minv.setFromTriplets(mi.begin(), mi.end());
       M.setFromTriplets(mm.begin(), mm.end());
     }
@@ -269,7 +280,8 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     double worst_need = 0;
     for (int v = 0; v < nv; ++v) worst_need = std::max(worst_need, need[v] - base[v]);
     for (int v = 0; v < nv; ++v) {
-      if (need[v] > base[v] + std::max(tol, (r.rounds < 5 ? 0.9 : 0.0) * worst_need)) active[v] = true;
+      if (need[v] > base[v] + std::max(tol, (r.rounds < 5 ? 0.9 : 0.0) * worst_need))
+        active[v] = true;
       if (active[v]) target[v] = std::min(cap, std::max(target[v], need[v] + 0.1 * o.gap));
     }
     if (Q.rows() == 0) build_q();
@@ -279,7 +291,8 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
       if (active[v]) A.coeffRef(v, v) += rho, rhs[v] = rho * target[v];
     if (!analyzed) solver.analyzePattern(A), analyzed = true;
     solver.factorize(A);
-    if (solver.info() != Eigen::Success) throw Error("surface: the depth-order system failed to factorize");
+    if (solver.info() != Eigen::Success)
+      throw Error("surface: the depth-order system failed to factorize");
     base = solver.solve(rhs);
     // An inequality, not an equality: release vertices the penalty pulls down (their
     // multiplier has the wrong sign), so the base can rise smoothly above its obstacle.
@@ -291,7 +304,8 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
   r.h.assign(nv, 0.0), r.sigma.assign(nv, 0.0), r.base.assign(nv, 0.0);
   for (int v = 0; v < nv; ++v) {
     r.base[v] = base[v];
-    if (idx[v] >= 0) r.h[v] = std::max(h[idx[v]], 0.0), r.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
+    if (idx[v] >= 0)
+      r.h[v] = std::max(h[idx[v]], 0.0), r.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
   }
   return r;
 }

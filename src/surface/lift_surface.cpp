@@ -12,7 +12,8 @@ namespace {
 constexpr double kStepTolerance = 1e-14;
 // Gradients of the barycentric coordinates of triangle f (constant over it).
 std::array<Vec2, 3> bary_gradients(const TriMesh& m, int f) {
-  const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+  const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
+             &c = m.vertices[m.faces[f][2]];
   const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
   const double det = ux * vy - uy * vx;
   if (std::abs(det) < 1e-300) return {Vec2{0, 0}, Vec2{0, 0}, Vec2{0, 0}};
@@ -22,16 +23,19 @@ std::array<Vec2, 3> bary_gradients(const TriMesh& m, int f) {
 
 // Corner values plus edge corrections from area-weighted per-(vertex, patch) gradients;
 // slot[3 f + i] numbers face f's corner i's (vertex, patch).
-PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable& edges, const std::vector<int>& slot,
-                           int slots, std::vector<std::array<double, 3>> corner) {
+PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable& edges,
+                           const std::vector<int>& slot, int slots,
+                           std::vector<std::array<double, 3>> corner) {
   const size_t nf = m.faces.size();
   std::vector<std::array<double, 3>> grad(slots, {0.0, 0.0, 0.0});  // gx, gy, weight
   for (size_t f = 0; f < nf; ++f) {
     const auto gb = bary_gradients(m, static_cast<int>(f));
     Vec2 g{0, 0};
     for (int i = 0; i < 3; ++i) g = g + corner[f][i] * gb[i];
-    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
-    const double area = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
+               &c = m.vertices[m.faces[f][2]];
+    const double area =
+        0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
     for (int i = 0; i < 3; ++i) {
       auto& acc = grad[slot[3 * f + i]];
       acc[0] += area * g.x, acc[1] += area * g.y, acc[2] += area;
@@ -47,8 +51,10 @@ PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable&
       const auto& gi = grad[slot[3 * f + k]];
       const auto& gj = grad[slot[3 * f + (k + 1) % 3]];
       if (!(gi[2] > 0) || !(gj[2] > 0)) continue;
-      const double ex = m.vertices[j][0] - m.vertices[i][0], ey = m.vertices[j][1] - m.vertices[i][1];
-      out.bubble[f][k] = ((gi[0] / gi[2] - gj[0] / gj[2]) * ex + (gi[1] / gi[2] - gj[1] / gj[2]) * ey) / 8;
+      const double ex = m.vertices[j][0] - m.vertices[i][0],
+                   ey = m.vertices[j][1] - m.vertices[i][1];
+      out.bubble[f][k] =
+          ((gi[0] / gi[2] - gj[0] / gj[2]) * ex + (gi[1] / gi[2] - gj[1] / gj[2]) * ey) / 8;
     }
   out.corner = std::move(corner);
   return out;
@@ -62,7 +68,8 @@ double PatchField::value(int f, const std::array<double, 3>& b) const {
   return x;
 }
 
-Vec2 PatchField::gradient(int f, const std::array<double, 3>& b, const std::array<Vec2, 3>& gb) const {
+Vec2 PatchField::gradient(int f, const std::array<double, 3>& b,
+                          const std::array<Vec2, 3>& gb) const {
   Vec2 g{0, 0};
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
@@ -71,8 +78,8 @@ Vec2 PatchField::gradient(int f, const std::array<double, 3>& b, const std::arra
   return g;
 }
 
-LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches& pt, const EdgeTable& edges,
-                         double inflation)
+LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches& pt,
+                         const EdgeTable& edges, double inflation)
     : mesh_(&m), k_(2.0 * inflation), face_patch_(pt.face_patch) {
   const size_t nf = m.faces.size();
   neighbour_.assign(nf, {-1, -1, -1});
@@ -121,7 +128,8 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
   std::vector<std::array<double, 2>> patch_sigma(pt.count, {0.0, 0.0});
   for (size_t f = 0; f < nf; ++f)
     for (int v : m.faces[f])
-      if (!pt.vertex_on_fold[v]) patch_sigma[pt.face_patch[f]][0] += lift.sigma[v], patch_sigma[pt.face_patch[f]][1] += 1;
+      if (!pt.vertex_on_fold[v])
+        patch_sigma[pt.face_patch[f]][0] += lift.sigma[v], patch_sigma[pt.face_patch[f]][1] += 1;
   std::vector<std::array<double, 3>> sigma(nf), h(nf), base(nf);
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
@@ -140,7 +148,8 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
   sigma_ = quadratic_field(m, pt, edges, slot, slots, std::move(sigma));
   std::vector<double> turn(pt.count, 0.0);
   for (size_t f = 0; f < nf; ++f) {
-    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
+               &c = m.vertices[m.faces[f][2]];
     turn[pt.face_patch[f]] += (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   }
   patch_sign_.resize(pt.count);
@@ -148,7 +157,8 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
   max_walk_ = 64 + static_cast<int>(std::sqrt(static_cast<double>(nf))) * 4;
   frame_.resize(nf);
   for (size_t f = 0; f < nf; ++f) {
-    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
+               &c = m.vertices[m.faces[f][2]];
     FaceFrame& fr = frame_[f];
     fr.ax = a[0], fr.ay = a[1];
     fr.ux = b[0] - a[0], fr.uy = b[1] - a[1], fr.vx = c[0] - a[0], fr.vy = c[1] - a[1];
@@ -161,7 +171,8 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
     const PatchField* field[3] = {&h_, &base_, &sigma_};
     for (int i = 0; i < 3; ++i) {
       ff.x[i] = m.vertices[m.faces[f][i]][0], ff.y[i] = m.vertices[m.faces[f][i]][1];
-      for (int k = 0; k < 3; ++k) ff.corner[k][i] = field[k]->corner[f][i], ff.bubble[k][i] = field[k]->bubble[f][i];
+      for (int k = 0; k < 3; ++k)
+        ff.corner[k][i] = field[k]->corner[f][i], ff.bubble[k][i] = field[k]->bubble[f][i];
     }
   }
 }
@@ -220,9 +231,12 @@ LiftSurface::Sample LiftSurface::sample(const SurfacePoint& p) const {
 Vec3 LiftSurface::position(const SurfacePoint& p) const {
   const Tri& t = mesh_->faces[p.face];
   double x = 0, y = 0;
-  for (int i = 0; i < 3; ++i) x += p.bary[i] * mesh_->vertices[t[i]][0], y += p.bary[i] * mesh_->vertices[t[i]][1];
+  for (int i = 0; i < 3; ++i)
+    x += p.bary[i] * mesh_->vertices[t[i]][0], y += p.bary[i] * mesh_->vertices[t[i]][1];
   const double h = h_.value(p.face, p.bary);
-  return {x, y, base_.value(p.face, p.bary) + k_ * sigma_.value(p.face, p.bary) * std::sqrt(std::max(h, 0.0))};
+  return {x, y,
+          base_.value(p.face, p.bary) +
+              k_ * sigma_.value(p.face, p.bary) * std::sqrt(std::max(h, 0.0))};
 }
 
 double LiftSurface::interpolate(const std::vector<double>& field, const SurfacePoint& p) const {
@@ -249,7 +263,8 @@ SurfacePoint LiftSurface::locate(const SurfacePoint& from, Vec2 xy, bool* inside
       const int i = (worst + 1) % 3, j = (worst + 2) % 3;
       const Vec3 &a = mesh_->vertices[mesh_->faces[f][i]], &c = mesh_->vertices[mesh_->faces[f][j]];
       const Vec2 ab{c[0] - a[0], c[1] - a[1]};
-      const double t = std::clamp(dot(xy - Vec2{a[0], a[1]}, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+      const double t =
+          std::clamp(dot(xy - Vec2{a[0], a[1]}, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
       SurfacePoint r{f, {0, 0, 0}};
       r.bary[i] = 1 - t, r.bary[j] = t;
       if (inside) *inside = false;
@@ -281,7 +296,8 @@ std::array<double, 2> LiftSurface::slope(int face, const Local& l) const {
           l.gbase.y + k_ * (l.sigma * l.gh.y / (2 * sq) + l.gsigma.y * sq)};
 }
 
-SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bool* inside, Sample* at) const {
+SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bool* inside,
+                                  Sample* at) const {
   bool in = false;
   SurfacePoint p = locate(from, {goal[0], goal[1]}, &in);
   for (int it = 0; it < 6 && in; ++it) {
@@ -295,7 +311,8 @@ SurfacePoint LiftSurface::project(const SurfacePoint& from, const Vec3& goal, bo
     const double det = a * c - b * b;
     const double dx = (c * g0 - b * g1) / det, dy = (a * g1 - b * g0) / det;
     // Converged (or no step to take): p is the answer, and its position and normal are known.
-    if (!std::isfinite(dx) || !std::isfinite(dy) || dx * dx + dy * dy < kStepTolerance * (1 + goal[0] * goal[0] + goal[1] * goal[1])) {
+    if (!std::isfinite(dx) || !std::isfinite(dy) ||
+        dx * dx + dy * dy < kStepTolerance * (1 + goal[0] * goal[0] + goal[1] * goal[1])) {
       if (inside) *inside = true;
       if (at) *at = {s, normal(p.face, l)};
       return p;

@@ -19,8 +19,8 @@
 namespace smoothsketch::surface {
 
 struct SurfacePoint {
-  int face = -1;                  // triangle of the embedding
-  std::array<double, 3> bary{};   // in that triangle
+  int face = -1;                 // triangle of the embedding
+  std::array<double, 3> bary{};  // in that triangle
 };
 
 // A field over the embedding's triangles: values at the face corners (a corner may differ per
@@ -28,13 +28,14 @@ struct SurfacePoint {
 struct PatchField {
   std::vector<std::array<double, 3>> corner, bubble;
   double value(int face, const std::array<double, 3>& bary) const;
-  Vec2 gradient(int face, const std::array<double, 3>& bary, const std::array<Vec2, 3>& bary_gradients) const;
+  Vec2 gradient(int face, const std::array<double, 3>& bary,
+                const std::array<Vec2, 3>& bary_gradients) const;
 };
 
 class LiftSurface {
  public:
-  LiftSurface(const TriMesh& embedding_mesh, const LiftResult& lift, const Patches& patches, const EdgeTable& edges,
-              double inflation);
+  LiftSurface(const TriMesh& embedding_mesh, const LiftResult& lift, const Patches& patches,
+              const EdgeTable& edges, double inflation);
 
   struct Sample {
     Vec3 position, normal;
@@ -53,7 +54,8 @@ class LiftSurface {
   // the goal): where the lift is steep, next to a fold, the point straight below the goal can
   // be far from it. `inside` as for locate; `at`, when given, receives the point's position
   // and normal when inside.
-  SurfacePoint project(const SurfacePoint& from, const Vec3& goal, bool* inside, Sample* at = nullptr) const;
+  SurfacePoint project(const SurfacePoint& from, const Vec3& goal, bool* inside,
+                       Sample* at = nullptr) const;
   // The lift's unit normal at p, pointing out of the body (the patch's triangles turn
   // counter-clockwise in the plane where it faces the viewer). Horizontal on a fold.
   Vec3 normal(const SurfacePoint& p) const;
@@ -95,7 +97,7 @@ class LiftSurface {
   const TriMesh* mesh_;
   double k_;
   std::vector<int> face_patch_;
-  std::vector<double> patch_sign_;  // +1 where the patch faces the viewer
+  std::vector<double> patch_sign_;             // +1 where the patch faces the viewer
   std::vector<std::array<int, 3>> neighbour_;  // across edge (i, i + 1) inside the patch, else -1
   PatchField h_, base_, sigma_;  // sigma: fold corners take the patch's sign near them
   std::vector<int> vertex_face_start_, vertex_faces_;  // faces around each vertex (CSR)

@@ -15,7 +15,8 @@ EdgeTable edge_table(const TriMesh& mesh) {
   for (const Tri& f : mesh.faces)
     for (int k = 0; k < 3; ++k) {
       const int a = std::min(f[k], f[(k + 1) % 3]);
-      if (a < 0 || static_cast<size_t>(std::max(f[k], f[(k + 1) % 3])) >= n) throw Error("surface: a face refers to a vertex that does not exist");
+      if (a < 0 || static_cast<size_t>(std::max(f[k], f[(k + 1) % 3])) >= n)
+        throw Error("surface: a face refers to a vertex that does not exist");
       ++start[a + 1];
     }
   for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
@@ -118,7 +119,9 @@ NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& t, cons
     }
     // Fold vertex: one unit per neighbour along the fold, one per sheet.
     int along = 0, above = 0, below = 0;
-    auto side = [&](int w) { return mask.on_fold(w) ? 0 : mesh.vertices[w][2] > mesh.vertices[v][2] ? 1 : -1; };
+    auto side = [&](int w) {
+      return mask.on_fold(w) ? 0 : mesh.vertices[w][2] > mesh.vertices[v][2] ? 1 : -1;
+    };
     for (int k = b; k < end; ++k) {
       const int s = side(a.neighbour[k]);
       (s == 0 ? along : s > 0 ? above : below)++;

@@ -37,8 +37,8 @@ double pair_gap(double u_front, double u_back, double gap) {
 // Gauss-Seidel sweeps over the pairs, each moving an out-of-order pair apart symmetrically;
 // true when a sweep finds every pair in order (difference constraints: this converges when
 // they are feasible, and the embedding's depths show they are).
-bool push_apart(std::vector<double>& base, const std::vector<double>& u, const std::vector<Order>& orders,
-                int max_sweeps) {
+bool push_apart(std::vector<double>& base, const std::vector<double>& u,
+                const std::vector<Order>& orders, int max_sweeps) {
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
     bool moved = false;
     for (const Order& c : orders) {
@@ -59,8 +59,8 @@ bool push_apart(std::vector<double>& base, const std::vector<double>& u, const s
 // back apart symmetrically. Converges toward the smoothest base that keeps the order; the
 // iteration count bounds the work (the caller's alpha loop guarantees the order anyway).
 void smooth_base_keeping_order(std::vector<double>& base, const std::vector<double>& u,
-                               const std::vector<std::vector<int>>& nbr, const std::vector<Order>& orders,
-                               int iterations) {
+                               const std::vector<std::vector<int>>& nbr,
+                               const std::vector<Order>& orders, int iterations) {
   const size_t nv = base.size();
   std::vector<double> next(nv);
   for (int it = 0; it < iterations; ++it) {
@@ -80,7 +80,8 @@ void smooth_base_keeping_order(std::vector<double>& base, const std::vector<doub
 }  // namespace
 
 LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const LiftResult& lift,
-                                   double base_scale, double gap, int max_rounds, int smoothing_iterations) {
+                                   double base_scale, double gap, int max_rounds,
+                                   int smoothing_iterations) {
   EmbeddingOrderOptions o;
   o.max_rounds = max_rounds;
   o.smoothing_iterations = smoothing_iterations;
@@ -100,7 +101,8 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
   {
     std::unordered_map<int, std::vector<int>> by_site;
     for (int v = 0; v < nv; ++v)
-      if (static_cast<size_t>(v) < e.vertex_site.size() && e.vertex_site[v] >= 0) by_site[e.vertex_site[v]].push_back(v);
+      if (static_cast<size_t>(v) < e.vertex_site.size() && e.vertex_site[v] >= 0)
+        by_site[e.vertex_site[v]].push_back(v);
     for (auto& [site, vs] : by_site) {
       if (vs.size() < 2) continue;
       std::sort(vs.begin(), vs.end(), [&](int a, int b) { return base[a] > base[b]; });
@@ -122,7 +124,8 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       // past, so a round limit's residual rarely needs the push-apart below.
       std::vector<PairBound> bounds;
       bounds.reserve(orders.size());
-      for (const Order& c : orders) bounds.push_back({c.front, c.back, c.gap + u[c.back] - u[c.front]});
+      for (const Order& c : orders)
+        bounds.push_back({c.front, c.back, c.gap + u[c.back] - u[c.front]});
       ThinPlateBaseOptions to;
       to.pull_length = o.pull_length;
       to.max_rounds = o.thin_plate_rounds;
@@ -137,7 +140,8 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
   // Otherwise the embedding's own depths, with the inflation scaled down where it would break
   // them; this needs room for each pair's gap in the base alone.
   if (!clean)
-    for (Order& c : orders) c.gap = std::min(c.gap, 0.5 * std::max(0.0, base[c.front] - base[c.back]));
+    for (Order& c : orders)
+      c.gap = std::min(c.gap, 0.5 * std::max(0.0, base[c.front] - base[c.back]));
   auto z = [&](int v) { return base[v] + alpha[v] * u[v]; };
   for (; r.rounds < max_rounds && !clean; ++r.rounds) {
     clean = true;

@@ -11,11 +11,13 @@ struct Corner {
   bool fold;
 };
 Corner mid(const Corner& a, const Corner& b) {
-  return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.h + b.h) / 2, (a.sigma + b.sigma) / 2, (a.base + b.base) / 2, a.fold && b.fold};
+  return {(a.x + b.x) / 2,         (a.y + b.y) / 2,       (a.h + b.h) / 2,
+          (a.sigma + b.sigma) / 2, (a.base + b.base) / 2, a.fold && b.fold};
 }
 }  // namespace
 
-Reference fold_refined_reference(const TriMesh& m, const LiftResult& l, const Patches& pt, double inflation, int levels) {
+Reference fold_refined_reference(const TriMesh& m, const LiftResult& l, const Patches& pt,
+                                 double inflation, int levels) {
   const double k = 2.0 * inflation;
   std::vector<std::array<Corner, 3>> tris;
   std::vector<int> patch;
@@ -25,7 +27,8 @@ Reference fold_refined_reference(const TriMesh& m, const LiftResult& l, const Pa
     int n = 0;
     for (int i = 0; i < 3; ++i) {
       const int v = m.faces[f][i];
-      c[i] = {m.vertices[v][0], m.vertices[v][1], l.h[v], l.sigma[v], l.base[v], pt.vertex_on_fold[v]};
+      c[i] = {m.vertices[v][0], m.vertices[v][1], l.h[v],
+              l.sigma[v],       l.base[v],        pt.vertex_on_fold[v]};
       if (!c[i].fold) s += c[i].sigma, ++n;
     }
     // A fold corner takes its face's sign (h = 0 there, so only the interpolation sees it).
@@ -44,7 +47,8 @@ Reference fold_refined_reference(const TriMesh& m, const LiftResult& l, const Pa
         continue;
       }
       const Corner a = mid(c[0], c[1]), b = mid(c[1], c[2]), d = mid(c[2], c[0]);
-      for (const auto& q : {std::array<Corner, 3>{c[0], a, d}, {a, c[1], b}, {d, b, c[2]}, {a, b, d}})
+      for (const auto& q :
+           {std::array<Corner, 3>{c[0], a, d}, {a, c[1], b}, {d, b, c[2]}, {a, b, d}})
         next.push_back(q), next_patch.push_back(patch[t]);
     }
     tris.swap(next), patch.swap(next_patch);
@@ -54,7 +58,8 @@ Reference fold_refined_reference(const TriMesh& m, const LiftResult& l, const Pa
   r.triangles.reserve(tris.size());
   for (const auto& c : tris) {
     std::array<Vec3, 3> t;
-    for (int i = 0; i < 3; ++i) t[i] = {c[i].x, c[i].y, c[i].base + k * c[i].sigma * std::sqrt(std::max(c[i].h, 0.0))};
+    for (int i = 0; i < 3; ++i)
+      t[i] = {c[i].x, c[i].y, c[i].base + k * c[i].sigma * std::sqrt(std::max(c[i].h, 0.0))};
     r.triangles.push_back(t);
   }
   return r;

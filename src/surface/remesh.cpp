@@ -23,7 +23,8 @@ using EI = Mesh::Edge_index;
 using FI = Mesh::Face_index;
 using Triangle = Kernel::Triangle_3;
 using TriIt = std::vector<Triangle>::const_iterator;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriIt>>>;
+using Tree =
+    CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriIt>>>;
 
 // Closest point on the vertex's own patch of the reference surface.
 struct ProjectOntoReference {
@@ -44,13 +45,14 @@ struct ProjectOntoReference {
 RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_patch,
                               const std::vector<bool>& edge_is_fold, const EdgeTable& t,
                               double target_edge, int iterations, const Reference* reference) {
-  return isotropic_remesh(in, face_patch, edge_is_fold, t, std::vector<double>(in.faces.size(), target_edge),
-                          iterations, reference);
+  return isotropic_remesh(in, face_patch, edge_is_fold, t,
+                          std::vector<double>(in.faces.size(), target_edge), iterations, reference);
 }
 
 RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_patch,
                               const std::vector<bool>& edge_is_fold, const EdgeTable& t,
-                              const std::vector<double>& face_target, int iterations, const Reference* reference) {
+                              const std::vector<double>& face_target, int iterations,
+                              const Reference* reference) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   Mesh mesh;
   std::vector<VI> vmap;
@@ -109,7 +111,8 @@ RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_pa
     std::vector<std::vector<Triangle>> soup(npatch);
     for (size_t i = 0; i < reference->triangles.size(); ++i) {
       const auto& t = reference->triangles[i];
-      const Triangle tri({t[0][0], t[0][1], t[0][2]}, {t[1][0], t[1][1], t[1][2]}, {t[2][0], t[2][1], t[2][2]});
+      const Triangle tri({t[0][0], t[0][1], t[0][2]}, {t[1][0], t[1][1], t[1][2]},
+                         {t[2][0], t[2][1], t[2][2]});
       if (!tri.is_degenerate()) soup[reference->patch[i]].push_back(tri);
     }
     std::vector<std::unique_ptr<Tree>> trees(npatch);
@@ -132,7 +135,8 @@ RemeshResult isotropic_remesh(const TriMesh& in, const std::vector<int>& face_pa
   }
   r.vertex_on_fold.assign(r.mesh.vertices.size(), false);
   for (EI e : mesh.edges())
-    if (ecst[e]) r.vertex_on_fold[id[mesh.vertex(e, 0)]] = r.vertex_on_fold[id[mesh.vertex(e, 1)]] = true;
+    if (ecst[e])
+      r.vertex_on_fold[id[mesh.vertex(e, 0)]] = r.vertex_on_fold[id[mesh.vertex(e, 1)]] = true;
   for (FI f : mesh.faces()) {
     Tri tr{};
     int k = 0;

@@ -9,7 +9,8 @@ namespace {
 constexpr size_t kMaxLocalPairs = 20000;
 }  // namespace
 
-bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, const Deadline& deadline) {
+bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted,
+                               const Deadline& deadline) {
   constexpr int kRounds = 4;
   VertexNeighbours nbr;  // built at the first intersection
   std::vector<char> done(m.vertices.size(), 0);
@@ -18,8 +19,9 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, c
     deadline.check("the surface stage's self-intersection test");
     // After the first full test, only faces that moved back can meet anything (the rest were
     // clear of each other, or the pairs they formed were reverted).
-    const auto pairs = round == 0 ? self_intersecting_pairs(m, kMaxLocalPairs)
-                                  : self_intersecting_pairs_touching(m, moved_faces, kMaxLocalPairs);
+    const auto pairs = round == 0
+                           ? self_intersecting_pairs(m, kMaxLocalPairs)
+                           : self_intersecting_pairs_touching(m, moved_faces, kMaxLocalPairs);
     if (pairs.empty()) return true;
     if (round == kRounds || pairs.size() >= kMaxLocalPairs) return false;
     if (nbr.start.empty()) nbr = vertex_neighbours(m);

@@ -22,7 +22,8 @@ double median_planar_edge(const TriMesh& m, const surface::EdgeTable& t) {
   std::vector<double> l;
   l.reserve(t.edges.size());
   for (const auto& e : t.edges)
-    l.push_back(std::hypot(m.vertices[e[0]][0] - m.vertices[e[1]][0], m.vertices[e[0]][1] - m.vertices[e[1]][1]));
+    l.push_back(std::hypot(m.vertices[e[0]][0] - m.vertices[e[1]][0],
+                           m.vertices[e[0]][1] - m.vertices[e[1]][1]));
   if (l.empty()) return 0.05;
   std::nth_element(l.begin(), l.begin() + l.size() / 2, l.end());
   return std::max(l[l.size() / 2], 1e-4);
@@ -77,7 +78,8 @@ constexpr int kFoldFadeRings = 4;
 constexpr double kMaxTarget = 0.05;
 constexpr double kStackedMaxTarget = 0.04;  // cusps, T-junctions, bodies in front of others
 constexpr double kFoldRadiusQuantile = 0.05;
-constexpr int kRemeshIterations = 1;  // 2 doubles the remeshing time; no gain measured on the corpus
+constexpr int kRemeshIterations =
+    1;  // 2 doubles the remeshing time; no gain measured on the corpus
 // The adaptive remesher's split / collapse / flip / relax rounds: 2, not 3, before the
 // subdivision (bean.json: remesh 43 -> 34 ms; the corpus stays within the angle bar).
 constexpr int kAdaptiveRemeshRounds = 2;
@@ -111,7 +113,8 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
   const TriMesh before = m;
   for (size_t v = 0; v < nv; ++v) {
     const int s = e.vertex_site[v];
-    if (on_fold[v] || s < 0 || static_cast<size_t>(s) >= site_has_fold.size() || !site_has_fold[s] || sum[v][2] == 0)
+    if (on_fold[v] || s < 0 || static_cast<size_t>(s) >= site_has_fold.size() ||
+        !site_has_fold[s] || sum[v][2] == 0)
       continue;
     const double cx = sum[v][0] / sum[v][2], cy = sum[v][1] / sum[v][2];
     m.vertices[v][0] = before.vertices[v][0] + amount * (cx - before.vertices[v][0]);
@@ -119,15 +122,17 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
   }
 }
 
-size_t count_self_intersections(const TriMesh& m) { return self_intersecting_pairs(m, 1000).size(); }
+size_t count_self_intersections(const TriMesh& m) {
+  return self_intersecting_pairs(m, 1000).size();
+}
 bool self_intersects(const TriMesh& m) { return !self_intersecting_pairs(m, 1).empty(); }
 
 // Remeshing and smoothing must not change what the embedding is: closed, manifold, oriented,
 // the same Euler characteristic and components.
 bool same_surface(const TriMesh& m, const Embedding& e) {
   const MeshTopology t = mesh_topology(m);
-  return t.closed() && t.edge_manifold() && t.oriented() && t.euler_characteristic == e.euler_characteristic &&
-         t.components == e.components;
+  return t.closed() && t.edge_manifold() && t.oriented() &&
+         t.euler_characteristic == e.euler_characteristic && t.components == e.components;
 }
 
 // Target edge length per face of the lift for the remesher: a fraction of the radius of
@@ -139,7 +144,8 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   const TriMesh& mesh = e.mesh;
   std::vector<double> umax(patches.count, 0.0);
   for (size_t f = 0; f < mesh.faces.size(); ++f)
-    for (int v : mesh.faces[f]) umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lift.height[v]));
+    for (int v : mesh.faces[f])
+      umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lift.height[v]));
   const double k = std::max(o.inflation, 0.25);
   const double res = mesh_density(o);
   // Each patch its own target (patch borders are folds, constrained anyway, so this adds no
@@ -157,7 +163,9 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
     std::vector<std::vector<double>> fold_radius(patches.count);
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
       const Tri& tri = mesh.faces[f];
-      if (!(patches.vertex_on_fold[tri[0]] || patches.vertex_on_fold[tri[1]] || patches.vertex_on_fold[tri[2]])) continue;
+      if (!(patches.vertex_on_fold[tri[0]] || patches.vertex_on_fold[tri[1]] ||
+            patches.vertex_on_fold[tri[2]]))
+        continue;
       const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
       const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
       const double det = ux * vy - uy * vx;
@@ -179,7 +187,9 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   const double min_target = kMinTarget / std::max(res, 1.0);
   std::vector<double> patch_target(patches.count);
   for (int p = 0; p < patches.count; ++p)
-    patch_target[p] = std::max(std::min(kTargetPerRadius * radius[p], stacked ? kStackedMaxTarget : kMaxTarget) / res, min_target);
+    patch_target[p] = std::max(
+        std::min(kTargetPerRadius * radius[p], stacked ? kStackedMaxTarget : kMaxTarget) / res,
+        min_target);
   std::vector<double> target(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) target[f] = patch_target[patches.face_patch[f]];
   // Where the lift bends tighter than its patch radius says: the same fraction of the local
@@ -187,12 +197,14 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   if (!vertex_radius.empty())
     for (size_t f = 0; f < mesh.faces.size(); ++f)
       for (int v : mesh.faces[f])
-        target[f] = std::min(target[f], std::max(kTargetPerRadius * vertex_radius[v] / res, min_target));
+        target[f] =
+            std::min(target[f], std::max(kTargetPerRadius * vertex_radius[v] / res, min_target));
   // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
   // turn sharply: a finer zone there, graded into the rest.
   std::vector<Vec2> corners;
   for (size_t v = 0; v < mesh.vertices.size(); ++v)
-    if (v < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0) corners.push_back({mesh.vertices[v][0], mesh.vertices[v][1]});
+    if (v < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0)
+      corners.push_back({mesh.vertices[v][0], mesh.vertices[v][1]});
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const Vec3& a = mesh.vertices[mesh.faces[f][0]];
     for (const Vec2& c : corners)
@@ -208,8 +220,11 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const Vec3 &a = lift.mesh.vertices[mesh.faces[f][0]], &b = lift.mesh.vertices[mesh.faces[f][1]],
                &c = lift.mesh.vertices[mesh.faces[f][2]];
-    const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2], vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
-    const double area = 0.5 * std::sqrt(std::pow(uy * vz - uz * vy, 2) + std::pow(uz * vx - ux * vz, 2) + std::pow(ux * vy - uy * vx, 2));
+    const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2], vx = c[0] - a[0],
+                 vy = c[1] - a[1], vz = c[2] - a[2];
+    const double area =
+        0.5 * std::sqrt(std::pow(uy * vz - uz * vy, 2) + std::pow(uz * vx - ux * vz, 2) +
+                        std::pow(ux * vy - uy * vx, 2));
     estimate += area / (std::sqrt(3.0) / 4 * target[f] * target[f]);
   }
   const double budget = std::max(o.face_budget, 100.0) * res * res;
@@ -222,11 +237,15 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
 
 double mesh_density(const SurfaceOptions& o) {
   // Each level past the first halves the density again (it doubles it back).
-  const double subdivided = o.subdivisions > 0 ? kSubdividedDensity * std::ldexp(1.0, 1 - o.subdivisions) : 1.0;
-  return std::max(o.resolution, 0.1) * (o.remesher == Remesher::Adaptive ? kAdaptiveDensity : 1.0) * subdivided;
+  const double subdivided =
+      o.subdivisions > 0 ? kSubdividedDensity * std::ldexp(1.0, 1 - o.subdivisions) : 1.0;
+  return std::max(o.resolution, 0.1) * (o.remesher == Remesher::Adaptive ? kAdaptiveDensity : 1.0) *
+         subdivided;
 }
 
-TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) { return smooth_surface(e, o, nullptr); }
+TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) {
+  return smooth_surface(e, o, nullptr);
+}
 
 TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceReport* report) {
   SurfaceReport local;
@@ -264,13 +283,15 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // stacked zones next to cusps (before any face budget: a length fixed by the resolution,
     // not one the embedding's triangles decide), and never less than twice the default gap.
     const double stacked_edge = kStackedMaxTarget * kCornerZoneScale / mesh_density(o);
-    const double gap = std::max({2 * surface::LiftOptions{}.gap, stacked_edge, kStackGapPerThickness * umax});
+    const double gap =
+        std::max({2 * surface::LiftOptions{}.gap, stacked_edge, kStackGapPerThickness * umax});
     surface::EmbeddingOrderOptions eo;
     eo.thin_plate = kThinPlateBase;
     eo.smoothing_iterations = kBaseSmoothingIterations;
     eo.pull_length = kBasePullLength;
     eo.thin_plate_rounds = kBaseActiveSetRounds;
-    lifted = surface::lift_by_embedding_order(input, in_edges, lifted, kEmbeddingDepthScale * std::max(umax, w), gap, eo);
+    lifted = surface::lift_by_embedding_order(input, in_edges, lifted,
+                                              kEmbeddingDepthScale * std::max(umax, w), gap, eo);
   }
   rep.used_embedding_order = embedding_order;
   rep.order_rounds = lifted.rounds;
@@ -293,34 +314,42 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   try {
     const std::vector<double> targets =
         face_targets(lifted, in_patches, input, stacked, o,
-                     o.remesher == Remesher::Adaptive ? surface::curvature_radius(lifted.mesh, in_edges, in_patches) : std::vector<double>{});
+                     o.remesher == Remesher::Adaptive
+                         ? surface::curvature_radius(lifted.mesh, in_edges, in_patches)
+                         : std::vector<double>{});
     if (o.remesher == Remesher::Adaptive) {
       // The per-face targets become a field over the embedding's vertices (the finest of
       // their faces); the remesher grades it.
       std::vector<double> field(lifted.mesh.vertices.size(), 1e300);
       for (size_t f = 0; f < lifted.mesh.faces.size(); ++f)
         for (int v : lifted.mesh.faces[f]) field[v] = std::min(field[v], targets[f]);
-      const surface::LiftSurface lift_surface(lifted.mesh, lifted, in_patches, in_edges, o.inflation);
+      const surface::LiftSurface lift_surface(lifted.mesh, lifted, in_patches, in_edges,
+                                              o.inflation);
       surface::AdaptiveRemeshOptions ao;
       ao.deadline = deadline;
       ao.min_target = kMinTarget / mesh_density(o) / 4;
       ao.iterations = kAdaptiveRemeshRounds;
       ao.pinned.assign(lifted.mesh.vertices.size(), false);
-      for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v) ao.pinned[v] = input.vertex_cluster[v] >= 0;
+      for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v)
+        ao.pinned[v] = input.vertex_cluster[v] >= 0;
       surface::AdaptiveRemeshStats st;
       rep.stage_ms["reference"] = ms_since(t0);
       t0 = Clock::now();
-      rm = surface::adaptive_remesh(lifted.mesh, lift_surface, in_patches, in_edges, std::move(field), ao, &st);
-      rep.remesh_splits = st.splits, rep.remesh_collapses = st.collapses, rep.remesh_flips = st.flips;
+      rm = surface::adaptive_remesh(lifted.mesh, lift_surface, in_patches, in_edges,
+                                    std::move(field), ao, &st);
+      rep.remesh_splits = st.splits, rep.remesh_collapses = st.collapses,
+      rep.remesh_flips = st.flips;
     } else {
-      const int levels = std::clamp(static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(mesh_density(o)))), 1,
-                                    kReferenceFoldLevels + 2);
-      const surface::Reference ref = surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
+      const int levels = std::clamp(
+          static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(mesh_density(o)))), 1,
+          kReferenceFoldLevels + 2);
+      const surface::Reference ref =
+          surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
       deadline.check("the surface stage's remeshing");
       rep.stage_ms["reference"] = ms_since(t0);
       t0 = Clock::now();
-      rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold, in_edges, targets,
-                                     kRemeshIterations, &ref);
+      rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold,
+                                     in_edges, targets, kRemeshIterations, &ref);
     }
     rep.stage_ms["remesh"] = ms_since(t0);
     deadline.check("the surface stage's remeshing");
@@ -330,7 +359,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
     // One neighbour average for both steps (the fold vertices' sheets, above or below them in
     // z, as remeshed: smoothing does not swap them).
-    const surface::NeighbourAverage avg = surface::neighbour_average(current, surface::edge_table(current), mask);
+    const surface::NeighbourAverage avg =
+        surface::neighbour_average(current, surface::edge_table(current), mask);
     if (iters > 0) surface::taubin_smooth(current, mask, avg, iters);
     if (o.spring_steps > 0) {
       surface::InflateOptions io;
@@ -341,7 +371,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       io.deadline = deadline;
       rep.spring_steps = surface::mass_spring_inflate(current, mask, avg, io);
     }
-    if (o.anisotropic_iterations > 0) surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
+    if (o.anisotropic_iterations > 0)
+      surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
     rep.stage_ms["smooth"] = ms_since(t0);
   } catch (const LimitError&) {
     throw;
@@ -381,12 +412,14 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     rep.remesh_failed = true;
     rep.fell_back = true;
     result = lift_fallback();
-  } else if (int reverted = 0; surface::revert_where_intersecting(current, rm.mesh, reverted, deadline)) {
+  } else if (int reverted = 0;
+             surface::revert_where_intersecting(current, rm.mesh, reverted, deadline)) {
     // Smoothing moved some sheets into each other (thin lips next to cusps): there, and a few
     // rings around, the remeshed positions (embedded) come back.
     rep.reverted_vertices = reverted;
     result = std::move(current);
-  } else if (deadline.check("the surface stage's self-intersection test"), !self_intersects(rm.mesh)) {
+  } else if (deadline.check("the surface stage's self-intersection test"),
+             !self_intersects(rm.mesh)) {
     rep.fell_back = true;
     result = std::move(rm.mesh);
   } else {

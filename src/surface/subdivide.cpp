@@ -16,11 +16,13 @@ double loop_beta(int n) {
 }
 }  // namespace
 
-Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch, int fade_rings, const TriMesh* safe) {
+Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch, int fade_rings,
+                           const TriMesh* safe) {
   const size_t nv = m.vertices.size(), nf = m.faces.size();
   if (face_patch.size() != nf) throw Error("subdivision: one patch per face expected");
   const TriMesh& lin = safe ? *safe : m;
-  if (lin.vertices.size() != nv || lin.faces.size() != nf) throw Error("subdivision: the safe mesh must share the faces");
+  if (lin.vertices.size() != nv || lin.faces.size() != nf)
+    throw Error("subdivision: the safe mesh must share the faces");
   const EdgeTable t = edge_table(m);
   const size_t ne = t.edges.size();
   for (const auto& ef : t.edge_faces)
@@ -92,7 +94,7 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
   for (size_t e = 0; e < ne; ++e) {
     if (!edge_fold[e]) continue;
     Vec3& q = s.vertices[nv + e];
-    const Vec3& pa = m.vertices[t.edges[e][0]], &pb = m.vertices[t.edges[e][1]];
+    const Vec3 &pa = m.vertices[t.edges[e][0]], &pb = m.vertices[t.edges[e][1]];
     const Vec3 mid{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
     shift[nv + e] = {mid[0] - q[0], mid[1] - q[1], 0};
     q = mid;
@@ -103,9 +105,11 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
   out.face_patch.reserve(4 * nf);
   for (size_t f = 0; f < nf; ++f) {
     const Tri& tri = m.faces[f];
-    const int ab = static_cast<int>(nv) + t.face_edges[f][0], bc = static_cast<int>(nv) + t.face_edges[f][1],
+    const int ab = static_cast<int>(nv) + t.face_edges[f][0],
+              bc = static_cast<int>(nv) + t.face_edges[f][1],
               ca = static_cast<int>(nv) + t.face_edges[f][2];
-    for (const Tri& child : {Tri{tri[0], ab, ca}, Tri{ab, tri[1], bc}, Tri{ca, bc, tri[2]}, Tri{ab, bc, ca}}) {
+    for (const Tri& child :
+         {Tri{tri[0], ab, ca}, Tri{ab, tri[1], bc}, Tri{ca, bc, tri[2]}, Tri{ab, bc, ca}}) {
       s.faces.push_back(child);
       out.face_patch.push_back(face_patch[f]);
     }
@@ -131,7 +135,8 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
         double sx = 0, sy = 0;
         int k = 0;
         for (int i = nb.start[w]; i < nb.start[w + 1]; ++i)
-          if (const int u = nb.neighbour[i]; ring[u] == r - 1) sx += shift[u][0], sy += shift[u][1], ++k;
+          if (const int u = nb.neighbour[i]; ring[u] == r - 1)
+            sx += shift[u][0], sy += shift[u][1], ++k;
         shift[w] = {fade * sx / k, fade * sy / k, 0};
         s.vertices[w][0] += shift[w][0], s.vertices[w][1] += shift[w][1];
       }

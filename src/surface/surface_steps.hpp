@@ -10,9 +10,9 @@ namespace smoothsketch::surface {
 
 // Undirected edges of a triangle mesh with their (one or two) faces.
 struct EdgeTable {
-  std::vector<std::array<int, 2>> edges;        // (a, b), a < b
-  std::vector<std::array<int, 2>> edge_faces;   // second = -1 on a boundary
-  std::vector<std::array<int, 3>> face_edges;   // edge index of (f0,f1), (f1,f2), (f2,f0)
+  std::vector<std::array<int, 2>> edges;       // (a, b), a < b
+  std::vector<std::array<int, 2>> edge_faces;  // second = -1 on a boundary
+  std::vector<std::array<int, 3>> face_edges;  // edge index of (f0,f1), (f1,f2), (f2,f0)
 };
 EdgeTable edge_table(const TriMesh& mesh);
 
@@ -32,19 +32,19 @@ Patches fold_patches(const Embedding& embedding, const EdgeTable& edges);
 // smooth base that keeps every stack in order: front sheet >= back sheet + gap.
 struct LiftOptions {
   double inflation = 1.0;
-  double gap = 0.02;         // between sheets of one stack that do not share a fold
-  int max_rounds = 30;       // ordering rounds; stops earlier when no order is violated
+  double gap = 0.02;            // between sheets of one stack that do not share a fold
+  int max_rounds = 30;          // ordering rounds; stops earlier when no order is violated
   bool inflation_only = false;  // skip the depth order: z = k sigma sqrt(h)
 };
 struct LiftResult {
   TriMesh mesh;
-  std::vector<double> height;      // per vertex: k sigma sqrt(h), the inflation term
+  std::vector<double> height;          // per vertex: k sigma sqrt(h), the inflation term
   std::vector<double> h, sigma, base;  // per vertex (h = 0 and sigma = 0 on folds)
-  double max_order_violation = 0;  // after the last round (0 = every stack in order)
+  double max_order_violation = 0;      // after the last round (0 = every stack in order)
   int rounds = 0;
 };
-LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges, const Patches& patches,
-                          const LiftOptions& options = {});
+LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges,
+                          const Patches& patches, const LiftOptions& options = {});
 
 // Fallback order for drawings the smooth order solve cannot satisfy: base = base_scale x the
 // embedding's depths (always a valid order). With smoothing_iterations > 0 that base is first
@@ -52,37 +52,41 @@ LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges, co
 // full inflation when every pair ends in order; otherwise the inflation is scaled down per
 // vertex only where it would break the embedding's order (order_by_embedding.cpp). Never
 // leaves a stack out of order.
-LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
-                                   double base_scale, double gap, int max_rounds = 60,
-                                   int smoothing_iterations = 0);
+LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges,
+                                   const LiftResult& lift, double base_scale, double gap,
+                                   int max_rounds = 60, int smoothing_iterations = 0);
 // The same with the base relaxation chosen: umbrella steps as above, or (thin_plate) the
 // smoothest base that keeps the order: a thin-plate (bi-Laplacian) solve with a weak pull
 // toward the scaled embedding depths, under every pair's order as an inequality (an
 // active-set loop, thin_plate_base.hpp). Creases where a front sheet drapes over a body
 // behind it become smooth bends. The order guarantee is the same.
 struct EmbeddingOrderOptions {
-  int max_rounds = 60;            // alpha rounds of the fallback
-  int smoothing_iterations = 0;   // umbrella steps (when !thin_plate)
+  int max_rounds = 60;           // alpha rounds of the fallback
+  int smoothing_iterations = 0;  // umbrella steps (when !thin_plate)
   bool thin_plate = false;
-  double pull_length = 0.5;       // features of the embedding depths larger than this survive
-  int thin_plate_rounds = 8;      // active-set rounds, one factorization each
+  double pull_length = 0.5;   // features of the embedding depths larger than this survive
+  int thin_plate_rounds = 8;  // active-set rounds, one factorization each
 };
-LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges, const LiftResult& lift,
-                                   double base_scale, double gap, const EmbeddingOrderOptions& options);
+LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& edges,
+                                   const LiftResult& lift, double base_scale, double gap,
+                                   const EmbeddingOrderOptions& options);
 
 // Radius of curvature of the lift at each vertex, from the turn of the vertex normals along
 // its edges (the largest turn per unit length over the 1-ring); infinite on and next to folds,
 // where the lift's square-root rim is not sampled finely enough to say (the fold parabola
 // there is handled in face_targets). Catches what the patch radius misses: narrow bands
 // between a hole and the outline, saddles, a lip over a body.
-std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges, const Patches& patches);
+std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges,
+                                     const Patches& patches);
 
 // Per vertex: which coordinates may move (fold vertices: z only), and which vertices lie on
 // folds (the smoothing steps balance a fold vertex between its two sheets; empty: none).
 struct MoveMask {
   std::vector<std::array<bool, 3>> free;
   std::vector<bool> fold;
-  static MoveMask all(size_t n) { return {std::vector<std::array<bool, 3>>(n, {true, true, true}), {}}; }
+  static MoveMask all(size_t n) {
+    return {std::vector<std::array<bool, 3>>(n, {true, true, true}), {}};
+  }
   bool on_fold(size_t v) const { return v < fold.size() && fold[v]; }
 };
 
@@ -99,7 +103,8 @@ struct NeighbourAverage {
   std::vector<double> weight;  // each row sums to 1 (empty row: an isolated vertex)
   std::vector<int> degree;
 };
-NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& edges, const MoveMask& mask);
+NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& edges,
+                                   const MoveMask& mask);
 
 // Each vertex's neighbours from the faces alone, CSR (row v is [start[v], start[v + 1])): each
 // face gives a corner its successor, so a closed oriented mesh lists every neighbour once.
@@ -124,27 +129,31 @@ void anisotropic_smooth(TriMesh& mesh, const MoveMask& mask, int iterations = 3)
 // springs push each triangle along its normal proportionally to its area. Explicit damped
 // relaxation until the largest step is below tol * mean edge length or max_steps.
 struct InflateOptions {
-  double pressure = 1.0;     // pressure / spring stiffness ratio, in the normalized frame
-  double step = 0.1;         // fraction of the mean edge length moved per step at most
+  double pressure = 1.0;  // pressure / spring stiffness ratio, in the normalized frame
+  double step = 0.1;      // fraction of the mean edge length moved per step at most
   double tol = 1e-3;
   int max_steps = 200;
-  bool gas_law = false;       // pressure x volume held constant (a stable balance; see inflate.cpp)
-  bool keep_outline = false;  // x, y moves scaled by |n_z|, so side-facing parts stay over the outline
-  Deadline deadline;          // checked every step (a step is a pass over the whole mesh)
+  bool gas_law = false;  // pressure x volume held constant (a stable balance; see inflate.cpp)
+  bool keep_outline =
+      false;          // x, y moves scaled by |n_z|, so side-facing parts stay over the outline
+  Deadline deadline;  // checked every step (a step is a pass over the whole mesh)
 };
 int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const InflateOptions& options = {});
-int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, const InflateOptions& options);
+int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg,
+                        const InflateOptions& options);
 // The pressure at which `mesh` is in equilibrium on average: the springs' pull along the
 // vertex normals, summed over movable vertices, balanced by the pressure's push. Relaxing at
 // that pressure keeps the overall size and evens out curvature (flat parts swell, creases
 // relax), with no constant tied to the drawing's size or mesh density.
 double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, bool keep_outline = false);
-double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, bool keep_outline);
+double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg,
+                            bool keep_outline);
 
 // Where `m` intersects itself, the vertices of the intersecting faces and (round r) r + 1
 // rings around them take their positions in `safe` (same connectivity, embedded), up to 4
 // rounds: true once nothing intersects; false past that or for a non-local tangle.
-bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted, const Deadline& deadline = {});
+bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted,
+                               const Deadline& deadline = {});
 
 // One level of Loop subdivision (1-to-4) of a closed mesh cut into patches by its folds:
 // Loop's rules off the folds; fold vertices keep x, y over the drawing (a new one at its
@@ -158,8 +167,8 @@ struct Subdivision {
   std::vector<int> face_patch;
   std::vector<bool> vertex_on_fold;
 };
-Subdivision loop_subdivide(const TriMesh& mesh, const std::vector<int>& face_patch, int fade_rings = 4,
-                           const TriMesh* safe = nullptr);
+Subdivision loop_subdivide(const TriMesh& mesh, const std::vector<int>& face_patch,
+                           int fade_rings = 4, const TriMesh* safe = nullptr);
 
 // The smooth surface the remesher projects onto: the lift's triangles with those touching a
 // fold split 1-to-4 `levels` times, h / sigma / base interpolated linearly and z recomputed
@@ -169,8 +178,8 @@ struct Reference {
   std::vector<std::array<Vec3, 3>> triangles;
   std::vector<int> patch;
 };
-Reference fold_refined_reference(const TriMesh& lifted, const LiftResult& lift, const Patches& patches,
-                                 double inflation, int levels = 4);
+Reference fold_refined_reference(const TriMesh& lifted, const LiftResult& lift,
+                                 const Patches& patches, double inflation, int levels = 4);
 
 // CGAL isotropic remeshing (Kobbelt et al. 2000 style) at a target edge length; faces keep
 // their patch (patch borders are preserved and each vertex is projected onto its own patch),
@@ -182,7 +191,8 @@ struct RemeshResult {
 };
 RemeshResult isotropic_remesh(const TriMesh& mesh, const std::vector<int>& face_patch,
                               const std::vector<bool>& edge_is_fold, const EdgeTable& edges,
-                              double target_edge, int iterations = 3, const Reference* reference = nullptr);
+                              double target_edge, int iterations = 3,
+                              const Reference* reference = nullptr);
 // The same with a target edge length per face of the input (rounded to steps of sqrt 2; at
 // most 64 times finer than the largest).
 RemeshResult isotropic_remesh(const TriMesh& mesh, const std::vector<int>& face_patch,

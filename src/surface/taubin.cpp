@@ -16,7 +16,8 @@ RowSparse laplacian(const TriMesh& mesh, const NeighbourAverage& a) {
   trips.reserve(a.neighbour.size() + n);
   for (int v = 0; v < n; ++v) {
     if (a.start[v + 1] > a.start[v]) trips.emplace_back(v, v, -1.0);
-    for (int k = a.start[v]; k < a.start[v + 1]; ++k) trips.emplace_back(v, a.neighbour[k], a.weight[k]);
+    for (int k = a.start[v]; k < a.start[v + 1]; ++k)
+      trips.emplace_back(v, a.neighbour[k], a.weight[k]);
   }
   RowSparse L(n, n);
   L.setFromTriplets(trips.begin(), trips.end());
@@ -26,11 +27,12 @@ RowSparse laplacian(const TriMesh& mesh, const NeighbourAverage& a) {
 
 void taubin_smooth(TriMesh& mesh, const MoveMask& mask, int iterations, double lambda, double mu) {
   if (mesh.vertices.empty() || iterations <= 0) return;
-  taubin_smooth(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask), iterations, lambda, mu);
+  taubin_smooth(mesh, mask, neighbour_average(mesh, edge_table(mesh), mask), iterations, lambda,
+                mu);
 }
 
-void taubin_smooth(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, int iterations, double lambda,
-                   double mu) {
+void taubin_smooth(TriMesh& mesh, const MoveMask& mask, const NeighbourAverage& avg, int iterations,
+                   double lambda, double mu) {
   const int n = static_cast<int>(mesh.vertices.size());
   if (n == 0 || iterations <= 0) return;
   const RowSparse L = laplacian(mesh, avg);

@@ -34,23 +34,27 @@ double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 }  // namespace
 
-std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t, const std::vector<double>& b0,
-                                    const std::vector<PairBound>& bounds, const ThinPlateBaseOptions& o,
-                                    ThinPlateBaseStats* stats) {
+std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
+                                    const std::vector<double>& b0,
+                                    const std::vector<PairBound>& bounds,
+                                    const ThinPlateBaseOptions& o, ThinPlateBaseStats* stats) {
   const int nv = static_cast<int>(m.vertices.size());
   std::vector<double> w(t.edges.size(), 0.0);
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
   for (size_t f = 0; f < m.faces.size(); ++f) {
     const Tri& tri = m.faces[f];
     const Vec3 &p = m.vertices[tri[0]], &q = m.vertices[tri[1]], &r = m.vertices[tri[2]];
-    const double area = 0.5 * std::abs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+    const double area =
+        0.5 * std::abs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
     for (int k = 0; k < 3; ++k) {
       mass[tri[k]] += area / 3;
-      w[t.face_edges[f][k]] += 0.5 * planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]], m.vertices[tri[(k + 1) % 3]]);
+      w[t.face_edges[f][k]] += 0.5 * planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]],
+                                                m.vertices[tri[(k + 1) % 3]]);
     }
   }
   const double mean_mass = std::max(mass.sum() / std::max(nv, 1), 1e-300);
-  for (int v = 0; v < nv; ++v) mass[v] = std::max(mass[v], 1e-3 * mean_mass);  // sliver triangles only
+  for (int v = 0; v < nv; ++v)
+    mass[v] = std::max(mass[v], 1e-3 * mean_mass);  // sliver triangles only
 
   const double beta = 1.0 / (o.pull_length * o.pull_length);
   SpMat S(nv, nv);  // L + beta M
@@ -66,7 +70,8 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t, const 
     S.setFromTriplets(lt.begin(), lt.end());
   }
   Eigen::SimplicialLDLT<SpMat> solver(S);
-  if (solver.info() != Eigen::Success) throw Error("surface: the thin-plate base system failed to factorize");
+  if (solver.info() != Eigen::Success)
+    throw Error("surface: the thin-plate base system failed to factorize");
   // A^-1 x with A = S M^-1 S.
   auto apply_inverse = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     Eigen::VectorXd y = solver.solve(x);
@@ -139,7 +144,8 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t, const 
   st.active = static_cast<int>(held.size());
   std::vector<double> out(b.data(), b.data() + nv);
   st.worst_violation = 0;
-  for (const PairBound& c : bounds) st.worst_violation = std::max(st.worst_violation, c.min_diff - (out[c.front] - out[c.back]));
+  for (const PairBound& c : bounds)
+    st.worst_violation = std::max(st.worst_violation, c.min_diff - (out[c.front] - out[c.back]));
   if (stats) *stats = st;
   return out;
 }

@@ -18,15 +18,16 @@ struct ThinPlateBaseOptions {
   // units): features of the start base larger than that survive, smaller ones (its kinks)
   // are smoothed away; a held pair lifts its surroundings over about that distance.
   double pull_length = 0.5;
-  int max_rounds = 30;     // active-set rounds (cheap: no refactorization)
-  int max_columns = 800;   // vertices of held pairs whose response is computed (2 solves each)
-  double add_fraction = 1.0;  // a round holds the violated pairs at least this fraction of the worst
-  double margin = 0.0;     // aimed past each bound, so a small residual stays on the safe side
+  int max_rounds = 30;    // active-set rounds (cheap: no refactorization)
+  int max_columns = 800;  // vertices of held pairs whose response is computed (2 solves each)
+  double add_fraction =
+      1.0;              // a round holds the violated pairs at least this fraction of the worst
+  double margin = 0.0;  // aimed past each bound, so a small residual stays on the safe side
 };
 
 struct ThinPlateBaseStats {
   int rounds = 0;
-  int active = 0;           // pairs held at their bound in the last round
+  int active = 0;              // pairs held at their bound in the last round
   double worst_violation = 0;  // max over pairs of min_diff - (base[front] - base[back])
 };
 
@@ -35,8 +36,10 @@ struct ThinPlateBaseStats {
 // subject to the bounds, by a primal-dual active set loop (held pairs exactly at their bound
 // through a Schur complement). When a limit stops the loop some bounds may be short (see
 // stats); the caller repairs that.
-std::vector<double> thin_plate_base(const TriMesh& mesh, const EdgeTable& edges, const std::vector<double>& b0,
-                                    const std::vector<PairBound>& bounds, const ThinPlateBaseOptions& options = {},
+std::vector<double> thin_plate_base(const TriMesh& mesh, const EdgeTable& edges,
+                                    const std::vector<double>& b0,
+                                    const std::vector<PairBound>& bounds,
+                                    const ThinPlateBaseOptions& options = {},
                                     ThinPlateBaseStats* stats = nullptr);
 
 }  // namespace smoothsketch::surface

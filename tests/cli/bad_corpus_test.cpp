@@ -38,8 +38,10 @@ std::vector<BadCase> load_cases() {
     b.file = c.at("file").get<std::string>();
     b.exit_code = c.at("exit").get<int>();
     const auto& m = c.at("message");
-    if (m.is_string()) b.messages.push_back(m.get<std::string>());
-    else b.messages = m.get<std::vector<std::string>>();
+    if (m.is_string())
+      b.messages.push_back(m.get<std::string>());
+    else
+      b.messages = m.get<std::vector<std::string>>();
     b.pending = c.value("pending", "");
     if (c.contains("args")) b.extra_args = c.at("args").get<std::vector<std::string>>();
     cases.push_back(b);
@@ -51,7 +53,9 @@ std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
   // Injective: "a-b.json" and "a_b.json" both live in the folder.
   std::string n;
   for (char c : info.param.file)
-    n += std::isalnum(static_cast<unsigned char>(c)) ? std::string(1, c) : c == '_' ? std::string("__") : std::string("_");
+    n += std::isalnum(static_cast<unsigned char>(c)) ? std::string(1, c)
+         : c == '_'                                  ? std::string("__")
+                                                     : std::string("_");
   return n;
 }
 
@@ -59,9 +63,11 @@ std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
 bool readers_landed() {
   static const bool landed = [] {
     TempDir dir("probe");
-    const CliResult r = run_cli({"mesh", (fs::path(SMOOTHSKETCH_TEST_DATA) / "sketches/circle.json").string(),
-                                 "-o", (dir / "c.obj").string()});
-    return !contains_ci(r.err, "sketches is not supported yet") && !contains_ci(r.err, "sketches are not supported yet");
+    const CliResult r =
+        run_cli({"mesh", (fs::path(SMOOTHSKETCH_TEST_DATA) / "sketches/circle.json").string(), "-o",
+                 (dir / "c.obj").string()});
+    return !contains_ci(r.err, "sketches is not supported yet") &&
+           !contains_ci(r.err, "sketches are not supported yet");
   }();
   return landed;
 }
@@ -71,19 +77,24 @@ class BadInput : public ::testing::TestWithParam<BadCase> {};
 TEST_P(BadInput, AnsweredWithMessageExitCodeAndNoOutput) {
   const BadCase& c = GetParam();
   ASSERT_TRUE(fs::exists(kBad / c.file)) << c.file << " is listed in expected.json but missing";
-  if (!readers_landed()) GTEST_SKIP() << "the sketch readers have not landed (placeholder answers 'not supported yet')";
+  if (!readers_landed())
+    GTEST_SKIP() << "the sketch readers have not landed (placeholder answers 'not supported yet')";
   TempDir dir("bad");
   // 1. No output file appears (nor a stray temporary).
-  std::vector<std::string> args = {"mesh", (kBad / c.file).string(), "-o", (dir / "out.obj").string(),
+  std::vector<std::string> args = {"mesh",     (kBad / c.file).string(),
+                                   "-o",       (dir / "out.obj").string(),
                                    "--report", (dir / "report.json").string()};
   args.insert(args.end(), c.extra_args.begin(), c.extra_args.end());
   const CliResult r = run_cli(args);
   if (!c.pending.empty() && is_placeholder_answer(r))
-    GTEST_SKIP() << "the " << c.pending << " stage has not landed; its placeholder answers: " << r.err;
+    GTEST_SKIP() << "the " << c.pending
+                 << " stage has not landed; its placeholder answers: " << r.err;
   EXPECT_EQ(r.exit_code, c.exit_code) << "stderr: " << r.err << " signal " << r.signal;
-  for (const std::string& m : c.messages) EXPECT_TRUE(contains_ci(r.err, m)) << "missing '" << m << "' in: " << r.err;
+  for (const std::string& m : c.messages)
+    EXPECT_TRUE(contains_ci(r.err, m)) << "missing '" << m << "' in: " << r.err;
   EXPECT_TRUE(list_files(dir.path()).empty()) << "files were written for a bad input";
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "expected one message line: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1)
+      << "expected one message line: " << r.err;
   // 2. An existing output file is left untouched.
   const std::string before = "previous content\n";
   std::ofstream(dir / "out.obj") << before;

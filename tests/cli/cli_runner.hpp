@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -48,7 +48,8 @@ inline bool contains_ci(const std::string& hay, const std::string& needle) {
 class TempDir {
  public:
   explicit TempDir(const std::string& tag) {
-    std::string name = "smoothsketch-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++);
+    std::string name = "smoothsketch-" + tag + "-" + std::to_string(::getpid()) + "-" +
+                       std::to_string(counter()++);
     for (char& c : name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
     path_ = std::filesystem::temp_directory_path() / name;
@@ -101,8 +102,10 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
 
 // Writes a sketch with one closed circle of `n` points (centre (c, c), radius r, counter-
 // clockwise on screen), each point `repeat` times; fast enough for 10^6 points.
-inline void write_circle_json(const std::filesystem::path& path, double c, double r, std::size_t n, int repeat = 1) {
-  std::string s = R"({"format":"smoothsketch-strokes","version":1,"strokes":[{"closed":true,"points":[)";
+inline void write_circle_json(const std::filesystem::path& path, double c, double r, std::size_t n,
+                              int repeat = 1) {
+  std::string s =
+      R"({"format":"smoothsketch-strokes","version":1,"strokes":[{"closed":true,"points":[)";
   s.reserve(n * repeat * 40 + 128);
   char buf[64];
   const auto num = [&](double v) {

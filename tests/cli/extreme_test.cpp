@@ -30,8 +30,9 @@ struct Meshed {
 
 Meshed mesh_file(const fs::path& input, std::vector<std::string> extra = {}) {
   TempDir dir("extreme");
-  std::vector<std::string> args = {"mesh", input.string(), "-o", (dir / "m.obj").string(), "--report",
-                                   (dir / "r.json").string()};
+  std::vector<std::string> args = {"mesh",     input.string(),
+                                   "-o",       (dir / "m.obj").string(),
+                                   "--report", (dir / "r.json").string()};
   args.insert(args.end(), extra.begin(), extra.end());
   Meshed m;
   m.run = run_cli(args);
@@ -48,7 +49,9 @@ Meshed mesh_file(const fs::path& input, std::vector<std::string> extra = {}) {
   return m;
 }
 
-void write_circle(const fs::path& p, double c, double r, std::size_t n) { write_circle_json(p, c, r, n); }
+void write_circle(const fs::path& p, double c, double r, std::size_t n) {
+  write_circle_json(p, c, r, n);
+}
 
 class Extreme : public ::testing::Test {
  protected:
@@ -72,12 +75,14 @@ class Extreme : public ::testing::Test {
     EXPECT_EQ(m.report["closed"], true) << what;
     EXPECT_EQ(m.report["edge_manifold"], true) << what;
     for (int k = 0; k < 3; ++k)
-      EXPECT_TRUE(std::isfinite(m.box.lo[k]) && std::isfinite(m.box.hi[k])) << what << " axis " << k;
+      EXPECT_TRUE(std::isfinite(m.box.lo[k]) && std::isfinite(m.box.hi[k]))
+          << what << " axis " << k;
     if (tame_->run.exit_code != 0) return;  // nothing to compare with
     for (const char* key : {"closed", "edge_manifold", "oriented", "genus", "components"})
       EXPECT_EQ(m.report[key], tame_->report[key]) << what << ": " << key;
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(m.box.size(k) / scale, tame_->box.size(k), 0.02 * tame_->box.size(0)) << what << " axis " << k;
+      EXPECT_NEAR(m.box.size(k) / scale, tame_->box.size(k), 0.02 * tame_->box.size(0))
+          << what << " axis " << k;
   }
   static Meshed* tame_;
 };
@@ -101,7 +106,8 @@ TEST_F(Extreme, ThousandTimesLargerAndSmaller) {
 
 TEST_F(Extreme, DuplicatePoints) {
   expect_twin(mesh_file(kExtreme / "circle-duplicate-points.json"), 1, "every point three times");
-  expect_twin(mesh_file(kExtreme / "circle-repeated-first-point.json"), 1, "first point repeated at the end");
+  expect_twin(mesh_file(kExtreme / "circle-repeated-first-point.json"), 1,
+              "first point repeated at the end");
 }
 
 TEST_F(Extreme, MillionPointStroke) {
@@ -112,7 +118,8 @@ TEST_F(Extreme, MillionPointStroke) {
 
 TEST_F(Extreme, TriangleLimit) {
   // A generous time limit: this is about the triangle limit, and sanitizer builds are slow.
-  const Meshed tris = mesh_file(kExtreme / "circle-tame.json", {"--max-triangles", "10", "--time-limit", "120"});
+  const Meshed tris =
+      mesh_file(kExtreme / "circle-tame.json", {"--max-triangles", "10", "--time-limit", "120"});
   EXPECT_EQ(tris.run.exit_code, 5) << tris.run.err;
   EXPECT_TRUE(contains_ci(tris.run.err, "limit of 10")) << tris.run.err;
   EXPECT_TRUE(contains_ci(tris.run.err, "triangles")) << tris.run.err;
@@ -122,7 +129,8 @@ TEST_F(Extreme, TriangleLimit) {
 TEST(Limits, PointsStrokesAndFileSizeAreConfigurable) {
   const fs::path tame = kExtreme / "circle-tame.json";
   const CliResult probe = run_cli({"mesh", tame.string(), "-o", "/nonexistent/x.obj"});
-  if (contains_ci(probe.err, "sketches is not supported yet")) GTEST_SKIP() << "sketch readers not landed";
+  if (contains_ci(probe.err, "sketches is not supported yet"))
+    GTEST_SKIP() << "sketch readers not landed";
   const Meshed points = mesh_file(tame, {"--max-points", "10"});
   EXPECT_EQ(points.run.exit_code, 5) << points.run.err;
   EXPECT_TRUE(contains_ci(points.run.err, "limit of 10 points")) << points.run.err;
@@ -144,7 +152,8 @@ TEST(Limits, TooManyStrokesIsALimitNotACrash) {
       f << (i ? "," : "") << R"({"closed":true,"points":[[0,0],[1,0],[1,1]]})";
     f << "]}";
   }
-  const CliResult r = run_cli({"mesh", (dir / "many.json").string(), "-o", (dir / "m.obj").string()});
+  const CliResult r =
+      run_cli({"mesh", (dir / "many.json").string(), "-o", (dir / "m.obj").string()});
   if (is_placeholder_answer(r)) GTEST_SKIP() << "sketch readers not landed: " << r.err;
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_TRUE(contains_ci(r.err, "limit of 10000")) << r.err;

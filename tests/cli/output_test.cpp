@@ -51,7 +51,8 @@ TEST(CliOutput, UnsupportedExtensionAndMissingInputWriteNothing) {
   const CliResult ext = run_cli({"mesh", circle.string(), "-o", (dir / "m.xyz").string()});
   EXPECT_EQ(ext.exit_code, 3) << ext.err;
   EXPECT_TRUE(contains_ci(ext.err, "unsupported output extension")) << ext.err;
-  const CliResult missing = run_cli({"mesh", (dir / "nope.json").string(), "-o", (dir / "m.obj").string()});
+  const CliResult missing =
+      run_cli({"mesh", (dir / "nope.json").string(), "-o", (dir / "m.obj").string()});
   EXPECT_EQ(missing.exit_code, 6) << missing.err;
   EXPECT_TRUE(contains_ci(missing.err, "nope.json")) << missing.err;
   const CliResult usage = run_cli({"mesh", circle.string()});

@@ -26,7 +26,8 @@ TEST(Watchdog, ReturnsTheResultInTime) {
 
 TEST(Watchdog, RethrowsTheWorkersError) {
   std::atomic<bool> cancel{false};
-  EXPECT_THROW(cli::run_with_watchdog(5.0, cancel, []() -> int { throw Error("bad stroke", 3); }), Error);
+  EXPECT_THROW(cli::run_with_watchdog(5.0, cancel, []() -> int { throw Error("bad stroke", 3); }),
+               Error);
 }
 
 TEST(WatchdogDeathTest, ExitsWithTheLimitCodeWhenWorkOverruns) {
@@ -75,9 +76,11 @@ TEST(Watchdog, CliEnforcesTimeLimitWithoutWritingOutput) {
   TempDir dir("watchdog");
   write_circle_json(dir / "big.json", 240, 200, 1'000'000);
   fs::create_directories(dir / "out");
-  const CliResult r = run_cli({"mesh", (dir / "big.json").string(), "-o", (dir / "out/m.obj").string(),
-                               "--time-limit", "0.1", "--max-points", "100000000"});
-  if (is_placeholder_answer(r) && contains_ci(r.err, "sketches")) GTEST_SKIP() << "sketch readers not landed";
+  const CliResult r =
+      run_cli({"mesh", (dir / "big.json").string(), "-o", (dir / "out/m.obj").string(),
+               "--time-limit", "0.1", "--max-points", "100000000"});
+  if (is_placeholder_answer(r) && contains_ci(r.err, "sketches"))
+    GTEST_SKIP() << "sketch readers not landed";
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_TRUE(contains_ci(r.err, "time limit of 0.1 s")) << r.err;
   EXPECT_TRUE(list_files(dir / "out").empty());

@@ -26,7 +26,8 @@ PreparedSketch back_leg() {
   // The leg: down on the left, round the foot, up on the right (surface on its left).
   auto bottom = [](double x) { return 0.2 - 0.5 * std::sqrt(1 - (x / 0.9) * (x / 0.9)); };
   Stroke leg;
-  for (int i = 0; i <= 40; ++i) leg.points.push_back({-0.2, bottom(-0.2) - (bottom(-0.2) + 0.6) * i / 40.0});
+  for (int i = 0; i <= 40; ++i)
+    leg.points.push_back({-0.2, bottom(-0.2) - (bottom(-0.2) + 0.6) * i / 40.0});
   for (int i = 1; i < 30; ++i) {
     const double a = 3.141592653589793 * (1 + static_cast<double>(i) / 30);
     leg.points.push_back({0.2 * std::cos(a), -0.6 + 0.2 * std::sin(a)});
@@ -57,10 +58,12 @@ TEST(BackLeg, OffersTheOneBodyCompletionThroughTwoHiddenCusps) {
   const auto& P = a.paths[0].points;
   const double t_level = ps.endpoints[0].position.y;
   for (int k : a.paths[0].hidden_cusps) EXPECT_GT(P[k].y, t_level);
-  for (int i = a.paths[0].hidden_cusps[0]; i <= a.paths[0].hidden_cusps[1]; ++i) EXPECT_GT(P[i].y, t_level);
+  for (int i = a.paths[0].hidden_cusps[0]; i <= a.paths[0].hidden_cusps[1]; ++i)
+    EXPECT_GT(P[i].y, t_level);
   if (const char* dir = std::getenv("SMOOTHSKETCH_DUMP_DIR"))
     for (size_t k = 0; k < c.alternatives.size(); ++k)
-      std::ofstream(std::string(dir) + "/back_leg." + std::to_string(k) + ".svg") << completion_svg(ps, c, int(k));
+      std::ofstream(std::string(dir) + "/back_leg." + std::to_string(k) + ".svg")
+          << completion_svg(ps, c, int(k));
 }
 
 }  // namespace

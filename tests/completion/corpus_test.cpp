@@ -19,14 +19,17 @@ struct Case {
 
 Completion run(const std::string& rel, PreparedSketch* prepared = nullptr) {
   // The real sketch stage (reading, resampling, smoothing, snapping), as the CLI runs it.
-  PreparedSketch ps = prepare_sketch(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel));
+  PreparedSketch ps =
+      prepare_sketch(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel));
   Completion c = complete_drawing(ps);
   if (const char* dir = std::getenv("SMOOTHSKETCH_DUMP_DIR")) {
     std::string name = rel;
     std::replace(name.begin(), name.end(), '/', '_');
     for (size_t k = 0; k < c.alternatives.size(); ++k) {
-      std::ofstream(std::string(dir) + "/" + name + "." + std::to_string(k) + ".svg") << completion_svg(ps, c, int(k));
-      std::ofstream(std::string(dir) + "/" + name + "." + std::to_string(k) + ".json") << completion_json(ps, c, int(k), name);
+      std::ofstream(std::string(dir) + "/" + name + "." + std::to_string(k) + ".svg")
+          << completion_svg(ps, c, int(k));
+      std::ofstream(std::string(dir) + "/" + name + "." + std::to_string(k) + ".json")
+          << completion_json(ps, c, int(k), name);
     }
   }
   if (prepared) *prepared = ps;
@@ -47,7 +50,8 @@ TEST_P(CorpusTest, DefaultCompletionHasTheExpectedTopology) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, CorpusTest,
-                         ::testing::Values(Case{"sketches/bean.json", 0, 1}, Case{"sketches/snake.json", 0, 1},
+                         ::testing::Values(Case{"sketches/bean.json", 0, 1},
+                                           Case{"sketches/snake.json", 0, 1},
                                            Case{"sketches/leg_front.json", 0, 1},
                                            Case{"sketches/torus_swallowtail.json", 1, 1},
                                            Case{"sketches/two_blobs.json", 0, 2},
@@ -58,7 +62,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, CorpusTest,
 TEST(Corpus, TorusObliqueHasAGenusOneAlternative) {
   const Completion c = run("sketches/torus_oblique.json");
   bool torus = false;
-  for (const auto& a : c.alternatives) torus |= a.genus == 1 && a.components == 1 && a.euler_characteristic == 0;
+  for (const auto& a : c.alternatives)
+    torus |= a.genus == 1 && a.components == 1 && a.euler_characteristic == 0;
   EXPECT_TRUE(torus);
   EXPECT_EQ(c.alternatives[0].genus, 0);  // the paper's single cusp-cusp arc ranks first
 }
@@ -77,7 +82,7 @@ TEST(Corpus, TwoBlobsAlsoOffersTheOneBodyCompletion) {
 struct Trace {
   const char* file;
   std::vector<std::vector<int>> labels_per_curve;  // distinct labels of each curve, sorted
-  std::vector<int> sheets;                          // bounded regions with sheets, sorted
+  std::vector<int> sheets;                         // bounded regions with sheets, sorted
 };
 
 std::vector<int> distinct(const std::vector<int>& v) {
@@ -123,9 +128,10 @@ namespace {
 // The paneling stage (build_panels, its own exact arrangement) agrees with the completion's
 // Morse chi and component count on every alternative of every corpus drawing.
 TEST(Corpus, PanelingAgreesWithTheCompletionsTopology) {
-  for (const char* f : {"sketches/bean.json", "sketches/snake.json", "sketches/leg_front.json",
-                        "sketches/torus_oblique.json", "sketches/torus_swallowtail.json", "sketches/two_blobs.json",
-                        "sketches/torus_sphere.json", "generated/bean.json", "generated/dumbbell_endon.json"}) {
+  for (const char* f :
+       {"sketches/bean.json", "sketches/snake.json", "sketches/leg_front.json",
+        "sketches/torus_oblique.json", "sketches/torus_swallowtail.json", "sketches/two_blobs.json",
+        "sketches/torus_sphere.json", "generated/bean.json", "generated/dumbbell_endon.json"}) {
     PreparedSketch ps;
     const Completion c = run(f, &ps);
     for (size_t k = 0; k < c.alternatives.size(); ++k) {
@@ -133,7 +139,8 @@ TEST(Corpus, PanelingAgreesWithTheCompletionsTopology) {
       // Generic placement: no hidden path passes through another endpoint.
       for (const auto& p : a.paths)
         for (size_t e = 0; e < ps.endpoints.size(); ++e) {
-          if (static_cast<int>(e) == p.from_endpoint || static_cast<int>(e) == p.to_endpoint) continue;
+          if (static_cast<int>(e) == p.from_endpoint || static_cast<int>(e) == p.to_endpoint)
+            continue;
           double d = 1e300;
           for (Vec2 q : p.points) d = std::min(d, norm(q - ps.endpoints[e].position));
           EXPECT_GT(d, 0.003) << f << " alternative " << k << " endpoint " << e;
@@ -165,12 +172,13 @@ TEST(Corpus, CuspCuspArcsLieOnTheStrokesLeft) {
   PreparedSketch leg;
   const Completion l = run("sketches/leg_front.json", &leg);
   const HiddenPath *cc = nullptr, *tt = nullptr;
-  for (const auto& p : l.alternatives[0].paths) (leg.endpoints[p.from_endpoint].kind == EndpointKind::Cusp ? cc : tt) = &p;
+  for (const auto& p : l.alternatives[0].paths)
+    (leg.endpoints[p.from_endpoint].kind == EndpointKind::Cusp ? cc : tt) = &p;
   ASSERT_TRUE(cc && tt);
   const double cusp_y = leg.endpoints[cc->from_endpoint].position.y;
   const double low = cc->points[cc->points.size() / 2].y;
-  EXPECT_LT(low, cusp_y);                                   // hangs down from the cusps
-  EXPECT_GT(low, tt->points[tt->points.size() / 2].y);      // and stays above the body's arc
+  EXPECT_LT(low, cusp_y);                               // hangs down from the cusps
+  EXPECT_GT(low, tt->points[tt->points.size() / 2].y);  // and stays above the body's arc
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ inline Stroke arc(Vec2 c, double r, double a0, double a1, double spacing) {
 // 2 (n - 1) endpoints; the expected completion closes every circle behind its neighbour.
 inline std::vector<Stroke> circle_chain(int n, Vec2 origin, double r, double spacing) {
   std::vector<Stroke> out;
-  out.push_back(circle(origin, r, std::max(24, static_cast<int>(2 * std::numbers::pi * r / spacing))));
+  out.push_back(
+      circle(origin, r, std::max(24, static_cast<int>(2 * std::numbers::pi * r / spacing))));
   const double d = 1.5 * r;
   // circle k+1 (centre +d along x) meets circle k where cos(a) = d / (2r) seen from circle k+1's
   // centre: the visible arc runs counter-clockwise outside circle k.

@@ -30,7 +30,8 @@ TEST(Energy, CurveTermIsExpOfLengthTimesTotalTurning) {
   // (0,0) -> (1,0) -> (1,1): length 2, one right angle.
   EXPECT_NEAR(curve_energy({{{0, 0}, {1, 0}, {1, 1}}}), std::exp(2.0) * pi / 2, 1e-12);
   // |dtheta| adds left and right turns: a zig-zag of +45 and -45 degrees.
-  EXPECT_NEAR(curve_energy({{{0, 0}, {1, 0}, {2, 1}, {3, 1}}}), std::exp(2 + std::sqrt(2.0)) * pi / 2, 1e-12);
+  EXPECT_NEAR(curve_energy({{{0, 0}, {1, 0}, {2, 1}, {3, 1}}}),
+              std::exp(2 + std::sqrt(2.0)) * pi / 2, 1e-12);
   // Two pieces joined at a hidden cusp: lengths add, the reversal itself is not a turn.
   EXPECT_NEAR(curve_energy({{{0, 0}, {1, 0}}, {{1, 0}, {0, 0.1}}}), 0.0, 1e-12);
 }
@@ -62,7 +63,8 @@ TEST(Energy, PairEnergyIsCurvePlusEndpointTerm) {
   const HiddenPath& arc = opts[0].path;
   EXPECT_EQ(arc.kind, PathKind::Arc);
   // By hand: the 16-segment polyline of the Bezier from the E-T to the S-T along their tangents.
-  const Vec2 pe = eps[e].info.position, ps_ = eps[s].info.position, te = eps[e].info.tangent, ts = eps[s].info.tangent;
+  const Vec2 pe = eps[e].info.position, ps_ = eps[s].info.position, te = eps[e].info.tangent,
+             ts = eps[s].info.tangent;
   const double D = norm(ps_ - pe);
   const Vec2 c1 = pe + (D / 3) * te, c2 = ps_ - (D / 3) * ts;
   double length = 0, turning = 0;
@@ -98,16 +100,17 @@ TEST(Endpoints, TableFollowsTheDesignNote) {
     EXPECT_FALSE(g.info.is_t);
     EXPECT_EQ(g.info.hidden_label, 1);
     const Vec2 t = g.stroke_tangent;
-    EXPECT_NEAR(dot(g.info.tangent, t), -1, 1e-12);                         // cusp: opposite
-    EXPECT_NEAR(dot(g.info.ray, t), g.info.is_end ? -1 : 1, 1e-12);         // E: -t, S: +t
+    EXPECT_NEAR(dot(g.info.tangent, t), -1, 1e-12);                  // cusp: opposite
+    EXPECT_NEAR(dot(g.info.ray, t), g.info.is_end ? -1 : 1, 1e-12);  // E: -t, S: +t
   }
-  const PreparedSketch blobs = testing::prepare_world(testing::circle_chain(2, {-0.4, 0}, 0.5, 0.01));
+  const PreparedSketch blobs =
+      testing::prepare_world(testing::circle_chain(2, {-0.4, 0}, 0.5, 0.01));
   for (const auto& g : endpoint_table(blobs)) {
     EXPECT_TRUE(g.info.is_t);
     EXPECT_EQ(g.info.hidden_label, 2);
     const Vec2 t = g.stroke_tangent;
-    EXPECT_NEAR(dot(g.info.tangent, t), 1, 1e-12);                           // T: the tangent ray
-    EXPECT_NEAR(dot(g.info.ray, t), g.info.is_end ? 1 : -1, 1e-12);           // E: +t, S: -t
+    EXPECT_NEAR(dot(g.info.tangent, t), 1, 1e-12);                   // T: the tangent ray
+    EXPECT_NEAR(dot(g.info.ray, t), g.info.is_end ? 1 : -1, 1e-12);  // E: +t, S: -t
     // The hidden continuation crosses to the occluder's left (its surface side).
     const auto& e = blobs.endpoints[g.info.endpoint];
     const auto& O = blobs.strokes[e.occluder].points;

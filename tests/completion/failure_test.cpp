@@ -33,22 +33,27 @@ TEST(Failures, LoneOpenStroke) {
 
 TEST(Failures, ClockwiseOuterCircle) {
   const std::string m = failure({testing::circle({0, 0}, 0.8, 120, false)});
-  EXPECT_NE(m.find("stroke 0: runs clockwise on the outside of the drawing"), std::string::npos) << m;
+  EXPECT_NE(m.find("stroke 0: runs clockwise on the outside of the drawing"), std::string::npos)
+      << m;
 }
 
 TEST(Failures, CuspInTheOuterRegion) {
   // A stem that leaves a circle (S-T, stem on the occluder's right) and ends in a free cusp
   // outside it (figure 3a).
   Stroke stem;
-  for (int i = 0; i <= 30; ++i) stem.points.push_back({0.6 + 0.3 * i / 30.0, 0.05 * std::sin(i / 10.0)});
+  for (int i = 0; i <= 30; ++i)
+    stem.points.push_back({0.6 + 0.3 * i / 30.0, 0.05 * std::sin(i / 10.0)});
   const std::string m = failure({testing::circle({0, 0}, 0.6, 200), stem});
   EXPECT_NE(m.find("stroke 1: ends in a cusp in the outer region"), std::string::npos) << m;
 }
 
 TEST(Failures, NoLabelingFound) {
   // Two visible circles crossing without a T: no labeling, and no outer-region problem.
-  const std::string m = failure({testing::circle({-0.3, 0}, 0.5, 150), testing::circle({0.3, 0}, 0.5, 150)});
-  EXPECT_NE(m.find("no consistent Huffman labeling found: two visible contours cross"), std::string::npos) << m;
+  const std::string m =
+      failure({testing::circle({-0.3, 0}, 0.5, 150), testing::circle({0.3, 0}, 0.5, 150)});
+  EXPECT_NE(m.find("no consistent Huffman labeling found: two visible contours cross"),
+            std::string::npos)
+      << m;
 }
 
 TEST(Failures, PreCheckDoesNotRejectCompletableDrawings) {
@@ -65,13 +70,14 @@ TEST(Failures, CliExitsWithNotCompletableAndTheMessage) {
     f << R"({"format": "smoothsketch-strokes", "version": 1, "strokes": [{"closed": true, "points": [)";
     for (int i = 0; i < 64; ++i) {
       const double a = -2 * pi * i / 64;  // clockwise as seen (screen y down flips it)
-      f << (i ? "," : "") << "[" << 200 + 100 * std::cos(a) << "," << 200 - 100 * std::sin(a) << "]";
+      f << (i ? "," : "") << "[" << 200 + 100 * std::cos(a) << "," << 200 - 100 * std::sin(a)
+        << "]";
     }
     f << "]}]}";
   }
   const std::string err = ::testing::TempDir() + "/cw_circle.err";
-  const std::string cmd = std::string(SMOOTHSKETCH_CLI) + " complete " + path + " -o " + ::testing::TempDir() +
-                          "/cw.svg 2> " + err;
+  const std::string cmd = std::string(SMOOTHSKETCH_CLI) + " complete " + path + " -o " +
+                          ::testing::TempDir() + "/cw.svg 2> " + err;
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc));
   // prepare_sketch already rejects a clockwise outermost contour (exit 3, bad input); the
@@ -86,7 +92,8 @@ TEST(Failures, CliExitsWithNotCompletableAndTheMessage) {
 TEST(Cli, CompleteWritesSvgAndCompletedJson) {
   const std::string dir = ::testing::TempDir();
   const std::string cmd = std::string(SMOOTHSKETCH_CLI) + " complete " + SMOOTHSKETCH_TEST_DATA +
-                          "/sketches/torus_oblique.json -o " + dir + "/to.svg --json " + dir + "/to.json --alternative 1 > /dev/null";
+                          "/sketches/torus_oblique.json -o " + dir + "/to.svg --json " + dir +
+                          "/to.json --alternative 1 > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream j(dir + "/to.json"), s(dir + "/to.svg");
   std::stringstream js, ss;
@@ -99,7 +106,8 @@ TEST(Cli, CompleteWritesSvgAndCompletedJson) {
   EXPECT_NE(ss.str().find("stroke-dasharray"), std::string::npos);
   EXPECT_NE(ss.str().find(">n=4</text>"), std::string::npos);
   const std::string bad = std::string(SMOOTHSKETCH_CLI) + " complete " + SMOOTHSKETCH_TEST_DATA +
-                          "/sketches/torus_oblique.json -o " + dir + "/x.svg --alternative 9 2> /dev/null";
+                          "/sketches/torus_oblique.json -o " + dir +
+                          "/x.svg --alternative 9 2> /dev/null";
   const int rc = std::system(bad.c_str());
   EXPECT_NE(WEXITSTATUS(rc), 0);
 }

@@ -39,7 +39,8 @@ Field walk_field(Vec2 p, double heading, const WalkModel& m, int walks, unsigned
     for (int k = 1; k < static_cast<int>(weight.size()); ++k) {
       th += turn(rng);
       x += ds * std::cos(th), y += ds * std::sin(th);
-      const int i = static_cast<int>(std::floor((x - f.x0) / f.h)), j = static_cast<int>(std::floor((y - f.y0) / f.h));
+      const int i = static_cast<int>(std::floor((x - f.x0) / f.h)),
+                j = static_cast<int>(std::floor((y - f.y0) / f.h));
       if (i < 0 || j < 0 || i >= f.nx || j >= f.ny) continue;
       double a = std::fmod(th + pi / f.nt, 2 * pi);
       if (a < 0) a += 2 * pi;

@@ -29,19 +29,23 @@ std::string rotated_min(const std::string& q) {
 std::vector<std::string> sequences(const PreparedSketch& s) {
   std::vector<std::string> out;
   for (const auto& c : completion::red_curves(s))
-    if (const std::string q = completion::passage_sequence(c); !q.empty()) out.push_back(rotated_min(q));
+    if (const std::string q = completion::passage_sequence(c); !q.empty())
+      out.push_back(rotated_min(q));
   std::sort(out.begin(), out.end());
   return out;
 }
 
 TEST(RedCurves, TheDesignNotesSequences) {
   EXPECT_EQ(sequences(corpus("sketches/bean.json")), std::vector<std::string>{rotated_min("StEc")});
-  EXPECT_EQ(sequences(corpus("sketches/snake.json")), std::vector<std::string>{rotated_min("StEtStEt")});
-  EXPECT_EQ(sequences(corpus("sketches/leg_front.json")), std::vector<std::string>{rotated_min("ScEtStEc")});
+  EXPECT_EQ(sequences(corpus("sketches/snake.json")),
+            std::vector<std::string>{rotated_min("StEtStEt")});
+  EXPECT_EQ(sequences(corpus("sketches/leg_front.json")),
+            std::vector<std::string>{rotated_min("ScEtStEc")});
 }
 
 TEST(RedCurves, ClosedDrawingsPassNothing) {
-  for (const auto& c : completion::red_curves(corpus("sketches/torus_front.json"))) EXPECT_TRUE(c.passages.empty());
+  for (const auto& c : completion::red_curves(corpus("sketches/torus_front.json")))
+    EXPECT_TRUE(c.passages.empty());
 }
 
 TEST(RedCurves, CriterionBNamesAnUnbalancedRegion) {
@@ -50,7 +54,9 @@ TEST(RedCurves, CriterionBNamesAnUnbalancedRegion) {
   // start) and turns at the T's stem (no passage): one start, no end.
   PreparedSketch s;
   Stroke circle;
-  for (int i = 0; i < 120; ++i) circle.points.push_back({0.9 * std::cos(i * 2 * 3.14159265358979 / 120), 0.9 * std::sin(i * 2 * 3.14159265358979 / 120)});
+  for (int i = 0; i < 120; ++i)
+    circle.points.push_back({0.9 * std::cos(i * 2 * 3.14159265358979 / 120),
+                             0.9 * std::sin(i * 2 * 3.14159265358979 / 120)});
   circle.closed = true;
   Stroke stem;
   for (int i = 0; i <= 20; ++i) stem.points.push_back({0.9 * i / 20.0, 0.0});
@@ -65,13 +71,16 @@ TEST(RedCurves, CriterionBNamesAnUnbalancedRegion) {
   const auto ex = completion::explain_unbalanced_region(s, outer);
   ASSERT_TRUE(ex.has_value());
   EXPECT_EQ(ex->stroke, 1);
-  EXPECT_NE(ex->message.find("passes 1 stroke start and 0 stroke ends"), std::string::npos) << ex->message;
+  EXPECT_NE(ex->message.find("passes 1 stroke start and 0 stroke ends"), std::string::npos)
+      << ex->message;
 }
 
 TEST(RedCurves, BalancedCorpusDrawingsHaveNoExplanation) {
-  for (const char* f : {"sketches/bean.json", "sketches/snake.json", "sketches/leg_front.json", "sketches/torus_swallowtail.json"}) {
+  for (const char* f : {"sketches/bean.json", "sketches/snake.json", "sketches/leg_front.json",
+                        "sketches/torus_swallowtail.json"}) {
     const PreparedSketch s = corpus(f);
-    EXPECT_FALSE(completion::explain_unbalanced_region(s, completion::OuterRegion(s)).has_value()) << f;
+    EXPECT_FALSE(completion::explain_unbalanced_region(s, completion::OuterRegion(s)).has_value())
+        << f;
   }
 }
 

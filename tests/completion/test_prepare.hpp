@@ -40,9 +40,15 @@ inline PreparedSketch prepare_world(std::vector<Stroke> strokes, Frame frame = {
   ps.frame = frame;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& st : strokes)
-    for (Vec2 p : st.points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    for (Vec2 p : st.points)
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
   const double tol = 0.01 * std::hypot(x1 - x0, y1 - y0);
-  struct Hit { int stroke, seg; Vec2 q; double d; };
+  struct Hit {
+    int stroke, seg;
+    Vec2 q;
+    double d;
+  };
   std::vector<Endpoint> eps;
   std::vector<std::vector<std::pair<int, Vec2>>> inserts(strokes.size());
   for (int k = 0; k < static_cast<int>(strokes.size()); ++k) {
@@ -120,7 +126,9 @@ inline PreparedSketch prepare_world(std::vector<Stroke> strokes, Frame frame = {
 inline PreparedSketch prepare_for_test(const Sketch& sk) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& st : sk.strokes)
-    for (Vec2 p : st.points) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    for (Vec2 p : st.points)
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
   Frame f;
   f.cx = 0.5 * (x0 + x1), f.cy = 0.5 * (y0 + y1);
   f.scale = 2.0 / std::max({x1 - x0, y1 - y0, 1e-9});

@@ -23,7 +23,8 @@ std::vector<Vec2> arc(double r, double from, double to, int n, Vec2 c = {0, 0}) 
 
 double distance_to_polyline(Vec2 p, const std::vector<Vec2>& l) {
   double best = INFINITY;
-  for (size_t k = 0; k + 1 < l.size(); ++k) best = std::min(best, std::sqrt(point_segment_distance2(p, l[k], l[k + 1])));
+  for (size_t k = 0; k + 1 < l.size(); ++k)
+    best = std::min(best, std::sqrt(point_segment_distance2(p, l[k], l[k + 1])));
   return best;
 }
 
@@ -81,7 +82,8 @@ TEST(ContourThinning, ChordsStayWithinTheWidthOfAThinRegion) {
   EXPECT_LT(out[0].size(), strip.size() / 5);
   EXPECT_LE(longest_chord(out[0]), 0.1 + 1e-9);
   std::vector<Vec2> side(strip.begin(), strip.begin() + 1001);
-  EXPECT_GT(longest_chord(thinned_contours({side}, 0.2, 1e-4)[0]), 0.15);  // alone: not held to the width
+  EXPECT_GT(longest_chord(thinned_contours({side}, 0.2, 1e-4)[0]),
+            0.15);  // alone: not held to the width
 }
 
 TEST(ContourThinning, ZeroToleranceKeepsEveryPoint) {

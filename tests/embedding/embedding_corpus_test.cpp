@@ -9,8 +9,8 @@
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
-#include "smoothsketch/sketch.hpp"
 #include "smoothsketch/self_intersections.hpp"
+#include "smoothsketch/sketch.hpp"
 
 using namespace smoothsketch;
 
@@ -24,7 +24,8 @@ double distance_to_drawing(Vec2 p, const LabeledDrawing& d) {
   double best = INFINITY;
   for (const auto& c : d.curves)
     for (size_t i = 0; i < c.points.size(); ++i)
-      best = std::min(best, distance_to_segment(p, c.points[i], c.points[(i + 1) % c.points.size()]));
+      best =
+          std::min(best, distance_to_segment(p, c.points[i], c.points[(i + 1) % c.points.size()]));
   return best;
 }
 }  // namespace
@@ -71,7 +72,8 @@ TEST_P(EmbeddingCorpus, ClosedManifoldOutwardEmbeddingOfTheRightTopology) {
   // Folds project onto the drawing, and every drawing point is on a fold: within the
   // tolerance the contours were thinned by (every mesh edge with both ends on the drawing runs
   // along it: the others were split).
-  const double tol = EmbeddingOptions{}.contour_tolerance * EmbeddingOptions{}.max_triangle_edge + 1e-9;
+  const double tol =
+      EmbeddingOptions{}.contour_tolerance * EmbeddingOptions{}.max_triangle_edge + 1e-9;
   for (size_t v = 0; v < nv; ++v)
     if (e.vertex_on_fold[v]) {
       EXPECT_LT(distance_to_drawing({e.mesh.vertices[v][0], e.mesh.vertices[v][1]}, drawing), tol);
@@ -81,7 +83,8 @@ TEST_P(EmbeddingCorpus, ClosedManifoldOutwardEmbeddingOfTheRightTopology) {
     for (int j = 0; j < 3; ++j) {
       const int a = f[j], b = f[(j + 1) % 3];
       if (e.vertex_on_fold[a] && e.vertex_on_fold[b])
-        fold_edges.push_back({Vec2{e.mesh.vertices[a][0], e.mesh.vertices[a][1]}, Vec2{e.mesh.vertices[b][0], e.mesh.vertices[b][1]}});
+        fold_edges.push_back({Vec2{e.mesh.vertices[a][0], e.mesh.vertices[a][1]},
+                              Vec2{e.mesh.vertices[b][0], e.mesh.vertices[b][1]}});
     }
   for (const auto& curve : drawing.curves)
     for (Vec2 p : curve.points) {
@@ -104,7 +107,9 @@ TEST_P(EmbeddingCorpus, UnthinnedContoursKeepEveryDrawingPoint) {
   for (size_t v = 0; v < e.mesh.vertices.size(); ++v)
     if (e.vertex_on_fold[v]) folds.push_back({e.mesh.vertices[v][0], e.mesh.vertices[v][1]});
   const Embedding thinned = embed(pc);
-  const auto on_fold = [](const Embedding& x) { return std::count(x.vertex_on_fold.begin(), x.vertex_on_fold.end(), true); };
+  const auto on_fold = [](const Embedding& x) {
+    return std::count(x.vertex_on_fold.begin(), x.vertex_on_fold.end(), true);
+  };
   EXPECT_LE(on_fold(thinned), on_fold(e));
   for (const auto& curve : drawing.curves)
     for (Vec2 p : curve.points) {
@@ -123,7 +128,8 @@ TEST(EmbeddingThinning, DensePenSamplesAreThinned) {
   const size_t thinned = run_pipeline(bean, o).embedding.mesh.faces.size();
   o.embedding.contour_tolerance = 0;
   const size_t as_drawn = run_pipeline(bean, o).embedding.mesh.faces.size();
-  EXPECT_LT(static_cast<double>(thinned), 0.8 * static_cast<double>(as_drawn)) << thinned << " vs " << as_drawn;
+  EXPECT_LT(static_cast<double>(thinned), 0.8 * static_cast<double>(as_drawn))
+      << thinned << " vs " << as_drawn;
 }
 
 INSTANTIATE_TEST_SUITE_P(Completed, EmbeddingCorpus, ::testing::ValuesIn(testdata::corpus()),

@@ -16,7 +16,8 @@ TEST(ClusterDepths, EveryStackStrictlyOrderedFrontToBack) {
     const Embedding e = embed(pc);
     ASSERT_EQ(e.cluster_depth.size(), pc.clusters.size());
     std::map<std::pair<int, int>, double> z;  // (vertex, rank) -> depth
-    for (size_t k = 0; k < pc.clusters.size(); ++k) z[{pc.clusters[k].vertex, pc.clusters[k].depth_rank}] = e.cluster_depth[k];
+    for (size_t k = 0; k < pc.clusters.size(); ++k)
+      z[{pc.clusters[k].vertex, pc.clusters[k].depth_rank}] = e.cluster_depth[k];
     for (const auto& [key, depth] : z) {
       auto behind = z.find({key.first, key.second + 1});
       if (behind != z.end()) {
@@ -36,7 +37,8 @@ TEST(ClusterDepths, SpringsPullStacksTogetherAndWeakOrderingIsRepaired) {
   const PanelComplex pc = build_panels(testdata::load_completed("torus_sphere"));
   auto link_energy = [&](const std::vector<double>& z) {
     double e = 0;
-    for (const SheetEdge& se : pc.sheet_edges) e += (z[se.from_cluster] - z[se.to_cluster]) * (z[se.from_cluster] - z[se.to_cluster]);
+    for (const SheetEdge& se : pc.sheet_edges)
+      e += (z[se.from_cluster] - z[se.to_cluster]) * (z[se.from_cluster] - z[se.to_cluster]);
     return e;
   };
   std::vector<double> ranks(pc.clusters.size());
@@ -51,7 +53,8 @@ TEST(ClusterDepths, SpringsPullStacksTogetherAndWeakOrderingIsRepaired) {
   const Embedding e = embed(pc, weak);
   EXPECT_GT(e.stacks_resorted, 0);
   std::map<std::pair<int, int>, double> z;
-  for (size_t k = 0; k < pc.clusters.size(); ++k) z[{pc.clusters[k].vertex, pc.clusters[k].depth_rank}] = e.cluster_depth[k];
+  for (size_t k = 0; k < pc.clusters.size(); ++k)
+    z[{pc.clusters[k].vertex, pc.clusters[k].depth_rank}] = e.cluster_depth[k];
   for (const auto& [key, depth] : z) {
     auto behind = z.find({key.first, key.second + 1});
     if (behind != z.end()) {
@@ -64,13 +67,15 @@ TEST(ClusterDepths, SpringsPullStacksTogetherAndWeakOrderingIsRepaired) {
 }
 
 TEST(Sphere, TwoPanelsWithIdenticalBoundariesSeparate) {
-  const PanelComplex pc = build_panels(closed_strokes_as_labeled_drawing({testdata::circle(0, 0, 0.9)}));
+  const PanelComplex pc =
+      build_panels(closed_strokes_as_labeled_drawing({testdata::circle(0, 0, 0.9)}));
   ASSERT_EQ(pc.panels.size(), 2u);
   const Embedding e = embed(pc);
   // Every interior site: the front panel's copy is nearer than the back one's.
   std::map<int, std::array<double, 2>> by_site;
   for (size_t v = 0; v < e.mesh.vertices.size(); ++v)
-    if (e.vertex_panel[v] >= 0) by_site[e.vertex_site[v]][pc.panels[e.vertex_panel[v]].sheet] = e.mesh.vertices[v][2];
+    if (e.vertex_panel[v] >= 0)
+      by_site[e.vertex_site[v]][pc.panels[e.vertex_panel[v]].sheet] = e.mesh.vertices[v][2];
   ASSERT_FALSE(by_site.empty());
   double thickest = 0;
   for (const auto& [site, z] : by_site) {
@@ -99,7 +104,8 @@ void expect_good_embedding(const std::vector<std::vector<Vec2>>& strokes, int ch
   // over it are sheets passing behind.
   std::map<int, int> folds_at_site;
   for (size_t v = 0; v < e.mesh.vertices.size(); ++v)
-    if (e.vertex_edge[v] >= 0 || e.vertex_cluster[v] >= 0) folds_at_site[e.vertex_site[v]] += e.vertex_on_fold[v];
+    if (e.vertex_edge[v] >= 0 || e.vertex_cluster[v] >= 0)
+      folds_at_site[e.vertex_site[v]] += e.vertex_on_fold[v];
   for (const auto& [site, n] : folds_at_site) EXPECT_EQ(n, 1) << "site " << site;
 }
 }  // namespace
@@ -116,12 +122,14 @@ TEST(ClosedStrokeEmbedding, SmallCircleInFrontOfABigOne) {
 }
 TEST(ClosedStrokeEmbedding, RingInsideARing) {
   using testdata::circle;
-  expect_good_embedding({circle(0, 0, 0.95), circle(0, 0, 0.7, 48, true), circle(0, 0, 0.5), circle(0, 0, 0.25, 32, true)},
+  expect_good_embedding({circle(0, 0, 0.95), circle(0, 0, 0.7, 48, true), circle(0, 0, 0.5),
+                         circle(0, 0, 0.25, 32, true)},
                         0, 2);
 }
 
 TEST(EmbeddingOptions, FinerResolutionMakesMoreTriangles) {
-  const PanelComplex pc = build_panels(closed_strokes_as_labeled_drawing({testdata::circle(0, 0, 0.9)}));
+  const PanelComplex pc =
+      build_panels(closed_strokes_as_labeled_drawing({testdata::circle(0, 0, 0.9)}));
   EmbeddingOptions coarse, fine;
   coarse.max_triangle_edge = 0.1;
   fine.max_triangle_edge = 0.03;

@@ -6,8 +6,8 @@
 #include "smoothsketch/error.hpp"
 
 using namespace smoothsketch;
-using embedding::MeshInput;
 using embedding::mesh_regions;
+using embedding::MeshInput;
 
 namespace {
 // A unit square, counter-clockwise, meshed inside.

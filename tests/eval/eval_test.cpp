@@ -22,7 +22,8 @@ nlohmann::json expected() {
   return nlohmann::json::parse(in)["cases"];
 }
 
-void expect_distance_close(const DistanceStats& mine, const nlohmann::json& theirs, const std::string& what) {
+void expect_distance_close(const DistanceStats& mine, const nlohmann::json& theirs,
+                           const std::string& what) {
   ASSERT_TRUE(mine.valid) << what;
   for (auto [name, value] : {std::pair{"mean", mine.mean}, {"p95", mine.p95}, {"max", mine.max}}) {
     const double t = theirs[name].get<double>();
@@ -80,8 +81,10 @@ TEST(MeshReader, ObjAndBinaryPlyAgree) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(ply.vertices[i][c], obj.vertices[i][c], 1e-3);
   // ASCII PLY with a quad, fanned into two triangles.
   const std::string ascii = testing::TempDir() + "/quad.ply";
-  std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
+  std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty "
+                          "float y\nproperty float z\n"
+                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 "
+                          "0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
   const TriMesh q = read_mesh(ascii);
   EXPECT_EQ(q.faces.size(), 2u);
   EXPECT_EQ(q.faces[1], (Tri{0, 2, 3}));
@@ -117,15 +120,19 @@ TEST(Render, WritesTwoViewsSideBySide) {
 
 // When the checker and its Python are present, run it live on one mesh as well.
 TEST(FitReport, LiveCheckerWhenAvailable) {
-  const std::string checker = std::string(SMOOTHSKETCH_SHARED_DIR) + "/tools/sketcheval/sketcheval.py";
-  if (!std::filesystem::exists(checker) || !std::filesystem::exists("/usr/bin/python3")) GTEST_SKIP() << "no checker";
+  const std::string checker =
+      std::string(SMOOTHSKETCH_SHARED_DIR) + "/tools/sketcheval/sketcheval.py";
+  if (!std::filesystem::exists(checker) || !std::filesystem::exists("/usr/bin/python3"))
+    GTEST_SKIP() << "no checker";
   const std::string out = testing::TempDir() + "/live.json";
-  const std::string cmd = "/usr/bin/python3 " + checker + " " + kData + "/sketches/circle.json " + kData +
-                          "/eval/circle_offset.ply --no-selfx --json " + out + " > /dev/null 2>&1";
+  const std::string cmd = "/usr/bin/python3 " + checker + " " + kData + "/sketches/circle.json " +
+                          kData + "/eval/circle_offset.ply --no-selfx --json " + out +
+                          " > /dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) GTEST_SKIP() << "checker did not run";
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
-  const FitReport r = evaluate_fit(load_sketch_for_eval(kData + "/sketches/circle.json"), read_mesh(kData + "/eval/circle_offset.ply"));
+  const FitReport r = evaluate_fit(load_sketch_for_eval(kData + "/sketches/circle.json"),
+                                   read_mesh(kData + "/eval/circle_offset.ply"));
   EXPECT_NEAR(r.iou, j["silhouette"]["iou"].get<double>(), 0.005);
   expect_distance_close(r.drawing_to_mesh, j["contours"]["drawing_to_mesh"], "drawing->mesh");
   expect_distance_close(r.mesh_to_drawing, j["contours"]["mesh_to_drawing"], "mesh->drawing");

@@ -38,11 +38,11 @@ void append(TriMesh& m, const TriMesh& b) {
 TriMesh icosphere(int levels, Vec3 centre = {0, 0, 0}, double radius = 1) {
   const double t = (1 + std::sqrt(5.0)) / 2;
   TriMesh m;
-  m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  m.faces = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-             {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-             {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  m.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  m.faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+             {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+             {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int l = 0; l < levels; ++l) {
     std::map<std::pair<int, int>, int> mid;
     auto midpoint = [&](int a, int b) {
@@ -123,7 +123,8 @@ std::array<int, 4> kinds(const TriMesh& m, const Pairs& pairs) {
 
 // The fast test's pairs are the reference's, and the restricted tests agree with both.
 // Returns the pairs' kinds (see kinds()).
-std::array<int, 4> expect_same_pairs(const TriMesh& m, const std::string& what, size_t at_least = 0) {
+std::array<int, 4> expect_same_pairs(const TriMesh& m, const std::string& what,
+                                     size_t at_least = 0) {
   SCOPED_TRACE(what);
   const Pairs ref = normalized(self_intersecting_pairs_reference(m));
   const Pairs fast = normalized(self_intersecting_pairs(m));
@@ -132,7 +133,8 @@ std::array<int, 4> expect_same_pairs(const TriMesh& m, const std::string& what, 
   // Restricted to a few faces: the reference's pairs holding one of them.
   std::mt19937 rng(7);
   double extent = 0;
-  for (const Vec3& p : m.vertices) extent = std::max({extent, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for (const Vec3& p : m.vertices)
+    extent = std::max({extent, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
   for (int round = 0; round < 5; ++round) {
     std::vector<int> chosen;
     std::vector<char> is(m.faces.size(), 0);
@@ -142,18 +144,22 @@ std::array<int, 4> expect_same_pairs(const TriMesh& m, const std::string& what, 
     } else {
       // A small ball of faces (what mending moves back), around a pair's face or any face:
       // the test then runs on the mesh cut down around them.
-      const int at = !ref.empty() && round == 3 ? ref[0].first : static_cast<int>(rng() % m.faces.size());
+      const int at =
+          !ref.empty() && round == 3 ? ref[0].first : static_cast<int>(rng() % m.faces.size());
       const Vec3 c = m.vertices[m.faces[at][0]];
       for (size_t f = 0; f < m.faces.size(); ++f)
-        if (norm(sub(m.vertices[m.faces[f][0]], c)) < 0.2 * extent) chosen.push_back(static_cast<int>(f)), is[f] = 1;
+        if (norm(sub(m.vertices[m.faces[f][0]], c)) < 0.2 * extent)
+          chosen.push_back(static_cast<int>(f)), is[f] = 1;
     }
     if (round == 0)
       for (auto [a, b] : ref) chosen.push_back(a), is[a] = 1;  // every face of a pair's one side
     Pairs expected;
     for (auto [a, b] : ref)
       if (is[a] || is[b]) expected.push_back({a, b});
-    EXPECT_EQ(normalized(self_intersecting_pairs_touching(m, chosen)), expected) << "round " << round;
-    EXPECT_EQ(normalized(self_intersecting_pairs_touching_reference(m, chosen)), expected) << "round " << round;
+    EXPECT_EQ(normalized(self_intersecting_pairs_touching(m, chosen)), expected)
+        << "round " << round;
+    EXPECT_EQ(normalized(self_intersecting_pairs_touching_reference(m, chosen)), expected)
+        << "round " << round;
   }
   return kinds(m, ref);
 }
@@ -165,7 +171,8 @@ TEST(FastSelfIntersections, AgreesOnCleanClosedMeshes) {
   // Nearly every star of a smooth mesh is certified (else the test is no faster than CGAL's).
   const eval::VertexStars s = eval::vertex_stars(icosphere(3));
   ASSERT_TRUE(s.manifold);
-  EXPECT_EQ(std::count(s.certified.begin(), s.certified.end(), 1), static_cast<long>(s.certified.size()));
+  EXPECT_EQ(std::count(s.certified.begin(), s.certified.end(), 1),
+            static_cast<long>(s.certified.size()));
 }
 
 TEST(FastSelfIntersections, AgreesOnOverlappingSpheres) {
@@ -208,7 +215,8 @@ TEST(FastSelfIntersections, AgreesOnFoldsSharingAnEdgeOrAVertex) {
   int across = -1;  // the face sharing f's edge f[0] f[1], and its far corner
   for (size_t g = 0; g < folded.faces.size(); ++g)
     for (int k = 0; k < 3; ++k)
-      if (folded.faces[g][k] == f[1] && folded.faces[g][(k + 1) % 3] == f[0]) across = folded.faces[g][(k + 2) % 3];
+      if (folded.faces[g][k] == f[1] && folded.faces[g][(k + 1) % 3] == f[0])
+        across = folded.faces[g][(k + 2) % 3];
   ASSERT_GE(across, 0);
   folded.vertices[across] = folded.vertices[f[2]];
   EXPECT_GT(expect_same_pairs(folded, "folded flat")[2], 0);
@@ -281,7 +289,9 @@ TEST(FastSelfIntersections, AgreesOnOpenMeshesAndAnyFaceOrder) {
 
 TEST(FastSelfIntersections, AgreesOnPipelineMeshes) {
   for (const char* file : {"circle.json", "torus_front.json", "two_blobs.json"}) {
-    const TriMesh m = run_pipeline(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/sketches/" + file)).mesh;
+    const TriMesh m =
+        run_pipeline(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/sketches/" + file))
+            .mesh;
     ASSERT_GT(m.faces.size(), 1000u);
     expect_same_pairs(m, file);
     // Smoothing that went too far: every vertex moved by up to a few edge lengths.
@@ -309,7 +319,8 @@ TEST(FastSelfIntersections, StopsAtMaxPairsWithTruePairs) {
     EXPECT_EQ(some.size(), std::min(k, all.size())) << k;
     EXPECT_EQ(std::adjacent_find(some.begin(), some.end()), some.end()) << k;  // no repeats
     for (auto p : some) EXPECT_TRUE(truth.count(p)) << k << ": " << p.first << " " << p.second;
-    const Pairs touching = normalized(self_intersecting_pairs_touching(m, {0, 1, 2, 3, 4, 5, 6}, k));
+    const Pairs touching =
+        normalized(self_intersecting_pairs_touching(m, {0, 1, 2, 3, 4, 5, 6}, k));
     EXPECT_LE(touching.size(), k);
     for (auto [a, b] : touching) EXPECT_TRUE(truth.count({a, b}) && (a <= 6 || b <= 6));
   }
@@ -326,18 +337,22 @@ TEST(FastSelfIntersections, RefusesWhatCgalRefuses) {
   };
   TriMesh out_of_range = icosphere(1);
   out_of_range.faces[3][1] = static_cast<int>(out_of_range.vertices.size());
-  EXPECT_NE(message(out_of_range).find("a face refers to a vertex that does not exist"), std::string::npos);
+  EXPECT_NE(message(out_of_range).find("a face refers to a vertex that does not exist"),
+            std::string::npos);
   TriMesh flipped = icosphere(1);
   std::swap(flipped.faces[3][0], flipped.faces[3][1]);
-  EXPECT_NE(message(flipped).find("needs a manifold, consistently oriented mesh"), std::string::npos);
+  EXPECT_NE(message(flipped).find("needs a manifold, consistently oriented mesh"),
+            std::string::npos);
   TriMesh fin = icosphere(1);  // a third face on an edge
   fin.vertices.push_back({3, 3, 3});
-  fin.faces.push_back({fin.faces[0][0], fin.faces[0][1], static_cast<int>(fin.vertices.size()) - 1});
+  fin.faces.push_back(
+      {fin.faces[0][0], fin.faces[0][1], static_cast<int>(fin.vertices.size()) - 1});
   EXPECT_NE(message(fin).find("needs a manifold"), std::string::npos);
   TriMesh pinched = icosphere(1);  // two spheres sharing one vertex: not what CGAL builds
   TriMesh second = icosphere(1, {2, 0, 0});
   append(pinched, second);
-  const int a = find_vertex(pinched, pinched.vertices[0]), b = static_cast<int>(icosphere(1).vertices.size());
+  const int a = find_vertex(pinched, pinched.vertices[0]),
+            b = static_cast<int>(icosphere(1).vertices.size());
   for (Tri& f : pinched.faces)
     for (int& v : f) v = v == b ? a : v;
   EXPECT_EQ(message(pinched), [&] {
@@ -352,7 +367,8 @@ TEST(FastSelfIntersections, RefusesWhatCgalRefuses) {
   TriMesh bowtie;
   bowtie.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
   bowtie.faces = {{0, 1, 2}, {0, 3, 4}};
-  EXPECT_EQ(normalized(self_intersecting_pairs(bowtie)), normalized(self_intersecting_pairs_reference(bowtie)));
+  EXPECT_EQ(normalized(self_intersecting_pairs(bowtie)),
+            normalized(self_intersecting_pairs_reference(bowtie)));
 }
 
 }  // namespace

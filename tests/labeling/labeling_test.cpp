@@ -50,10 +50,12 @@ TEST_P(Reference, LabelsAndTopologyMatchTheDesignNote) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Section8, Reference,
-                         ::testing::Values(Row{"circle", 2, 1, 0, 2}, Row{"torus_front", 0, 1, 1, 2},
-                                           Row{"bean", 2, 1, 0, 4}, Row{"snake", 2, 1, 0, 4},
-                                           Row{"leg_front", 2, 1, 0, 4}, Row{"torus_oblique", 0, 1, 1, 4},
-                                           Row{"torus_swallowtail", 0, 1, 1, 4}, Row{"two_blobs", 4, 2, 0, 4},
+                         ::testing::Values(Row{"circle", 2, 1, 0, 2},
+                                           Row{"torus_front", 0, 1, 1, 2}, Row{"bean", 2, 1, 0, 4},
+                                           Row{"snake", 2, 1, 0, 4}, Row{"leg_front", 2, 1, 0, 4},
+                                           Row{"torus_oblique", 0, 1, 1, 4},
+                                           Row{"torus_swallowtail", 0, 1, 1, 4},
+                                           Row{"two_blobs", 4, 2, 0, 4},
                                            Row{"torus_sphere", 2, 2, 1, 6}));
 
 TEST(Labeling, BeanSheetsAreTwoAndFour) {
@@ -119,7 +121,8 @@ TEST(Labeling, RejectsTriplePoints) {
   for (double a : {0.0, 1.0, 2.0}) {
     LabeledCurve c;
     const double ca = std::cos(a), sa = std::sin(a);
-    for (Vec2 p : std::vector<Vec2>{{-1, -0.1}, {1, -0.1}, {1, 0.1}, {-1, 0.1}}) c.points.push_back({ca * p.x - sa * (p.y + 0.1), sa * p.x + ca * (p.y + 0.1)});
+    for (Vec2 p : std::vector<Vec2>{{-1, -0.1}, {1, -0.1}, {1, 0.1}, {-1, 0.1}})
+      c.points.push_back({ca * p.x - sa * (p.y + 0.1), sa * p.x + ca * (p.y + 0.1)});
     c.visible.assign(4, true);
     d.curves.push_back(c);
   }

@@ -19,7 +19,8 @@ int morse_euler(const LabeledDrawing& d) {
     const size_t n = c.points.size();
     for (size_t k = 0; k < n; ++k) {
       if (std::find(c.cusps.begin(), c.cusps.end(), static_cast<int>(k)) != c.cusps.end()) continue;
-      const Vec2 in = c.points[k] - c.points[(k + n - 1) % n], out = c.points[(k + 1) % n] - c.points[k];
+      const Vec2 in = c.points[k] - c.points[(k + n - 1) % n],
+                 out = c.points[(k + 1) % n] - c.points[k];
       if (dot(in, g) * dot(out, g) < 0) chi += cross(in, out) > 0 ? 1 : -1;
     }
   }
@@ -37,13 +38,17 @@ TEST_P(PanelCorpus, TopologyMatchesTheDesignNote) {
   EXPECT_EQ(pc.genus, c.genus);
   EXPECT_EQ(morse_euler(testdata::load_completed(c.name)), pc.euler_characteristic);
   int genus = 0, chi = 0;
-  for (const ComponentTopology& t : pc.component_topology) { genus += t.genus; chi += t.euler_characteristic; }
+  for (const ComponentTopology& t : pc.component_topology) {
+    genus += t.genus;
+    chi += t.euler_characteristic;
+  }
   EXPECT_EQ(genus, c.genus);
   EXPECT_EQ(chi, c.chi);
   // chi = V - E + F computed from the parts.
   int F = 0;
   for (const Panel& p : pc.panels) F += pc.faces[p.face].euler;
-  EXPECT_EQ(static_cast<int>(pc.clusters.size()) - static_cast<int>(pc.sheet_edges.size()) + F, c.chi);
+  EXPECT_EQ(static_cast<int>(pc.clusters.size()) - static_cast<int>(pc.sheet_edges.size()) + F,
+            c.chi);
   // Every M-edge over an edge e: n_right(e) + 1 of them.
   std::vector<int> per_edge(pc.edges.size(), 0);
   for (const SheetEdge& se : pc.sheet_edges) ++per_edge[se.edge];

@@ -23,10 +23,15 @@ inline void PrintTo(const CorpusCase& c, std::ostream* os) { *os << c.name; }
 
 // The design note's section 8 table.
 inline const std::vector<CorpusCase>& corpus() {
-  static const std::vector<CorpusCase> c = {
-      {"circle", 2, 1, 0},        {"torus_front", 0, 1, 1},      {"bean", 2, 1, 0},
-      {"snake", 2, 1, 0},         {"leg_front", 2, 1, 0},        {"torus_oblique", 0, 1, 1},
-      {"torus_swallowtail", 0, 1, 1}, {"two_blobs", 4, 2, 0},    {"torus_sphere", 2, 2, 1}};
+  static const std::vector<CorpusCase> c = {{"circle", 2, 1, 0},
+                                            {"torus_front", 0, 1, 1},
+                                            {"bean", 2, 1, 0},
+                                            {"snake", 2, 1, 0},
+                                            {"leg_front", 2, 1, 0},
+                                            {"torus_oblique", 0, 1, 1},
+                                            {"torus_swallowtail", 0, 1, 1},
+                                            {"two_blobs", 4, 2, 0},
+                                            {"torus_sphere", 2, 2, 1}};
   return c;
 }
 
@@ -35,8 +40,10 @@ inline smoothsketch::LabeledDrawing normalized(smoothsketch::LabeledDrawing d) {
   double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
   for (const auto& c : d.curves)
     for (auto p : c.points) {
-      lo_x = std::min(lo_x, p.x); hi_x = std::max(hi_x, p.x);
-      lo_y = std::min(lo_y, p.y); hi_y = std::max(hi_y, p.y);
+      lo_x = std::min(lo_x, p.x);
+      hi_x = std::max(hi_x, p.x);
+      lo_y = std::min(lo_y, p.y);
+      hi_y = std::max(hi_y, p.y);
     }
   const double s = 2.0 / std::max(hi_x - lo_x, hi_y - lo_y);
   const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
@@ -53,7 +60,8 @@ inline smoothsketch::LabeledDrawing load_completed(const std::string& name) {
 }
 
 // A closed polyline circle, counter-clockwise unless cw.
-inline std::vector<smoothsketch::Vec2> circle(double cx, double cy, double r, int n = 48, bool cw = false) {
+inline std::vector<smoothsketch::Vec2> circle(double cx, double cy, double r, int n = 48,
+                                              bool cw = false) {
   std::vector<smoothsketch::Vec2> p;
   for (int i = 0; i < n; ++i) {
     const double t = 2 * std::numbers::pi * i / n * (cw ? -1 : 1);

@@ -77,9 +77,9 @@ TEST(BeanClusters, MatchTheWorkedExample) {
 }
 
 TEST(ExtraVertices, WhereTheDesignNoteFindsThem) {
-  const std::map<std::string, int> expected = {{"circle", 0}, {"torus_front", 0}, {"bean", 0},
-                                               {"torus_swallowtail", 0}, {"leg_front", 2},
-                                               {"snake", 4}, {"torus_oblique", 2}};
+  const std::map<std::string, int> expected = {
+      {"circle", 0},    {"torus_front", 0}, {"bean", 0},         {"torus_swallowtail", 0},
+      {"leg_front", 2}, {"snake", 4},       {"torus_oblique", 2}};
   for (const auto& [name, n] : expected) {
     const PanelComplex pc = build_panels(testdata::load_completed(name));
     EXPECT_EQ(pc.extra_vertices, n) << name;
@@ -93,7 +93,8 @@ TEST(ExtraVertices, WhereTheDesignNoteFindsThem) {
 
 TEST(ExtraVertices, LegBodyArcHasTwoOverEdges) {
   // Figure 16: before the extra vertices, the body's hidden arc (label 2) carries two "over"
-  // M-edges with the same end clusters; afterwards both halves' over edges end in distinct clusters.
+  // M-edges with the same end clusters; afterwards both halves' over edges end in distinct
+  // clusters.
   const PanelComplex pc = build_panels(testdata::load_completed("leg_front"));
   int split_hidden_label2 = 0;
   for (int v : vertices_of_kind(pc, PlanarVertex::Kind::Extra))
@@ -134,8 +135,11 @@ std::vector<ClosedCase> closed_cases() {
       {"two_circles", {circle(-0.5, 0, 0.4), circle(0.5, 0, 0.4)}, 4, 2, 0},
       {"nested_in_front", {circle(0, 0, 0.9), circle(0.1, 0, 0.3, 32)}, 4, 2, 0},
       {"ring_in_ring",
-       {circle(0, 0, 0.95), circle(0, 0, 0.7, 48, true), circle(0, 0, 0.5), circle(0, 0, 0.25, 32, true)},
-       0, 2, 2},
+       {circle(0, 0, 0.95), circle(0, 0, 0.7, 48, true), circle(0, 0, 0.5),
+        circle(0, 0, 0.25, 32, true)},
+       0,
+       2,
+       2},
   };
 }
 
@@ -178,13 +182,15 @@ TEST(UnlistedCrossings, OccluderWithoutTheCrossingPoint) {
       const int n = static_cast<int>(c.points.size());
       std::vector<int> drop;
       for (int k : c.crossings)
-        if (c.label[(k + n - 1) % n] == c.label[k] && c.visible[(k + n - 1) % n] == c.visible[k]) drop.push_back(k);
+        if (c.label[(k + n - 1) % n] == c.label[k] && c.visible[(k + n - 1) % n] == c.visible[k])
+          drop.push_back(k);
       std::sort(drop.rbegin(), drop.rend());
       for (int k : drop) {
         c.points.erase(c.points.begin() + k);
         c.visible.erase(c.visible.begin() + k);
         c.label.erase(c.label.begin() + k);
-        for (int& x : c.cusps) if (x > k) --x;
+        for (int& x : c.cusps)
+          if (x > k) --x;
         ++removed;
       }
       c.crossings.clear();
@@ -195,7 +201,8 @@ TEST(UnlistedCrossings, OccluderWithoutTheCrossingPoint) {
     EXPECT_EQ(b.components, a.components) << name;
     EXPECT_EQ(b.clusters.size(), a.clusters.size()) << name;
     EXPECT_EQ(vertices_of_kind(b, PlanarVertex::Kind::Crossing).size(),
-              vertices_of_kind(a, PlanarVertex::Kind::Crossing).size()) << name;
+              vertices_of_kind(a, PlanarVertex::Kind::Crossing).size())
+        << name;
   }
 }
 
@@ -211,13 +218,15 @@ std::string error_of(const LabeledDrawing& d) {
 }  // namespace
 
 TEST(Rejected, ClockwiseOuterContour) {
-  const std::string m = error_of(closed_strokes_as_labeled_drawing({testdata::circle(0, 0, 0.9, 40, true)}));
+  const std::string m =
+      error_of(closed_strokes_as_labeled_drawing({testdata::circle(0, 0, 0.9, 40, true)}));
   EXPECT_NE(m.find("inconsistent"), std::string::npos) << m;
   EXPECT_NE(m.find("counter-clockwise"), std::string::npos) << m;
 }
 
 TEST(Rejected, TwoVisibleContoursCrossing) {
-  const std::string m = error_of(closed_strokes_as_labeled_drawing({testdata::circle(-0.3, 0, 0.5), testdata::circle(0.3, 0.01, 0.5)}));
+  const std::string m = error_of(closed_strokes_as_labeled_drawing(
+      {testdata::circle(-0.3, 0, 0.5), testdata::circle(0.3, 0.01, 0.5)}));
   EXPECT_NE(m.find("two visible contours cross"), std::string::npos) << m;
 }
 

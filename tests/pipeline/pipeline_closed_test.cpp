@@ -22,7 +22,8 @@ Sketch circle(double cx, double cy, double r, bool ccw, int n = 64) {
   Stroke st;
   st.closed = true;
   for (int i = 0; i < n; ++i) {
-    const double a = 2 * M_PI * i / n * (ccw ? -1 : 1);  // screen y is down: ccw as seen = negative angle
+    const double a =
+        2 * M_PI * i / n * (ccw ? -1 : 1);  // screen y is down: ccw as seen = negative angle
     st.points.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
   }
   s.strokes.push_back(st);
@@ -56,10 +57,14 @@ TEST(PipelineClosed, RingInsideRing) {
 }
 
 TEST(PipelineClosed, CorpusDrawings) {
-  struct Case { const char* file; Expect e; };
-  for (const Case& c : {Case{"sketches/circle.json", {0, 1}}, Case{"sketches/torus_front.json", {1, 1}},
-                        Case{"generated/peanut.json", {0, 1}}, Case{"generated/genus2_front.json", {2, 1}},
-                        Case{"generated/body_one_leg.json", {0, 1}}, Case{"generated/torus_tilted.json", {1, 1}}}) {
+  struct Case {
+    const char* file;
+    Expect e;
+  };
+  for (const Case& c :
+       {Case{"sketches/circle.json", {0, 1}}, Case{"sketches/torus_front.json", {1, 1}},
+        Case{"generated/peanut.json", {0, 1}}, Case{"generated/genus2_front.json", {2, 1}},
+        Case{"generated/body_one_leg.json", {0, 1}}, Case{"generated/torus_tilted.json", {1, 1}}}) {
     SCOPED_TRACE(c.file);
     check(read_sketch_file(data(c.file)), c.e);
   }

@@ -13,13 +13,17 @@ using smoothsketch::pipeline_test::check;
 using smoothsketch::pipeline_test::Expect;
 
 namespace {
-Sketch corpus(const std::string& rel) { return read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel); }
+Sketch corpus(const std::string& rel) {
+  return read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel);
+}
 }  // namespace
 
 TEST(PipelineEndpoints, BeanOneCuspOneT) { check(corpus("sketches/bean.json"), {0, 1}); }
 TEST(PipelineEndpoints, SnakeCrossingItself) { check(corpus("sketches/snake.json"), {0, 1}); }
 TEST(PipelineEndpoints, LegInFrontOfBody) { check(corpus("sketches/leg_front.json"), {0, 1}); }
-TEST(PipelineEndpoints, TorusWithSwallowtails) { check(corpus("sketches/torus_swallowtail.json"), {1, 1}); }
+TEST(PipelineEndpoints, TorusWithSwallowtails) {
+  check(corpus("sketches/torus_swallowtail.json"), {1, 1});
+}
 TEST(PipelineEndpoints, BlobBehindBlob) { check(corpus("sketches/two_blobs.json"), {0, 2}); }
 TEST(PipelineEndpoints, SphereBehindTorus) { check(corpus("sketches/torus_sphere.json"), {1, 2}); }
 TEST(PipelineEndpoints, GeneratedBean) { check(corpus("generated/bean.json"), {0, 1}); }

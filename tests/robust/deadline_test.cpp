@@ -30,7 +30,9 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-Deadline cancelled_now() { return Deadline(1e9, [] { return true; }); }
+Deadline cancelled_now() {
+  return Deadline(1e9, [] { return true; });
+}
 
 // A limit of a microsecond that has certainly passed by the time the stage looks.
 Deadline tiny_limit() {
@@ -126,10 +128,15 @@ TEST(Deadline, EmbeddingStopsInsideItsSolves) {
 
 TEST(Deadline, ReadersAndPreparationStop) {
   // 5000 points: the JSON reader polls once per point and looks at the clock every 1024.
-  std::string json = R"({"format":"smoothsketch-strokes","version":1,"strokes":[{"closed":true,"points":[)";
+  std::string json =
+      R"({"format":"smoothsketch-strokes","version":1,"strokes":[{"closed":true,"points":[)";
   for (int i = 0; i < 5000; ++i) {
     if (i) json += ',';
-    json.append("[").append(std::to_string(i % 71)).append(",").append(std::to_string(i / 71)).append("]");
+    json.append("[")
+        .append(std::to_string(i % 71))
+        .append(",")
+        .append(std::to_string(i / 71))
+        .append("]");
   }
   json += "]}]}";
   std::string m = limit_message([&] { read_sketch_json(json, cancelled_now()); });
@@ -148,14 +155,16 @@ TEST(Deadline, ReadersAndPreparationStop) {
 // Through the pipeline: cancelled once a given stage has started, the run stops inside it.
 TEST(Deadline, PipelineStopsInsideTheRunningStage) {
   const Sketch sketch = read_sketch_file(data("sketches/bean.json"));
-  for (const auto& [stage, where] : {std::pair{"prepare", "(in preparing the drawing: "},
-                                     std::pair{"complete", "(in completion: "},
-                                     std::pair{"panels", "(in panels: "},
-                                     std::pair{"embedding", "(in embedding: "}}) {
+  for (const auto& [stage, where] :
+       {std::pair{"prepare", "(in preparing the drawing: "},
+        std::pair{"complete", "(in completion: "}, std::pair{"panels", "(in panels: "},
+        std::pair{"embedding", "(in embedding: "}}) {
     bool started = false;
     PipelineOptions o;
     o.time_limit_seconds = 300;
-    o.progress = [&started, stage = std::string(stage)](const std::string& s) { started = started || s == stage; };
+    o.progress = [&started, stage = std::string(stage)](const std::string& s) {
+      started = started || s == stage;
+    };
     o.cancelled = [&started] { return started; };
     const std::string m = limit_message([&] { run_pipeline(sketch, o); });
     EXPECT_NE(m.find(where), std::string::npos) << stage << ": " << m;

@@ -2,13 +2,13 @@
 // naming the vertex and the format, and no file is written; OBJ keeps doubles.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/mesh_io.hpp"

@@ -4,11 +4,11 @@
 
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +22,7 @@ namespace {
 struct BadCase {
   const char* file;
   const char* message;  // substring of Error::what()
-  int stroke;            // Error::stroke()
+  int stroke;           // Error::stroke()
 };
 
 // Keep in step with tests/data/bad/EXPECTED.md (checked below).
@@ -57,10 +57,12 @@ const BadCase kCases[] = {
     {"strokes_cross.json", "crosses stroke 1 without a T-junction", 0},
     {"strokes_overlap.json", "overlaps stroke 2 along a segment", 1},
     {"endpoint_touches_several.json", "its end touches several strokes (0 and 1)", 2},
-    {"endpoints_touch_reversed.json", "its end touches the end of stroke 2, and their directions disagree", 1},
+    {"endpoints_touch_reversed.json",
+     "its end touches the end of stroke 2, and their directions disagree", 1},
     {"endpoints_touch_at_corner.json", "its end touches the start of stroke 2 at a corner", 1},
     {"t_stem_on_occluders_left.json", "the stem lies on the left of stroke 0, the occluder", 1},
-    {"clockwise_outer_contour.json", "the outermost contour runs clockwise; outer contours must run counter-clockwise", 0},
+    {"clockwise_outer_contour.json",
+     "the outermost contour runs clockwise; outer contours must run counter-clockwise", 0},
     {"drawing_too_small_for_its_offset.json", "too small to be represented accurately", -1},
     {"svg_malformed.svg", "malformed SVG (XML) at line 3, column 3", -1},
     {"svg_not_svg.svg", "root element is <html>, expected <svg>", -1},
@@ -119,14 +121,16 @@ TEST(BadInput, TableCoversTheDirectoryAndExpectedMd) {
 }
 
 TEST(BadInput, CliExitsNonZeroAndLeavesTheOutputAlone) {
-  const auto dir = std::filesystem::temp_directory_path() / ("sketch_bad_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sketch_bad_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto out = dir / "out.obj";
   for (const BadCase& c : kCases) {
     SCOPED_TRACE(c.file);
     { std::ofstream(out) << "keep\n"; }
-    const std::string cmd = std::string("'") + SMOOTHSKETCH_CLI + "' mesh '" + data_path(std::string("bad/") + c.file) +
-                            "' -o '" + out.string() + "' 2>'" + (dir / "err.txt").string() + "'";
+    const std::string cmd = std::string("'") + SMOOTHSKETCH_CLI + "' mesh '" +
+                            data_path(std::string("bad/") + c.file) + "' -o '" + out.string() +
+                            "' 2>'" + (dir / "err.txt").string() + "'";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     const int rc = WEXITSTATUS(status);

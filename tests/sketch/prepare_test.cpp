@@ -52,7 +52,8 @@ TEST(Frame, RoundTripAndFit) {
   EXPECT_NEAR(o[1], 0.5 * 100 - 300, 1e-9);  // output y = -y_screen
   EXPECT_NEAR(o[2], 25, 1e-9);
   double xmax = -1, ymax = -1;
-  for (Vec2 v : p.strokes[0].points) xmax = std::max(xmax, std::fabs(v.x)), ymax = std::max(ymax, std::fabs(v.y));
+  for (Vec2 v : p.strokes[0].points)
+    xmax = std::max(xmax, std::fabs(v.x)), ymax = std::max(ymax, std::fabs(v.y));
   EXPECT_LE(xmax, 1.0 + 1e-9);
   EXPECT_GT(xmax, 0.98);
   EXPECT_GT(ymax, 0.98);
@@ -92,7 +93,8 @@ TEST(Prepare, DuplicatePointsAreRemoved) {
   s.strokes.push_back(d);
   const PreparedSketch p = prepare_sketch(s);
   const auto& pts = p.strokes[0].points;
-  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_GT(norm(pts[(i + 1) % pts.size()] - pts[i]), 1e-3);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    EXPECT_GT(norm(pts[(i + 1) % pts.size()] - pts[i]), 1e-3);
 }
 
 TEST(Prepare, TJunctionSnapsExactlyOntoAnInsertedOccluderVertex) {
@@ -152,7 +154,8 @@ TEST(Prepare, EndBesideAParallelStrokeIsACusp) {
   s.strokes[2] = line({-150, 3}, {60, 3});  // ends well away from stroke 1's end
   PreparedSketch p;
   ASSERT_NO_THROW(p = prepare_sketch(s));
-  for (const Endpoint& e : p.endpoints) EXPECT_EQ(e.kind, EndpointKind::Cusp) << e.stroke << " " << e.is_start;
+  for (const Endpoint& e : p.endpoints)
+    EXPECT_EQ(e.kind, EndpointKind::Cusp) << e.stroke << " " << e.is_start;
 }
 
 TEST(Prepare, StrokesContinuingEachOtherAreJoined) {
@@ -171,8 +174,8 @@ TEST(Prepare, OrientationChecksAndAuto) {
   expect_error([&] { prepare_sketch(s); }, "outermost contour runs clockwise", 0);
   PrepareOptions o;
   o.orient = PrepareOptions::Orient::Auto;
-  s.strokes.push_back(circle(0, 0, 40, 64, false));   // hole: clockwise is right
-  s.strokes.push_back(circle(0, 0, 20, 64, false));   // in front, inside the hole: ccw
+  s.strokes.push_back(circle(0, 0, 40, 64, false));  // hole: clockwise is right
+  s.strokes.push_back(circle(0, 0, 20, 64, false));  // in front, inside the hole: ccw
   const PreparedSketch p = prepare_sketch(s, o);
   EXPECT_GT(area(p.strokes[0].points), 0);
   EXPECT_LT(area(p.strokes[1].points), 0);
@@ -211,7 +214,8 @@ TEST(Prepare, GeometryErrors) {
   flat.strokes = {Stroke{{{0, 0}, {10, 0}, {20, 0}}, true}};
   expect_error([&] { prepare_sketch(flat); }, "closed stroke has zero area", 0);
   Sketch overlap;
-  overlap.strokes = {circle(0, 0, 100, 64, true), line({-300, 200}, {300, 200}), line({-200, 200}, {250, 200})};
+  overlap.strokes = {circle(0, 0, 100, 64, true), line({-300, 200}, {300, 200}),
+                     line({-200, 200}, {250, 200})};
   expect_error([&] { prepare_sketch(overlap); }, "along a segment");
 }
 
@@ -264,7 +268,8 @@ TEST(Prepare, ChainsOfTouchingStrokesJoinAndCyclesClose) {
   EXPECT_NEAR(area(p.strokes[0].points), M_PI, 0.01);
   // An open chain: two collinear pieces plus a third continuing them.
   Sketch t;
-  t.strokes = {circle(0, 0, 300, 100, true), line({-100, 0}, {0, 0}), line({100.4, 0}, {200, 0}), line({0.3, 0}, {100, 0})};
+  t.strokes = {circle(0, 0, 300, 100, true), line({-100, 0}, {0, 0}), line({100.4, 0}, {200, 0}),
+               line({0.3, 0}, {100, 0})};
   ASSERT_NO_THROW(p = prepare_sketch(t));
   ASSERT_EQ(p.strokes.size(), 2u);
   EXPECT_EQ(p.source_stroke, (std::vector<int>{0, 1}));

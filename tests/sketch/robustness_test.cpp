@@ -52,8 +52,10 @@ void fuzz(const std::string& seed, Reader read, int runs, unsigned salt) {
 }  // namespace
 
 TEST(Robustness, MutatedJsonSketches) {
-  for (const char* f : {"sketches/bean.json", "sketches/two_blobs.json", "sketches/torus_front.json"})
-    fuzz(slurp(data_path(f)), [](const std::string& s) { return read_sketch_json(s); }, 1000, 1);
+  for (const char* f :
+       {"sketches/bean.json", "sketches/two_blobs.json", "sketches/torus_front.json"})
+    fuzz(
+        slurp(data_path(f)), [](const std::string& s) { return read_sketch_json(s); }, 1000, 1);
 }
 
 TEST(Robustness, MutatedSvgSketches) {
@@ -61,5 +63,6 @@ TEST(Robustness, MutatedSvgSketches) {
       R"~(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200" viewBox="0 0 100 100">)~"
       R"~(<g transform="translate(5 5) rotate(10)"><circle cx="50" cy="50" r="40"/><rect x="30" y="30" width="20" height="10" rx="2"/>)~"
       R"~(<path d="M20 80 C 30 90 60 90 70 80 Q 75 70 72 60 A 5 5 0 0 1 60 60 z"/></g></svg>)~";
-  fuzz(seed, [](const std::string& s) { return read_sketch_svg(s); }, 3000, 2);
+  fuzz(
+      seed, [](const std::string& s) { return read_sketch_svg(s); }, 3000, 2);
 }

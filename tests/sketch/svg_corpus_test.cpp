@@ -12,7 +12,9 @@ using sketch_test::data_path;
 
 namespace {
 
-std::string svg_path(const std::string& name) { return std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/sketch/svg/" + name; }
+std::string svg_path(const std::string& name) {
+  return std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/sketch/svg/" + name;
+}
 
 double world_area(const std::vector<Vec2>& p) {
   double a = 0;
@@ -24,7 +26,8 @@ double world_area(const std::vector<Vec2>& p) {
 
 TEST(SvgCorpus, PathsRenderOntoTheJsonCoordinatesAndClassifyAlike) {
   const auto index = nlohmann::json::parse(sketch_test::slurp(data_path("sketches/index.json")));
-  for (const char* name : {"bean", "snake", "leg_front", "torus_swallowtail", "two_blobs", "torus_sphere"}) {
+  for (const char* name :
+       {"bean", "snake", "leg_front", "torus_swallowtail", "two_blobs", "torus_sphere"}) {
     SCOPED_TRACE(name);
     const Sketch j = read_sketch_file(data_path(std::string("sketches/") + name + ".json"));
     const Sketch s = read_sketch_file(svg_path(std::string(name) + ".svg"));
@@ -38,7 +41,8 @@ TEST(SvgCorpus, PathsRenderOntoTheJsonCoordinatesAndClassifyAlike) {
       }
     }
     int t = 0, c = 0;
-    for (const Endpoint& e : prepare_sketch(s).endpoints) (e.kind == EndpointKind::TJunction ? t : c)++;
+    for (const Endpoint& e : prepare_sketch(s).endpoints)
+      (e.kind == EndpointKind::TJunction ? t : c)++;
     for (const auto& e : index.at("sketches"))
       if (e.at("sketch") == std::string(name) + ".json") {
         EXPECT_EQ(t, e.at("tjunctions").get<int>());

@@ -12,9 +12,10 @@ using sketch_test::expect_error;
 
 namespace {
 
-std::string svg(const std::string& body, const std::string& attrs = R"~(width="100" height="100")~") {
-  return R"~(<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" )~" + attrs + ">" +
-         body + "</svg>";
+std::string svg(const std::string& body,
+                const std::string& attrs = R"~(width="100" height="100")~") {
+  return R"~(<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" )~" +
+         attrs + ">" + body + "</svg>";
 }
 
 double screen_area(const std::vector<Vec2>& p) {  // > 0: clockwise as seen (y down)
@@ -31,7 +32,8 @@ void expect_point(Vec2 p, double x, double y, double eps = 1e-9) {
 }  // namespace
 
 TEST(SvgReader, PolylineAndLineKeepTheirPointsAndDirection) {
-  const Sketch s = read_sketch_svg(svg(R"~(<polyline points="10,10 20,30 40 50"/><line x1="1" y1="2" x2="3" y2="4"/>)~"));
+  const Sketch s = read_sketch_svg(
+      svg(R"~(<polyline points="10,10 20,30 40 50"/><line x1="1" y1="2" x2="3" y2="4"/>)~"));
   ASSERT_EQ(s.strokes.size(), 2u);
   EXPECT_FALSE(s.strokes[0].closed);
   ASSERT_EQ(s.strokes[0].points.size(), 3u);
@@ -77,7 +79,8 @@ TEST(SvgReader, PathsKeepTheirDrawnDirection) {
 }
 
 TEST(SvgReader, PathCommandsAbsoluteAndRelative) {
-  const Sketch s = read_sketch_svg(svg(R"~(<path d="M10,10 l10-5h5v5L40,40 m5,5 10,0 0,10 z M1 1 2 2"/>)~"));
+  const Sketch s =
+      read_sketch_svg(svg(R"~(<path d="M10,10 l10-5h5v5L40,40 m5,5 10,0 0,10 z M1 1 2 2"/>)~"));
   ASSERT_EQ(s.strokes.size(), 3u);
   const auto& a = s.strokes[0].points;
   ASSERT_EQ(a.size(), 5u);
@@ -89,15 +92,16 @@ TEST(SvgReader, PathCommandsAbsoluteAndRelative) {
   const auto& b = s.strokes[1].points;
   EXPECT_TRUE(s.strokes[1].closed);
   expect_point(b[0], 45, 45);
-  expect_point(b[1], 55, 45);  // implicit relative lineto after m
+  expect_point(b[1], 55, 45);                  // implicit relative lineto after m
   expect_point(s.strokes[2].points[1], 2, 2);  // implicit absolute lineto after M
 }
 
 TEST(SvgReader, CurvesAreFlattenedOntoTheCurve) {
   // Cubic approximating nothing special: check end point and that points lie on the Bézier
   // hull; quadratic with T reflection; S reflection.
-  const Sketch s = read_sketch_svg(svg(R"~(<path d="M0 0 C 0 50 100 50 100 0 S 200 -50 200 0"/><path d="M0 100 Q 50 0 100 100 T 200 100"/>)~",
-                                       R"~(width="200" height="200")~"));
+  const Sketch s = read_sketch_svg(svg(
+      R"~(<path d="M0 0 C 0 50 100 50 100 0 S 200 -50 200 0"/><path d="M0 100 Q 50 0 100 100 T 200 100"/>)~",
+      R"~(width="200" height="200")~"));
   ASSERT_EQ(s.strokes.size(), 2u);
   const auto& c = s.strokes[0].points;
   expect_point(c.back(), 200, 0);
@@ -120,7 +124,8 @@ TEST(SvgReader, CurvesAreFlattenedOntoTheCurve) {
 
 TEST(SvgReader, ArcsGoThroughTheRightCentre) {
   // Half circle from (10,50) to (90,50), radius 40, sweep 1: passes (50,10) on screen.
-  const Sketch s = read_sketch_svg(svg(R"~(<path d="M10 50 A 40 40 0 0 1 90 50"/><path d="M10 50 a40 40 0 0 0 80 0"/>)~"));
+  const Sketch s = read_sketch_svg(
+      svg(R"~(<path d="M10 50 A 40 40 0 0 1 90 50"/><path d="M10 50 a40 40 0 0 0 80 0"/>)~"));
   const auto& a = s.strokes[0].points;
   expect_point(a.back(), 90, 50);
   for (Vec2 v : a) {
@@ -150,20 +155,25 @@ TEST(SvgReader, NestedTransformsCompose) {
 
 TEST(SvgReader, ViewBoxIsMappedOntoTheViewport) {
   // viewBox 0 0 10 20 into 100x100, xMidYMid meet: scale 5, centred horizontally (+25).
-  const Sketch s = read_sketch_svg(svg(R"~(<polyline points="0 0 10 20"/>)~", R"~(width="100px" height="100" viewBox="0 0 10 20")~"));
+  const Sketch s = read_sketch_svg(svg(R"~(<polyline points="0 0 10 20"/>)~",
+                                       R"~(width="100px" height="100" viewBox="0 0 10 20")~"));
   expect_point(s.strokes[0].points[0], 25, 0);
   expect_point(s.strokes[0].points[1], 75, 100);
-  const Sketch n = read_sketch_svg(svg(R"~(<polyline points="0 0 10 20"/>)~",
-                                       R"~(width="100" height="100" viewBox="0 0 10 20" preserveAspectRatio="none")~"));
+  const Sketch n = read_sketch_svg(
+      svg(R"~(<polyline points="0 0 10 20"/>)~",
+          R"~(width="100" height="100" viewBox="0 0 10 20" preserveAspectRatio="none")~"));
   expect_point(n.strokes[0].points[1], 100, 100);
-  const Sketch o = read_sketch_svg(svg(R"~(<polyline points="-5 -5 5 5"/>)~", R"~(width="1in" height="1in" viewBox="-5 -5 10 10")~"));
+  const Sketch o = read_sketch_svg(svg(R"~(<polyline points="-5 -5 5 5"/>)~",
+                                       R"~(width="1in" height="1in" viewBox="-5 -5 10 10")~"));
   expect_point(o.strokes[0].points[0], 0, 0);
   expect_point(o.strokes[0].points[1], 96, 96);
   // Without width/height the viewBox size is the viewport.
-  const Sketch v = read_sketch_svg(svg(R"~(<polyline points="1 2 3 4"/>)~", R"~(viewBox="0 0 50 50")~"));
+  const Sketch v =
+      read_sketch_svg(svg(R"~(<polyline points="1 2 3 4"/>)~", R"~(viewBox="0 0 50 50")~"));
   expect_point(v.strokes[0].points[0], 1, 2);
   // A nested <svg> with its own viewport and viewBox.
-  const Sketch w = read_sketch_svg(svg(R"~(<svg x="10" y="10" width="20" height="20" viewBox="0 0 2 2"><polyline points="0 0 1 1"/></svg>)~"));
+  const Sketch w = read_sketch_svg(svg(
+      R"~(<svg x="10" y="10" width="20" height="20" viewBox="0 0 2 2"><polyline points="0 0 1 1"/></svg>)~"));
   expect_point(w.strokes[0].points[1], 20, 20);
 }
 
@@ -172,7 +182,8 @@ TEST(SvgReader, RoundedRectAndUse) {
       R"~(<defs><rect id="r" x="0" y="0" width="40" height="20" rx="5"/></defs><use href="#r" x="10" y="10"/>)~"));
   ASSERT_EQ(s.strokes.size(), 1u);
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-  for (Vec2 v : s.strokes[0].points) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+  for (Vec2 v : s.strokes[0].points)
+    x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
   EXPECT_NEAR(x0, 10, 1e-9);
   EXPECT_NEAR(x1, 50, 1e-9);
   EXPECT_NEAR(y0, 10, 1e-9);
@@ -208,23 +219,50 @@ TEST(SvgReader, Errors) {
   expect_error([] { read_sketch_svg("<svg><path d='M0 0 L"); }, "malformed SVG (XML) at line 1");
   expect_error([] { read_sketch_svg("<html/>"); }, "root element is <html>");
   expect_error([] { read_sketch_svg(svg("")); }, "the SVG has no strokes");
-  expect_error([] { read_sketch_svg(svg(R"~(<rect width="10" height="10"/><text>hi</text>)~")); }, "<text> is not supported", 1);
-  expect_error([] { read_sketch_svg(svg(R"~(<image href="cat.png" width="10" height="10"/>)~")); }, "references an external resource \"cat.png\"");
-  expect_error([] { read_sketch_svg(svg(R"~(<use xlink:href="other.svg#a"/>)~")); }, "external resource");
-  expect_error([] { read_sketch_svg(svg(R"~(<rect width="9" height="9" style="fill:url(http://x/y)"/>)~")); }, "external resource");
-  expect_error([] { read_sketch_svg("<?xml-stylesheet href=\"s.css\"?>" + svg("<rect width='1' height='1'/>")); }, "processing instruction");
-  expect_error([] { read_sketch_svg(R"~(<!DOCTYPE svg [<!ENTITY a "aaaa">]>)~" + svg("<rect width='1' height='1'/>")); }, "declares XML entities");
-  expect_error([] { read_sketch_svg(svg(R"~(<path d="M0 0 L 10"/>)~")); }, "bad path data: expected a number at character 9", 0);
-  expect_error([] { read_sketch_svg(svg(R"~(<path d="M0 0 X 10"/>)~")); }, "unknown path command 'X'");
+  expect_error([] { read_sketch_svg(svg(R"~(<rect width="10" height="10"/><text>hi</text>)~")); },
+               "<text> is not supported", 1);
+  expect_error([] { read_sketch_svg(svg(R"~(<image href="cat.png" width="10" height="10"/>)~")); },
+               "references an external resource \"cat.png\"");
+  expect_error([] { read_sketch_svg(svg(R"~(<use xlink:href="other.svg#a"/>)~")); },
+               "external resource");
+  expect_error(
+      [] {
+        read_sketch_svg(svg(R"~(<rect width="9" height="9" style="fill:url(http://x/y)"/>)~"));
+      },
+      "external resource");
+  expect_error(
+      [] {
+        read_sketch_svg("<?xml-stylesheet href=\"s.css\"?>" + svg("<rect width='1' height='1'/>"));
+      },
+      "processing instruction");
+  expect_error(
+      [] {
+        read_sketch_svg(R"~(<!DOCTYPE svg [<!ENTITY a "aaaa">]>)~" +
+                        svg("<rect width='1' height='1'/>"));
+      },
+      "declares XML entities");
+  expect_error([] { read_sketch_svg(svg(R"~(<path d="M0 0 L 10"/>)~")); },
+               "bad path data: expected a number at character 9", 0);
+  expect_error([] { read_sketch_svg(svg(R"~(<path d="M0 0 X 10"/>)~")); },
+               "unknown path command 'X'");
   expect_error([] { read_sketch_svg(svg(R"~(<path d="M0 0 A 5 5 0 2 1 10 10"/>)~")); }, "arc flag");
-  expect_error([] { read_sketch_svg(svg(R"~(<g transform="rotate(1 2)"><rect width="1" height="1"/></g>)~")); }, "bad transform");
+  expect_error(
+      [] {
+        read_sketch_svg(svg(R"~(<g transform="rotate(1 2)"><rect width="1" height="1"/></g>)~"));
+      },
+      "bad transform");
   expect_error([] { read_sketch_svg(svg(R"~(<circle r="0"/>)~")); }, "zero or negative radius");
-  expect_error([] { read_sketch_svg(svg(R"~(<rect width="0" height="5"/>)~")); }, "zero or negative width");
-  expect_error([] { read_sketch_svg(svg(R"~(<polygon points="1 2 3"/>)~")); }, "odd number of coordinates");
+  expect_error([] { read_sketch_svg(svg(R"~(<rect width="0" height="5"/>)~")); },
+               "zero or negative width");
+  expect_error([] { read_sketch_svg(svg(R"~(<polygon points="1 2 3"/>)~")); },
+               "odd number of coordinates");
   expect_error([] { read_sketch_svg(svg(R"~(<use href="#nope"/>)~")); }, "not in the file");
   expect_error([] { read_sketch_svg(svg(R"~(<g id="a"><use href="#a"/></g>)~")); }, "too deeply");
-  expect_error([] { read_sketch_svg(svg(R"~(<polyline points="0 0 1e300 0" transform="scale(1e10)"/>)~")); }, "coordinate is infinite", 0);
-  expect_error([] { read_sketch_svg(svg(R"~(<polyline points="0 0"/>)~")); }, "fewer than 2 points", 0);
+  expect_error(
+      [] { read_sketch_svg(svg(R"~(<polyline points="0 0 1e300 0" transform="scale(1e10)"/>)~")); },
+      "coordinate is infinite", 0);
+  expect_error([] { read_sketch_svg(svg(R"~(<polyline points="0 0"/>)~")); }, "fewer than 2 points",
+               0);
 }
 
 TEST(SvgReader, DeepNestingAndUseBombsAreRefusedQuickly) {
@@ -244,7 +282,8 @@ TEST(SvgReader, DeepNestingAndUseBombsAreRefusedQuickly) {
 }
 
 TEST(SvgReader, PathThatDrawsNothingIsReported) {
-  expect_error([] { read_sketch_svg(svg(R"~(<path d="M 240 240"/>)~")); }, "fewer than 2 points", 0);
+  expect_error([] { read_sketch_svg(svg(R"~(<path d="M 240 240"/>)~")); }, "fewer than 2 points",
+               0);
   // A lone moveto next to a drawn subpath is ignored, as a browser does.
   const Sketch s = read_sketch_svg(svg(R"~(<path d="M 5 5 M 10 10 L 20 20"/>)~"));
   ASSERT_EQ(s.strokes.size(), 1u);

@@ -12,7 +12,9 @@
 
 namespace sketch_test {
 
-inline std::string data_path(const std::string& rel) { return std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel; }
+inline std::string data_path(const std::string& rel) {
+  return std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel;
+}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -23,7 +25,8 @@ inline std::string slurp(const std::string& path) {
 
 // Runs f; expects a smoothsketch::Error whose text contains `needle` and whose stroke is
 // `stroke` (when >= -1 ... pass -2 to skip the stroke check).
-inline void expect_error(const std::function<void()>& f, const std::string& needle, int stroke = -2) {
+inline void expect_error(const std::function<void()>& f, const std::string& needle,
+                         int stroke = -2) {
   try {
     f();
     ADD_FAILURE() << "expected an error containing \"" << needle << "\"";

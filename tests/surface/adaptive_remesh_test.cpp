@@ -31,7 +31,8 @@ int euler(const surface::HalfedgeMesh& m) {
 // their rings (independent of collapse_ok's own test).
 int shared_besides_opposite(const surface::HalfedgeMesh& m, int h) {
   std::vector<int> ra, rb;
-  const int c = m.origin(surface::HalfedgeMesh::prev(h)), d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
+  const int c = m.origin(surface::HalfedgeMesh::prev(h)),
+            d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
   m.ring(m.origin(h), ra), m.ring(m.target(h), rb);
   int others = 0;
   for (int x : ra)
@@ -93,7 +94,8 @@ TEST(HalfedgeMesh, CollapseFollowsTheLinkCondition) {
 
 TEST(HalfedgeMesh, RejectsAThirdFaceOnAnEdge) {
   // Two tetrahedra sharing edge 0-1 plus a third face on it.
-  std::vector<Tri> faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 1, 4}, {1, 0, 5}, {0, 4, 5}, {1, 5, 4}};
+  std::vector<Tri> faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3},
+                            {0, 1, 4}, {1, 0, 5}, {0, 4, 5}, {1, 5, 4}};
   EXPECT_THROW(surface::HalfedgeMesh(faces, 6, {}), Error);
 }
 
@@ -147,9 +149,11 @@ TEST(HalfedgeMesh, LinkConditionAndValencesRoundHighValenceVertices) {
     for (int h = 0; h < 3 * m.face_count(); ++h) {
       if (!m.face_alive(h / 3)) continue;
       const int a = m.origin(h), b = m.target(h);
-      const int c = m.origin(surface::HalfedgeMesh::prev(h)), d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
+      const int c = m.origin(surface::HalfedgeMesh::prev(h)),
+                d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
       const bool ok = shared_besides_opposite(m, h) == 0 && m.valence(c) > 3 && m.valence(d) > 3;
-      ASSERT_EQ(m.collapse_ok(h), ok) << "half-edge " << h << " with " << equator << " on the equator";
+      ASSERT_EQ(m.collapse_ok(h), ok)
+          << "half-edge " << h << " with " << equator << " on the equator";
       ++(ok ? accepted : refused);
       if (ok && a > 1 && b > 1 && along_equator < 0) along_equator = h;
     }
@@ -222,7 +226,8 @@ std::vector<double> dihedral_angles(const TriMesh& m) {
 // The lifted sphere remeshed at one target everywhere, checked closed, embedded, genus 0.
 surface::RemeshResult remesh_sphere(const LiftedSphere& s, double target) {
   const surface::LiftSurface ls(s.lift.mesh, s.lift, s.patches, s.edges, 1.0);
-  auto r = surface::adaptive_remesh(s.lift.mesh, ls, s.patches, s.edges, std::vector<double>(s.lift.mesh.vertices.size(), target));
+  auto r = surface::adaptive_remesh(s.lift.mesh, ls, s.patches, s.edges,
+                                    std::vector<double>(s.lift.mesh.vertices.size(), target));
   const MeshTopology t = mesh_topology(r.mesh);
   EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
   EXPECT_EQ(t.genus, 0);

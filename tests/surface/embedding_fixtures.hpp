@@ -21,7 +21,9 @@ inline Rings make_rings(const std::vector<double>& radii, double spacing, Vec2 c
   Rings r;
   std::vector<std::vector<int>> ids(radii.size());
   for (size_t i = 0; i < radii.size(); ++i) {
-    const int n = radii[i] == 0 ? 1 : std::max(8, static_cast<int>(std::lround(2 * M_PI * radii[i] / spacing)));
+    const int n = radii[i] == 0
+                      ? 1
+                      : std::max(8, static_cast<int>(std::lround(2 * M_PI * radii[i] / spacing)));
     const double phase = 0.5 * static_cast<double>(i % 2);  // staggered rings
     for (int k = 0; k < n; ++k) {
       const double a = 2 * M_PI * (k + phase) / n;
@@ -79,7 +81,10 @@ struct Builder {
   std::vector<int> copy_vertices(const std::vector<int>& shared, double z) {
     std::vector<int> id(rings->points.size(), -1);
     for (size_t p = 0; p < rings->points.size(); ++p) {
-      if (!shared.empty() && shared[p] >= 0) { id[p] = shared[p]; continue; }
+      if (!shared.empty() && shared[p] >= 0) {
+        id[p] = shared[p];
+        continue;
+      }
       id[p] = static_cast<int>(e.mesh.vertices.size());
       e.mesh.vertices.push_back({rings->points[p].x, rings->points[p].y, z});
       e.vertex_site.push_back(site_offset + static_cast<int>(p));
@@ -98,7 +103,8 @@ struct Builder {
       if (flip) std::swap(f[1], f[2]);
       e.mesh.faces.push_back(f);
       e.face_panel.push_back(panel);
-      for (int v : f) if (e.vertex_panel[v] == -1) e.vertex_panel[v] = panel;
+      for (int v : f)
+        if (e.vertex_panel[v] == -1) e.vertex_panel[v] = panel;
     }
   }
 };
@@ -137,7 +143,8 @@ inline Embedding front_torus(double inner = 0.35, double outer = 0.9, double spa
   const auto front = b.copy_vertices({}, 0.1);
   std::vector<int> shared(rings.points.size(), -1);
   for (size_t p = 0; p < rings.points.size(); ++p)
-    if (rings.ring[p] == 0 || rings.ring[p] == n) shared[p] = front[p], b.e.vertex_on_fold[front[p]] = true;
+    if (rings.ring[p] == 0 || rings.ring[p] == n)
+      shared[p] = front[p], b.e.vertex_on_fold[front[p]] = true;
   const auto back = b.copy_vertices(shared, -0.1);
   b.add_faces(front, 0, false, 0, n);
   b.add_faces(back, 1, true, 0, n);
@@ -178,7 +185,8 @@ inline Embedding stacked_spheres(double small_r = 0.4, double big_r = 0.9, doubl
   b.add_faces(d, 5, true, ns, outer);
   // Drop vertices no face uses (the copies include points outside the inner disk).
   std::vector<int> remap(b.e.mesh.vertices.size(), -1);
-  for (const Tri& f : b.e.mesh.faces) for (int v : f) remap[v] = 0;
+  for (const Tri& f : b.e.mesh.faces)
+    for (int v : f) remap[v] = 0;
   Embedding out = b.e;
   out.mesh.vertices.clear(), out.vertex_site.clear(), out.vertex_panel.clear();
   out.vertex_cluster.clear(), out.vertex_edge.clear(), out.vertex_on_fold.clear();
@@ -192,7 +200,8 @@ inline Embedding stacked_spheres(double small_r = 0.4, double big_r = 0.9, doubl
     out.vertex_edge.push_back(-1);
     out.vertex_on_fold.push_back(b.e.vertex_on_fold[v]);
   }
-  for (Tri& f : out.mesh.faces) for (int& v : f) v = remap[v];
+  for (Tri& f : out.mesh.faces)
+    for (int& v : f) v = remap[v];
   out.euler_characteristic = 4, out.components = 2, out.genus = 0;
   return out;
 }

@@ -9,7 +9,8 @@
 namespace smoothsketch::fixtures {
 
 inline Vec3 face_unit_normal(const TriMesh& m, int f) {
-  const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]], &c = m.vertices[m.faces[f][2]];
+  const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
+             &c = m.vertices[m.faces[f][2]];
   const Vec3 n = cross(sub(b, a), sub(c, a));
   const double l = norm(n);
   return Vec3{n[0] / l, n[1] / l, n[2] / l};
@@ -17,7 +18,8 @@ inline Vec3 face_unit_normal(const TriMesh& m, int f) {
 
 // In degrees.
 inline double face_angle(const TriMesh& m, int f, int g) {
-  return std::acos(std::clamp(dot(face_unit_normal(m, f), face_unit_normal(m, g)), -1.0, 1.0)) * 180 / std::numbers::pi;
+  return std::acos(std::clamp(dot(face_unit_normal(m, f), face_unit_normal(m, g)), -1.0, 1.0)) *
+         180 / std::numbers::pi;
 }
 
 }  // namespace smoothsketch::fixtures

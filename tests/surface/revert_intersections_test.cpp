@@ -19,7 +19,8 @@ TriMesh two_spheres(double dx) {
     for (int r = 1; r < kRings; ++r)
       for (int k = 0; k < kSegments; ++k) {
         const double t = M_PI * r / kRings, p = 2 * M_PI * k / kSegments;
-        m.vertices.push_back({cx + std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)});
+        m.vertices.push_back(
+            {cx + std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)});
       }
     m.vertices.push_back({cx, 0, -1});  // south pole
     auto id = [&](int r, int k) { return o + 1 + (r - 1) * kSegments + (k % kSegments); };
@@ -44,7 +45,8 @@ TEST(SelfIntersections, RestrictedToSomeFacesFindsTheirPairsOnly) {
   const int half = static_cast<int>(m.faces.size() / 2);  // the first sphere's faces
   std::vector<int> first, pole_caps;
   for (int f = 0; f < half; ++f) first.push_back(f);
-  for (int f = 0; f < 24; ++f) pole_caps.push_back(f * 22);  // the north cap, far from the other sphere
+  for (int f = 0; f < 24; ++f)
+    pole_caps.push_back(f * 22);  // the north cap, far from the other sphere
   const auto touching = self_intersecting_pairs_touching(m, first);
   EXPECT_EQ(touching.size(), all.size());  // every pair has one face on each sphere
   EXPECT_TRUE(self_intersecting_pairs_touching(m, pole_caps).empty());

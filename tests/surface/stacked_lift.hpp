@@ -19,7 +19,8 @@ struct StackedLift {
   surface::Patches patches = surface::fold_patches(e, edges);
   surface::LiftResult u = inflation_only(e, edges, patches);
 
-  static surface::LiftResult inflation_only(const Embedding& e, const surface::EdgeTable& edges, const surface::Patches& patches) {
+  static surface::LiftResult inflation_only(const Embedding& e, const surface::EdgeTable& edges,
+                                            const surface::Patches& patches) {
     surface::LiftOptions li;
     li.inflation_only = true;
     return surface::lift_embedding(e, edges, patches, li);
@@ -30,10 +31,12 @@ struct StackedLift {
 // returns how many ordered pairs were checked.
 inline int expect_embedding_order(const Embedding& e, const TriMesh& lifted) {
   std::map<int, std::vector<int>> by_site;
-  for (size_t v = 0; v < e.mesh.vertices.size(); ++v) by_site[e.vertex_site[v]].push_back(static_cast<int>(v));
+  for (size_t v = 0; v < e.mesh.vertices.size(); ++v)
+    by_site[e.vertex_site[v]].push_back(static_cast<int>(v));
   int pairs = 0;
   for (auto& [site, vs] : by_site) {
-    std::sort(vs.begin(), vs.end(), [&](int a, int b) { return e.mesh.vertices[a][2] > e.mesh.vertices[b][2]; });
+    std::sort(vs.begin(), vs.end(),
+              [&](int a, int b) { return e.mesh.vertices[a][2] > e.mesh.vertices[b][2]; });
     for (size_t i = 0; i + 1 < vs.size(); ++i)
       if (e.mesh.vertices[vs[i]][2] > e.mesh.vertices[vs[i + 1]][2]) {
         ++pairs;

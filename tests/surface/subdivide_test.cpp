@@ -41,7 +41,8 @@ surface::RemeshResult coarse_sphere() {
   const auto edges = surface::edge_table(e.mesh);
   const auto patches = surface::fold_patches(e, edges);
   const auto lifted = surface::lift_embedding(e, edges, patches);
-  return surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, 0.15, 3);
+  return surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges,
+                                   0.15, 3);
 }
 
 TEST(LoopSubdivision, KeepsTheSurfaceAndTheOutlineAndHalvesTheAngles) {
@@ -96,7 +97,9 @@ TEST(LoopSubdivision, LinearSplitIsTheSafeMeshsGeometry) {
   for (Vec3& p : smoothed.vertices) p[2] *= 1.1;  // a later state, same faces
   const surface::Subdivision s = surface::loop_subdivide(smoothed, c.face_patch, 4, &c.mesh);
   ASSERT_EQ(s.linear.faces, s.mesh.faces);
-  auto mid = [](const Vec3& a, const Vec3& b) { return Vec3{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}; };
+  auto mid = [](const Vec3& a, const Vec3& b) {
+    return Vec3{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+  };
   for (size_t f = 0; f < c.mesh.faces.size(); ++f) {
     const Tri& p = c.mesh.faces[f];
     const Tri& child = s.linear.faces[4 * f];  // corner 0, the midpoints of its two edges

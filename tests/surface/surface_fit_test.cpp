@@ -24,8 +24,8 @@ Stroke circle(double cx, double cy, double r, bool ccw = true, int n = 128) {
   return s;
 }
 
-void expect_bar(const Sketch& sketch, const TriMesh& mesh, int components, int genus, const char* name,
-                double max_dihedral_p99 = 20.0) {
+void expect_bar(const Sketch& sketch, const TriMesh& mesh, int components, int genus,
+                const char* name, double max_dihedral_p99 = 20.0) {
   if (const char* dir = std::getenv("SMOOTHSKETCH_DUMP")) {
     write_mesh(mesh, std::string(dir) + "/" + name + ".ply");
     render_png(mesh, &sketch, std::string(dir) + "/" + name + ".png");
@@ -44,8 +44,9 @@ void expect_bar(const Sketch& sketch, const TriMesh& mesh, int components, int g
   EXPECT_LE(r.dihedral_p99, max_dihedral_p99);
   EXPECT_GE(r.roundness, 0.5);
   EXPECT_LE(r.roundness, 4.0);
-  std::printf("%s: iou %.4f d2m p95 %.5f m2d p95 %.5f dihedral p99 %.1f roundness %.2f faces %zu\n", name, r.iou,
-              r.drawing_to_mesh.p95, r.mesh_to_drawing.p95, r.dihedral_p99, r.roundness, mesh.faces.size());
+  std::printf("%s: iou %.4f d2m p95 %.5f m2d p95 %.5f dihedral p99 %.1f roundness %.2f faces %zu\n",
+              name, r.iou, r.drawing_to_mesh.p95, r.mesh_to_drawing.p95, r.dihedral_p99,
+              r.roundness, mesh.faces.size());
 }
 
 TEST(SurfaceFit, Sphere) {

@@ -159,7 +159,8 @@ TEST(Anisotropic, ReducesNoise) {
   }
   auto roughness = [](const TriMesh& x) {
     double r = 0;
-    for (const Vec3& v : x.vertices) r += std::abs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - 0.9);
+    for (const Vec3& v : x.vertices)
+      r += std::abs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - 0.9);
     return r / x.vertices.size();
   };
   const double before = roughness(m);
@@ -169,10 +170,12 @@ TEST(Anisotropic, ReducesNoise) {
 
 TEST(MassSpring, InflatesAFlatMeshWithFoldsZOnly) {
   Embedding e = fixtures::sphere(0.9, 0.1);
-  for (size_t v = 0; v < e.mesh.vertices.size(); ++v) e.mesh.vertices[v][2] = e.vertex_on_fold[v] ? 0 : e.mesh.vertices[v][2] * 0.1;
+  for (size_t v = 0; v < e.mesh.vertices.size(); ++v)
+    e.mesh.vertices[v][2] = e.vertex_on_fold[v] ? 0 : e.mesh.vertices[v][2] * 0.1;
   // z only everywhere: each sheet stays a graph over its face, so the balloon cannot bulge
   // past its outline.
-  surface::MoveMask mask{std::vector<std::array<bool, 3>>(e.mesh.vertices.size(), {false, false, true}), {}};
+  surface::MoveMask mask{
+      std::vector<std::array<bool, 3>>(e.mesh.vertices.size(), {false, false, true}), {}};
   const double before = extent(e.mesh).zmax - extent(e.mesh).zmin;
   TriMesh m = e.mesh;
   const int steps = surface::mass_spring_inflate(m, mask, {});
@@ -207,7 +210,8 @@ TEST(MassSpring, EquilibriumPressureEvensOutAFlattenedSphere) {
   EXPECT_LT(steps, 1000);  // converged: the largest move fell below tol x the mean edge
   const Extent after = extent(m);
   EXPECT_GT(after.zmax, before.zmax + 0.1);  // the flat front swelled
-  EXPECT_LT(std::abs(after.zmax + after.zmin), 0.8 * std::abs(before.zmax + before.zmin));  // more symmetric
+  EXPECT_LT(std::abs(after.zmax + after.zmin),
+            0.8 * std::abs(before.zmax + before.zmin));                    // more symmetric
   EXPECT_LT(after.zmax - after.zmin, 1.25 * (before.zmax - before.zmin));  // and did not run away
   EXPECT_LT(after.rmax, 0.9 + 0.005);  // nothing bulged past the outline
   for (size_t v = 0; v < m.vertices.size(); ++v) {
@@ -222,7 +226,8 @@ TEST(MassSpring, StopsAtTheDeadline) {
   TriMesh m = fixtures::sphere(0.9, 0.1).mesh;
   surface::InflateOptions io;
   io.deadline = Deadline(0.0);  // already expired
-  EXPECT_THROW(surface::mass_spring_inflate(m, surface::MoveMask::all(m.vertices.size()), io), LimitError);
+  EXPECT_THROW(surface::mass_spring_inflate(m, surface::MoveMask::all(m.vertices.size()), io),
+               LimitError);
 }
 
 TEST(Remesh, KeepsFoldsAndTopology) {
@@ -230,7 +235,8 @@ TEST(Remesh, KeepsFoldsAndTopology) {
   const auto edges = surface::edge_table(e.mesh);
   const auto patches = surface::fold_patches(e, edges);
   const auto lifted = surface::lift_embedding(e, edges, patches);
-  const auto r = surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, 0.03, 3);
+  const auto r = surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold,
+                                           edges, 0.03, 3);
   expect_closed_embedded(r.mesh, 1, 0);
   int folds = 0;
   for (size_t v = 0; v < r.mesh.vertices.size(); ++v)
@@ -282,13 +288,15 @@ TEST(Remesh, PerFaceTargetsGradeTheMesh) {
   std::vector<double> target(e.mesh.faces.size(), 0.08);
   for (size_t f = 0; f < e.mesh.faces.size(); ++f)
     if (e.mesh.vertices[e.mesh.faces[f][0]][0] < 0) target[f] = 0.04;
-  const auto r = surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold, edges, target, 2);
+  const auto r = surface::isotropic_remesh(lifted.mesh, patches.face_patch, patches.edge_is_fold,
+                                           edges, target, 2);
   expect_closed_embedded(r.mesh, 1, 0);
   double left = 0, right = 0;
   int nl = 0, nr = 0;
   for (const auto& ed : surface::edge_table(r.mesh).edges) {
     const Vec3 &a = r.mesh.vertices[ed[0]], &b = r.mesh.vertices[ed[1]];
-    const double len = std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+    const double len =
+        std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
     if (a[0] < -0.3 && b[0] < -0.3) left += len, ++nl;
     if (a[0] > 0.3 && b[0] > 0.3) right += len, ++nr;
   }

@@ -26,8 +26,8 @@ std::array<double, 2> face_gradient(const TriMesh& m, const Tri& t, const std::v
 
 // The largest jump of the base's gradient across an edge away from the folds (across a fold
 // the sheet turns back, so its gradient may jump there): a crease shows as one big jump.
-double largest_gradient_jump(const TriMesh& m, const surface::EdgeTable& t, const surface::Patches& p,
-                             const std::vector<double>& base) {
+double largest_gradient_jump(const TriMesh& m, const surface::EdgeTable& t,
+                             const surface::Patches& p, const std::vector<double>& base) {
   double worst = 0;
   for (size_t i = 0; i < t.edges.size(); ++i) {
     const auto [f, g] = t.edge_faces[i];
