@@ -1,9 +1,9 @@
 // Stage 2: figural completion (hidden contours, hidden cusps) and Huffman labeling.
 //
-// Ranking rule (also in the README): an alternative's score is its energy (the sum of its pair
-// energies E = E_curve + E_endpoints, paper 4.2; likelihood exp(-E)) plus a topology prior of
-// `extra_cusp_penalty` per hidden cusp beyond the paper's minimum (the two-hidden-cusp path
-// types that make the back leg one body and the oblique torus a torus). Lower is better.
+// Ranking rule (also in docs): an alternative's score is its energy (the sum of its pair
+// energies E = E_curve + E_endpoints, paper 4.2; likelihood exp(-E)) plus a prior of
+// `component_penalty` per body beyond the first (a drawing of one shape is more likely one
+// body), plus `extra_cusp_penalty` per hidden cusp beyond the paper's minimum. Lower is better.
 #pragma once
 #include <string>
 #include <vector>
@@ -75,9 +75,13 @@ struct Completion {
 };
 
 struct CompletionOptions {
-  int keep_configurations = 10;     // greedy search beam (the paper's 10 best)
-  int max_alternatives = 5;         // consistent completions kept
-  double extra_cusp_penalty = 1.0;  // topology prior per hidden cusp beyond the minimum
+  int keep_configurations = 10;  // greedy search beam (the paper's 10 best)
+  int max_alternatives = 5;      // consistent completions kept
+  // The one-body prior separates legs seen behind a body (one body, by 1.38 or less in energy)
+  // from separate parts seen behind each other (2.0 or more) on every drawing of those
+  // families in the corpus; 1.7 is the middle of that gap (docs/completion.md).
+  double component_penalty = 1.7;   // prior per component beyond the first
+  double extra_cusp_penalty = 0.0;  // prior per hidden cusp beyond the paper's minimum
   int candidates_per_endpoint = 8;  // nearest S endpoints scored for each E endpoint
   double cusp_opening_degrees =
       10;             // hidden branch opening at every cusp (5-10; varied up to 1.5x)

@@ -277,6 +277,11 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   ctx.opening = std::clamp(options.cusp_opening_degrees, 5.0, 10.0) * std::numbers::pi / 180;
   ctx.extra_cusp_penalty = options.extra_cusp_penalty;
   const completion::OuterRegion outer(sketch);
+  std::vector<sketch_detail::Polyline> polylines;
+  std::vector<bool> closed;
+  for (const auto& st : sketch.strokes) polylines.push_back(st.points), closed.push_back(st.closed);
+  const sketch_detail::SegmentGrid stroke_grid(polylines, closed, 0.02);
+  ctx.strokes = &stroke_grid;
   ctx.outer = outer_region = &outer;
   const Deadline& deadline = options.deadline;
   deadline.check("completion: endpoint table");
@@ -336,7 +341,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
         if (!have_reason) last_reason = c.reason, last_where = c.where, have_reason = true;
         continue;
       }
-      c.alt.score = c.alt.energy + prior;
+      c.alt.score = c.alt.energy + prior + options.component_penalty * (c.alt.components - 1);
       good.push_back(std::move(c));
     }
   }

@@ -1,8 +1,12 @@
 #include "completion/hidden_cusp.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
+#include "completion/compass_search.hpp"
 #include "completion/energy.hpp"
 
 namespace smoothsketch::completion {
@@ -41,49 +45,70 @@ struct Eval {
 
 }  // namespace
 
-MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
-                                 bool b_on_left) {
+std::vector<MeetingPoint> likely_meetings(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
+                                          bool b_on_left, const MeetingFilter& admissible,
+                                          int count) {
   const double D = std::max(norm(b - a), 1e-9);
   const Eval f{
       a, normalized(da), b, normalized(db), model, b_on_left, model.min_distance_fraction * D};
   const Vec2 mid = 0.5 * (a + b), u = (1 / D) * (b - a), v = left_normal(u);
-  MeetingPoint best;
-  best.energy = INFINITY;
-  double bx = 0, by = 0, bphi = 0;
-  // Coarse grid over a box around both sources and 12 headings, then a pattern search.
+  auto at = [&](double x, double y) { return mid + D * x * u + D * y * v; };
+  auto heading = [](double phi) { return Vec2{std::cos(phi), std::sin(phi)}; };
+  // Coarse grid over a box around both sources and 12 headings, then a compass search.
+  struct State {
+    double energy;
+    std::array<double, 3> x;  // box coordinates and heading
+  };
+  std::vector<State> grid;
   const int g = 9, nphi = 12;
   for (int iy = 0; iy < g; ++iy)
     for (int ix = 0; ix < g; ++ix) {
       const double x = -2.0 + 4.0 * ix / (g - 1), y = -2.0 + 4.0 * iy / (g - 1);
-      const Vec2 h = mid + D * x * u + D * y * v;
       for (int k = 0; k < nphi; ++k) {
         const double phi = 2 * std::numbers::pi * k / nphi;
-        const double e = f(h, phi, 8);
-        if (e < best.energy) best.energy = e, bx = x, by = y, bphi = phi;
+        const double e = f(at(x, y), phi, 8);
+        if (std::isfinite(e)) grid.push_back({e, {x, y, phi}});
       }
     }
-  if (!std::isfinite(best.energy)) return best;
-  auto at = [&](double x, double y) { return mid + D * x * u + D * y * v; };
-  double e = f(at(bx, by), bphi, 16);
-  double sx = 0.25, sphi = 0.25;
-  for (int round = 0; round < 7; ++round) {
-    bool improved = true;
-    for (int it = 0; it < 8 && improved; ++it) {
-      improved = false;
-      const double cand[6][3] = {{sx, 0, 0},  {-sx, 0, 0},  {0, sx, 0},
-                                 {0, -sx, 0}, {0, 0, sphi}, {0, 0, -sphi}};
-      for (const auto& c : cand) {
-        const double e2 = f(at(bx + c[0], by + c[1]), bphi + c[2], 16);
-        if (e2 < e) e = e2, bx += c[0], by += c[1], bphi += c[2], improved = true;
-      }
-    }
-    sx *= 0.5, sphi *= 0.5;
+  // The first minimum in grid order among equal energies, as a strict < scan would find it.
+  std::stable_sort(grid.begin(), grid.end(),
+                   [](const State& p, const State& q) { return p.energy < q.energy; });
+  auto allowed = [&](const std::array<double, 3>& x) {
+    return !admissible || admissible(at(x[0], x[1]), heading(x[2]));
+  };
+  auto objective = [&](const std::array<double, 3>& x) -> double {
+    const double e = f(at(x[0], x[1]), x[2], 16);
+    return e < INFINITY && allowed(x) ? e : INFINITY;
+  };
+  // Each minimum is searched from the best allowed grid state at least half the sources'
+  // distance from the states already used: the admissible set may be split by the strokes.
+  std::vector<MeetingPoint> out;
+  std::vector<std::array<double, 3>> seeds;
+  for (const State& s : grid) {
+    if (static_cast<int>(seeds.size()) == count) break;
+    bool near_seed = false;
+    for (const auto& q : seeds)
+      near_seed = near_seed || std::hypot(q[0] - s.x[0], q[1] - s.x[1]) < 0.5;
+    if (near_seed || !allowed(s.x)) continue;
+    seeds.push_back(s.x);
+    std::array<double, 3> x = s.x;
+    const double e = compass_search(objective, x, objective(x), {0.25, 0.25, 0.25});
+    if (!std::isfinite(e)) continue;
+    const Vec2 pos = at(x[0], x[1]);
+    bool same = false;
+    for (const auto& m : out) same = same || norm(m.position - pos) < 0.05 * D;
+    if (!same) out.push_back({pos, heading(x[2]), e, true});
   }
-  best.found = std::isfinite(e);
-  best.energy = e;
-  best.position = at(bx, by);
-  best.direction = {std::cos(bphi), std::sin(bphi)};
-  return best;
+  std::sort(out.begin(), out.end(),
+            [](const MeetingPoint& p, const MeetingPoint& q) { return p.energy < q.energy; });
+  return out;
+}
+
+MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
+                                 bool b_on_left) {
+  const auto m = likely_meetings(a, da, b, db, model, b_on_left, {}, 1);
+  if (m.empty()) return {{}, {}, INFINITY, false};
+  return m.front();
 }
 
 }  // namespace smoothsketch::completion

@@ -14,6 +14,9 @@
 // excluded in the estimate and in the test alike. Unlike the table this is not scale
 // invariant, which removes the paper's "unprincipled" assumption (4.2.1).
 #pragma once
+#include <functional>
+#include <vector>
+
 #include "smoothsketch/geometry.hpp"
 
 namespace smoothsketch::completion {
@@ -38,5 +41,14 @@ struct MeetingPoint {
 // left of both branches, design note 2.2).
 MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
                                  bool b_on_left);
+
+// Up to `count` distinct local minima of the same action among the meeting states (position,
+// heading) that `admissible` accepts, best first: the constrained most likely hidden cusp, for
+// one that must lie where it can be hidden (paper figure 12), with runners-up in other parts
+// of the admissible set.
+using MeetingFilter = std::function<bool(Vec2 position, Vec2 heading)>;
+std::vector<MeetingPoint> likely_meetings(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
+                                          bool b_on_left, const MeetingFilter& admissible,
+                                          int count);
 
 }  // namespace smoothsketch::completion

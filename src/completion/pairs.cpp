@@ -1,12 +1,13 @@
 #include "completion/pairs.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
 
+#include "completion/compass_search.hpp"
 #include "completion/energy.hpp"
-#include "labeling/arrangement.hpp"
 
 namespace smoothsketch::completion {
 
@@ -147,80 +148,227 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
   return true;
 }
 
-std::vector<PathOption> build(int e, int s, const PathContext& ctx, double opening, double handle,
-                              std::optional<MeetingPoint>& meeting) {
-  const auto& E = (*ctx.endpoints)[e];
-  const auto& S = (*ctx.endpoints)[s];
-  const Vec2 pe = E.info.position, ps = S.info.position;
-  const Vec2 ge = geom_dir(E, opening), gs = geom_dir(S, opening);
-  const Vec2 te = E.info.tangent, ts = S.info.tangent;
-  const double D = norm(ps - pe);
-  std::vector<PathOption> out;
-  if (D < 1e-9) return out;
-  if (E.info.is_t == S.info.is_t) {
-    {  // the paper's single arc
-      Built b;
-      add_arc(b, pe, ge, ps, gs, handle);
-      out.push_back({finish(b, e, s, PathKind::Arc, angle_between(te, ts)), 0});
-    }
-    if (E.info.is_t) {
-      // Fig. 13 back leg: up past each T to a hidden cusp, the cusps joined by a U.
-      const Vec2 h1 = pe + 0.5 * D * te, h2 = ps - 0.5 * D * ts;
-      const Vec2 l1 = leave_cusp(te, opening), a2 = arrive_for_leave(ts, opening);
-      Built b;
-      add_arc(b, pe, ge, h1, te, handle);
-      add_arc(b, h1, l1, h2, a2, handle);
-      add_arc(b, h2, ts, ps, gs, handle);
-      out.push_back({finish(b, e, s, PathKind::TwoCuspsU, angle_between(te, ts)),
-                     2 * ctx.extra_cusp_penalty});
-    }
-    if (!E.info.is_t) {
-      // A torus seen nearly edge-on: the far side of the hole, behind, through two hidden cusps.
-      const Vec2 m = left_normal(normalized(pe - ps));
-      const Vec2 h1 = pe + 0.3 * D * m, h2 = ps + 0.3 * D * m;
-      Built b;
-      add_arc(b, pe, ge, h1, arrive_for_leave(te, opening), handle);
-      add_arc(b, h1, te, h2, ts, handle);
-      add_arc(b, h2, leave_cusp(ts, opening), ps, gs, handle);
-      out.push_back({finish(b, e, s, PathKind::TwoCuspsTorus, angle_between(te, ts)),
-                     2 * ctx.extra_cusp_penalty});
-    }
-  } else {
-    // T<->cusp: through the most likely hidden cusp of the two random walks.
-    // The meeting point is computed once per pair (with the default opening) and reused by the
-    // genericity variants.
-    if (!meeting) meeting = most_likely_meeting(pe, ge, ps, -1.0 * gs, ctx.walk, true);
-    const MeetingPoint h = *meeting;
-    if (h.found) {
-      Built b;
-      add_arc(b, pe, ge, h.position, h.direction, handle);
-      add_arc(b, h.position, leave_cusp(h.direction, opening), ps, gs, handle);
-      out.push_back({finish(b, e, s, PathKind::ThroughCusp, angle_between(te, -1.0 * ts)), 0});
-    }
+// The geometry of one E -> S pair that every path kind starts from.
+struct Pair {
+  int e, s;
+  const EndpointGeom& E;
+  const EndpointGeom& S;
+  Vec2 pe, ps, te, ts;
+  double D;
+  Pair(int e_, int s_, const PathContext& ctx)
+      : e(e_),
+        s(s_),
+        E((*ctx.endpoints)[e_]),
+        S((*ctx.endpoints)[s_]),
+        pe(E.info.position),
+        ps(S.info.position),
+        te(E.info.tangent),
+        ts(S.info.tangent),
+        D(norm(ps - pe)) {}
+};
+
+// The paper's single arc, or (with a bend) two arcs joined smoothly at `bend` heading `dir`.
+HiddenPath arc_path(const Pair& p, double opening, double handle, const Vec2* bend = nullptr,
+                    Vec2 dir = {}) {
+  const Vec2 ge = geom_dir(p.E, opening), gs = geom_dir(p.S, opening);
+  Built b;
+  if (bend) {
+    add_arc(b, p.pe, ge, *bend, dir, handle);
+    add_arc(b, *bend, dir, p.ps, gs, handle);
+    HiddenPath h = finish(b, p.e, p.s, PathKind::Arc, angle_between(p.te, p.ts));
+    h.hidden_cusps.clear();  // the joint is smooth, not a cusp
+    return h;
   }
-  return out;
+  add_arc(b, p.pe, ge, p.ps, gs, handle);
+  return finish(b, p.e, p.s, PathKind::Arc, angle_between(p.te, p.ts));
+}
+
+// Fig. 13 back leg: on past each T to a hidden cusp (legs a and b, in units of the pair's
+// distance), the cusps joined by a U.
+HiddenPath u_path(const Pair& p, double opening, double handle, double a, double b) {
+  const Vec2 ge = geom_dir(p.E, opening), gs = geom_dir(p.S, opening);
+  const Vec2 h1 = p.pe + a * p.D * p.te, h2 = p.ps - b * p.D * p.ts;
+  const Vec2 l1 = leave_cusp(p.te, opening), a2 = arrive_for_leave(p.ts, opening);
+  Built bt;
+  add_arc(bt, p.pe, ge, h1, p.te, handle);
+  add_arc(bt, h1, l1, h2, a2, handle);
+  add_arc(bt, h2, p.ts, p.ps, gs, handle);
+  return finish(bt, p.e, p.s, PathKind::TwoCuspsU, angle_between(p.te, p.ts));
+}
+
+// A torus seen nearly edge-on: the far side of the hole, behind, through two hidden cusps set
+// off the chord to its left by a and b (in units of the pair's distance).
+HiddenPath torus_path(const Pair& p, double opening, double handle, double a, double b) {
+  const Vec2 ge = geom_dir(p.E, opening), gs = geom_dir(p.S, opening);
+  const Vec2 m = left_normal(normalized(p.pe - p.ps));
+  const Vec2 h1 = p.pe + a * p.D * m, h2 = p.ps + b * p.D * m;
+  Built bt;
+  add_arc(bt, p.pe, ge, h1, arrive_for_leave(p.te, opening), handle);
+  add_arc(bt, h1, p.te, h2, p.ts, handle);
+  add_arc(bt, h2, leave_cusp(p.ts, opening), p.ps, gs, handle);
+  return finish(bt, p.e, p.s, PathKind::TwoCuspsTorus, angle_between(p.te, p.ts));
+}
+
+// T <-> cusp through the hidden cusp `h`.
+HiddenPath through_cusp_path(const Pair& p, double opening, double handle, const MeetingPoint& h) {
+  const Vec2 ge = geom_dir(p.E, opening), gs = geom_dir(p.S, opening);
+  Built b;
+  add_arc(b, p.pe, ge, h.position, h.direction, handle);
+  add_arc(b, h.position, leave_cusp(h.direction, opening), p.ps, gs, handle);
+  return finish(b, p.e, p.s, PathKind::ThroughCusp, angle_between(p.te, -1.0 * p.ts));
+}
+
+// The cusp openings (factors of the default) and handle lengths tried, in order, when the
+// paper's geometry is not generic (crosses its own stroke at a cusp, or runs through another
+// endpoint).
+constexpr double kOpeningFactors[] = {1.0, 1.25, 1.5, 0.6};
+constexpr double kHandles[] = {1.0 / 3, 0.3, 0.37, 0.27, 0.42};
+
+// The first admissible variant of a path with fixed free parameters.
+template <class Make>
+std::optional<HiddenPath> first_admissible(const PathContext& ctx, Make&& make) {
+  for (double handle : kHandles)
+    for (double f : kOpeningFactors) {
+      HiddenPath h = make(ctx.opening * f, handle);
+      if (admissible(h, ctx)) return h;
+    }
+  return std::nullopt;
+}
+
+// The paper's energy minimized over a two-cusp path's two offsets within [lo, hi], subject to
+// admissibility, from the rule's offsets `start`; the first cusp opening that admits one wins.
+template <class Make>
+std::optional<HiddenPath> best_two_cusp_path(const PathContext& ctx, Make&& make,
+                                             std::array<double, 2> start, double lo, double hi) {
+  for (double f : kOpeningFactors) {
+    const double opening = ctx.opening * f;
+    auto objective = [&](const std::array<double, 2>& x) -> double {
+      if (x[0] < lo || x[0] > hi || x[1] < lo || x[1] > hi) return INFINITY;
+      const HiddenPath h = make(opening, 1.0 / 3, x[0], x[1]);
+      return admissible(h, ctx) ? h.energy : INFINITY;
+    };
+    std::array<double, 2> x = start;
+    double e = objective(x);
+    // Inadmissible at the rule's offsets: start from the best admissible offsets of a grid.
+    for (int i = 0; i < 5 && !std::isfinite(e); ++i)
+      for (int j = 0; j < 5; ++j) {
+        const std::array<double, 2> y{lo + (hi - lo) * i / 4, lo + (hi - lo) * j / 4};
+        const double ey = objective(y);
+        if (ey < e) e = ey, x = y;
+      }
+    if (!std::isfinite(e)) continue;
+    if (ctx.optimize_two_cusp_paths) compass_search(objective, x, e, {0.125, 0.125}, 5, 6);
+    return make(opening, 1.0 / 3, x[0], x[1]);
+  }
+  return std::nullopt;
+}
+
+// A single arc that leaves the admissible region, bent through the point and heading that
+// minimize the paper's energy among admissible two-arc paths.
+std::optional<HiddenPath> bent_arc(const Pair& p, const PathContext& ctx) {
+  const Vec2 mid = 0.5 * (p.pe + p.ps), u = (1 / p.D) * (p.ps - p.pe), v = left_normal(u);
+  auto make = [&](const std::array<double, 3>& x) {
+    const Vec2 w = mid + p.D * x[0] * u + p.D * x[1] * v;
+    return arc_path(p, ctx.opening, 1.0 / 3, &w, {std::cos(x[2]), std::sin(x[2])});
+  };
+  auto objective = [&](const std::array<double, 3>& x) -> double {
+    const HiddenPath h = make(x);
+    return admissible(h, ctx) ? h.energy : INFINITY;
+  };
+  struct State {
+    double energy;
+    std::array<double, 3> x;
+  };
+  std::vector<State> grid;
+  const int g = 7, nphi = 12;
+  for (int iy = 0; iy < g; ++iy)
+    for (int ix = 0; ix < g; ++ix)
+      for (int k = 0; k < nphi; ++k) {
+        const std::array<double, 3> x{-1.5 + 3.0 * ix / (g - 1), -1.5 + 3.0 * iy / (g - 1),
+                                      2 * std::numbers::pi * k / nphi};
+        grid.push_back({make(x).energy, x});
+      }
+  std::stable_sort(grid.begin(), grid.end(),
+                   [](const State& a, const State& b) { return a.energy < b.energy; });
+  std::optional<HiddenPath> best;
+  int seeds = 0;
+  for (const State& st : grid) {
+    if (seeds == 3) break;
+    std::array<double, 3> x = st.x;
+    const double e0 = objective(x);
+    if (!std::isfinite(e0)) continue;
+    ++seeds;
+    const double e = compass_search(objective, x, e0, {0.25, 0.25, 0.25}, 6, 6);
+    if (!best || e < best->energy) best = make(x);
+  }
+  return best;
 }
 
 }  // namespace
 
+bool crosses_visible(const HiddenPath& path, const PathContext& ctx) {
+  if (!ctx.strokes) return false;
+  const auto& P = path.points;
+  bool hit = false;
+  for (size_t i = 1; i + 2 < P.size() && !hit; ++i) {
+    const Vec2 a = P[i], b = P[i + 1];
+    ctx.strokes->visit_near(
+        0.5 * (a + b), 0.5 * norm(b - a) + 1e-9, [&](sketch_detail::SegmentRef r) {
+          Vec2 x;
+          hit = hit || sketch_detail::segment_contact(a, b, ctx.strokes->a(r), ctx.strokes->b(r),
+                                                      &x) == sketch_detail::Contact::Cross;
+        });
+  }
+  return hit;
+}
+
 std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
   std::vector<PathOption> out;
-  // Open the cusps wider only when the default opening crosses the own stroke.
-  // Only when the paper's geometry is not generic (crosses its own stroke at a cusp, or runs
-  // through another endpoint): open the cusps wider, then vary the handles slightly.
-  std::vector<bool> wanted(4, false), done(4, false);
-  bool first = true;
-  std::optional<MeetingPoint> meeting;
-  for (double handle : {1.0 / 3, 0.3, 0.37, 0.27, 0.42})
-    for (double f : {1.0, 1.25, 1.5, 0.6}) {  // 10, 12.5, 15, 6 degrees by default
-      if (!first && done == wanted) break;
-      for (auto& o : build(e, s, ctx, ctx.opening * f, handle, meeting)) {
-        const int k = static_cast<int>(o.path.kind);
-        if (first) wanted[k] = true;
-        if (!done[k] && admissible(o.path, ctx)) done[k] = true, out.push_back(std::move(o));
+  const Pair p(e, s, ctx);
+  if (p.D < 1e-9) return out;
+  const double two_cusps = 2 * ctx.extra_cusp_penalty;
+  // Hidden cusps no nearer an endpoint than the walk model's exclusion (hidden_cusp.hpp).
+  const double lo = ctx.walk.min_distance_fraction;
+  if (p.E.info.is_t == p.S.info.is_t) {
+    auto arc = first_admissible(ctx, [&](double o, double h) { return arc_path(p, o, h); });
+    if (!arc) arc = bent_arc(p, ctx);
+    if (arc) out.push_back({std::move(*arc), 0});
+    std::optional<HiddenPath> two;
+    if (p.E.info.is_t)
+      two = best_two_cusp_path(
+          ctx, [&](double o, double h, double a, double b) { return u_path(p, o, h, a, b); },
+          {0.5, 0.5}, lo, 2.0);
+    else
+      two = best_two_cusp_path(
+          ctx, [&](double o, double h, double a, double b) { return torus_path(p, o, h, a, b); },
+          {0.3, 0.3}, lo, 1.5);
+    if (two) out.push_back({std::move(*two), two_cusps});
+  } else {
+    // T <-> cusp: through the most likely hidden cusp of the two random walks; where that cusp
+    // cannot be hidden, through the most likely one that can (paper figure 12).
+    const Vec2 ge = geom_dir(p.E, ctx.opening), gs = geom_dir(p.S, ctx.opening);
+    const MeetingPoint h = most_likely_meeting(p.pe, ge, p.ps, -1.0 * gs, ctx.walk, true);
+    std::optional<HiddenPath> path;
+    if (h.found)
+      path = first_admissible(ctx,
+                              [&](double o, double hd) { return through_cusp_path(p, o, hd, h); });
+    if (path) {
+      out.push_back({std::move(*path), 0});
+    } else {
+      // Hidden cusps behind no visible stroke first (the labeling rejects most crossings),
+      // then any that can be hidden.
+      for (bool behind_strokes : {false, true}) {
+        auto hidable = [&](Vec2 pos, Vec2 dir) {
+          const HiddenPath h = through_cusp_path(p, ctx.opening, 1.0 / 3, {pos, dir, 0, true});
+          return admissible(h, ctx) && (behind_strokes || !crosses_visible(h, ctx));
+        };
+        for (const MeetingPoint& c :
+             likely_meetings(p.pe, ge, p.ps, -1.0 * gs, ctx.walk, true, hidable, 3))
+          out.push_back({through_cusp_path(p, ctx.opening, 1.0 / 3, c), 0});
+        if (!out.empty()) break;
       }
-      first = false;
     }
+  }
   std::sort(out.begin(), out.end(),
             [](const PathOption& a, const PathOption& b) { return a.score() < b.score(); });
   return out;

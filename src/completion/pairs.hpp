@@ -4,6 +4,7 @@
 
 #include "completion/completability.hpp"
 #include "completion/hidden_cusp.hpp"
+#include "sketch/segment_grid.hpp"
 #include "smoothsketch/completion.hpp"
 
 namespace smoothsketch::completion {
@@ -23,10 +24,13 @@ struct PathContext {
   const std::vector<EndpointGeom>* endpoints = nullptr;
   WalkModel walk;
   double opening = 10 * 3.14159265358979 / 180;  // radians
-  double extra_cusp_penalty = 1.0;
+  double extra_cusp_penalty = 0.0;
   // Hidden contours lie on the surface, and the visible drawing's outer region is where no view
   // ray meets the surface: no hidden path may enter it (optional).
   const OuterRegion* outer = nullptr;
+  bool optimize_two_cusp_paths = false;
+  // The visible strokes, for preferring hidden paths that pass behind none of them (optional).
+  const sketch_detail::SegmentGrid* strokes = nullptr;
   double endpoint_clearance =
       0.003;  // hidden paths keep this far from other endpoints (never through one)
 };
@@ -36,6 +40,9 @@ struct PathOption {
   double prior = 0;  // topology prior added to the energy for ranking
   double score() const { return path.energy + prior; }
 };
+
+// Whether the path crosses a visible stroke anywhere but at its own ends.
+bool crosses_visible(const HiddenPath& path, const PathContext& ctx);
 
 // Every admissible path type for the pair (e: an E endpoint, s: an S endpoint), best first.
 std::vector<PathOption> path_options(int e, int s, const PathContext& ctx);

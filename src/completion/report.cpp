@@ -201,8 +201,9 @@ std::string completion_json(const PreparedSketch& s, const Completion& completio
   }
   j["alternatives"] = alts;
   j["ranking"] =
-      "score = sum of pair energies (E_curve + E_endpoints) + extra_cusp_penalty per hidden cusp "
-      "beyond the paper's minimum; lower is better";
+      "score = sum of pair energies (E_curve + E_endpoints) + component_penalty per component "
+      "beyond the first + extra_cusp_penalty per hidden cusp beyond the paper's minimum; lower is "
+      "better";
   json faces = json::array();
   for (const auto& f : alt.faces)
     faces.push_back({{"sample", out(f.sample)}, {"sheets", f.sheets}});

@@ -1,6 +1,7 @@
 // Paper figure 13, the back leg: a body and a leg behind it (two T-points, no visible cusp).
-// Beyond the paper: besides the separate-blob arc, an alternative joins the leg to the body
-// through two hidden cusps and a U-shaped hidden contour (one component).
+// Beyond the paper: the leg joins the body through two hidden cusps and a U-shaped hidden
+// contour (one component, the default by the one-body prior); the paper's arc, a leg floating
+// behind as a separate blob, is the alternative.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,13 +44,13 @@ TEST(BackLeg, OffersTheOneBodyCompletionThroughTwoHiddenCusps) {
   for (const auto& e : ps.endpoints) ASSERT_EQ(e.kind, EndpointKind::TJunction);
   const Completion c = complete_drawing(ps);
   ASSERT_GE(c.alternatives.size(), 2u);
-  EXPECT_EQ(c.alternatives[0].paths[0].kind, PathKind::Arc);
-  EXPECT_EQ(c.alternatives[0].components, 2);  // the paper's arc: a leg floating behind
-  int one_body = -1;
+  int floating = -1;
   for (size_t k = 0; k < c.alternatives.size(); ++k)
-    if (c.alternatives[k].paths[0].kind == PathKind::TwoCuspsU) one_body = static_cast<int>(k);
-  ASSERT_GE(one_body, 0);
-  const auto& a = c.alternatives[one_body];
+    if (c.alternatives[k].paths[0].kind == PathKind::Arc) floating = static_cast<int>(k);
+  ASSERT_GT(floating, 0);
+  EXPECT_EQ(c.alternatives[floating].components, 2);  // the paper's arc: a leg floating behind
+  const auto& a = c.alternatives[0];
+  EXPECT_EQ(a.paths[0].kind, PathKind::TwoCuspsU);
   EXPECT_EQ(a.components, 1);
   EXPECT_EQ(a.genus, 0);
   EXPECT_EQ(a.paths[0].hidden_cusps.size(), 2u);

@@ -51,8 +51,11 @@ TEST(Search, KeepsRankedAlternativesBestFirst) {
   EXPECT_EQ(c.alternatives[1].components, 1);
   EXPECT_EQ(c.alternatives[1].paths[0].kind, PathKind::TwoCuspsU);
   EXPECT_EQ(c.alternatives[1].paths[0].hidden_cusps.size(), 2u);
+  // The score adds the one-body prior per extra component (and the cusp prior, 0 by default).
+  const CompletionOptions o;
+  EXPECT_DOUBLE_EQ(c.alternatives[0].score - c.alternatives[0].energy, o.component_penalty);
   EXPECT_DOUBLE_EQ(c.alternatives[1].score - c.alternatives[1].energy,
-                   2 * CompletionOptions{}.extra_cusp_penalty);
+                   2 * o.extra_cusp_penalty);
 }
 
 }  // namespace
