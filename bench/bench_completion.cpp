@@ -67,3 +67,19 @@ BENCHMARK(BM_CompleteSwallowtailGrid)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+
+// The drawn bean (a cusp and a T-junction), as `mesh` completes it. Target: under 5 ms.
+void BM_CompleteBean(benchmark::State& state) {
+  using namespace smoothsketch;
+  const PreparedSketch ps = prepare_sketch(read_sketch_file(
+      std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/sketches/bean.json"));
+  for (auto _ : state) {
+    auto c = complete_drawing(ps);
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_CompleteBean)->Unit(benchmark::kMillisecond);
+
+}  // namespace

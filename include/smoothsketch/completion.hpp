@@ -76,7 +76,8 @@ struct Completion {
 
 struct CompletionOptions {
   int keep_configurations = 10;  // greedy search beam (the paper's 10 best)
-  int max_alternatives = 5;      // consistent completions kept
+  int max_alternatives = 10;     // distinct readings kept (configurations that differ only in
+                                 // where a hidden cusp sits count once)
   // The one-body prior separates legs seen behind a body (one body, by 1.38 or less in energy)
   // from separate parts seen behind each other (2.0 or more) on every drawing of those
   // families in the corpus; 1.7 is the middle of that gap (docs/completion.md).

@@ -8,7 +8,12 @@
 namespace smoothsketch::completion {
 
 // Moves `x` along each axis by +-step (first improvement taken), `iterations` sweeps per round,
-// halving the steps after each of `rounds` rounds. Returns f at the final x.
+// halving the steps after each of `rounds` rounds. Returns f at the final x. f(y, bound) may
+// return any value >= bound without finishing its work (a constraint check, say) when y cannot
+// improve on bound.
+// How many candidate starting points a constrained search tests for admissibility at most.
+inline constexpr int kMaxSeedTests = 32;
+
 template <std::size_t N, class F>
 double compass_search(F&& f, std::array<double, N>& x, double fx, std::array<double, N> step,
                       int rounds = 7, int iterations = 8) {
@@ -20,7 +25,7 @@ double compass_search(F&& f, std::array<double, N>& x, double fx, std::array<dou
         for (double sign : {1.0, -1.0}) {
           std::array<double, N> y = x;
           y[d] += sign * step[d];
-          const double fy = f(y);
+          const double fy = f(y, fx);
           if (fy < fx) {
             fx = fy;
             x = y;

@@ -8,6 +8,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <tuple>
 
 #include "completion/completability.hpp"
 #include "completion/pairs.hpp"
@@ -180,6 +181,23 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
   for (const auto& p : paths) a.energy += p.energy;
   a.paths = std::move(paths);
   return out;
+}
+
+// Two configurations are the same reading of the drawing when they pair the same endpoints by
+// the same kinds of path (they differ only in where a hidden cusp sits), or when they imply the
+// same topology with likelihoods within a factor exp(kSameReadingScore) of each other.
+constexpr double kSameReadingScore = 0.01;
+
+bool same_reading(const CompletionAlternative& a, const CompletionAlternative& b) {
+  auto pairing = [](const CompletionAlternative& x) {
+    std::vector<std::tuple<int, int, PathKind>> p;
+    for (const auto& h : x.paths) p.emplace_back(h.from_endpoint, h.to_endpoint, h.kind);
+    std::sort(p.begin(), p.end());
+    return p;
+  };
+  if (pairing(a) == pairing(b)) return true;
+  return a.genus == b.genus && a.components == b.components &&
+         std::abs(a.score - b.score) < kSameReadingScore;
 }
 
 // Beam search over E endpoints in a fixed order (most confident first): each state extends by
@@ -356,9 +374,14 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   if (good.empty()) return fail(last_reason, last_where);
   std::stable_sort(good.begin(), good.end(),
                    [](const Checked& a, const Checked& b) { return a.alt.score < b.alt.score; });
+  std::vector<const CompletionAlternative*> kept;
   for (auto& c : good) {
     if (static_cast<int>(result.alternatives.size()) >= std::max(1, options.max_alternatives))
       break;
+    if (std::any_of(kept.begin(), kept.end(),
+                    [&](const CompletionAlternative* k) { return same_reading(*k, c.alt); }))
+      continue;
+    kept.push_back(&c.alt);
     // Region sample points (for the picture and the JSON faces) only for the kept alternatives.
     Checked full = check(sketch, eps, c.alt.paths, deadline, true);
     full.alt.score = c.alt.score;

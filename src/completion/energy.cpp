@@ -31,6 +31,18 @@ double curve_energy(const std::vector<std::vector<Vec2>>& pieces) {
   return std::exp(length) * turning;
 }
 
+void add_curve_terms(const Bezier& b, int segments, double& length, double& turning) {
+  Vec2 prev = b.at(0), prev_step{0, 0};
+  double piece_turning = 0;
+  for (int i = 1; i <= segments; ++i) {
+    const Vec2 q = b.at(static_cast<double>(i) / segments), step = q - prev;
+    length += norm(step);
+    if (i >= 2) piece_turning += angle_between(prev_step, step);
+    prev = q, prev_step = step;
+  }
+  turning += piece_turning;
+}
+
 double angle_between(Vec2 a, Vec2 b) { return std::abs(std::atan2(cross(a, b), dot(a, b))); }
 
 double endpoint_energy(double angle) {

@@ -22,6 +22,9 @@ std::vector<Vec2> sample(const Bezier& b, int segments);  // segments + 1 points
 // E_curve = exp(sum l_i) * sum |dtheta_i| over the polylines (pieces joined at hidden cusps:
 // the reversal at a cusp is not a turn of the curve and is not counted).
 double curve_energy(const std::vector<std::vector<Vec2>>& pieces);
+// The same sums for one Bezier sampled uniformly, added to `length` and `turning` without
+// storing the samples: curve_energy's terms for a search's probe.
+void add_curve_terms(const Bezier& b, int segments, double& length, double& turning);
 // E_endpoints from the angle between the hidden curve's oriented tangents at its ends.
 double endpoint_energy(double angle);
 double angle_between(Vec2 a, Vec2 b);

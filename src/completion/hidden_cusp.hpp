@@ -14,6 +14,7 @@
 // excluded in the estimate and in the test alike. Unlike the table this is not scale
 // invariant, which removes the paper's "unprincipled" assumption (4.2.1).
 #pragma once
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -36,19 +37,45 @@ struct MeetingPoint {
   bool found = false;
 };
 
+using MeetingFilter = std::function<bool(Vec2 position, Vec2 heading)>;
+
+// The search for the meeting state of walks from a (heading da) and from b (heading db): a
+// coarse grid of the action, computed once, then compass searches from its best states.
+class MeetingSearch {
+ public:
+  MeetingSearch(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model, bool b_on_left);
+  // The most likely meeting state (found = false when there is none).
+  MeetingPoint most_likely() const;
+  // Up to `count` distinct local minima of the action among the states `admissible` accepts,
+  // best first: the constrained most likely hidden cusp, for one that must lie where it can be
+  // hidden (paper figure 12), with runners-up in other parts of the admissible set.
+  std::vector<MeetingPoint> most_likely_admissible(const MeetingFilter& admissible,
+                                                   int count) const;
+
+ private:
+  struct Action {
+    Vec2 a, da, b, db;
+    WalkModel m;
+    bool b_on_left;
+    double rmin;
+    bool allowed_side(Vec2 h, Vec2 d) const;
+    double operator()(Vec2 h, double phi, int samples) const;
+  };
+  struct State {
+    double energy;
+    std::array<double, 3> x;  // box coordinates and heading
+  };
+  Vec2 at(double x, double y) const;
+  double D_;
+  Vec2 mid_, u_, v_;
+  Action action_;
+  std::vector<State> grid_;
+};
+
 // Walks start at a heading da and at b heading db. With b_on_left, only meeting points where
 // the walk from b arrives on the left of the walk from a are allowed (a cusp's wedge is on the
 // left of both branches, design note 2.2).
 MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
                                  bool b_on_left);
-
-// Up to `count` distinct local minima of the same action among the meeting states (position,
-// heading) that `admissible` accepts, best first: the constrained most likely hidden cusp, for
-// one that must lie where it can be hidden (paper figure 12), with runners-up in other parts
-// of the admissible set.
-using MeetingFilter = std::function<bool(Vec2 position, Vec2 heading)>;
-std::vector<MeetingPoint> likely_meetings(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
-                                          bool b_on_left, const MeetingFilter& admissible,
-                                          int count);
 
 }  // namespace smoothsketch::completion

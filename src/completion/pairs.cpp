@@ -50,54 +50,13 @@ std::vector<EndpointGeom> endpoint_table(const PreparedSketch& sketch) {
 }
 
 namespace {
-
-int segments_for(double chord) {
-  return std::clamp(static_cast<int>(std::ceil(chord * 1.4 / 0.01)), 16, 400);
-}
-
-// Hidden polyline direction at the endpoint (leaving at E, arriving at S), opened at cusps.
-Vec2 geom_dir(const EndpointGeom& g, double opening) {
-  const Vec2 t = g.stroke_tangent;
-  if (g.info.is_t) return t;
-  if (g.info.is_end) return leave_cusp(t, opening);  // visible arrives with t
-  return rotate(t, -(std::numbers::pi - opening));   // leave_cusp(result) == t
-}
-
-Vec2 arrive_for_leave(Vec2 leave, double opening) {
-  return rotate(leave, -(std::numbers::pi - opening));
-}
-
-struct Built {
-  std::vector<std::vector<Vec2>> energy_pieces;  // 16-segment samples of each arc
-  std::vector<std::vector<Vec2>> pieces;         // geometry samples of each arc
-};
-
-void add_arc(Built& b, Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, double handle) {
-  const Bezier bz = elastica_bezier(p0, d0, p1, d1, handle);
-  b.energy_pieces.push_back(sample(bz, kEnergySamples));
-  b.pieces.push_back(sample(bz, segments_for(norm(p1 - p0))));
-}
-
-HiddenPath finish(const Built& b, int e, int s, PathKind kind, double angle) {
-  HiddenPath p;
-  p.from_endpoint = e, p.to_endpoint = s, p.kind = kind;
-  for (size_t k = 0; k < b.pieces.size(); ++k) {
-    const auto& P = b.pieces[k];
-    if (k > 0) p.hidden_cusps.push_back(static_cast<int>(p.points.size()) - 1);
-    p.points.insert(p.points.end(), P.begin() + (k == 0 ? 0 : 1), P.end());
-  }
-  p.e_curve = curve_energy(b.energy_pieces);
-  p.e_endpoints = endpoint_energy(angle);
-  p.energy = p.e_curve + p.e_endpoints;
-  return p;
-}
-
-// Generic placement: away from every other endpoint, and not crossing the strokes it leaves
-// from right at the endpoint (which a too small opening angle would cause).
 // A cusp of an oriented contour turns LEFT by more than a right angle (its wedge is on the left
 // of both branches, design note 2.2).
 bool cusp_turn_ok(Vec2 tin, Vec2 tout) { return cross(tin, tout) > 0 && dot(tin, tout) < 0; }
+}  // namespace
 
+// Generic placement: away from every other endpoint, and not crossing the strokes it leaves
+// from right at the endpoint (which a too small opening angle would cause).
 bool admissible(const HiddenPath& p, const PathContext& ctx) {
   const auto& eps = *ctx.endpoints;
   const auto& P = p.points;
@@ -148,6 +107,50 @@ bool admissible(const HiddenPath& p, const PathContext& ctx) {
   return true;
 }
 
+namespace {
+
+int segments_for(double chord) {
+  return std::clamp(static_cast<int>(std::ceil(chord * 1.4 / 0.01)), 16, 400);
+}
+
+// Hidden polyline direction at the endpoint (leaving at E, arriving at S), opened at cusps.
+Vec2 geom_dir(const EndpointGeom& g, double opening) {
+  const Vec2 t = g.stroke_tangent;
+  if (g.info.is_t) return t;
+  if (g.info.is_end) return leave_cusp(t, opening);  // visible arrives with t
+  return rotate(t, -(std::numbers::pi - opening));   // leave_cusp(result) == t
+}
+
+Vec2 arrive_for_leave(Vec2 leave, double opening) {
+  return rotate(leave, -(std::numbers::pi - opening));
+}
+
+struct Built {
+  bool geometry = true;                   // false: the energy only (a search's probe)
+  double length = 0, turning = 0;         // E_curve's sums over 16-segment samples of each arc
+  std::vector<std::vector<Vec2>> pieces;  // geometry samples of each arc
+};
+
+void add_arc(Built& b, Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, double handle) {
+  const Bezier bz = elastica_bezier(p0, d0, p1, d1, handle);
+  add_curve_terms(bz, kEnergySamples, b.length, b.turning);
+  if (b.geometry) b.pieces.push_back(sample(bz, segments_for(norm(p1 - p0))));
+}
+
+HiddenPath finish(const Built& b, int e, int s, PathKind kind, double angle) {
+  HiddenPath p;
+  p.from_endpoint = e, p.to_endpoint = s, p.kind = kind;
+  for (size_t k = 0; k < b.pieces.size(); ++k) {
+    const auto& P = b.pieces[k];
+    if (k > 0) p.hidden_cusps.push_back(static_cast<int>(p.points.size()) - 1);
+    p.points.insert(p.points.end(), P.begin() + (k == 0 ? 0 : 1), P.end());
+  }
+  p.e_curve = std::exp(b.length) * b.turning;
+  p.e_endpoints = endpoint_energy(angle);
+  p.energy = p.e_curve + p.e_endpoints;
+  return p;
+}
+
 // The geometry of one E -> S pair that every path kind starts from.
 struct Pair {
   int e, s;
@@ -169,9 +172,10 @@ struct Pair {
 
 // The paper's single arc, or (with a bend) two arcs joined smoothly at `bend` heading `dir`.
 HiddenPath arc_path(const Pair& p, double opening, double handle, const Vec2* bend = nullptr,
-                    Vec2 dir = {}) {
+                    Vec2 dir = {}, bool geometry = true) {
   const Vec2 ge = geom_dir(p.E, opening), gs = geom_dir(p.S, opening);
   Built b;
+  b.geometry = geometry;
   if (bend) {
     add_arc(b, p.pe, ge, *bend, dir, handle);
     add_arc(b, *bend, dir, p.ps, gs, handle);
@@ -235,30 +239,14 @@ std::optional<HiddenPath> first_admissible(const PathContext& ctx, Make&& make) 
   return std::nullopt;
 }
 
-// The paper's energy minimized over a two-cusp path's two offsets within [lo, hi], subject to
-// admissibility, from the rule's offsets `start`; the first cusp opening that admits one wins.
+// A two-cusp path at the rule's offsets (a, b), at the first cusp opening that admits it.
+// Offsets that minimize the energy make shorter legs whose U leaves the occluder, which the
+// labeling then rejects; the rule keeps the hidden cusps well behind it.
 template <class Make>
-std::optional<HiddenPath> best_two_cusp_path(const PathContext& ctx, Make&& make,
-                                             std::array<double, 2> start, double lo, double hi) {
+std::optional<HiddenPath> two_cusp_path(const PathContext& ctx, Make&& make, double a, double b) {
   for (double f : kOpeningFactors) {
-    const double opening = ctx.opening * f;
-    auto objective = [&](const std::array<double, 2>& x) -> double {
-      if (x[0] < lo || x[0] > hi || x[1] < lo || x[1] > hi) return INFINITY;
-      const HiddenPath h = make(opening, 1.0 / 3, x[0], x[1]);
-      return admissible(h, ctx) ? h.energy : INFINITY;
-    };
-    std::array<double, 2> x = start;
-    double e = objective(x);
-    // Inadmissible at the rule's offsets: start from the best admissible offsets of a grid.
-    for (int i = 0; i < 5 && !std::isfinite(e); ++i)
-      for (int j = 0; j < 5; ++j) {
-        const std::array<double, 2> y{lo + (hi - lo) * i / 4, lo + (hi - lo) * j / 4};
-        const double ey = objective(y);
-        if (ey < e) e = ey, x = y;
-      }
-    if (!std::isfinite(e)) continue;
-    if (ctx.optimize_two_cusp_paths) compass_search(objective, x, e, {0.125, 0.125}, 5, 6);
-    return make(opening, 1.0 / 3, x[0], x[1]);
+    HiddenPath h = make(ctx.opening * f, 1.0 / 3, a, b);
+    if (admissible(h, ctx)) return h;
   }
   return std::nullopt;
 }
@@ -267,44 +255,57 @@ std::optional<HiddenPath> best_two_cusp_path(const PathContext& ctx, Make&& make
 // minimize the paper's energy among admissible two-arc paths.
 std::optional<HiddenPath> bent_arc(const Pair& p, const PathContext& ctx) {
   const Vec2 mid = 0.5 * (p.pe + p.ps), u = (1 / p.D) * (p.ps - p.pe), v = left_normal(u);
-  auto make = [&](const std::array<double, 3>& x) {
+  auto make = [&](const std::array<double, 3>& x, bool geometry) {
     const Vec2 w = mid + p.D * x[0] * u + p.D * x[1] * v;
-    return arc_path(p, ctx.opening, 1.0 / 3, &w, {std::cos(x[2]), std::sin(x[2])});
+    return arc_path(p, ctx.opening, 1.0 / 3, &w, {std::cos(x[2]), std::sin(x[2])}, geometry);
   };
-  auto objective = [&](const std::array<double, 3>& x) -> double {
-    const HiddenPath h = make(x);
-    return admissible(h, ctx) ? h.energy : INFINITY;
+  auto objective = [&](const std::array<double, 3>& x, double bound) -> double {
+    const double probe = make(x, false).energy;
+    if (probe >= bound) return probe;
+    return admissible(make(x, true), ctx) ? probe : INFINITY;
   };
   struct State {
     double energy;
     std::array<double, 3> x;
   };
   std::vector<State> grid;
-  const int g = 7, nphi = 12;
+  const int g = 5, nphi = 8;
   for (int iy = 0; iy < g; ++iy)
     for (int ix = 0; ix < g; ++ix)
       for (int k = 0; k < nphi; ++k) {
         const std::array<double, 3> x{-1.5 + 3.0 * ix / (g - 1), -1.5 + 3.0 * iy / (g - 1),
                                       2 * std::numbers::pi * k / nphi};
-        grid.push_back({make(x).energy, x});
+        grid.push_back({make(x, false).energy, x});
       }
   std::stable_sort(grid.begin(), grid.end(),
                    [](const State& a, const State& b) { return a.energy < b.energy; });
   std::optional<HiddenPath> best;
-  int seeds = 0;
+  double best_energy = INFINITY;
+  int seeds = 0, tested = 0;
   for (const State& st : grid) {
-    if (seeds == 3) break;
+    if (seeds == 3 || tested == kMaxSeedTests) break;
     std::array<double, 3> x = st.x;
-    const double e0 = objective(x);
+    ++tested;
+    const double e0 = objective(x, INFINITY);
     if (!std::isfinite(e0)) continue;
     ++seeds;
     const double e = compass_search(objective, x, e0, {0.25, 0.25, 0.25}, 6, 6);
-    if (!best || e < best->energy) best = make(x);
+    if (e < best_energy) best_energy = e, best = make(x, true);
   }
   return best;
 }
 
 }  // namespace
+
+MeetingPoint free_hidden_cusp(int e, int s, const PathContext& ctx) {
+  const Pair p(e, s, ctx);
+  const Vec2 ge = geom_dir(p.E, ctx.opening), gs = geom_dir(p.S, ctx.opening);
+  return most_likely_meeting(p.pe, ge, p.ps, -1.0 * gs, ctx.walk, true);
+}
+
+HiddenPath through_hidden_cusp(int e, int s, const PathContext& ctx, const MeetingPoint& h) {
+  return through_cusp_path(Pair(e, s, ctx), ctx.opening, 1.0 / 3, h);
+}
 
 bool crosses_visible(const HiddenPath& path, const PathContext& ctx) {
   if (!ctx.strokes) return false;
@@ -327,27 +328,26 @@ std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
   const Pair p(e, s, ctx);
   if (p.D < 1e-9) return out;
   const double two_cusps = 2 * ctx.extra_cusp_penalty;
-  // Hidden cusps no nearer an endpoint than the walk model's exclusion (hidden_cusp.hpp).
-  const double lo = ctx.walk.min_distance_fraction;
   if (p.E.info.is_t == p.S.info.is_t) {
     auto arc = first_admissible(ctx, [&](double o, double h) { return arc_path(p, o, h); });
     if (!arc) arc = bent_arc(p, ctx);
     if (arc) out.push_back({std::move(*arc), 0});
     std::optional<HiddenPath> two;
     if (p.E.info.is_t)
-      two = best_two_cusp_path(
-          ctx, [&](double o, double h, double a, double b) { return u_path(p, o, h, a, b); },
-          {0.5, 0.5}, lo, 2.0);
+      two = two_cusp_path(
+          ctx, [&](double o, double h, double a, double b) { return u_path(p, o, h, a, b); }, 0.5,
+          0.5);
     else
-      two = best_two_cusp_path(
+      two = two_cusp_path(
           ctx, [&](double o, double h, double a, double b) { return torus_path(p, o, h, a, b); },
-          {0.3, 0.3}, lo, 1.5);
+          0.3, 0.3);
     if (two) out.push_back({std::move(*two), two_cusps});
   } else {
     // T <-> cusp: through the most likely hidden cusp of the two random walks; where that cusp
     // cannot be hidden, through the most likely one that can (paper figure 12).
     const Vec2 ge = geom_dir(p.E, ctx.opening), gs = geom_dir(p.S, ctx.opening);
-    const MeetingPoint h = most_likely_meeting(p.pe, ge, p.ps, -1.0 * gs, ctx.walk, true);
+    const MeetingSearch search(p.pe, ge, p.ps, -1.0 * gs, ctx.walk, true);
+    const MeetingPoint h = search.most_likely();
     std::optional<HiddenPath> path;
     if (h.found)
       path = first_admissible(ctx,
@@ -362,8 +362,7 @@ std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
           const HiddenPath h = through_cusp_path(p, ctx.opening, 1.0 / 3, {pos, dir, 0, true});
           return admissible(h, ctx) && (behind_strokes || !crosses_visible(h, ctx));
         };
-        for (const MeetingPoint& c :
-             likely_meetings(p.pe, ge, p.ps, -1.0 * gs, ctx.walk, true, hidable, 3))
+        for (const MeetingPoint& c : search.most_likely_admissible(hidable, 3))
           out.push_back({through_cusp_path(p, ctx.opening, 1.0 / 3, c), 0});
         if (!out.empty()) break;
       }

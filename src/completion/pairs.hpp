@@ -28,7 +28,6 @@ struct PathContext {
   // Hidden contours lie on the surface, and the visible drawing's outer region is where no view
   // ray meets the surface: no hidden path may enter it (optional).
   const OuterRegion* outer = nullptr;
-  bool optimize_two_cusp_paths = false;
   // The visible strokes, for preferring hidden paths that pass behind none of them (optional).
   const sketch_detail::SegmentGrid* strokes = nullptr;
   double endpoint_clearance =
@@ -40,6 +39,15 @@ struct PathOption {
   double prior = 0;  // topology prior added to the energy for ranking
   double score() const { return path.energy + prior; }
 };
+
+// Whether a path can be hidden where it lies: clear of the outer region and of other
+// endpoints, turning the right way at its cusps, not crossing its own stroke at a cusp.
+bool admissible(const HiddenPath& path, const PathContext& ctx);
+
+// The T <-> cusp pair's most likely hidden cusp, unconstrained (paper 4.2), and the path
+// through a given hidden cusp at the default opening.
+MeetingPoint free_hidden_cusp(int e, int s, const PathContext& ctx);
+HiddenPath through_hidden_cusp(int e, int s, const PathContext& ctx, const MeetingPoint& h);
 
 // Whether the path crosses a visible stroke anywhere but at its own ends.
 bool crosses_visible(const HiddenPath& path, const PathContext& ctx);

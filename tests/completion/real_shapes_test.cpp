@@ -1,0 +1,85 @@
+// Drawings traced from real shapes: the completion finds the shape they were traced from.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "completion/completability.hpp"
+#include "completion/hidden_cusp.hpp"
+#include "completion/pairs.hpp"
+#include "sketch/segment_grid.hpp"
+#include "smoothsketch/completion.hpp"
+
+namespace smoothsketch {
+namespace {
+
+PreparedSketch load(const std::string& name) {
+  return prepare_sketch(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/real/" + name));
+}
+
+struct Truth {
+  const char* file;
+  int genus, components;
+};
+
+class RealShapes : public ::testing::TestWithParam<Truth> {};
+
+TEST_P(RealShapes, DefaultCompletionHasTheTopologyOfTheShape) {
+  const Completion c = complete_drawing(load(GetParam().file));
+  ASSERT_FALSE(c.alternatives.empty());
+  EXPECT_EQ(c.alternatives[0].genus, GetParam().genus);
+  EXPECT_EQ(c.alternatives[0].components, GetParam().components);
+}
+
+// legged_05 and twoparts_00 bound the one-body prior from either side: the one-body reading
+// costs 1.38 more energy than the separate-part one on the first, 1.99 on the second.
+INSTANTIATE_TEST_SUITE_P(Corpus, RealShapes,
+                         ::testing::Values(Truth{"legs_overlap_a.json", 0, 1},
+                                           Truth{"legs_overlap_c.json", 0, 1},
+                                           Truth{"legged_05.json", 0, 1},
+                                           Truth{"twoparts_00.json", 0, 3},
+                                           Truth{"head_01.json", 0, 1}));
+
+// Paper figure 12: the far leg's T-junction and the near leg's cusp, whose most likely hidden
+// cusp lies where it cannot be hidden. The completion takes the constrained optimum instead.
+TEST(Figure12, HiddenCuspIsPlacedWhereItCanBeHidden) {
+  const PreparedSketch ps = load("legs_overlap_a.json");
+  ASSERT_EQ(ps.endpoints.size(), 2u);
+  const auto eps = completion::endpoint_table(ps);
+  const completion::OuterRegion outer(ps);
+  completion::PathContext ctx;
+  ctx.sketch = &ps;
+  ctx.endpoints = &eps;
+  ctx.outer = &outer;
+  std::vector<sketch_detail::Polyline> lines;
+  std::vector<bool> closed;
+  for (const auto& s : ps.strokes) lines.push_back(s.points), closed.push_back(s.closed);
+  const sketch_detail::SegmentGrid grid(lines, closed, 0.02);
+  ctx.strokes = &grid;
+  const int e = eps[0].info.is_end ? 0 : 1, s = 1 - e;
+  ASSERT_NE(eps[e].info.is_t, eps[s].info.is_t);
+
+  // The unconstrained most likely hidden cusp: its path enters the drawing's outer region or
+  // crosses a visible stroke.
+  const completion::MeetingPoint free = completion::free_hidden_cusp(e, s, ctx);
+  ASSERT_TRUE(free.found);
+  const HiddenPath free_path = completion::through_hidden_cusp(e, s, ctx, free);
+  EXPECT_TRUE(!completion::admissible(free_path, ctx) ||
+              completion::crosses_visible(free_path, ctx));
+
+  const Completion c = complete_drawing(ps);
+  ASSERT_FALSE(c.alternatives.empty());
+  const CompletionAlternative& a = c.alternatives[0];
+  EXPECT_EQ(a.components, 1);
+  EXPECT_EQ(a.genus, 0);
+  ASSERT_EQ(a.paths.size(), 1u);
+  const HiddenPath& p = a.paths[0];
+  EXPECT_EQ(p.kind, PathKind::ThroughCusp);
+  ASSERT_EQ(p.hidden_cusps.size(), 1u);
+  for (size_t i = 1; i + 1 < p.points.size(); ++i) EXPECT_FALSE(outer.outer(p.points[i])) << i;
+  EXPECT_FALSE(completion::crosses_visible(p, ctx));
+  // The hidden cusp moved: the constrained optimum is not the free one.
+  EXPECT_GT(norm(p.points[p.hidden_cusps[0]] - free.position), 0.01);
+}
+
+}  // namespace
+}  // namespace smoothsketch
