@@ -305,21 +305,32 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   deadline.check("completion: endpoint table");
   PairCache cache(ctx, deadline);
 
-  // Candidates: the nearest S endpoints of each E (all of them for small drawings); the list
-  // doubles each time the beam is widened.
-  std::vector<std::vector<int>> by_distance(eps.size()), candidates(eps.size());
+  // Candidates of each E: its K nearest S endpoints and its K best by the single-arc energy
+  // (a long, straight hidden contour costs little however far its partner), K doubling each
+  // time the beam is widened; every S endpoint for small drawings.
+  std::vector<std::vector<int>> by_distance(eps.size()), by_energy(eps.size()),
+      candidates(eps.size());
   int K = std::max(1, options.candidates_per_endpoint);
   for (int e : E) {
-    by_distance[e] = S;
+    by_distance[e] = by_energy[e] = S;
     std::sort(by_distance[e].begin(), by_distance[e].end(), [&](int a, int b) {
       return norm(eps[a].info.position - eps[e].info.position) <
              norm(eps[b].info.position - eps[e].info.position);
     });
+    std::vector<double> estimate(eps.size(), 0);
+    for (int s : S) estimate[s] = completion::arc_energy_estimate(e, s, ctx);
+    std::stable_sort(by_energy[e].begin(), by_energy[e].end(),
+                     [&](int a, int b) { return estimate[a] < estimate[b]; });
   }
   auto take_candidates = [&] {
-    for (int e : E)
-      candidates[e].assign(by_distance[e].begin(),
-                           by_distance[e].begin() + std::min<size_t>(K, by_distance[e].size()));
+    for (int e : E) {
+      const size_t k = std::min<size_t>(K, S.size());
+      candidates[e].assign(by_distance[e].begin(), by_distance[e].begin() + k);
+      for (size_t i = 0; i < k; ++i)
+        if (std::find(candidates[e].begin(), candidates[e].end(), by_energy[e][i]) ==
+            candidates[e].end())
+          candidates[e].push_back(by_energy[e][i]);
+    }
   };
   take_candidates();
   // Most confident E endpoints first: those whose best pair is cheapest.

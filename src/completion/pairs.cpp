@@ -297,6 +297,16 @@ std::optional<HiddenPath> bent_arc(const Pair& p, const PathContext& ctx) {
 
 }  // namespace
 
+double arc_energy_estimate(int e, int s, const PathContext& ctx) {
+  const Pair p(e, s, ctx);
+  if (p.D < 1e-9) return INFINITY;
+  const Vec2 ge = geom_dir(p.E, ctx.opening), gs = geom_dir(p.S, ctx.opening);
+  Built b;
+  b.geometry = false;
+  add_arc(b, p.pe, ge, p.ps, gs, 1.0 / 3);
+  return finish(b, e, s, PathKind::Arc, angle_between(p.te, p.ts)).energy;
+}
+
 MeetingPoint free_hidden_cusp(int e, int s, const PathContext& ctx) {
   const Pair p(e, s, ctx);
   const Vec2 ge = geom_dir(p.E, ctx.opening), gs = geom_dir(p.S, ctx.opening);

@@ -49,6 +49,10 @@ bool admissible(const HiddenPath& path, const PathContext& ctx);
 MeetingPoint free_hidden_cusp(int e, int s, const PathContext& ctx);
 HiddenPath through_hidden_cusp(int e, int s, const PathContext& ctx, const MeetingPoint& h);
 
+// The paper's single-arc energy for the pair without placing the path (no admissibility, no
+// hidden cusps): a cheap ranking of an endpoint's possible partners.
+double arc_energy_estimate(int e, int s, const PathContext& ctx);
+
 // Whether the path crosses a visible stroke anywhere but at its own ends.
 bool crosses_visible(const HiddenPath& path, const PathContext& ctx);
 
