@@ -83,3 +83,4 @@ endif()
 if(SMOOTHSKETCH_FUZZ)
   add_subdirectory(fuzz)
 endif()
+add_subdirectory(blender)  # the Blender add-on (a zip) and its headless test

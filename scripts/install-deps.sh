@@ -11,6 +11,7 @@ PACKAGES=(
   python3 python3-numpy python3-scipy python3-pil
   nodejs npm
   chromium fonts-dejavu-core
+  blender
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
