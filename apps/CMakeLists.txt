@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(smoothsketch_cli ${cli_sources})
 set_target_properties(smoothsketch_cli PROPERTIES OUTPUT_NAME smoothsketch)

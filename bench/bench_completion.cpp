@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Completion of drawings with 20 and 100 endpoints (chains of circles, each partly behind its
 // neighbour: every pair of T-points is a candidate for the search). Target: 100 endpoints < 1 s.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // build_panels + embed on reference completed drawings, fitted into the normalized frame.
 #include <benchmark/benchmark.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end time of `mesh` per example, with each stage's (and each surface step's) time as
 // counters: `bench_pipeline --benchmark_filter=bean` shows where the bean's time goes.
 #include <benchmark/benchmark.h>

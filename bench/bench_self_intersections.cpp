@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The self-intersection test on pipeline output meshes: the fast test against the CGAL PMP
 // reference, full and restricted to a few faces (what the surface stage runs on each mesh).
 #include <benchmark/benchmark.h>

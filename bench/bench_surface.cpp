@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Surface stage timings per example and per step: lift, reference + remesh, smoothing, Loop
 // subdivision, the self-intersection check, the whole stage; plus `mesh` end to end on corpus
 // drawings when the earlier stages can build them.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer harnesses (clang only). Configure a separate build dir, e.g.
 #   cmake -B build-fuzz -DSMOOTHSKETCH_FUZZ=ON -DSMOOTHSKETCH_SANITIZE=ON -DCMAKE_CXX_COMPILER=clang++ \
 #         -DSMOOTHSKETCH_TESTS=OFF -DSMOOTHSKETCH_BENCH=OFF

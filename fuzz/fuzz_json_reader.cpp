@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer harness: smoothsketch::fuzz::json_reader (see fuzz_targets.hpp).
 #include "fuzz_targets.hpp"
 

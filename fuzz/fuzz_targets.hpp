@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fuzz targets' bodies, shared by the libFuzzer harnesses (fuzz/*.cpp) and the test that
 // replays tests/data/fuzz-regressions/ (tests/cli). A smoothsketch::Error is a correct answer
 // to a bad input; any other exception, a crash, a sanitizer report or a hang is a bug.

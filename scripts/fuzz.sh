@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the libFuzzer harnesses (clang, ASan+UBSan) into build-fuzz/ and runs them.
 #   scripts/fuzz.sh            short run (CI): ~45 s per reader, 60 s pipeline
 #   scripts/fuzz.sh --long     long run: 20 min per reader, 40 min pipeline (>= 1e6 / 1e5 runs)

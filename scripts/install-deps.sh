@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs every Debian package the build, the tests and the web app use. Idempotent: when all
 # are present it installs nothing. Run as root (or with sudo available).
 set -euo pipefail

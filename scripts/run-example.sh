@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # README command 1: set up, build, and mesh a bundled example.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # README command 2: set up, build, and run every test.
 #   1. the suite in build/ (Release);
 #   2. the suite again under ASan+UBSan in build-asan/ (clang -O1; SKIP_SANITIZE=1 skips it);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Each subcommand lives in its own file and registers itself on the CLI11 app.
 #pragma once
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `smoothsketch complete IN -o OUT.svg [--json OUT.json] [--alternative K]`: the completed,
 // labeled drawing as a picture (and as smoothsketch-completed JSON).
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `smoothsketch eval SKETCH MESH`: the fit report (same rules as the independent checker).
 #include <cstdio>
 #include <iostream>

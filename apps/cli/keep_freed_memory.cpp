@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Allocator settings for the one-shot commands (see commands.hpp).
 #include <malloc.h>
 

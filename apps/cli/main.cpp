@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // smoothsketch: command-line front end over the library. Each subcommand is one file.
 #include <cstdio>
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `smoothsketch mesh SKETCH -o OUT`: the main job.
 #include <atomic>
 #include <chrono>

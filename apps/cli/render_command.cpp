@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `smoothsketch render MESH -o OUT.png [--sketch S]`: front view with strokes, oblique view.
 #include <memory>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Turns library errors into one message on stderr and the documented exit code.
 #pragma once
 #include <iostream>

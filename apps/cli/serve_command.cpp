@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `smoothsketch serve`: runs smoothsketch-serve (apps/server), installed beside this executable,
 // with the same arguments; it parses them (and answers --help) itself.
 #include <unistd.h>

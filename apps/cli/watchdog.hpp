@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Enforces the program's own time limit: the work runs on a worker thread; if it is not done
 // in time the process prints the limit message and exits with kLimit. Callers write their
 // outputs only after this returns, so a timed-out run leaves no file behind.

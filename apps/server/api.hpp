@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The JSON API of `smoothsketch serve`, independent of HTTP: request bytes in, reply out.
 // Every failure becomes a JSON error with a 4xx status that names the stroke when it can.
 #pragma once

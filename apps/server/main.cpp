@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // smoothsketch-serve: the web app and its JSON API, as its own executable so that the
 // command-line tool does not load the HTTP stack (cpp-httplib links OpenSSL and brotli: ~4 ms
 // of start-up on every `smoothsketch mesh`). `smoothsketch serve ARGS` runs this with ARGS.

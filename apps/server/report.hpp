@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // JSON views of pipeline results for the page: the report, the overlay, the fit figures.
 // Everything geometric is in the drawing frame (screen coordinates, y down) so the page can
 // draw it over the user's strokes without knowing the pipeline's normalized frame.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `smoothsketch serve`: the single-page app and the JSON API from one process (cpp-httplib).
 #pragma once
 #include <string>

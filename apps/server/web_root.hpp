@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the built web app (apps/web, bundled by npm at build time) lives.
 #pragma once
 #include <string>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The browser app: `npm ci` then esbuild bundles src/ with three.js (from the npm registry, no
 # CDN) into SMOOTHSKETCH_WEB_OUT, next to the CLI, where `smoothsketch serve` finds it. The C++
 # build does not depend on it: without npm the server still answers the API.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bundles the page (three.js included, no CDN) into --outdir, with the repository's examples.
 // Usage: node build.mjs --outdir DIR
 import { build } from 'esbuild';

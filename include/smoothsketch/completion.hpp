@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 2: figural completion (hidden contours, hidden cusps) and Huffman labeling.
 //
 // Ranking rule (also in the README): an alternative's score is its energy (the sum of its pair
@@ -14,7 +15,7 @@
 
 namespace smoothsketch {
 
-// Design note 3.2: one visible endpoint as the completion sees it.
+// docs/design.md 3.2: one visible endpoint as the completion sees it.
 struct CompletionEndpoint {
   int endpoint = -1;    // index into PreparedSketch::endpoints
   bool is_end = false;  // E (a stroke ends here) or S (a stroke starts here)
@@ -51,7 +52,7 @@ struct CompletionAlternative {
   double energy = 0;                // sum of pair energies (likelihood = exp(-energy))
   double score = 0;                 // ranking score (energy plus topology prior); lower is better
   int genus = -1, components = -1;  // of the surface this completion implies
-  int euler_characteristic = 0;     // Morse chi (design note 6.4)
+  int euler_characteristic = 0;     // Morse chi (docs/design.md 6.4)
   LabeledDrawing labeled;           // the completed, labeled drawing
   struct Face {
     Vec2 sample;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seeing a completion: an SVG picture and the smoothsketch-completed JSON (with endpoints,
 // pairs, energies, alternatives and faces), both in the drawing's own frame.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cooperative cancellation: long loops poll a Deadline and stop with a LimitError.
 // Header-only so any stage can take one in its options without a new link dependency.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 4: the topological embedding of Williams' surface (paper section 5.1).
 #pragma once
 #include <vector>

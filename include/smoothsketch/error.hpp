@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one error type users see: what is wrong, where (stroke / point), and a hint.
 #pragma once
 #include <stdexcept>

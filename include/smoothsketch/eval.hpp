@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fit report: how well a mesh matches the drawing it was made from (`smoothsketch eval`,
-// `mesh --report`). Same rules as the independent checker (../shared/tools/sketcheval).
+// `mesh --report`). Rules in docs/pipeline.md, "Fit report".
 #pragma once
 #include <optional>
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Small value types shared by every stage: 2D/3D points and a triangle mesh.
 #pragma once
 #include <algorithm>

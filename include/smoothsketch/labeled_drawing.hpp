@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The completed, Huffman-labeled drawing: the input of the paneling stage.
-// Same content as the `smoothsketch-completed` JSON format of shared/design/completed/.
+// Same content as the `smoothsketch-completed` JSON format (docs/formats.md).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,4 +1,5 @@
-// Huffman labeling of a completed drawing (design note section 4): crossings, faces, sheet
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Huffman labeling of a completed drawing (docs/design.md section 4): crossings, faces, sheet
 // counts, a consistent labeling (if any) and the topology the labeling implies (section 6.4).
 #pragma once
 #include <string>
@@ -42,7 +43,7 @@ struct LabelingResult {
 // overlapping or touching segments).
 LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOptions& options = {});
 
-// Morse count of design note 6.4 over every non-cusp vertex (crossings must be inserted or not;
+// Morse count of docs/design.md 6.4 over every non-cusp vertex (crossings must be inserted or not;
 // they do not change the count).
 int morse_euler_characteristic(const LabeledDrawing& drawing);
 

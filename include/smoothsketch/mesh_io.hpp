@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mesh files: OBJ, PLY (binary), STL (binary), GLB; chosen by extension, written atomically.
 #pragma once
 #include <cstddef>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Topology facts about a triangle mesh that tests and reports need.
 #pragma once
 #include "smoothsketch/geometry.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 3: Williams' paneling of a completed, labeled drawing (paper section 5).
 #pragma once
 #include <array>
@@ -91,7 +92,7 @@ struct PanelComplex {
   std::vector<int> panel_component;
   std::vector<ComponentTopology> component_topology;
   int extra_vertices = 0;  // mid-edge vertices added (paper 5)
-  // Combinatorial topology of M (design note 6.4).
+  // Combinatorial topology of M (docs/design.md 6.4).
   int euler_characteristic = 0;
   int components = 0;
   int genus = 0;  // total

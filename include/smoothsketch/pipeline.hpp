@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one entry point the apps use: drawing in, mesh and report out.
 #pragma once
 #include <cstddef>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Self-intersection test of a triangle mesh (exact predicates).
 #pragma once
 #include <utility>

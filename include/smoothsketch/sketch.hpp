@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 1: the user's drawing. Reading (JSON, SVG), validation and preprocessing.
 #pragma once
 #include <cstddef>

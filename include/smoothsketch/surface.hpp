@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 5: from the topological embedding to a smooth, inflated, embedded surface.
 #pragma once
 #include <map>

@@ -1,4 +1,5 @@
-// The paper's completability criterion (4.1), part (a) made concrete (design note 7.3): the
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The paper's completability criterion (4.1), part (a) made concrete (docs/design.md 7.3): the
 // outermost red curve passes no endpoint and every edge on the outer region has it on its
 // right. Sufficient, not necessary: used only to explain why no completion was found. Part (b)
 // is in red_curves.hpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // complete_drawing: endpoint table -> scored pairs -> greedy configuration search (Nitzberg et
 // al., the paper's 10 best) -> a Huffman labeling check per configuration -> ranked alternatives.
 #include "smoothsketch/completion.hpp"
@@ -163,7 +164,7 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
     return out;
   }
   if (r.morse_euler_characteristic != r.euler_characteristic) {
-    // The two counts agree for every generic labeled drawing (design note 6.4); a mismatch means
+    // The two counts agree for every generic labeled drawing (docs/design.md 6.4); a mismatch means
     // a hidden cusp or crossing is not where its labels say.
     out.reason =
         "the completed drawing is not generic (Morse and panel Euler characteristics differ)";

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pairwise completion energies of the paper (section 4.2), in the normalized [-1,1]^2 frame.
 #pragma once
 #include <vector>

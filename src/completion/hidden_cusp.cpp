@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "completion/hidden_cusp.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where a hidden cusp goes between a T and a cusp (paper 4.2, figure 11), without a table.
 //
 // The paper histograms ~10^8 C1 random walks once and looks the answer up. We use the
@@ -35,7 +36,7 @@ struct MeetingPoint {
 
 // Walks start at a heading da and at b heading db. With b_on_left, only meeting points where
 // the walk from b arrives on the left of the walk from a are allowed (a cusp's wedge is on the
-// left of both branches, design note 2.2).
+// left of both branches, docs/design.md 2.2).
 MeetingPoint most_likely_meeting(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
                                  bool b_on_left);
 

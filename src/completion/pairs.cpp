@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "completion/pairs.hpp"
 
 #include <algorithm>
@@ -33,7 +34,7 @@ std::vector<EndpointGeom> endpoint_table(const PreparedSketch& sketch) {
     c.is_t = ep.kind == EndpointKind::TJunction;
     c.position = ep.position;
     const Vec2 t = g.stroke_tangent;
-    // Design note 3.2: ray into the hidden curve and its oriented tangent.
+    // docs/design.md 3.2: ray into the hidden curve and its oriented tangent.
     if (c.is_t) {
       c.ray = c.is_end ? t : -1.0 * t;
       c.tangent = t;
@@ -94,7 +95,7 @@ HiddenPath finish(const Built& b, int e, int s, PathKind kind, double angle) {
 // Generic placement: away from every other endpoint, and not crossing the strokes it leaves
 // from right at the endpoint (which a too small opening angle would cause).
 // A cusp of an oriented contour turns LEFT by more than a right angle (its wedge is on the left
-// of both branches, design note 2.2).
+// of both branches, docs/design.md 2.2).
 bool cusp_turn_ok(Vec2 tin, Vec2 tout) { return cross(tin, tout) > 0 && dot(tin, tout) < 0; }
 
 bool admissible(const HiddenPath& p, const PathContext& ctx) {

@@ -1,4 +1,5 @@
-// The endpoint table (design note 3.2) and the hidden paths joining an E to an S endpoint.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The endpoint table (docs/design.md 3.2) and the hidden paths joining an E to an S endpoint.
 #pragma once
 #include <vector>
 

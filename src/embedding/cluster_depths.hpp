@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Depths of the cluster vertices: the paper's mass-spring system (section 5.1).
 #pragma once
 #include <vector>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Contour thinning for the planar mesh (see contour_thinning.hpp).
 #include "embedding/contour_thinning.hpp"
 

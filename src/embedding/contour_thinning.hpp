@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The drawing's polylines thinned for meshing. A pen gives a point every pixel or two: as
 // constraints of the planar mesh those force tiny triangles all along the contours, which the
 // surface stage would then spend most of its remeshing collapsing again.

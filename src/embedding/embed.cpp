@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // embed: cluster depths -> edge depths -> harmonic panel depths -> one stitched closed mesh.
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The embedding stage's only CGAL translation unit.
 #include "embedding/face_mesh.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Constrained Delaunay meshing of the drawing's regions (CGAL Mesh_2), behind plain types so
 // CGAL's headers stay inside face_mesh.cpp.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The planar mesh shared by every panel of a stack: one constrained Delaunay mesh of all faces,
 // with each triangle's face and, per triangle corner, what the corner's point is in the complex.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exact tests of one pair of triangles, the ones CGAL PMP's self_intersections applies (CGAL 5.5,
 // do_faces_intersect), with the Epick kernel's exact predicates. Defined in the CGAL TU
 // (self_intersections.cpp) so that no other file includes CGAL.

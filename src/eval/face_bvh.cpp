@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The face hierarchy (see face_bvh.hpp): faces sorted along a Morton curve, cut where the codes'
 // highest differing bit changes (octree-like cells), leaves of up to kLeafFaces faces whose
 // boxes are tested side by side; traversed against itself.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A bounding-volume hierarchy over faces of a triangle mesh, for finding the pairs of faces that
 // share no vertex and whose closed bounding boxes overlap (the candidates of the exact
 // self-intersection test). Pairs sharing a vertex are skipped, not reported: on a fine mesh

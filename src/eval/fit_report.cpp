@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fit report: topology, self-intersections, silhouette IoU, visible-contour distances,
-// quality and roundness, by the checker's rules (see ../shared/tools/sketcheval/README.md).
+// quality and roundness, by the rules in docs/pipeline.md, "Fit report".
 #include <algorithm>
 #include <cmath>
 #include <fstream>

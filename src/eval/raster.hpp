@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Small raster tools for the fit report and the renderer.
 #pragma once
 #include <cmath>

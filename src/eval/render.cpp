@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small software rasterizer: the mesh shaded from the viewer (strokes overlaid) and from an
 // oblique viewpoint, side by side, written as PNG through libpng.
 #include <png.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The CGAL translation unit for self-intersection tests: the CGAL PMP reference and the exact
 // pair predicates the fast test (self_intersections_fast.cpp) uses.
 #include "smoothsketch/self_intersections.hpp"

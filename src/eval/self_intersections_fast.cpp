@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The self-intersection test (see self_intersections.hpp): the answers of CGAL PMP's
 // self_intersections without testing every pair of faces around each vertex.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Vertex fans and the embedded-star certificate (see vertex_stars.hpp).
 #include "eval/vertex_stars.hpp"
 

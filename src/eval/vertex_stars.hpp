@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The faces around each vertex of a triangle mesh in fan order, whether the mesh is an oriented
 // manifold, and which vertex stars are certified embedded (no two of their faces meet except
 // along the edges / the vertex they share), for the self-intersection test.

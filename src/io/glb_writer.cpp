@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GLB (binary glTF 2.0) through tinygltf: one mesh, float positions, uint32 indices.
 #include <tiny_gltf.h>
 #include <sstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mesh reading for `smoothsketch eval` and `render`: OBJ (v / f, polygons fanned) and PLY
 // (ascii, binary little / big endian).
 #include <algorithm>

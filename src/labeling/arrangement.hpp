@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Planar arrangement of closed oriented curves: crossings inserted as shared vertices, the
 // curves split into runs (planar edges) at crossings and cusps, half-edges with the face on the
 // LEFT, faces with several boundary walks, sheet counts.

@@ -1,4 +1,5 @@
-// Consistent Huffman labels for an arrangement (design note 4.2 R0-R5, algorithm 4.3).
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Consistent Huffman labels for an arrangement (docs/design.md 4.2 R0-R5, algorithm 4.3).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // label_drawing: arrangement -> Huffman labels -> the topology they imply.
 #include "smoothsketch/labeling.hpp"
 
@@ -129,7 +130,7 @@ LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOpti
       if ((i + 1) % n == run.end) break;
     }
   }
-  // Topology: chi = V - E + F of the coarse panel complex (design note 6.4) and components by
+  // Topology: chi = V - E + F of the coarse panel complex (docs/design.md 6.4) and components by
   // union-find over panels (face, sheet) along the gluings of 6.2.
   const auto sheets = [&](int f) { return A.faces[f].sheets; };
   long V = 0, E = 0, F = 0;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The only translation unit of the paneling stage that includes CGAL's arrangement headers.
 #include "panels/arrangement.hpp"
 

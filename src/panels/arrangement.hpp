@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The exact planar arrangement of the drawing's segments (CGAL Arrangement_2 over Epeck),
 // exported as plain index-based types so no CGAL header leaks out of arrangement.cpp.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // build_panels: planar graph -> paneling -> extra vertices -> paneling again (paper section 5).
 #include <cmath>
 

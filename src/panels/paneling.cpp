@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "panels/paneling.hpp"
 
 #include <algorithm>
@@ -53,7 +54,7 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
   }
   auto panel_of = [&](int h, int i) { return pc.face_first_panel[halfedge_face(g, h)] + i; };
 
-  // Gluings (design note 6.2): one M-edge per pair of panel sides.
+  // Gluings (docs/design.md 6.2): one M-edge per pair of panel sides.
   pc.sheet_edges.clear();
   pc.side_sheet_edge.assign(nh, {});
   for (int h = 0; h < nh; ++h) pc.side_sheet_edge[h].assign(sheets_of(h), -1);
@@ -78,7 +79,7 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
       if (s < 0)
         throw Error("internal: an unglued panel side on contour " +
                     std::to_string(g.edges[h / 2].curve));
-  // Orientability (design note 6.4): with panel (R, i) oriented by (-1)^i, a fold joins sheets
+  // Orientability (docs/design.md 6.4): with panel (R, i) oriented by (-1)^i, a fold joins sheets
   // of opposite parity along one half-edge and over/under joins equal parities across twins.
   for (const SheetEdge& se : pc.sheet_edges) {
     const int a = se.sides[0], b = se.sides[1];
@@ -113,7 +114,7 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
         pc.corners.push_back(k);
       }
 
-  // Link graph over panel-corners (design note 6.3); clusters are its components.
+  // Link graph over panel-corners (docs/design.md 6.3); clusters are its components.
   std::vector<int> node_base(pc.corners.size() + 1, 0);
   for (size_t k = 0; k < pc.corners.size(); ++k)
     node_base[k + 1] = node_base[k] + g.faces[pc.corners[k].face].sheets;
@@ -213,7 +214,7 @@ void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
     se.to_cluster = pc.corner_clusters[pc.corner_end[h]][i];
   }
 
-  // Topology (design note 6.4): components by union-find over panels along the gluings.
+  // Topology (docs/design.md 6.4): components by union-find over panels along the gluings.
   UnionFind comp(pc.panels.size());
   for (const SheetEdge& se : pc.sheet_edges) comp.unite(se.panels[0], se.panels[1]);
   std::map<int, int> comp_id;

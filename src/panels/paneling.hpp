@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Williams' paneling of a planar graph with sheet counts: gluings, corners, clusters, their
 // depth order, the extra mid-edge vertices and the combinatorial topology of M.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The planar graph of a completed drawing: vertices (crossings, cusps, artificial), edges
 // between them, faces with boundary walks and sheet counts; checks of the labeling rules.
 #pragma once
@@ -20,7 +21,7 @@ struct PlanarGraph {
 };
 
 // Builds the graph with the exact arrangement, computes sheet counts and checks rules R0-R5
-// of the design note (section 4.2). Throws smoothsketch::Error naming the curve and point.
+// of docs/design.md (section 4.2). Throws smoothsketch::Error naming the curve and point.
 PlanarGraph build_planar_graph(const LabeledDrawing& drawing);
 
 int halfedge_source(const PlanarGraph& g, int h);

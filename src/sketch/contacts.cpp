@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Consistency checks of the prepared strokes: no crossings, touches or overlaps except at
 // T-junction points, and every T's stem on its occluder's right.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Endpoint classification (T-junction or cusp) and snapping of T endpoints onto the occluder.
 #include <algorithm>
 #include <cmath>

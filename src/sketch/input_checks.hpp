@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Checks shared by the sketch readers: coordinates must be finite and of sane magnitude.
 #pragma once
 #include "smoothsketch/sketch.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The smoothsketch-strokes JSON format: a streaming (SAX) reader with precise errors, so a
 // 10^6-point file is read without building a document tree; and the writer.
 #include <algorithm>

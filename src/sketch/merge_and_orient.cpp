@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Joining strokes that meet end to end, and orientation by nesting parity.
 #include <algorithm>
 #include <cmath>

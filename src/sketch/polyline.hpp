@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Polyline helpers for the sketch stage (world frame, y up): arc length, resampling,
 // smoothing, area, containment.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // prepare_sketch: normalization into the world frame, resampling, light smoothing,
 // endpoint classification and the consistency checks, in that order.
 #include <algorithm>

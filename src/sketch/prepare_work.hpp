@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sketch stage's working state between preprocessing steps (world frame).
 #pragma once
 #include <string>
@@ -48,7 +49,7 @@ std::vector<Endpoint> classify_endpoints(Work& w);
 // Throws when strokes cross, touch or overlap anywhere except at T-junction points.
 void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints);
 
-// Throws when a T's stem lies on its occluder's left (design note 3.3).
+// Throws when a T's stem lies on its occluder's left (docs/design.md 3.3).
 void check_t_sides(const Work& w, const std::vector<Endpoint>& endpoints);
 
 }  // namespace smoothsketch::sketch_detail

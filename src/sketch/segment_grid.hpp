@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A uniform grid over the segments of a set of polylines, for near-point queries and
 // for finding crossings in O(n log n) on resampled strokes.
 #pragma once

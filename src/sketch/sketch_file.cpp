@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading a sketch file, the format chosen by its extension.
 #include <algorithm>
 #include <cctype>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SVG geometry: affine transforms (the `transform` attribute) and path-data flattening.
 #pragma once
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SVG path data: every command (M L H V C S Q T A Z, absolute and relative), flattened
 // adaptively in viewport coordinates.
 #include <algorithm>

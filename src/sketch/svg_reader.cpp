@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SVG sketches: each drawable element or subpath becomes one stroke, in viewport pixels
 // (the root viewBox mapped onto width x height as a browser renders it).
 #include <pugixml.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Adaptive isotropic remeshing onto the smooth lift (see adaptive_remesh.hpp).
 #include "surface/adaptive_remesh.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Adaptive isotropic remeshing onto the smooth lift: Botsch & Kobbelt's (2004) split /
 // collapse / flip / tangential-relaxation loop with a target edge length per point (a sizing
 // field over the embedding), every vertex kept on the lift of its own patch. CGAL 5.5's

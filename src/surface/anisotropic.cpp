@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Taubin 2001 ("Linear anisotropic mesh filtering"): filter the face normal field with
 // lambda/mu, then move vertices so faces become orthogonal to the filtered normals (least
 // squares, solved by a few Jacobi-style gradient sweeps).

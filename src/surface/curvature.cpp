@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Radius of curvature of the lift per vertex (see surface_steps.hpp).
 #include <algorithm>
 #include <cmath>

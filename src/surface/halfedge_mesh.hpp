@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A closed triangle mesh with implicit half-edges (3 f + i runs from corner i to corner i + 1
 // of face f) and the three local operations of isotropic remeshing: split, collapse, flip.
 // Flat arrays only, so the remesher's inner loops stay cheap; deleted faces and vertices are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's mass-spring inflation: length springs + area-proportional pressure springs.
 #include <algorithm>
 #include <cmath>

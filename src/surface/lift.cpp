@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Lifting the embedding: x, y stay on their sites, z = base + k sigma sqrt(h).
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The lift as a function over the embedding's triangles (see lift_surface.hpp).
 #include "surface/lift_surface.hpp"
 

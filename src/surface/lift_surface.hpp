@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The smooth lift as a function over the embedding's triangles, for the remesher to put its
 // vertices on. A point of patch P is (triangle of P, barycentric coordinates); its position is
 // x, y interpolated and z = base + k sigma sqrt(h) with base, sigma and h interpolated, so the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Edge table and the cut of the embedding along its folds.
 #include <algorithm>
 #include <numeric>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Depth order taken from the topological embedding itself, for drawings where the smooth
 // order solve cannot satisfy every stack (cusps, T-junctions, pleats).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A fold-refined copy of the lifted surface for the remesher to project onto.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The CGAL translation unit of the surface stage: isotropic remeshing with folds kept.
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The surface stage: lift (z only), remesh, smooth, verify.
 #include <algorithm>
 #include <chrono>

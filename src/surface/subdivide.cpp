@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One level of Loop subdivision with the folds kept on the drawing (see surface_steps.hpp).
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The surface stage's steps as separate functions (tests call them one by one).
 #pragma once
 #include <vector>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Taubin's lambda/mu smoothing (1995) on an Eigen sparse umbrella Laplacian.
 #include <Eigen/SparseCore>
 

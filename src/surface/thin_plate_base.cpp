@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Thin-plate base under order constraints: where a front sheet lies over another body, the
 // base rises over it smoothly (C1), where the membrane relaxation (umbrella steps with
 // push-apart) left a crease along the border of the contact region.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The smoothest base over an obstacle: a thin-plate (bi-Laplacian) solve of the depth base
 // under difference constraints base[front] - base[back] >= min_diff (surface stage, private).
 #pragma once

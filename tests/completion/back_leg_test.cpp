@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Paper figure 13, the back leg: a body and a leg behind it (two T-points, no visible cusp).
 // Beyond the paper: besides the separate-blob arc, an alternative joins the leg to the body
 // through two hidden cusps and a U-shaped hidden contour (one component).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The corpus drawings with endpoints complete to the topology tests/data/*/index.json expects.
 #include <gtest/gtest.h>
 
@@ -78,7 +79,7 @@ TEST(Corpus, TwoBlobsAlsoOffersTheOneBodyCompletion) {
   EXPECT_TRUE(one);
 }
 
-// Design note section 8: the labels on each curve and the sheet counts of the regions.
+// docs/design.md section 8: the labels on each curve and the sheet counts of the regions.
 struct Trace {
   const char* file;
   std::vector<std::vector<int>> labels_per_curve;  // distinct labels of each curve, sorted
@@ -158,7 +159,7 @@ TEST(Corpus, PanelingAgreesWithTheCompletionsTopology) {
 namespace smoothsketch {
 namespace {
 
-// Fig. 9 / design note 7.3: a cusp-cusp arc lies on the side its cusps' hidden branches leave
+// Fig. 9 / docs/design.md 7.3: a cusp-cusp arc lies on the side its cusps' hidden branches leave
 // to (each stroke's left). torus_oblique: above its visible arc; leg_front: the leg's arc hangs
 // down between the leg's sides, above the body's hidden arc (section 8).
 TEST(Corpus, CuspCuspArcsLieOnTheStrokesLeft) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Small hand-built drawings for the completion tests and the benchmark (world frame, y up).
 #pragma once
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Each energy term of the paper (4.2) against hand-computed values, and the endpoint table (3.2).
 #include <gtest/gtest.h>
 
@@ -85,7 +86,7 @@ TEST(Energy, PairEnergyIsCurvePlusEndpointTerm) {
   EXPECT_NEAR(arc.energy, arc.e_curve + arc.e_endpoints, 1e-12);
 }
 
-// Design note 3.2: hidden ray, oriented tangent and label per endpoint kind.
+// docs/design.md 3.2: hidden ray, oriented tangent and label per endpoint kind.
 TEST(Endpoints, TableFollowsTheDesignNote) {
   std::vector<Stroke> strokes{testing::circle({0, 0}, 0.9, 200)};
   // A T stem leaving the circle's top to the outside... no: an arc inside ending in cusps,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Drawings without a consistent completion are rejected with figure 3's specific messages, and
 // the completability pre-check never rejects a drawing that has a completion.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The closed-form hidden-cusp estimate against a seeded random-walk estimate (paper 4.2, fig. 11).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Random drawings (circles and arcs, seeded) never crash the completion: each either completes
 // to a labeled drawing that passes the paneling stage, or is rejected with a smoothsketch::Error.
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// Red curves (design note 7.3): the passage sequences the note measured on the corpus, and
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Red curves (docs/design.md 7.3): the passage sequences docs/design.md lists on the corpus, and
 // criterion (b) naming an unbalanced region when completion fails.
 #include <gtest/gtest.h>
 

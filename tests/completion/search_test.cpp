@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The configuration search on drawings with 2, 4, 8 and 20 endpoints: chains of circles, each
 // partly behind its neighbour. Every hidden path must close its own circle (the nearest S is
 // sometimes the neighbour's), each circle is one sphere.

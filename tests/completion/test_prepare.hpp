@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A minimal stand-in for prepare_sketch used by the completion tests: normalizes a screen-frame
-// drawing into [-1,1]^2, classifies endpoints with the 1 % rule (design note 3.1), snaps each T
+// drawing into [-1,1]^2, classifies endpoints with the 1 % rule (docs/design.md 3.1), snaps each T
 // onto its occluder and inserts it there as a vertex. It keeps the tests independent of the
 // sketch stage's resampling and smoothing.
 #pragma once
@@ -34,7 +35,7 @@ inline Sketch load_sketch_json_file(const std::string& path) {
   return s;
 }
 
-// `strokes` in the world frame already (y up); classification as in design note 3.1.
+// `strokes` in the world frame already (y up); classification as in docs/design.md 3.1.
 inline PreparedSketch prepare_world(std::vector<Stroke> strokes, Frame frame = {}) {
   PreparedSketch ps;
   ps.frame = frame;

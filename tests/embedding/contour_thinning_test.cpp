@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Contour thinning for the planar mesh: fewer points, none of the dropped ones farther than the
 // tolerance from the result, chords within the target and the local width, ends kept.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The embedding of every reference completed drawing is a closed, manifold, outward oriented,
 // self-intersection-free mesh of the right topology whose folds project onto the drawing.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cluster depths keep every stack's order; closed-stroke drawings embed; panel special cases.
 #include <gtest/gtest.h>
 

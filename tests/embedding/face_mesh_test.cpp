@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The planar mesher's strict mode (used over thinned contours): segments that CGAL would split
 // at another point, or two segments over the same two points, are refused, not meshed wrongly.
 #include <gtest/gtest.h>

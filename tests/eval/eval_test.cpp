@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fit report agrees with the independent checker (numbers stored from sketcheval.py on
 // fixed meshes in tests/data/eval), and the mesh reader / renderer work.
 #include <gtest/gtest.h>

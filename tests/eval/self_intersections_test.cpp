@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fast self-intersection test returns exactly the CGAL PMP reference's pairs (as unordered
 // pairs) on pipeline meshes and on meshes built to intersect in every way CGAL distinguishes:
 // faces sharing nothing, a vertex or an edge, coplanar folds, collinear faces.

@@ -1,4 +1,5 @@
-// Huffman labeling of the reference completed drawings (design note section 8): exactly the
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Huffman labeling of the reference completed drawings (docs/design.md section 8): exactly the
 // reference labels, sheet counts, and the chi / components / genus of the table.
 #include <gtest/gtest.h>
 

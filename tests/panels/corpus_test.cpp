@@ -1,4 +1,5 @@
-// The paneling of every reference completed drawing has the design note's topology.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The paneling of every reference completed drawing has the topology docs/design.md derives.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 using namespace smoothsketch;
 
 namespace {
-// Independent check (design note 6.4): chi(M) is the signed count of the points where a generic
+// Independent check (docs/design.md 6.4): chi(M) is the signed count of the points where a generic
 // direction g is normal to the contour, +1 where it turns left, -1 where it turns right; no labels.
 int morse_euler(const LabeledDrawing& d) {
   const Vec2 g{std::cos(0.3217), std::sin(0.3217)};

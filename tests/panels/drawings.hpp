@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test inputs for the paneling and embedding tests: the corpus' completed drawings fitted into
 // the normalized frame, and small hand-built drawings.
 #pragma once
@@ -21,7 +22,7 @@ struct CorpusCase {
 
 inline void PrintTo(const CorpusCase& c, std::ostream* os) { *os << c.name; }
 
-// The design note's section 8 table.
+// The table of docs/design.md section 8.
 inline const std::vector<CorpusCase>& corpus() {
   static const std::vector<CorpusCase> c = {{"circle", 2, 1, 0},
                                             {"torus_front", 0, 1, 1},

@@ -1,4 +1,5 @@
-// Clusters, depth order and extra vertices against the design note's worked examples (8),
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Clusters, depth order and extra vertices against the worked examples of docs/design.md (8),
 // closed-stroke drawings, unlisted crossings and rejected labelings.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The properties users judge a mesh by, asserted end to end (shared by the pipeline tests).
 #pragma once
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End to end on drawings made only of closed contours: the same PanelComplex path that
 // cusps and T-junctions use. Asserts the properties users judge the mesh by.
 #include <gtest/gtest.h>

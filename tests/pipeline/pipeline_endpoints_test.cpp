@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End to end on the corpus drawings with cusps and T-junctions: completion, paneling, the
 // embedding's depth order and the surface chain together. The same bars as the closed
 // drawings (pipeline_check.hpp), so a smooth, embedded, well-fitting mesh on every one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The program's time limit is enforced from inside each stage: a Deadline that has passed (or a
 // `cancelled` that says so) stops the stage that is running with a LimitError naming it.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PLY, STL and GLB store 32-bit floats: a coordinate beyond their range is refused with a message
 // naming the vertex and the format, and no file is written; OBJ keeps doubles.
 #include <gtest/gtest.h>

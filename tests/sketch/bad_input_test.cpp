@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bad-input corpus tests/data/bad/: each file is refused with the expected message,
 // through the library and through the CLI (non-zero exit, existing output left alone).
 #include <gtest/gtest.h>

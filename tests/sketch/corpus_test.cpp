@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Endpoint classification on the bundled corpus must match the expected counts.
 #include <gtest/gtest.h>
 

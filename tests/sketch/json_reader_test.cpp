@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The JSON reader: valid input round-trips; each malformed input gets a precise message.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // prepare_sketch: frame, resampling, snapping exactness, orientation and geometry errors.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mutated inputs never crash the readers or prepare_sketch: every outcome is a sketch or a
 // smoothsketch::Error (a small in-test fuzzer; the libFuzzer harnesses go further).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SVG versions of the corpus (tests/sketch/svg/): the paths render onto exactly the JSON
 // coordinates, and classification is the same; basic shapes and curves prepare cleanly.
 #include <gtest/gtest.h>

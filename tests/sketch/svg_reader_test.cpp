@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The SVG reader: shapes, path commands, transforms and viewBox against hand-computed
 // coordinates; orientation of basic shapes by nesting parity; security refusals.
 #include <gtest/gtest.h>

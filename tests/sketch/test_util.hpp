@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers for the sketch tests: file loading and error-message expectations.
 #pragma once
 #include <gtest/gtest.h>

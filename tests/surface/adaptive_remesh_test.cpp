@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The adaptive remesher and its parts: half-edge operations, the analytic lift, the remesh.
 #include <gtest/gtest.h>
 

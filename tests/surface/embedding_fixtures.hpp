@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Hand-built embeddings (what the embedding stage produces) for surface tests: spheres,
 // a front torus and a small sphere stacked in front of a big one.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test helper: the angle between two faces' normals, the per-edge measure of smoothness.
 #pragma once
 #include <algorithm>

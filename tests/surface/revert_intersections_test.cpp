@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Local mending of intersections: smoothed positions go back to embedded ones only where needed.
 #include <gtest/gtest.h>
 

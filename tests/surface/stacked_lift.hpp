@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test helpers for the stacked drawings' depth order: the inflation-only lift of the stacked
 // spheres fixture, and the check that a lifted mesh keeps the embedding's order at every site.
 #pragma once

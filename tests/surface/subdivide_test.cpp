@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loop subdivision after smoothing: topology, the outline, the angles between faces, and the
 // linear split that serves as the embedded fallback.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bar, measured by the project's own fit report, on hand-built embeddings whose
 // drawings are known: IoU, contour distance, dihedral p99, roundness, no self-intersection.
 #include <gtest/gtest.h>

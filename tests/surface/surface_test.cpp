@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The surface stage on hand-built embeddings: topology, silhouette, roundness, embeddedness.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The thin-plate base under the order constraints: exact where held, smooth (no crease where
 // a front sheet clears a body behind it), and smoother than the umbrella relaxation it replaces.
 #include <gtest/gtest.h>

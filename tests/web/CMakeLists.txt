@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Web tests (node): the JSON API against the real server, and the browser end-to-end test with
 # Debian's Chromium driven by playwright-core (installed by the web app's npm ci).
 find_program(NODE_PROGRAM node)

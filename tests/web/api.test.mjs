@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The JSON API of `smoothsketch serve` against the real binary on a loopback port: success,
 // malformed input, oversized bodies, an uncompletable drawing, bounded concurrency, static files.
 import assert from 'node:assert/strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end: the real server, Debian's Chromium (headless, WebGL through SwiftShader) driven by
 // playwright-core. Draws with the mouse, waits for the 3D view, checks the mesh report, the
 // hidden-contour overlay and an exported GLB, and saves screenshots to build/e2e/.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared by the web tests: where things are, and a `smoothsketch serve` child on a free
 // loopback port (--port 0; the server prints the port it bound).
 import { spawn } from 'node:child_process';

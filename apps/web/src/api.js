@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Talks to the server. Each new drawing supersedes the previous requests (aborted), and a
 // 503 "busy" (the server bounds concurrent work) is retried with backoff while still current.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 2D drawing canvas: pointer input (mouse, pen, touch), strokes with direction arrows,
 // T-junction snapping feedback, selection, and the server's completion overlay.
 import { bounds, endpointKinds, finishStroke, nearestOnStrokes } from './sketch-model.js';

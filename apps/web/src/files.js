@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loading and saving drawings (JSON, SVG) and downloading exported meshes.
 import { bounds } from './sketch-model.js';
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The page: wires the drawing model, the 2D canvas, the 3D view and the server together.
 import { Requester, isAbort } from './api.js';
 import { CanvasView } from './canvas-view.js';

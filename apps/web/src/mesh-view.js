@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D view: the mesh from /api/mesh (output frame: x, -y_screen, z; viewer at +z), orbit
 // controls, and the drawn strokes as a contour overlay seen from the sketch view.
 import * as THREE from 'three';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The drawing being edited: strokes in drawing units (screen frame, y down), with undo/redo.
 // Every edit replaces the stroke list (strokes are small), so history is a list of snapshots.
 
