@@ -1,7 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every file in tests/data/bad/ is answered as tests/data/bad/expected.json says: the exit
 // code, a message naming the problem (and where), no output file, and an existing output file
-// left untouched. Cases whose stage has not landed ("pending") are skipped only while that
-// stage's placeholder still answers "not supported yet".
+// left untouched.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,7 +21,6 @@ struct BadCase {
   std::string file;
   int exit_code = 0;
   std::vector<std::string> messages;  // all must appear (case-insensitive)
-  std::string pending;                // stage whose placeholder may still answer
   std::vector<std::string> extra_args;
 };
 
@@ -42,7 +41,6 @@ std::vector<BadCase> load_cases() {
       b.messages.push_back(m.get<std::string>());
     else
       b.messages = m.get<std::vector<std::string>>();
-    b.pending = c.value("pending", "");
     if (c.contains("args")) b.extra_args = c.at("args").get<std::vector<std::string>>();
     cases.push_back(b);
   }
@@ -59,26 +57,11 @@ std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
   return n;
 }
 
-// The sketch readers are a placeholder until the sketch stage lands.
-bool readers_landed() {
-  static const bool landed = [] {
-    TempDir dir("probe");
-    const CliResult r =
-        run_cli({"mesh", (fs::path(SMOOTHSKETCH_TEST_DATA) / "sketches/circle.json").string(), "-o",
-                 (dir / "c.obj").string()});
-    return !contains_ci(r.err, "sketches is not supported yet") &&
-           !contains_ci(r.err, "sketches are not supported yet");
-  }();
-  return landed;
-}
-
 class BadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadInput, AnsweredWithMessageExitCodeAndNoOutput) {
   const BadCase& c = GetParam();
   ASSERT_TRUE(fs::exists(kBad / c.file)) << c.file << " is listed in expected.json but missing";
-  if (!readers_landed())
-    GTEST_SKIP() << "the sketch readers have not landed (placeholder answers 'not supported yet')";
   TempDir dir("bad");
   // 1. No output file appears (nor a stray temporary).
   std::vector<std::string> args = {"mesh",     (kBad / c.file).string(),
@@ -86,9 +69,6 @@ TEST_P(BadInput, AnsweredWithMessageExitCodeAndNoOutput) {
                                    "--report", (dir / "report.json").string()};
   args.insert(args.end(), c.extra_args.begin(), c.extra_args.end());
   const CliResult r = run_cli(args);
-  if (!c.pending.empty() && is_placeholder_answer(r))
-    GTEST_SKIP() << "the " << c.pending
-                 << " stage has not landed; its placeholder answers: " << r.err;
   EXPECT_EQ(r.exit_code, c.exit_code) << "stderr: " << r.err << " signal " << r.signal;
   for (const std::string& m : c.messages)
     EXPECT_TRUE(contains_ci(r.err, m)) << "missing '" << m << "' in: " << r.err;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs the built CLI (SMOOTHSKETCH_CLI) in a child process and captures its exit code and output.
 #pragma once
 #include <sys/wait.h>
@@ -147,11 +148,6 @@ inline std::vector<std::string> list_files(const std::filesystem::path& dir) {
     if (e.is_regular_file()) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
-}
-
-// The placeholder of a stage that has not landed yet answers "not supported yet" / "not built yet".
-inline bool is_placeholder_answer(const CliResult& r) {
-  return contains_ci(r.err, "not supported yet") || contains_ci(r.err, "not built yet");
 }
 
 }  // namespace smoothsketch::testing

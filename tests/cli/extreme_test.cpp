@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Valid but extreme drawings are meshed like their tame twin, or answered with a limit
 // message (exit 5) - never a crash or another error. Big inputs are generated here at run time.
 #include <gtest/gtest.h>
@@ -58,8 +59,6 @@ class Extreme : public ::testing::Test {
   static void SetUpTestSuite() { tame_ = new Meshed(mesh_file(kExtreme / "circle-tame.json")); }
   static void TearDownTestSuite() { delete tame_; }
   void SetUp() override {
-    if (tame_->run.exit_code != 0 && is_placeholder_answer(tame_->run))
-      GTEST_SKIP() << "the pipeline cannot mesh the tame circle yet: " << tame_->run.err;
     // The tame twin may itself hit the time limit while a stage is slow; the extreme inputs
     // must then still end in a result or a limit message, never a crash.
     ASSERT_TRUE(tame_->run.exit_code == 0 || tame_->run.exit_code == 5) << tame_->run.err;
@@ -128,9 +127,6 @@ TEST_F(Extreme, TriangleLimit) {
 // Limits are configurable and answered with exit 5 and a message naming the limit.
 TEST(Limits, PointsStrokesAndFileSizeAreConfigurable) {
   const fs::path tame = kExtreme / "circle-tame.json";
-  const CliResult probe = run_cli({"mesh", tame.string(), "-o", "/nonexistent/x.obj"});
-  if (contains_ci(probe.err, "sketches is not supported yet"))
-    GTEST_SKIP() << "sketch readers not landed";
   const Meshed points = mesh_file(tame, {"--max-points", "10"});
   EXPECT_EQ(points.run.exit_code, 5) << points.run.err;
   EXPECT_TRUE(contains_ci(points.run.err, "limit of 10 points")) << points.run.err;
@@ -154,7 +150,6 @@ TEST(Limits, TooManyStrokesIsALimitNotACrash) {
   }
   const CliResult r =
       run_cli({"mesh", (dir / "many.json").string(), "-o", (dir / "m.obj").string()});
-  if (is_placeholder_answer(r)) GTEST_SKIP() << "sketch readers not landed: " << r.err;
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_TRUE(contains_ci(r.err, "limit of 10000")) << r.err;
   EXPECT_FALSE(fs::exists(dir / "m.obj"));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Replays every input in tests/data/fuzz-regressions/<target>/ through the same target body
 // the libFuzzer harness runs (fuzz/fuzz_targets.hpp): each must end normally or with a
 // smoothsketch::Error; a crash or sanitizer report fails (and the ASan CI build catches more).
@@ -24,6 +25,8 @@ void replay(const std::string& target, void (*body)(const std::uint8_t*, std::si
     EXPECT_NO_THROW(body(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
     ++replayed;
   }
+  // An empty or missing folder means the regressions were lost, not that they all pass.
+  EXPECT_GT(replayed, 0) << "no inputs in " << (kDir / target);
   ::testing::Test::RecordProperty("replayed", replayed);
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Outputs are written atomically: a failed write leaves neither a partial file nor a temporary,
 // and an existing file is replaced only by a complete new one.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The program enforces its own time limit: the CLI's watchdog exits with the limit code and
 // its message, and the pipeline's cooperative deadline stops with a LimitError.
 #include <gtest/gtest.h>
@@ -79,8 +80,6 @@ TEST(Watchdog, CliEnforcesTimeLimitWithoutWritingOutput) {
   const CliResult r =
       run_cli({"mesh", (dir / "big.json").string(), "-o", (dir / "out/m.obj").string(),
                "--time-limit", "0.1", "--max-points", "100000000"});
-  if (is_placeholder_answer(r) && contains_ci(r.err, "sketches"))
-    GTEST_SKIP() << "sketch readers not landed";
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_TRUE(contains_ci(r.err, "time limit of 0.1 s")) << r.err;
   EXPECT_TRUE(list_files(dir / "out").empty());
