@@ -1,18 +1,28 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Installs every Debian package the build, the tests and the web app use. Idempotent: when all
-# are present it installs nothing. Run as root (or with sudo available).
+# Installs the Debian packages the build uses. Idempotent: when all are present it installs
+# nothing. Run as root (or with sudo available).
+#   scripts/install-deps.sh            everything: library, apps, web app, tests, fuzzing
+#   scripts/install-deps.sh --minimal  the library and the CLI only (scripts/run-example.sh)
 set -euo pipefail
-PACKAGES=(
-  build-essential g++ cmake ninja-build pkg-config ccache git
+MINIMAL=(
+  build-essential g++ cmake ninja-build pkg-config ccache
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
-  nlohmann-json3-dev libcli11-dev libcpp-httplib-dev libtinygltf-dev libfmt-dev libpugixml-dev
-  libgtest-dev googletest libbenchmark-dev libpng-dev
+  nlohmann-json3-dev libcli11-dev libtinygltf-dev libpugixml-dev libpng-dev
+)
+REST=(
+  git libcpp-httplib-dev libfmt-dev
+  libgtest-dev googletest libbenchmark-dev
   clang libclang-rt-14-dev
   python3 python3-numpy python3-scipy python3-pil
   nodejs npm
   chromium fonts-dejavu-core
 )
+case "${1:-}" in
+  --minimal) PACKAGES=("${MINIMAL[@]}") ;;
+  "") PACKAGES=("${MINIMAL[@]}" "${REST[@]}") ;;
+  *) echo "usage: $0 [--minimal]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${PACKAGES[@]}"; do
   # A nodejs build that bundles npm (e.g. NodeSource's, which conflicts with Debian's npm

@@ -17,7 +17,7 @@ foreach(dir IN LISTS test_dirs)
         SMOOTHSKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SMOOTHSKETCH_SHARED_DIR="${SMOOTHSKETCH_SHARED_DIR}"
         SMOOTHSKETCH_CLI="$<TARGET_FILE:smoothsketch_cli>")
-      add_dependencies(test_${stage} smoothsketch_cli)
+      add_dependencies(test_${stage} smoothsketch_cli smoothsketch_serve)
       gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
     endif()
   endif()

@@ -2,7 +2,6 @@
 # The browser app: `npm ci` then esbuild bundles src/ with three.js (from the npm registry, no
 # CDN) into SMOOTHSKETCH_WEB_OUT, next to the CLI, where `smoothsketch serve` finds it. The C++
 # build does not depend on it: without npm the server still answers the API.
-option(SMOOTHSKETCH_WEB "Build the web app (needs node and npm)" ON)
 find_program(NODE_PROGRAM node)
 find_program(NPM_PROGRAM npm)
 if(NOT SMOOTHSKETCH_WEB OR NOT NODE_PROGRAM OR NOT NPM_PROGRAM)
@@ -27,4 +26,4 @@ add_custom_command(OUTPUT ${SMOOTHSKETCH_WEB_OUT}/index.html ${SMOOTHSKETCH_WEB_
   COMMENT "Bundling the web app into ${SMOOTHSKETCH_WEB_OUT}"
   VERBATIM)
 add_custom_target(smoothsketch_web ALL DEPENDS ${SMOOTHSKETCH_WEB_OUT}/index.html)
-install(DIRECTORY ${SMOOTHSKETCH_WEB_OUT}/ DESTINATION share/smoothsketch/web OPTIONAL)
+install(DIRECTORY ${SMOOTHSKETCH_WEB_OUT}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/smoothsketch/web OPTIONAL)

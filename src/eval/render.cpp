@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A small software rasterizer: the mesh shaded from the viewer (strokes overlaid) and from an
-// oblique viewpoint, side by side, written as PNG through libpng.
+// oblique viewpoint, side by side, written as PNG through libpng (SMOOTHSKETCH_PNG=OFF builds
+// the library without it; render_png then throws).
+#ifndef SMOOTHSKETCH_NO_PNG
 #include <png.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -139,6 +142,11 @@ void draw_line(Image& img, Vec2 a, Vec2 b, int x_lo, int x_hi) {
   }
 }
 
+#ifdef SMOOTHSKETCH_NO_PNG
+void write_png(const Image&, const std::string& path) {
+  throw IoError("cannot write '" + path + "': this build of smoothsketch has no PNG support");
+}
+#else
 void write_png(const Image& img, const std::string& path) {
   const std::string tmp = path + ".tmp";
   FILE* fp = std::fopen(tmp.c_str(), "wb");
@@ -164,6 +172,7 @@ void write_png(const Image& img, const std::string& path) {
     throw IoError("cannot write '" + path + "'");
   }
 }
+#endif
 }  // namespace
 
 void render_png(const TriMesh& mesh, const Sketch* sketch, const std::string& path, int panel) {
