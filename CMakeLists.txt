@@ -108,6 +108,7 @@ if(SMOOTHSKETCH_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(tests/consumer)  # builds a project against the installed package
+  add_subdirectory(tests/docs)  # the docs' stated defaults and limits against the code
   add_subdirectory(tests/web)  # node tests of the server and the web app (no C++)
 endif()
 if(SMOOTHSKETCH_BENCH)

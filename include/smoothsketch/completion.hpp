@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 2: figural completion (hidden contours, hidden cusps) and Huffman labeling.
 //
-// Ranking rule (also in the README): an alternative's score is its energy (the sum of its pair
+// Ranking rule (docs/pipeline.md, 2): an alternative's score is its energy (the sum of its pair
 // energies E = E_curve + E_endpoints, paper 4.2; likelihood exp(-E)) plus a topology prior of
 // `extra_cusp_penalty` per hidden cusp beyond the paper's minimum (the two-hidden-cusp path
 // types that make the back leg one body and the oblique torus a torus). Lower is better.
