@@ -14,8 +14,8 @@
 #include "cli/watchdog.hpp"
 #include "smoothsketch/eval.hpp"
 #include "smoothsketch/mesh_io.hpp"
-#include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/run_report.hpp"
 #include "smoothsketch/sketch.hpp"
 
 namespace smoothsketch::cli {
@@ -40,41 +40,6 @@ void check_input_size(const std::string& path, double max_mb) {
     throw LimitError("'" + path + "' is " + std::to_string(bytes / (1024 * 1024)) +
                          " MiB, more than the limit of " + seconds_text(max_mb) + " MiB",
                      -1, -1, "raise --max-input-mb");
-}
-
-nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
-  const MeshTopology t = mesh_topology(mesh);
-  nlohmann::json j;
-  j["vertices"] = t.vertices;
-  j["faces"] = t.faces;
-  j["edges"] = t.edges;
-  j["components"] = t.components;
-  j["euler_characteristic"] = t.euler_characteristic;
-  j["genus"] = t.genus;
-  j["closed"] = t.closed();
-  j["edge_manifold"] = t.edge_manifold();
-  j["oriented"] = t.oriented();
-  j["strokes"] = r.prepared.strokes.size();
-  j["endpoints"] = r.prepared.endpoints.size();
-  j["panels"] = r.panels.panels.size();
-  j["clusters"] = r.panels.clusters.size();
-  j["complex_euler_characteristic"] = r.panels.euler_characteristic;
-  j["stage_ms"] = r.stage_ms;
-  const SurfaceReport& s = r.surface;
-  j["surface"] = {
-      {"step_ms", s.stage_ms},
-      {"patches", s.patches},
-      {"depth_order", s.used_embedding_order ? "embedding" : "smooth solve"},
-      {"order_rounds", s.order_rounds},
-      {"max_order_violation", s.max_order_violation},
-      {"spring_steps", s.spring_steps},
-      {"remesh_operations",
-       {{"splits", s.remesh_splits}, {"collapses", s.remesh_collapses}, {"flips", s.remesh_flips}}},
-      {"fell_back", s.fell_back},
-      {"remesh_failed", s.remesh_failed},
-      {"self_intersections", s.self_intersections},
-      {"reverted_vertices", s.reverted_vertices}};
-  return j;
 }
 }  // namespace
 
@@ -164,7 +129,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
         });
         write_mesh(result.mesh, args->output);
         if (!args->report.empty()) {
-          nlohmann::json j = report_json(result, result.mesh);
+          nlohmann::json j = run_report_json(result);
           // The same fit figures `smoothsketch eval` prints, for the mesh just written.
           // Extreme coordinates (near 1e308) can defeat the rasterizer: the mesh still counts.
           try {

@@ -7,7 +7,7 @@
 
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/eval.hpp"
-#include "smoothsketch/mesh_topology.hpp"
+#include "smoothsketch/run_report.hpp"
 
 namespace smoothsketch::server {
 
@@ -138,39 +138,12 @@ json fit_json(const Sketch& sketch, const TriMesh& m) {
 }
 
 json report_json(const Sketch& sketch, const PipelineResult& r, const PipelineOptions& o) {
-  const MeshTopology t = mesh_topology(r.mesh);
-  int tjunctions = 0, cusps = 0;
-  for (const Endpoint& e : r.prepared.endpoints)
-    (e.kind == EndpointKind::TJunction ? tjunctions : cusps)++;
-  double total = 0;
-  for (const auto& [k, v] : r.stage_ms) total += v;
-  json j = {{"vertices", t.vertices},
-            {"faces", t.faces},
-            {"edges", t.edges},
-            {"components", t.components},
-            {"euler_characteristic", t.euler_characteristic},
-            {"genus", t.genus},
-            {"closed", t.closed()},
-            {"edge_manifold", t.edge_manifold()},
-            {"oriented", t.oriented()},
-            {"signed_volume", t.signed_volume},
-            {"strokes", r.prepared.strokes.size()},
-            {"endpoints", r.prepared.endpoints.size()},
-            {"tjunctions", tjunctions},
-            {"cusps", cusps},
-            {"panels", r.panels.panels.size()},
-            {"clusters", r.panels.clusters.size()},
-            {"complex_genus", r.panels.genus},
-            {"complex_components", r.panels.components},
-            {"alternatives", r.completion.alternatives.size()},
-            {"alternative", o.alternative},
-            {"stage_ms", r.stage_ms},
-            {"total_ms", total},
-            {"options",
-             {{"resolution", o.surface.resolution},
-              {"inflation", o.surface.inflation},
-              {"smoothing", o.surface.smoothing},
-              {"time_limit_seconds", o.time_limit_seconds}}}};
+  json j = run_report_json(r);
+  j["alternative"] = o.alternative;
+  j["options"] = {{"resolution", o.surface.resolution},
+                  {"inflation", o.surface.inflation},
+                  {"smoothing", o.surface.smoothing},
+                  {"time_limit_seconds", o.time_limit_seconds}};
   if (!r.completion.alternatives.empty()) {
     const CompletionAlternative& a =
         r.completion

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The run report both apps write (`mesh --report`, the web API): its figures are the result's.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/run_report.hpp"
+#include "smoothsketch/sketch.hpp"
+
+using namespace smoothsketch;
+
+TEST(RunReport, FiguresAreTheResults) {
+  PipelineOptions options;
+  options.time_limit_seconds = 300;  // sanitizer builds are slow
+  options.surface.resolution = 0.5;
+  const PipelineResult r = run_pipeline(
+      read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/sketches/bean.json"), options);
+  const nlohmann::json j = run_report_json(r);
+  EXPECT_EQ(j.at("vertices").get<size_t>(), r.mesh.vertices.size());
+  EXPECT_EQ(j.at("faces").get<size_t>(), r.mesh.faces.size());
+  EXPECT_EQ(j.at("genus").get<int>(), 0);
+  EXPECT_TRUE(j.at("closed").get<bool>());
+  EXPECT_EQ(j.at("tjunctions").get<int>(), 1);  // the bean: one T-junction, one cusp
+  EXPECT_EQ(j.at("cusps").get<int>(), 1);
+  EXPECT_EQ(j.at("complex_euler_characteristic").get<int>(), 2);
+  double total = 0;
+  for (const auto& [stage, ms] : j.at("stage_ms").items()) total += ms.get<double>();
+  EXPECT_DOUBLE_EQ(j.at("total_ms").get<double>(), total);
+  EXPECT_EQ(j.at("surface").at("fell_back").get<bool>(), r.surface.fell_back);
+}
