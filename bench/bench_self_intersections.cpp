@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "eval/vertex_stars.hpp"
+#include "intersections/vertex_stars.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/sketch.hpp"

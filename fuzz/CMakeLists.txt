@@ -8,7 +8,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # Coverage feedback for the whole library, not only the harness.
-foreach(stage core sketch panels labeling completion embedding surface io eval pipeline)
+foreach(stage core sketch panels labeling completion embedding intersections surface io eval pipeline)
   target_compile_options(smoothsketch_${stage} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 

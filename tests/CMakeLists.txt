@@ -1,7 +1,19 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# One test program per stage directory; tests/data holds shared inputs.
+# One test program per stage directory; tests/data holds shared inputs. Each links its own stage
+# and the stages its fixtures drive it with (test_libs_<dir>).
+set(test_libs_core smoothsketch_core smoothsketch_intersections)
+set(test_libs_sketch smoothsketch_sketch)
+set(test_libs_labeling smoothsketch_labeling)
+set(test_libs_panels smoothsketch_panels)
+set(test_libs_completion smoothsketch_completion smoothsketch_panels)
+set(test_libs_embedding smoothsketch_embedding smoothsketch_pipeline)  # corpus embeddings via run_pipeline
+set(test_libs_surface smoothsketch_surface smoothsketch_eval smoothsketch_io)
+set(test_libs_eval smoothsketch_eval smoothsketch_io smoothsketch_pipeline)
+set(test_libs_pipeline smoothsketch_lib)
+set(test_libs_robust smoothsketch_lib)
+set(test_libs_cli smoothsketch_lib)  # runs the CLI and the fuzz targets' bodies
 set(SMOOTHSKETCH_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The project's shared reference folder")
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
@@ -9,9 +21,12 @@ foreach(dir IN LISTS test_dirs)
     get_filename_component(stage ${dir} NAME)
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
+      if(NOT DEFINED test_libs_${stage})
+        message(FATAL_ERROR "tests/${stage}: set test_libs_${stage} (the stages it links) in ${CMAKE_CURRENT_LIST_FILE}")
+      endif()
       add_executable(test_${stage} ${sources})
       target_include_directories(test_${stage} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-      target_link_libraries(test_${stage} PRIVATE smoothsketch_lib GTest::gtest GTest::gtest_main smoothsketch_warnings)
+      target_link_libraries(test_${stage} PRIVATE ${test_libs_${stage}} GTest::gtest GTest::gtest_main smoothsketch_warnings)
       target_compile_definitions(test_${stage} PRIVATE
         SMOOTHSKETCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
         SMOOTHSKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

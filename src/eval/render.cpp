@@ -13,7 +13,6 @@
 
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/eval.hpp"
-#include "smoothsketch/mesh_io.hpp"
 
 namespace smoothsketch {
 

@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "eval/vertex_stars.hpp"
+#include "intersections/vertex_stars.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/self_intersections.hpp"

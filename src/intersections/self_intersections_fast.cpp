@@ -12,9 +12,9 @@
 #include <array>
 #include <cmath>
 
-#include "eval/exact_face_pairs.hpp"
-#include "eval/face_bvh.hpp"
-#include "eval/vertex_stars.hpp"
+#include "intersections/exact_face_pairs.hpp"
+#include "intersections/face_bvh.hpp"
+#include "intersections/vertex_stars.hpp"
 #include "smoothsketch/self_intersections.hpp"
 
 namespace smoothsketch {

@@ -12,7 +12,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "eval/exact_face_pairs.hpp"
+#include "intersections/exact_face_pairs.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {
