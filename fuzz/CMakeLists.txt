@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer harnesses (clang only). Configure a separate build dir, e.g.
 #   cmake -B build-fuzz -DSMOOTHSKETCH_FUZZ=ON -DSMOOTHSKETCH_SANITIZE=ON -DCMAKE_CXX_COMPILER=clang++ \
 #         -DSMOOTHSKETCH_TESTS=OFF -DSMOOTHSKETCH_BENCH=OFF
@@ -7,7 +8,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # Coverage feedback for the whole library, not only the harness.
-foreach(stage core sketch panels labeling completion embedding surface io eval pipeline)
+foreach(stage core sketch panels labeling completion embedding intersections surface io eval pipeline)
   target_compile_options(smoothsketch_${stage} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 

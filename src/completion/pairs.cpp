@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "completion/pairs.hpp"
 
 #include <algorithm>
@@ -34,7 +35,7 @@ std::vector<EndpointGeom> endpoint_table(const PreparedSketch& sketch) {
     c.is_t = ep.kind == EndpointKind::TJunction;
     c.position = ep.position;
     const Vec2 t = g.stroke_tangent;
-    // Design note 3.2: ray into the hidden curve and its oriented tangent.
+    // docs/design.md 3.2: ray into the hidden curve and its oriented tangent.
     if (c.is_t) {
       c.ray = c.is_end ? t : -1.0 * t;
       c.tangent = t;
@@ -51,7 +52,7 @@ std::vector<EndpointGeom> endpoint_table(const PreparedSketch& sketch) {
 
 namespace {
 // A cusp of an oriented contour turns LEFT by more than a right angle (its wedge is on the left
-// of both branches, design note 2.2).
+// of both branches, docs/design.md 2.2).
 bool cusp_turn_ok(Vec2 tin, Vec2 tout) { return cross(tin, tout) > 0 && dot(tin, tout) < 0; }
 }  // namespace
 

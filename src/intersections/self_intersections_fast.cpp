@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The self-intersection test (see self_intersections.hpp): the answers of CGAL PMP's
 // self_intersections without testing every pair of faces around each vertex.
 //
@@ -11,9 +12,9 @@
 #include <array>
 #include <cmath>
 
-#include "eval/exact_face_pairs.hpp"
-#include "eval/face_bvh.hpp"
-#include "eval/vertex_stars.hpp"
+#include "intersections/exact_face_pairs.hpp"
+#include "intersections/face_bvh.hpp"
+#include "intersections/vertex_stars.hpp"
 #include "smoothsketch/self_intersections.hpp"
 
 namespace smoothsketch {
