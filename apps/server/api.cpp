@@ -10,6 +10,7 @@
 #include "server/report.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/mesh_io.hpp"
+#include "smoothsketch/option_names.hpp"
 #include "smoothsketch/pipeline.hpp"
 
 namespace smoothsketch::server {
@@ -18,12 +19,14 @@ using nlohmann::json;
 
 Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke,
                   int point, const std::string& what, const std::string& hint) {
+  // Library messages name options by their library names; say them as this API's parameters.
+  auto said = [](const std::string& text) { return in_app_terms(text, OptionWording::WebApi); };
   json e = {{"kind", kind},
-            {"message", message},
-            {"what", what.empty() ? message : what},
+            {"message", said(message)},
+            {"what", said(what.empty() ? message : what)},
             {"stroke", stroke >= 0 ? json(stroke) : json(nullptr)},
             {"point", point >= 0 ? json(point) : json(nullptr)},
-            {"hint", hint}};
+            {"hint", said(hint)}};
   Reply r;
   r.status = status;
   r.body = json{{"error", e}}.dump();
@@ -176,10 +179,7 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
     const auto t0 = std::chrono::steady_clock::now();
     const PreparedSketch prepared = prepare_sketch(sketch, opt.prepare);
     deadline.check("completing the drawing");
-    if (prepared.endpoints.size() > opt.limits.max_endpoints)
-      throw LimitError("the drawing has " + std::to_string(prepared.endpoints.size()) +
-                       " open-stroke ends, more than the limit of " +
-                       std::to_string(opt.limits.max_endpoints));
+    check_endpoint_limit(prepared, opt.limits);
     const auto t1 = std::chrono::steady_clock::now();
     json j = {{"format", "smoothsketch-complete-reply"}, {"version", 1}};
     if (!prepared.has_endpoints()) {

@@ -25,7 +25,7 @@ class Deadline {
     if (expired())
       throw LimitError("the drawing took longer than the time limit of " + seconds_text() +
                            " s (in " + where + ")",
-                       -1, -1, "raise --time-limit or simplify the drawing");
+                       -1, -1, "raise PipelineOptions::time_limit_seconds or simplify the drawing");
   }
   // Cheap polling for tight loops: only looks at the clock every `every` calls.
   void poll(const std::string& where, unsigned every = 1024) const {

@@ -58,5 +58,7 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
 Deadline pipeline_deadline(const PipelineOptions& options);
 // Throws LimitError when the sketch has more points or strokes than `limits` allow.
 void check_sketch_limits(const Sketch& sketch, const PipelineLimits& limits);
+// Throws LimitError when the prepared drawing has more open-stroke ends than `limits` allow.
+void check_endpoint_limit(const PreparedSketch& prepared, const PipelineLimits& limits);
 
 }  // namespace smoothsketch

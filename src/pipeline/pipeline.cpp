@@ -42,7 +42,8 @@ void check_triangles(std::size_t n, const PipelineLimits& limits, const std::str
   if (n > limits.max_triangles)
     throw LimitError(what + " has " + std::to_string(n) + " triangles, more than the limit of " +
                          std::to_string(limits.max_triangles),
-                     -1, -1, "lower --resolution or raise --max-triangles");
+                     -1, -1,
+                     "lower SurfaceOptions::resolution or raise PipelineLimits::max_triangles");
 }
 }  // namespace
 
@@ -54,15 +55,24 @@ void check_sketch_limits(const Sketch& sketch, const PipelineLimits& limits) {
   if (sketch.strokes.size() > limits.max_strokes)
     throw LimitError("the drawing has " + std::to_string(sketch.strokes.size()) +
                          " strokes, more than the limit of " + std::to_string(limits.max_strokes),
-                     -1, -1, "raise --max-strokes");
+                     -1, -1, "raise PipelineLimits::max_strokes");
   std::size_t points = 0;
   for (std::size_t i = 0; i < sketch.strokes.size(); ++i) {
     points += sketch.strokes[i].points.size();
     if (points > limits.max_points)
       throw LimitError("the drawing has more than the limit of " +
                            std::to_string(limits.max_points) + " points (reached in this stroke)",
-                       static_cast<int>(i), -1, "raise --max-points or simplify the strokes");
+                       static_cast<int>(i), -1,
+                       "raise PipelineLimits::max_points or simplify the strokes");
   }
+}
+
+void check_endpoint_limit(const PreparedSketch& prepared, const PipelineLimits& limits) {
+  if (prepared.endpoints.size() > limits.max_endpoints)
+    throw LimitError("the drawing has " + std::to_string(prepared.endpoints.size()) +
+                         " open-stroke ends, more than the limit of " +
+                         std::to_string(limits.max_endpoints),
+                     -1, -1, "raise PipelineLimits::max_endpoints or close some strokes");
 }
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options) {
@@ -76,11 +86,7 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
     po.deadline = deadline;
     r.prepared = prepare_sketch(sketch, po);
   });
-  if (r.prepared.endpoints.size() > options.limits.max_endpoints)
-    throw LimitError("the drawing has " + std::to_string(r.prepared.endpoints.size()) +
-                         " open-stroke ends, more than the limit of " +
-                         std::to_string(options.limits.max_endpoints),
-                     -1, -1, "raise --max-endpoints or close some strokes");
+  check_endpoint_limit(r.prepared, options.limits);
   clock.run("complete", [&] {
     if (!r.prepared.has_endpoints()) {
       r.labeled = closed_strokes_as_labeled_drawing(closed_strokes(r.prepared));
@@ -91,8 +97,9 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
     r.completion = complete_drawing(r.prepared, co);
     const int n = static_cast<int>(r.completion.alternatives.size());
     if (options.alternative >= n)
-      throw Error("there are only " + std::to_string(n) + " completions; --alternative " +
-                  std::to_string(options.alternative) + " does not exist");
+      throw Error("there are only " + std::to_string(n) + " completions; there is no completion " +
+                  std::to_string(options.alternative) +
+                  " (PipelineOptions::alternative counts from 0)");
     r.labeled = r.completion.alternatives[options.alternative].labeled;
   });
   clock.run("panels", [&] {

@@ -122,6 +122,8 @@ TEST_F(Extreme, TriangleLimit) {
   EXPECT_EQ(tris.run.exit_code, 5) << tris.run.err;
   EXPECT_TRUE(contains_ci(tris.run.err, "limit of 10")) << tris.run.err;
   EXPECT_TRUE(contains_ci(tris.run.err, "triangles")) << tris.run.err;
+  // The library names its option; the command line says its own flag.
+  EXPECT_TRUE(contains_ci(tris.run.err, "raise --max-triangles")) << tris.run.err;
 }
 
 // Limits are configurable and answered with exit 5 and a message naming the limit.
