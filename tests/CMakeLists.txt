@@ -14,7 +14,9 @@ set(test_libs_eval smoothsketch_eval smoothsketch_io smoothsketch_pipeline)
 set(test_libs_pipeline smoothsketch_lib)
 set(test_libs_robust smoothsketch_lib)
 set(test_libs_cli smoothsketch_lib)  # runs the CLI and the fuzz targets' bodies
-set(SMOOTHSKETCH_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The project's shared reference folder")
+# Optional: a folder with the independent checker (tools/sketcheval); without it the live
+# cross-check in test_eval is skipped (the figures it gave are stored in tests/data/eval).
+set(SMOOTHSKETCH_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the independent checker (optional)")
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
   if(IS_DIRECTORY ${dir})

@@ -40,7 +40,7 @@ inline void check(const Sketch& sketch, Expect e) {
   EXPECT_GE(fit.iou, 0.97);
   EXPECT_LE(fit.drawing_to_mesh.p95, 0.01);
   EXPECT_LE(fit.mesh_to_drawing.p95, 0.01);
-  EXPECT_LE(fit.dihedral_p99, 20.0) << "smooth: issue 5's bar";
+  EXPECT_LE(fit.dihedral_p99, 20.0) << "the smoothness bar (docs/pipeline.md)";
   EXPECT_GE(fit.roundness, 0.5);
   EXPECT_LE(fit.roundness, 4.0);
   // Output frame: every vertex projects inside the drawing's bounding box (x, -y).
