@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Blender add-on: a zip to install from Blender's preferences, and a headless test of it.
 set(addon_zip ${CMAKE_CURRENT_BINARY_DIR}/smoothsketch_addon.zip)
 file(GLOB addon_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/smoothsketch_addon/*.py)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A derivative-free local minimizer for the few parameters of a hidden path (a meeting point,
 // a bend, the legs of a U): the compass search of Kolda, Lewis & Torczon (SIAM Review 2003).
 // Constraints enter as an objective of +infinity outside the admissible set.

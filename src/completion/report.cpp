@@ -16,7 +16,8 @@ namespace {
 const CompletionAlternative& pick(const Completion& c, int k) {
   if (k < 0 || k >= static_cast<int>(c.alternatives.size()))
     throw Error("there are only " + std::to_string(c.alternatives.size()) +
-                " completions; --alternative " + std::to_string(k) + " does not exist");
+                " completions; PipelineOptions::alternative " + std::to_string(k) +
+                " does not exist");
   return c.alternatives[k];
 }
 

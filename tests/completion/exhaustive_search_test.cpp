@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The greedy beam search against an exhaustive one: on drawings of up to 10 endpoints, every
 // pairing of stroke ends with every path option labeled, the best consistent configuration is
 // the one the default search returns.

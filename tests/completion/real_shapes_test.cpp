@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Drawings traced from real shapes: the completion finds the shape they were traced from.
 #include <gtest/gtest.h>
 
