@@ -21,7 +21,8 @@ namespace smoothsketch::cli {
 
 namespace {
 struct MeshArgs {
-  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "adaptive";
+  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "adaptive",
+                                     surface = "smooth";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
   int anisotropic = 0;
@@ -106,6 +107,11 @@ void add_mesh_command(CLI::App& app, Action& action) {
                   "remeshing)")
       ->check(CLI::IsMember({"adaptive", "cgal"}))
       ->capture_default_str();
+  cmd->add_option("--surface", args->surface,
+                  "smooth (ours: embedded, smooth) | paper (the paper's chain from the topological "
+                  "embedding: remesh, Taubin, constant-pressure mass springs; may self-intersect)")
+      ->check(CLI::IsMember({"smooth", "paper"}))
+      ->capture_default_str();
   cmd->add_option("--subdivisions", args->subdivisions,
                   "Loop subdivision levels after smoothing (each: 4x the faces; the steps before "
                   "work coarser)")
@@ -153,6 +159,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
           opt.surface.spring_steps = args->spring_steps;
           opt.surface.subdivisions = args->subdivisions;
           opt.surface.remesher = args->remesher == "adaptive" ? Remesher::Adaptive : Remesher::Cgal;
+          opt.surface.method =
+              args->surface == "paper" ? SurfaceMethod::Paper : SurfaceMethod::Smooth;
           opt.time_limit_seconds = args->time_limit;
           opt.limits = args->limits;
           opt.prepare.max_strokes =

@@ -15,6 +15,12 @@ namespace smoothsketch {
 // of the lift).
 enum class Remesher { Cgal, Adaptive };
 
+// Which chain makes the surface: ours (the default: a lift with the depth order built in,
+// remeshed onto it, smoothed, kept embedded) or the paper's own (section 6: the topological
+// embedding remeshed, Taubin-smoothed and inflated by mass springs at a constant pressure;
+// it may intersect itself, as the paper's did).
+enum class SurfaceMethod { Smooth, Paper };
+
 struct SurfaceOptions;
 // The triangle density the stages work at: the resolution option, scaled for the remesher.
 // The adaptive remesher grades its field (local curvature, corner zones) where CGAL's has one
@@ -36,6 +42,7 @@ struct SurfaceOptions {
   // big, detailed drawing stays inside the time limit (40000: about 1.5 s on one core).
   double face_budget = 40000;
   Remesher remesher = Remesher::Adaptive;
+  SurfaceMethod method = SurfaceMethod::Smooth;
   // Loop subdivision levels after smoothing (each: 4x the faces, angles between faces about
   // halved). The stages before work at half the density per level (see mesh_density).
   int subdivisions = 1;

@@ -116,7 +116,9 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAver
         d[c] = (mask.free.empty() || mask.free[v][c])
                    ? (f.spring[v][c] + pressure * f.pressure[v][c]) / (2.0 * degree[v] + 1e-12)
                    : 0.0;
-      if (o.keep_outline) {
+      // A hidden fold (free in x, y) is no outline to keep.
+      const bool hidden_fold = mask.on_fold(v) && !mask.free.empty() && mask.free[v][0];
+      if (o.keep_outline && !hidden_fold) {
         // Where the surface turns to the side (normal near horizontal) a move in x, y would
         // carry the vertex past the drawn outline: scale it down by |n_z|.
         const double l = norm(f.pressure[v]);

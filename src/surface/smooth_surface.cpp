@@ -8,6 +8,7 @@
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/surface.hpp"
 #include "surface/adaptive_remesh.hpp"
+#include "surface/paper_surface.hpp"
 #include "surface/surface_steps.hpp"
 
 namespace smoothsketch {
@@ -27,14 +28,6 @@ double median_planar_edge(const TriMesh& m, const surface::EdgeTable& t) {
   if (l.empty()) return 0.05;
   std::nth_element(l.begin(), l.begin() + l.size() / 2, l.end());
   return std::max(l[l.size() / 2], 1e-4);
-}
-
-surface::MoveMask folds_z_only(const std::vector<bool>& on_fold) {
-  surface::MoveMask m = surface::MoveMask::all(on_fold.size());
-  for (size_t v = 0; v < on_fold.size(); ++v)
-    if (on_fold[v]) m.free[v] = {false, false, true};
-  m.fold = on_fold;
-  return m;
 }
 
 // Largest order violation the smooth order solve may leave (normalized frame).
@@ -62,7 +55,10 @@ constexpr int kBaseActiveSetRounds = 30;
 constexpr int kBaseSmoothingIterations = 100;  // umbrella steps, when !kThinPlateBase
 // Remeshing: target edge = kTargetPerRadius x the patch radius within [kMinTarget, kMaxTarget]
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the density (mesh_density).
-constexpr double kTargetPerRadius = 0.25;
+// 0.18 rad of turn per edge before the subdivision: with 0.25 tubes, legs and genus-2 holes
+// sat at dihedral p99 17-21 (measured on the random corpus); the cap below keeps big round
+// bodies (the bean) as coarse as before.
+constexpr double kTargetPerRadius = 0.18;
 constexpr double kMinTarget = 0.015;
 constexpr double kAdaptiveDensity = 0.7;  // see mesh_density in surface.hpp
 // With Loop subdivision after smoothing, the stages before it work this much coarser. Less
@@ -135,12 +131,23 @@ bool same_surface(const TriMesh& m, const Embedding& e) {
          t.euler_characteristic == e.euler_characteristic && t.components == e.components;
 }
 
+// |grad f| over the triangle's planar (x, y) geometry (0 on a degenerate one).
+double planar_gradient_norm(const TriMesh& m, const Tri& tri, const std::vector<double>& f) {
+  const Vec3 &a = m.vertices[tri[0]], &b = m.vertices[tri[1]], &c = m.vertices[tri[2]];
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double det = ux * vy - uy * vx;
+  if (std::abs(det) < 1e-300) return 0;
+  const double d1 = f[tri[1]] - f[tri[0]], d2 = f[tri[2]] - f[tri[0]];
+  return std::hypot((d1 * vy - d2 * uy) / det, (d2 * ux - d1 * vx) / det);
+}
+
 // Target edge length per face of the lift for the remesher: a fraction of the radius of
 // curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
 // normalized frame, divided by the resolution option.
 std::vector<double> face_targets(const surface::LiftResult& lift, const surface::Patches& patches,
                                  const Embedding& e, bool stacked, const SurfaceOptions& o,
-                                 const std::vector<double>& vertex_radius) {
+                                 const std::vector<double>& vertex_radius,
+                                 const std::vector<bool>& visible_fold) {
   const TriMesh& mesh = e.mesh;
   std::vector<double> umax(patches.count, 0.0);
   for (size_t f = 0; f < mesh.faces.size(); ++f)
@@ -192,6 +199,29 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
         min_target);
   std::vector<double> target(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) target[f] = patch_target[patches.face_patch[f]];
+  // Visible folds, stacked or not: the parabola's tip radius 2 k^2 |grad h| face by face, so
+  // a narrowing leg's tip (where h flattens) is meshed as finely as its rim turns. Not in the
+  // corner zones (below): next to cusps and T-junctions h flattens for another reason.
+  std::vector<Vec2> corners;
+  for (size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (v < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0)
+      corners.push_back({mesh.vertices[v][0], mesh.vertices[v][1]});
+  auto in_corner_zone = [&](const Vec3& a) {
+    for (const Vec2& c : corners)
+      if (std::hypot(a[0] - c.x, a[1] - c.y) < kCornerZoneRadius) return true;
+    return false;
+  };
+  std::vector<char> corner_zone(mesh.faces.size());
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    corner_zone[f] = in_corner_zone(mesh.vertices[mesh.faces[f][0]]);
+  for (size_t f = 0; f < mesh.faces.size() && stacked; ++f) {
+    const Tri& tri = mesh.faces[f];
+    if (corner_zone[f] || !(visible_fold[tri[0]] || visible_fold[tri[1]] || visible_fold[tri[2]]))
+      continue;
+    const double g = planar_gradient_norm(mesh, tri, lift.h);
+    if (g > 0)
+      target[f] = std::min(target[f], std::max(kTargetPerRadius * 2 * k * k * g / res, min_target));
+  }
   // Where the lift bends tighter than its patch radius says: the same fraction of the local
   // radius (a per-vertex field only the adaptive remesher can follow without zone borders).
   if (!vertex_radius.empty())
@@ -201,18 +231,8 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
             std::min(target[f], std::max(kTargetPerRadius * vertex_radius[v] / res, min_target));
   // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
   // turn sharply: a finer zone there, graded into the rest.
-  std::vector<Vec2> corners;
-  for (size_t v = 0; v < mesh.vertices.size(); ++v)
-    if (v < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0)
-      corners.push_back({mesh.vertices[v][0], mesh.vertices[v][1]});
-  for (size_t f = 0; f < mesh.faces.size(); ++f) {
-    const Vec3& a = mesh.vertices[mesh.faces[f][0]];
-    for (const Vec2& c : corners)
-      if (std::hypot(a[0] - c.x, a[1] - c.y) < kCornerZoneRadius) {
-        target[f] *= kCornerZoneScale;
-        break;
-      }
-  }
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    if (corner_zone[f]) target[f] *= kCornerZoneScale;
   // A face budget keeps big, busy drawings inside the time limit: the lift's area over the
   // area of an equilateral triangle of the target edge estimates the remeshed face count;
   // past the budget every target grows by the same factor.
@@ -252,6 +272,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   SurfaceReport& rep = report ? *report : local;
   rep = SurfaceReport{};
   if (input.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
+  if (o.method == SurfaceMethod::Paper) return surface::paper_surface(input, o, rep);
   const Deadline& deadline = o.deadline;
   auto t0 = Clock::now();
   const surface::EdgeTable in_edges = surface::edge_table(input.mesh);
@@ -311,12 +332,20 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   };
   surface::RemeshResult rm;
   TriMesh current;
+  std::vector<bool> visible_fold = in_patches.vertex_on_fold;
+  {
+    const std::vector<bool> hidden = surface::hidden_fold_vertices(
+        input, in_edges, in_patches, lifted.mesh, lifted.mesh, in_patches.vertex_on_fold);
+    for (size_t v = 0; v < visible_fold.size(); ++v)
+      visible_fold[v] = visible_fold[v] && !hidden[v];
+  }
   try {
     const std::vector<double> targets =
         face_targets(lifted, in_patches, input, stacked, o,
                      o.remesher == Remesher::Adaptive
                          ? surface::curvature_radius(lifted.mesh, in_edges, in_patches)
-                         : std::vector<double>{});
+                         : std::vector<double>{},
+                     visible_fold);
     if (o.remesher == Remesher::Adaptive) {
       // The per-face targets become a field over the embedding's vertices (the finest of
       // their faces); the remesher grades it.
@@ -356,7 +385,10 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     t0 = Clock::now();
     current = rm.mesh;
     const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-    const surface::MoveMask mask = folds_z_only(rm.vertex_on_fold);
+    // Hidden folds move freely: only the drawn contour holds the surface in x, y.
+    const surface::MoveMask mask = surface::folds_z_only(
+        rm.vertex_on_fold, surface::hidden_fold_vertices(input, in_edges, in_patches, lifted.mesh,
+                                                         rm.mesh, rm.vertex_on_fold));
     // One neighbour average for both steps (the fold vertices' sheets, above or below them in
     // z, as remeshed: smoothing does not swap them).
     const surface::NeighbourAverage avg =

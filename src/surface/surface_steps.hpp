@@ -79,7 +79,7 @@ LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& 
 std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges,
                                      const Patches& patches);
 
-// Per vertex: which coordinates may move (fold vertices: z only), and which vertices lie on
+// Per vertex: which coordinates may move (visible fold vertices: z only), and which vertices lie on
 // folds (the smoothing steps balance a fold vertex between its two sheets; empty: none).
 struct MoveMask {
   std::vector<std::array<bool, 3>> free;
@@ -89,6 +89,17 @@ struct MoveMask {
   }
   bool on_fold(size_t v) const { return v < fold.size() && fold[v]; }
 };
+
+// Per vertex of `remeshed` (a remeshed copy of `lifted`, the embedding's mesh with some z):
+// true on hidden folds, the contours the completion guessed behind a sheet. Visible folds
+// are the drawing; hidden ones are no constraint (the paper holds only the visible contour).
+std::vector<bool> hidden_fold_vertices(const Embedding& embedding, const EdgeTable& edges,
+                                       const Patches& patches, const TriMesh& lifted,
+                                       const TriMesh& remeshed,
+                                       const std::vector<bool>& remeshed_on_fold);
+// Visible fold vertices move in z only, hidden ones (`hidden`, may be empty) and the rest
+// freely; every fold vertex is a fold for the neighbour average.
+MoveMask folds_z_only(const std::vector<bool>& on_fold, const std::vector<bool>& hidden);
 
 // The neighbour average the smoothing steps pull each vertex toward, row by row (CSR):
 // uniform over the neighbours, except at a fold vertex (`mask.fold`), whose neighbours

@@ -31,6 +31,10 @@ inline void check(const Sketch& sketch, Expect e) {
   EXPECT_EQ(t.components, e.components);
   EXPECT_EQ(r.panels.euler_characteristic, t.euler_characteristic);
   EXPECT_TRUE(self_intersecting_pairs(r.mesh, 1).empty());
+  // Embedded by construction, not by undoing the smoothing somewhere.
+  EXPECT_FALSE(r.surface.fell_back);
+  EXPECT_FALSE(r.surface.remesh_failed);
+  EXPECT_EQ(r.surface.reverted_vertices, 0);
   // The fit users judge: silhouette and visible contours match the drawing, not a pancake.
   EvalOptions eo;
   eo.self_intersections = false;

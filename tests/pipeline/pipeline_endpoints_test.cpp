@@ -28,3 +28,17 @@ TEST(PipelineEndpoints, BlobBehindBlob) { check(corpus("sketches/two_blobs.json"
 TEST(PipelineEndpoints, SphereBehindTorus) { check(corpus("sketches/torus_sphere.json"), {1, 2}); }
 TEST(PipelineEndpoints, GeneratedBean) { check(corpus("generated/bean.json"), {0, 1}); }
 TEST(PipelineEndpoints, DumbbellEndOn) { check(corpus("generated/dumbbell_endon.json"), {0, 2}); }
+
+// The paper's chain (--surface paper): closed, of the right topology; it may intersect itself.
+TEST(PipelineEndpoints, PaperSurfaceOnTheBeanIsClosedGenusZero) {
+  PipelineOptions o;
+  o.time_limit_seconds = 300;
+  o.surface.method = SurfaceMethod::Paper;
+  const PipelineResult r = run_pipeline(corpus("sketches/bean.json"), o);
+  const MeshTopology t = mesh_topology(r.mesh);
+  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
+  EXPECT_EQ(t.genus, 0);
+  EXPECT_EQ(t.components, 1);
+  EXPECT_GT(t.signed_volume, 0);
+  EXPECT_GT(r.surface.spring_steps, 0);
+}

@@ -1,0 +1,66 @@
+// The paper's own surface chain (section 6), for reproducing it: from the topological
+// embedding itself, isotropic remeshing (Kobbelt et al. 2000, CGAL's), ten Taubin lambda/mu
+// steps, mass-spring inflation at a constant pressure, optional anisotropic smoothing; visible
+// contour vertices move in z only. Nothing keeps the sheets apart: like the paper's, the
+// result may intersect itself (the report counts where).
+#include "surface/paper_surface.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "smoothsketch/self_intersections.hpp"
+#include "surface/surface_steps.hpp"
+
+namespace smoothsketch::surface {
+
+namespace {
+// Remeshing target in the normalized frame (drawing fitted in [-1, 1]^2), over the resolution.
+constexpr double kPaperTarget = 0.04;
+constexpr int kPaperRemeshIterations = 3;
+// The paper's constants are not published. Pressure: this many times the one that balances
+// the smoothed mesh as it is (a fixed pressure has no stable balance: past a few dozen steps
+// the mesh swells like a balloon), for this many steps.
+constexpr double kPaperPressure = 2.0;
+constexpr int kPaperInflationSteps = 40;
+}  // namespace
+
+TriMesh paper_surface(const Embedding& e, const SurfaceOptions& o, SurfaceReport& rep) {
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  auto ms = [&] {
+    const double d = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    t0 = Clock::now();
+    return d;
+  };
+  const EdgeTable edges = edge_table(e.mesh);
+  const Patches patches = fold_patches(e, edges);
+  rep.patches = patches.count;
+  rep.used_embedding_order = true;
+  rep.stage_ms["order"] = ms();
+  RemeshResult rm =
+      isotropic_remesh(e.mesh, patches.face_patch, patches.edge_is_fold, edges,
+                       kPaperTarget / std::max(o.resolution, 0.1), kPaperRemeshIterations);
+  rep.stage_ms["remesh"] = ms();
+  o.deadline.check("the surface stage's remeshing");
+  TriMesh m = rm.mesh;
+  const MoveMask mask =
+      folds_z_only(rm.vertex_on_fold,
+                   hidden_fold_vertices(e, edges, patches, e.mesh, rm.mesh, rm.vertex_on_fold));
+  const NeighbourAverage avg = neighbour_average(m, edge_table(m), mask);
+  const int iters = static_cast<int>(std::lround(10 * o.smoothing));
+  if (iters > 0) taubin_smooth(m, mask, avg, iters);
+  InflateOptions io;
+  io.pressure =
+      kPaperPressure * std::max(o.inflation, 0.0) * equilibrium_pressure(m, mask, avg, false);
+  io.max_steps = kPaperInflationSteps;
+  io.deadline = o.deadline;
+  if (io.pressure > 0) rep.spring_steps = mass_spring_inflate(m, mask, avg, io);
+  if (o.anisotropic_iterations > 0) anisotropic_smooth(m, mask, o.anisotropic_iterations);
+  rep.stage_ms["smooth"] = ms();
+  rep.self_intersections = static_cast<int>(self_intersecting_pairs(m, 100000).size());
+  rep.stage_ms["check"] = ms();
+  return m;
+}
+
+}  // namespace smoothsketch::surface
