@@ -19,10 +19,11 @@ namespace {
 constexpr double kPaperTarget = 0.04;
 constexpr int kPaperRemeshIterations = 3;
 // The paper's constants are not published. Pressure: this many times the one that balances
-// the smoothed mesh as it is (a fixed pressure has no stable balance: past a few dozen steps
-// the mesh swells like a balloon), for this many steps.
-constexpr double kPaperPressure = 2.0;
-constexpr int kPaperInflationSteps = 40;
+// the smoothed mesh as it is, for this many steps (on the bean and a sphere: 2x or fewer steps
+// leave the outline a sharp rim, 6x swells the bean past its outline; a fixed pressure has
+// no stable balance, so the step count, not convergence, ends it).
+constexpr double kPaperPressure = 4.0;
+constexpr int kPaperInflationSteps = 150;
 }  // namespace
 
 TriMesh paper_surface(const Embedding& e, const SurfaceOptions& o, SurfaceReport& rep) {
