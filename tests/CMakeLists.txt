@@ -9,7 +9,7 @@ set(test_libs_labeling smoothsketch_labeling)
 set(test_libs_panels smoothsketch_panels)
 set(test_libs_completion smoothsketch_completion smoothsketch_panels)
 set(test_libs_embedding smoothsketch_embedding smoothsketch_pipeline)  # corpus embeddings via run_pipeline
-set(test_libs_surface smoothsketch_surface smoothsketch_eval smoothsketch_io)
+set(test_libs_surface smoothsketch_surface smoothsketch_eval smoothsketch_io smoothsketch_pipeline)  # corpus folds via run_pipeline
 set(test_libs_eval smoothsketch_eval smoothsketch_io smoothsketch_pipeline)
 set(test_libs_pipeline smoothsketch_lib)
 set(test_libs_robust smoothsketch_lib)
