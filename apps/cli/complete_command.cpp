@@ -8,13 +8,14 @@
 #include "smoothsketch/completion.hpp"
 #include "smoothsketch/completion_report.hpp"
 #include "smoothsketch/mesh_io.hpp"
+#include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/sketch.hpp"
 
 namespace smoothsketch::cli {
 
 namespace {
 struct CompleteArgs {
-  std::string input, svg, json, orient = "as-drawn";
+  std::string input, svg, json, orient = "infer";
   int alternative = 0;
 };
 
@@ -36,16 +37,15 @@ void add_complete_command(CLI::App& app, Action& action) {
                   "Also write the completed drawing (smoothsketch-completed JSON)");
   cmd->add_option("--alternative", args->alternative, "Show the K-th ranked completion (0 = best)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--orient", args->orient, "as-drawn | auto (re-orient closed strokes by nesting)")
-      ->check(CLI::IsMember({"as-drawn", "auto"}));
+  cmd->add_option("--orient", args->orient, kOrientHelp)
+      ->check(CLI::IsMember({"infer", "auto", "keep", "as-drawn"}));
   cmd->callback([args, &action] {
     action = [args] {
       return run_guarded([&] {
         PrepareOptions po;
-        po.orient =
-            args->orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
-        const PreparedSketch prepared = prepare_sketch(read_sketch_file(args->input), po);
-        const Completion c = complete_drawing(prepared);
+        orient_from_name(args->orient, &po.orient);
+        PreparedSketch prepared = prepare_sketch(read_sketch_file(args->input), po);
+        const Completion c = complete_choosing_directions(prepared, {});
         write_file_atomically(args->svg, completion_svg(prepared, c, args->alternative));
         if (!args->json.empty())
           write_file_atomically(

@@ -21,7 +21,7 @@ namespace smoothsketch::cli {
 
 namespace {
 struct MeshArgs {
-  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "adaptive";
+  std::string input, output, report, stage = "final", orient = "infer", remesher = "adaptive";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
   int anisotropic = 0;
@@ -55,6 +55,9 @@ nlohmann::json report_json(const PipelineResult& r, const TriMesh& mesh) {
   j["oriented"] = t.oriented();
   j["strokes"] = r.prepared.strokes.size();
   j["endpoints"] = r.prepared.endpoints.size();
+  const StrokeChanges changes = stroke_changes(r.prepared);
+  j["reversed_strokes"] = changes.reversed;
+  j["joined_strokes"] = changes.joined;
   j["panels"] = r.panels.panels.size();
   j["clusters"] = r.panels.clusters.size();
   j["complex_euler_characteristic"] = r.panels.euler_characteristic;
@@ -89,8 +92,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"embedding", "final"}));
   cmd->add_option("--alternative", args->alternative, "Use the K-th ranked completion (0 = best)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--orient", args->orient, "as-drawn | auto (re-orient closed strokes by nesting)")
-      ->check(CLI::IsMember({"as-drawn", "auto"}));
+  cmd->add_option("--orient", args->orient, kOrientHelp)
+      ->check(CLI::IsMember({"infer", "auto", "keep", "as-drawn"}));
   cmd->add_option("--resolution", args->resolution, "Mesh resolution, 1 = default, larger is finer")
       ->check(CLI::Range(0.1, 8.0));
   cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")
@@ -142,8 +145,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           const Deadline whole_run(args->time_limit, [&cancel] { return cancel.load(); });
           const Sketch sketch = read_sketch_file(args->input, whole_run);
           PipelineOptions opt;
-          opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto
-                                                      : PrepareOptions::Orient::AsDrawn;
+          orient_from_name(args->orient, &opt.prepare.orient);
           opt.alternative = args->alternative;
           opt.stop_after = args->stage == "embedding" ? Stage::Embedding : Stage::Final;
           opt.surface.resolution = args->resolution;

@@ -79,11 +79,8 @@ PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
   o.alternative = static_cast<int>(number_param(p, "alternative", 0, 0, 20));
   o.time_limit_seconds =
       number_param(p, "time_limit", limits.time_limit_seconds, 0.1, limits.time_limit_seconds);
-  const std::string orient = param(p, "orient", "as-drawn");
-  if (orient != "as-drawn" && orient != "auto")
-    throw BadParam{"parameter 'orient' must be 'as-drawn' or 'auto'"};
-  o.prepare.orient =
-      orient == "auto" ? PrepareOptions::Orient::Auto : PrepareOptions::Orient::AsDrawn;
+  if (!orient_from_name(param(p, "orient", "infer"), &o.prepare.orient))
+    throw BadParam{"parameter 'orient' must be 'infer' (or 'auto') or 'keep' (or 'as-drawn')"};
   return o;
 }
 
@@ -173,7 +170,7 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
     const Sketch sketch = parse_sketch(body, content_type, deadline);
     check_sketch_limits(sketch, opt.limits);
     const auto t0 = std::chrono::steady_clock::now();
-    const PreparedSketch prepared = prepare_sketch(sketch, opt.prepare);
+    PreparedSketch prepared = prepare_sketch(sketch, opt.prepare);
     deadline.check("completing the drawing");
     if (prepared.endpoints.size() > opt.limits.max_endpoints)
       throw LimitError("the drawing has " + std::to_string(prepared.endpoints.size()) +
@@ -188,7 +185,7 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
       j["overlay"] = overlay_json(prepared, closed_strokes_as_labeled_drawing(closed), nullptr);
       j["alternatives"] = json::array();
     } else {
-      const Completion c = complete_drawing(prepared, opt.completion);
+      const Completion c = complete_choosing_directions(prepared, opt.completion);
       if (c.alternatives.empty())
         throw NotCompletableError("no consistent completion of the drawing exists");
       const int k = std::min<int>(opt.alternative, static_cast<int>(c.alternatives.size()) - 1);

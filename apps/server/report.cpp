@@ -155,6 +155,8 @@ json report_json(const Sketch& sketch, const PipelineResult& r, const PipelineOp
             {"signed_volume", t.signed_volume},
             {"strokes", r.prepared.strokes.size()},
             {"endpoints", r.prepared.endpoints.size()},
+            {"reversed_strokes", stroke_changes(r.prepared).reversed},
+            {"joined_strokes", stroke_changes(r.prepared).joined},
             {"tjunctions", tjunctions},
             {"cusps", cusps},
             {"panels", r.panels.panels.size()},

@@ -53,6 +53,12 @@ struct PipelineResult {
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options = {});
 
+// complete_drawing, with the directions of the strokes preparation left undecided
+// (PreparedSketch::undecided) chosen by the lowest-scoring completion among their reversals
+// (every combination for up to 4 strokes, else one stroke at a time); `sketch` takes the
+// chosen directions. A drawing that completes as drawn keeps its directions.
+Completion complete_choosing_directions(PreparedSketch& sketch, const CompletionOptions& options);
+
 // The pipeline's deadline for a run starting now: time_limit_seconds plus `cancelled`.
 Deadline pipeline_deadline(const PipelineOptions& options);
 // Throws LimitError when the sketch has more points or strokes than `limits` allow.

@@ -56,7 +56,10 @@ struct Endpoint {
 };
 
 struct PrepareOptions {
-  enum class Orient { AsDrawn, Auto } orient = Orient::AsDrawn;
+  // Infer: strokes are joined where their ends meet and every stroke's direction is inferred
+  // (closed strokes by nesting, open ones by the T-junction and outer-contour rules).
+  // AsDrawn: directions and pieces as drawn; inconsistencies are refused.
+  enum class Orient { AsDrawn, Infer, Auto = Infer } orient = Orient::Infer;
   double resample_spacing = 0.02;  // in the normalized frame (drawing spans [-1,1])
   double snap_tolerance = 0.01;    // fraction of the bounding-box diagonal (the interface rule)
   // Limits (LimitError beyond them). Input points are decimated by resampling, so a
@@ -81,9 +84,36 @@ struct PreparedSketch {
   // Input stroke index of each prepared stroke (strokes whose endpoints touch and continue
   // each other are joined into one, so indices can differ from the input's).
   std::vector<int> source_stroke;
+  // The input strokes each prepared stroke is made of, in order along it; `reversed` when the
+  // piece runs against the direction it was drawn in.
+  struct Piece {
+    int input_stroke = -1;
+    bool reversed = false;
+  };
+  std::vector<std::vector<Piece>> pieces;
+  // Open strokes whose direction no rule fixed (the completion's energy decides them).
+  std::vector<int> undecided;
   bool has_endpoints() const { return !endpoints.empty(); }
 };
 
 PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options = {});
+
+// For reports: input strokes that run against their drawn direction, and the groups of input
+// strokes joined into one (each in order along the joined stroke).
+struct StrokeChanges {
+  std::vector<int> reversed;
+  std::vector<std::vector<int>> joined;
+};
+StrokeChanges stroke_changes(const PreparedSketch& sketch);
+
+// The orient option's names: "infer" (or "auto"), "keep" (or "as-drawn"). False for others.
+bool orient_from_name(const std::string& name, PrepareOptions::Orient* orient);
+inline constexpr const char* kOrientHelp =
+    "infer (default: join pieces, infer every stroke's direction) | keep (as drawn); "
+    "auto = infer, as-drawn = keep";
+
+// The same drawing with the given open strokes reversed (endpoints, tangents and T-junction
+// indices follow; pieces record the reversal).
+PreparedSketch reverse_strokes(const PreparedSketch& sketch, const std::vector<int>& strokes);
 
 }  // namespace smoothsketch

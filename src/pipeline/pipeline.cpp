@@ -87,7 +87,7 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
     }
     CompletionOptions co = options.completion;
     co.deadline = deadline;
-    r.completion = complete_drawing(r.prepared, co);
+    r.completion = complete_choosing_directions(r.prepared, co);
     const int n = static_cast<int>(r.completion.alternatives.size());
     if (options.alternative >= n)
       throw Error("there are only " + std::to_string(n) + " completions; --alternative " +

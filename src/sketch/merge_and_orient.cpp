@@ -1,4 +1,4 @@
-// Joining strokes that meet end to end, and orientation by nesting parity.
+// Joining strokes that meet end to end as drawn, nesting depths and the outer-contour check.
 #include <algorithm>
 #include <cmath>
 
@@ -78,11 +78,14 @@ void merge_touching_endpoints(Work& w) {
   std::vector<Polyline> strokes;
   std::vector<bool> closed;
   std::vector<int> source;
+  std::vector<std::vector<PreparedSketch::Piece>> pieces;
   auto emit_chain = [&](int first) {
     Polyline p;
+    std::vector<PreparedSketch::Piece> made;
     bool is_closed = false;
     for (int k = first; k >= 0 && !used[k]; k = next[k]) {
       used[k] = true;
+      made.insert(made.end(), w.pieces[k].begin(), w.pieces[k].end());
       for (const Vec2& q : w.strokes[k])
         if (p.empty() || !(q == p.back())) p.push_back(q);
       if (next[k] == first) is_closed = true;
@@ -96,6 +99,7 @@ void merge_touching_endpoints(Work& w) {
     strokes.push_back(std::move(p));
     closed.push_back(is_closed);
     source.push_back(w.source[first]);
+    pieces.push_back(std::move(made));
   };
   // In input order of each chain's first-listed stroke; a cycle starts at its lowest index.
   for (int k = 0; k < n; ++k) {
@@ -107,6 +111,7 @@ void merge_touching_endpoints(Work& w) {
   w.strokes = std::move(strokes);
   w.closed = std::move(closed);
   w.source = std::move(source);
+  w.pieces = std::move(pieces);
 }
 
 std::vector<int> nesting_depths(const std::vector<Polyline>& strokes,
@@ -162,25 +167,14 @@ std::vector<int> nesting_depths(const std::vector<Polyline>& strokes,
   return depth;
 }
 
-void orient_by_nesting(std::vector<Polyline>& strokes, const std::vector<bool>& closed,
-                       bool y_down) {
-  const std::vector<int> depth = nesting_depths(strokes, closed);
-  for (std::size_t k = 0; k < strokes.size(); ++k) {
-    if (!closed[k]) continue;
-    const bool ccw_seen = (signed_area(strokes[k]) > 0) != y_down;
-    const bool want_ccw = depth[k] % 2 == 0;
-    if (ccw_seen != want_ccw) std::reverse(strokes[k].begin(), strokes[k].end());
-  }
-}
-
 void check_outer_orientation(const Work& w) {
   const std::vector<int> depth = nesting_depths(w.strokes, w.closed);
   for (std::size_t k = 0; k < w.strokes.size(); ++k)
     if (depth[k] == 0 && signed_area(w.strokes[k]) < 0)
-      throw Error(
-          "the outermost contour runs clockwise; outer contours must run counter-clockwise",
-          w.source[k], -1,
-          "the surface lies on the left of each stroke: reverse the stroke, or use --orient auto");
+      throw Error("the outermost contour runs clockwise; outer contours must run counter-clockwise",
+                  w.source[k], -1,
+                  "the surface lies on the left of each stroke: reverse the stroke, or leave "
+                  "--orient at its default (infer)");
 }
 
 }  // namespace smoothsketch::sketch_detail

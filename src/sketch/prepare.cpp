@@ -82,6 +82,12 @@ Frame fit_frame(const Sketch& sketch) {
 }  // namespace
 }  // namespace sketch_detail
 
+bool orient_from_name(const std::string& name, PrepareOptions::Orient* orient) {
+  if (name == "infer" || name == "auto") return *orient = PrepareOptions::Orient::Infer, true;
+  if (name == "keep" || name == "as-drawn") return *orient = PrepareOptions::Orient::AsDrawn, true;
+  return false;
+}
+
 PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options) {
   using namespace sketch_detail;
   check_limits(sketch, options);
@@ -109,6 +115,7 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
     w.strokes.push_back(std::move(p));
     w.closed.push_back(s.closed);
     w.source.push_back(k);
+    w.pieces.push_back({{k, false}});
   }
   const double diag = std::hypot(x1 - x0, y1 - y0);
   w.tol = options.snap_tolerance * diag;
@@ -117,7 +124,16 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   w.spacing = std::min(options.resample_spacing, std::max(w.tol, 1e-6));
 
   deadline.check("preparing the drawing: normalizing");
-  merge_touching_endpoints(w);
+  const bool infer = options.orient == PrepareOptions::Orient::Infer;
+  if (infer) {
+    for (std::size_t k = 0; k < w.strokes.size(); ++k)
+      remove_spikes(w.strokes[k], w.closed[k], w.tol);
+    drop_redundant_fragments(w);
+    join_chains(w);
+    drop_redundant_fragments(w);
+  } else {
+    merge_touching_endpoints(w);
+  }
   deadline.check("preparing the drawing: joining strokes");
 
   // Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
@@ -140,11 +156,11 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
     smooth(w.strokes[k], c, 1);
   }
 
-  if (options.orient == PrepareOptions::Orient::Auto) orient_by_nesting(w.strokes, w.closed, false);
-
   deadline.check("preparing the drawing: resampling");
   std::vector<Endpoint> endpoints = classify_endpoints(w);
   deadline.check("preparing the drawing: classifying endpoints");
+  std::vector<int> undecided;
+  if (infer) undecided = orient_strokes(w, endpoints);
   check_contacts(w, endpoints);
   deadline.check("preparing the drawing: checking crossings");
   check_outer_orientation(w);
@@ -159,6 +175,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   PreparedSketch out;
   out.frame = w.frame;
   out.source_stroke = w.source;
+  out.pieces = std::move(w.pieces);
+  out.undecided = std::move(undecided);
   for (std::size_t k = 0; k < w.strokes.size(); ++k)
     out.strokes.push_back({std::move(w.strokes[k]), w.closed[k]});
   out.endpoints = std::move(endpoints);

@@ -13,8 +13,9 @@ struct Work {
   std::vector<Polyline> strokes;
   std::vector<bool> closed;
   std::vector<int> source;  // input stroke index of each working stroke (for messages)
-  double tol = 0;           // snap tolerance, world units
-  double spacing = 0;       // resampling spacing, world units
+  std::vector<std::vector<PreparedSketch::Piece>> pieces;  // input pieces of each working stroke
+  double tol = 0;                                          // snap tolerance, world units
+  double spacing = 0;                                      // resampling spacing, world units
   const Sketch* input = nullptr;
 
   // Index of the input point of input stroke `source` nearest to world point w (-1 if none),
@@ -29,14 +30,28 @@ struct Work {
 // throws when they touch but cannot be joined.
 void merge_touching_endpoints(Work& w);
 
+// Joins open strokes whose ends meet (within a tolerance set by the snap tolerance and the
+// pen's sampling, across small gaps and overshoots) regardless of their directions; where
+// three or more ends meet, the two that continue each other best are joined.
+void join_chains(Work& w);
+
+// Removes exporter artefacts from a stroke: spikes where it doubles back on itself.
+void remove_spikes(Polyline& p, bool closed, double tol);
+
+// Drops short open fragments lying along other strokes (left over where pieces overlapped).
+void drop_redundant_fragments(Work& w);
+
+// Infers every stroke's direction after classification (closed: nesting parity; open:
+// T-junction sides, outer contours), reversing strokes and remapping `endpoints`, unless the
+// drawing is consistent as drawn. Returns the open strokes no rule decided.
+std::vector<int> orient_strokes(Work& w, std::vector<Endpoint>& endpoints);
+
+// Reverses working stroke k, remapping endpoints that lie on it or on it as occluder.
+void reverse_stroke(Work& w, std::vector<Endpoint>& endpoints, int k);
+
 // Nesting depth of each closed stroke among the closed strokes (-1 for open strokes).
 std::vector<int> nesting_depths(const std::vector<Polyline>& strokes,
                                 const std::vector<bool>& closed);
-
-// Re-orients closed strokes by nesting parity (even depth: counter-clockwise).
-// `y_down` for screen coordinates, where counter-clockwise as seen has negative area.
-void orient_by_nesting(std::vector<Polyline>& strokes, const std::vector<bool>& closed,
-                       bool y_down);
 
 // Throws when an outermost closed stroke runs clockwise (world frame).
 void check_outer_orientation(const Work& w);

@@ -76,8 +76,8 @@ TEST(Failures, CliExitsWithNotCompletableAndTheMessage) {
     f << "]}]}";
   }
   const std::string err = ::testing::TempDir() + "/cw_circle.err";
-  const std::string cmd = std::string(SMOOTHSKETCH_CLI) + " complete " + path + " -o " +
-                          ::testing::TempDir() + "/cw.svg 2> " + err;
+  const std::string cmd = std::string(SMOOTHSKETCH_CLI) + " complete " + path +
+                          " --orient keep -o " + ::testing::TempDir() + "/cw.svg 2> " + err;
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc));
   // prepare_sketch already rejects a clockwise outermost contour (exit 3, bad input); the

@@ -23,6 +23,8 @@ struct BadCase {
   const char* file;
   const char* message;  // substring of Error::what()
   int stroke;           // Error::stroke()
+  // Refused as drawn (--orient keep); the default infers directions and joins pieces instead.
+  bool as_drawn = false;
 };
 
 // Keep in step with tests/data/bad/EXPECTED.md (checked below).
@@ -58,11 +60,12 @@ const BadCase kCases[] = {
     {"strokes_overlap.json", "overlaps stroke 2 along a segment", 1},
     {"endpoint_touches_several.json", "its end touches several strokes (0 and 1)", 2},
     {"endpoints_touch_reversed.json",
-     "its end touches the end of stroke 2, and their directions disagree", 1},
-    {"endpoints_touch_at_corner.json", "its end touches the start of stroke 2 at a corner", 1},
+     "its end touches the end of stroke 2, and their directions disagree", 1, true},
+    {"endpoints_touch_at_corner.json", "its end touches the start of stroke 2 at a corner", 1,
+     true},
     {"t_stem_on_occluders_left.json", "the stem lies on the left of stroke 0, the occluder", 1},
     {"clockwise_outer_contour.json",
-     "the outermost contour runs clockwise; outer contours must run counter-clockwise", 0},
+     "the outermost contour runs clockwise; outer contours must run counter-clockwise", 0, true},
     {"drawing_too_small_for_its_offset.json", "too small to be represented accurately", -1},
     {"svg_malformed.svg", "malformed SVG (XML) at line 3, column 3", -1},
     {"svg_not_svg.svg", "root element is <html>, expected <svg>", -1},
@@ -80,7 +83,7 @@ const BadCase kCases[] = {
     {"svg_bad_transform.svg", "bad transform: wrong number of arguments to rotate", 0},
     {"svg_circle_r0.svg", "<circle> has a zero or negative radius", 0},
     {"svg_use_cycle.svg", "nests <use> references too deeply", 0},
-    {"svg_clockwise_path.svg", "the outermost contour runs clockwise", 0},
+    {"svg_clockwise_path.svg", "the outermost contour runs clockwise", 0, true},
     {"svg_crossing_paths.svg", "crosses stroke 1 without a T-junction", 0},
 };
 
@@ -92,7 +95,9 @@ TEST(BadInput, EveryFileIsRefusedWithItsMessage) {
   for (const BadCase& c : kCases) {
     SCOPED_TRACE(c.file);
     try {
-      prepare_sketch(read_sketch_file(data_path(std::string("bad/") + c.file)));
+      PrepareOptions o;
+      if (c.as_drawn) o.orient = PrepareOptions::Orient::AsDrawn;
+      prepare_sketch(read_sketch_file(data_path(std::string("bad/") + c.file)), o);
       ADD_FAILURE() << "accepted";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
@@ -130,7 +135,8 @@ TEST(BadInput, CliExitsNonZeroAndLeavesTheOutputAlone) {
     { std::ofstream(out) << "keep\n"; }
     const std::string cmd = std::string("'") + SMOOTHSKETCH_CLI + "' mesh '" +
                             data_path(std::string("bad/") + c.file) + "' -o '" + out.string() +
-                            "' 2>'" + (dir / "err.txt").string() + "'";
+                            (c.as_drawn ? "' --orient keep" : "'") + " 2>'" +
+                            (dir / "err.txt").string() + "'";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     const int rc = WEXITSTATUS(status);

@@ -26,6 +26,12 @@ Stroke line(Vec2 a, Vec2 b, int n = 20) {
   return s;
 }
 
+PrepareOptions as_drawn() {
+  PrepareOptions o;
+  o.orient = PrepareOptions::Orient::AsDrawn;
+  return o;
+}
+
 double area(const std::vector<Vec2>& p) {
   double a = 0;
   for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
@@ -148,9 +154,9 @@ TEST(Prepare, EndBesideAParallelStrokeIsACusp) {
   s.strokes.push_back(line({-150, 3}, {100, 3}));
   // Strokes 1 and 2 would also touch end to end at x=100 if closer; 3 units apart is < tol
   // (tol = 1 % of ~850) so their ends touch: the end-to-end rule applies first.
-  expect_error([&] { prepare_sketch(s); }, "directions disagree");
+  expect_error([&] { prepare_sketch(s, as_drawn()); }, "directions disagree");
   s.strokes[2] = line({100, 3}, {-150, 3});  // reversed: still a corner, not a smooth join
-  expect_error([&] { prepare_sketch(s); }, "at a corner");
+  expect_error([&] { prepare_sketch(s, as_drawn()); }, "at a corner");
   s.strokes[2] = line({-150, 3}, {60, 3});  // ends well away from stroke 1's end
   PreparedSketch p;
   ASSERT_NO_THROW(p = prepare_sketch(s));
@@ -171,9 +177,8 @@ TEST(Prepare, StrokesContinuingEachOtherAreJoined) {
 TEST(Prepare, OrientationChecksAndAuto) {
   Sketch s;
   s.strokes.push_back(circle(0, 0, 100, 64, false));  // clockwise outer
-  expect_error([&] { prepare_sketch(s); }, "outermost contour runs clockwise", 0);
+  expect_error([&] { prepare_sketch(s, as_drawn()); }, "outermost contour runs clockwise", 0);
   PrepareOptions o;
-  o.orient = PrepareOptions::Orient::Auto;
   s.strokes.push_back(circle(0, 0, 40, 64, false));  // hole: clockwise is right
   s.strokes.push_back(circle(0, 0, 20, 64, false));  // in front, inside the hole: ccw
   const PreparedSketch p = prepare_sketch(s, o);
@@ -310,9 +315,13 @@ TEST(Prepare, EndBesideItsOwnStrokeIsACuspEndRunningIntoItIsAT) {
   EXPECT_EQ(p.endpoints[1].occluder, 1);
   EXPECT_EQ(p.strokes[1].points[p.endpoints[1].occluder_point], p.strokes[1].points.back());
   EXPECT_NEAR(p.frame.to_screen(p.endpoints[1].position).y, 0, 1e-6);
-  // Mirrored (loop above, on the leg's left): the same T, reported on the wrong side.
+  // Mirrored (loop above, on the leg's left): the same T, reported on the wrong side as drawn,
+  // and reversed (so that the stem is on the occluder's right) by default.
   for (Vec2& v : s.strokes[1].points) v.y = -v.y;
-  expect_error([&] { prepare_sketch(s); }, "the stem lies on the left of stroke 1", 1);
+  expect_error([&] { prepare_sketch(s, as_drawn()); }, "the stem lies on the left of stroke 1", 1);
+  ASSERT_NO_THROW(p = prepare_sketch(s));
+  EXPECT_EQ(stroke_changes(p).reversed, std::vector<int>{1});
+  EXPECT_EQ(p.endpoints[0].kind, EndpointKind::TJunction);
 }
 
 TEST(Prepare, NonFiniteOrHugeCoordinatesFromCodeAreRefused) {

@@ -70,12 +70,14 @@ TEST(SvgReader, NestedShapesAlternateOrientation) {
 }
 
 TEST(SvgReader, PathsKeepTheirDrawnDirection) {
-  // A clockwise-drawn square path stays clockwise (prepare_sketch then rejects it).
+  // A clockwise-drawn square path stays clockwise (prepare_sketch as drawn then rejects it).
   const Sketch s = read_sketch_svg(svg(R"~(<path d="M10 10 H 90 V 90 H 10 Z"/>)~"));
   ASSERT_EQ(s.strokes.size(), 1u);
   EXPECT_TRUE(s.strokes[0].closed);
   EXPECT_GT(screen_area(s.strokes[0].points), 0);
-  expect_error([&] { prepare_sketch(s); }, "outermost contour runs clockwise", 0);
+  PrepareOptions as_drawn;
+  as_drawn.orient = PrepareOptions::Orient::AsDrawn;
+  expect_error([&] { prepare_sketch(s, as_drawn); }, "outermost contour runs clockwise", 0);
 }
 
 TEST(SvgReader, PathCommandsAbsoluteAndRelative) {
