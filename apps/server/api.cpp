@@ -193,6 +193,8 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
       j["alternatives"] = alternatives_json(prepared, c);
       j["alternative"] = k;
     }
+    // Input strokes run against their drawn direction (the page turns their arrows round).
+    j["reversed_strokes"] = stroke_changes(prepared).reversed;
     const auto t2 = std::chrono::steady_clock::now();
     j["stage_ms"] = {{"prepare", std::chrono::duration<double, std::milli>(t1 - t0).count()},
                      {"complete", std::chrono::duration<double, std::milli>(t2 - t1).count()}};

@@ -15,6 +15,7 @@ export class CanvasView {
     this.tool = 'draw';
     this.selected = -1;
     this.errorStroke = -1;
+    this.reversed = new Set(); // input strokes the server runs the other way (arrows follow it)
     this.overlay = null;      // from /api/complete or /api/mesh (drawing frame)
     this.showLabels = true;
     this.live = null;         // points of the stroke being drawn
@@ -109,7 +110,7 @@ export class CanvasView {
     this.drawGrid(r);
     this.drawOverlay();
     const strokes = this.model.strokes;
-    strokes.forEach((s, i) => this.drawStroke(s.points, s.closed, i === this.errorStroke ? COLORS.error : i === this.selected ? COLORS.selected : COLORS.stroke, i === this.selected || i === this.errorStroke ? 3 : 2));
+    strokes.forEach((s, i) => this.drawStroke(this.reversed.has(i) ? [...s.points].reverse() : s.points, s.closed, i === this.errorStroke ? COLORS.error : i === this.selected ? COLORS.selected : COLORS.stroke, i === this.selected || i === this.errorStroke ? 3 : 2));
     if (this.live && this.live.length > 1) this.drawStroke(this.live, false, COLORS.live, 2);
     this.drawEndpoints();
     // Labels last, so strokes never hide them.

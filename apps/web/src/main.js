@@ -20,7 +20,7 @@ window.smoothsketch = { model, canvasView, meshView, state };
 function params() {
   const p = { resolution: $('resolution').value, inflation: $('inflation').value, smoothing: $('smoothing').value,
               alternative: $('alternative').value || '0' };
-  if ($('auto-orient').checked) p.orient = 'auto';
+  if ($('keep-orient').checked) p.orient = 'keep';
   return p;
 }
 
@@ -125,6 +125,7 @@ async function run() {
     completed = true;
     state.overlay = c.overlay;
     canvasView.overlay = c.overlay;
+    canvasView.reversed = new Set(c.reversed_strokes || []);
     setAlternatives(c.alternatives || []);
     canvasView.render();
   });
@@ -134,6 +135,7 @@ async function run() {
     state.overlay = m.overlay;
     state.meshGeneration = generation;
     canvasView.overlay = m.overlay;
+    canvasView.reversed = new Set(m.report.reversed_strokes || []);
     meshView.setMesh(m.mesh.vertices, m.mesh.faces, strokes);
     showReport(m.report);
     canvasView.render();
@@ -173,6 +175,7 @@ model.onChange(() => {
   ++state.generation;
   requester.supersede();
   canvasView.overlay = state.overlay = null; // it described the previous drawing
+  canvasView.reversed = new Set();
   setAlternatives([]);        // so did the ranked completions
   clearError();
   if (model.strokes.length) setStatus('Waiting for the drawing to settle…');
@@ -208,7 +211,7 @@ for (const id of ['resolution', 'inflation', 'smoothing']) {
   const input = $(id);
   input.addEventListener('input', () => { input.nextElementSibling.value = input.value; schedule(450); });
 }
-$('auto-orient').onchange = () => schedule(0);
+$('keep-orient').onchange = () => schedule(0);
 $('alternative').onchange = () => schedule(0);
 $('show-labels').onchange = (e) => { canvasView.showLabels = e.target.checked; canvasView.render(); };
 $('show-contours').onchange = (e) => meshView.setShowContours(e.target.checked);
