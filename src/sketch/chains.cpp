@@ -34,6 +34,24 @@ double reach(const Tip& a, const Tip& b, double tol) {
   return std::min(3 * tol, std::max(tol, 1.5 * std::max(a.spacing, b.spacing)));
 }
 
+// Pieces that overlap by more than a sample: each end lies on the other piece, behind the
+// other's end, within kOverlapReach tolerances.
+constexpr double kOverlapReach = 6;
+
+double distance_to(const Polyline& p, Vec2 q) {
+  double d2 = INFINITY;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i)
+    d2 = std::min(d2, point_segment_distance2(q, p[i], p[i + 1]));
+  return std::sqrt(d2);
+}
+
+bool overlapping(const Work& w, const Tip& a, const Tip& b) {
+  if (a.stroke == b.stroke || norm(a.p - b.p) > kOverlapReach * w.tol) return false;
+  if (dot(a.out, b.out) > -0.5 || dot(b.p - a.p, a.out) >= 0) return false;
+  return distance_to(w.strokes[b.stroke], a.p) <= w.tol &&
+         distance_to(w.strokes[a.stroke], b.p) <= w.tol;
+}
+
 // Pairs tips greedily, best continuation first: where three ends meet, the two that continue
 // each other join and the third stays an end (a T-junction's stem on the joined occluder).
 std::vector<int> pair_tips(const Work& w, const std::vector<Tip>& tips) {
@@ -47,13 +65,14 @@ std::vector<int> pair_tips(const Work& w, const std::vector<Tip>& tips) {
   std::vector<Link> links;
   for (std::size_t i = 0; i < order.size(); ++i)
     for (std::size_t j = i + 1;
-         j < order.size() && tips[order[j]].p.x - tips[order[i]].p.x <= 3 * w.tol; ++j) {
+         j < order.size() && tips[order[j]].p.x - tips[order[i]].p.x <= kOverlapReach * w.tol;
+         ++j) {
       const Tip& a = tips[order[i]];
       const Tip& b = tips[order[j]];
       if (a.stroke == b.stroke && length(w.strokes[a.stroke], false) <= 3 * w.tol) continue;
       const double r = reach(a, b, w.tol);
       const double d = norm(a.p - b.p);
-      if (d > r) continue;
+      if (d > r && !overlapping(w, a, b)) continue;
       const double c = dot(a.out, b.out);  // -1: the pieces continue each other
       if (c > 0.5) continue;               // a turn of more than 120 degrees is no join
       // Overlapping pieces meet with no gap: only a gap ahead and a sideways offset count, so
@@ -159,15 +178,18 @@ void join_chains(Work& w) {
       Polyline piece = w.strokes[k];
       if (r) std::reverse(piece.begin(), piece.end());
       double rr = w.tol;
-      if (i > 0)
-        rr = reach(tips[tip_index(chain[i - 1].first, chain[i - 1].second)], tips[tip_index(k, !r)],
-                   w.tol);
+      if (i > 0) {
+        const Tip& a = tips[tip_index(chain[i - 1].first, chain[i - 1].second)];
+        const Tip& b = tips[tip_index(k, !r)];
+        rr = std::max(reach(a, b, w.tol), norm(a.p - b.p) + w.tol);  // covers an overlap
+      }
       append_trimmed(p, piece, rr, span);
       for (PreparedSketch::Piece q : w.pieces[k]) made.push_back({q.input_stroke, q.reversed != r});
       if (r) std::reverse(made.end() - static_cast<std::ptrdiff_t>(w.pieces[k].size()), made.end());
     }
     if (is_closed) {
-      if (!w.closed[chain[0].first]) close_trimmed(p, 3 * w.tol, span);
+      if (!w.closed[chain[0].first])
+        close_trimmed(p, std::max(3 * w.tol, norm(p.back() - p.front()) + w.tol), span);
       if (p.size() < 3 || unsigned_area(p) < 1e-10)
         throw Error("closed stroke has zero area", w.source[chain[0].first]);
     }

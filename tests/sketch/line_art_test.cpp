@@ -74,12 +74,15 @@ TEST(LineArt, PiecesAcrossSmallGapsJoinWhateverTheirDirections) {
 }
 
 TEST(LineArt, OvershootingPiecesJoinWithoutDoublingBack) {
-  // Two halves of a circle, each running 1 degree (a sample) past the other's end (an
+  // Two halves of a circle, each running a sample or several past the other's end (an
   // exporter's overlap), one reversed: one circle, traced once (its perimeter and area).
-  const double o = kPi / 180;
-  Sketch s;
-  s.strokes = {arc(0, 0, 100, -o, kPi + o), reversed(arc(0, 0, 100, kPi - o, 2 * kPi + o))};
-  expect_one_circle(prepare_sketch(s), 100);
+  for (const double degrees : {1.0, 4.0}) {  // 4: the ends are 5 tolerances apart
+    SCOPED_TRACE(degrees);
+    const double o = degrees * kPi / 180;
+    Sketch s;
+    s.strokes = {arc(0, 0, 100, -o, kPi + o), reversed(arc(0, 0, 100, kPi - o, 2 * kPi + o))};
+    expect_one_circle(prepare_sketch(s), 100);
+  }
 }
 
 TEST(LineArt, ThreeEndsMeetingAreAJoinedOccluderAndAStemsT) {

@@ -1,6 +1,7 @@
-// Directions of open strokes from the rules every drawing of a real shape obeys: a T-junction's
-// stem lies on its occluder's right, and a contour on the outside of the drawing has the
-// surface on its left (the outside on its right).
+// Stroke directions from the rules every drawing of a real shape obeys: closed strokes alternate
+// by nesting, a T-junction's stem lies on its occluder's right, and a contour on the outside of
+// the drawing has the surface on its left (the outside on its right). Also the reversal of a
+// prepared stroke and the report of what preparation reversed and joined.
 #include <algorithm>
 #include <cmath>
 
