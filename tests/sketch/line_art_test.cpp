@@ -88,26 +88,34 @@ TEST(LineArt, OvershootingPiecesJoinWithoutDoublingBack) {
 TEST(LineArt, ThreeEndsMeetingAreAJoinedOccluderAndAStemsT) {
   // A circle split where a stem from outside ends on it (as Freestyle splits an occluder at a
   // T-junction): the two arcs join into one closed occluder and the stem ends in a T on it.
-  Sketch s;
-  s.strokes = {reversed(arc(0, 0, 100, -kPi / 2, kPi)), arc(0, 0, 100, kPi, 3 * kPi / 2)};
-  Stroke stem;
-  for (int i = 0; i <= 40; ++i) stem.points.push_back({-100 - 2.0 * (40 - i), 0});
-  s.strokes.push_back(reversed(stem));  // drawn from the circle outwards
-  const PreparedSketch p = prepare_sketch(s);
-  ASSERT_EQ(p.strokes.size(), 2u);
-  const int circle = p.strokes[0].closed ? 0 : 1;
-  ASSERT_TRUE(p.strokes[circle].closed);
-  EXPECT_GT(signed_area(p.strokes[circle].points), 0);  // outermost: counter-clockwise
-  ASSERT_EQ(p.endpoints.size(), 2u);
-  int ts = 0;
-  for (const Endpoint& e : p.endpoints) {
-    if (e.kind != EndpointKind::TJunction) continue;
-    ++ts;
-    EXPECT_EQ(e.occluder, circle);
-    EXPECT_NEAR(p.frame.to_screen(e.position).x, -100, 0.5);
-    EXPECT_NEAR(p.frame.to_screen(e.position).y, 0, 0.5);
+  // Also with a gap of a sample at the split, and with a stem arriving obliquely.
+  struct Case {
+    double gap_degrees, stem_degrees;
+  };
+  for (const Case c : {Case{0, 90}, Case{1, 90}, Case{0, 45}}) {
+    SCOPED_TRACE(c.stem_degrees);
+    const double g = c.gap_degrees * kPi / 180, a = c.stem_degrees * kPi / 180;
+    Sketch s;
+    s.strokes = {reversed(arc(0, 0, 100, -kPi / 2, kPi - g)), arc(0, 0, 100, kPi + g, 3 * kPi / 2)};
+    Stroke stem;  // from the circle outwards, at angle a to its tangent (screen y down)
+    for (int i = 0; i <= 40; ++i)
+      stem.points.push_back({-100 - 2.0 * i * std::sin(a), -2.0 * i * std::cos(a)});
+    s.strokes.push_back(stem);
+    const PreparedSketch p = prepare_sketch(s);
+    ASSERT_EQ(p.strokes.size(), 2u);
+    const int circle = p.strokes[0].closed ? 0 : 1;
+    ASSERT_TRUE(p.strokes[circle].closed);
+    EXPECT_GT(signed_area(p.strokes[circle].points), 0);  // outermost: counter-clockwise
+    ASSERT_EQ(p.endpoints.size(), 2u);
+    int ts = 0;
+    for (const Endpoint& e : p.endpoints) {
+      if (e.kind != EndpointKind::TJunction) continue;
+      ++ts;
+      EXPECT_EQ(e.occluder, circle);
+      EXPECT_NEAR(norm(p.frame.to_screen(e.position) - Vec2{-100, 0}), 0, 0.5);
+    }
+    EXPECT_EQ(ts, 1);
   }
-  EXPECT_EQ(ts, 1);
 }
 
 TEST(LineArt, StrokesDoublingBackForAFewSamplesAreCleaned) {
