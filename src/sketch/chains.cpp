@@ -80,7 +80,9 @@ std::vector<int> pair_tips(const Work& w, const std::vector<Tip>& tips) {
       const Vec2 ab = b.p - a.p;
       const double ahead = std::max(0.0, 0.5 * (dot(ab, a.out) - dot(ab, b.out)));
       const double gap = std::hypot(ahead, std::abs(cross(ab, a.out)));
-      links.push_back({order[i], order[j], c + gap / r});
+      // A straight continuation (under 18 degrees) goes before any bend: where a stem meets
+      // an occluder's split obliquely, the occluder's pieces join.
+      links.push_back({order[i], order[j], c + gap / r + (c > -0.95 ? 1.0 : 0.0)});
     }
   std::sort(links.begin(), links.end(),
             [](const Link& u, const Link& v) { return u.score < v.score; });

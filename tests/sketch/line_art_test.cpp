@@ -92,7 +92,7 @@ TEST(LineArt, ThreeEndsMeetingAreAJoinedOccluderAndAStemsT) {
   struct Case {
     double gap_degrees, stem_degrees;
   };
-  for (const Case c : {Case{0, 90}, Case{1, 90}, Case{0, 45}}) {
+  for (const Case c : {Case{0, 90}, Case{1, 90}, Case{0, 45}, Case{1, 30}}) {
     SCOPED_TRACE(c.stem_degrees);
     const double g = c.gap_degrees * kPi / 180, a = c.stem_degrees * kPi / 180;
     Sketch s;
