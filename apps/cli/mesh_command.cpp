@@ -22,7 +22,7 @@ namespace smoothsketch::cli {
 
 namespace {
 struct MeshArgs {
-  std::string input, output, report, stage = "final", orient = "as-drawn", remesher = "adaptive",
+  std::string input, output, report, stage = "final", orient = "infer", remesher = "adaptive",
                                      surface = "smooth";
   int alternative = 0;
   double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
@@ -56,8 +56,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"embedding", "final"}));
   cmd->add_option("--alternative", args->alternative, "Use the K-th ranked completion (0 = best)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--orient", args->orient, "as-drawn | auto (re-orient closed strokes by nesting)")
-      ->check(CLI::IsMember({"as-drawn", "auto"}));
+  cmd->add_option("--orient", args->orient, kOrientHelp)
+      ->check(CLI::IsMember({"infer", "auto", "keep", "as-drawn"}));
   cmd->add_option("--resolution", args->resolution, "Mesh resolution, 1 = default, larger is finer")
       ->check(CLI::Range(0.1, 8.0));
   cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")
@@ -114,8 +114,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           const Deadline whole_run(args->time_limit, [&cancel] { return cancel.load(); });
           const Sketch sketch = read_sketch_file(args->input, whole_run);
           PipelineOptions opt;
-          opt.prepare.orient = args->orient == "auto" ? PrepareOptions::Orient::Auto
-                                                      : PrepareOptions::Orient::AsDrawn;
+          orient_from_name(args->orient, &opt.prepare.orient);
           opt.alternative = args->alternative;
           opt.stop_after = args->stage == "embedding" ? Stage::Embedding : Stage::Final;
           opt.surface.resolution = args->resolution;

@@ -30,6 +30,7 @@ nlohmann::json run_report_json(const PipelineResult& r) {
     (e.kind == EndpointKind::TJunction ? tjunctions : cusps)++;
   double total_ms = 0;
   for (const auto& [stage, ms] : r.stage_ms) total_ms += ms;
+  const StrokeChanges changes = stroke_changes(r.prepared);
   return {{"vertices", t.vertices},
           {"faces", t.faces},
           {"edges", t.edges},
@@ -42,6 +43,8 @@ nlohmann::json run_report_json(const PipelineResult& r) {
           {"signed_volume", t.signed_volume},
           {"strokes", r.prepared.strokes.size()},
           {"endpoints", r.prepared.endpoints.size()},
+          {"reversed_strokes", changes.reversed},
+          {"joined_strokes", changes.joined},
           {"tjunctions", tjunctions},
           {"cusps", cusps},
           {"panels", r.panels.panels.size()},

@@ -26,6 +26,7 @@ SOURCES = {
     ("mesh", "--anisotropic"): "apps/cli/mesh_command.cpp:anisotropic",
     ("mesh", "--alternative"): "apps/cli/mesh_command.cpp:alternative",
     ("mesh", "--orient"): "apps/cli/mesh_command.cpp:orient",
+    ("mesh", "--surface"): "apps/cli/mesh_command.cpp:surface",
     ("mesh", "--stage"): "apps/cli/mesh_command.cpp:stage",
     ("mesh", "--time-limit"): "apps/cli/mesh_command.cpp:time_limit",
     ("serve", "--port"): "apps/server/server.hpp:port",
