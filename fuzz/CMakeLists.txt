@@ -22,3 +22,11 @@ foreach(target json_reader svg_reader pipeline)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The web API's handlers, without HTTP (the server's own sources; no cpp-httplib needed).
+add_executable(fuzz_api fuzz_api.cpp ${PROJECT_SOURCE_DIR}/apps/server/api.cpp
+  ${PROJECT_SOURCE_DIR}/apps/server/report.cpp)
+target_include_directories(fuzz_api PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(fuzz_api PRIVATE smoothsketch_lib smoothsketch_warnings)
+target_compile_options(fuzz_api PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_api PRIVATE -fsanitize=fuzzer)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "server/api.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <new>
@@ -16,6 +17,11 @@ namespace smoothsketch::server {
 
 using nlohmann::json;
 
+std::string json_text(const json& j) {
+  // Messages can quote the client's bytes, which need not be UTF-8: replace, never throw.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke,
                   int point, const std::string& what, const std::string& hint) {
   json e = {{"kind", kind},
@@ -26,7 +32,7 @@ Reply error_reply(int status, const std::string& kind, const std::string& messag
             {"hint", hint}};
   Reply r;
   r.status = status;
-  r.body = json{{"error", e}}.dump();
+  r.body = json_text(json{{"error", e}});
   return r;
 }
 
@@ -74,7 +80,8 @@ Sketch parse_sketch(const std::string& body, const std::string& content_type,
 
 PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
   PipelineOptions o;
-  o.surface.resolution = number_param(p, "resolution", 1.0, 0.1, limits.max_resolution);
+  o.surface.resolution = number_param(p, "resolution", std::min(1.0, limits.max_resolution), 0.1,
+                                      limits.max_resolution);
   o.surface.inflation = number_param(p, "inflation", 1.0, 0.0, 4.0);
   o.surface.smoothing = number_param(p, "smoothing", 1.0, 0.0, 4.0);
   o.alternative = static_cast<int>(number_param(p, "alternative", 0, 0, 20));
@@ -143,7 +150,7 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
       r.content_type = format == "glb"   ? "model/gltf-binary"
                        : format == "obj" ? "text/plain; charset=utf-8"
                                          : "application/octet-stream";
-      r.headers["X-Smoothsketch-Report"] = report.dump();
+      r.headers["X-Smoothsketch-Report"] = json_text(report);
       r.headers["Content-Disposition"] = "attachment; filename=\"smoothsketch." + format + "\"";
       return r;
     }
@@ -158,7 +165,7 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
                  {"overlay", overlay_json(result.prepared, result.labeled, alt)}};
     r.body = "{\"format\":\"smoothsketch-mesh-reply\",\"version\":1,\"mesh\":{\"vertices\":" +
              float_json_array_vertices(result.mesh) + ",\"faces\":" + faces.dump() + "}," +
-             rest.dump().substr(1);
+             json_text(rest).substr(1);
     return r;
   });
 }
@@ -202,7 +209,7 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
                      {"complete", std::chrono::duration<double, std::milli>(t2 - t1).count()}};
     deadline.check("completing the drawing");
     Reply r;
-    r.body = j.dump();
+    r.body = json_text(j);
     return r;
   });
 }

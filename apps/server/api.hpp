@@ -6,6 +6,8 @@
 #include <map>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace smoothsketch::server {
 
 using Params = std::multimap<std::string, std::string>;  // query parameters
@@ -37,6 +39,9 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
 // POST /api/sketch: a JSON or SVG drawing in, the library's canonical sketch JSON out (for
 // loading SVG files in the page with the library's own reader).
 Reply api_sketch(const std::string& body, const std::string& content_type);
+
+// JSON text of `j`; bytes that are not UTF-8 (quoted from a client's input) become U+FFFD.
+std::string json_text(const nlohmann::json& j);
 
 // A JSON error reply: {"error":{"kind","message","what","stroke","point","hint"}}.
 Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke = -1,

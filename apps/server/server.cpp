@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -89,6 +90,18 @@ const char* kFallbackPage =
     "<p>The web app was not built (apps/web needs npm at build time). The API works: "
     "POST a sketch to <code>/api/mesh</code>.</p>";
 
+// Names the limit and what to do, so a page or a script can tell its user.
+Reply too_large_reply(size_t max_body) {
+  const double mib = static_cast<double>(max_body) / (1 << 20);
+  char limit[64];
+  std::snprintf(limit, sizeof limit, "%.3g MiB", mib);
+  return error_reply(413, "too_large",
+                     std::string("the drawing is larger than this server accepts (") + limit + ")",
+                     -1, -1, {},
+                     "draw with fewer points (long strokes can be simplified), or start the "
+                     "server with a larger --max-body-mb");
+}
+
 // Waits for SIGINT/SIGTERM on its own thread and stops the server (no signal-handler state).
 std::thread stop_on_signal(httplib::Server& svr) {
   sigset_t set;
@@ -137,8 +150,29 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   svr.set_file_extension_and_mimetype_mapping("map", "application/json; charset=utf-8");
 
   Sessions sessions;
-  auto compute = [&](Slots& slots, auto api) {
-    return [&, api](const httplib::Request& req, httplib::Response& res) {
+  const size_t max_body = o.max_body_bytes;
+  // Handlers read the body themselves: httplib would otherwise parse form-encoded bodies into
+  // the query parameters and cap them at 8 KiB, and answer a multipart body 500.
+  using ApiCall = std::function<Reply(const httplib::Request&, const std::string& body,
+                                      std::function<bool()> cancelled)>;
+  auto compute = [&](Slots& slots, ApiCall api) {
+    return [&, api](const httplib::Request& req, httplib::Response& res,
+                    const httplib::ContentReader& reader) {
+      std::string body;
+      if (req.is_multipart_form_data()) {
+        reader([](const httplib::MultipartFormData&) { return true; },
+               [](const char*, size_t) { return true; });
+        return send(res, error_reply(415, "unsupported_media_type",
+                                     "multipart form uploads are not read", -1, -1, {},
+                                     "send the drawing itself as the body, with Content-Type: "
+                                     "application/json or image/svg+xml"));
+      }
+      const bool complete = reader([&](const char* data, size_t n) {
+        if (body.size() + n > max_body) return false;
+        body.append(data, n);
+        return true;
+      });
+      if (!complete) return send(res, too_large_reply(max_body));
       const std::function<bool()> superseded = sessions.enter(req);  // before the slot check
       if (!slots.try_take()) {
         res.set_header("Retry-After", "1");
@@ -149,7 +183,7 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
         Slots& s;
         ~Release() { s.give_back(); }
       } release{slots};
-      Reply reply = api(req, superseded);
+      Reply reply = api(req, body, superseded);
       if (reply.status != 200 && superseded && superseded())
         reply = error_reply(409, "superseded",
                             "a newer drawing from the same page replaced this request");
@@ -157,19 +191,21 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
     };
   };
   const ApiLimits limits = o.limits;
-  svr.Post("/api/mesh", compute(mesh_slots, [limits](const httplib::Request& r,
-                                                     std::function<bool()> cancelled) {
-             return api_mesh(r.body, r.get_header_value("Content-Type"), r.params, limits,
+  svr.Post("/api/mesh",
+           compute(mesh_slots, [limits](const httplib::Request& r, const std::string& body,
+                                        std::function<bool()> cancelled) {
+             return api_mesh(body, r.get_header_value("Content-Type"), r.params, limits,
                              std::move(cancelled));
            }));
-  svr.Post("/api/complete", compute(light_slots, [limits](const httplib::Request& r,
-                                                          std::function<bool()> cancelled) {
-             return api_complete(r.body, r.get_header_value("Content-Type"), r.params, limits,
+  svr.Post("/api/complete",
+           compute(light_slots, [limits](const httplib::Request& r, const std::string& body,
+                                         std::function<bool()> cancelled) {
+             return api_complete(body, r.get_header_value("Content-Type"), r.params, limits,
                                  std::move(cancelled));
            }));
-  svr.Post("/api/sketch",
-           compute(light_slots, [](const httplib::Request& r, std::function<bool()>) {
-             return api_sketch(r.body, r.get_header_value("Content-Type"));
+  svr.Post("/api/sketch", compute(light_slots, [](const httplib::Request& r,
+                                                  const std::string& body, std::function<bool()>) {
+             return api_sketch(body, r.get_header_value("Content-Type"));
            }));
   svr.Get("/api/health", [&](const httplib::Request&, httplib::Response& res) {
     res.set_content(std::string("{\"ok\":true,\"version\":\"") + SMOOTHSKETCH_VERSION +
@@ -195,22 +231,15 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
     });
   }
   // Errors httplib produces itself (413 payload too large, 404, 400) get a JSON body too.
-  svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req,
-                                                                httplib::Response& res) {
-    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    // httplib parses form-encoded bodies (curl's default for -d) and caps them at 8 KiB.
-    const bool form =
-        req.get_header_value("Content-Type").find("x-www-form-urlencoded") != std::string::npos;
-    const Reply r =
-        res.status != 413
-            ? error_reply(res.status, "http", "HTTP error " + std::to_string(res.status))
-        : form
-            ? error_reply(413, "too_large", "form-encoded bodies are limited to 8 KiB", -1, -1, {},
-                          "send the sketch with Content-Type: application/json")
-            : error_reply(413, "too_large", "the request body is larger than the server's limit");
-    res.set_content(r.body, r.content_type);
-    return httplib::Server::HandlerResponse::Handled;
-  }));
+  svr.set_error_handler(httplib::Server::HandlerWithResponse(
+      [max_body](const httplib::Request& req, httplib::Response& res) {
+        if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+        const Reply r = res.status == 413 ? too_large_reply(max_body)
+                                          : error_reply(res.status, "http",
+                                                        "HTTP error " + std::to_string(res.status));
+        res.set_content(r.body, r.content_type);
+        return httplib::Server::HandlerResponse::Handled;
+      }));
   svr.set_exception_handler(
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
         send(res, error_reply(500, "internal", "internal server error"));

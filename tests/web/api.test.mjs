@@ -130,7 +130,9 @@ test('an oversized body is a 413 JSON error', async () => {
   const body = JSON.stringify({ format: 'smoothsketch-strokes', version: 1, strokes: [{ points: pts, closed: true }] });
   assert.ok(body.length > MAX_BODY_MB * (1 << 20));
   const r = await post('/api/mesh', body);
-  assertJsonError(r, [413], 'too_large');
+  const e = assertJsonError(r, [413], 'too_large');
+  assert.match(e.message, new RegExp(`${MAX_BODY_MB} MiB`), 'the limit is not named');
+  assert.match(e.hint, /fewer points/);
 });
 
 test('an uncompletable drawing (a lone open stroke) is a 4xx JSON error naming the stroke', async () => {
@@ -230,11 +232,31 @@ test('a second server on a busy port, or a missing --web-root, fails with a mess
   assert.match(root.stderr, /no index\.html/);
 });
 
-test('a sketch sent form-encoded (curl -d) gets a 413 that says which Content-Type to use', async () => {
-  const body = example('snake'); // over httplib's 8 KiB cap for form bodies
+test('a sketch sent form-encoded (curl -d) is read like any body, whatever its size', async () => {
+  const body = example('snake'); // over httplib's own 8 KiB cap for form bodies
   assert.ok(body.length > 8192);
-  const e = assertJsonError(await post('/api/complete', body, { 'Content-Type': 'application/x-www-form-urlencoded' }), [413], 'too_large');
-  assert.match(e.hint, /application\/json/);
-  const ok = await post('/api/complete', body);
-  assert.equal(ok.status, 200, JSON.stringify(ok.json?.error));
+  const form = await post('/api/complete', body, { 'Content-Type': 'application/x-www-form-urlencoded' });
+  assert.equal(form.status, 200, JSON.stringify(form.json?.error));
+  // Its key=value pairs are not taken for query parameters.
+  const e = assertJsonError(await post('/api/mesh', 'format=dwg&resolution=abc', { 'Content-Type': 'application/x-www-form-urlencoded' }), [400], 'invalid_input');
+  assert.doesNotMatch(e.message, /parameter/);
+  const multi = '--b\r\nContent-Disposition: form-data; name="f"\r\n\r\n' + example('circle') + '\r\n--b--\r\n';
+  const m = assertJsonError(await post('/api/mesh', multi, { 'Content-Type': 'multipart/form-data; boundary=b' }), [415], 'unsupported_media_type');
+  assert.match(m.hint, /application\/json/);
+});
+
+test('random bytes, under any content type, get a 4xx JSON error, never a 5xx', async () => {
+  let seed = 12345;
+  const rand = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
+  const bytes = (n) => Buffer.from(Array.from({ length: n }, () => Math.floor(rand() * 256)));
+  const types = ['application/json', 'image/svg+xml', 'text/plain', 'application/x-www-form-urlencoded', 'application/octet-stream', ''];
+  for (let k = 0; k < 24; k++) {
+    const size = [1000, 10000, 100000, 330000][k % 4];
+    const type = types[k % types.length];
+    const path = ['/api/mesh', '/api/complete', '/api/sketch'][k % 3];
+    const headers = type ? { 'Content-Type': type } : { 'Content-Type': '' };
+    const r = await post(path, bytes(size), headers);
+    assert.ok(r.status >= 400 && r.status < 500, `${path} ${size} bytes as '${type}': ${r.status} ${r.buf.toString('utf8', 0, 200)}`);
+    assert.ok(r.json?.error, `${path}: not a JSON error`);
+  }
 });
