@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <new>
 
 #include <nlohmann/json.hpp>
@@ -139,14 +140,19 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
     if (format != "json" && format != "glb" && format != "obj" && format != "ply" &&
         format != "stl")
       throw BadParam{"parameter 'format' must be json, glb, obj, ply or stl"};
+    const std::string fit = param(params, "fit", "with");
+    if (fit != "with" && fit != "after" && fit != "none")
+      throw BadParam{"parameter 'fit' must be with, after or none"};
     PipelineOptions opt = options_from(params, limits);
     opt.cancelled = std::move(cancelled);
     const Sketch sketch = parse_sketch(body, content_type, pipeline_deadline(opt));
-    const PipelineResult result = run_pipeline(sketch, opt);
-    json report = report_json(sketch, result, opt);
+    auto result = std::make_shared<const PipelineResult>(run_pipeline(sketch, opt));
+    json report = report_json(*result, opt);
+    // Exports always carry the fit; the page's JSON can have it later or never.
+    if (format == "json" && fit != "with") report.erase("fit");
     Reply r;
     if (format != "json") {
-      r.body = encode_mesh(result.mesh, format);
+      r.body = encode_mesh(result->mesh, format);
       r.content_type = format == "glb"   ? "model/gltf-binary"
                        : format == "obj" ? "text/plain; charset=utf-8"
                                          : "application/octet-stream";
@@ -154,18 +160,24 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
       r.headers["Content-Disposition"] = "attachment; filename=\"smoothsketch." + format + "\"";
       return r;
     }
-    const CompletionAlternative* alt = result.completion.alternatives.empty()
+    const CompletionAlternative* alt = result->completion.alternatives.empty()
                                            ? nullptr
-                                           : &result.completion.alternatives[opt.alternative];
+                                           : &result->completion.alternatives[opt.alternative];
     json faces = json::array();
-    for (const Tri& f : result.mesh.faces)
+    for (const Tri& f : result->mesh.faces)
       for (int i : f) faces.push_back(i);
     // Splice the big vertex array in as text so it is serialized once, in single precision.
     json rest = {{"report", report},
-                 {"overlay", overlay_json(result.prepared, result.labeled, alt)}};
+                 {"overlay", overlay_json(result->prepared, result->labeled, alt)}};
     r.body = "{\"format\":\"smoothsketch-mesh-reply\",\"version\":1,\"mesh\":{\"vertices\":" +
-             float_json_array_vertices(result.mesh) + ",\"faces\":" + faces.dump() + "}," +
+             float_json_array_vertices(result->mesh) + ",\"faces\":" + faces.dump() + "}," +
              json_text(rest).substr(1);
+    if (fit == "after") {
+      r.content_type = "application/x-ndjson; charset=utf-8";
+      r.then = [result] {
+        return json_text(json{{"fit", fit_json(result->prepared, result->mesh)}});
+      };
+    }
     return r;
   });
 }

@@ -18,6 +18,9 @@ struct Reply {
       "application/json; charset=utf-8";  // "; charset" keeps httplib from brotli-compressing
   std::string body;
   std::map<std::string, std::string> headers;
+  // When set, the reply is NDJSON: `body` is the first line, sent at once, and this computes
+  // the second (the fit figures), so the mesh is on screen before they are ready.
+  std::function<std::string()> then;
 };
 
 struct ApiLimits {
@@ -26,7 +29,9 @@ struct ApiLimits {
 };
 
 // POST /api/mesh?format=json|glb|obj|ply|stl&resolution=&inflation=&smoothing=&alternative=&orient=
-// json: {"mesh":{"vertices":[x,y,z,..],"faces":[i,j,k,..]},"report":{..},"overlay":{..}}
+//                &fit=with|after|none
+// json: {"mesh":{"vertices":[x,y,z,..],"faces":[i,j,k,..]},"report":{..},"overlay":{..}};
+// fit=after: that line without report.fit, then a line {"fit":{..}} (application/x-ndjson).
 // other formats: the encoded file, with the report in the X-Smoothsketch-Report header.
 // `cancelled` is polled by the pipeline (e.g. a newer request from the same page arrived).
 Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params,

@@ -20,7 +20,24 @@ json point_json(const Frame& f, Vec2 world) {
 }
 
 bool near(Vec2 a, Vec2 b, double tol) { return norm(a - b) <= tol; }
+
+json stroke_points_json(const Frame& f, const std::vector<Vec2>& points) {
+  json pts = json::array();
+  for (Vec2 p : points) pts.push_back(point_json(f, p));
+  return pts;
+}
 }  // namespace
+
+Sketch drawing_as_used(const PreparedSketch& prepared) {
+  Sketch s;
+  for (const Stroke& st : prepared.strokes) {
+    Stroke out{{}, st.closed};
+    out.points.reserve(st.points.size());
+    for (Vec2 p : st.points) out.points.push_back(prepared.frame.to_screen(p));
+    s.strokes.push_back(std::move(out));
+  }
+  return s;
+}
 
 json overlay_json(const PreparedSketch& prepared, const LabeledDrawing& labeled,
                   const CompletionAlternative* alternative) {
@@ -70,9 +87,19 @@ json overlay_json(const PreparedSketch& prepared, const LabeledDrawing& labeled,
   int hidden_segments = 0;
   for (const LabeledCurve& c : labeled.curves)
     hidden_segments += static_cast<int>(std::count(c.visible.begin(), c.visible.end(), false));
-  return {{"frame", "drawing"},           {"curves", curves},
-          {"hidden_cusps", hidden_cusps}, {"visible_cusps", visible_cusps},
-          {"endpoints", endpoints},       {"hidden_segments", hidden_segments}};
+  // The strokes as the pipeline used them (joined, re-oriented): the page draws their arrows.
+  json used = json::array();
+  for (std::size_t i = 0; i < prepared.strokes.size(); ++i)
+    used.push_back({{"source", i < prepared.source_stroke.size() ? prepared.source_stroke[i] : -1},
+                    {"closed", prepared.strokes[i].closed},
+                    {"points", stroke_points_json(f, prepared.strokes[i].points)}});
+  return {{"frame", "drawing"},
+          {"curves", curves},
+          {"strokes", used},
+          {"hidden_cusps", hidden_cusps},
+          {"visible_cusps", visible_cusps},
+          {"endpoints", endpoints},
+          {"hidden_segments", hidden_segments}};
 }
 
 json alternatives_json(const PreparedSketch& prepared, const Completion& completion) {
@@ -98,7 +125,7 @@ json alternatives_json(const PreparedSketch& prepared, const Completion& complet
   return out;
 }
 
-json fit_json(const Sketch& sketch, const TriMesh& m) {
+json fit_json(const PreparedSketch& prepared, const TriMesh& m) {
   if (m.faces.empty()) return nullptr;
   // The library's fit report (the independent checker's rules), at a raster size and with a
   // self-intersection test cheap enough for an interactive reply.
@@ -108,7 +135,7 @@ json fit_json(const Sketch& sketch, const TriMesh& m) {
   const auto t0 = std::chrono::steady_clock::now();
   FitReport f;
   try {
-    f = evaluate_fit(sketch, m, eo);
+    f = evaluate_fit(drawing_as_used(prepared), m, eo);
   } catch (const Error&) {
     return nullptr;  // a figure for people: leave it out rather than fail the mesh
   }
@@ -137,7 +164,7 @@ json fit_json(const Sketch& sketch, const TriMesh& m) {
        "smoothsketch eval"}};
 }
 
-json report_json(const Sketch& sketch, const PipelineResult& r, const PipelineOptions& o) {
+json report_json(const PipelineResult& r, const PipelineOptions& o) {
   json j = run_report_json(r);
   j["alternative"] = o.alternative;
   j["options"] = {{"resolution", o.surface.resolution},
@@ -151,7 +178,7 @@ json report_json(const Sketch& sketch, const PipelineResult& r, const PipelineOp
     j["completion"] = {
         {"energy", a.energy}, {"score", a.score}, {"genus", a.genus}, {"components", a.components}};
   }
-  j["fit"] = fit_json(sketch, r.mesh);
+  j["fit"] = fit_json(r.prepared, r.mesh);
   return j;
 }
 

@@ -18,12 +18,15 @@ nlohmann::json overlay_json(const PreparedSketch& prepared, const LabeledDrawing
 // Ranked completion alternatives, each with its own overlay.
 nlohmann::json alternatives_json(const PreparedSketch& prepared, const Completion& completion);
 
-// How well the mesh fits the drawing (smoothsketch::evaluate_fit): silhouette IoU, contour
-// distances as fractions of the drawing diagonal, self-intersections; null when not computable.
-nlohmann::json fit_json(const Sketch& sketch, const TriMesh& output_mesh);
+// The drawing as the pipeline used it (strokes joined and re-oriented), in screen coordinates.
+Sketch drawing_as_used(const PreparedSketch& prepared);
+
+// How well the mesh fits the drawing as used (smoothsketch::evaluate_fit): silhouette IoU,
+// contour distances as fractions of the drawing diagonal, self-intersections; null when not
+// computable.
+nlohmann::json fit_json(const PreparedSketch& prepared, const TriMesh& output_mesh);
 
 // Counts, topology, stage times and fit of one /api/mesh run.
-nlohmann::json report_json(const Sketch& sketch, const PipelineResult& result,
-                           const PipelineOptions& options);
+nlohmann::json report_json(const PipelineResult& result, const PipelineOptions& options);
 
 }  // namespace smoothsketch::server

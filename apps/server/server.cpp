@@ -82,7 +82,21 @@ class Sessions {
 void send(httplib::Response& res, const Reply& r) {
   res.status = r.status;
   for (const auto& [k, v] : r.headers) res.set_header(k, v);
-  res.set_content(r.body, r.content_type);
+  if (!r.then) return res.set_content(r.body, r.content_type);
+  // Two lines: the first goes out before the second is computed.
+  res.set_chunked_content_provider(
+      r.content_type, [first = r.body + "\n", then = r.then](size_t, httplib::DataSink& sink) {
+        sink.write(first.data(), first.size());
+        std::string second;
+        try {
+          second = then() + "\n";
+        } catch (const std::exception&) {
+          second = "{\"fit\":null}\n";  // the figures are for people: omit rather than fail
+        }
+        sink.write(second.data(), second.size());
+        sink.done();
+        return true;
+      });
 }
 
 const char* kFallbackPage =

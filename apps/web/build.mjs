@@ -25,6 +25,15 @@ await build({
   outfile: join(outdir, 'app.js'),
   logLevel: 'warning',
 });
+await build({
+  entryPoints: [join(here, 'src', 'open-worker.js')],
+  bundle: true,
+  format: 'esm',
+  minify: true,
+  target: ['es2020'],
+  outfile: join(outdir, 'open-worker.js'),
+  logLevel: 'warning',
+});
 for (const f of ['index.html', 'style.css']) cpSync(join(here, 'src', f), join(outdir, f));
 
 // The gallery: every examples/*.json, listed in examples/index.json with its stroke count.

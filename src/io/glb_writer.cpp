@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// GLB (binary glTF 2.0) through tinygltf: one mesh, float positions, uint32 indices.
+// GLB (binary glTF 2.0) through tinygltf: one mesh, float positions and normals, uint32
+// indices, and a plain matte material (viewers default to a dark metal without one).
 #include <tiny_gltf.h>
 #include <sstream>
 
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/geometry.hpp"
 #include "smoothsketch/mesh_io.hpp"
+#include "vertex_normals.hpp"
 
 namespace smoothsketch {
 
@@ -27,6 +29,8 @@ std::string encode_glb(const TriMesh& mesh) {
     }
   }
   const size_t position_bytes = data.size();
+  for (const auto& n : vertex_normals(mesh)) append(n.data(), sizeof n);
+  const size_t normal_bytes = data.size() - position_bytes;
   for (const Tri& f : mesh.faces)
     for (int i : f) {
       const uint32_t u = static_cast<uint32_t>(i);
@@ -34,16 +38,20 @@ std::string encode_glb(const TriMesh& mesh) {
     }
   model.buffers.push_back(buffer);
 
-  tinygltf::BufferView positions_view, indices_view;
+  tinygltf::BufferView positions_view, normals_view, indices_view;
   positions_view.buffer = 0;
   positions_view.byteOffset = 0;
   positions_view.byteLength = position_bytes;
   positions_view.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  normals_view.buffer = 0;
+  normals_view.byteOffset = position_bytes;
+  normals_view.byteLength = normal_bytes;
+  normals_view.target = TINYGLTF_TARGET_ARRAY_BUFFER;
   indices_view.buffer = 0;
-  indices_view.byteOffset = position_bytes;
-  indices_view.byteLength = data.size() - position_bytes;
+  indices_view.byteOffset = position_bytes + normal_bytes;
+  indices_view.byteLength = data.size() - position_bytes - normal_bytes;
   indices_view.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-  model.bufferViews = {positions_view, indices_view};
+  model.bufferViews = {positions_view, indices_view, normals_view};
 
   tinygltf::Accessor positions, indices;
   positions.bufferView = 0;
@@ -56,11 +64,25 @@ std::string encode_glb(const TriMesh& mesh) {
   indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   indices.count = mesh.faces.size() * 3;
   indices.type = TINYGLTF_TYPE_SCALAR;
-  model.accessors = {positions, indices};
+  tinygltf::Accessor normals;
+  normals.bufferView = 2;
+  normals.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  normals.count = mesh.vertices.size();
+  normals.type = TINYGLTF_TYPE_VEC3;
+  model.accessors = {positions, indices, normals};
+
+  tinygltf::Material material;
+  material.name = "smoothsketch";
+  material.pbrMetallicRoughness.baseColorFactor = {0.79, 0.84, 0.93, 1.0};
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.6;
+  model.materials.push_back(material);
 
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] = 0;
+  primitive.attributes["NORMAL"] = 2;
   primitive.indices = 1;
+  primitive.material = 0;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = "smoothsketch";

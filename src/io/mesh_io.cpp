@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "smoothsketch/error.hpp"
+#include "vertex_normals.hpp"
 
 namespace smoothsketch {
 
@@ -60,15 +61,21 @@ void append_number(std::string& out, int v) {
 std::string encode_obj(const TriMesh& m) {
   std::string out = "# smoothsketch\n";
   // A number at 9 digits is at most 16 characters, an index below 1M at most 6: no regrowth.
-  out.reserve(out.size() + 64 * m.vertices.size() + 24 * m.faces.size());
+  out.reserve(out.size() + 120 * m.vertices.size() + 48 * m.faces.size());
   for (const Vec3& v : m.vertices) {
     out += 'v';
     for (double c : v) out += ' ', append_number(out, c);
     out += '\n';
   }
+  // One normal per vertex, same index: smooth shading in viewers that do not compute it.
+  for (const auto& n : vertex_normals(m)) {
+    out += "vn";
+    for (float c : n) out += ' ', append_number(out, static_cast<double>(c));
+    out += '\n';
+  }
   for (const Tri& f : m.faces) {
     out += 'f';
-    for (int i : f) out += ' ', append_number(out, i + 1);
+    for (int i : f) out += ' ', append_number(out, i + 1), out += "//", append_number(out, i + 1);
     out += '\n';
   }
   return out;

@@ -80,6 +80,53 @@ test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', 
   assert.equal(report.fit.self_intersections, 0);
 });
 
+test('mesh: fit=after sends the mesh first, then the fit figures, as two JSON lines', async () => {
+  const r = await post('/api/mesh?fit=after&resolution=0.5', example('circle'));
+  assert.equal(r.status, 200);
+  assert.match(r.headers['content-type'], /^application\/x-ndjson/);
+  const lines = r.buf.toString('utf8').trim().split('\n').map((l) => JSON.parse(l));
+  assert.equal(lines.length, 2);
+  assert.ok(lines[0].mesh.faces.length > 0);
+  assert.equal(lines[0].report.fit, undefined, 'the first line already has the fit figures');
+  assert.ok(lines[1].fit.iou > 0.95, `fit ${JSON.stringify(lines[1].fit)}`);
+  const none = await post('/api/mesh?fit=none&resolution=0.5', example('circle'));
+  assert.equal(none.json.report.fit, undefined);
+  assertJsonError(await post('/api/mesh?fit=later', example('circle')), [400], 'bad_parameter');
+});
+
+test('mesh: the fit figures are of the drawing as used (orient=auto re-orients a clockwise circle)', async () => {
+  const circle = JSON.parse(example('circle'));
+  circle.strokes[0].points.reverse();
+  const r = await post('/api/mesh?orient=auto&resolution=0.5', JSON.stringify(circle));
+  assert.equal(r.status, 200, JSON.stringify(r.json?.error));
+  assert.ok(r.json.report.fit.iou > 0.95, `silhouette IoU ${r.json.report.fit.iou}`);
+  // The overlay names the strokes as used, so the page can draw the direction used.
+  const used = r.json.overlay.strokes;
+  assert.equal(used.length, 1);
+  assert.equal(used[0].source, 0);
+  const area = (pts) => pts.reduce((a, p, i) => { const q = pts[(i + 1) % pts.length]; return a + p[0] * q[1] - q[0] * p[1]; }, 0);
+  assert.ok(Math.sign(area(used[0].points)) !== Math.sign(area(circle.strokes[0].points)), 'the stroke as used is not reversed');
+});
+
+test("the page's Inflation range: depth grows with it, and no value degenerates", async (t) => {
+  const html = readFileSync(join(repo, 'apps', 'web', 'src', 'index.html'), 'utf8');
+  const slider = /<input id="inflation"[^>]*>/.exec(html)[0];
+  const [lo, hi] = ['min', 'max'].map((k) => Number(new RegExp(`${k}="([^"]+)"`).exec(slider)[1]));
+  assert.doesNotMatch(html, /id="smoothing"/, 'a Smoothing slider without visible effect');
+  for (const name of ['circle', 'bean']) {
+    const depths = [];
+    for (const v of [lo, lo + 0.1, (lo + hi) / 2, hi]) {
+      const r = await post(`/api/mesh?resolution=0.5&inflation=${v}`, example(name));
+      assert.equal(r.status, 200, JSON.stringify(r.json?.error));
+      assert.equal(r.json.report.fit.self_intersections, 0, `${name} at inflation ${v} intersects itself`);
+      depths.push(r.json.report.fit.depth_to_diagonal);
+    }
+    t.diagnostic(`${name}: depth/diagonal ${depths.map((d) => d.toFixed(3)).join(' < ')} over inflation ${lo}..${hi}`);
+    for (let i = 1; i < depths.length; i++) assert.ok(depths[i] > depths[i - 1], `${name}: depth ${depths} not increasing`);
+    assert.ok(depths[0] > 0.1, `${name}: flat at inflation ${lo}`);
+  }
+});
+
 test('mesh: GLB, OBJ, PLY, STL downloads', async () => {
   const g = await post('/api/mesh?format=glb&resolution=0.25', example('circle'));
   assert.equal(g.status, 200);
@@ -88,11 +135,30 @@ test('mesh: GLB, OBJ, PLY, STL downloads', async () => {
   const glb = parseGlb(new Uint8Array(g.buf));
   assert.equal(glb.vertexCount, report.vertices);
   assert.equal(glb.indexCount, 3 * report.faces);
+  // Normals (unit, pointing away from the centre of the circle's sphere) and a plain material.
+  const prim = glb.json.meshes[0].primitives[0];
+  assert.ok(Number.isInteger(prim.attributes.NORMAL), 'the GLB has no normals');
+  const na = glb.json.accessors[prim.attributes.NORMAL], pa = glb.json.accessors[prim.attributes.POSITION];
+  assert.equal(na.count, report.vertices);
+  const floats = (a) => new Float32Array(glb.bin.buffer.slice(glb.bin.byteOffset + (glb.json.bufferViews[a.bufferView].byteOffset || 0), glb.bin.byteOffset + (glb.json.bufferViews[a.bufferView].byteOffset || 0) + 12 * a.count));
+  const n = floats(na), p = floats(pa);
+  const centre = [0, 1, 2].map((k) => (pa.min[k] + pa.max[k]) / 2);
+  let outward = 0;
+  for (let i = 0; i < na.count; i++) {
+    assert.ok(Math.abs(Math.hypot(n[3 * i], n[3 * i + 1], n[3 * i + 2]) - 1) < 1e-4, `normal ${i} is not unit`);
+    if ((p[3 * i] - centre[0]) * n[3 * i] + (p[3 * i + 1] - centre[1]) * n[3 * i + 1] + (p[3 * i + 2] - centre[2]) * n[3 * i + 2] > 0) outward++;
+  }
+  assert.ok(outward > 0.95 * na.count, `only ${outward} of ${na.count} normals point outward`);
+  const material = glb.json.materials?.[prim.material];
+  assert.ok(material, 'the GLB has no material');
+  assert.equal(material.pbrMetallicRoughness.metallicFactor, 0, 'the material is metal');
   const obj = await post('/api/mesh?format=obj&resolution=0.25', example('circle'));
   assert.equal(obj.status, 200);
   const text = obj.buf.toString('utf8');
   assert.equal((text.match(/^v /gm) || []).length, report.vertices);
   assert.equal((text.match(/^f /gm) || []).length, report.faces);
+  assert.equal((text.match(/^vn /gm) || []).length, report.vertices, 'the OBJ has no normals');
+  assert.match(text, /^f (\d+)\/\/\1 (\d+)\/\/\2 (\d+)\/\/\3$/m, 'faces do not refer to the normals');
   const ply = await post('/api/mesh?format=ply&resolution=0.25', example('circle'));
   assert.match(ply.buf.subarray(0, 200).toString('latin1'), new RegExp(`element vertex ${report.vertices}\\n`));
   const stl = await post('/api/mesh?format=stl&resolution=0.25', example('circle'));

@@ -70,11 +70,12 @@ async function clearDrawing() {
 async function waitForMesh(since) {
   await page.waitForFunction((g) => {
     const s = window.smoothsketch.state;
-    return !s.busy && s.generation > g && (s.meshGeneration === s.generation || s.error);
+    // The fit figures follow the mesh on the same reply.
+    return !s.busy && s.generation > g && ((s.meshGeneration === s.generation && s.fitGeneration === s.generation) || s.error);
   }, since, { timeout: MESH_TIMEOUT });
   return page.evaluate(() => {
     const { state, meshView, canvasView } = window.smoothsketch;
-    return { report: state.report, error: state.error, generation: state.generation, triangles: meshView.triangles,
+    return { report: state.report, error: state.error, generation: state.generation, triangles: meshView.triangles, releaseToMeshMs: state.releaseToMeshMs,
              coverage: meshView.coverage(), overlayStats: canvasView.overlayStats, strokes: window.smoothsketch.model.strokes.length };
   });
 }
@@ -103,6 +104,43 @@ async function exportGlb(name, report) {
   assert.ok(glb.max[2] > glb.min[2], 'the GLB mesh is flat');
   return glb;
 }
+
+// Draws a polyline given in canvas pixels (so several strokes keep their relative places).
+async function drawPx(points) {
+  const box = await page.locator('#sketch').boundingBox();
+  await page.mouse.move(box.x + points[0][0], box.y + points[0][1]);
+  await page.mouse.down();
+  for (const [x, y] of points.slice(1)) await page.mouse.move(box.x + x, box.y + y, { steps: 2 });
+  await page.mouse.up();
+}
+
+// A circle in canvas pixels around the canvas centre; clockwise as seen on screen (y down)
+// or not; `open` leaves that fraction of it undrawn.
+async function circlePx(radiusFraction, clockwise, open = 0, n = 72) {
+  const box = await page.locator('#sketch').boundingBox();
+  const cx = box.width / 2, cy = box.height / 2, r = radiusFraction * Math.min(box.width, box.height);
+  const pts = [];
+  for (let i = 0; i <= n * (1 - open); i++) {
+    const t = (2 * Math.PI * i) / n;
+    pts.push([cx + r * Math.cos(t), cy + (clockwise ? 1 : -1) * r * Math.sin(t)]);
+  }
+  return pts;
+}
+
+test('at start an example is loaded, named and meshed; Export needs a mesh', async () => {
+  await page.waitForFunction(() => window.smoothsketch.model.strokes.length > 0, null, { timeout: MESH_TIMEOUT });
+  const r = await waitForMesh(0);
+  assertClosedMesh(r, 0);
+  assert.equal(await page.locator('#drawing-name').innerText(), 'bean');
+  assert.equal(await page.locator('#gallery').inputValue(), 'examples/bean.json', 'the gallery forgot the loaded example');
+  assert.equal(await page.locator('button.export[data-format="glb"]').isDisabled(), false, 'Export is disabled with a mesh shown');
+  const legend = await page.locator('#legend').innerText();
+  for (const word of ['T-junction', 'cusp', 'hidden cusp', 'hidden contour']) assert.match(legend, new RegExp(word));
+  await page.screenshot({ path: join(outDir, 'start.png') });
+  await clearDrawing();
+  assert.equal(await page.locator('button.export[data-format="glb"]').isDisabled(), true, 'Export is enabled with nothing to export');
+  assert.equal(await page.locator('#gallery').inputValue(), '');
+});
 
 test('drawing tools: direction, T-junction snapping, flip, delete, undo/redo, save JSON', async () => {
   await clearDrawing();
@@ -196,7 +234,7 @@ test('a closed contour drawn with the mouse becomes a closed genus-0 mesh', asyn
   assert.ok(glb.bin.byteLength > 0);
 });
 
-test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, GLB export', async () => {
+test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, GLB export', async (t) => {
   const bean = JSON.parse(readFileSync(join(repo, 'examples', 'bean.json'), 'utf8'));
   await clearDrawing();
   const g = await generation();
@@ -207,6 +245,9 @@ test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, 
   const r = await waitForMesh(g);
   await page.screenshot({ path: join(outDir, 'bean.png') });
   assertClosedMesh(r, 0);
+  // Measured in the page, from the pen's release to the mesh on screen (fit figures later).
+  t.diagnostic(`bean: release -> mesh ${Math.round(r.releaseToMeshMs)} ms (server ${Math.round(r.report.total_ms)} ms, fit ${Math.round(r.report.fit?.ms ?? -1)} ms)`);
+  writeFileSync(join(outDir, 'bean.release-to-mesh.txt'), `${r.releaseToMeshMs}\n`);
   assert.equal(r.report.tjunctions, 1, 'the bean has one T-junction');
   assert.equal(r.report.cusps, 1, 'the bean has one cusp');
   assert.ok(r.overlayStats.hiddenSegments > 0, 'no hidden contour was drawn on the canvas');
@@ -225,8 +266,9 @@ test('an uncompletable drawing shows a readable error and the app stays usable',
   const text = await page.locator('#error').innerText();
   assert.ok(await page.locator('#error').isVisible(), 'the error is not shown');
   assert.ok(text.length > 10, `the error message is not readable: "${text}"`);
-  if (Number.isInteger(r.error.stroke)) assert.match(text, new RegExp(`stroke ${r.error.stroke}`), 'the message does not name the stroke');
-  assert.ok(r.coverage < 0.01, 'the 3D view still shows a mesh after the error');
+  assert.doesNotMatch(text, /--|paper/, 'the message speaks of CLI flags or the paper');
+  assert.ok(r.error.plain.remedy.length > 10, 'no remedy');
+  if (Number.isInteger(r.error.stroke)) assert.equal(await page.evaluate(() => window.smoothsketch.canvasView.errorStroke), r.error.stroke, 'the stroke is not highlighted');
   await page.screenshot({ path: join(outDir, 'error.png') });
   // Still usable: undo the stroke, draw a circle, get a mesh.
   await page.click('#undo');
@@ -237,6 +279,118 @@ test('an uncompletable drawing shows a readable error and the app stays usable',
   const ok = await waitForMesh(g);
   assertClosedMesh(ok, 0);
   assert.equal(await page.locator('#error').isVisible(), false, 'the old error is still shown');
+});
+
+test('drawn in any direction: a clockwise circle is a sphere, with a counter-clockwise hole a torus; IoU >= 0.97', async () => {
+  assert.equal(await page.locator('#auto-orient').isChecked(), true, 're-orienting is not the default');
+  await clearDrawing();
+  let g = await generation();
+  await drawPx(await circlePx(0.38, true));
+  const sphere = await waitForMesh(g);
+  assertClosedMesh(sphere, 0);
+  assert.ok(sphere.report.fit.iou >= 0.97, `sphere: silhouette IoU ${sphere.report.fit.iou}`);
+  assert.deepEqual(await page.evaluate(() => window.smoothsketch.canvasView.flippedStrokes), [0], 'the arrows do not show the direction used');
+  g = await generation();
+  await drawPx(await circlePx(0.15, false));
+  const torus = await waitForMesh(g);
+  await page.screenshot({ path: join(outDir, 'any-direction-torus.png') });
+  assertClosedMesh(torus, 1);
+  assert.ok(torus.report.fit.iou >= 0.97, `torus: silhouette IoU ${torus.report.fit.iou}`);
+  assert.deepEqual(await page.evaluate(() => window.smoothsketch.canvasView.flippedStrokes), [0, 1]);
+});
+
+test('a circle left 6% open is closed', async () => {
+  await clearDrawing();
+  const g = await generation();
+  await drawPx(await circlePx(0.3, false, 0.06));
+  assert.equal(await page.evaluate(() => window.smoothsketch.model.strokes[0].closed), true, 'the near-closed stroke stayed open');
+  assertClosedMesh(await waitForMesh(g), 0);
+});
+
+test('a bean drawn as outline + fold: plain words, a remedy, the point ringed, the last mesh kept dimmed', async () => {
+  const bean = JSON.parse(readFileSync(join(repo, 'examples', 'bean.json'), 'utf8')).strokes[0].points;
+  await clearDrawing();
+  const box = await page.locator('#sketch').boundingBox();
+  const s = 0.6 * Math.min(box.width / 620, box.height / 520);
+  const px = ([x, y]) => [box.width / 2 + s * (x - 330), box.height / 2 + s * (y - 280)];
+  let g = await generation();
+  await drawPx([...bean.slice(0, 111), bean[0]].map(px)); // the outline, closed
+  assertClosedMesh(await waitForMesh(g), 0);
+  g = await generation();
+  await drawPx([bean[0], ...bean.slice(112)].map(px)); // the fold, starting on the outline
+  const r = await waitForMesh(g);
+  assert.ok(r.error, 'the outline + fold was meshed');
+  const text = await page.locator('#error').innerText();
+  assert.doesNotMatch(text, /--|paper|criterion/);
+  assert.match(text, /one stroke|short of/, `no remedy in "${text}"`);
+  const marks = await page.evaluate(() => ({ point: window.smoothsketch.canvasView.errorPoint, stroke: window.smoothsketch.canvasView.errorStroke }));
+  assert.ok(marks.point, 'the place is not ringed');
+  assert.equal(marks.stroke, 1, 'the fold is not highlighted');
+  // The ring is drawn: the canvas is red there.
+  const red = await page.evaluate(([x, y]) => {
+    const { canvasView } = window.smoothsketch;
+    const [sx, sy] = canvasView.toScreen([x, y]);
+    const dpr = window.devicePixelRatio || 1;
+    const d = canvasView.ctx.getImageData(Math.round((sx + 16) * dpr) - 2, Math.round(sy * dpr) - 2, 5, 5).data;
+    for (let i = 0; i < d.length; i += 4) if (d[i] > 180 && d[i + 1] < 90 && d[i + 2] < 90) return true;
+    return false;
+  }, marks.point);
+  assert.ok(red, 'no red ring at the marked point');
+  assert.ok(r.coverage > 0.02, 'the last good mesh was taken away');
+  assert.equal(await page.evaluate(() => document.body.classList.contains('stale')), true, 'the old mesh is not dimmed');
+  await page.screenshot({ path: join(outDir, 'bean-outline-fold-error.png') });
+});
+
+test('a 200,000-point stroke is opened off the main thread and thinned; frames are measured', async (t) => {
+  await clearDrawing();
+  const pts = [];
+  const N = 200000;
+  for (let i = 0; i < N; i++) {
+    const a = (2 * Math.PI * i) / N;
+    pts.push([+(300 + 200 * Math.cos(a) + 0.3 * Math.sin(97 * a)).toFixed(3), +(250 - 150 * Math.sin(a)).toFixed(3)]);
+  }
+  const file = join(outDir, 'big-stroke.json');
+  writeFileSync(file, JSON.stringify({ format: 'smoothsketch-strokes', version: 1, strokes: [{ points: pts, closed: true }] }));
+  // Frame gaps, measured in the page from before the file is chosen until its mesh is shown,
+  // split at the mesh's arrival: before it, all the work is the page's own (reading,
+  // thinning, drawing); after it, software WebGL rasterizes the first frames of the new mesh.
+  await page.evaluate(() => {
+    const gaps = window.frameGaps = [];
+    let last = performance.now();
+    const tick = (now) => {
+      gaps.push({ ms: now - last, meshed: window.smoothsketch.state.meshGeneration === window.smoothsketch.state.generation });
+      last = now;
+      if (window.frameGaps === gaps) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const g = await generation();
+  await page.setInputFiles('#open', file);
+  const r = await waitForMesh(g);
+  const gaps = await page.evaluate(() => { const v = window.frameGaps; window.frameGaps = null; return v; });
+  const worst = (list) => Math.max(0, ...list.map((x) => x.ms));
+  const before = worst(gaps.filter((x) => !x.meshed)), afterMesh = worst(gaps.filter((x) => x.meshed));
+  const kept = await page.evaluate(() => window.smoothsketch.model.strokes[0].points.length);
+  t.diagnostic(`200,000 points thinned to ${kept}; ${gaps.length} frames; longest before the mesh ${before.toFixed(0)} ms, after it ${afterMesh.toFixed(0)} ms`);
+  assertClosedMesh(r, 0);
+  assert.ok(kept < 5000, `the stroke kept ${kept} points`);
+  // Parsing and thinning on the main thread took about a second; drawing 200,000 points, a minute.
+  assert.ok(before < 250, `a frame took ${before.toFixed(0)} ms while the file was read and drawn`);
+});
+
+test('at 390 px wide the panes stack and nothing scrolls sideways', async () => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(300);
+  const layout = await page.evaluate(() => {
+    const a = document.getElementById('sketch-pane').getBoundingClientRect(), b = document.getElementById('view-pane').getBoundingClientRect();
+    return { sketchBottom: a.bottom, viewTop: b.top, scrollWidth: document.documentElement.scrollWidth, sketchHeight: a.height };
+  });
+  await page.screenshot({ path: join(outDir, 'narrow-390.png'), fullPage: true });
+  await page.setViewportSize({ width: 1400, height: 860 });
+  await page.waitForTimeout(300);
+  assert.ok(layout.viewTop >= layout.sketchBottom - 1, `the panes are side by side: ${JSON.stringify(layout)}`);
+  assert.ok(layout.scrollWidth <= 390, `the page scrolls sideways: ${layout.scrollWidth} px`);
+  assert.ok(layout.sketchHeight > 250, 'the canvas is too small to draw in');
 });
 
 test('gallery examples: the page snapping feedback agrees with the T-junctions and cusps the server finds', async () => {
@@ -253,6 +407,10 @@ test('gallery examples: the page snapping feedback agrees with the T-junctions a
     const server = { t: r.overlay.endpoints.filter((e) => e.kind === 'T').length, cusp: r.overlay.endpoints.filter((e) => e.kind === 'cusp').length };
     assert.deepEqual(r.page, server, `${name}: the page shows ${JSON.stringify(r.page)}, the server found ${JSON.stringify(server)}`);
     assert.ok(r.overlay.hidden_segments > 0, `${name}: no hidden contour`);
+    // Alternatives in plain words, not energies.
+    const options = await page.locator('#alternative option').allInnerTexts();
+    for (const o of options) assert.match(o, /^(best|\d+: (one body|with (a|\w+) holes?|\w+ bodies(, .*)?))$/, `${name}: alternative "${o}"`);
+    if (name === 'torus_sphere') assert.ok(options.some((o) => /hole/.test(o)) && options.some((o) => /bodies/.test(o)), `${name}: ${options}`);
   }
   await page.screenshot({ path: join(outDir, 'gallery-bean.png') });
 });

@@ -32,9 +32,35 @@ async function post(path, body, params, signal, responseType = 'json') {
       try { info = (await res.json()).error || {}; } catch { info = { message: `HTTP ${res.status}` }; }
       throw new ApiError(info, res.status);
     }
+    if (responseType === 'lines') return readLines(res);
     if (responseType === 'blob') return { blob: await res.blob(), report: JSON.parse(res.headers.get('X-Smoothsketch-Report') || 'null') };
     return res.json();
   }
+}
+
+// An NDJSON reply: resolves with the first line's value as soon as it is in, and
+// `rest`, a promise of the second line's.
+async function readLines(res) {
+  const reader = res.body.getReader();
+  const decoder = new TextDecoder();
+  let text = '';
+  const nextLine = async () => {
+    for (;;) {
+      const nl = text.indexOf('\n');
+      if (nl >= 0) {
+        const line = text.slice(0, nl);
+        text = text.slice(nl + 1);
+        return JSON.parse(line);
+      }
+      const { value, done } = await reader.read();
+      if (done) throw new Error('the reply ended early');
+      text += decoder.decode(value, { stream: true });
+    }
+  };
+  const first = await nextLine();
+  const rest = nextLine();
+  rest.catch(() => {}); // a superseded round never reads it
+  return { ...first, rest };
 }
 
 export class Requester {
@@ -48,7 +74,8 @@ export class Requester {
   }
 
   complete(sketchJson, params, signal) { return post('/api/complete', sketchJson, params, signal); }
-  mesh(sketchJson, params, signal) { return post('/api/mesh', sketchJson, { ...params, format: 'json' }, signal); }
+  // The mesh first; `rest` then brings {fit} (the server computes it after sending the mesh).
+  mesh(sketchJson, params, signal) { return post('/api/mesh', sketchJson, { ...params, format: 'json', fit: 'after' }, signal, 'lines'); }
   exportMesh(sketchJson, params, format) { return post('/api/mesh', sketchJson, { ...params, format }, undefined, 'blob'); }
   convert(text, contentType) {
     return fetch('/api/sketch', { method: 'POST', body: text, headers: { 'Content-Type': contentType } })

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The 2D drawing canvas: pointer input (mouse, pen, touch), strokes with direction arrows,
 // T-junction snapping feedback, selection, and the server's completion overlay.
-import { bounds, endpointKinds, finishStroke, nearestOnStrokes } from './sketch-model.js';
+import { bounds, endpointKinds, finishStroke, nearestOnStrokes, screenArea } from './sketch-model.js';
 
 const COLORS = {
   stroke: '#1d2330', selected: '#1f6feb', error: '#d1242f', hidden: '#8250df', cusp: '#d4700c',
-  t: '#1a7f37', label: '#57606a', live: '#1f6feb', grid: '#eef1f5',
+  t: '#1a7f37', label: '#57606a', live: '#1f6feb', grid: '#eef1f5', flipped: '#0a7d8c',
 };
 
 export class CanvasView {
@@ -16,6 +16,7 @@ export class CanvasView {
     this.tool = 'draw';
     this.selected = -1;
     this.errorStroke = -1;
+    this.errorPoint = null;   // [x, y] in drawing units: ringed on top of everything
     this.overlay = null;      // from /api/complete or /api/mesh (drawing frame)
     this.showLabels = true;
     this.live = null;         // points of the stroke being drawn
@@ -78,7 +79,8 @@ export class CanvasView {
       this.pointerId = null;
       const raw = this.live;
       this.live = null;
-      const stroke = raw && finishStroke(raw, bounds(this.model.strokes, raw).diagonal);
+      const stroke = raw && finishStroke(raw, bounds(this.model.strokes, raw).diagonal, 12 / this.view.s);
+      this.releasedAt = performance.now(); // the page's release -> mesh measurement starts here
       if (stroke) this.model.add(stroke); else this.render();
     };
     c.addEventListener('pointerup', end);
@@ -110,12 +112,43 @@ export class CanvasView {
     this.drawGrid(r);
     this.drawOverlay();
     const strokes = this.model.strokes;
-    strokes.forEach((s, i) => this.drawStroke(s.points, s.closed, i === this.errorStroke ? COLORS.error : i === this.selected ? COLORS.selected : COLORS.stroke, i === this.selected || i === this.errorStroke ? 3 : 2));
+    this.flippedStrokes = [];
+    strokes.forEach((s, i) => {
+      const color = i === this.errorStroke ? COLORS.error : i === this.selected ? COLORS.selected : COLORS.stroke;
+      const flipped = this.usedReversed(i);
+      if (flipped) this.flippedStrokes.push(i);
+      // Arrows show the direction the pipeline used; a re-oriented stroke's arrows are teal.
+      this.drawStroke(flipped ? [...s.points].reverse() : s.points, s.closed, color,
+        i === this.selected || i === this.errorStroke ? 3 : 2, flipped ? COLORS.flipped : color);
+    });
     if (this.live && this.live.length > 1) this.drawStroke(this.live, false, COLORS.live, 2);
-    this.drawEndpoints();
-    // Labels last, so strokes never hide them.
+    // Labels, then the markers, last so that neither strokes nor arrowheads hide them.
     if (this.overlay && this.showLabels)
       for (const c of this.overlay.curves || []) this.overlayStats.labels += this.drawLabels(c, c.points.map((p) => this.toScreen(p)));
+    this.drawEndpoints();
+    this.drawErrorPoint();
+  }
+
+  // Whether the server used closed stroke i the other way round (re-oriented).
+  usedReversed(i) {
+    const s = this.model.strokes[i];
+    if (!s?.closed || !this.overlay?.strokes) return false;
+    const used = this.overlay.strokes.filter((u) => u.source === i && u.closed);
+    if (used.length !== 1) return false;
+    return Math.sign(screenArea(used[0].points)) !== Math.sign(screenArea(s.points));
+  }
+
+  drawErrorPoint() {
+    if (!this.errorPoint) return;
+    const [x, y] = this.toScreen(this.errorPoint);
+    const ctx = this.ctx;
+    ctx.strokeStyle = COLORS.error;
+    ctx.lineWidth = 3;
+    for (const radius of [10, 16]) {
+      ctx.beginPath();
+      ctx.arc(x, y, radius, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
   }
 
   drawGrid(r) {
@@ -128,7 +161,7 @@ export class CanvasView {
     ctx.stroke();
   }
 
-  drawStroke(points, closed, color, width) {
+  drawStroke(points, closed, color, width, arrowColor = color) {
     const ctx = this.ctx;
     const pts = points.map((p) => this.toScreen(p));
     ctx.strokeStyle = color;
@@ -149,7 +182,7 @@ export class CanvasView {
       const last = !closed && i === seq.length - 1;
       if ((acc >= 70 || last) && len > 0) {
         acc = 0;
-        this.arrow(bx, by, (bx - ax) / len, (by - ay) / len, color);
+        this.arrow(bx, by, (bx - ax) / len, (by - ay) / len, arrowColor);
       }
     }
   }

@@ -4,6 +4,7 @@ import { Requester, isAbort } from './api.js';
 import { CanvasView } from './canvas-view.js';
 import { download, parseSketchJson, readFile, sketchToSvg } from './files.js';
 import { MeshView } from './mesh-view.js';
+import { explain } from './plain-errors.js';
 import { SketchModel } from './sketch-model.js';
 
 const $ = (id) => document.getElementById(id);
@@ -11,6 +12,9 @@ const model = new SketchModel();
 const canvasView = new CanvasView($('sketch'), model);
 const meshView = new MeshView($('view3d'));
 const requester = new Requester();
+// The server's limits (from /api/health), checked before sending.
+const server = { maxBodyBytes: Infinity };
+fetch('api/health').then((r) => r.json()).then((h) => { if (h.max_body_bytes > 0) server.maxBodyBytes = h.max_body_bytes; }).catch(() => {});
 // Tags this page's requests so the server can cancel the work a newer drawing superseded.
 const SESSION = Math.random().toString(36).slice(2, 12);
 
@@ -18,9 +22,12 @@ const SESSION = Math.random().toString(36).slice(2, 12);
 const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [] };
 window.smoothsketch = { model, canvasView, meshView, state };
 
-function params() {
-  const p = { resolution: $('resolution').value, inflation: $('inflation').value, smoothing: $('smoothing').value,
-              alternative: $('alternative').value || '0' };
+// Previews mesh at most at this resolution (cost grows with its square); exports use the slider's.
+const PREVIEW_RESOLUTION = 1;
+function params(forExport = false) {
+  const resolution = Number($('resolution').value);
+  const p = { resolution: String(forExport ? resolution : Math.min(resolution, PREVIEW_RESOLUTION)),
+              inflation: $('inflation').value, alternative: $('alternative').value || '0' };
   if ($('auto-orient').checked) p.orient = 'auto';
   return p;
 }
@@ -33,10 +40,21 @@ function setStatus(text, working = false) {
 
 function showError(e) {
   const info = e.info || { message: e.message };
-  state.error = info;
-  canvasView.errorStroke = Number.isInteger(info.stroke) ? info.stroke : -1;
+  const plain = explain(info, model.strokes);
+  state.error = { ...info, plain };
+  canvasView.errorStroke = plain.stroke;
+  canvasView.errorPoint = plain.at;
   const box = $('error');
-  box.textContent = info.message + (info.hint && !info.message.includes(info.hint) ? ` (${info.hint})` : '');
+  const what = document.createElement('span');
+  what.className = 'what';
+  what.textContent = plain.text;
+  box.replaceChildren(what);
+  if (plain.remedy) {
+    const remedy = document.createElement('span');
+    remedy.className = 'remedy';
+    remedy.textContent = ` ${plain.remedy}`;
+    box.append(remedy);
+  }
   box.hidden = false;
   canvasView.render();
 }
@@ -44,6 +62,7 @@ function showError(e) {
 function clearError() {
   state.error = null;
   canvasView.errorStroke = -1;
+  canvasView.errorPoint = null;
   $('error').hidden = true;
 }
 
@@ -76,6 +95,15 @@ function showReport(r) {
   }));
 }
 
+// "one body", "two bodies, one with a hole", ...: what the alternative would make.
+const COUNT = ['no', 'one', 'two', 'three', 'four', 'five'];
+function shapeWords({ genus, components }) {
+  const bodies = components === 1 ? 'one body' : `${COUNT[components] ?? components} bodies`;
+  if (!genus) return bodies;
+  const holes = genus === 1 ? 'a hole' : `${COUNT[genus] ?? genus} holes`;
+  return components === 1 ? `with ${holes}` : `${bodies}, ${holes}`;
+}
+
 function setAlternatives(alts) {
   const sel = $('alternative');
   const current = sel.value;
@@ -83,7 +111,8 @@ function setAlternatives(alts) {
   sel.replaceChildren(...(alts.length ? alts : [null]).map((a, i) => {
     const o = document.createElement('option');
     o.value = String(i);
-    o.textContent = a ? `${i + 1}: genus ${a.genus}, ${a.components} part(s), energy ${a.energy.toFixed(2)}` : 'best';
+    o.textContent = a ? `${i + 1}: ${shapeWords(a)}` : 'best';
+    if (a) o.title = `genus ${a.genus}, ${a.components} part(s), completion energy ${a.energy.toFixed(2)}`;
     return o;
   }));
   sel.value = Number(current) < Math.max(1, alts.length) ? current : '0';
@@ -91,7 +120,8 @@ function setAlternatives(alts) {
 
 // One round: complete and mesh the current drawing; a newer round aborts this one.
 let debounce = null;
-function schedule(delay = 350) {
+// A finished stroke is sent at once; sliders wait for the hand to settle.
+function schedule(delay = 40) {
   clearTimeout(debounce);
   debounce = setTimeout(run, delay);
 }
@@ -104,6 +134,8 @@ async function run() {
     state.overlay = null;
     canvasView.overlay = null;
     meshView.clear();
+    document.body.classList.remove('stale');
+    updateExport();
     clearError();
     $('report').replaceChildren();
     $('fit-badge').hidden = true;
@@ -113,6 +145,12 @@ async function run() {
   }
   const body = JSON.stringify(model.toJSON());
   const strokes = model.strokes;
+  if (body.length > server.maxBodyBytes) {
+    // Not sent: the server would refuse it after a long upload.
+    showError({ info: { kind: 'too_large', message: `This drawing is ${(body.length / 1048576).toFixed(1)} MiB, larger than the server accepts (${(server.maxBodyBytes / 1048576).toFixed(3).replace(/\.?0+$/, '')} MiB).`, hint: 'Delete or simplify the longest strokes.' } });
+    setStatus('The drawing is too large to send.');
+    return;
+  }
   const started = performance.now();
   state.busy = true;
   setStatus('Completing and meshing…', true);
@@ -136,7 +174,20 @@ async function run() {
     state.meshGeneration = generation;
     canvasView.overlay = m.overlay;
     meshView.setMesh(m.mesh.vertices, m.mesh.faces, strokes);
+    document.body.classList.remove('stale');
     showReport(m.report);
+    updateExport();
+    if (canvasView.releasedAt != null) {
+      state.releaseToMeshMs = performance.now() - canvasView.releasedAt;
+      canvasView.releasedAt = null;
+    }
+    // The fit figures follow on the same reply.
+    m.rest.then(({ fit }) => {
+      if (generation !== state.generation || state.report !== m.report) return;
+      m.report.fit = fit;
+      state.fitGeneration = generation;
+      showReport(m.report);
+    }).catch(() => {});
     canvasView.render();
   });
   try {
@@ -148,12 +199,12 @@ async function run() {
     setStatus(`Mesh ready: ${state.report.vertices} vertices, genus ${state.report.genus}, ${state.report.closed ? 'closed' : 'open'} (${Math.round(performance.now() - started)} ms)`);
   } catch (e) {
     if (isAbort(e) || generation !== state.generation) return;
-    // Keep the drawing and the last good mesh; say what is wrong and where.
+    // Keep the drawing and the last good mesh (dimmed: it is an older drawing's); say what is
+    // wrong and where.
     state.report = null;
-    meshView.clear();
-    $('fit-badge').hidden = true;
-    $('report').replaceChildren();
+    document.body.classList.add('stale');
     if (!completed) canvasView.overlay = state.overlay = null; // else the hidden contours still hold
+    updateExport();
     showError(e);
     setStatus('The drawing could not be meshed.');
   } finally {
@@ -175,6 +226,8 @@ model.onChange(() => {
   requester.supersede();
   canvasView.overlay = state.overlay = null; // it described the previous drawing
   setAlternatives([]);        // so did the ranked completions
+  state.report = null;
+  updateExport();
   clearError();
   if (model.strokes.length) setStatus('Waiting for the drawing to settle…');
   canvasView.render();
@@ -205,9 +258,9 @@ window.addEventListener('keydown', (e) => {
 });
 
 // --- parameters ----------------------------------------------------------------------
-for (const id of ['resolution', 'inflation', 'smoothing']) {
+for (const id of ['resolution', 'inflation']) {
   const input = $(id);
-  input.addEventListener('input', () => { input.nextElementSibling.value = input.value; schedule(450); });
+  input.addEventListener('input', () => { input.nextElementSibling.value = input.value; schedule(250); });
 }
 $('auto-orient').onchange = () => schedule(0);
 $('alternative').onchange = () => schedule(0);
@@ -216,10 +269,44 @@ $('show-contours').onchange = (e) => meshView.setShowContours(e.target.checked);
 $('wireframe').onchange = (e) => meshView.setWireframe(e.target.checked);
 $('reset-view').onclick = () => meshView.resetView();
 
+// The loaded example or file stays named (and the example chosen in the gallery) until the
+// drawing is edited.
+let named = null;
+function nameDrawing(name, exampleFile = '') {
+  named = { strokes: model.strokes };
+  $('gallery').value = exampleFile;
+  $('drawing-name').textContent = name;
+}
+model.onChange(() => {
+  if (named && model.strokes === named.strokes) return;
+  named = null;
+  $('gallery').value = '';
+  $('drawing-name').textContent = model.strokes.length ? 'your drawing' : '';
+});
+
+// Export needs a mesh of the current drawing.
+function updateExport() {
+  const ready = !!state.report && model.strokes.length > 0;
+  for (const b of document.querySelectorAll('button.export')) b.disabled = !ready;
+}
+
 // --- files ---------------------------------------------------------------------------
 function loadStrokes(strokes) {
   model.load(strokes);
   canvasView.fit();
+}
+
+// A JSON drawing, parsed and thinned on a worker thread.
+function readInWorker(file) {
+  return new Promise((resolve, reject) => {
+    const worker = new Worker('open-worker.js', { type: 'module' });
+    worker.onmessage = ({ data }) => {
+      worker.terminate();
+      if (data.error) reject(new Error(data.error)); else resolve(data.strokes);
+    };
+    worker.onerror = (e) => { worker.terminate(); reject(new Error(e.message || 'could not read the file')); };
+    worker.postMessage(file);
+  });
 }
 
 $('open').onchange = async (e) => {
@@ -227,14 +314,16 @@ $('open').onchange = async (e) => {
   e.target.value = '';
   if (!file) return;
   try {
-    const text = await readFile(file);
-    if (/\.svg$/i.test(file.name) || text.trimStart().startsWith('<')) {
+    const svg = /\.svg$/i.test(file.name) || /^\s*</.test(await file.slice(0, 256).text());
+    if (svg) {
+      const text = await readFile(file);
       const sketch = await requester.convert(text, 'image/svg+xml'); // the library's SVG reader
       loadStrokes(parseSketchJson(JSON.stringify(sketch)));
     } else {
-      loadStrokes(parseSketchJson(text));
+      loadStrokes(await readInWorker(file));
     }
     setStatus(`Opened ${file.name}`);
+    nameDrawing(file.name);
   } catch (err) {
     showError({ info: { message: `${file.name}: ${err.info?.message || err.message}` } });
   }
@@ -248,7 +337,7 @@ for (const b of document.querySelectorAll('button.export')) {
     if (!model.strokes.length) return;
     setStatus(`Exporting ${format.toUpperCase()}…`, true);
     try {
-      const { blob } = await requester.exportMesh(JSON.stringify(model.toJSON()), params(), format);
+      const { blob } = await requester.exportMesh(JSON.stringify(model.toJSON()), params(true), format);
       download(blob, `smoothsketch.${format}`);
       setStatus(`Exported smoothsketch.${format} (${blob.size} bytes)`);
     } catch (err) {
@@ -259,6 +348,15 @@ for (const b of document.querySelectorAll('button.export')) {
 }
 
 // --- gallery -------------------------------------------------------------------------
+async function loadExample(file, name) {
+  try {
+    loadStrokes(parseSketchJson(await (await fetch(file)).text()));
+    nameDrawing(name, file);
+  } catch (err) {
+    showError({ info: { message: `${file}: ${err.message}` } });
+  }
+}
+const START_EXAMPLE = 'bean';
 fetch('examples/index.json').then((r) => r.json()).then((list) => {
   for (const ex of list) {
     const o = document.createElement('option');
@@ -266,14 +364,11 @@ fetch('examples/index.json').then((r) => r.json()).then((list) => {
     o.textContent = `${ex.name} (${ex.strokes} stroke${ex.strokes === 1 ? '' : 's'})`;
     $('gallery').append(o);
   }
+  // Something to look at and turn around from the start, unless the user already drew.
+  const start = list.find((e) => e.name === START_EXAMPLE) || list[0];
+  if (start && !model.strokes.length && !new URLSearchParams(location.search).has('empty')) loadExample(start.file, start.name);
 }).catch(() => {});
-$('gallery').onchange = async (e) => {
+$('gallery').onchange = (e) => {
   const file = e.target.value;
-  if (!file) return;
-  try {
-    loadStrokes(parseSketchJson(await (await fetch(file)).text()));
-  } catch (err) {
-    showError({ info: { message: `${file}: ${err.message}` } });
-  }
-  e.target.value = '';
+  if (file) loadExample(file, e.target.selectedOptions[0].textContent.replace(/ \(.*$/, ''));
 };

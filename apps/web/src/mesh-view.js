@@ -29,6 +29,17 @@ export class MeshView {
     this.showContours = true;
     this.wireframe = false;
     this.triangles = 0;
+    // One material for every mesh, its shaders compiled and drawn once now: doing that when the
+    // first mesh arrives stalls the page (about a second with software WebGL).
+    this.material = new THREE.MeshStandardMaterial({ color: 0xc9d7ee, roughness: 0.55, metalness: 0.05,
+      flatShading: false, side: THREE.FrontSide });
+    const warm = new THREE.Mesh(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0)]), this.material);
+    warm.geometry.computeVertexNormals();
+    this.scene.add(warm);
+    this.renderer.compile(this.scene, this.camera);
+    this.renderer.render(this.scene, this.camera); // software WebGL compiles at the first draw
+    this.scene.remove(warm);
+    warm.geometry.dispose();
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
   }
@@ -49,9 +60,8 @@ export class MeshView {
     g.setIndex(faces);
     g.computeVertexNormals();
     g.computeBoundingSphere();
-    const material = new THREE.MeshStandardMaterial({ color: 0xc9d7ee, roughness: 0.55, metalness: 0.05,
-      flatShading: false, wireframe: this.wireframe, side: THREE.FrontSide });
-    this.mesh = new THREE.Mesh(g, material);
+    this.material.wireframe = this.wireframe;
+    this.mesh = new THREE.Mesh(g, this.material);
     this.scene.add(this.mesh);
     this.setContours(strokes);
     this.resetView();
@@ -80,7 +90,6 @@ export class MeshView {
     if (this.mesh) {
       this.scene.remove(this.mesh);
       this.mesh.geometry.dispose();
-      this.mesh.material.dispose();
       this.mesh = null;
     }
     this.render();

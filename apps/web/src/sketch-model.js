@@ -3,6 +3,10 @@
 // Every edit replaces the stroke list (strokes are small), so history is a list of snapshots.
 
 export const SNAP_FRACTION = 0.01; // T-junction tolerance: 1% of the drawing diagonal, as the server
+// Points closer than this (fraction of the drawing diagonal) to the thinned line are dropped:
+// far below the server's resampling (1% of the half-diagonal), so the mesh does not change.
+export const THIN_FRACTION = 0.0005;
+export const THIN_ABOVE = 2000; // points in a stroke
 
 export class SketchModel {
   constructor() {
@@ -29,7 +33,7 @@ export class SketchModel {
     this.edit(this.strokes.map((s, k) => (k === i ? { ...s, points: [...s.points].reverse() } : s)));
   }
   clear() { if (this.strokes.length) this.edit([]); }
-  load(strokes) { this.edit(strokes.map((s) => ({ points: s.points.map((p) => [p[0], p[1]]), closed: !!s.closed }))); }
+  load(strokes) { this.edit(thinLongStrokes(strokes)); }
 
   undo() {
     if (!this.undoStack.length) return false;
@@ -114,8 +118,10 @@ export function endpointKinds(strokes, extraPoints = []) {
   return { tolerance: tol, endpoints: out };
 }
 
-// Pointer samples -> a stroke: drop near-duplicates, close it when it ends near its start.
-export function finishStroke(raw, diagonalHint) {
+// Pointer samples -> a stroke: drop near-duplicates, close it when it ends near its start
+// (within CLOSE_FRACTION of its length, or closeDistance drawing units: a few screen pixels).
+export const CLOSE_FRACTION = 0.08;
+export function finishStroke(raw, diagonalHint, closeDistance = 0) {
   const pts = [];
   const minStep = Math.max(0.5, diagonalHint * 0.002);
   for (const p of raw) {
@@ -126,8 +132,9 @@ export function finishStroke(raw, diagonalHint) {
   let length = 0;
   for (let i = 1; i < pts.length; i++) length += Math.hypot(pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1]);
   const gap = Math.hypot(pts[0][0] - pts.at(-1)[0], pts[0][1] - pts.at(-1)[1]);
-  // Closed when the end comes back to the start: within 5% of the stroke's length.
-  const closed = length > 0 && gap < 0.05 * length;
+  // A stroke that comes back near its start was meant to be closed (as Teddy does); a long
+  // stroke needs the end to be far around (a U's ends are a third of its length apart).
+  const closed = length > 0 && (gap < CLOSE_FRACTION * length || (gap < closeDistance && length > 4 * closeDistance));
   if (closed) while (pts.length > 3 && Math.hypot(pts[0][0] - pts.at(-1)[0], pts[0][1] - pts.at(-1)[1]) < minStep) pts.pop();
   return { points: pts, closed };
 }
@@ -142,4 +149,51 @@ export function screenArea(points) {
     a += x0 * y1 - x1 * y0;
   }
   return a / 2;
+}
+
+// Long strokes thinned (they would otherwise freeze drawing and meshing); the rest copied
+// exactly as saved.
+export function thinLongStrokes(strokes) {
+  const tolerance = THIN_FRACTION * bounds(strokes).diagonal;
+  return strokes.map((s) => {
+    const points = s.points.map((p) => [p[0], p[1]]);
+    return { points: points.length > THIN_ABOVE ? thinStroke(points, tolerance, !!s.closed) : points, closed: !!s.closed };
+  });
+}
+
+// Ramer-Douglas-Peucker (iterative, so a 10^6-point stroke cannot overflow the stack): keeps
+// the points that deviate more than `tolerance` from the simplified line, and the ends.
+export function thinStroke(points, tolerance, closed = false) {
+  const n = points.length;
+  if (n <= 3 || !(tolerance > 0)) return points;
+  const keep = new Uint8Array(n);
+  keep[0] = keep[n - 1] = 1;
+  // A closed stroke's ends coincide: split it at its farthest point so the line is defined.
+  let split = -1;
+  if (closed) {
+    let far = -1;
+    for (let i = 1; i < n - 1; i++) {
+      const d = Math.hypot(points[i][0] - points[0][0], points[i][1] - points[0][1]);
+      if (d > far) { far = d; split = i; }
+    }
+    keep[split] = 1;
+  }
+  const stack = split > 0 ? [[0, split], [split, n - 1]] : [[0, n - 1]];
+  while (stack.length) {
+    const [a, b] = stack.pop();
+    if (b - a < 2) continue;
+    const [ax, ay] = points[a], [bx, by] = points[b];
+    const dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+    let worst = -1, at = -1;
+    for (let i = a + 1; i < b; i++) {
+      const [px, py] = points[i];
+      const t = len2 > 0 ? Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / len2)) : 0;
+      const d = Math.hypot(px - ax - t * dx, py - ay - t * dy);
+      if (d > worst) { worst = d; at = i; }
+    }
+    if (worst > tolerance) { keep[at] = 1; stack.push([a, at], [at, b]); }
+  }
+  const out = [];
+  for (let i = 0; i < n; i++) if (keep[i]) out.push(points[i]);
+  return out;
 }
