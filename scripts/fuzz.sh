@@ -46,7 +46,7 @@ seed_dirs() {
   case "$1" in
     json_reader|pipeline) echo tests/data/sketches tests/data/generated tests/data/bad tests/data/extreme fuzz/seeds/json ;;
     svg_reader) echo tests/data/sketches tests/data/bad tests/data/extreme fuzz/seeds/svg ;;
-    api) echo tests/data/sketches tests/data/bad fuzz/seeds/json fuzz/seeds/svg ;;
+    api) echo fuzz/seeds/api tests/data/sketches tests/data/bad fuzz/seeds/json fuzz/seeds/svg ;;
   esac
 }
 status=0
@@ -56,6 +56,10 @@ for t in "${TARGETS[@]}"; do
   for d in $(seed_dirs "$t"); do
     [ -d "$d" ] || continue
     case "$t" in svg_reader) pat='*.svg' ;; *) pat='*.json' ;; esac
+    if [ "$d" = fuzz/seeds/api ]; then
+      cp -n fuzz/seeds/api/* "$corpus/"  # whole requests, small enough to reach the pipeline
+      continue
+    fi
     if [ "$t" = api ]; then
       # A request: endpoint byte, Content-Type line, query line, then the drawing as body.
       find "$d" \( -name '*.json' -o -name '*.svg' \) -size -16k | while read -r f; do

@@ -137,6 +137,12 @@ test('at start an example is loaded, named and meshed; Export needs a mesh', asy
   const legend = await page.locator('#legend').innerText();
   for (const word of ['T-junction', 'cusp', 'hidden cusp', 'hidden contour']) assert.match(legend, new RegExp(word));
   await page.screenshot({ path: join(outDir, 'start.png') });
+  // Open… by keyboard, and the shortcuts listed.
+  await page.focus('#open-button');
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 5000 }), page.keyboard.press('Enter')]);
+  assert.ok(chooser, 'Enter on Open… did not open a file chooser');
+  await chooser.setFiles([]);
+  assert.match(await page.locator('#shortcuts').textContent(), /Ctrl.*undo/);
   await clearDrawing();
   assert.equal(await page.locator('button.export[data-format="glb"]').isDisabled(), true, 'Export is enabled with nothing to export');
   assert.equal(await page.locator('#gallery').inputValue(), '');

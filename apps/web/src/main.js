@@ -309,6 +309,7 @@ function readInWorker(file) {
   });
 }
 
+$('open-button').onclick = () => $('open').click();
 $('open').onchange = async (e) => {
   const file = e.target.files[0];
   e.target.value = '';
