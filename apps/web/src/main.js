@@ -120,8 +120,9 @@ function setAlternatives(alts) {
 
 // One round: complete and mesh the current drawing; a newer round aborts this one.
 let debounce = null;
-// A finished stroke is sent at once; sliders wait for the hand to settle.
-function schedule(delay = 40) {
+// A finished stroke is sent at once (a newer one supersedes it); sliders wait for the hand
+// to settle.
+function schedule(delay = 0) {
   clearTimeout(debounce);
   debounce = setTimeout(run, delay);
 }
