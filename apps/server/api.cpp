@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "server/api.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <new>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +19,11 @@ namespace smoothsketch::server {
 
 using nlohmann::json;
 
+std::string json_text(const json& j) {
+  // Messages can quote the client's bytes, which need not be UTF-8: replace, never throw.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke,
                   int point, const std::string& what, const std::string& hint) {
   // Library messages name options by their library names; say them as this API's parameters.
@@ -29,7 +36,7 @@ Reply error_reply(int status, const std::string& kind, const std::string& messag
             {"hint", said(hint)}};
   Reply r;
   r.status = status;
-  r.body = json{{"error", e}}.dump();
+  r.body = json_text(json{{"error", e}});
   return r;
 }
 
@@ -77,7 +84,8 @@ Sketch parse_sketch(const std::string& body, const std::string& content_type,
 
 PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
   PipelineOptions o;
-  o.surface.resolution = number_param(p, "resolution", 1.0, 0.1, limits.max_resolution);
+  o.surface.resolution = number_param(p, "resolution", std::min(1.0, limits.max_resolution), 0.1,
+                                      limits.max_resolution);
   o.surface.inflation = number_param(p, "inflation", 1.0, 0.0, 4.0);
   o.surface.smoothing = number_param(p, "smoothing", 1.0, 0.0, 4.0);
   o.alternative = static_cast<int>(number_param(p, "alternative", 0, 0, 20));
@@ -132,33 +140,44 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
     if (format != "json" && format != "glb" && format != "obj" && format != "ply" &&
         format != "stl")
       throw BadParam{"parameter 'format' must be json, glb, obj, ply or stl"};
+    const std::string fit = param(params, "fit", "with");
+    if (fit != "with" && fit != "after" && fit != "none")
+      throw BadParam{"parameter 'fit' must be with, after or none"};
     PipelineOptions opt = options_from(params, limits);
     opt.cancelled = std::move(cancelled);
     const Sketch sketch = parse_sketch(body, content_type, pipeline_deadline(opt));
-    const PipelineResult result = run_pipeline(sketch, opt);
-    json report = report_json(sketch, result, opt);
+    auto result = std::make_shared<const PipelineResult>(run_pipeline(sketch, opt));
+    json report = report_json(*result, opt);
+    // Exports always carry the fit; the page's JSON can have it later or never.
+    if (format == "json" && fit != "with") report.erase("fit");
     Reply r;
     if (format != "json") {
-      r.body = encode_mesh(result.mesh, format);
+      r.body = encode_mesh(result->mesh, format);
       r.content_type = format == "glb"   ? "model/gltf-binary"
                        : format == "obj" ? "text/plain; charset=utf-8"
                                          : "application/octet-stream";
-      r.headers["X-Smoothsketch-Report"] = report.dump();
+      r.headers["X-Smoothsketch-Report"] = json_text(report);
       r.headers["Content-Disposition"] = "attachment; filename=\"smoothsketch." + format + "\"";
       return r;
     }
-    const CompletionAlternative* alt = result.completion.alternatives.empty()
+    const CompletionAlternative* alt = result->completion.alternatives.empty()
                                            ? nullptr
-                                           : &result.completion.alternatives[opt.alternative];
+                                           : &result->completion.alternatives[opt.alternative];
     json faces = json::array();
-    for (const Tri& f : result.mesh.faces)
+    for (const Tri& f : result->mesh.faces)
       for (int i : f) faces.push_back(i);
     // Splice the big vertex array in as text so it is serialized once, in single precision.
     json rest = {{"report", report},
-                 {"overlay", overlay_json(result.prepared, result.labeled, alt)}};
+                 {"overlay", overlay_json(result->prepared, result->labeled, alt)}};
     r.body = "{\"format\":\"smoothsketch-mesh-reply\",\"version\":1,\"mesh\":{\"vertices\":" +
-             float_json_array_vertices(result.mesh) + ",\"faces\":" + faces.dump() + "}," +
-             rest.dump().substr(1);
+             float_json_array_vertices(result->mesh) + ",\"faces\":" + faces.dump() + "}," +
+             json_text(rest).substr(1);
+    if (fit == "after") {
+      r.content_type = "application/x-ndjson; charset=utf-8";
+      r.then = [result] {
+        return json_text(json{{"fit", fit_json(result->prepared, result->mesh)}});
+      };
+    }
     return r;
   });
 }
@@ -201,7 +220,7 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
                      {"complete", std::chrono::duration<double, std::milli>(t2 - t1).count()}};
     deadline.check("completing the drawing");
     Reply r;
-    r.body = j.dump();
+    r.body = json_text(j);
     return r;
   });
 }
