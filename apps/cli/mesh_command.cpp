@@ -140,8 +140,9 @@ void add_mesh_command(CLI::App& app, Action& action) {
           // The same fit figures `smoothsketch eval` prints, for the mesh just written.
           // Extreme coordinates (near 1e308) can defeat the rasterizer: the mesh still counts.
           try {
+            // Against the drawing as used (joined, re-oriented), as the web app reports it.
             j["fit"] = nlohmann::json::parse(
-                fit_report_json(evaluate_fit(read_sketch_file(args->input), result.mesh)));
+                fit_report_json(evaluate_fit(drawing_as_used(result.prepared), result.mesh)));
           } catch (const std::exception& e) {
             j["fit"] = {{"error", e.what()}};
           }

@@ -28,17 +28,6 @@ json stroke_points_json(const Frame& f, const std::vector<Vec2>& points) {
 }
 }  // namespace
 
-Sketch drawing_as_used(const PreparedSketch& prepared) {
-  Sketch s;
-  for (const Stroke& st : prepared.strokes) {
-    Stroke out{{}, st.closed};
-    out.points.reserve(st.points.size());
-    for (Vec2 p : st.points) out.points.push_back(prepared.frame.to_screen(p));
-    s.strokes.push_back(std::move(out));
-  }
-  return s;
-}
-
 json overlay_json(const PreparedSketch& prepared, const LabeledDrawing& labeled,
                   const CompletionAlternative* alternative) {
   const Frame& f = prepared.frame;

@@ -18,9 +18,6 @@ nlohmann::json overlay_json(const PreparedSketch& prepared, const LabeledDrawing
 // Ranked completion alternatives, each with its own overlay.
 nlohmann::json alternatives_json(const PreparedSketch& prepared, const Completion& completion);
 
-// The drawing as the pipeline used it (strokes joined and re-oriented), in screen coordinates.
-Sketch drawing_as_used(const PreparedSketch& prepared);
-
 // How well the mesh fits the drawing as used (smoothsketch::evaluate_fit): silhouette IoU,
 // contour distances as fractions of the drawing diagonal, self-intersections; null when not
 // computable.

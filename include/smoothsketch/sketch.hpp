@@ -99,6 +99,10 @@ struct PreparedSketch {
 
 PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options = {});
 
+// The drawing as the pipeline used it (joined, re-oriented, resampled), in the input's screen
+// coordinates: what a mesh's fit to "the drawing" is measured against.
+Sketch drawing_as_used(const PreparedSketch& prepared);
+
 // For reports: input strokes that run against their drawn direction, and the groups of input
 // strokes joined into one (each in order along the joined stroke).
 struct StrokeChanges {
