@@ -29,15 +29,16 @@ void remove_spikes(Polyline& p, bool closed, double tol) {
     }
     return false;
   };
+  // Each pass that changes anything drops a sample, so the passes end; a spike at an open
+  // stroke's last sample is kept and does not count as a change.
   for (bool changed = true; changed && p.size() > (closed ? 3u : 2u);) {
-    changed = false;
+    const std::size_t before = p.size();
     Polyline out;
     out.reserve(p.size());
     const std::size_t n = p.size();
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 c = p[i];
       if (out.size() >= 2 && is_spike(out[out.size() - 2], out.back(), c, tol)) {
-        changed = true;
         if (retraces(out, c)) continue;
         const bool last = i + 1 == n;
         if (!last || closed) {
@@ -49,6 +50,7 @@ void remove_spikes(Polyline& p, bool closed, double tol) {
     }
     p = std::move(out);
     remove_duplicates(p, closed);
+    changed = p.size() < before;
   }
 }
 
