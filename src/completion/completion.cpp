@@ -296,11 +296,8 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   ctx.opening = std::clamp(options.cusp_opening_degrees, 5.0, 10.0) * std::numbers::pi / 180;
   ctx.extra_cusp_penalty = options.extra_cusp_penalty;
   const completion::OuterRegion outer(sketch);
-  std::vector<sketch_detail::Polyline> polylines;
-  std::vector<bool> closed;
-  for (const auto& st : sketch.strokes) polylines.push_back(st.points), closed.push_back(st.closed);
-  const sketch_detail::SegmentGrid stroke_grid(polylines, closed, 0.02);
-  ctx.strokes = &stroke_grid;
+  const completion::VisibleStrokes visible(sketch);
+  ctx.strokes = &visible.grid;
   ctx.outer = outer_region = &outer;
   const Deadline& deadline = options.deadline;
   deadline.check("completion: endpoint table");

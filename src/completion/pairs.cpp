@@ -318,6 +318,23 @@ HiddenPath through_hidden_cusp(int e, int s, const PathContext& ctx, const Meeti
   return through_cusp_path(Pair(e, s, ctx), ctx.opening, 1.0 / 3, h);
 }
 
+namespace {
+std::vector<sketch_detail::Polyline> stroke_lines(const PreparedSketch& s) {
+  std::vector<sketch_detail::Polyline> out;
+  for (const auto& st : s.strokes) out.push_back(st.points);
+  return out;
+}
+std::vector<bool> stroke_closed(const PreparedSketch& s) {
+  std::vector<bool> out;
+  for (const auto& st : s.strokes) out.push_back(st.closed);
+  return out;
+}
+}  // namespace
+
+// Cells of 0.02 in the [-1,1]^2 frame: about one resampled segment each.
+VisibleStrokes::VisibleStrokes(const PreparedSketch& sketch)
+    : lines(stroke_lines(sketch)), closed(stroke_closed(sketch)), grid(lines, closed, 0.02) {}
+
 bool crosses_visible(const HiddenPath& path, const PathContext& ctx) {
   if (!ctx.strokes) return false;
   const auto& P = path.points;

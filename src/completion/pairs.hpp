@@ -20,6 +20,17 @@ struct EndpointGeom {
 
 std::vector<EndpointGeom> endpoint_table(const PreparedSketch& sketch);
 
+// The visible strokes' segments on a grid, for the crossing and clearance tests (it owns the
+// polylines the grid refers to, so it is neither copied nor moved).
+struct VisibleStrokes {
+  explicit VisibleStrokes(const PreparedSketch& sketch);
+  VisibleStrokes(const VisibleStrokes&) = delete;
+  VisibleStrokes& operator=(const VisibleStrokes&) = delete;
+  std::vector<sketch_detail::Polyline> lines;
+  std::vector<bool> closed;
+  sketch_detail::SegmentGrid grid;
+};
+
 struct PathContext {
   const PreparedSketch* sketch = nullptr;
   const std::vector<EndpointGeom>* endpoints = nullptr;

@@ -7,7 +7,6 @@
 #include "completion/completability.hpp"
 #include "completion/hidden_cusp.hpp"
 #include "completion/pairs.hpp"
-#include "sketch/segment_grid.hpp"
 #include "smoothsketch/completion.hpp"
 
 namespace smoothsketch {
@@ -51,11 +50,8 @@ TEST(Figure12, HiddenCuspIsPlacedWhereItCanBeHidden) {
   ctx.sketch = &ps;
   ctx.endpoints = &eps;
   ctx.outer = &outer;
-  std::vector<sketch_detail::Polyline> lines;
-  std::vector<bool> closed;
-  for (const auto& s : ps.strokes) lines.push_back(s.points), closed.push_back(s.closed);
-  const sketch_detail::SegmentGrid grid(lines, closed, 0.02);
-  ctx.strokes = &grid;
+  const completion::VisibleStrokes visible(ps);
+  ctx.strokes = &visible.grid;
   const int e = eps[0].info.is_end ? 0 : 1, s = 1 - e;
   ASSERT_NE(eps[e].info.is_t, eps[s].info.is_t);
 
