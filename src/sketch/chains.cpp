@@ -18,20 +18,15 @@ struct Tip {
 };
 
 Tip make_tip(const Polyline& P, int k, bool is_start, double span) {
-  const int n = static_cast<int>(P.size());
-  double h = 0;
-  for (int i = 0; i < std::min(3, n - 1); ++i)
-    h = std::max(h, is_start ? norm(P[i + 1] - P[i]) : norm(P[n - 1 - i] - P[n - 2 - i]));
   return {k, is_start, is_start ? P.front() : P.back(),
-          is_start ? -1.0 * start_tangent(P, span) : end_tangent(P, span), h};
+          is_start ? -1.0 * start_tangent(P, span) : end_tangent(P, span),
+          end_sampling(P, is_start)};
 }
 
 int tip_index(int stroke, bool is_start) { return 2 * stroke + (is_start ? 0 : 1); }
 
-// How far apart two tips may be and still join: the snap tolerance, widened to the pen's
-// sampling (a gap is at most about one sample), never beyond three tolerances.
 double reach(const Tip& a, const Tip& b, double tol) {
-  return std::min(3 * tol, std::max(tol, 1.5 * std::max(a.spacing, b.spacing)));
+  return pen_reach(tol, std::max(a.spacing, b.spacing));
 }
 
 // Pieces that overlap by more than a sample: each end lies on the other piece, behind the
@@ -124,6 +119,18 @@ void close_trimmed(Polyline& p, double r, double span) {
 }
 
 }  // namespace
+
+double end_sampling(const Polyline& p, bool at_start) {
+  const int n = static_cast<int>(p.size());
+  double h = 0;
+  for (int i = 0; i < std::min(3, n - 1); ++i)
+    h = std::max(h, at_start ? norm(p[i + 1] - p[i]) : norm(p[n - 1 - i] - p[n - 2 - i]));
+  return h;
+}
+
+double pen_reach(double tol, double sampling) {
+  return std::min(3 * tol, std::max(tol, 1.5 * sampling));
+}
 
 void join_chains(Work& w) {
   const int n = static_cast<int>(w.strokes.size());

@@ -63,9 +63,11 @@ Plan classify_one(const Work& w, const SegmentGrid& grid,
   const Vec2 p = is_start ? P.front() : P.back();
   const Vec2 t = is_start ? start_tangent(P, 2 * tol) : end_tangent(P, 2 * tol);
   const Vec2 out = is_start ? -1.0 * t : t;
+  // An end aimed at a stroke meets it across a gap of up to about one pen sample.
+  const double reach = pen_reach(tol, w.end_sampling[k][is_start ? 0 : 1]);
 
   std::vector<SegmentRef> near;
-  grid.visit_near(p, 2 * tol, [&](SegmentRef s) {
+  grid.visit_near(p, std::max(2 * tol, reach), [&](SegmentRef s) {
     if (s.stroke == k && !far_on_own(cum[k], s.index, is_start, tol)) return;
     near.push_back(s);
   });
@@ -108,10 +110,11 @@ Plan classify_one(const Work& w, const SegmentGrid& grid,
   plan.is_start = is_start;
   std::vector<int> touched;
   for (auto& [j, c] : cand) {
-    if (c.dist > tol) continue;
+    const bool aimed = c.ray <= reach;
+    if (c.dist > tol && !aimed) continue;
     // Only an end that runs into the stroke is a T: the stroke must lie ahead of it, not
     // beside it (a thin tail, two close parallel strokes).
-    const bool ahead = c.dist <= 1e-3 * tol || c.ray <= 2 * tol || c.over_seg >= 0 ||
+    const bool ahead = c.dist <= 1e-3 * tol || c.ray <= 2 * tol || aimed || c.over_seg >= 0 ||
                        dot(c.nearest - p, out) >= 0.3 * c.dist;
     if (!ahead) continue;
     touched.push_back(j);
@@ -120,7 +123,7 @@ Plan classify_one(const Work& w, const SegmentGrid& grid,
       plan.snap = c.over_point;
       plan.trim_seg = c.over_seg;
     } else {
-      plan.snap = c.ray <= tol ? c.ray_point : c.nearest;
+      plan.snap = c.ray <= tol || c.dist > tol ? c.ray_point : c.nearest;
     }
   }
   if (touched.size() > 1)

@@ -137,6 +137,10 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   }
   deadline.check("preparing the drawing: joining strokes");
 
+  w.end_sampling.clear();
+  for (const Polyline& p : w.strokes)
+    w.end_sampling.push_back({end_sampling(p, true), end_sampling(p, false)});
+
   // Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
   // strokes get a finer spacing so they keep their shape). Count first, allocate after.
   auto spacing_of = [&](double L, bool c) { return std::min(w.spacing, L / (c ? 24.0 : 8.0)); };

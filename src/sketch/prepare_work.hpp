@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The sketch stage's working state between preprocessing steps (world frame).
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct Work {
   std::vector<std::vector<PreparedSketch::Piece>> pieces;  // input pieces of each working stroke
   double tol = 0;                                          // snap tolerance, world units
   double spacing = 0;                                      // resampling spacing, world units
+  // The pen's sampling at each open stroke's start and end, measured before resampling.
+  std::vector<std::array<double, 2>> end_sampling;
   const Sketch* input = nullptr;
 
   // Index of the input point of input stroke `source` nearest to world point w (-1 if none),
@@ -49,6 +52,14 @@ std::vector<int> orient_strokes(Work& w, std::vector<Endpoint>& endpoints);
 
 // Reverses working stroke k, remapping endpoints that lie on it or on it as occluder.
 void reverse_stroke(Work& w, std::vector<Endpoint>& endpoints, int k);
+
+// The pen's sampling at one end of a stroke: the longest of its last three segments.
+double end_sampling(const Polyline& p, bool at_start);
+
+// How far apart two ends (or an end and the stroke it runs into) may be and still meet: the
+// snap tolerance, widened to the pen's sampling (a gap is at most about one sample), never
+// beyond three tolerances.
+double pen_reach(double tol, double sampling);
 
 // Nesting depth of each closed stroke among the closed strokes (-1 for open strokes).
 std::vector<int> nesting_depths(const std::vector<Polyline>& strokes,

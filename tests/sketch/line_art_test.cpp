@@ -118,6 +118,38 @@ TEST(LineArt, ThreeEndsMeetingAreAJoinedOccluderAndAStemsT) {
   }
 }
 
+TEST(LineArt, AStemStoppingOnePenSampleShortOfItsOccluderIsATJunction) {
+  // A stem drawn inwards towards a circle, its last sample one pen sample short of it. Drawn
+  // with coarse samples (3% of the drawing's diagonal apart) the pen would have touched
+  // the circle at the next sample: a T-junction. The same gap drawn with fine samples is
+  // deliberate: the stem ends in a cusp.
+  for (const double step : {12.0, 2.0}) {
+    SCOPED_TRACE(step);
+    Stroke circle = arc(0, 0, 100, 0, 2 * kPi);
+    circle.points.pop_back();
+    circle.closed = true;
+    const double gap = 10;  // 2.5% of the diagonal: beyond the 1% snap tolerance
+    Stroke stem;            // from outside the circle towards it, ending `gap` short
+    for (double x = -250; x <= -100 - gap + 1e-9; x += step) stem.points.push_back({x, 0});
+    if (stem.points.back().x < -100 - gap - 1e-9) stem.points.push_back({-100 - gap, 0});
+    Sketch s;
+    s.strokes = {circle, stem};
+    const PreparedSketch p = prepare_sketch(s);
+    ASSERT_EQ(p.endpoints.size(), 2u);
+    const Endpoint& near_end =
+        norm(p.frame.to_screen(p.endpoints[0].position) - Vec2{-100, 0}) <
+                norm(p.frame.to_screen(p.endpoints[1].position) - Vec2{-100, 0})
+            ? p.endpoints[0]
+            : p.endpoints[1];
+    if (step > 10) {
+      EXPECT_EQ(near_end.kind, EndpointKind::TJunction);
+      EXPECT_NEAR(norm(p.frame.to_screen(near_end.position) - Vec2{-100, 0}), 0, 0.5);
+    } else {
+      EXPECT_EQ(near_end.kind, EndpointKind::Cusp);
+    }
+  }
+}
+
 TEST(LineArt, StrokesDoublingBackForAFewSamplesAreCleaned) {
   // A closed circle whose pen goes back over itself for two samples in two places, plus a
   // duplicate point: the same circle as drawn cleanly.
