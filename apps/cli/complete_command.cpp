@@ -46,7 +46,7 @@ void add_complete_command(CLI::App& app, Action& action) {
         PrepareOptions po;
         orient_from_name(args->orient, &po.orient);
         PreparedSketch prepared = prepare_sketch(read_sketch_file(args->input), po);
-        const Completion c = complete_choosing_directions(prepared, {});
+        const Completion c = complete_choosing_directions(prepared, {}, args->alternative);
         write_file_atomically(args->svg, completion_svg(prepared, c, args->alternative));
         if (!args->json.empty())
           write_file_atomically(

@@ -198,14 +198,14 @@ Reply api_complete(const std::string& body, const std::string& content_type, con
     check_endpoint_limit(prepared, opt.limits);
     const auto t1 = std::chrono::steady_clock::now();
     json j = {{"format", "smoothsketch-complete-reply"}, {"version", 1}};
-    if (!prepared.has_endpoints()) {
-      // Closed strokes only: already complete, nothing hidden.
+    if (!prepared.has_endpoints() && prepared.reversible.empty()) {
+      // Closed strokes only, none inside another: already complete, nothing hidden.
       std::vector<std::vector<Vec2>> closed;
       for (const Stroke& s : prepared.strokes) closed.push_back(s.points);
       j["overlay"] = overlay_json(prepared, closed_strokes_as_labeled_drawing(closed), nullptr);
       j["alternatives"] = json::array();
     } else {
-      const Completion c = complete_choosing_directions(prepared, opt.completion);
+      const Completion c = complete_choosing_directions(prepared, opt.completion, opt.alternative);
       if (c.alternatives.empty())
         throw NotCompletableError("no consistent completion of the drawing exists");
       const int k = std::min<int>(opt.alternative, static_cast<int>(c.alternatives.size()) - 1);

@@ -108,6 +108,7 @@ json alternatives_json(const PreparedSketch& prepared, const Completion& complet
                    {"score", a.score},
                    {"genus", a.genus},
                    {"components", a.components},
+                   {"reversed_strokes", input_strokes(prepared, a.reversed_strokes)},
                    {"paths", paths},
                    {"overlay", overlay_json(prepared, a.labeled, &a)}});
   }

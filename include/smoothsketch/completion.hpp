@@ -59,7 +59,14 @@ struct CompletionAlternative {
     int sheets = 0;
   };
   std::vector<Face> faces;  // bounded faces of the completed drawing with their sheet counts
+  // Prepared strokes this reading runs the other way from the first alternative's directions
+  // (complete_choosing_directions lists readings of other directions too); empty for most.
+  std::vector<int> reversed_strokes;
 };
+
+// Whether two readings imply the same topology with likelihoods within a factor of about 1%:
+// such readings are listed once.
+bool same_topology_and_likelihood(const CompletionAlternative& a, const CompletionAlternative& b);
 
 // A candidate pairing with its best path, for reports.
 struct CandidatePair {
@@ -85,6 +92,7 @@ struct CompletionOptions {
   double component_penalty = 1.7;   // prior per component beyond the first
   double extra_cusp_penalty = 0.0;  // prior per hidden cusp beyond the paper's minimum
   int candidates_per_endpoint = 8;  // nearest S endpoints scored for each E endpoint
+  int search_rounds = 3;  // beams tried while none is consistent (each 4x wider, 2x the candidates)
   double cusp_opening_degrees =
       10;             // hidden branch opening at every cusp (5-10; varied up to 1.5x)
   Deadline deadline;  // polled by the pair scoring and the configuration search (and labeling)

@@ -94,6 +94,9 @@ struct PreparedSketch {
   std::vector<std::vector<Piece>> pieces;
   // Open strokes whose direction no rule fixed (the completion's energy decides them).
   std::vector<int> undecided;
+  // Closed strokes inside others, free of T-junctions: holes or parts in front. They keep the
+  // direction drawn (or the nesting rule's); their reversals are offered as alternatives.
+  std::vector<int> reversible;
   bool has_endpoints() const { return !endpoints.empty(); }
 };
 
@@ -110,6 +113,8 @@ struct StrokeChanges {
   std::vector<std::vector<int>> joined;
 };
 StrokeChanges stroke_changes(const PreparedSketch& sketch);
+// The input strokes the given prepared strokes are made of, sorted.
+std::vector<int> input_strokes(const PreparedSketch& sketch, const std::vector<int>& prepared);
 
 // The orient option's names: "infer" (or "auto"), "keep" (or "as-drawn"). False for others.
 bool orient_from_name(const std::string& name, PrepareOptions::Orient* orient);
@@ -117,7 +122,7 @@ inline constexpr const char* kOrientHelp =
     "infer (default: join pieces, infer every stroke's direction) | keep (as drawn); "
     "auto = infer, as-drawn = keep";
 
-// The same drawing with the given open strokes reversed (endpoints, tangents and T-junction
+// The same drawing with the given strokes reversed (endpoints, tangents and T-junction
 // indices follow; pieces record the reversal).
 PreparedSketch reverse_strokes(const PreparedSketch& sketch, const std::vector<int>& strokes);
 

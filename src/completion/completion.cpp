@@ -196,9 +196,7 @@ bool same_reading(const CompletionAlternative& a, const CompletionAlternative& b
     std::sort(p.begin(), p.end());
     return p;
   };
-  if (pairing(a) == pairing(b)) return true;
-  return a.genus == b.genus && a.components == b.components &&
-         std::abs(a.score - b.score) < kSameReadingScore;
+  return pairing(a) == pairing(b) || same_topology_and_likelihood(a, b);
 }
 
 // Beam search over E endpoints in a fixed order (most confident first): each state extends by
@@ -349,7 +347,7 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   Vec2 last_where{NAN, NAN};
   bool have_reason = false;
   int width = std::max(1, options.keep_configurations);
-  for (int round = 0; round < 3 && good.empty(); ++round, width *= 4) {
+  for (int round = 0; round < options.search_rounds && good.empty(); ++round, width *= 4) {
     if (round > 0) K *= 2, take_candidates();
     for (const Config& cfg :
          beam_search(order, candidates, S, cache, width, eps.size(), deadline)) {
@@ -402,6 +400,11 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   std::sort(result.pairs.begin(), result.pairs.end(),
             [](auto& a, auto& b) { return a.energy < b.energy; });
   return result;
+}
+
+bool same_topology_and_likelihood(const CompletionAlternative& a, const CompletionAlternative& b) {
+  return a.genus == b.genus && a.components == b.components &&
+         std::abs(a.score - b.score) < kSameReadingScore;
 }
 
 }  // namespace smoothsketch

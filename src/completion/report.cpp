@@ -199,6 +199,7 @@ std::string completion_json(const PreparedSketch& s, const Completion& completio
                     {"genus", a.genus},
                     {"components", a.components},
                     {"euler_characteristic", a.euler_characteristic},
+                    {"reversed_strokes", input_strokes(s, a.reversed_strokes)},
                     {"paths", paths}});
   }
   j["alternatives"] = alts;

@@ -1,6 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Directions of the strokes no rule decided, chosen by the completion each set of directions
-// gives: the lowest-scoring consistent completion wins.
+// gives: the lowest-scoring consistent completion wins, and the readings other directions give
+// are listed among the alternatives.
 #include <algorithm>
+#include <iterator>
 #include <optional>
 
 #include "smoothsketch/error.hpp"
@@ -11,23 +14,64 @@ namespace {
 
 constexpr int kExhaustiveStrokes = 4;  // up to 2^4 completions; beyond, one stroke at a time
 
+// One set of reversals (sorted prepared-stroke indices) and what it completes to.
 struct Tried {
+  std::vector<int> flips;
   PreparedSketch sketch;
   Completion completion;
   double score;
 };
 
-// The completion of `sketch`, or nothing when it has none (other errors propagate).
-std::optional<Tried> try_complete(PreparedSketch sketch, const CompletionOptions& options) {
-  try {
-    Completion c = complete_drawing(sketch, options);
-    if (c.alternatives.empty()) return std::nullopt;
-    const double score = c.alternatives.front().score;
-    return Tried{std::move(sketch), std::move(c), score};
-  } catch (const NotCompletableError&) {
-    return std::nullopt;
+std::vector<int> toggled(std::vector<int> set, const std::vector<int>& strokes) {
+  for (int s : strokes) {
+    const auto it = std::find(set.begin(), set.end(), s);
+    if (it == set.end())
+      set.push_back(s);
+    else
+      set.erase(it);
   }
+  std::sort(set.begin(), set.end());
+  return set;
 }
+
+// The completions of `base` under sets of reversals, each tried once.
+class DirectionTrials {
+ public:
+  explicit DirectionTrials(const PreparedSketch& base) : base_(base) {}
+
+  // Index of the trial of `flips`, or -1 when those directions have no completion (other
+  // errors propagate).
+  int attempt(std::vector<int> flips, const CompletionOptions& options) {
+    std::sort(flips.begin(), flips.end());
+    for (std::size_t i = 0; i < tried_.size(); ++i)
+      if (tried_[i].flips == flips) return static_cast<int>(i);
+    if (std::find(failed_.begin(), failed_.end(), flips) != failed_.end()) return -1;
+    PreparedSketch sketch = flips.empty() ? base_ : reverse_strokes(base_, flips);
+    try {
+      Completion c = complete_drawing(sketch, options);
+      if (!c.alternatives.empty()) {
+        const double score = c.alternatives.front().score;
+        tried_.push_back({std::move(flips), std::move(sketch), std::move(c), score});
+        return static_cast<int>(tried_.size()) - 1;
+      }
+    } catch (const NotCompletableError&) {
+    }
+    failed_.push_back(std::move(flips));
+    return -1;
+  }
+  // The better of two trials (-1: none).
+  int better(int a, int b) const {
+    if (a < 0) return b;
+    if (b < 0) return a;
+    return tried_[b].score < tried_[a].score ? b : a;
+  }
+  std::vector<Tried>& all() { return tried_; }
+
+ private:
+  const PreparedSketch& base_;
+  std::vector<Tried> tried_;
+  std::vector<std::vector<int>> failed_;
+};
 
 bool drawn_as_is(const PreparedSketch& s) {
   for (const auto& pieces : s.pieces)
@@ -36,36 +80,105 @@ bool drawn_as_is(const PreparedSketch& s) {
   return true;
 }
 
-}  // namespace
+// Every subset of `strokes` (at most kExhaustiveStrokes of them), as reversals of `from`.
+std::vector<std::vector<int>> subsets(const std::vector<int>& from,
+                                      const std::vector<int>& strokes) {
+  std::vector<std::vector<int>> out;
+  const int k = static_cast<int>(strokes.size());
+  for (int mask = 1; mask < (1 << k); ++mask) {
+    std::vector<int> pick;
+    for (int i = 0; i < k; ++i)
+      if (mask >> i & 1) pick.push_back(strokes[i]);
+    out.push_back(toggled(from, pick));
+  }
+  return out;
+}
 
-Completion complete_choosing_directions(PreparedSketch& sketch, const CompletionOptions& options) {
-  const std::vector<int> undecided = sketch.undecided;
-  if (undecided.empty()) return complete_drawing(sketch, options);
-  std::optional<Tried> best = try_complete(sketch, options);
-  // A drawing whose directions complete as drawn keeps them.
-  if (best && drawn_as_is(sketch)) return std::move(best->completion);
-  auto consider = [&](const std::vector<int>& flip) {
-    std::optional<Tried> t = try_complete(reverse_strokes(sketch, flip), options);
-    if (t && (!best || t->score < best->score)) best = std::move(t);
+// The trial the rules and the energy choose: the drawing as drawn when it completes so,
+// else the lowest score over the reversals of the undecided strokes.
+int choose(DirectionTrials& trials, const PreparedSketch& sketch,
+           const CompletionOptions& options) {
+  int chosen = trials.attempt({}, options);
+  if (chosen >= 0 && drawn_as_is(sketch)) return chosen;
+  const std::vector<int>& undecided = sketch.undecided;
+  if (static_cast<int>(undecided.size()) <= kExhaustiveStrokes) {
+    for (const std::vector<int>& flips : subsets({}, undecided))
+      chosen = trials.better(chosen, trials.attempt(flips, options));
+    return chosen;
+  }
+  for (int s : undecided) {
+    const std::vector<int> from = chosen >= 0 ? trials.all()[chosen].flips : std::vector<int>{};
+    chosen = trials.better(chosen, trials.attempt(toggled(from, {s}), options));
+  }
+  return chosen;
+}
+
+// The chosen trial's readings first (the directions drawn or chosen are the likelier), then
+// those of the other directions tried, by score; readings of the same topology and likelihood
+// are listed once. `source` gets each alternative's trial.
+std::vector<CompletionAlternative> merged_alternatives(std::vector<Tried>& tried, int chosen,
+                                                       int max_alternatives,
+                                                       std::vector<int>& source) {
+  struct Entry {
+    CompletionAlternative alt;
+    int trial;
   };
-  const int k = static_cast<int>(undecided.size());
-  if (k <= kExhaustiveStrokes) {
-    for (int mask = 1; mask < (1 << k); ++mask) {
-      std::vector<int> flip;
-      for (int i = 0; i < k; ++i)
-        if (mask >> i & 1) flip.push_back(undecided[i]);
-      consider(flip);
-    }
-  } else {
-    for (int s : undecided) {
-      const PreparedSketch base = best ? best->sketch : sketch;
-      std::optional<Tried> t = try_complete(reverse_strokes(base, {s}), options);
-      if (t && (!best || t->score < best->score)) best = std::move(t);
+  std::vector<Entry> rest;
+  for (int j = 0; j < static_cast<int>(tried.size()); ++j) {
+    if (j == chosen) continue;
+    for (CompletionAlternative& a : tried[j].completion.alternatives) {
+      a.reversed_strokes = toggled(tried[chosen].flips, tried[j].flips);
+      rest.push_back({std::move(a), j});
     }
   }
-  if (!best) return complete_drawing(sketch, options);  // throws the rules' choice's reason
-  sketch = std::move(best->sketch);
-  return std::move(best->completion);
+  std::stable_sort(rest.begin(), rest.end(),
+                   [](const Entry& a, const Entry& b) { return a.alt.score < b.alt.score; });
+  std::vector<CompletionAlternative> out = std::move(tried[chosen].completion.alternatives);
+  source.assign(out.size(), chosen);
+  for (Entry& e : rest) {
+    if (static_cast<int>(out.size()) >= max_alternatives) break;
+    const bool listed = std::any_of(out.begin(), out.end(), [&](const CompletionAlternative& b) {
+      return same_topology_and_likelihood(e.alt, b);
+    });
+    if (listed) continue;
+    out.push_back(std::move(e.alt));
+    source.push_back(e.trial);
+  }
+  return out;
+}
+
+}  // namespace
+
+Completion complete_choosing_directions(PreparedSketch& sketch, const CompletionOptions& options,
+                                        int alternative) {
+  if (sketch.undecided.empty() && sketch.reversible.empty())
+    return complete_drawing(sketch, options);
+  DirectionTrials trials(sketch);
+  const int chosen = choose(trials, sketch, options);
+  if (chosen < 0) return complete_drawing(sketch, options);  // throws the rules' choice's reason
+  // The other readings: every direction of the strokes the rules left open, when few. Holes
+  // or parts in front are weighed where labeling is all a reading costs: in drawings of
+  // closed strokes only (with endpoints, each reading is a full completion search).
+  std::vector<int> open = sketch.undecided;
+  if (!sketch.has_endpoints())
+    open.insert(open.end(), sketch.reversible.begin(), sketch.reversible.end());
+  // A reading that needs a widened beam to be consistent at all is no likely one: one beam.
+  CompletionOptions one_beam = options;
+  one_beam.search_rounds = 1;
+  if (static_cast<int>(open.size()) <= kExhaustiveStrokes)
+    for (const std::vector<int>& flips : subsets(trials.all()[chosen].flips, open))
+      trials.attempt(flips, one_beam);
+
+  std::vector<Tried>& tried = trials.all();
+  std::vector<int> source;
+  std::vector<CompletionAlternative> alternatives =
+      merged_alternatives(tried, chosen, std::max(1, options.max_alternatives), source);
+  const int n = static_cast<int>(alternatives.size());
+  const int used = source[alternative >= 0 && alternative < n ? alternative : 0];
+  Completion out = std::move(tried[used].completion);
+  out.alternatives = std::move(alternatives);
+  sketch = std::move(tried[used].sketch);
+  return out;
 }
 
 }  // namespace smoothsketch

@@ -88,13 +88,13 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
   });
   check_endpoint_limit(r.prepared, options.limits);
   clock.run("complete", [&] {
-    if (!r.prepared.has_endpoints()) {
+    if (!r.prepared.has_endpoints() && r.prepared.reversible.empty()) {
       r.labeled = closed_strokes_as_labeled_drawing(closed_strokes(r.prepared));
       return;
     }
     CompletionOptions co = options.completion;
     co.deadline = deadline;
-    r.completion = complete_choosing_directions(r.prepared, co);
+    r.completion = complete_choosing_directions(r.prepared, co, options.alternative);
     const int n = static_cast<int>(r.completion.alternatives.size());
     if (options.alternative >= n)
       throw Error("there are only " + std::to_string(n) + " completions; there is no completion " +

@@ -75,7 +75,22 @@ void reverse_stroke(Work& w, std::vector<Endpoint>& endpoints, int k) {
   });
 }
 
-std::vector<int> orient_strokes(Work& w, std::vector<Endpoint>& endpoints) {
+namespace {
+// Closed strokes inside another that end no T-junction's stem: each may be a hole or a part
+// in front, and the rules cannot tell which.
+std::vector<int> reversible_strokes(const Work& w, const std::vector<Endpoint>& endpoints,
+                                    const std::vector<int>& depth) {
+  std::vector<bool> occluder(w.strokes.size(), false);
+  for (const Endpoint& e : endpoints)
+    if (e.kind == EndpointKind::TJunction) occluder[e.occluder] = true;
+  std::vector<int> out;
+  for (std::size_t k = 0; k < w.strokes.size(); ++k)
+    if (w.closed[k] && depth[k] >= 1 && !occluder[k]) out.push_back(static_cast<int>(k));
+  return out;
+}
+}  // namespace
+
+OpenDirections orient_strokes(Work& w, std::vector<Endpoint>& endpoints) {
   const int n = static_cast<int>(w.strokes.size());
   auto evidence = [&] {
     std::vector<double> ev(n, 0.0);
@@ -97,11 +112,12 @@ std::vector<int> orient_strokes(Work& w, std::vector<Endpoint>& endpoints) {
     if (w.closed[k] && depth[k] == 0 && signed_area(w.strokes[k]) < 0) consistent = false;
     if (!w.closed[k] && ev[k] < 0) consistent = false;
   }
-  std::vector<int> undecided;
+  OpenDirections open;
+  open.reversible = reversible_strokes(w, endpoints, depth);
   if (consistent) {
     for (int k = 0; k < n; ++k)
-      if (!w.closed[k] && ev[k] == 0) undecided.push_back(k);
-    return undecided;
+      if (!w.closed[k] && ev[k] == 0) open.undecided.push_back(k);
+    return open;
   }
   // Closed strokes by nesting parity (even depth: counter-clockwise); the T-junction rule then
   // sees their final directions.
@@ -111,12 +127,12 @@ std::vector<int> orient_strokes(Work& w, std::vector<Endpoint>& endpoints) {
   ev = evidence();
   for (int k = 0; k < n; ++k) {
     if (w.closed[k]) continue;
-    if (ev[k] == 0) undecided.push_back(k);
+    if (ev[k] == 0) open.undecided.push_back(k);
     // Undecided: the surface on the side the stroke curves around (the region it and its chord
     // enclose on its left).
     if (ev[k] < 0 || (ev[k] == 0 && signed_area(w.strokes[k]) < 0)) reverse_stroke(w, endpoints, k);
   }
-  return undecided;
+  return open;
 }
 
 }  // namespace smoothsketch::sketch_detail
@@ -159,6 +175,14 @@ StrokeChanges stroke_changes(const PreparedSketch& sketch) {
   }
   std::sort(c.reversed.begin(), c.reversed.end());
   return c;
+}
+
+std::vector<int> input_strokes(const PreparedSketch& sketch, const std::vector<int>& prepared) {
+  std::vector<int> out;
+  for (int k : prepared)
+    for (const PreparedSketch::Piece& p : sketch.pieces.at(k)) out.push_back(p.input_stroke);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace smoothsketch

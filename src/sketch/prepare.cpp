@@ -164,8 +164,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   deadline.check("preparing the drawing: resampling");
   std::vector<Endpoint> endpoints = classify_endpoints(w);
   deadline.check("preparing the drawing: classifying endpoints");
-  std::vector<int> undecided;
-  if (infer) undecided = orient_strokes(w, endpoints);
+  sketch_detail::OpenDirections open;
+  if (infer) open = orient_strokes(w, endpoints);
   check_contacts(w, endpoints);
   deadline.check("preparing the drawing: checking crossings");
   check_outer_orientation(w);
@@ -181,7 +181,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   out.frame = w.frame;
   out.source_stroke = w.source;
   out.pieces = std::move(w.pieces);
-  out.undecided = std::move(undecided);
+  out.undecided = std::move(open.undecided);
+  out.reversible = std::move(open.reversible);
   for (std::size_t k = 0; k < w.strokes.size(); ++k)
     out.strokes.push_back({std::move(w.strokes[k]), w.closed[k]});
   out.endpoints = std::move(endpoints);

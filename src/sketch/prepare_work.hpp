@@ -45,10 +45,16 @@ void remove_spikes(Polyline& p, bool closed, double tol);
 // Drops short open fragments lying along other strokes (left over where pieces overlapped).
 void drop_redundant_fragments(Work& w);
 
+// What the direction rules left open (PreparedSketch::undecided and ::reversible).
+struct OpenDirections {
+  std::vector<int> undecided;
+  std::vector<int> reversible;
+};
+
 // Infers every stroke's direction after classification (closed: nesting parity; open:
 // T-junction sides, outer contours), reversing strokes and remapping `endpoints`, unless the
-// drawing is consistent as drawn. Returns the open strokes no rule decided.
-std::vector<int> orient_strokes(Work& w, std::vector<Endpoint>& endpoints);
+// drawing is consistent as drawn.
+OpenDirections orient_strokes(Work& w, std::vector<Endpoint>& endpoints);
 
 // Reverses working stroke k, remapping endpoints that lie on it or on it as occluder.
 void reverse_stroke(Work& w, std::vector<Endpoint>& endpoints, int k);
