@@ -54,14 +54,13 @@ struct PipelineResult {
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options = {});
 
-// complete_drawing, with the directions of the strokes preparation left undecided
-// (PreparedSketch::undecided) chosen by the lowest-scoring completion among their reversals
-// (every combination for up to 4 strokes, else one stroke at a time). A drawing that completes
-// as drawn keeps its directions. The readings of the other directions of the undecided
-// strokes, and of the reversible ones in drawings without endpoints (when there are at most 4
-// such strokes), follow its readings among the alternatives, by score; each says which strokes
-// it reverses.
-// `sketch` takes the directions of alternative `alternative` (the first when there is no such
+// complete_drawing, with the directions of the strokes preparation left open chosen by the
+// completions (docs/completion.md, "Readings of other directions"): the undecided open strokes,
+// and the reversible closed ones in drawings without endpoints. A drawing that completes as
+// drawn keeps its directions unless closed strokes are weighed; otherwise the lowest-scoring
+// reversal wins. The readings of the other directions (up to 4 weighed strokes) follow its
+// readings among the alternatives, by score; each says which strokes it reverses. `sketch`
+// takes the directions of alternative `alternative` (the first when there is no such
 // alternative), and the completion's endpoints and pairs are those of that sketch.
 Completion complete_choosing_directions(PreparedSketch& sketch, const CompletionOptions& options,
                                         int alternative = 0);

@@ -94,19 +94,32 @@ std::vector<std::vector<int>> subsets(const std::vector<int>& from,
   return out;
 }
 
-// The trial the rules and the energy choose: the drawing as drawn when it completes so,
-// else the lowest score over the reversals of the undecided strokes.
+// The strokes whose directions the completions weigh: the undecided open strokes, and the
+// reversible closed ones where labeling is all a reading costs, in drawings of closed strokes
+// only (with endpoints, each reading is a full completion search).
+std::vector<int> weighed_strokes(const PreparedSketch& sketch) {
+  std::vector<int> out = sketch.undecided;
+  if (!sketch.has_endpoints())
+    out.insert(out.end(), sketch.reversible.begin(), sketch.reversible.end());
+  return out;
+}
+
+// The trial the rules and the energy choose: the drawing as drawn when it completes so and
+// leaves only open strokes undecided, else the lowest score over the weighed strokes'
+// reversals (a circle inside a circle is a hole or a part in front, whichever is likelier,
+// however it was drawn).
 int choose(DirectionTrials& trials, const PreparedSketch& sketch,
            const CompletionOptions& options) {
   int chosen = trials.attempt({}, options);
-  if (chosen >= 0 && drawn_as_is(sketch)) return chosen;
-  const std::vector<int>& undecided = sketch.undecided;
-  if (static_cast<int>(undecided.size()) <= kExhaustiveStrokes) {
-    for (const std::vector<int>& flips : subsets({}, undecided))
+  const std::vector<int> weighed = weighed_strokes(sketch);
+  const bool weighs_closed = weighed.size() > sketch.undecided.size();
+  if (chosen >= 0 && drawn_as_is(sketch) && !weighs_closed) return chosen;
+  if (static_cast<int>(weighed.size()) <= kExhaustiveStrokes) {
+    for (const std::vector<int>& flips : subsets({}, weighed))
       chosen = trials.better(chosen, trials.attempt(flips, options));
     return chosen;
   }
-  for (int s : undecided) {
+  for (int s : weighed) {
     const std::vector<int> from = chosen >= 0 ? trials.all()[chosen].flips : std::vector<int>{};
     chosen = trials.better(chosen, trials.attempt(toggled(from, {s}), options));
   }
@@ -156,12 +169,8 @@ Completion complete_choosing_directions(PreparedSketch& sketch, const Completion
   DirectionTrials trials(sketch);
   const int chosen = choose(trials, sketch, options);
   if (chosen < 0) return complete_drawing(sketch, options);  // throws the rules' choice's reason
-  // The other readings: every direction of the strokes the rules left open, when few. Holes
-  // or parts in front are weighed where labeling is all a reading costs: in drawings of
-  // closed strokes only (with endpoints, each reading is a full completion search).
-  std::vector<int> open = sketch.undecided;
-  if (!sketch.has_endpoints())
-    open.insert(open.end(), sketch.reversible.begin(), sketch.reversible.end());
+  // The other readings: every direction of the weighed strokes, when few.
+  const std::vector<int> open = weighed_strokes(sketch);
   // A reading that needs a widened beam to be consistent at all is no likely one: one beam.
   CompletionOptions one_beam = options;
   one_beam.search_rounds = 1;

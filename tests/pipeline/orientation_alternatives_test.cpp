@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Readings that differ in a stroke's direction are alternatives: a circle inside a circle is a
-// hole or a part in front, and the drawing's directions (or the nesting rule) pick the first.
+// hole or a part in front, the likelier first, whichever way it was drawn.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,39 +46,37 @@ MeshTopology topology_of(const Sketch& s, int alternative) {
 
 }  // namespace
 
-TEST(OrientationAlternatives, ACircleInsideACircleIsAPartInFrontOrAHole) {
-  struct Case {
-    bool inner_ccw;
-    int first_genus, first_components, second_genus, second_components;
-  };
-  // Drawn the same way round: a part in front, as drawn; drawn the other way: a hole.
-  for (const Case c : {Case{true, 0, 2, 1, 1}, Case{false, 1, 1, 0, 2}}) {
-    SCOPED_TRACE(c.inner_ccw);
-    PreparedSketch p = prepare_sketch(ring(c.inner_ccw));
-    const double drawn = signed_area(p.strokes[1].points);
+TEST(OrientationAlternatives, ACircleInsideACircleIsAHoleOrAPartInFront) {
+  // However the inner circle is drawn: first the likelier reading (one body with a hole, by
+  // the one-body prior), then the other (a part in front).
+  for (const bool inner_ccw : {true, false}) {
+    SCOPED_TRACE(inner_ccw);
+    PreparedSketch p = prepare_sketch(ring(inner_ccw));
     const Completion first = complete_choosing_directions(p, {});
     ASSERT_EQ(first.alternatives.size(), 2u);
-    EXPECT_EQ(first.alternatives[0].genus, c.first_genus);
-    EXPECT_EQ(first.alternatives[0].components, c.first_components);
+    EXPECT_EQ(first.alternatives[0].genus, 1);
+    EXPECT_EQ(first.alternatives[0].components, 1);
     EXPECT_TRUE(first.alternatives[0].reversed_strokes.empty());
-    EXPECT_EQ(first.alternatives[1].genus, c.second_genus);
-    EXPECT_EQ(first.alternatives[1].components, c.second_components);
+    EXPECT_EQ(first.alternatives[1].genus, 0);
+    EXPECT_EQ(first.alternatives[1].components, 2);
     EXPECT_EQ(first.alternatives[1].reversed_strokes, std::vector<int>{1});
-    EXPECT_GT(signed_area(p.strokes[1].points) * drawn, 0) << "the first keeps the directions";
+    EXPECT_LT(signed_area(p.strokes[1].points), 0) << "a hole runs clockwise (world frame)";
+    EXPECT_EQ(stroke_changes(p).reversed.size(), inner_ccw ? 1u : 0u);
 
-    PreparedSketch q = prepare_sketch(ring(c.inner_ccw));
+    PreparedSketch q = prepare_sketch(ring(inner_ccw));
     const Completion second = complete_choosing_directions(q, {}, 1);
     ASSERT_EQ(second.alternatives.size(), 2u) << "the same list, whichever is used";
-    EXPECT_EQ(second.alternatives[1].genus, c.second_genus);
-    EXPECT_LT(signed_area(q.strokes[1].points) * drawn, 0) << "the second reverses the inner";
+    EXPECT_EQ(second.alternatives[1].components, 2);
+    EXPECT_GT(signed_area(q.strokes[1].points), 0) << "a part in front runs counter-clockwise";
+    EXPECT_EQ(stroke_changes(q).reversed.size(), inner_ccw ? 0u : 1u);
 
-    const MeshTopology t0 = topology_of(ring(c.inner_ccw), 0);
-    const MeshTopology t1 = topology_of(ring(c.inner_ccw), 1);
+    const MeshTopology t0 = topology_of(ring(inner_ccw), 0);
+    const MeshTopology t1 = topology_of(ring(inner_ccw), 1);
     EXPECT_TRUE(t0.closed() && t1.closed());
-    EXPECT_EQ(t0.genus, c.first_genus);
-    EXPECT_EQ(t0.components, c.first_components);
-    EXPECT_EQ(t1.genus, c.second_genus);
-    EXPECT_EQ(t1.components, c.second_components);
+    EXPECT_EQ(t0.genus, 1);
+    EXPECT_EQ(t0.components, 1);
+    EXPECT_EQ(t1.genus, 0);
+    EXPECT_EQ(t1.components, 2);
   }
 }
 

@@ -17,10 +17,9 @@ struct Expect {
   int genus, components;
 };
 
-inline void check(const Sketch& sketch, Expect e) {
+inline void check(const Sketch& sketch, Expect e, PipelineOptions options = {}) {
   // Geometry, not speed, is under test here (sanitizer builds run several times slower);
   // the program's own time limit has tests of its own.
-  PipelineOptions options;
   options.time_limit_seconds = 300;
   const PipelineResult r = run_pipeline(sketch, options);
   const MeshTopology t = mesh_topology(r.mesh);
@@ -40,7 +39,7 @@ inline void check(const Sketch& sketch, Expect e) {
   EvalOptions eo;
   eo.self_intersections = false;
   eo.raster = 384;
-  const FitReport fit = evaluate_fit(sketch, r.mesh, eo);
+  const FitReport fit = evaluate_fit(drawing_as_used(r.prepared), r.mesh, eo);  // as the apps do
   EXPECT_GE(fit.iou, 0.97);
   EXPECT_LE(fit.drawing_to_mesh.p95, 0.01);
   EXPECT_LE(fit.mesh_to_drawing.p95, 0.01);

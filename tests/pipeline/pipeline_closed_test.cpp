@@ -48,7 +48,16 @@ TEST(PipelineClosed, DisjointShapesAreSeparateComponents) {
 }
 
 TEST(PipelineClosed, SmallShapeInFrontOfLargerOne) {
-  check(merged(circle(200, 200, 120, true), circle(220, 180, 40, true)), {0, 2});
+  // A circle inside a circle is first a hole (one body), then a part in front; drawn the same
+  // way round and taken as drawn, a part in front.
+  const Sketch s = merged(circle(200, 200, 120, true), circle(220, 180, 40, true));
+  check(s, {1, 1});
+  PipelineOptions second;
+  second.alternative = 1;
+  check(s, {0, 2}, second);
+  PipelineOptions as_drawn;
+  as_drawn.prepare.orient = PrepareOptions::Orient::AsDrawn;
+  check(s, {0, 2}, as_drawn);
 }
 
 TEST(PipelineClosed, RingInsideRing) {
