@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Small value types shared by every stage: 2D/3D points and a triangle mesh.
+// Small value types shared by every stage: 2D/3D points, the drawing's frame, a triangle mesh.
 #pragma once
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace smoothsketch {
@@ -45,6 +46,23 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+// "(x, y)" with 6 significant digits: how every message prints a point.
+std::string point_text(Vec2 p);
+
+// Maps screen coordinates to the normalized world frame (y up, drawing in [-1,1]^2, the
+// paper's frame) and back. world = scale * (x_s - cx, -(y_s - cy)).
+struct Frame {
+  double scale = 1, cx = 0, cy = 0;
+  Vec2 to_world(Vec2 s) const { return {scale * (s.x - cx), -scale * (s.y - cy)}; }
+  Vec2 to_screen(Vec2 w) const { return {w.x / scale + cx, -w.y / scale + cy}; }
+  // Mesh output: world (x, y, z) normalized -> drawing units with y = -y_screen.
+  Vec3 to_output(const Vec3& w) const {
+    return {w[0] / scale + cx, w[1] / scale - cy, w[2] / scale};
+  }
+  // A world point as messages print it: in the drawing's coordinates.
+  std::string where(Vec2 w) const { return point_text(to_screen(w)); }
+};
 
 // Indexed triangle mesh, counter-clockwise faces seen from outside.
 struct TriMesh {

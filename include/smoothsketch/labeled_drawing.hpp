@@ -22,6 +22,7 @@ struct LabeledCurve {
 
 struct LabeledDrawing {
   std::vector<LabeledCurve> curves;  // normalized world frame, y up
+  Frame frame;                       // the drawing's, for messages (identity when read from JSON)
 };
 
 // smoothsketch-completed JSON (read: any frame; write: the frame given by the caller).

@@ -31,18 +31,6 @@ Sketch read_sketch_svg(const std::string& text, const Deadline& deadline);
 Sketch read_sketch_file(const std::string& path, const Deadline& deadline);
 std::string write_sketch_json(const Sketch& sketch);
 
-// Maps screen coordinates to the normalized world frame (y up, drawing in [-1,1]^2, the
-// paper's frame) and back. world = scale * (x_s - cx, -(y_s - cy)).
-struct Frame {
-  double scale = 1, cx = 0, cy = 0;
-  Vec2 to_world(Vec2 s) const { return {scale * (s.x - cx), -scale * (s.y - cy)}; }
-  Vec2 to_screen(Vec2 w) const { return {w.x / scale + cx, -w.y / scale + cy}; }
-  // Mesh output: world (x, y, z) normalized -> drawing units with y = -y_screen.
-  Vec3 to_output(const Vec3& w) const {
-    return {w[0] / scale + cx, w[1] / scale - cy, w[2] / scale};
-  }
-};
-
 enum class EndpointKind { TJunction, Cusp };
 
 // An open stroke's free or touching end, in the normalized world frame.

@@ -124,7 +124,7 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& s,
     if (R.outer(beyond) || sheets_at(contours, beyond) != 0) continue;
     bool enclosed = false;
     for (const LabeledCurve& c : contours.curves)
-      enclosed = enclosed || sheets_at(LabeledDrawing{{c}}, beyond) != 0;
+      enclosed = enclosed || sheets_at(LabeledDrawing{{c}, {}}, beyond) != 0;
     if (enclosed)
       return Explanation{
           std::string("ends in a cusp inside a hole of the drawing (at its ") +

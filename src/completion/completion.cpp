@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <numbers>
 #include <set>
@@ -24,13 +23,6 @@ namespace {
 using completion::EndpointGeom;
 using completion::PathContext;
 using completion::PathOption;
-
-std::string at_screen(const PreparedSketch& s, Vec2 w) {
-  const Vec2 p = s.frame.to_screen(w);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", p.x, p.y);
-  return buf;
-}
 
 // A configuration: for each E endpoint (in `order`), the chosen S endpoint and option index.
 struct Config {
@@ -60,6 +52,7 @@ class PairCache {
 LabeledDrawing assemble(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
                         const std::vector<const HiddenPath*>& path_from_stroke_end) {
   LabeledDrawing d;
+  d.frame = s.frame;
   std::vector<int> start_of(s.strokes.size(), -1), end_of(s.strokes.size(), -1);
   for (const auto& g : eps) (g.info.is_end ? end_of : start_of)[g.stroke] = g.info.endpoint;
   std::vector<bool> used(s.strokes.size(), false);
@@ -174,6 +167,7 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
   out.ok = true;
   CompletionAlternative& a = out.alt;
   a.labeled = std::move(r.drawing);
+  a.labeled.frame = s.frame;
   a.euler_characteristic = r.morse_euler_characteristic;
   a.components = r.components;
   a.genus = (2 * r.components - r.morse_euler_characteristic) / 2;
@@ -274,17 +268,17 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   const completion::OuterRegion* outer_region = nullptr;  // built once, below
   auto fail = [&](const std::string& why, Vec2 where) -> Completion {
     if (auto ex = completion::explain_outer_region(sketch, outer_region))
-      throw NotCompletableError(ex->message + " near " + at_screen(sketch, ex->where), ex->stroke);
+      throw NotCompletableError(ex->message + " near " + sketch.frame.where(ex->where), ex->stroke);
     if (outer_region)
       if (auto ex = completion::explain_unbalanced_region(sketch, *outer_region))
         throw NotCompletableError(
-            ex->message + " near " + at_screen(sketch, ex->where) +
+            ex->message + " near " + sketch.frame.where(ex->where) +
                 "; no consistent Huffman labeling was found",
             ex->stroke, -1,
             "check each stroke's direction (surface on its left) and its T-junctions");
     throw NotCompletableError(
         "no consistent Huffman labeling found: " + why +
-            (std::isfinite(where.x) ? " near " + at_screen(sketch, where) : std::string()),
+            (std::isfinite(where.x) ? " near " + sketch.frame.where(where) : std::string()),
         -1, -1, "check each stroke's direction (surface on its left) and its T-junctions");
   };
   if (E.size() != S.size())

@@ -14,12 +14,6 @@ namespace smoothsketch::labeling {
 
 namespace {
 
-std::string at(Vec2 p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.4f, %.4f)", p.x, p.y);
-  return buf;
-}
-
 struct SegRef {
   int curve, seg;
 };
@@ -51,7 +45,7 @@ int winding_number(const std::vector<Vec2>& poly, Vec2 p) {
 }
 
 std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves,
-                                            double min_sine) {
+                                            const Frame& frame, double min_sine) {
   std::vector<SegRef> segs;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (int c = 0; c < static_cast<int>(curves.size()); ++c)
@@ -99,7 +93,7 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
               const double rr = dot(r, r);
               const double a = dot(q - p, r) / rr, b = dot(q2 - p, r) / rr;
               if (std::max(a, b) > 0 && std::min(a, b) < 1)
-                throw Error("two contours overlap near " + at(p) +
+                throw Error("two contours overlap near " + frame.where(p) +
                             " (the completed drawing is not generic)");
             }
             continue;
@@ -110,10 +104,11 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
           if (cell_of(x.x, x0) != cx || cell_of(x.y, y0) != cy)
             continue;  // counted in its own cell
           if (t < 1e-9 || t > 1 - 1e-9 || w < 1e-9 || w > 1 - 1e-9)
-            throw Error("a contour touches another one at " + at(x) +
+            throw Error("a contour touches another one at " + frame.where(x) +
                         " without crossing it (not generic)");
           if (den * den < min_sine * min_sine * dot(r, r) * dot(s, s))
-            throw Error("two contours cross at a grazing angle at " + at(x) + " (not transverse)");
+            throw Error("two contours cross at a grazing angle at " + frame.where(x) +
+                        " (not transverse)");
           out.push_back({segs[i].curve, segs[i].seg, segs[j].curve, segs[j].seg, t, w, x});
         }
     }
@@ -149,13 +144,14 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
         throw Error("a completed curve has a zero-length segment", c, static_cast<int>(i));
   }
   // 1. Insert crossings into both curves.
-  const auto xs = find_crossings(pts, min_sine);
+  const auto xs = find_crossings(pts, in.frame, min_sine);
   std::vector<std::vector<std::vector<std::pair<double, Vec2>>>> cuts(nc);
   for (int c = 0; c < nc; ++c) cuts[c].resize(pts[c].size());
   for (const auto& x : xs) {
     cuts[x.ca][x.sa].push_back({x.ta, x.p});
     cuts[x.cb][x.sb].push_back({x.tb, x.p});
   }
+  A.drawing.frame = in.frame;
   A.drawing.curves.resize(nc);
   for (int c = 0; c < nc; ++c) {
     const LabeledCurve& src = in.curves[c];
@@ -169,7 +165,7 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
       std::sort(cs.begin(), cs.end(), [](auto& a, auto& b) { return a.first < b.first; });
       for (auto& [t, p] : cs) {
         if (p == dst.points.back())
-          throw Error("two crossings coincide at " + at(p) + " (not generic)");
+          throw Error("two crossings coincide at " + in.frame.where(p) + " (not generic)");
         dst.points.push_back(p);
         dst.visible.push_back(src.visible[i]);
       }
@@ -198,7 +194,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
     if (list.size() < 2) continue;
     const Vec2 p{key.first, key.second};
     if (list.size() > 2)
-      throw Error("three contour strands meet at " + at(p) + " (a triple point is not generic)");
+      throw Error("three contour strands meet at " + in.frame.where(p) +
+                  " (a triple point is not generic)");
     Node node;
     node.p = p;
     node.kind = Node::Kind::Crossing;
@@ -228,8 +225,8 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
     for (int k : A.drawing.curves[c].cusps) {
       int& v = A.node_of_point_flat[A.curve_offset[c] + k];
       if (v >= 0)
-        throw Error("a cusp lies on a crossing at " + at(A.drawing.curves[c].points[k]) +
-                    " (not generic)");
+        throw Error("a cusp lies on a crossing at " +
+                    in.frame.where(A.drawing.curves[c].points[k]) + " (not generic)");
       v = static_cast<int>(A.nodes.size());
       A.nodes.push_back({A.drawing.curves[c].points[k], Node::Kind::Cusp, {{c, k, {}, -1, -1}}});
     }
@@ -263,7 +260,7 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
       run.visible = curve.visible[run.begin];
       for (int i = run.begin;; i = (i + 1) % n) {
         if (curve.visible[i] != run.visible)
-          throw Error("a contour changes visibility at " + at(curve.points[i]) +
+          throw Error("a contour changes visibility at " + in.frame.where(curve.points[i]) +
                           ", which is neither a cusp nor a crossing",
                       c, i);
         if ((i + 1) % n == run.end) break;

@@ -67,8 +67,9 @@ struct SegmentCrossing {
   double ta, tb;
   Vec2 p;
 };
+// `frame` says where a refused crossing is in the drawing's coordinates.
 std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves,
-                                            double min_sine = 0);
+                                            const Frame& frame, double min_sine = 0);
 
 bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p);  // crossing-number rule
 int winding_number(const std::vector<Vec2>& closed_poly, Vec2 p);

@@ -2,19 +2,12 @@
 #include "labeling/huffman.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <numeric>
 
 namespace smoothsketch::labeling {
 
 namespace {
-
-std::string at(Vec2 p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.3f, %.3f)", p.x, p.y);
-  return buf;
-}
 
 // Visibility class of a strand through a node: V (visible on both sides), H (hidden on both),
 // T (changes there).
@@ -139,7 +132,9 @@ class Solver {
       case Node::Kind::Cusp: {
         const bool a = run.visible, b = A_.runs[node.passes[0].run_out].visible;
         if (a && b)
-          return fail(k, "a cusp at " + at(node.p) + " has visible contour on both branches",
+          return fail(k,
+                      "a cusp at " + A_.drawing.frame.where(node.p) +
+                          " has visible contour on both branches",
                       node.p),
                  false;
         if (a != b) return continue_with(label + (a ? +1 : -1));
@@ -150,14 +145,14 @@ class Solver {
         const Pass& other = node.passes[1 - mine];
         const char cm = strand_class(A_, me), co = strand_class(A_, other);
         if (cm == 'V' && co == 'V')
-          return fail(
-                     k,
-                     "two visible contours cross at " + at(node.p) + " (one must end in a T there)",
-                     node.p),
+          return fail(k,
+                      "two visible contours cross at " + A_.drawing.frame.where(node.p) +
+                          " (one must end in a T there)",
+                      node.p),
                  false;
         if ((cm == 'T' && co != 'V') || (co == 'T' && cm != 'V'))
           return fail(k,
-                      "a contour changes visibility at " + at(node.p) +
+                      "a contour changes visibility at " + A_.drawing.frame.where(node.p) +
                           " but the contour there is not visible",
                       node.p),
                  false;
@@ -173,7 +168,7 @@ class Solver {
                                            : std::min(label, label + delta);
           if (occluded_min < front_label)
             return fail(k,
-                        "at the hidden crossing " + at(node.p) +
+                        "at the hidden crossing " + A_.drawing.frame.where(node.p) +
                             " the contour behind would be in front",
                         node.p),
                    false;

@@ -30,8 +30,8 @@ int side_sheet(int side) { return side % 65536; }
 
 Error vertex_error(const PlanarGraph& g, int v, const std::string& what) {
   const Vec2 p = g.vertices[v].position;
-  return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")",
-               g.vertex_origin[v].first, g.vertex_origin[v].second, "the labeling is inconsistent");
+  return Error(what + " at " + g.frame.where(p), g.vertex_origin[v].first,
+               g.vertex_origin[v].second, "the labeling is inconsistent");
 }
 
 }  // namespace

@@ -130,11 +130,11 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
   }
   auto where = [&](int v, const std::string& what, const std::string& hint = {}) {
     const Vec2 p = arr.vertices[v].point;
-    return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")",
-                 origin[v].first, origin[v].second, hint);
+    return Error(what + " at " + drawing.frame.where(p), origin[v].first, origin[v].second, hint);
   };
   // Planar vertices: crossings, cusps, one artificial vertex per loop with neither.
   PlanarGraph g;
+  g.frame = drawing.frame;
   std::vector<int> planar_of(nv, -1);
   for (int v = 0; v < nv; ++v) {
     const size_t k = passes[v].size();
@@ -332,7 +332,7 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
                    g.vertex_origin[v].second;  // no structured binding: clang 14 cannot capture one
     auto error_here = [&](const std::string& what) {
       const Vec2 p = g.vertices[v].position;
-      return Error(what + " at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")", oc, op);
+      return Error(what + " at " + g.frame.where(p), oc, op);
     };
     if (g.vertices[v].kind == PlanarVertex::Kind::Cusp) {
       int in = -1, out = -1;

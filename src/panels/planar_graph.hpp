@@ -18,6 +18,7 @@ struct PlanarGraph {
   std::vector<std::vector<std::pair<int, int>>> strands;
   // Outgoing planar half-edges at each vertex, counter-clockwise.
   std::vector<std::vector<int>> outgoing;
+  Frame frame;  // the drawing's, for messages
 };
 
 // Builds the graph with the exact arrangement, computes sheet counts and checks rules R0-R5

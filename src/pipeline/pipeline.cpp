@@ -90,6 +90,7 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
   clock.run("complete", [&] {
     if (!r.prepared.has_endpoints()) {
       r.labeled = closed_strokes_as_labeled_drawing(closed_strokes(r.prepared));
+      r.labeled.frame = r.prepared.frame;
       return;
     }
     CompletionOptions co = options.completion;

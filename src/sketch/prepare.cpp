@@ -13,12 +13,7 @@
 namespace smoothsketch {
 namespace sketch_detail {
 
-std::string Work::where(Vec2 w) const {
-  const Vec2 s = frame.to_screen(w);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", s.x, s.y);
-  return buf;
-}
+std::string Work::where(Vec2 w) const { return frame.where(w); }
 
 int Work::input_point(int source, Vec2 w) const {
   if (!input || source < 0 || source >= static_cast<int>(input->strokes.size())) return -1;
