@@ -25,7 +25,7 @@ enum ExitCode : int {
   kFailure = 1,         // a check failed (eval --check) or an internal error
   kUsage = 2,           // bad command line
   kBadInput = 3,        // the drawing or file is invalid; the message names the place
-  kNotCompletable = 4,  // a valid drawing that no surface can have, or not supported
+  kNotCompletable = 4,  // a valid drawing that no surface can have
   kLimit = 5,           // a configured limit (size, time) was reached
   kIo = 6,              // cannot read or write a file
 };

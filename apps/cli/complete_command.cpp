@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/pipeline_flags.hpp"
 #include "cli/run_guarded.hpp"
 #include "smoothsketch/completion.hpp"
 #include "smoothsketch/completion_report.hpp"
@@ -16,8 +17,8 @@ namespace smoothsketch::cli {
 
 namespace {
 struct CompleteArgs {
-  std::string input, svg, json, orient = "infer";
-  int alternative = 0;
+  std::string input, svg, json;
+  PipelineFlags pipeline;
 };
 
 std::string base_name(const std::string& path) {
@@ -36,25 +37,23 @@ void add_complete_command(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->svg, "Output SVG picture")->required();
   cmd->add_option("--json", args->json,
                   "Also write the completed drawing (smoothsketch-completed JSON)");
-  cmd->add_option("--alternative", args->alternative, "Show the K-th ranked completion (0 = best)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--orient", args->orient, kOrientHelp)
-      ->check(CLI::IsMember({"infer", "auto", "keep", "as-drawn"}));
+  args->pipeline.add(cmd, {"alternative", "orient"});
   cmd->callback([args, &action] {
     action = [args] {
       return run_guarded([&] {
-        PrepareOptions po;
-        orient_from_name(args->orient, &po.orient);
-        PreparedSketch prepared = prepare_sketch(read_sketch_file(args->input), po);
+        PipelineOptions opt;
+        args->pipeline.apply(opt);
+        const int k = opt.alternative;
+        PreparedSketch prepared = prepare_sketch(read_sketch_file(args->input), opt.prepare);
         const Completion c = complete_choosing_directions(prepared, {});
-        write_file_atomically(args->svg, completion_svg(prepared, c, args->alternative));
+        write_file_atomically(args->svg, completion_svg(prepared, c, k));
         if (!args->json.empty())
-          write_file_atomically(
-              args->json, completion_json(prepared, c, args->alternative, base_name(args->input)));
-        const auto& a = c.alternatives[args->alternative];
-        std::cout << "completion " << args->alternative << " of " << c.alternatives.size()
-                  << ": energy " << a.energy << ", score " << a.score << ", genus " << a.genus
-                  << ", components " << a.components << "\n";
+          write_file_atomically(args->json,
+                                completion_json(prepared, c, k, base_name(args->input)));
+        const auto& a = c.alternatives[k];
+        std::cout << "completion " << k << " of " << c.alternatives.size() << ": energy "
+                  << a.energy << ", score " << a.score << ", genus " << a.genus << ", components "
+                  << a.components << "\n";
         return int(kOk);
       });
     };

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/pipeline_flags.hpp"
 #include "cli/run_guarded.hpp"
 #include "cli/watchdog.hpp"
 #include "smoothsketch/eval.hpp"
@@ -22,14 +23,8 @@ namespace smoothsketch::cli {
 
 namespace {
 struct MeshArgs {
-  std::string input, output, report, stage = "final", orient = "infer", remesher = "adaptive",
-                                     surface = "smooth";
-  int alternative = 0;
-  double resolution = 1.0, inflation = 1.0, smoothing = 1.0, time_limit = 5.0;
-  int anisotropic = 0;
-  int spring_steps = SurfaceOptions{}.spring_steps;
-  int subdivisions = SurfaceOptions{}.subdivisions;
-  PipelineLimits limits;
+  std::string input, output, report;
+  PipelineFlags pipeline;
   double max_input_mb = 256;
 };
 
@@ -52,50 +47,10 @@ void add_mesh_command(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->output, "Output mesh; format from the extension")
       ->required();
   cmd->add_option("--report", args->report, "Write a JSON report (counts, topology, per-stage ms)");
-  cmd->add_option("--stage", args->stage, "Stop after this stage: embedding | final")
-      ->check(CLI::IsMember({"embedding", "final"}));
-  cmd->add_option("--alternative", args->alternative, "Use the K-th ranked completion (0 = best)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--orient", args->orient, kOrientHelp)
-      ->check(CLI::IsMember({"infer", "auto", "keep", "as-drawn"}));
-  cmd->add_option("--resolution", args->resolution, "Mesh resolution, 1 = default, larger is finer")
-      ->check(CLI::Range(0.1, 8.0));
-  cmd->add_option("--inflation", args->inflation, "Inflation, 1 = round")
-      ->check(CLI::Range(0.0, 4.0));
-  cmd->add_option("--smoothing", args->smoothing, "Smoothing strength, 0 = none")
-      ->check(CLI::Range(0.0, 4.0));
-  cmd->add_option("--spring-steps", args->spring_steps,
-                  "Mass-spring inflation steps after Taubin smoothing (paper section 6; 0 = off)")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
-  cmd->add_option("--remesher", args->remesher,
-                  "adaptive (our graded remesher onto the analytic lift) | cgal (CGAL's isotropic "
-                  "remeshing)")
-      ->check(CLI::IsMember({"adaptive", "cgal"}))
-      ->capture_default_str();
-  cmd->add_option("--surface", args->surface,
-                  "smooth (ours: embedded, smooth) | paper (the paper's chain from the topological "
-                  "embedding: remesh, Taubin, constant-pressure mass springs; may self-intersect)")
-      ->check(CLI::IsMember({"smooth", "paper"}))
-      ->capture_default_str();
-  cmd->add_option("--subdivisions", args->subdivisions,
-                  "Loop subdivision levels after smoothing (each: 4x the faces; the steps before "
-                  "work coarser)")
-      ->check(CLI::Range(0, 3))
-      ->capture_default_str();
-  cmd->add_option("--anisotropic", args->anisotropic,
-                  "Taubin 2001 anisotropic smoothing rounds after the rest (0 = off)")
-      ->check(CLI::Range(0, 20));
-  cmd->add_option("--time-limit", args->time_limit, "Seconds before giving up on one drawing")
-      ->check(CLI::Range(0.1, 3600.0));
-  cmd->add_option("--max-points", args->limits.max_points, "Most input points over all strokes")
-      ->capture_default_str();
-  cmd->add_option("--max-strokes", args->limits.max_strokes, "Most input strokes")
-      ->capture_default_str();
-  cmd->add_option("--max-endpoints", args->limits.max_endpoints, "Most open-stroke ends")
-      ->capture_default_str();
-  cmd->add_option("--max-triangles", args->limits.max_triangles, "Most triangles in the mesh")
-      ->capture_default_str();
+  args->pipeline.add(
+      cmd, {"stage", "alternative", "orient", "resolution", "inflation", "smoothing",
+            "spring_steps", "remesher", "surface", "subdivisions", "anisotropic", "time_limit",
+            "max_points", "max_strokes", "max_endpoints", "max_triangles"});
   cmd->add_option("--max-input-mb", args->max_input_mb, "Largest input file, MiB")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -106,37 +61,21 @@ void add_mesh_command(CLI::App& app, Action& action) {
           throw Error("unsupported output extension for '" + args->output + "'", -1, -1,
                       "use .obj, .ply, .stl or .glb");
         std::atomic<bool> cancel{false};
+        PipelineOptions opt;
+        args->pipeline.apply(opt);
         // Reading and meshing run under the watchdog; writing happens here, after it.
-        const PipelineResult result = run_with_watchdog(args->time_limit, cancel, [&] {
+        const PipelineResult result = run_with_watchdog(opt.time_limit_seconds, cancel, [&] {
           check_input_size(args->input, args->max_input_mb);
           // One deadline from the start of reading; the pipeline polls it through `cancelled`
           // so reading and meshing together get the time limit.
-          const Deadline whole_run(args->time_limit, [&cancel] { return cancel.load(); });
+          const Deadline whole_run(opt.time_limit_seconds, [&cancel] { return cancel.load(); });
           const Sketch sketch = read_sketch_file(args->input, whole_run);
-          PipelineOptions opt;
-          orient_from_name(args->orient, &opt.prepare.orient);
-          opt.alternative = args->alternative;
-          opt.stop_after = args->stage == "embedding" ? Stage::Embedding : Stage::Final;
-          opt.surface.resolution = args->resolution;
-          opt.surface.inflation = args->inflation;
-          opt.surface.smoothing = args->smoothing;
-          opt.surface.anisotropic_iterations = args->anisotropic;
-          opt.surface.spring_steps = args->spring_steps;
-          opt.surface.subdivisions = args->subdivisions;
-          opt.surface.remesher = args->remesher == "adaptive" ? Remesher::Adaptive : Remesher::Cgal;
-          opt.surface.method =
-              args->surface == "paper" ? SurfaceMethod::Paper : SurfaceMethod::Smooth;
-          opt.time_limit_seconds = args->time_limit;
-          opt.limits = args->limits;
-          opt.prepare.max_strokes =
-              args->limits.max_strokes;  // one limit, checked where it applies
-          opt.prepare.max_total_points = args->limits.max_points;
           opt.cancelled = [&whole_run] { return whole_run.expired(); };
           return run_pipeline(sketch, opt);
         });
         write_mesh(result.mesh, args->output);
         if (!args->report.empty()) {
-          nlohmann::json j = run_report_json(result);
+          nlohmann::json j = run_report_json(result, opt);
           // The same fit figures `smoothsketch eval` prints, for the mesh just written.
           // Extreme coordinates (near 1e308) can defeat the rasterizer: the mesh still counts.
           try {

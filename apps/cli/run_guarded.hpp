@@ -5,14 +5,12 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/pipeline_flags.hpp"
 #include "smoothsketch/error.hpp"
-#include "smoothsketch/option_names.hpp"
 
 namespace smoothsketch::cli {
 
-inline std::string said(const Error& e) {
-  return in_app_terms(e.what(), OptionWording::CommandLine);
-}
+inline std::string said(const Error& e) { return in_cli_terms(e.what()); }
 
 template <class F>
 int run_guarded(F&& body) {

@@ -12,7 +12,7 @@
 #include "server/report.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/mesh_io.hpp"
-#include "smoothsketch/option_names.hpp"
+#include "smoothsketch/options.hpp"
 #include "smoothsketch/pipeline.hpp"
 
 namespace smoothsketch::server {
@@ -27,7 +27,9 @@ std::string json_text(const json& j) {
 Reply error_reply(int status, const std::string& kind, const std::string& message, int stroke,
                   int point, const std::string& what, const std::string& hint) {
   // Library messages name options by their library names; say them as this API's parameters.
-  auto said = [](const std::string& text) { return in_app_terms(text, OptionWording::WebApi); };
+  auto said = [](const std::string& text) {
+    return in_app_terms(text, [](const OptionSpec& o) { return o.web_api ? o.name : ""; });
+  };
   json e = {{"kind", kind},
             {"message", said(message)},
             {"what", said(what.empty() ? message : what)},
@@ -68,6 +70,13 @@ double number_param(const Params& p, const std::string& key, double fallback, do
   return v;
 }
 
+std::string choices_text(const OptionSpec& spec) {
+  std::string text;
+  for (std::size_t i = 0; i < spec.choices.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == spec.choices.size() ? " or " : ", ") + spec.choices[i];
+  return text;
+}
+
 bool is_svg(const std::string& content_type, const std::string& body) {
   if (content_type.find("svg") != std::string::npos) return true;
   const size_t first = body.find_first_not_of(" \t\r\n");
@@ -82,17 +91,26 @@ Sketch parse_sketch(const std::string& body, const std::string& content_type,
                                     : read_sketch_json(body, deadline);
 }
 
+// The table's web options from the query; the server's limits cap the resolution and time.
 PipelineOptions options_from(const Params& p, const ApiLimits& limits) {
   PipelineOptions o;
-  o.surface.resolution = number_param(p, "resolution", std::min(1.0, limits.max_resolution), 0.1,
-                                      limits.max_resolution);
-  o.surface.inflation = number_param(p, "inflation", 1.0, 0.0, 4.0);
-  o.surface.smoothing = number_param(p, "smoothing", 1.0, 0.0, 4.0);
-  o.alternative = static_cast<int>(number_param(p, "alternative", 0, 0, 20));
-  o.time_limit_seconds =
-      number_param(p, "time_limit", limits.time_limit_seconds, 0.1, limits.time_limit_seconds);
-  if (!orient_from_name(param(p, "orient", "infer"), &o.prepare.orient))
-    throw BadParam{"parameter 'orient' must be 'infer' (or 'auto') or 'keep' (or 'as-drawn')"};
+  o.surface.resolution = std::min(o.surface.resolution, limits.max_resolution);
+  o.time_limit_seconds = limits.time_limit_seconds;
+  for (const OptionSpec& spec : pipeline_option_specs()) {
+    if (!spec.web_api) continue;
+    if (spec.is_choice()) {
+      const std::string value = param(p, spec.name, spec.choice(o));
+      if (!spec.set_choice(o, value))
+        throw BadParam{"parameter '" + spec.name + "' must be " + choices_text(spec) + ", got '" +
+                       value + "'"};
+      continue;
+    }
+    double hi = spec.max;
+    if (spec.name == "resolution") hi = std::min(hi, limits.max_resolution);
+    if (spec.name == "time_limit") hi = std::min(hi, limits.time_limit_seconds);
+    const double v = number_param(p, spec.name, spec.number(o), spec.min, hi);
+    spec.set_number(o, spec.integer ? std::floor(v) : v);
+  }
   return o;
 }
 

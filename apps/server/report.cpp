@@ -154,19 +154,7 @@ json fit_json(const PreparedSketch& prepared, const TriMesh& m) {
 }
 
 json report_json(const PipelineResult& r, const PipelineOptions& o) {
-  json j = run_report_json(r);
-  j["alternative"] = o.alternative;
-  j["options"] = {{"resolution", o.surface.resolution},
-                  {"inflation", o.surface.inflation},
-                  {"smoothing", o.surface.smoothing},
-                  {"time_limit_seconds", o.time_limit_seconds}};
-  if (!r.completion.alternatives.empty()) {
-    const CompletionAlternative& a =
-        r.completion
-            .alternatives[std::min<size_t>(o.alternative, r.completion.alternatives.size() - 1)];
-    j["completion"] = {
-        {"energy", a.energy}, {"score", a.score}, {"genus", a.genus}, {"components", a.components}};
-  }
+  json j = run_report_json(r, o);
   j["fit"] = fit_json(r.prepared, r.mesh);
   return j;
 }

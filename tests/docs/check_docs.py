@@ -20,15 +20,6 @@ import sys
 
 # Defaults --help does not show, and where the code sets them.
 SOURCES = {
-    ("mesh", "--resolution"): "apps/cli/mesh_command.cpp:resolution",
-    ("mesh", "--inflation"): "apps/cli/mesh_command.cpp:inflation",
-    ("mesh", "--smoothing"): "apps/cli/mesh_command.cpp:smoothing",
-    ("mesh", "--anisotropic"): "apps/cli/mesh_command.cpp:anisotropic",
-    ("mesh", "--alternative"): "apps/cli/mesh_command.cpp:alternative",
-    ("mesh", "--orient"): "apps/cli/mesh_command.cpp:orient",
-    ("mesh", "--surface"): "apps/cli/mesh_command.cpp:surface",
-    ("mesh", "--stage"): "apps/cli/mesh_command.cpp:stage",
-    ("mesh", "--time-limit"): "apps/cli/mesh_command.cpp:time_limit",
     ("serve", "--port"): "apps/server/server.hpp:port",
     ("serve", "--host"): "apps/server/server.hpp:host",
     ("serve", "--max-body-mb"): "apps/server/main.cpp:max_body_mb",

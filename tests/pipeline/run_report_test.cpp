@@ -16,7 +16,7 @@ TEST(RunReport, FiguresAreTheResults) {
   options.surface.resolution = 0.5;
   const PipelineResult r = run_pipeline(
       read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/sketches/bean.json"), options);
-  const nlohmann::json j = run_report_json(r);
+  const nlohmann::json j = run_report_json(r, options);
   EXPECT_EQ(j.at("vertices").get<size_t>(), r.mesh.vertices.size());
   EXPECT_EQ(j.at("faces").get<size_t>(), r.mesh.faces.size());
   EXPECT_EQ(j.at("genus").get<int>(), 0);
@@ -28,4 +28,6 @@ TEST(RunReport, FiguresAreTheResults) {
   for (const auto& [stage, ms] : j.at("stage_ms").items()) total += ms.get<double>();
   EXPECT_DOUBLE_EQ(j.at("total_ms").get<double>(), total);
   EXPECT_EQ(j.at("surface").at("fell_back").get<bool>(), r.surface.fell_back);
+  EXPECT_DOUBLE_EQ(j.at("options").at("resolution").get<double>(), 0.5);
+  EXPECT_EQ(j.at("completion").at("genus").get<int>(), 0);
 }
