@@ -70,8 +70,7 @@ function(smoothsketch_stage name)
   add_library(smoothsketch::${name} ALIAS smoothsketch_${name})
   set_target_properties(smoothsketch_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(smoothsketch_${name}
-    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(smoothsketch_${name} PUBLIC ${ARG_DEPS}
     PRIVATE $<BUILD_INTERFACE:smoothsketch_warnings>)
   target_compile_definitions(smoothsketch_${name} PRIVATE SMOOTHSKETCH_VERSION="${PROJECT_VERSION}")
@@ -80,6 +79,9 @@ function(smoothsketch_stage name)
 endfunction()
 
 smoothsketch_stage(core       DIRS core       DEPS nlohmann_json::nlohmann_json)
+# A stage includes its own internal headers by relative path; internals several stages use (the
+# segment grid) live in core, whose folder is on the include path of the stages that link it.
+target_include_directories(smoothsketch_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/core>)
 smoothsketch_stage(sketch     DIRS sketch     DEPS smoothsketch_core pugixml::pugixml)
 smoothsketch_stage(panels     DIRS panels     DEPS smoothsketch_core CGAL::CGAL)
 smoothsketch_stage(labeling   DIRS labeling   DEPS smoothsketch_core)

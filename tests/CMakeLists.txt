@@ -27,6 +27,8 @@ foreach(dir IN LISTS test_dirs)
         message(FATAL_ERROR "tests/${stage}: set test_libs_${stage} (the stages it links) in ${CMAKE_CURRENT_LIST_FILE}")
       endif()
       add_executable(test_${stage} ${sources})
+      # Tests of internals include their headers as "<stage>/<header>" from src/ (the stages
+      # themselves do not have src/ on their include path).
       target_include_directories(test_${stage} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
       target_link_libraries(test_${stage} PRIVATE ${test_libs_${stage}} GTest::gtest GTest::gtest_main smoothsketch_warnings)
       target_compile_definitions(test_${stage} PRIVATE

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "completion/completability.hpp"
+#include "completability.hpp"
 
 #include <algorithm>
 #include <cmath>

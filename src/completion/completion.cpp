@@ -10,9 +10,9 @@
 #include <set>
 #include <tuple>
 
-#include "completion/completability.hpp"
-#include "completion/pairs.hpp"
-#include "completion/red_curves.hpp"
+#include "completability.hpp"
+#include "pairs.hpp"
+#include "red_curves.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/labeling.hpp"
 

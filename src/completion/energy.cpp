@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "completion/energy.hpp"
+#include "energy.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "completion/hidden_cusp.hpp"
+#include "hidden_cusp.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,8 +7,8 @@
 #include <numbers>
 #include <vector>
 
-#include "completion/compass_search.hpp"
-#include "completion/energy.hpp"
+#include "compass_search.hpp"
+#include "energy.hpp"
 
 namespace smoothsketch::completion {
 

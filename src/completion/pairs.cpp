@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "completion/pairs.hpp"
+#include "pairs.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,8 +7,8 @@
 #include <numbers>
 #include <optional>
 
-#include "completion/compass_search.hpp"
-#include "completion/energy.hpp"
+#include "compass_search.hpp"
+#include "energy.hpp"
 
 namespace smoothsketch::completion {
 
@@ -319,8 +319,8 @@ HiddenPath through_hidden_cusp(int e, int s, const PathContext& ctx, const Meeti
 }
 
 namespace {
-std::vector<sketch_detail::Polyline> stroke_lines(const PreparedSketch& s) {
-  std::vector<sketch_detail::Polyline> out;
+std::vector<core_detail::Polyline> stroke_lines(const PreparedSketch& s) {
+  std::vector<core_detail::Polyline> out;
   for (const auto& st : s.strokes) out.push_back(st.points);
   return out;
 }
@@ -342,10 +342,10 @@ bool crosses_visible(const HiddenPath& path, const PathContext& ctx) {
   for (size_t i = 1; i + 2 < P.size() && !hit; ++i) {
     const Vec2 a = P[i], b = P[i + 1];
     ctx.strokes->visit_near(
-        0.5 * (a + b), 0.5 * norm(b - a) + 1e-9, [&](sketch_detail::SegmentRef r) {
+        0.5 * (a + b), 0.5 * norm(b - a) + 1e-9, [&](core_detail::SegmentRef r) {
           Vec2 x;
-          hit = hit || sketch_detail::segment_contact(a, b, ctx.strokes->a(r), ctx.strokes->b(r),
-                                                      &x) == sketch_detail::Contact::Cross;
+          hit = hit || core_detail::segment_contact(a, b, ctx.strokes->a(r), ctx.strokes->b(r),
+                                                    &x) == core_detail::Contact::Cross;
         });
   }
   return hit;

@@ -3,9 +3,9 @@
 #pragma once
 #include <vector>
 
-#include "completion/completability.hpp"
-#include "completion/hidden_cusp.hpp"
-#include "sketch/segment_grid.hpp"
+#include "completability.hpp"
+#include "hidden_cusp.hpp"
+#include "segment_grid.hpp"
 #include "smoothsketch/completion.hpp"
 
 namespace smoothsketch::completion {
@@ -26,9 +26,9 @@ struct VisibleStrokes {
   explicit VisibleStrokes(const PreparedSketch& sketch);
   VisibleStrokes(const VisibleStrokes&) = delete;
   VisibleStrokes& operator=(const VisibleStrokes&) = delete;
-  std::vector<sketch_detail::Polyline> lines;
+  std::vector<core_detail::Polyline> lines;
   std::vector<bool> closed;
-  sketch_detail::SegmentGrid grid;
+  core_detail::SegmentGrid grid;
 };
 
 struct PathContext {
@@ -41,7 +41,7 @@ struct PathContext {
   // ray meets the surface: no hidden path may enter it (optional).
   const OuterRegion* outer = nullptr;
   // The visible strokes, for preferring hidden paths that pass behind none of them (optional).
-  const sketch_detail::SegmentGrid* strokes = nullptr;
+  const core_detail::SegmentGrid* strokes = nullptr;
   double endpoint_clearance =
       0.003;  // hidden paths keep this far from other endpoints (never through one)
 };

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "completion/red_curves.hpp"
+#include "red_curves.hpp"
 
 #include <algorithm>
 #include <cmath>

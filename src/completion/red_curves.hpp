@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "completion/completability.hpp"
+#include "completability.hpp"
 #include "smoothsketch/sketch.hpp"
 
 namespace smoothsketch::completion {

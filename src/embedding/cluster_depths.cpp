@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "embedding/cluster_depths.hpp"
+#include "cluster_depths.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Contour thinning for the planar mesh (see contour_thinning.hpp).
-#include "embedding/contour_thinning.hpp"
+#include "contour_thinning.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sketch/segment_grid.hpp"
+#include "segment_grid.hpp"
 
 namespace smoothsketch::embedding {
 
@@ -64,15 +64,15 @@ std::vector<std::vector<Vec2>> thinned_contours(const std::vector<std::vector<Ve
   }
   if (light_points > kMaxPointsForWidths) return lines;
   const double reach = max_chord / kChordPerWidth;  // wider than this does not limit a chord
-  const sketch_detail::SegmentGrid grid(light, std::vector<bool>(light.size(), false),
-                                        0.5 * max_chord);
+  const core_detail::SegmentGrid grid(light, std::vector<bool>(light.size(), false),
+                                      0.5 * max_chord);
   std::vector<std::vector<Vec2>> out(lines.size());
   for (size_t e = 0; e < light.size(); ++e) {
     const std::vector<Vec2>& p = light[e];
     const std::vector<double> s = arc_lengths(p);
     std::vector<double> width(p.size(), reach);
     for (size_t k = 0; k < p.size(); ++k)
-      grid.visit_near(p[k], reach, [&](sketch_detail::SegmentRef r) {
+      grid.visit_near(p[k], reach, [&](core_detail::SegmentRef r) {
         const double d = std::sqrt(point_segment_distance2(p[k], grid.a(r), grid.b(r)));
         if (d >= width[k]) return;
         if (r.stroke == static_cast<int>(e)) {  // the curve itself next to p, or its far side?

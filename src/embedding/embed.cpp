@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "embedding/cluster_depths.hpp"
-#include "embedding/panel_mesh.hpp"
+#include "cluster_depths.hpp"
+#include "panel_mesh.hpp"
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/error.hpp"
 

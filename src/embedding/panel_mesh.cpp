@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "embedding/panel_mesh.hpp"
+#include "panel_mesh.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <deque>
 #include <unordered_map>
 
-#include "embedding/contour_thinning.hpp"
-#include "embedding/face_mesh.hpp"
+#include "contour_thinning.hpp"
+#include "face_mesh.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch::embedding {

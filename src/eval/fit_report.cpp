@@ -9,7 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "eval/raster.hpp"
+#include "raster.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/eval.hpp"
 #include "smoothsketch/self_intersections.hpp"

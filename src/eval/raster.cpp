@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "eval/raster.hpp"
+#include "raster.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -2,7 +2,7 @@
 // The face hierarchy (see face_bvh.hpp): faces sorted along a Morton curve, cut where the codes'
 // highest differing bit changes (octree-like cells), leaves of up to kLeafFaces faces whose
 // boxes are tested side by side; traversed against itself.
-#include "intersections/face_bvh.hpp"
+#include "face_bvh.hpp"
 
 #include <algorithm>
 #include <cmath>

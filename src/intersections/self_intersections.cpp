@@ -12,7 +12,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "intersections/exact_face_pairs.hpp"
+#include "exact_face_pairs.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {

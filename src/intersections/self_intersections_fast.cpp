@@ -12,10 +12,10 @@
 #include <array>
 #include <cmath>
 
-#include "intersections/exact_face_pairs.hpp"
-#include "intersections/face_bvh.hpp"
-#include "intersections/vertex_stars.hpp"
+#include "exact_face_pairs.hpp"
+#include "face_bvh.hpp"
 #include "smoothsketch/self_intersections.hpp"
+#include "vertex_stars.hpp"
 
 namespace smoothsketch {
 

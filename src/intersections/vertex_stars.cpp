@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Vertex fans and the embedded-star certificate (see vertex_stars.hpp).
-#include "intersections/vertex_stars.hpp"
+#include "vertex_stars.hpp"
 
 #include <algorithm>
 #include <cmath>

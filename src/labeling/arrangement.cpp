@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "labeling/arrangement.hpp"
+#include "arrangement.hpp"
 
 #include <algorithm>
 #include <cmath>

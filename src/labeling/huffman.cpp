@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "labeling/huffman.hpp"
+#include "huffman.hpp"
 
 #include <algorithm>
 #include <map>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "labeling/arrangement.hpp"
+#include "arrangement.hpp"
 #include "smoothsketch/deadline.hpp"
 
 namespace smoothsketch::labeling {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "labeling/arrangement.hpp"
-#include "labeling/huffman.hpp"
+#include "arrangement.hpp"
+#include "huffman.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {

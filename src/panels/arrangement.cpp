@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The only translation unit of the paneling stage that includes CGAL's arrangement headers.
-#include "panels/arrangement.hpp"
+#include "arrangement.hpp"
 
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>

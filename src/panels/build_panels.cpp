@@ -2,8 +2,8 @@
 // build_panels: planar graph -> paneling -> extra vertices -> paneling again (paper section 5).
 #include <cmath>
 
-#include "panels/paneling.hpp"
-#include "panels/planar_graph.hpp"
+#include "paneling.hpp"
+#include "planar_graph.hpp"
 #include "smoothsketch/panels.hpp"
 
 namespace smoothsketch {

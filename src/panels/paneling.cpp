@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "panels/paneling.hpp"
+#include "paneling.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Williams' paneling of a planar graph with sheet counts: gluings, corners, clusters, their
 // depth order, the extra mid-edge vertices and the combinatorial topology of M.
 #pragma once
-#include "panels/planar_graph.hpp"
+#include "planar_graph.hpp"
 #include "smoothsketch/panels.hpp"
 
 namespace smoothsketch::panels {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "panels/planar_graph.hpp"
+#include "planar_graph.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "panels/arrangement.hpp"
+#include "arrangement.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch::panels {

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sketch/prepare_work.hpp"
+#include "prepare_work.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch::sketch_detail {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sketch/prepare_work.hpp"
-#include "sketch/segment_grid.hpp"
+#include "prepare_work.hpp"
+#include "segment_grid.hpp"
 
 namespace smoothsketch::sketch_detail {
 namespace {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sketch/prepare_work.hpp"
-#include "sketch/segment_grid.hpp"
+#include "prepare_work.hpp"
+#include "segment_grid.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch::sketch_detail {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sketch/input_checks.hpp"
+#include "input_checks.hpp"
 
 #include <cmath>
 

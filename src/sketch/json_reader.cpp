@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sketch/input_checks.hpp"
+#include "input_checks.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/sketch.hpp"
 

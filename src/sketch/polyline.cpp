@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sketch/polyline.hpp"
+#include "polyline.hpp"
 
 #include <algorithm>
 #include <cmath>

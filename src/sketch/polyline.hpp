@@ -4,9 +4,17 @@
 #pragma once
 #include <vector>
 
+#include "segment_grid.hpp"  // core's
 #include "smoothsketch/geometry.hpp"
 
 namespace smoothsketch::sketch_detail {
+
+using core_detail::closest_on_segment;
+using core_detail::Contact;
+using core_detail::ray_hit;
+using core_detail::segment_contact;
+using core_detail::SegmentGrid;
+using core_detail::SegmentRef;
 
 using Polyline = std::vector<Vec2>;
 

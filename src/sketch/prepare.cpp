@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sketch/input_checks.hpp"
-#include "sketch/prepare_work.hpp"
+#include "input_checks.hpp"
+#include "prepare_work.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/sketch.hpp"
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sketch/polyline.hpp"
+#include "polyline.hpp"
 #include "smoothsketch/sketch.hpp"
 
 namespace smoothsketch::sketch_detail {

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "sketch/svg_geometry.hpp"
+#include "svg_geometry.hpp"
 
 namespace smoothsketch::svg {
 namespace {

@@ -10,12 +10,12 @@
 #include <set>
 #include <stdexcept>
 
-#include "sketch/input_checks.hpp"
-#include "sketch/polyline.hpp"
-#include "sketch/prepare_work.hpp"
-#include "sketch/svg_geometry.hpp"
+#include "input_checks.hpp"
+#include "polyline.hpp"
+#include "prepare_work.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/sketch.hpp"
+#include "svg_geometry.hpp"
 
 namespace smoothsketch {
 namespace {

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Adaptive isotropic remeshing onto the smooth lift (see adaptive_remesh.hpp).
-#include "surface/adaptive_remesh.hpp"
+#include "adaptive_remesh.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "halfedge_mesh.hpp"
 #include "smoothsketch/error.hpp"
-#include "surface/halfedge_mesh.hpp"
 
 namespace smoothsketch::surface {
 

@@ -16,9 +16,9 @@
 #pragma once
 #include <vector>
 
+#include "lift_surface.hpp"
 #include "smoothsketch/deadline.hpp"
-#include "surface/lift_surface.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

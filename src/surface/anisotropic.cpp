@@ -6,7 +6,7 @@
 #include <Eigen/SparseCore>
 #include <cmath>
 
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

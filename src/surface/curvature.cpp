@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

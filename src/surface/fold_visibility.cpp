@@ -1,7 +1,7 @@
 // Which fold vertices carry the drawn contour and which a guessed, hidden one.
 #include <algorithm>
 
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

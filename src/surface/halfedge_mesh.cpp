@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Implicit half-edge mesh: construction and the split / collapse / flip operations.
-#include "surface/halfedge_mesh.hpp"
+#include "halfedge_mesh.hpp"
 
 #include <algorithm>
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "smoothsketch/mesh_topology.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -8,7 +8,7 @@
 #include <unordered_map>
 
 #include "smoothsketch/error.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The lift as a function over the embedding's triangles (see lift_surface.hpp).
-#include "surface/lift_surface.hpp"
+#include "lift_surface.hpp"
 
 #include <algorithm>
 #include <cmath>

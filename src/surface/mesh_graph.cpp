@@ -4,7 +4,7 @@
 #include <numeric>
 
 #include "smoothsketch/error.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -14,8 +14,8 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "surface/surface_steps.hpp"
-#include "surface/thin_plate_base.hpp"
+#include "surface_steps.hpp"
+#include "thin_plate_base.hpp"
 
 namespace smoothsketch::surface {
 

@@ -3,14 +3,14 @@
 // steps, mass-spring inflation at a constant pressure, optional anisotropic smoothing; visible
 // contour vertices move in z only. Nothing keeps the sheets apart: like the paper's, the
 // result may intersect itself (the report counts where).
-#include "surface/paper_surface.hpp"
+#include "paper_surface.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "smoothsketch/self_intersections.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

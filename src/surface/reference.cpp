@@ -2,7 +2,7 @@
 // A fold-refined copy of the lifted surface for the remesher to project onto.
 #include <cmath>
 
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "smoothsketch/error.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Local mending of self-intersections that smoothing introduced (see surface_steps.hpp).
 #include "smoothsketch/self_intersections.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -4,13 +4,13 @@
 #include <chrono>
 #include <cmath>
 
+#include "adaptive_remesh.hpp"
+#include "paper_surface.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/surface.hpp"
-#include "surface/adaptive_remesh.hpp"
-#include "surface/paper_surface.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "smoothsketch/error.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -2,7 +2,7 @@
 // Taubin's lambda/mu smoothing (1995) on an Eigen sparse umbrella Laplacian.
 #include <Eigen/SparseCore>
 
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

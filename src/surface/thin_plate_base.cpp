@@ -7,7 +7,7 @@
 // 2 beta L and the pull beta^2 M), so one Cholesky factorization of a Laplacian-sized matrix
 // serves every round; the few held pairs enter through their Schur complement (a small dense
 // system), exactly rather than by a penalty.
-#include "surface/thin_plate_base.hpp"
+#include "thin_plate_base.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>

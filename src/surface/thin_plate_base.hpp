@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "smoothsketch/geometry.hpp"
-#include "surface/surface_steps.hpp"
+#include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
 

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A uniform grid over the segments of a set of polylines, for near-point queries and
-// for finding crossings in O(n log n) on resampled strokes.
+// for finding crossings in O(n log n) on resampled strokes (sketch, completion, embedding).
 #pragma once
 #include <cstdint>
 #include <functional>
 #include <vector>
 
-#include "sketch/polyline.hpp"
+#include "smoothsketch/geometry.hpp"
 
-namespace smoothsketch::sketch_detail {
+namespace smoothsketch::core_detail {
+
+using Polyline = std::vector<Vec2>;
 
 struct SegmentRef {
   int stroke = -1, index = -1;  // segment index: from point index to index+1 (wrapping if closed)
@@ -54,4 +56,4 @@ Contact segment_contact(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2* point);
 // Intersection parameter along ray p + s*d (|d| = 1) with segment [a,b]; returns s or -1.
 double ray_hit(Vec2 p, Vec2 d, Vec2 a, Vec2 b);
 
-}  // namespace smoothsketch::sketch_detail
+}  // namespace smoothsketch::core_detail

@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sketch/segment_grid.hpp"
+#include "segment_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace smoothsketch::sketch_detail {
+namespace smoothsketch::core_detail {
 
 SegmentGrid::SegmentGrid(const std::vector<Polyline>& strokes, const std::vector<bool>& closed,
                          double cell)
     : strokes_(&strokes), cell_(cell) {
   for (int k = 0; k < static_cast<int>(strokes.size()); ++k) {
-    const int m = segment_count(strokes[k], closed[k]);
+    const int n = static_cast<int>(strokes[k].size());
+    const int m = closed[k] ? n : n - 1;
     for (int i = 0; i < m; ++i) {
       const SegmentRef s{k, i};
       const Vec2 p = a(s), q = b(s);
@@ -142,4 +143,4 @@ double ray_hit(Vec2 p, Vec2 d, Vec2 a, Vec2 b) {
   return s;
 }
 
-}  // namespace smoothsketch::sketch_detail
+}  // namespace smoothsketch::core_detail
