@@ -117,7 +117,8 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAver
         d[c] = (mask.free.empty() || mask.free[v][c])
                    ? (f.spring[v][c] + pressure * f.pressure[v][c]) / (2.0 * degree[v] + 1e-12)
                    : 0.0;
-      // A hidden fold (free in x, y) is no outline to keep.
+      // A fold free in x, y (hidden, or put back onto the drawing afterwards) is no outline
+      // to keep.
       const bool hidden_fold = mask.on_fold(v) && !mask.free.empty() && mask.free[v][0];
       if (o.keep_outline && !hidden_fold) {
         // Where the surface turns to the side (normal near horizontal) a move in x, y would

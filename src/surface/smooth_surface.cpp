@@ -67,7 +67,8 @@ constexpr double kAdaptiveDensity = 0.7;  // see mesh_density in surface.hpp
 // its lift ripples (dihedral p99 27 in the end), and a sphere a quarter of the drawing wide
 // is remeshed to ~150 faces (p99 21 after subdivision; 16 at 0.57).
 constexpr double kSubdividedDensity = 0.57;
-// Rings over which the subdivision's fold correction fades into the sheets.
+// Rings over which a fold's shift back onto the drawing fades into its sheets (after smoothing
+// and in the subdivision): 4 measured best on the corpus (2 and 8 fail 4 and 1 more drawings).
 constexpr int kFoldFadeRings = 4;
 // The caps are set by what saddles (genus 2, a peanut's waist) and cusp lips need: their
 // curvature shows in neither the patch radius nor the fold parabola (the adaptive remesher's
@@ -254,6 +255,24 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   return target;
 }
 
+// Puts the visible fold vertices of `m` back where the remesher left them (on the drawing) and
+// moves the vertices within kFoldFadeRings rings of them along, the shift fading: the rim
+// smoothing rounded, moved back out as a whole rather than pinned at its crest.
+void fade_visible_folds_back(TriMesh& m, const surface::RemeshResult& rm,
+                             const std::vector<bool>& hidden) {
+  const size_t n = m.vertices.size();
+  std::vector<bool> visible(n, false);
+  std::vector<Vec3> shift(n, Vec3{0, 0, 0});
+  for (size_t v = 0; v < n; ++v) {
+    if (!rm.vertex_on_fold[v] || hidden[v]) continue;
+    visible[v] = true;
+    shift[v] = {rm.mesh.vertices[v][0] - m.vertices[v][0],
+                rm.mesh.vertices[v][1] - m.vertices[v][1], 0};
+    m.vertices[v][0] = rm.mesh.vertices[v][0], m.vertices[v][1] = rm.mesh.vertices[v][1];
+  }
+  surface::fade_shift(m, visible, std::move(shift), kFoldFadeRings);
+}
+
 }  // namespace
 
 double mesh_density(const SurfaceOptions& o) {
@@ -386,10 +405,16 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     t0 = Clock::now();
     current = rm.mesh;
     const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-    // Hidden folds move freely: only the drawn contour holds the surface in x, y.
-    const surface::MoveMask mask = surface::folds_z_only(
-        rm.vertex_on_fold, surface::hidden_fold_vertices(input, in_edges, in_patches, lifted.mesh,
-                                                         rm.mesh, rm.vertex_on_fold));
+    // Every vertex moves freely while smoothing, visible folds too: held in x, y, a fold stays
+    // put while the rim beside it shrinks toward its centre of curvature (Taubin's lambda
+    // steps, the springs), and a leg tip or tube cap becomes a knife edge along the drawn
+    // contour. After smoothing the visible folds go back onto the drawing, their sheets
+    // moved along (fade_visible_folds_back); hidden folds are no constraint and stay.
+    const std::vector<bool> hidden = surface::hidden_fold_vertices(
+        input, in_edges, in_patches, lifted.mesh, rm.mesh, rm.vertex_on_fold);
+    const surface::MoveMask mask{
+        std::vector<std::array<bool, 3>>(current.vertices.size(), {true, true, true}),
+        rm.vertex_on_fold};
     // One neighbour average for both steps (the fold vertices' sheets, above or below them in
     // z, as remeshed: smoothing does not swap them).
     const surface::NeighbourAverage avg =
@@ -406,6 +431,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     }
     if (o.anisotropic_iterations > 0)
       surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
+    fade_visible_folds_back(current, rm, hidden);
     rep.stage_ms["smooth"] = ms_since(t0);
   } catch (const LimitError&) {
     throw;

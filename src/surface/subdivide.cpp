@@ -17,6 +17,32 @@ double loop_beta(int n) {
 }
 }  // namespace
 
+void fade_shift(TriMesh& s, const std::vector<bool>& source, std::vector<Vec3> shift, int rings) {
+  if (rings <= 0) return;
+  const size_t n = s.vertices.size();
+  const VertexNeighbours nb = vertex_neighbours(s);
+  std::vector<int> ring(n, -1), front;
+  for (size_t v = 0; v < n; ++v)
+    if (source[v]) ring[v] = 0, front.push_back(static_cast<int>(v));
+  for (int r = 1; r <= rings && !front.empty(); ++r) {
+    std::vector<int> next;
+    for (int v : front)
+      for (int i = nb.start[v]; i < nb.start[v + 1]; ++i)
+        if (const int w = nb.neighbour[i]; ring[w] < 0) ring[w] = r, next.push_back(w);
+    const double fade = (1.0 - r / (rings + 1.0)) / (1.0 - (r - 1) / (rings + 1.0));
+    for (int w : next) {
+      double sx = 0, sy = 0;
+      int k = 0;
+      for (int i = nb.start[w]; i < nb.start[w + 1]; ++i)
+        if (const int u = nb.neighbour[i]; ring[u] == r - 1)
+          sx += shift[u][0], sy += shift[u][1], ++k;
+      shift[w] = {fade * sx / k, fade * sy / k, 0};
+      s.vertices[w][0] += shift[w][0], s.vertices[w][1] += shift[w][1];
+    }
+    front.swap(next);
+  }
+}
+
 Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch, int fade_rings,
                            const TriMesh* safe) {
   const size_t nv = m.vertices.size(), nf = m.faces.size();
@@ -120,30 +146,7 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
   // Loop's averaging pulls a fold inward by about h^2 / (2 r) (h the edge, r the rim's
   // radius); putting only the fold back would crease the rim. The same shift, fading to zero
   // over `fade_rings` rings, moves the sheets next to it along: the rounded rim, moved out.
-  if (fade_rings > 0) {
-    const size_t n = s.vertices.size();
-    const VertexNeighbours nb = vertex_neighbours(s);
-    std::vector<int> ring(n, -1), front;
-    for (size_t v = 0; v < n; ++v)
-      if (out.vertex_on_fold[v]) ring[v] = 0, front.push_back(static_cast<int>(v));
-    for (int r = 1; r <= fade_rings && !front.empty(); ++r) {
-      std::vector<int> next;
-      for (int v : front)
-        for (int i = nb.start[v]; i < nb.start[v + 1]; ++i)
-          if (const int w = nb.neighbour[i]; ring[w] < 0) ring[w] = r, next.push_back(w);
-      const double fade = (1.0 - r / (fade_rings + 1.0)) / (1.0 - (r - 1) / (fade_rings + 1.0));
-      for (int w : next) {
-        double sx = 0, sy = 0;
-        int k = 0;
-        for (int i = nb.start[w]; i < nb.start[w + 1]; ++i)
-          if (const int u = nb.neighbour[i]; ring[u] == r - 1)
-            sx += shift[u][0], sy += shift[u][1], ++k;
-        shift[w] = {fade * sx / k, fade * sy / k, 0};
-        s.vertices[w][0] += shift[w][0], s.vertices[w][1] += shift[w][1];
-      }
-      front.swap(next);
-    }
-  }
+  fade_shift(s, out.vertex_on_fold, shift, fade_rings);
   return out;
 }
 

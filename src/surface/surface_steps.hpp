@@ -173,6 +173,10 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted,
 // `fade_rings` rings into its sheets. `linear` is the same connectivity with every new vertex
 // at its edge's midpoint in `safe` (same faces as `mesh`; default `mesh`): that mesh's very
 // geometry, so embedded when it was (the fallback where the subdivided mesh intersects).
+// Moves the vertices within `rings` rings of `source` in x, y by the shift of their
+// neighbours one ring nearer, fading linearly to zero past the last ring (the `source`
+// vertices themselves are already in place; only their `shift` is read).
+void fade_shift(TriMesh& mesh, const std::vector<bool>& source, std::vector<Vec3> shift, int rings);
 struct Subdivision {
   TriMesh mesh;
   TriMesh linear;
