@@ -116,6 +116,14 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     h = solver.solve(rhs_h);
     sigma = solver.solve(rhs_s);
   }
+  std::vector<std::array<double, 3>> corner_sigma(nf, {0.0, 0.0, 0.0});
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int v = m.faces[f][i];
+      if (!pt.vertex_on_fold[v]) continue;
+      auto it = fold_sign.find(static_cast<long long>(pt.face_patch[f]) * nv + v);
+      if (it != fold_sign.end()) corner_sigma[f][i] = it->second.first / it->second.second;
+    }
   const double k = 2.0 * o.inflation;
   std::vector<double> u(nv, 0.0);  // signed inflation height
   for (int v = 0; v < nv; ++v)
@@ -127,6 +135,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     q.mesh = m;
     for (int v = 0; v < nv; ++v) q.mesh.vertices[v][2] = u[v];
     q.height = u;
+    q.fold_sigma = corner_sigma;
     q.h.assign(nv, 0.0), q.sigma.assign(nv, 0.0), q.base.assign(nv, 0.0);
     for (int v = 0; v < nv; ++v)
       if (idx[v] >= 0)
@@ -302,6 +311,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
   }
   for (int v = 0; v < nv; ++v) r.mesh.vertices[v][2] = zof(v);
   r.height = u;
+  r.fold_sigma = std::move(corner_sigma);
   r.h.assign(nv, 0.0), r.sigma.assign(nv, 0.0), r.base.assign(nv, 0.0);
   for (int v = 0; v < nv; ++v) {
     r.base[v] = base[v];

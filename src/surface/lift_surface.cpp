@@ -114,10 +114,11 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
     }
   }
   const int slots = static_cast<int>(slot_patch.size());
-  // A fold corner has sigma = 0 (h = 0 there too): it takes the mean sign of its non-fold
-  // neighbours in the same patch (one value per vertex and patch, so z stays continuous
-  // across the patch's triangles), and the interpolated sign does not shrink toward the
-  // fold (only the square root should).
+  // A fold corner has sigma = 0 (h = 0 there too): it takes the sign of its fold for the
+  // patch (sigma's boundary value, lift.fold_sigma), else, where folds of both signs meet (a
+  // cusp), the mean sign of its non-fold neighbours in the same patch; one value per vertex
+  // and patch, so z stays continuous across the patch's triangles, and the interpolated sign
+  // does not shrink toward the fold (only the square root should).
   std::vector<std::array<double, 2>> fold_sigma(slots, {0.0, 0.0});  // per slot: sum, count
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
@@ -143,6 +144,11 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
       const auto& acc = fold_sigma[slot[3 * f + i]];
       const auto& ps = patch_sigma[pt.face_patch[f]];
       sigma[f][i] = acc[1] > 0 ? acc[0] / acc[1] : ps[1] > 0 && ps[0] < 0 ? -1.0 : 1.0;
+      // The fold's own sign where it has one: in a patch one or two triangles across (the
+      // lip next to a cusp) the neighbours' sigma runs from -1 to +1 within a triangle, and
+      // their mean is near 0 or of the wrong sign.
+      if (f < lift.fold_sigma.size() && lift.fold_sigma[f][i] != 0)
+        sigma[f][i] = lift.fold_sigma[f][i];
     }
   h_ = quadratic_field(m, pt, edges, slot, slots, std::move(h));
   base_ = quadratic_field(m, pt, edges, slot, slots, std::move(base));

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "surface/lift_cusp_lips.hpp"
 #include "surface/surface_steps.hpp"
 #include "surface/thin_plate_base.hpp"
 
@@ -127,6 +128,11 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       bounds.reserve(orders.size());
       for (const Order& c : orders)
         bounds.push_back({c.front, c.back, c.gap + u[c.back] - u[c.front]});
+      // Next to cusps the lip's two folds apart in depth as the cusp's model has them.
+      CuspLipOptions lo;
+      lo.scale = 0;
+      for (double x : u) lo.scale = std::max(lo.scale, std::abs(x));
+      for (const PairBound& b : cusp_lip_bounds(e, t, fold_patches(e, t), lo)) bounds.push_back(b);
       ThinPlateBaseOptions to;
       to.pull_length = o.pull_length;
       to.max_rounds = o.thin_plate_rounds;

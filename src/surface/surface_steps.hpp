@@ -41,7 +41,10 @@ struct LiftResult {
   TriMesh mesh;
   std::vector<double> height;          // per vertex: k sigma sqrt(h), the inflation term
   std::vector<double> h, sigma, base;  // per vertex (h = 0 and sigma = 0 on folds)
-  double max_order_violation = 0;      // after the last round (0 = every stack in order)
+  // Per face corner on a fold: sigma's boundary value there for the face's patch (+1 front
+  // sheet of the fold, -1 back, the mean where folds of both kinds meet); 0 off folds.
+  std::vector<std::array<double, 3>> fold_sigma;
+  double max_order_violation = 0;  // after the last round (0 = every stack in order)
   int rounds = 0;
 };
 LiftResult lift_embedding(const Embedding& embedding, const EdgeTable& edges,
