@@ -21,6 +21,11 @@
 namespace smoothsketch::surface {
 
 namespace {
+// A cusp lip's depth bounds may move the base this many times the deepest lip's depth: the
+// corpus's lips move it 2-8x; past that they have tilted a whole body about the held pairs
+// (legs_overlap_c: 54x, a leg thrown 4.6 back, twice the drawing's width).
+constexpr double kLipLever = 10.0;
+
 // Consecutive vertices of each site's stack, front (larger embedding z) first.
 struct Order {
   int front, back;
@@ -128,16 +133,32 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       bounds.reserve(orders.size());
       for (const Order& c : orders)
         bounds.push_back({c.front, c.back, c.gap + u[c.back] - u[c.front]});
-      // Next to cusps the lip's two folds apart in depth as the cusp's model has them.
-      CuspLipOptions lo;
-      lo.scale = 0;
-      for (double x : u) lo.scale = std::max(lo.scale, std::abs(x));
-      for (const PairBound& b : cusp_lip_bounds(e, t, fold_patches(e, t), lo)) bounds.push_back(b);
       ThinPlateBaseOptions to;
       to.pull_length = o.pull_length;
       to.max_rounds = o.thin_plate_rounds;
       to.margin = 0.02 * gap;
       smooth = thin_plate_base(m, t, base, bounds, to);
+      // Next to cusps the lip's two folds apart in depth as the cusp's model has them, where
+      // the smooth base leaves them closer; kept only if every stack still comes out in order
+      // (the extra bounds take active-set rounds from the stacks' own).
+      CuspLipOptions lo;
+      lo.scale = 0;
+      for (double x : u) lo.scale = std::max(lo.scale, std::abs(x));
+      const std::vector<PairBound> lips = cusp_lip_bounds(e, t, fold_patches(e, t), lo);
+      bool short_lip = false;
+      for (const PairBound& b : lips)
+        short_lip = short_lip || smooth[b.front] - smooth[b.back] < b.min_diff;
+      if (short_lip) {
+        bounds.insert(bounds.end(), lips.begin(), lips.end());
+        std::vector<double> with_lips = thin_plate_base(m, t, base, bounds, to);
+        // A lip's depth is local (see kLipLever).
+        double deepest = 0, moved = 0;
+        for (const PairBound& b : lips) deepest = std::max(deepest, b.min_diff);
+        for (size_t v = 0; v < smooth.size(); ++v)
+          moved = std::max(moved, std::abs(with_lips[v] - smooth[v]));
+        if (moved <= kLipLever * deepest && push_apart(with_lips, u, orders, 400))
+          smooth.swap(with_lips);
+      }
     } else {
       smooth_base_keeping_order(smooth, u, nbr, orders, o.smoothing_iterations);
     }
