@@ -7,5 +7,6 @@ foreach(src IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE smoothsketch_lib benchmark::benchmark benchmark::benchmark_main)
   # Benchmarks of internals include their headers as "<stage>/<header>" from src/.
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(${name} PRIVATE SMOOTHSKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE SMOOTHSKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SMOOTHSKETCH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endforeach()

@@ -4,9 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "../tests/panels/drawings.hpp"
 #include "embedding/contour_thinning.hpp"
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/panels.hpp"
@@ -14,33 +13,15 @@
 using namespace smoothsketch;
 
 namespace {
-LabeledDrawing load(const std::string& name) {
-  std::ifstream in(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/tests/data/completed/" + name +
-                   ".json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  LabeledDrawing d = read_labeled_drawing_json(ss.str());
-  double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
-  for (const auto& c : d.curves)
-    for (auto p : c.points) {
-      lo_x = std::min(lo_x, p.x);
-      hi_x = std::max(hi_x, p.x);
-      lo_y = std::min(lo_y, p.y);
-      hi_y = std::max(hi_y, p.y);
-    }
-  const double s = 2.0 / std::max(hi_x - lo_x, hi_y - lo_y);
-  for (auto& c : d.curves)
-    for (auto& p : c.points) p = {(p.x - 0.5 * (lo_x + hi_x)) * s, (p.y - 0.5 * (lo_y + hi_y)) * s};
-  return d;
-}
+using testdata::load_completed;
 
 void panels_only(benchmark::State& state, const std::string& name) {
-  const LabeledDrawing d = load(name);
+  const LabeledDrawing d = load_completed(name);
   for (auto _ : state) benchmark::DoNotOptimize(build_panels(d));
 }
 
 void panels_and_embedding(benchmark::State& state, const std::string& name) {
-  const LabeledDrawing d = load(name);
+  const LabeledDrawing d = load_completed(name);
   EmbeddingOptions o;
   o.max_triangle_edge = 0.05 * 1000.0 / static_cast<double>(state.range(0));  // range: 1000 / edge
   size_t faces = 0;
@@ -64,7 +45,7 @@ void contour_thinning(benchmark::State& state) {
 }
 
 void embedding_only(benchmark::State& state, const std::string& name) {
-  const PanelComplex pc = build_panels(load(name));
+  const PanelComplex pc = build_panels(load_completed(name));
   for (auto _ : state) benchmark::DoNotOptimize(embed(pc));
 }
 }  // namespace
