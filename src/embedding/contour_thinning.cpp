@@ -10,9 +10,8 @@
 namespace smoothsketch::embedding {
 
 namespace {
-// A chord at most this fraction of the local width, so the mesher fits triangles across.
-// Measured on the corpus (dihedral p99 after smoothing): 1 is better than 0.5 or 0.25, which
-// crowd the folds next to cusps.
+// A chord at most this fraction of the local width, so the mesher fits triangles across; finer
+// chords crowd the folds next to cusps (docs/pipeline.md).
 constexpr double kChordPerWidth = 1.0;
 // Points one chord may skip: bounds the work on very dense input (a second pass thins again).
 constexpr size_t kMaxSkipped = 64;

@@ -47,8 +47,8 @@ void put(std::string& out, T value) {
   out.append(bytes, sizeof(T));
 }
 
-// std::to_chars, not a stream: %.9g through iostreams cost ~15 ms per 10k vertices, as much as
-// a pipeline stage. Same text (shortest %g form at 9 significant digits).
+// std::to_chars, not a stream: iostreams formatting of large meshes costs as much as a pipeline
+// stage (docs/performance.md). Same text (shortest %g form at 9 significant digits).
 void append_number(std::string& out, double v) {
   char buf[32];
   out.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9).ptr);

@@ -9,10 +9,9 @@
 // cusps), not the remesher: a posteriori refinement where the remeshed surface bent most did
 // not lower the dihedral p99, so it is not here.
 //
-// Cost (bean.json at --resolution 0.4, 6.3k faces): ~100M instructions, 3.7x fewer than a
-// plain loop, because split sweeps look only at faces changed since the last sweep, refusals
-// are not retried unchanged, and the lift's fields are evaluated once per Gauss-Newton step
-// from packed per-face data.
+// Cheap (docs/performance.md) because split sweeps look only at faces changed since the last
+// sweep, refusals are not retried unchanged, and the lift's fields are evaluated once per
+// Gauss-Newton step from packed per-face data.
 #pragma once
 #include <vector>
 

@@ -19,9 +19,9 @@ namespace {
 constexpr double kPaperTarget = 0.04;
 constexpr int kPaperRemeshIterations = 3;
 // The paper's constants are not published. Pressure: this many times the one that balances
-// the smoothed mesh as it is, for this many steps (on the bean and a sphere: 2x or fewer steps
-// leave the outline a sharp rim, 6x swells the bean past its outline; a fixed pressure has
-// no stable balance, so the step count, not convergence, ends it).
+// the smoothed mesh as it is, for this many steps: less leaves the outline a sharp rim, more
+// swells the body past its outline (docs/surface.md); a fixed pressure has no stable balance,
+// so the step count, not convergence, ends it.
 constexpr double kPaperPressure = 4.0;
 constexpr int kPaperInflationSteps = 150;
 }  // namespace

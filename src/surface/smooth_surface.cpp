@@ -44,45 +44,40 @@ constexpr double kContourNudge = 0.3;
 // inflation height between them.
 constexpr double kStackGapPerThickness = 0.2;
 // The base under the inflation: the smoothest (thin-plate) base that keeps the embedding's
-// order, pulled toward the embedding's depths over this length (normalized frame; 1.0 tilts
-// stacked bodies further and measured no better on the corpus's dihedral angles), in at most
-// this many active-set rounds (each holds one more pair; 1-4 pairs are held on the corpus).
-// Off: umbrella steps with push-apart instead, which leave a crease where a front sheet
-// clears a body behind it (the curvature-following targets then spend ~30% more faces on
-// bean, leg_front at --resolution 0.6) and fold a torus behind a sphere into a dented blob.
+// order, pulled toward the embedding's depths over this length (normalized frame), in at most
+// this many active-set rounds (each holds one more pair). Off: umbrella steps with push-apart
+// instead, which leave a crease where a front sheet clears a body behind it (docs/surface.md).
 constexpr bool kThinPlateBase = true;
 constexpr double kBasePullLength = 0.5;
 constexpr int kBaseActiveSetRounds = 30;
 constexpr int kBaseSmoothingIterations = 100;  // umbrella steps, when !kThinPlateBase
 // Remeshing: target edge = kTargetPerRadius x the patch radius within [kMinTarget, kMaxTarget]
 // (normalized frame, drawing fitted in [-1, 1]^2), divided by the density (mesh_density).
-// 0.18 rad of turn per edge before the subdivision: with 0.25 tubes, legs and genus-2 holes
-// sat at dihedral p99 17-21 (measured on the random corpus); the cap below keeps big round
-// bodies (the bean) as coarse as before.
+// 0.18 rad of turn per edge before the subdivision, so tubes, legs and genus-2 holes stay
+// within the angle bar; the cap below keeps big round bodies coarse (docs/surface.md).
 constexpr double kTargetPerRadius = 0.18;
 constexpr double kMinTarget = 0.015;
 constexpr double kAdaptiveDensity = 0.7;  // see mesh_density in surface.hpp
 // With Loop subdivision after smoothing, the stages before it work this much coarser. Less
-// is not safe: at 0.5 a thin tube (snake.json) gets one or two embedding triangles across and
-// its lift ripples (dihedral p99 27 in the end), and a sphere a quarter of the drawing wide
-// is remeshed to ~150 faces (p99 21 after subdivision; 16 at 0.57).
+// is not safe: a thin tube gets one or two embedding triangles across and its lift ripples,
+// and a small sphere is remeshed too coarse (docs/surface.md).
 constexpr double kSubdividedDensity = 0.57;
 // Rings over which the subdivision's fold correction fades into the sheets.
 constexpr int kFoldFadeRings = 4;
 // The caps are set by what saddles (genus 2, a peanut's waist) and cusp lips need: their
 // curvature shows in neither the patch radius nor the fold parabola (the adaptive remesher's
-// curvature targets see some of it; raising the caps to 0.1 still failed the peanut's small lobe).
+// curvature targets see only some of it).
 constexpr double kMaxTarget = 0.05;
 constexpr double kStackedMaxTarget = 0.04;  // cusps, T-junctions, bodies in front of others
 constexpr double kFoldRadiusQuantile = 0.05;
 constexpr int kRemeshIterations =
     1;  // 2 doubles the remeshing time; no gain measured on the corpus
-// The adaptive remesher's split / collapse / flip / relax rounds: 2, not 3, before the
-// subdivision (bean.json: remesh 43 -> 34 ms; the corpus stays within the angle bar).
+// The adaptive remesher's split / collapse / flip / relax rounds before the subdivision: two
+// keep the corpus within the angle bar, a third only costs time (docs/surface.md).
 constexpr int kAdaptiveRemeshRounds = 2;
-// Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius.
-// With the subdivision after smoothing 0.7 does (measured on the corpus: every drawing
-// within the angle bar, bean.json 27k faces instead of 39k at 0.5); 1 (no zone) does not.
+// Around cusps and T-junctions: kCornerZoneScale x the target within kCornerZoneRadius. With
+// the subdivision after smoothing 0.7 keeps every drawing within the angle bar with fewer faces
+// than 0.5; 1 (no zone) does not (docs/surface.md).
 constexpr double kCornerZoneScale = 0.7;
 constexpr double kCornerZoneRadius = 0.25;
 // Levels of 1-to-4 splits next to folds in the surface the remesher projects onto, at the
