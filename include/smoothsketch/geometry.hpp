@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "smoothsketch/tolerances.hpp"
+
 namespace smoothsketch {
 
 struct Vec2 {
@@ -32,7 +34,7 @@ inline Vec2 left_normal(Vec2 t) { return {-t.y, t.x}; }
 // Squared distance from p to the segment ab.
 inline double point_segment_distance2(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
-  const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+  const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), kNonZero), 0.0, 1.0);
   const Vec2 d = a + t * ab - p;
   return dot(d, d);
 }

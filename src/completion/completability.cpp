@@ -19,8 +19,10 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
       y1 = std::max(y1, p.y);
   const double ext = std::max({x1 - x0, y1 - y0, 1e-6});
   h_ = ext / 500;
-  ox_ = x0 - 8 * h_, oy_ = y0 - 8 * h_;
-  nx_ = static_cast<int>((x1 - ox_) / h_) + 9, ny_ = static_cast<int>((y1 - oy_) / h_) + 9;
+  ox_ = x0 - 8 * h_;
+  oy_ = y0 - 8 * h_;
+  nx_ = static_cast<int>((x1 - ox_) / h_) + 9;
+  ny_ = static_cast<int>((y1 - oy_) / h_) + 9;
   wall_.assign(static_cast<size_t>(nx_) * ny_, 0);
   for (const auto& st : s.strokes) {
     const size_t n = st.points.size();
@@ -59,30 +61,33 @@ bool OuterRegion::outer(Vec2 p) const {
   return outer_[index(x, y)] != 0;
 }
 
-std::optional<Explanation> explain_outer_region(const PreparedSketch& s,
+std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
                                                 const OuterRegion* region) {
-  if (s.strokes.empty()) return std::nullopt;
+  if (sketch.strokes.empty()) return std::nullopt;
   std::optional<OuterRegion> built;
-  if (!region) region = &built.emplace(s);
+  if (!region) region = &built.emplace(sketch);
   const OuterRegion& R = *region;
   const double off = 4 * R.cell();
   // A cusp is in the outer region when the point just beyond its tip is.
-  std::vector<int> outer_cusps(s.strokes.size(), 0);
-  std::vector<bool> has_t(s.strokes.size(), false);
-  for (const Endpoint& e : s.endpoints)
-    if (e.kind == EndpointKind::TJunction) has_t[e.stroke] = true, has_t[e.occluder] = true;
-  for (const Endpoint& e : s.endpoints) {
+  std::vector<int> outer_cusps(sketch.strokes.size(), 0);
+  std::vector<bool> has_t(sketch.strokes.size(), false);
+  for (const Endpoint& e : sketch.endpoints)
+    if (e.kind == EndpointKind::TJunction) {
+      has_t[e.stroke] = true;
+      has_t[e.occluder] = true;
+    }
+  for (const Endpoint& e : sketch.endpoints) {
     if (e.kind != EndpointKind::Cusp) continue;
     const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
     if (R.outer(beyond)) ++outer_cusps[e.stroke];
   }
-  for (size_t k = 0; k < s.strokes.size(); ++k)
-    if (!s.strokes[k].closed && outer_cusps[k] == 2 && !has_t[k])
+  for (size_t k = 0; k < sketch.strokes.size(); ++k)
+    if (!sketch.strokes[k].closed && outer_cusps[k] == 2 && !has_t[k])
       return Explanation{
           "is a lone open stroke: both its ends are cusps in the outer region, and no closed "
           "surface has a single open contour (paper figure 3)",
-          static_cast<int>(k), s.strokes[k].points[s.strokes[k].points.size() / 2]};
-  for (const Endpoint& e : s.endpoints) {
+          static_cast<int>(k), sketch.strokes[k].points[sketch.strokes[k].points.size() / 2]};
+  for (const Endpoint& e : sketch.endpoints) {
     if (e.kind != EndpointKind::Cusp) continue;
     const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
     if (R.outer(beyond))
@@ -92,16 +97,19 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& s,
               "): the cusp's hidden branch would have to lie outside the drawing (paper figure 3a)",
           e.stroke, e.position};
   }
-  for (size_t k = 0; k < s.strokes.size(); ++k) {
-    const auto& P = s.strokes[k].points;
+  for (size_t k = 0; k < sketch.strokes.size(); ++k) {
+    const auto& P = sketch.strokes[k].points;
     const size_t n = P.size();
-    const size_t m = s.strokes[k].closed ? n : n - 1;
+    const size_t m = sketch.strokes[k].closed ? n : n - 1;
     int left_outer = 0, right_outer = 0;
     Vec2 where;
     for (size_t i = 0; i < m; ++i) {
       const Vec2 a = P[i], b = P[(i + 1) % n];
       const Vec2 mid = 0.5 * (a + b), nl = left_normal(normalized(b - a));
-      if (R.outer(mid + off * nl)) ++left_outer, where = mid;
+      if (R.outer(mid + off * nl)) {
+        ++left_outer;
+        where = mid;
+      }
       if (R.outer(mid - off * nl)) ++right_outer;
     }
     // Robust to a few grid artefacts near T-points: most of the outer side must be on the left.
@@ -115,10 +123,10 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& s,
   // torus's hole). Its hidden branch would have nothing in front of it. Such a drawing has
   // neither figure-3a nor figure-3b's problem and still no surface, like figure 3c.
   std::vector<std::vector<Vec2>> closed;
-  for (const auto& st : s.strokes)
+  for (const auto& st : sketch.strokes)
     if (st.closed) closed.push_back(st.points);
   const LabeledDrawing contours = closed_strokes_as_labeled_drawing(closed);
-  for (const Endpoint& e : s.endpoints) {
+  for (const Endpoint& e : sketch.endpoints) {
     if (e.kind != EndpointKind::Cusp) continue;
     const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
     if (R.outer(beyond) || sheets_at(contours, beyond) != 0) continue;

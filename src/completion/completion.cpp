@@ -359,7 +359,11 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
       }
       Checked c = check(sketch, eps, std::move(paths), deadline);
       if (!c.ok) {
-        if (!have_reason) last_reason = c.reason, last_where = c.where, have_reason = true;
+        if (!have_reason) {
+          last_reason = c.reason;
+          last_where = c.where;
+          have_reason = true;
+        }
         continue;
       }
       c.alt.score = c.alt.energy + prior + options.component_penalty * (c.alt.components - 1);
@@ -371,8 +375,10 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
     Checked c = check(sketch, eps, {}, deadline);
     if (c.ok)
       good.push_back(std::move(c));
-    else
-      last_reason = c.reason, last_where = c.where;
+    else {
+      last_reason = c.reason;
+      last_where = c.where;
+    }
   }
   if (good.empty()) return fail(last_reason, last_where);
   std::stable_sort(good.begin(), good.end(),

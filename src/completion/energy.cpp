@@ -39,7 +39,8 @@ void add_curve_terms(const Bezier& b, int segments, double& length, double& turn
     const Vec2 q = b.at(static_cast<double>(i) / segments), step = q - prev;
     length += norm(step);
     if (i >= 2) piece_turning += angle_between(prev_step, step);
-    prev = q, prev_step = step;
+    prev = q;
+    prev_step = step;
   }
   turning += piece_turning;
 }
@@ -52,8 +53,9 @@ double endpoint_energy(double angle) {
   return std::exp(angle - kEpsilon2);
 }
 
-Vec2 rotate(Vec2 v, double a) {
-  return {std::cos(a) * v.x - std::sin(a) * v.y, std::sin(a) * v.x + std::cos(a) * v.y};
+Vec2 rotate(Vec2 v, double angle) {
+  return {std::cos(angle) * v.x - std::sin(angle) * v.y,
+          std::sin(angle) * v.x + std::cos(angle) * v.y};
 }
 
 Vec2 leave_cusp(Vec2 arriving, double opening) {

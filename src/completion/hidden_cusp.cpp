@@ -12,7 +12,7 @@
 
 namespace smoothsketch::completion {
 
-double walk_energy(Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, const WalkModel& m, int samples) {
+double walk_energy(Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, const WalkModel& model, int samples) {
   const auto P = sample(elastica_bezier(p0, d0, p1, d1), samples);
   double length = 0, bending = 0;
   std::vector<double> l(P.size() - 1);
@@ -21,7 +21,7 @@ double walk_energy(Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, const WalkModel& m, int s
     const double dth = angle_between(P[i] - P[i - 1], P[i + 1] - P[i]);
     bending += dth * dth / std::max(0.5 * (l[i - 1] + l[i]), 1e-12);
   }
-  return m.decay * length + bending / (2 * m.sigma2);
+  return model.decay * length + bending / (2 * model.sigma2);
 }
 
 bool MeetingSearch::Action::allowed_side(Vec2 h, Vec2 d) const {

@@ -58,41 +58,45 @@ bool cusp_turn_ok(Vec2 tin, Vec2 tout) { return cross(tin, tout) > 0 && dot(tin,
 
 // Generic placement: away from every other endpoint, and not crossing the strokes it leaves
 // from right at the endpoint (which a too small opening angle would cause).
-bool admissible(const HiddenPath& p, const PathContext& ctx) {
+bool admissible(const HiddenPath& path, const PathContext& ctx) {
   const auto& eps = *ctx.endpoints;
-  const auto& P = p.points;
-  for (int k : p.hidden_cusps)
+  const auto& P = path.points;
+  for (int k : path.hidden_cusps)
     if (k <= 0 || k + 1 >= static_cast<int>(P.size()) ||
         !cusp_turn_ok(P[k] - P[k - 1], P[k + 1] - P[k]))
       return false;
-  if (!eps[p.from_endpoint].info.is_t &&
-      !cusp_turn_ok(eps[p.from_endpoint].stroke_tangent, P[1] - P[0]))
+  if (!eps[path.from_endpoint].info.is_t &&
+      !cusp_turn_ok(eps[path.from_endpoint].stroke_tangent, P[1] - P[0]))
     return false;
-  if (!eps[p.to_endpoint].info.is_t &&
-      !cusp_turn_ok(P.back() - P[P.size() - 2], eps[p.to_endpoint].stroke_tangent))
+  if (!eps[path.to_endpoint].info.is_t &&
+      !cusp_turn_ok(P.back() - P[P.size() - 2], eps[path.to_endpoint].stroke_tangent))
     return false;
   if (ctx.outer)
     for (size_t i = 1; i + 1 < P.size(); ++i)
       if (ctx.outer->outer(P[i])) return false;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (Vec2 q : P)
-    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+  for (Vec2 q : P) {
+    x0 = std::min(x0, q.x);
+    y0 = std::min(y0, q.y);
+    x1 = std::max(x1, q.x);
+    y1 = std::max(y1, q.y);
+  }
   const double c = ctx.endpoint_clearance, c2 = c * c;
   for (const auto& g : eps) {
-    if (g.info.endpoint == p.from_endpoint || g.info.endpoint == p.to_endpoint) continue;
+    if (g.info.endpoint == path.from_endpoint || g.info.endpoint == path.to_endpoint) continue;
     const Vec2 q = g.info.position;
     if (q.x < x0 - c || q.x > x1 + c || q.y < y0 - c || q.y > y1 + c) continue;
     for (size_t i = 0; i + 1 < P.size(); ++i)
       if (point_segment_distance2(q, P[i], P[i + 1]) < c2) return false;
   }
   // Self-overlap or a crossing with the own strokes within a short distance of the endpoints.
-  for (int end : {p.from_endpoint, p.to_endpoint}) {
+  for (int end : {path.from_endpoint, path.to_endpoint}) {
     const auto& g = eps[end];
     if (g.info.is_t) continue;
     const auto& S = ctx.sketch->strokes[g.stroke].points;
     const Vec2 tip = g.info.position;
-    for (size_t i = 0; i + 1 < p.points.size(); ++i) {
-      const Vec2 a = p.points[i], b = p.points[i + 1];
+    for (size_t i = 0; i + 1 < path.points.size(); ++i) {
+      const Vec2 a = path.points[i], b = path.points[i + 1];
       if (dot(a - tip, a - tip) > 0.08 * 0.08) continue;
       for (size_t j = 0; j + 1 < S.size(); ++j) {
         const Vec2 c = S[j], d = S[j + 1];
@@ -140,7 +144,9 @@ void add_arc(Built& b, Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, double handle) {
 
 HiddenPath finish(const Built& b, int e, int s, PathKind kind, double angle) {
   HiddenPath p;
-  p.from_endpoint = e, p.to_endpoint = s, p.kind = kind;
+  p.from_endpoint = e;
+  p.to_endpoint = s;
+  p.kind = kind;
   for (size_t k = 0; k < b.pieces.size(); ++k) {
     const auto& P = b.pieces[k];
     if (k > 0) p.hidden_cusps.push_back(static_cast<int>(p.points.size()) - 1);
@@ -291,7 +297,10 @@ std::optional<HiddenPath> bent_arc(const Pair& p, const PathContext& ctx) {
     if (!std::isfinite(e0)) continue;
     ++seeds;
     const double e = compass_search(objective, x, e0, {0.25, 0.25, 0.25}, 6, 6);
-    if (e < best_energy) best_energy = e, best = make(x, true);
+    if (e < best_energy) {
+      best_energy = e;
+      best = make(x, true);
+    }
   }
   return best;
 }

@@ -83,8 +83,8 @@ int next_half_edge(const Graph& g, int h) {
 }
 }  // namespace
 
-std::vector<RedCurve> red_curves(const PreparedSketch& s) {
-  const Graph g = build_graph(s);
+std::vector<RedCurve> red_curves(const PreparedSketch& sketch) {
+  const Graph g = build_graph(sketch);
   std::vector<char> used(g.from.size(), 0);
   std::vector<RedCurve> curves;
   for (size_t start = 0; start < g.from.size(); ++start) {
@@ -99,7 +99,7 @@ std::vector<RedCurve> red_curves(const PreparedSketch& s) {
       const int v = g.to[h];
       const auto at = g.endpoint_at.find(v);
       if (at != g.endpoint_at.end()) {
-        const Endpoint& e = s.endpoints[at->second];
+        const Endpoint& e = sketch.endpoints[at->second];
         // A cusp is passed going round its tip; a T where the walk turns between the two
         // occluder half-edges, on the side away from the stem (turning at the stem is no
         // passage). The stem may be part of the occluder's own stroke (the bean).
@@ -117,14 +117,14 @@ std::vector<RedCurve> red_curves(const PreparedSketch& s) {
   return curves;
 }
 
-std::string passage_sequence(const RedCurve& c) {
+std::string passage_sequence(const RedCurve& curve) {
   std::string out;
-  for (const Passage& p : c.passages)
+  for (const Passage& p : curve.passages)
     out += std::string(p.start ? "S" : "E") + (p.cusp ? "c" : "t");
   return out;
 }
 
-std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& s,
+std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& sketch,
                                                      const OuterRegion& outer) {
   // A walk is on the outer region when most points just to its left are (a few probes may land
   // on another stroke's cells or cross a thin face).
@@ -138,13 +138,13 @@ std::optional<Explanation> explain_unbalanced_region(const PreparedSketch& s,
     }
     return 2 * votes > total;
   };
-  for (const RedCurve& c : red_curves(s)) {
+  for (const RedCurve& c : red_curves(sketch)) {
     if (c.passages.empty() || on_outer_region(c)) continue;
     int starts = 0;
     for (const Passage& p : c.passages) starts += p.start;
     const int ends = static_cast<int>(c.passages.size()) - starts;
     if (starts == ends) continue;
-    const Endpoint& first = s.endpoints[c.passages.front().endpoint];
+    const Endpoint& first = sketch.endpoints[c.passages.front().endpoint];
     std::string strokes;
     for (int k : c.strokes) strokes += (strokes.empty() ? "" : ", ") + std::to_string(k);
     return Explanation{

@@ -57,9 +57,10 @@ const char* label_colour(int d) {
 
 }  // namespace
 
-std::string completion_svg(const PreparedSketch& s, const Completion& completion, int alternative) {
+std::string completion_svg(const PreparedSketch& sketch, const Completion& completion,
+                           int alternative) {
   const CompletionAlternative& alt = pick(completion, alternative);
-  auto scr = [&](Vec2 w) { return s.frame.to_screen(w); };
+  auto scr = [&](Vec2 w) { return sketch.frame.to_screen(w); };
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& c : alt.labeled.curves)
     for (Vec2 w : c.points) {
@@ -121,7 +122,7 @@ std::string completion_svg(const PreparedSketch& s, const Completion& completion
         << (visible_cusp ? "C" : "H") << "</text>\n";
     }
   }
-  for (const Endpoint& e : s.endpoints) {
+  for (const Endpoint& e : sketch.endpoints) {
     if (e.kind != EndpointKind::TJunction) continue;
     const Vec2 p = scr(e.position);
     o << "<rect x=\"" << fmt(p.x - 3 * sw) << "\" y=\"" << fmt(p.y - 3 * sw) << "\" width=\""

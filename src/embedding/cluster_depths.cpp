@@ -14,7 +14,7 @@ namespace smoothsketch::embedding {
 // front depth ("base") and the gaps d between consecutive clusters. Each one-dimensional problem
 // is convex and solved exactly; for a smooth convex term plus a separable convex one this
 // converges to the minimum (Tseng 2001).
-ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOptions& o) {
+ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOptions& options) {
   const int n = static_cast<int>(pc.clusters.size());
   const int ns = static_cast<int>(pc.vertices.size());
   std::vector<std::vector<int>> stacks(ns);
@@ -46,7 +46,7 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
     if (stack_of[se.to_cluster] != stack_of[se.from_cluster])
       stack_links[stack_of[se.to_cluster]].push_back(id);
   }
-  const double C = o.ordering_spring, k = o.inter_stack_spring;
+  const double C = options.ordering_spring, k = options.inter_stack_spring;
   // Minimizes A/2 x^2 + B x + U(x) over x, U the ordering energy (with_u) or 0.
   auto solve_1d = [&](double A, double B, double current, bool with_u) {
     if (A <= 0) return with_u ? std::max(current, 1.0) : current;
@@ -61,8 +61,9 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
     }
     return 0.5 * (lo + hi);
   };
-  for (r.iterations = 0; r.iterations < o.spring_max_iterations; ++r.iterations) {
-    o.deadline.poll("embedding: mass-spring relaxation", 16);  // a sweep is linear in the springs
+  for (r.iterations = 0; r.iterations < options.spring_max_iterations; ++r.iterations) {
+    options.deadline.poll("embedding: mass-spring relaxation",
+                          16);  // a sweep is linear in the springs
     double moved = 0;
     for (int s = 0; s < ns; ++s) {
       const auto& st = stacks[s];
@@ -88,7 +89,7 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
           r.z[st[t]] += q < 0 ? delta : -delta;
       }
     }
-    if (moved < o.spring_tolerance) {
+    if (moved < options.spring_tolerance) {
       r.converged = true;
       ++r.iterations;
       break;

@@ -13,6 +13,7 @@
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/eval.hpp"
 #include "smoothsketch/self_intersections.hpp"
+#include "smoothsketch/tolerances.hpp"
 
 namespace smoothsketch {
 
@@ -42,7 +43,7 @@ std::vector<WorldStroke> world_strokes(const Sketch& s) {
 double point_segment(Vec2 p, Vec2 a, Vec2 b, Vec2* q) {
   const Vec2 d = b - a;
   const double l2 = dot(d, d);
-  const double t = std::clamp(dot(p - a, d) / std::max(l2, 1e-300), 0.0, 1.0);
+  const double t = std::clamp(dot(p - a, d) / std::max(l2, kNonZero), 0.0, 1.0);
   *q = a + t * d;
   return norm(p - *q);
 }
@@ -78,7 +79,10 @@ std::vector<Junction> classify_endpoints(const std::vector<WorldStroke>& s, doub
           if (j == k) far = end == 0 ? a0 > 3 * tol : a1 < total - 3 * tol;
           Vec2 c;
           const double d = point_segment(p, a, b, &c);
-          if (far && d < best) best = d, snap = c;
+          if (far && d < best) {
+            best = d;
+            snap = c;
+          }
           a0 = a1;
         }
       }
@@ -126,7 +130,7 @@ std::vector<char> drawing_region(const std::vector<WorldStroke>& strokes,
         t = S[n - 1] - S[n - 2];
       else
         t = 0.5 * (S[i + 1] - S[i - 1]);
-      t = (1.0 / std::max(norm(t), 1e-300)) * t;
+      t = (1.0 / std::max(norm(t), kNonZero)) * t;
       const Vec2 nl = left_normal(t);
       int l[3];
       for (int k = 0; k < 3; ++k) {
@@ -175,8 +179,12 @@ std::vector<double> nearest_distances(const std::vector<Vec2>& from, const std::
   std::vector<double> out(from.size(), std::numeric_limits<double>::infinity());
   if (to.empty()) return out;
   double x0 = to[0].x, y0 = to[0].y, x1 = x0, y1 = y0;
-  for (const Vec2& p : to)
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  for (const Vec2& p : to) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
   const int gw = static_cast<int>((x1 - x0) / cell) + 1,
             gh = static_cast<int>((y1 - y0) / cell) + 1;
   std::vector<std::vector<int>> grid(static_cast<size_t>(gw) * gh);
@@ -220,7 +228,9 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
   int within = 0;
   for (size_t i = 0; i < d.size(); ++i) {
     n[i] = d[i] / diag;
-    sum += n[i], mx = std::max(mx, n[i]), within += n[i] <= 0.01;
+    sum += n[i];
+    mx = std::max(mx, n[i]);
+    within += n[i] <= 0.01;
   }
   s.mean = sum / n.size(), s.max = mx, s.p95 = percentile(n, 95),
   s.within_1pct = double(within) / n.size();
@@ -251,7 +261,8 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   r.diagonal = diag;
   int cusps = 0;
   const std::vector<Junction> tj = classify_endpoints(strokes, diag, &cusps);
-  r.tjunctions = static_cast<int>(tj.size()), r.cusps = cusps;
+  r.tjunctions = static_cast<int>(tj.size());
+  r.cusps = cusps;
 
   // Frame: union of drawing and mesh bounding boxes, clamped to 2 drawing sizes around it.
   Vec2 lo = dmin, hi = dmax;
@@ -262,7 +273,8 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   lo = {std::max(lo.x, dmin.x - 2 * size), std::max(lo.y, dmin.y - 2 * size)};
   hi = {std::min(hi.x, dmax.x + 2 * size), std::min(hi.y, dmax.y + 2 * size)};
   const PixelFrame fr(lo.x, lo.y, hi.x, hi.y, o.raster);
-  r.raster_w = fr.W, r.raster_h = fr.H;
+  r.raster_w = fr.W;
+  r.raster_h = fr.H;
   const std::vector<char> region = drawing_region(strokes, tj, fr, &r.outer_region_covered);
   std::vector<std::array<Vec2, 3>> t2;
   t2.reserve(mesh.faces.size());
@@ -273,7 +285,8 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   const std::vector<char> cov = eval::coverage(t2, fr.W, fr.H);
   long inter = 0, uni = 0, nreg = 0, ncov = 0, cov_out = 0, reg_unc = 0;
   for (size_t i = 0; i < cov.size(); ++i) {
-    inter += region[i] && cov[i], uni += region[i] || cov[i];
+    inter += region[i] && cov[i];
+    uni += region[i] || cov[i];
     nreg += region[i], ncov += cov[i], cov_out += cov[i] && !region[i],
         reg_unc += region[i] && !cov[i];
   }
@@ -321,8 +334,8 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
       return -1;
     };
     const double sgn = dir(e[0]) != dir(e[1]) ? 1.0 : -1.0;
-    const double z0 = fn[e[0]][2] / std::max(fnl[e[0]], 1e-300),
-                 z1 = sgn * fn[e[1]][2] / std::max(fnl[e[1]], 1e-300);
+    const double z0 = fn[e[0]][2] / std::max(fnl[e[0]], kNonZero),
+                 z1 = sgn * fn[e[1]][2] / std::max(fnl[e[1]], kNonZero);
     if ((z0 > 1e-9) != (z1 > 1e-9)) contour.push_back({a, b});
     if (fnl[e[0]] > 0 && fnl[e[1]] > 0) {
       const double c = std::clamp(
@@ -365,7 +378,8 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     for (const Sample& s : samples)
       gx = std::min(gx, s.p[0]), gy = std::min(gy, s.p[1]), gx1 = std::max(gx1, s.p[0]),
       gy1 = std::max(gy1, s.p[1]);
-    gx -= cell, gy -= cell;
+    gx -= cell;
+    gy -= cell;
     const int GW = static_cast<int>((gx1 - gx) / cell) + 2,
               GH = static_cast<int>((gy1 - gy) / cell) + 2;
     std::vector<std::vector<int>> cells(static_cast<size_t>(GW) * GH);
@@ -426,11 +440,12 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     r.drawing_to_mesh = stats(nearest_distances(drawn, visible, cell), diag);
     r.mesh_to_drawing = stats(nearest_distances(visible, drawn, cell), diag);
   }
-  r.visible_length_ratio = visible.size() * spacing / std::max(stroke_len, 1e-300);
+  r.visible_length_ratio = visible.size() * spacing / std::max(stroke_len, kNonZero);
 
   // Quality.
   if (!dihedral.empty()) {
-    r.dihedral_median = percentile(dihedral, 50), r.dihedral_p95 = percentile(dihedral, 95);
+    r.dihedral_median = percentile(dihedral, 50);
+    r.dihedral_p95 = percentile(dihedral, 95);
     r.dihedral_p99 = percentile(dihedral, 99);
     r.dihedral_max = *std::max_element(dihedral.begin(), dihedral.end());
     r.dihedral_frac_gt_30 =
@@ -446,13 +461,14 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
       const Vec3 u = sub(mesh.vertices[t[(k + 1) % 3]], mesh.vertices[t[k]]),
                  v = sub(mesh.vertices[t[(k + 2) % 3]], mesh.vertices[t[k]]);
       const double c =
-          (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / std::max(norm(u) * norm(v), 1e-300);
+          (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / std::max(norm(u) * norm(v), kNonZero);
       a[k] = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI;
     }
     a[2] = 180 - a[0] - a[1];
     min_angle.push_back(std::min({a[0], a[1], a[2]}));
   }
-  r.min_angle_median = percentile(min_angle, 50), r.min_angle_p5 = percentile(min_angle, 5);
+  r.min_angle_median = percentile(min_angle, 50);
+  r.min_angle_p5 = percentile(min_angle, 5);
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
   for (const Vec3& v : mesh.vertices) zmin = std::min(zmin, v[2]), zmax = std::max(zmax, v[2]);
   r.z_extent = mesh.vertices.empty() ? 0 : zmax - zmin;
@@ -503,16 +519,19 @@ Sketch load_sketch_for_eval(const std::string& path) {
   return s;
 }
 
-std::string fit_report_json(const FitReport& r, int indent) {
+std::string fit_report_json(const FitReport& report, int indent) {
   auto dist = [](const DistanceStats& d) {
     nlohmann::json j;
     if (!d.valid)
       return nlohmann::json{
           {"mean", nullptr}, {"p95", nullptr}, {"max", nullptr}, {"within_1pct", 0.0}};
-    j["mean"] = d.mean, j["p95"] = d.p95, j["max"] = d.max, j["within_1pct"] = d.within_1pct;
+    j["mean"] = d.mean;
+    j["p95"] = d.p95;
+    j["max"] = d.max;
+    j["within_1pct"] = d.within_1pct;
     return j;
   };
-  const MeshTopology& t = r.topology;
+  const MeshTopology& t = report.topology;
   nlohmann::json j;
   j["validity"] = {{"vertices", t.vertices},
                    {"faces", t.faces},
@@ -527,28 +546,30 @@ std::string fit_report_json(const FitReport& r, int indent) {
                    {"outward_normals", t.signed_volume > 0},
                    {"components", t.components},
                    {"genus", t.genus}};
-  j["self_intersections"] = {{"intersecting_pairs", r.self_intersections}};
-  j["silhouette"] = {{"iou", r.iou},
-                     {"mesh_outside_drawing_frac", r.mesh_outside_drawing},
-                     {"drawing_uncovered_frac", r.drawing_uncovered},
-                     {"raster", {r.raster_w, r.raster_h}},
-                     {"outer_region_covered", r.outer_region_covered}};
-  j["contours"] = {{"contour_edges", r.contour_edges},
-                   {"drawing_to_mesh", dist(r.drawing_to_mesh)},
-                   {"mesh_to_drawing", dist(r.mesh_to_drawing)},
-                   {"visible_length_ratio", r.visible_length_ratio}};
-  j["quality"] = {{"dihedral_deg",
-                   {{"median", r.dihedral_median},
-                    {"p95", r.dihedral_p95},
-                    {"p99", r.dihedral_p99},
-                    {"max", r.dihedral_max},
-                    {"frac_gt_30", r.dihedral_frac_gt_30}}},
-                  {"min_angle_deg", {{"median", r.min_angle_median}, {"p5", r.min_angle_p5}}},
-                  {"z_extent", r.z_extent},
-                  {"inscribed_radius", r.inscribed_radius},
-                  {"roundness", r.roundness}};
-  j["sketch_info"] = {
-      {"tjunctions", r.tjunctions}, {"cusps", r.cusps}, {"bbox_diagonal", r.diagonal}};
+  j["self_intersections"] = {{"intersecting_pairs", report.self_intersections}};
+  j["silhouette"] = {{"iou", report.iou},
+                     {"mesh_outside_drawing_frac", report.mesh_outside_drawing},
+                     {"drawing_uncovered_frac", report.drawing_uncovered},
+                     {"raster", {report.raster_w, report.raster_h}},
+                     {"outer_region_covered", report.outer_region_covered}};
+  j["contours"] = {{"contour_edges", report.contour_edges},
+                   {"drawing_to_mesh", dist(report.drawing_to_mesh)},
+                   {"mesh_to_drawing", dist(report.mesh_to_drawing)},
+                   {"visible_length_ratio", report.visible_length_ratio}};
+  j["quality"] = {
+      {"dihedral_deg",
+       {{"median", report.dihedral_median},
+        {"p95", report.dihedral_p95},
+        {"p99", report.dihedral_p99},
+        {"max", report.dihedral_max},
+        {"frac_gt_30", report.dihedral_frac_gt_30}}},
+      {"min_angle_deg", {{"median", report.min_angle_median}, {"p5", report.min_angle_p5}}},
+      {"z_extent", report.z_extent},
+      {"inscribed_radius", report.inscribed_radius},
+      {"roundness", report.roundness}};
+  j["sketch_info"] = {{"tjunctions", report.tjunctions},
+                      {"cusps", report.cusps},
+                      {"bbox_diagonal", report.diagonal}};
   return j.dump(indent);
 }
 

@@ -11,7 +11,8 @@ PixelFrame::PixelFrame(double xmin, double ymin, double xmax, double ymax, int l
   const double w = xmax - xmin, h = ymax - ymin;
   const double size = std::max({w, h, 1e-12});
   const double pad = margin * size;
-  x0 = xmin - pad, y1 = ymax + pad;
+  x0 = xmin - pad;
+  y1 = ymax + pad;
   const double ww = w + 2 * pad, hh = h + 2 * pad;
   scale = long_side / std::max(ww, hh);
   W = std::max(1, static_cast<int>(std::ceil(ww * scale)));
@@ -43,11 +44,11 @@ std::vector<char> coverage(const std::vector<std::array<Vec2, 3>>& tris, int W, 
   return m;
 }
 
-void mark_polyline(std::vector<char>& img, int W, int H, const std::vector<Vec2>& p, bool closed) {
-  const size_t n = p.size();
+void mark_polyline(std::vector<char>& img, int W, int H, const std::vector<Vec2>& px, bool closed) {
+  const size_t n = px.size();
   const size_t segs = closed ? n : (n ? n - 1 : 0);
   for (size_t i = 0; i < segs; ++i) {
-    const Vec2 a = p[i], b = p[(i + 1) % n];
+    const Vec2 a = px[i], b = px[(i + 1) % n];
     const int k = std::max(1, static_cast<int>(std::ceil(norm(b - a) / 0.2))) + 1;
     for (int j = 0; j < k; ++j) {
       const Vec2 q = a + (static_cast<double>(j) / (k - 1)) * (b - a);
@@ -98,7 +99,8 @@ void dt1d(const std::vector<double>& f, const std::vector<int>& fi, int n, std::
   di.assign(n, -1);
   if (first < 0) return;
   v[0] = first;
-  z[0] = -std::numeric_limits<double>::infinity(), z[1] = std::numeric_limits<double>::infinity();
+  z[0] = -std::numeric_limits<double>::infinity();
+  z[1] = std::numeric_limits<double>::infinity();
   for (int q = first + 1; q < n; ++q) {
     if (!(f[q] < std::numeric_limits<double>::infinity())) continue;
     double s;
@@ -115,7 +117,9 @@ void dt1d(const std::vector<double>& f, const std::vector<int>& fi, int n, std::
       continue;
     }
     ++k;
-    v[k] = q, z[k] = s, z[k + 1] = std::numeric_limits<double>::infinity();
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = std::numeric_limits<double>::infinity();
   }
   k = 0;
   for (int q = 0; q < n; ++q) {
@@ -136,18 +140,25 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
   for (int x = 0; x < W; ++x) {
     f.assign(H, inf), fi.assign(H, -1);
     for (int y = 0; y < H; ++y)
-      if (seed[static_cast<size_t>(y) * W + x]) f[y] = 0, fi[y] = y * W + x;
+      if (seed[static_cast<size_t>(y) * W + x]) {
+        f[y] = 0;
+        fi[y] = y * W + x;
+      }
     dt1d(f, fi, H, d, di);
-    for (int y = 0; y < H; ++y)
-      col[static_cast<size_t>(y) * W + x] = d[y], coli[static_cast<size_t>(y) * W + x] = di[y];
+    for (int y = 0; y < H; ++y) {
+      col[static_cast<size_t>(y) * W + x] = d[y];
+      coli[static_cast<size_t>(y) * W + x] = di[y];
+    }
   }
   d2.assign(col.size(), inf), nearest.assign(col.size(), -1);
   for (int y = 0; y < H; ++y) {
     f.assign(col.begin() + static_cast<long>(y) * W, col.begin() + static_cast<long>(y + 1) * W);
     fi.assign(coli.begin() + static_cast<long>(y) * W, coli.begin() + static_cast<long>(y + 1) * W);
     dt1d(f, fi, W, d, di);
-    for (int x = 0; x < W; ++x)
-      d2[static_cast<size_t>(y) * W + x] = d[x], nearest[static_cast<size_t>(y) * W + x] = di[x];
+    for (int x = 0; x < W; ++x) {
+      d2[static_cast<size_t>(y) * W + x] = d[x];
+      nearest[static_cast<size_t>(y) * W + x] = di[x];
+    }
   }
 }
 

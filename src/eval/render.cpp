@@ -69,8 +69,14 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
       for (const Vec2& q : s.points)
         x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, -q.y),
         y1 = std::max(y1, -q.y);
-  if (!(x1 > x0)) x0 = -1, x1 = 1;
-  if (!(y1 > y0)) y0 = -1, y1 = 1;
+  if (!(x1 > x0)) {
+    x0 = -1;
+    x1 = 1;
+  }
+  if (!(y1 > y0)) {
+    y0 = -1;
+    y1 = 1;
+  }
   ViewMap m{(x0 + x1) / 2, (y0 + y1) / 2, 0.9 * size / std::max(x1 - x0, y1 - y0), ox, size};
   // Smooth vertex normals (area weighted) for Gouraud lighting.
   std::vector<Vec3> vn(v.size(), {0, 0, 0});

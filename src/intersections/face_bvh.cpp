@@ -151,7 +151,9 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
     for (int s = 0; s < kW; ++s) {
       if (s >= l.count) {
         for (int k = 0; k < 3; ++k) l.lo[k][s] = kInf, l.hi[k][s] = -kInf;
-        l.face[s] = -1, l.corner[s] = {-1, -1, -1}, l.vertices[s] = 0;
+        l.face[s] = -1;
+        l.corner[s] = {-1, -1, -1};
+        l.vertices[s] = 0;
         continue;
       }
       const Tri& t = mesh.faces[face[begin + s]];
@@ -162,7 +164,8 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
         node.lo[k] = std::min(node.lo[k], l.lo[k][s]),
         node.hi[k] = std::max(node.hi[k], l.hi[k][s]);
       }
-      l.face[s] = face[begin + s], l.corner[s] = t;
+      l.face[s] = face[begin + s];
+      l.corner[s] = t;
       l.vertices[s] = 0;
       for (int v : t) {
         if (local[v] < 0) local[v] = distinct++;
@@ -186,8 +189,10 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
     build(node.child, begin, mid, code, face, mesh, local);
     build(node.child + 1, mid, end, code, face, mesh, local);
     const Node &a = nodes_[node.child], &b = nodes_[node.child + 1];
-    for (int k = 0; k < 3; ++k)
-      node.lo[k] = std::min(a.lo[k], b.lo[k]), node.hi[k] = std::max(a.hi[k], b.hi[k]);
+    for (int k = 0; k < 3; ++k) {
+      node.lo[k] = std::min(a.lo[k], b.lo[k]);
+      node.hi[k] = std::max(a.hi[k], b.hi[k]);
+    }
   }
   nodes_[index] = node;
 }

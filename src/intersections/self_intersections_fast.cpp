@@ -108,8 +108,10 @@ std::vector<int> faces_near(const TriMesh& m, const std::vector<int>& chosen) {
   auto box_of = [&](int f) {
     Box b{1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
     for (int v : m.faces[f])
-      for (int k = 0; k < 3; ++k)
-        b[k] = std::min(b[k], m.vertices[v][k]), b[3 + k] = std::max(b[3 + k], m.vertices[v][k]);
+      for (int k = 0; k < 3; ++k) {
+        b[k] = std::min(b[k], m.vertices[v][k]);
+        b[3 + k] = std::max(b[3 + k], m.vertices[v][k]);
+      }
     return b;
   };
   std::vector<Box> boxes;
@@ -180,7 +182,8 @@ bool fast_test_applies(const TriMesh& mesh, const eval::VertexStars& stars) {
   for (const Vec3& p : mesh.vertices)
     for (int k = 0; k < 3; ++k) {
       if (!(std::abs(p[k]) < 1e30)) return false;
-      lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
     }
   return mesh.vertices.empty() || std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) > 1e-30;
 }

@@ -41,7 +41,9 @@ bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const 
   Vec3 n{0, 0, 0};
   for (size_t k = 0; k < m; ++k) {
     c[k] = cross(d[k], d[succ[k]]);
-    n[0] += c[k][0], n[1] += c[k][1], n[2] += c[k][2];
+    n[0] += c[k][0];
+    n[1] += c[k][1];
+    n[2] += c[k][2];
   }
   // No normalising: the tests below only need signs, and n's length for the margin.
   const double nn = norm(n);
@@ -79,7 +81,8 @@ Fan fan_of(const int* next, const int* prev, int m, int* succ) {
   for (int i = 0; i < m; ++i) {
     int r = -1;
     for (int j = m - 1; j >= 0; --j) r = next[j] == prev[i] ? j : r;
-    succ[i] = r, open |= r < 0;
+    succ[i] = r;
+    open |= r < 0;
   }
   if (!open) {  // a permutation: one cycle?
     int n = 1, i = succ[0];
@@ -124,7 +127,9 @@ VertexStars vertex_stars(const TriMesh& mesh) {
     for (size_t f = 0; f < nf; ++f) {
       const Tri& t = mesh.faces[f];
       const int c0 = at[t[0]]++, c1 = at[t[1]]++, c2 = at[t[2]]++;
-      corner[c0] = {t[1], t[2]}, corner[c1] = {t[2], t[0]}, corner[c2] = {t[0], t[1]};
+      corner[c0] = {t[1], t[2]};
+      corner[c1] = {t[2], t[0]};
+      corner[c2] = {t[0], t[1]};
       s.face[c0] = s.face[c1] = s.face[c2] = static_cast<int>(f);
     }
   }

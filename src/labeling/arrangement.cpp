@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "smoothsketch/error.hpp"
+#include "smoothsketch/tolerances.hpp"
 
 namespace smoothsketch::labeling {
 
@@ -89,7 +90,7 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
           const double den = cross(r, s);
           if (den * den <= 1e-28 * dot(r, r) * dot(s, s)) {
             // parallel: only an overlap matters, and it is not generic
-            if (std::abs(cross(q - p, r)) <= 1e-12 * norm(r) * (norm(q - p) + 1e-300)) {
+            if (std::abs(cross(q - p, r)) <= 1e-12 * norm(r) * (norm(q - p) + kNonZero)) {
               const double rr = dot(r, r);
               const double a = dot(q - p, r) / rr, b = dot(q2 - p, r) / rr;
               if (std::max(a, b) > 0 && std::min(a, b) < 1)
@@ -290,8 +291,10 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
     const Run& run = A.runs[r];
     const auto& P = A.drawing.curves[run.curve].points;
     const int n = static_cast<int>(P.size());
-    origin[2 * r] = run.from_node, head[2 * r] = run.to_node;
-    origin[2 * r + 1] = run.to_node, head[2 * r + 1] = run.from_node;
+    origin[2 * r] = run.from_node;
+    head[2 * r] = run.to_node;
+    origin[2 * r + 1] = run.to_node;
+    head[2 * r + 1] = run.from_node;
     const Vec2 d0 = P[(run.begin + 1) % n] - P[run.begin];
     const Vec2 d1 = P[(run.end + n - 1) % n] - P[run.end];
     angle[2 * r] = std::atan2(d0.y, d0.x);

@@ -36,8 +36,12 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
   for (int w : f.walks) polys.push_back(walk_polygon(A, w));
   const auto& outer = polys[0];
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (Vec2 p : outer)
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  for (Vec2 p : outer) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
   // Fallback: just left of the outer walk's first segment.
   Vec2 best = 0.5 * (outer[0] + outer[1]) + 1e-4 * left_normal(outer[1] - outer[0]);
   double best_d = -1;
@@ -54,7 +58,10 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
       for (const auto& poly : polys)
         for (size_t i = 0; i < poly.size() && d > best_d; ++i)
           d = std::min(d, point_segment_distance2(p, poly[i], poly[(i + 1) % poly.size()]));
-      if (d > best_d) best_d = d, best = p;
+      if (d > best_d) {
+        best_d = d;
+        best = p;
+      }
     }
   return best;
 }

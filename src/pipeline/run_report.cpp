@@ -25,14 +25,14 @@ nlohmann::json surface_json(const SurfaceReport& s) {
 }
 }  // namespace
 
-nlohmann::json run_report_json(const PipelineResult& r, const PipelineOptions& o) {
-  const MeshTopology t = mesh_topology(r.mesh);
+nlohmann::json run_report_json(const PipelineResult& result, const PipelineOptions& options) {
+  const MeshTopology t = mesh_topology(result.mesh);
   int tjunctions = 0, cusps = 0;
-  for (const Endpoint& e : r.prepared.endpoints)
+  for (const Endpoint& e : result.prepared.endpoints)
     (e.kind == EndpointKind::TJunction ? tjunctions : cusps)++;
   double total_ms = 0;
-  for (const auto& [stage, ms] : r.stage_ms) total_ms += ms;
-  const StrokeChanges changes = stroke_changes(r.prepared);
+  for (const auto& [stage, ms] : result.stage_ms) total_ms += ms;
+  const StrokeChanges changes = stroke_changes(result.prepared);
   nlohmann::json j = {{"vertices", t.vertices},
                       {"faces", t.faces},
                       {"edges", t.edges},
@@ -43,29 +43,29 @@ nlohmann::json run_report_json(const PipelineResult& r, const PipelineOptions& o
                       {"edge_manifold", t.edge_manifold()},
                       {"oriented", t.oriented()},
                       {"signed_volume", t.signed_volume},
-                      {"strokes", r.prepared.strokes.size()},
-                      {"endpoints", r.prepared.endpoints.size()},
+                      {"strokes", result.prepared.strokes.size()},
+                      {"endpoints", result.prepared.endpoints.size()},
                       {"reversed_strokes", changes.reversed},
                       {"joined_strokes", changes.joined},
                       {"tjunctions", tjunctions},
                       {"cusps", cusps},
-                      {"panels", r.panels.panels.size()},
-                      {"clusters", r.panels.clusters.size()},
-                      {"complex_euler_characteristic", r.panels.euler_characteristic},
-                      {"complex_genus", r.panels.genus},
-                      {"complex_components", r.panels.components},
-                      {"alternatives", r.completion.alternatives.size()},
-                      {"stage_ms", r.stage_ms},
+                      {"panels", result.panels.panels.size()},
+                      {"clusters", result.panels.clusters.size()},
+                      {"complex_euler_characteristic", result.panels.euler_characteristic},
+                      {"complex_genus", result.panels.genus},
+                      {"complex_components", result.panels.components},
+                      {"alternatives", result.completion.alternatives.size()},
+                      {"stage_ms", result.stage_ms},
                       {"total_ms", total_ms},
-                      {"surface", surface_json(r.surface)}};
-  j["alternative"] = o.alternative;
-  j["options"] = {{"resolution", o.surface.resolution},
-                  {"inflation", o.surface.inflation},
-                  {"smoothing", o.surface.smoothing},
-                  {"time_limit_seconds", o.time_limit_seconds}};
-  if (!r.completion.alternatives.empty()) {
-    const CompletionAlternative& a = r.completion.alternatives[std::min<std::size_t>(
-        o.alternative, r.completion.alternatives.size() - 1)];
+                      {"surface", surface_json(result.surface)}};
+  j["alternative"] = options.alternative;
+  j["options"] = {{"resolution", options.surface.resolution},
+                  {"inflation", options.surface.inflation},
+                  {"smoothing", options.surface.smoothing},
+                  {"time_limit_seconds", options.time_limit_seconds}};
+  if (!result.completion.alternatives.empty()) {
+    const CompletionAlternative& a = result.completion.alternatives[std::min<std::size_t>(
+        options.alternative, result.completion.alternatives.size() - 1)];
     j["completion"] = {
         {"energy", a.energy}, {"score", a.score}, {"genus", a.genus}, {"components", a.components}};
   }
