@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "completability.hpp"
+#include "bounds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +13,10 @@
 namespace smoothsketch::completion {
 
 OuterRegion::OuterRegion(const PreparedSketch& s) {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  core_detail::Bounds2 box;
   for (const auto& st : s.strokes)
-    for (Vec2 p : st.points)
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
-      y1 = std::max(y1, p.y);
+    for (Vec2 p : st.points) box.add(p);
+  const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   const double ext = std::max({x1 - x0, y1 - y0, 1e-6});
   h_ = ext / 500;
   ox_ = x0 - 8 * h_;

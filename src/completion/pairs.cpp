@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pairs.hpp"
+#include "bounds.hpp"
 
 #include <algorithm>
 #include <array>
@@ -74,13 +75,8 @@ bool admissible(const HiddenPath& path, const PathContext& ctx) {
   if (ctx.outer)
     for (size_t i = 1; i + 1 < P.size(); ++i)
       if (ctx.outer->outer(P[i])) return false;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (Vec2 q : P) {
-    x0 = std::min(x0, q.x);
-    y0 = std::min(y0, q.y);
-    x1 = std::max(x1, q.x);
-    y1 = std::max(y1, q.y);
-  }
+  const core_detail::Bounds2 box = core_detail::bounds(P);
+  const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   const double c = ctx.endpoint_clearance, c2 = c * c;
   for (const auto& g : eps) {
     if (g.info.endpoint == path.from_endpoint || g.info.endpoint == path.to_endpoint) continue;

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bounds.hpp"
 #include "smoothsketch/completion_report.hpp"
 #include "smoothsketch/error.hpp"
 
@@ -61,13 +62,10 @@ std::string completion_svg(const PreparedSketch& sketch, const Completion& compl
                            int alternative) {
   const CompletionAlternative& alt = pick(completion, alternative);
   auto scr = [&](Vec2 w) { return sketch.frame.to_screen(w); };
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  core_detail::Bounds2 box;
   for (const auto& c : alt.labeled.curves)
-    for (Vec2 w : c.points) {
-      const Vec2 p = scr(w);
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
-      y1 = std::max(y1, p.y);
-    }
+    for (Vec2 w : c.points) box.add(scr(w));
+  const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   const double ext = std::max(x1 - x0, y1 - y0), m = 0.08 * ext, fs = ext / 38, sw = ext / 300;
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << fmt(x0 - m) << " " << fmt(y0 - m)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "arrangement.hpp"
+#include "bounds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,14 +49,13 @@ int winding_number(const std::vector<Vec2>& poly, Vec2 p) {
 std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves,
                                             const Frame& frame, double min_sine) {
   std::vector<SegRef> segs;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  core_detail::Bounds2 box;
   for (int c = 0; c < static_cast<int>(curves.size()); ++c)
     for (int i = 0; i < static_cast<int>(curves[c].size()); ++i) {
       segs.push_back({c, i});
-      const Vec2 p = curves[c][i];
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
-      y1 = std::max(y1, p.y);
+      box.add(curves[c][i]);
     }
+  const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   std::vector<SegmentCrossing> out;
   if (segs.empty()) return out;
   const double extent = std::max({x1 - x0, y1 - y0, 1e-9});

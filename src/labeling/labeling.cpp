@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // label_drawing: arrangement -> Huffman labels -> the topology they imply.
 #include "smoothsketch/labeling.hpp"
+#include "bounds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,13 +36,8 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
   std::vector<std::vector<Vec2>> polys;
   for (int w : f.walks) polys.push_back(walk_polygon(A, w));
   const auto& outer = polys[0];
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (Vec2 p : outer) {
-    x0 = std::min(x0, p.x);
-    y0 = std::min(y0, p.y);
-    x1 = std::max(x1, p.x);
-    y1 = std::max(y1, p.y);
-  }
+  const core_detail::Bounds2 box = core_detail::bounds(outer);
+  const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   // Fallback: just left of the outer walk's first segment.
   Vec2 best = 0.5 * (outer[0] + outer[1]) + 1e-4 * left_normal(outer[1] - outer[0]);
   double best_d = -1;
