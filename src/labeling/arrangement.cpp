@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "arrangement.hpp"
+#include "bounds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <unordered_map>
 
 #include "smoothsketch/error.hpp"
+#include "smoothsketch/tolerances.hpp"
 
 namespace smoothsketch::labeling {
 
@@ -47,14 +49,13 @@ int winding_number(const std::vector<Vec2>& poly, Vec2 p) {
 std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>& curves,
                                             const Frame& frame, double min_sine) {
   std::vector<SegRef> segs;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  core_detail::Bounds2 box;
   for (int c = 0; c < static_cast<int>(curves.size()); ++c)
     for (int i = 0; i < static_cast<int>(curves[c].size()); ++i) {
       segs.push_back({c, i});
-      const Vec2 p = curves[c][i];
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
-      y1 = std::max(y1, p.y);
+      box.add(curves[c][i]);
     }
+  const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   std::vector<SegmentCrossing> out;
   if (segs.empty()) return out;
   const double extent = std::max({x1 - x0, y1 - y0, 1e-9});
@@ -89,7 +90,7 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
           const double den = cross(r, s);
           if (den * den <= 1e-28 * dot(r, r) * dot(s, s)) {
             // parallel: only an overlap matters, and it is not generic
-            if (std::abs(cross(q - p, r)) <= 1e-12 * norm(r) * (norm(q - p) + 1e-300)) {
+            if (std::abs(cross(q - p, r)) <= 1e-12 * norm(r) * (norm(q - p) + kNonZero)) {
               const double rr = dot(r, r);
               const double a = dot(q - p, r) / rr, b = dot(q2 - p, r) / rr;
               if (std::max(a, b) > 0 && std::min(a, b) < 1)
@@ -290,8 +291,10 @@ Arrangement build_arrangement(const LabeledDrawing& in, double min_sine) {
     const Run& run = A.runs[r];
     const auto& P = A.drawing.curves[run.curve].points;
     const int n = static_cast<int>(P.size());
-    origin[2 * r] = run.from_node, head[2 * r] = run.to_node;
-    origin[2 * r + 1] = run.to_node, head[2 * r + 1] = run.from_node;
+    origin[2 * r] = run.from_node;
+    head[2 * r] = run.to_node;
+    origin[2 * r + 1] = run.to_node;
+    head[2 * r + 1] = run.from_node;
     const Vec2 d0 = P[(run.begin + 1) % n] - P[run.begin];
     const Vec2 d1 = P[(run.end + n - 1) % n] - P[run.end];
     angle[2 * r] = std::atan2(d0.y, d0.x);
