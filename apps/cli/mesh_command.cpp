@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `smoothsketch mesh SKETCH -o OUT`: the main job.
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "cli/run_guarded.hpp"
 #include "cli/watchdog.hpp"
 #include "smoothsketch/eval.hpp"
+#include "smoothsketch/labeled_drawing.hpp"
 #include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/run_report.hpp"
@@ -46,8 +48,9 @@ void check_input_size(const std::string& path, double max_mb) {
 
 void add_mesh_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<MeshArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "mesh", "Turn a drawing (.json or .svg) into a closed mesh (.obj .ply .stl .glb)");
+  CLI::App* cmd = app.add_subcommand("mesh",
+                                     "Turn a drawing (.json or .svg, or a completed drawing .json) "
+                                     "into a closed mesh (.obj .ply .stl .glb)");
   cmd->add_option("sketch", args->input, "Input drawing")->required();
   cmd->add_option("-o,--output", args->output, "Output mesh; format from the extension")
       ->required();
@@ -112,7 +115,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
           // One deadline from the start of reading; the pipeline polls it through `cancelled`
           // so reading and meshing together get the time limit.
           const Deadline whole_run(args->time_limit, [&cancel] { return cancel.load(); });
-          const Sketch sketch = read_sketch_file(args->input, whole_run);
+          const std::string text = read_drawing_file_text(args->input, whole_run);
           PipelineOptions opt;
           orient_from_name(args->orient, &opt.prepare.orient);
           opt.alternative = args->alternative;
@@ -132,7 +135,14 @@ void add_mesh_command(CLI::App& app, Action& action) {
               args->limits.max_strokes;  // one limit, checked where it applies
           opt.prepare.max_total_points = args->limits.max_points;
           opt.cancelled = [&whole_run] { return whole_run.expired(); };
-          return run_pipeline(sketch, opt);
+          // A completed drawing (hidden contours given) skips preparation and completion.
+          if (is_labeled_drawing_json(text))
+            return run_pipeline_completed(read_labeled_drawing_json(text), opt);
+          std::string ext = std::filesystem::path(args->input).extension().string();
+          for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+          const bool svg = ext == ".svg";
+          return run_pipeline(
+              svg ? read_sketch_svg(text, whole_run) : read_sketch_json(text, whole_run), opt);
         });
         write_mesh(result.mesh, args->output);
         if (!args->report.empty()) {

@@ -11,6 +11,7 @@
 
 #include "server/report.hpp"
 #include "smoothsketch/error.hpp"
+#include "smoothsketch/labeled_drawing.hpp"
 #include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/option_names.hpp"
 #include "smoothsketch/pipeline.hpp"
@@ -145,8 +146,11 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
       throw BadParam{"parameter 'fit' must be with, after or none"};
     PipelineOptions opt = options_from(params, limits);
     opt.cancelled = std::move(cancelled);
-    const Sketch sketch = parse_sketch(body, content_type, pipeline_deadline(opt));
-    auto result = std::make_shared<const PipelineResult>(run_pipeline(sketch, opt));
+    // A completed drawing (the page's edited hidden contours) skips preparation and completion.
+    const bool completed = !is_svg(content_type, body) && is_labeled_drawing_json(body);
+    auto result = std::make_shared<const PipelineResult>(
+        completed ? run_pipeline_completed(read_labeled_drawing_json(body), opt)
+                  : run_pipeline(parse_sketch(body, content_type, pipeline_deadline(opt)), opt));
     json report = report_json(*result, opt);
     // Exports always carry the fit; the page's JSON can have it later or never.
     if (format == "json" && fit != "with") report.erase("fit");

@@ -33,6 +33,9 @@ struct ApiLimits {
 // json: {"mesh":{"vertices":[x,y,z,..],"faces":[i,j,k,..]},"report":{..},"overlay":{..}};
 // fit=after: that line without report.fit, then a line {"fit":{..}} (application/x-ndjson).
 // other formats: the encoded file, with the report in the X-Smoothsketch-Report header.
+// The body may be a completed drawing ("format": "smoothsketch-completed", drawing units, y up):
+// then meshed as given (run_pipeline_completed), refused with the curve and place when it cannot
+// be labeled.
 // `cancelled` is polled by the pipeline (e.g. a newer request from the same page arrived).
 Reply api_mesh(const std::string& body, const std::string& content_type, const Params& params,
                const ApiLimits& limits, std::function<bool()> cancelled = {});

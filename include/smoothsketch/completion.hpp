@@ -11,6 +11,7 @@
 
 #include "smoothsketch/deadline.hpp"
 #include "smoothsketch/labeled_drawing.hpp"
+#include "smoothsketch/labeling.hpp"
 #include "smoothsketch/sketch.hpp"
 
 namespace smoothsketch {
@@ -93,5 +94,12 @@ struct CompletionOptions {
 // Throws smoothsketch::NotCompletableError with the reason and place when no consistent
 // completion exists. Works for drawings without endpoints too (it then only labels them).
 Completion complete_drawing(const PreparedSketch& sketch, const CompletionOptions& options = {});
+
+// Labels a completed drawing by the rules every completion configuration is checked by:
+// crossings transversal (at least 2 degrees), a consistent labeling, and the Morse and panel
+// Euler characteristics equal (a generic drawing). Not consistent: `reason` and `where` say why.
+// Throws Error when the drawing is not generic (triple points, overlaps).
+LabelingResult label_completed_drawing(const LabeledDrawing& drawing,
+                                       const Deadline& deadline = {});
 
 }  // namespace smoothsketch

@@ -26,6 +26,9 @@ struct LabeledDrawing {
 
 // smoothsketch-completed JSON (read: any frame; write: the frame given by the caller).
 LabeledDrawing read_labeled_drawing_json(const std::string& text);
+// Whether a JSON document's first "format" field says smoothsketch-completed (routing input
+// between the sketch and the completed-drawing readers; the reader checks the rest).
+bool is_labeled_drawing_json(const std::string& text);
 std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std::string& name = {});
 
 // A drawing of closed strokes only (no cusps, no T-junctions) is already complete: every

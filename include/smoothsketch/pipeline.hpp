@@ -54,6 +54,15 @@ struct PipelineResult {
 
 PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options = {});
 
+// The pipeline from a completed drawing (smoothsketch-completed: hidden contours given, e.g.
+// edited by hand) in drawing units with y up, (x, -y_screen), as `complete --json` writes it.
+// Checked by the rules each completion is (label_completed_drawing), then panels, embedding
+// and surface as run_pipeline. PipelineResult::prepared holds the frame and the visible runs as
+// strokes; `completion` is empty. Throws NotCompletableError naming the curve and the place
+// (screen frame) when the drawing cannot be labeled, Error when it is malformed.
+PipelineResult run_pipeline_completed(const LabeledDrawing& completed,
+                                      const PipelineOptions& options = {});
+
 // complete_drawing, with the directions of the strokes preparation left undecided
 // (PreparedSketch::undecided) chosen by the lowest-scoring completion among their reversals
 // (every combination for up to 4 strokes, else one stroke at a time); `sketch` takes the

@@ -29,6 +29,8 @@ Sketch read_sketch_file(const std::string& path);  // by extension: .json or .sv
 Sketch read_sketch_json(const std::string& text, const Deadline& deadline);
 Sketch read_sketch_svg(const std::string& text, const Deadline& deadline);
 Sketch read_sketch_file(const std::string& path, const Deadline& deadline);
+// The bytes of a .json or .svg drawing file, with read_sketch_file's checks (extension, size).
+std::string read_drawing_file_text(const std::string& path, const Deadline& deadline = {});
 std::string write_sketch_json(const Sketch& sketch);
 
 // Maps screen coordinates to the normalized world frame (y up, drawing in [-1,1]^2, the
@@ -42,6 +44,10 @@ struct Frame {
     return {w[0] / scale + cx, w[1] / scale - cy, w[2] / scale};
   }
 };
+
+// The frame prepare_sketch normalizes a drawing into: its bounding box's longer side spans
+// [-1, 1], centred. Throws Error naming the stroke and point of a non-finite coordinate.
+Frame fit_frame(const Sketch& sketch);
 
 enum class EndpointKind { TJunction, Cusp };
 

@@ -131,6 +131,23 @@ LabeledDrawing assemble(const PreparedSketch& s, const std::vector<EndpointGeom>
   return d;
 }
 
+LabelingResult label_as_completion(const LabeledDrawing& d, const Deadline& deadline,
+                                   bool face_samples) {
+  LabelingOptions lo;
+  lo.face_samples = face_samples;
+  lo.min_crossing_degrees = 2;  // hidden paths must cross transversally
+  lo.deadline = deadline;
+  LabelingResult r = label_drawing(d, lo);
+  if (r.consistent && r.morse_euler_characteristic != r.euler_characteristic) {
+    // The two counts agree for every generic labeled drawing (docs/design.md 6.4); a mismatch means
+    // a hidden cusp or crossing is not where its labels say.
+    r.consistent = false;
+    r.reason =
+        "the completed drawing is not generic (Morse and panel Euler characteristics differ)";
+  }
+  return r;
+}
+
 struct Checked {
   bool ok = false;
   std::string reason;
@@ -146,11 +163,7 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
   const LabeledDrawing d = assemble(s, eps, from_end);
   LabelingResult r;
   try {
-    LabelingOptions lo;
-    lo.face_samples = face_samples;
-    lo.min_crossing_degrees = 2;  // hidden paths must cross transversally
-    lo.deadline = deadline;
-    r = label_drawing(d, lo);
+    r = label_as_completion(d, deadline, face_samples);
   } catch (const LimitError&) {
     // The time limit is not a reason to try the next configuration; say it hit the completion.
     deadline.check("completion: labeling a configuration");
@@ -162,13 +175,6 @@ Checked check(const PreparedSketch& s, const std::vector<EndpointGeom>& eps,
   if (!r.consistent) {
     out.reason = r.reason;
     out.where = r.where;
-    return out;
-  }
-  if (r.morse_euler_characteristic != r.euler_characteristic) {
-    // The two counts agree for every generic labeled drawing (docs/design.md 6.4); a mismatch means
-    // a hidden cusp or crossing is not where its labels say.
-    out.reason =
-        "the completed drawing is not generic (Morse and panel Euler characteristics differ)";
     return out;
   }
   out.ok = true;
@@ -243,6 +249,10 @@ std::vector<Config> beam_search(const std::vector<int>& order,
 }
 
 }  // namespace
+
+LabelingResult label_completed_drawing(const LabeledDrawing& drawing, const Deadline& deadline) {
+  return label_as_completion(drawing, deadline, false);
+}
 
 Completion complete_drawing(const PreparedSketch& sketch, const CompletionOptions& options) {
   Completion result;

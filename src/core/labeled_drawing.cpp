@@ -41,6 +41,16 @@ LabeledDrawing read_labeled_drawing_json(const std::string& text) {
   return d;
 }
 
+bool is_labeled_drawing_json(const std::string& text) {
+  const std::string key = "\"format\"";
+  std::size_t i = text.find(key);
+  if (i == std::string::npos) return false;
+  i = text.find_first_not_of(" \t\r\n", i + key.size());
+  if (i == std::string::npos || text[i] != ':') return false;
+  i = text.find_first_not_of(" \t\r\n", i + 1);
+  return i != std::string::npos && text.compare(i, 24, "\"smoothsketch-completed\"") == 0;
+}
+
 std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std::string& name) {
   json curves = json::array();
   for (const LabeledCurve& c : drawing.curves) {

@@ -1,37 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "smoothsketch/pipeline.hpp"
 
-#include <chrono>
-
+#include "pipeline/stage_clock.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {
 
+using pipeline_detail::StageClock;
+
 namespace {
-// Times one stage into the result and enforces the program's own time limit between stages.
-class StageClock {
- public:
-  StageClock(PipelineResult& r, const PipelineOptions& o)
-      : result_(r), options_(o), deadline_(pipeline_deadline(o)) {}
-  template <class F>
-  void run(const std::string& name, F&& f) {
-    deadline_.check("before stage " + name);
-    if (options_.progress) options_.progress(name);
-    const auto t0 = now();
-    f();
-    const auto t1 = now();
-    result_.stage_ms[name] = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    deadline_.check("stage " + name);
-  }
-  const Deadline& deadline() const { return deadline_; }
-
- private:
-  static std::chrono::steady_clock::time_point now() { return std::chrono::steady_clock::now(); }
-  PipelineResult& result_;
-  const PipelineOptions& options_;
-  Deadline deadline_;
-};
-
 std::vector<std::vector<Vec2>> closed_strokes(const PreparedSketch& s) {
   std::vector<std::vector<Vec2>> out;
   for (const Stroke& st : s.strokes) out.push_back(st.points);
@@ -102,6 +79,13 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
                   " (PipelineOptions::alternative counts from 0)");
     r.labeled = r.completion.alternatives[options.alternative].labeled;
   });
+  pipeline_detail::mesh_labeled_drawing(r, clock, options);
+  return r;
+}
+
+namespace pipeline_detail {
+void mesh_labeled_drawing(PipelineResult& r, StageClock& clock, const PipelineOptions& options) {
+  const Deadline& deadline = clock.deadline();
   clock.run("panels", [&] {
     PanelOptions po;
     po.deadline = deadline;
@@ -124,7 +108,7 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
   check_triangles(world.faces.size(), options.limits, "the mesh");
   r.mesh = world;
   for (Vec3& v : r.mesh.vertices) v = r.prepared.frame.to_output(v);
-  return r;
 }
+}  // namespace pipeline_detail
 
 }  // namespace smoothsketch

@@ -55,7 +55,11 @@ void check_limits(const Sketch& sketch, const PrepareOptions& o) {
                      -1, -1, "PrepareOptions::max_total_points");
 }
 
+}  // namespace
+}  // namespace sketch_detail
+
 Frame fit_frame(const Sketch& sketch) {
+  using sketch_detail::check_coordinate;
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY, mag = 0;
   for (std::size_t k = 0; k < sketch.strokes.size(); ++k) {
     const auto& pts = sketch.strokes[k].points;
@@ -79,9 +83,6 @@ Frame fit_frame(const Sketch& sketch) {
   f.cy = 0.5 * (y0 + y1);
   return f;
 }
-
-}  // namespace
-}  // namespace sketch_detail
 
 bool orient_from_name(const std::string& name, PrepareOptions::Orient* orient) {
   if (name == "infer" || name == "auto") return *orient = PrepareOptions::Orient::Infer, true;

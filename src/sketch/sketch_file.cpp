@@ -28,6 +28,12 @@ std::string lower_extension(const std::string& path) {
 Sketch read_sketch_file(const std::string& path) { return read_sketch_file(path, Deadline()); }
 
 Sketch read_sketch_file(const std::string& path, const Deadline& deadline) {
+  const std::string text = read_drawing_file_text(path, deadline);
+  return lower_extension(path) == "json" ? read_sketch_json(text, deadline)
+                                         : read_sketch_svg(text, deadline);
+}
+
+std::string read_drawing_file_text(const std::string& path, const Deadline& deadline) {
   const std::string ext = lower_extension(path);
   if (ext != "json" && ext != "svg")
     throw IoError("cannot tell the format of '" + path + "' from its extension", -1, -1,
@@ -42,7 +48,7 @@ Sketch read_sketch_file(const std::string& path, const Deadline& deadline) {
   in.read(text.data(), static_cast<std::streamsize>(size));
   if (!in) throw IoError("cannot read sketch file '" + path + "'");
   deadline.check("reading the sketch file");
-  return ext == "json" ? read_sketch_json(text, deadline) : read_sketch_svg(text, deadline);
+  return text;
 }
 
 }  // namespace smoothsketch

@@ -262,6 +262,67 @@ test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, 
   writeFileSync(join(outDir, 'bean.report.json'), JSON.stringify(r.report, null, 1));
 });
 
+// The hidden cusp's handle (drawing units and canvas pixels) and a fingerprint of the mesh shown.
+async function hiddenCuspAndMesh() {
+  return page.evaluate(() => {
+    const { canvasView: cv, meshView } = window.smoothsketch;
+    const h = cv.handles.find((k) => k.kind === 'cusp');
+    const p = h && cv.overlay.curves[h.curve].points[h.point];
+    const pos = meshView.mesh.geometry.getAttribute('position');
+    let zsum = 0;
+    for (let i = 0; i < pos.count; i++) zsum += pos.getZ(i);
+    return { handle: h && { at: p, px: cv.toScreen(p) }, vertices: pos.count, zsum };
+  });
+}
+
+async function dragPx(from, dx, dy) {
+  const box = await page.locator('#sketch').boundingBox();
+  await page.mouse.move(box.x + from[0], box.y + from[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + from[0] + (dx * k) / 10, box.y + from[1] + (dy * k) / 10);
+  await page.mouse.up();
+}
+
+test('hidden contours can be edited: a dragged hidden cusp changes the mesh; one dragged out of the shape is refused', async (t) => {
+  await clearDrawing();
+  let g = await generation();
+  await page.selectOption('#gallery', 'examples/bean.json');
+  assertClosedMesh(await waitForMesh(g), 0);
+  const before = await hiddenCuspAndMesh();
+  assert.ok(before.handle, 'the bean shows no hidden-cusp handle');
+  // Into the shape by 40 px: the fold behind reaches further; the mesh follows.
+  g = await generation();
+  await dragPx(before.handle.px, 40, 0);
+  const edited = await waitForMesh(g);
+  assertClosedMesh(edited, 0);
+  const after = await hiddenCuspAndMesh();
+  t.diagnostic(`bean, hidden cusp dragged: release -> mesh ${Math.round(edited.releaseToMeshMs)} ms; ${before.vertices} -> ${after.vertices} vertices`);
+  assert.ok(await page.evaluate(() => !!window.smoothsketch.state.edit), 'the edit was not kept');
+  assert.ok(Math.abs(after.handle.px[0] - before.handle.px[0] - 40) < 2 && Math.abs(after.handle.px[1] - before.handle.px[1]) < 2,
+    `the hidden cusp is at ${after.handle.px}, dragged from ${before.handle.px} by (40, 0)`);
+  assert.ok(after.vertices !== before.vertices || Math.abs(after.zsum - before.zsum) > 1e-3 * Math.abs(before.zsum), 'the mesh did not change');
+  assert.equal(await page.locator('#reset-hidden').isDisabled(), false);
+  await page.screenshot({ path: join(outDir, 'hidden-edit.png') });
+  // Out over the outline (300 px up): refused in plain words, the place ringed, the edited mesh kept.
+  g = await generation();
+  await dragPx(after.handle.px, 0, -300);
+  const refused = await waitForMesh(g);
+  assert.ok(refused.error, 'a hidden contour outside the shape was accepted');
+  assert.match(refused.error.message, /hidden contour of curve \d+ near \(/);
+  assert.match(refused.error.plain.text, /hidden contour cannot go there/i);
+  assert.ok(refused.error.plain.at, 'the refused place is not ringed');
+  assert.equal(refused.report?.vertices, edited.report.vertices, 'the last good mesh was not kept');
+  assert.equal(await page.evaluate(() => document.body.classList.contains('stale')), false, 'the kept mesh is dimmed though it matches the contours shown');
+  const back = await hiddenCuspAndMesh();
+  assert.deepEqual(back.handle.at, after.handle.at, 'the refused hidden contour stayed on the canvas');
+  await page.screenshot({ path: join(outDir, 'hidden-edit-refused.png') });
+  // Reset hidden: the completion's own contour again.
+  g = await generation();
+  await page.click('#reset-hidden');
+  assertClosedMesh(await waitForMesh(g), 0);
+  assert.equal(await page.evaluate(() => window.smoothsketch.state.edit), null);
+});
+
 test('an uncompletable drawing shows a readable error and the app stays usable', async () => {
   await clearDrawing();
   // The ellipse again, then a lone open stroke beside it... first the lone stroke alone.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The 2D drawing canvas: pointer input (mouse, pen, touch), strokes with direction arrows,
 // T-junction snapping feedback, selection, and the server's completion overlay.
+import { bend, hiddenCuspPoints, hiddenHandles } from './hidden-edit.js';
 import { bounds, endpointKinds, finishStroke, nearestOnStrokes, screenArea } from './sketch-model.js';
 
 const COLORS = {
@@ -25,6 +26,9 @@ export class CanvasView {
     this.view = { s: 1, ox: 0, oy: 0 };
     this.overlayStats = { hiddenSegments: 0, hiddenCusps: 0, labels: 0, curves: 0 };
     this.onSelect = () => {};
+    this.handles = [];        // hidden cusps and hidden-arc middles the pointer can drag
+    this.dragging = null;     // {handle, original curves, start point} while one is dragged
+    this.onHiddenEdit = () => {}; // (curves) when a drag ends: the edited completed drawing
     this.attach();
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
@@ -60,6 +64,13 @@ export class CanvasView {
     c.addEventListener('pointerdown', (e) => {
       if (e.button !== 0 || this.pointerId !== null) return;
       const p = this.eventPoint(e);
+      const handle = this.handleAt(p);
+      if (handle) {
+        this.pointerId = e.pointerId;
+        c.setPointerCapture(e.pointerId);
+        this.dragging = { handle, original: this.overlay.curves, start: p };
+        return;
+      }
       if (this.tool === 'select') {
         this.select(this.pick(p));
         return;
@@ -70,6 +81,11 @@ export class CanvasView {
       this.render();
     });
     c.addEventListener('pointermove', (e) => {
+      if (this.pointerId === null) {
+        c.style.cursor = this.handleAt(this.eventPoint(e)) ? 'grab' : '';
+        return;
+      }
+      if (e.pointerId === this.pointerId && this.dragging) return this.dragTo(this.eventPoint(e));
       if (e.pointerId !== this.pointerId || !this.live) return;
       const events = e.getCoalescedEvents ? e.getCoalescedEvents() : [e];
       for (const ev of events.length ? events : [e]) this.live.push(this.eventPoint(ev));
@@ -78,6 +94,13 @@ export class CanvasView {
     const end = (e) => {
       if (e.pointerId !== this.pointerId) return;
       this.pointerId = null;
+      if (this.dragging) {
+        const moved = this.dragTo(this.eventPoint(e));
+        this.dragging = null;
+        this.releasedAt = performance.now();
+        if (moved) this.onHiddenEdit(this.overlay.curves);
+        return;
+      }
       const raw = this.live;
       this.live = null;
       const stroke = raw && finishStroke(raw, bounds(this.model.strokes, raw).diagonal, 12 / this.view.s);
@@ -86,6 +109,28 @@ export class CanvasView {
     };
     c.addEventListener('pointerup', end);
     c.addEventListener('pointercancel', end);
+  }
+
+  // The handle within reach of p (hidden cusps first), or null.
+  handleAt(p) {
+    let best = null, bestD = 10 / this.view.s;
+    for (const h of this.handles) {
+      const [x, y] = this.overlay.curves[h.curve].points[h.point];
+      const d = Math.hypot(x - p[0], y - p[1]) - (h.kind === 'cusp' ? 2 / this.view.s : 0);
+      if (d < bestD) { bestD = d; best = h; }
+    }
+    return best;
+  }
+
+  // Moves the dragged handle to p; true once the hidden contour has moved.
+  dragTo(p) {
+    const { handle, original, start } = this.dragging;
+    const dx = p[0] - start[0], dy = p[1] - start[1];
+    if (Math.hypot(dx, dy) * this.view.s < 1) return false;
+    const curves = bend(original, handle, dx, dy);
+    this.overlay = { ...this.overlay, curves, hidden_cusps: hiddenCuspPoints(curves) };
+    this.render();
+    return true;
   }
 
   eventPoint(e) {
@@ -127,7 +172,26 @@ export class CanvasView {
     if (this.overlay && this.showLabels)
       for (const c of this.overlay.curves || []) this.overlayStats.labels += this.drawLabels(c, c.points.map((p) => this.toScreen(p)));
     this.drawEndpoints();
+    this.drawHandles();
     this.drawErrorPoint();
+  }
+
+  // Hidden cusps get a ring and hidden arcs a dot at their middle: both can be dragged.
+  drawHandles() {
+    this.handles = this.overlay && !this.live ? hiddenHandles(this.overlay.curves || []) : [];
+    const ctx = this.ctx;
+    ctx.lineWidth = 1.5;
+    ctx.strokeStyle = COLORS.hidden;
+    ctx.fillStyle = '#fff';
+    for (const h of this.handles) {
+      const [x, y] = this.toScreen(this.overlay.curves[h.curve].points[h.point]);
+      const active = this.dragging?.handle.curve === h.curve && this.dragging?.handle.point === h.point;
+      ctx.beginPath();
+      ctx.arc(x, y, h.kind === 'cusp' ? 9 : 5, 0, 2 * Math.PI);
+      if (h.kind === 'arc') ctx.fill();
+      ctx.lineWidth = active ? 3 : 1.5;
+      ctx.stroke();
+    }
   }
 
   // Whether the server used closed stroke i the other way round (re-oriented).

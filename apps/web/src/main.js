@@ -4,6 +4,7 @@ import { Requester, isAbort } from './api.js';
 import { CanvasView } from './canvas-view.js';
 import { download, parseSketchJson, readFile, sketchToSvg } from './files.js';
 import { MeshView } from './mesh-view.js';
+import { completedJson } from './hidden-edit.js';
 import { explain } from './plain-errors.js';
 import { SketchModel } from './sketch-model.js';
 
@@ -19,7 +20,9 @@ fetch('api/health').then((r) => r.json()).then((h) => { if (h.max_body_bytes > 0
 const SESSION = Math.random().toString(36).slice(2, 12);
 
 // What the page knows about the latest round (also read by the end-to-end test).
-const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [] };
+// `edit`: hidden contours edited by hand ({strokes, curves}), meshed instead of the server's
+// completion while the drawing is the one they were edited on.
+const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [], edit: null };
 window.smoothsketch = { model, canvasView, meshView, state };
 
 // Previews mesh at most at this resolution (cost grows with its square); exports use the slider's.
@@ -144,8 +147,9 @@ async function run() {
     canvasView.render();
     return;
   }
-  const body = JSON.stringify(model.toJSON());
   const strokes = model.strokes;
+  const edit = currentEdit();
+  const body = edit ? completedJson(edit.curves) : JSON.stringify(model.toJSON());
   if (body.length > server.maxBodyBytes) {
     // Not sent: the server would refuse it after a long upload.
     showError({ info: { kind: 'too_large', message: `This drawing is ${(body.length / 1048576).toFixed(1)} MiB, larger than the server accepts (${(server.maxBodyBytes / 1048576).toFixed(3).replace(/\.?0+$/, '')} MiB).`, hint: 'Delete or simplify the longest strokes.' } });
@@ -159,8 +163,8 @@ async function run() {
     if (generation === state.generation) setStatus(`Completing and meshing… ${((performance.now() - started) / 1000).toFixed(1)} s`, true);
   }, 200);
   const tagged = { ...params(), session: SESSION, seq: String(generation) };
-  let completed = false;
-  const completeRound = requester.complete(body, tagged, signal).then((c) => {
+  let completed = !!edit; // an edited completion is complete already
+  const completeRound = edit ? Promise.resolve() : requester.complete(body, tagged, signal).then((c) => {
     if (generation !== state.generation) return;
     completed = true;
     state.overlay = c.overlay;
@@ -172,10 +176,17 @@ async function run() {
   const meshRound = requester.mesh(body, tagged, signal).then((m) => {
     if (generation !== state.generation) return;
     state.report = m.report;
-    state.overlay = m.overlay;
     state.meshGeneration = generation;
-    canvasView.overlay = m.overlay;
-    canvasView.reversed = new Set(m.report.reversed_strokes || []);
+    if (edit) {
+      // The server's relabeling of the edit (crossings, labels); the strokes' arrows stay as
+      // the completion had them.
+      const overlay = { ...m.overlay, strokes: state.overlay?.strokes ?? [] };
+      state.edit = { strokes, curves: overlay.curves };
+      state.overlay = canvasView.overlay = overlay;
+    } else {
+      state.overlay = canvasView.overlay = m.overlay;
+      canvasView.reversed = new Set(m.report.reversed_strokes || []);
+    }
     meshView.setMesh(m.mesh.vertices, m.mesh.faces, strokes);
     document.body.classList.remove('stale');
     showReport(m.report);
@@ -199,9 +210,18 @@ async function run() {
     for (const r of [c, m]) if (r.status === 'rejected') throw r.reason;
     if (generation !== state.generation) return;
     clearError();
+    state.lastGoodEdit = state.edit;
     setStatus(`Mesh ready: ${state.report.vertices} vertices, genus ${state.report.genus}, ${state.report.closed ? 'closed' : 'open'} (${Math.round(performance.now() - started)} ms)`);
   } catch (e) {
     if (isAbort(e) || generation !== state.generation) return;
+    if (edit && state.report) {
+      // A refused edit: back to the last hidden contours that meshed (the mesh shown is theirs).
+      state.edit = state.lastGoodEdit;
+      canvasView.overlay = state.overlay;
+      showError(e);
+      setStatus('That hidden contour was refused; the last good one is back.');
+      return;
+    }
     // Keep the drawing and the last good mesh (dimmed: it is an older drawing's); say what is
     // wrong and where.
     state.report = null;
@@ -229,6 +249,7 @@ model.onChange(() => {
   requester.supersede();
   canvasView.overlay = state.overlay = null; // it described the previous drawing
   canvasView.reversed = new Set();
+  dropEdit();
   setAlternatives([]);        // so did the ranked completions
   state.report = null;
   updateExport();
@@ -237,6 +258,19 @@ model.onChange(() => {
   canvasView.render();
   schedule();
 });
+
+// Hidden contours the user dragged: meshed as edited until the drawing or the completion changes.
+function currentEdit() { return state.edit && state.edit.strokes === model.strokes ? state.edit : null; }
+function dropEdit() {
+  state.edit = state.lastGoodEdit = null;
+  $('reset-hidden').disabled = true;
+}
+canvasView.onHiddenEdit = (curves) => {
+  state.edit = { strokes: model.strokes, curves };
+  $('reset-hidden').disabled = false;
+  schedule(0);
+};
+$('reset-hidden').onclick = () => { dropEdit(); schedule(0); };
 
 function setTool(tool) {
   canvasView.tool = tool;
@@ -266,8 +300,8 @@ for (const id of ['resolution', 'inflation']) {
   const input = $(id);
   input.addEventListener('input', () => { input.nextElementSibling.value = input.value; schedule(250); });
 }
-$('auto-orient').onchange = () => schedule(0);
-$('alternative').onchange = () => schedule(0);
+$('auto-orient').onchange = () => { dropEdit(); schedule(0); };
+$('alternative').onchange = () => { dropEdit(); schedule(0); };
 $('show-labels').onchange = (e) => { canvasView.showLabels = e.target.checked; canvasView.render(); };
 $('show-contours').onchange = (e) => meshView.setShowContours(e.target.checked);
 $('wireframe').onchange = (e) => meshView.setWireframe(e.target.checked);
@@ -342,7 +376,9 @@ for (const b of document.querySelectorAll('button.export')) {
     if (!model.strokes.length) return;
     setStatus(`Exporting ${format.toUpperCase()}…`, true);
     try {
-      const { blob } = await requester.exportMesh(JSON.stringify(model.toJSON()), params(true), format);
+      const edit = currentEdit();
+      const body = edit ? completedJson(edit.curves) : JSON.stringify(model.toJSON());
+      const { blob } = await requester.exportMesh(body, params(true), format);
       download(blob, `smoothsketch.${format}`);
       setStatus(`Exported smoothsketch.${format} (${blob.size} bytes)`);
     } catch (err) {

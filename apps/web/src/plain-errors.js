@@ -6,6 +6,9 @@ const PLACE = /(?:near|at) \((-?[\d.]+(?:e[+-]?\d+)?), (-?[\d.]+(?:e[+-]?\d+)?)\
 
 // [pattern on the server's message, what is wrong, what to do]
 const RULES = [
+  [/hidden contour of curve \d+/,
+    'A hidden contour cannot go there: it would leave the surface, or cross a visible stroke in a way no surface can.',
+    'Keep it inside the shape, behind the strokes it passes under. The last hidden contour that worked is back.'],
   [/larger than this server accepts/, (m) => m, 'Delete or simplify the longest strokes (long strokes from files are thinned when opened).'],
   [/runs clockwise|outermost contour runs clockwise/,
     'This outline runs clockwise, so the surface would lie outside it.',
