@@ -2,11 +2,15 @@
 #include "server/api.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <new>
 
+#include <boost/archive/iterators/base64_from_binary.hpp>
+#include <boost/archive/iterators/transform_width.hpp>
 #include <nlohmann/json.hpp>
 
 #include "server/report.hpp"
@@ -122,15 +126,38 @@ Reply guarded(F&& body) {
   }
 }
 
-std::string float_json_array_vertices(const TriMesh& m) {
-  // Single precision is plenty for display and keeps the reply small.
-  json v = json::array();
+// Single precision is plenty for display and keeps the reply small.
+std::vector<float> float_vertices(const TriMesh& m) {
+  std::vector<float> v;
+  v.reserve(3 * m.vertices.size());
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k)
       v.push_back(
           checked_float(m.vertices[i][k], i, k, "JSON mesh reply",
                         "ask for format=obj (full double precision) or scale the drawing down"));
-  return v.dump();
+  return v;
+}
+
+// The mesh member of the JSON reply: number arrays, or (mesh=base64) the little-endian float32
+// vertices and uint32 faces base64-encoded, a third the size and no number parsing for the page.
+std::string mesh_json(const TriMesh& m, bool base64) {
+  const std::vector<float> v = float_vertices(m);
+  std::vector<std::uint32_t> f;
+  f.reserve(3 * m.faces.size());
+  for (const Tri& t : m.faces)
+    for (int i : t) f.push_back(static_cast<std::uint32_t>(i));
+  if (!base64) return "{\"vertices\":" + json(v).dump() + ",\"faces\":" + json(f).dump() + "}";
+  static_assert(std::endian::native == std::endian::little, "the reply is little-endian");
+  auto encode = [](const auto& a) {
+    using namespace boost::archive::iterators;
+    using Base64 = base64_from_binary<transform_width<const char*, 6, 8>>;
+    const char* bytes = reinterpret_cast<const char*>(a.data());
+    const std::size_t n = a.size() * sizeof(a[0]);
+    std::string out(Base64(bytes), Base64(bytes + n));
+    return out.append((3 - n % 3) % 3, '=');
+  };
+  return "{\"encoding\":\"base64-le\",\"vertices\":\"" + encode(v) + "\",\"faces\":\"" + encode(f) +
+         "\"}";
 }
 }  // namespace
 
@@ -141,6 +168,9 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
     if (format != "json" && format != "glb" && format != "obj" && format != "ply" &&
         format != "stl")
       throw BadParam{"parameter 'format' must be json, glb, obj, ply or stl"};
+    const std::string mesh_encoding = param(params, "mesh", "numbers");
+    if (mesh_encoding != "numbers" && mesh_encoding != "base64")
+      throw BadParam{"parameter 'mesh' must be numbers or base64"};
     const std::string fit = param(params, "fit", "with");
     if (fit != "with" && fit != "after" && fit != "none")
       throw BadParam{"parameter 'fit' must be with, after or none"};
@@ -151,9 +181,8 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
     auto result = std::make_shared<const PipelineResult>(
         completed ? run_pipeline_completed(read_labeled_drawing_json(body), opt)
                   : run_pipeline(parse_sketch(body, content_type, pipeline_deadline(opt)), opt));
-    json report = report_json(*result, opt);
     // Exports always carry the fit; the page's JSON can have it later or never.
-    if (format == "json" && fit != "with") report.erase("fit");
+    const json report = report_json(*result, opt, format != "json" || fit == "with");
     Reply r;
     if (format != "json") {
       r.body = encode_mesh(result->mesh, format);
@@ -167,15 +196,11 @@ Reply api_mesh(const std::string& body, const std::string& content_type, const P
     const CompletionAlternative* alt = result->completion.alternatives.empty()
                                            ? nullptr
                                            : &result->completion.alternatives[opt.alternative];
-    json faces = json::array();
-    for (const Tri& f : result->mesh.faces)
-      for (int i : f) faces.push_back(i);
-    // Splice the big vertex array in as text so it is serialized once, in single precision.
+    // Splice the big arrays in as text so they are serialized once.
     json rest = {{"report", report},
                  {"overlay", overlay_json(result->prepared, result->labeled, alt)}};
-    r.body = "{\"format\":\"smoothsketch-mesh-reply\",\"version\":1,\"mesh\":{\"vertices\":" +
-             float_json_array_vertices(result->mesh) + ",\"faces\":" + faces.dump() + "}," +
-             json_text(rest).substr(1);
+    r.body = "{\"format\":\"smoothsketch-mesh-reply\",\"version\":1,\"mesh\":" +
+             mesh_json(result->mesh, mesh_encoding == "base64") + "," + json_text(rest).substr(1);
     if (fit == "after") {
       r.content_type = "application/x-ndjson; charset=utf-8";
       r.then = [result] {

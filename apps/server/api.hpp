@@ -29,8 +29,9 @@ struct ApiLimits {
 };
 
 // POST /api/mesh?format=json|glb|obj|ply|stl&resolution=&inflation=&smoothing=&alternative=&orient=
-//                &fit=with|after|none
+//                &fit=with|after|none&mesh=numbers|base64
 // json: {"mesh":{"vertices":[x,y,z,..],"faces":[i,j,k,..]},"report":{..},"overlay":{..}};
+// mesh=base64: "mesh":{"encoding":"base64-le","vertices":"..","faces":".."} (float32, uint32).
 // fit=after: that line without report.fit, then a line {"fit":{..}} (application/x-ndjson).
 // other formats: the encoded file, with the report in the X-Smoothsketch-Report header.
 // The body may be a completed drawing ("format": "smoothsketch-completed", drawing units, y up):

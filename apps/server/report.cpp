@@ -153,7 +153,7 @@ json fit_json(const PreparedSketch& prepared, const TriMesh& m) {
        "smoothsketch eval"}};
 }
 
-json report_json(const PipelineResult& r, const PipelineOptions& o) {
+json report_json(const PipelineResult& r, const PipelineOptions& o, bool with_fit) {
   json j = run_report_json(r);
   j["alternative"] = o.alternative;
   j["options"] = {{"resolution", o.surface.resolution},
@@ -167,7 +167,7 @@ json report_json(const PipelineResult& r, const PipelineOptions& o) {
     j["completion"] = {
         {"energy", a.energy}, {"score", a.score}, {"genus", a.genus}, {"components", a.components}};
   }
-  j["fit"] = fit_json(r.prepared, r.mesh);
+  if (with_fit) j["fit"] = fit_json(r.prepared, r.mesh);
   return j;
 }
 

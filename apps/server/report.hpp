@@ -23,7 +23,9 @@ nlohmann::json alternatives_json(const PreparedSketch& prepared, const Completio
 // computable.
 nlohmann::json fit_json(const PreparedSketch& prepared, const TriMesh& output_mesh);
 
-// Counts, topology, stage times and fit of one /api/mesh run.
-nlohmann::json report_json(const PipelineResult& result, const PipelineOptions& options);
+// Counts, topology, stage times and (when asked: it costs more than the rest) the fit of one
+// /api/mesh run.
+nlohmann::json report_json(const PipelineResult& result, const PipelineOptions& options,
+                           bool with_fit);
 
 }  // namespace smoothsketch::server

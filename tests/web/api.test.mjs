@@ -94,6 +94,24 @@ test('mesh: fit=after sends the mesh first, then the fit figures, as two JSON li
   assertJsonError(await post('/api/mesh?fit=later', example('circle')), [400], 'bad_parameter');
 });
 
+test('mesh=base64: the same mesh as float32 and uint32 arrays, in far fewer bytes', async () => {
+  const body = example('circle');
+  const numbers = await post('/api/mesh?resolution=0.5&fit=none', body);
+  const packed = await post('/api/mesh?resolution=0.5&fit=none&mesh=base64', body);
+  assert.equal(packed.status, 200);
+  assert.equal(packed.json.mesh.encoding, 'base64-le');
+  const f32 = Buffer.from(packed.json.mesh.vertices, 'base64');
+  const u32 = Buffer.from(packed.json.mesh.faces, 'base64');
+  const vertices = Array.from({ length: f32.length / 4 }, (_, i) => f32.readFloatLE(4 * i));
+  const faces = Array.from({ length: u32.length / 4 }, (_, i) => u32.readUInt32LE(4 * i));
+  assert.deepEqual(faces, numbers.json.mesh.faces);
+  assert.equal(vertices.length, numbers.json.mesh.vertices.length);
+  for (let i = 0; i < vertices.length; i++) assert.ok(Math.abs(vertices[i] - numbers.json.mesh.vertices[i]) <= 1e-6 * Math.max(1, Math.abs(vertices[i])));
+  assert.ok(packed.buf.length < 0.75 * numbers.buf.length, `${packed.buf.length} bytes vs ${numbers.buf.length}`);
+  const bad = await post('/api/mesh?mesh=binary', body);
+  assertJsonError(bad, [400], 'bad_parameter');
+});
+
 test('mesh: the fit figures are of the drawing as used (orient=auto re-orients a clockwise circle)', async () => {
   const circle = JSON.parse(example('circle'));
   circle.strokes[0].points.reverse();
@@ -240,6 +258,40 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
     if (slowest > 200) assert.ok(statuses.includes(503), `no request was refused: ${statuses}`);
   }
   // Still answering normally afterwards.
+  const again = await post('/api/complete', example('circle'));
+  assert.equal(again.status, 200, `after the burst: ${again.status}`);
+});
+
+// Resident memory of the server process (Linux /proc), MiB.
+function rssMiB(pid) {
+  const m = /VmRSS:\s+(\d+) kB/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'));
+  return m ? Number(m[1]) / 1024 : NaN;
+}
+
+const RSS_BOUND_MIB = 200;
+test(`100 concurrent clients are each answered, 200 or 503 with Retry-After; the server stays under ${RSS_BOUND_MIB} MiB`, async (t) => {
+  const body = example('torus_front');
+  const before = rssMiB(server.child.pid);
+  let peak = before;
+  const sampler = setInterval(() => { peak = Math.max(peak, rssMiB(server.child.pid)); }, 10);
+  const started = Date.now();
+  const replies = await Promise.all(Array.from({ length: 100 }, (_, i) =>
+    post(i % 4 === 3 ? '/api/complete' : '/api/mesh?resolution=0.25', body)));
+  clearInterval(sampler);
+  peak = Math.max(peak, rssMiB(server.child.pid));
+  const count = (s) => replies.filter((r) => r.status === s).length;
+  t.diagnostic(`100 clients in ${Date.now() - started} ms: ${count(200)} answered 200, ${count(503)} 503; RSS ${before.toFixed(0)} -> peak ${peak.toFixed(0)} MiB`);
+  for (const r of replies) {
+    assert.ok(r.status === 200 || r.status === 503, `status ${r.status}`);
+    if (r.status === 503) {
+      assert.equal(r.json?.error?.kind, 'busy');
+      assert.ok(Number(r.headers['retry-after']) >= 1, 'a 503 without Retry-After');
+    } else {
+      assert.ok(r.json?.mesh || r.json?.overlay, 'a 200 without a mesh or a completion');
+    }
+  }
+  assert.ok(count(200) >= MAX_CONCURRENT, `only ${count(200)} of 100 were served`);
+  assert.ok(peak < RSS_BOUND_MIB, `the server grew to ${peak.toFixed(0)} MiB`);
   const again = await post('/api/complete', example('circle'));
   assert.equal(again.status, 200, `after the burst: ${again.status}`);
 });

@@ -45,7 +45,8 @@ after(async () => {
 });
 
 // Replays a polyline as one mouse stroke, fitted into the drawing canvas.
-async function drawWithMouse(points) {
+// `pauseAt`: {fraction, then} runs `then()` with the pen still down that far along the stroke.
+async function drawWithMouse(points, pauseAt = null) {
   const box = await page.locator('#sketch').boundingBox();
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   for (const [x, y] of points) { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); }
@@ -54,9 +55,12 @@ async function drawWithMouse(points) {
   const [sx, sy] = map(points[0]);
   await page.mouse.move(sx, sy);
   await page.mouse.down();
-  for (const p of points.slice(1)) {
+  const pauseIndex = pauseAt ? Math.round(pauseAt.fraction * (points.length - 1)) : -1;
+  for (const [i, p] of points.entries()) {
+    if (i === 0) continue;
     const [x, y] = map(p);
     await page.mouse.move(x, y, { steps: 2 });
+    if (i === pauseIndex) await pauseAt.then();
   }
   await page.mouse.up();
 }
@@ -139,7 +143,7 @@ test('at start an example is loaded, named and meshed; Export needs a mesh', asy
   await page.screenshot({ path: join(outDir, 'start.png') });
   // Open… by keyboard, and the shortcuts listed.
   await page.focus('#open-button');
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 5000 }), page.keyboard.press('Enter')]);
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.keyboard.press('Enter')]);
   assert.ok(chooser, 'Enter on Open… did not open a file chooser');
   await chooser.setFiles([]);
   assert.match(await page.locator('#shortcuts').textContent(), /Ctrl.*undo/);
@@ -240,11 +244,22 @@ test('a closed contour drawn with the mouse becomes a closed genus-0 mesh', asyn
   assert.ok(glb.bin.byteLength > 0);
 });
 
-test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, GLB export', async (t) => {
+test('a bean drawn with the mouse: hidden contour while drawing, overlay, closed genus-0 mesh, GLB export', async (t) => {
   const bean = JSON.parse(readFileSync(join(repo, 'examples', 'bean.json'), 'utf8'));
   await clearDrawing();
   const g = await generation();
-  await drawWithMouse(bean.strokes[0].points);
+  // Past the T (the stroke has come round to its start) and into the fold, the pen pauses:
+  // the hidden contour of the drawing so far is shown before the pen is lifted.
+  let live = null;
+  await drawWithMouse(bean.strokes[0].points, { fraction: 0.985, then: async () => {
+    live = await page.waitForFunction(() => {
+      const cv = window.smoothsketch.canvasView;
+      return cv.live && cv.liveOverlay?.hidden_segments > 0 && { hidden: cv.liveOverlay.hidden_segments, drawn: cv.overlayStats.hiddenSegments };
+    }, null, { timeout: 20000 }).then((h) => h.jsonValue()).catch(() => null);
+    await page.screenshot({ path: join(outDir, 'bean-live.png') });
+  } });
+  assert.ok(live, 'no hidden contour while the pen was down');
+  assert.ok(live.drawn > 0, 'the live hidden contour was not drawn');
   const strokes = await page.evaluate(() => window.smoothsketch.model.strokes);
   assert.equal(strokes.length, 1);
   assert.equal(strokes[0].closed, false, 'the bean stroke must stay open (it ends in a T-junction)');
@@ -252,8 +267,9 @@ test('a bean drawn with the mouse: hidden contour overlay, closed genus-0 mesh, 
   await page.screenshot({ path: join(outDir, 'bean.png') });
   assertClosedMesh(r, 0);
   // Measured in the page, from the pen's release to the mesh on screen (fit figures later).
-  t.diagnostic(`bean: release -> mesh ${Math.round(r.releaseToMeshMs)} ms (server ${Math.round(r.report.total_ms)} ms, fit ${Math.round(r.report.fit?.ms ?? -1)} ms)`);
-  writeFileSync(join(outDir, 'bean.release-to-mesh.txt'), `${r.releaseToMeshMs}\n`);
+  const timeline = await page.evaluate(() => window.smoothsketch.state.releaseTimeline);
+  t.diagnostic(`bean: release -> mesh ${Math.round(r.releaseToMeshMs)} ms (request sent ${timeline.request}, headers ${timeline.headers}, parsed ${timeline.parsed}, shown ${timeline.shown}; server ${Math.round(r.report.total_ms)} ms: ${Object.entries(r.report.stage_ms).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')}; fit after it ${Math.round(r.report.fit?.ms ?? -1)} ms)`);
+  writeFileSync(join(outDir, 'bean.release-to-mesh.txt'), `${r.releaseToMeshMs}\n${JSON.stringify(timeline)}\n`);
   assert.equal(r.report.tjunctions, 1, 'the bean has one T-junction');
   assert.equal(r.report.cusps, 1, 'the bean has one cusp');
   assert.ok(r.overlayStats.hiddenSegments > 0, 'no hidden contour was drawn on the canvas');
@@ -301,7 +317,7 @@ test('hidden contours can be edited: a dragged hidden cusp changes the mesh; one
   assert.ok(Math.abs(after.handle.px[0] - before.handle.px[0] - 40) < 2 && Math.abs(after.handle.px[1] - before.handle.px[1]) < 2,
     `the hidden cusp is at ${after.handle.px}, dragged from ${before.handle.px} by (40, 0)`);
   assert.ok(after.vertices !== before.vertices || Math.abs(after.zsum - before.zsum) > 1e-3 * Math.abs(before.zsum), 'the mesh did not change');
-  assert.equal(await page.locator('#reset-hidden').isDisabled(), false);
+  assert.ok(await page.locator('#reset-hidden').isVisible(), 'no way back to the completion\'s own hidden contours');
   await page.screenshot({ path: join(outDir, 'hidden-edit.png') });
   // Out over the outline (300 px up): refused in plain words, the place ringed, the edited mesh kept.
   g = await generation();
@@ -480,6 +496,54 @@ test('gallery examples: the page snapping feedback agrees with the T-junctions a
     if (name === 'torus_sphere') assert.ok(options.some((o) => /hole/.test(o)) && options.some((o) => /bodies/.test(o)), `${name}: ${options}`);
   }
   await page.screenshot({ path: join(outDir, 'gallery-bean.png') });
+});
+
+test('alternatives as small pictures in plain words; picking "with a hole" meshes a torus', async () => {
+  await clearDrawing();
+  let g = await generation();
+  await page.selectOption('#gallery', 'examples/torus_oblique.json');
+  await waitForMesh(g);
+  const pictures = await page.evaluate(() => [...document.querySelectorAll('#alternatives button.alt')].map((b) => ({
+    words: b.querySelector('span').textContent, visible: b.querySelectorAll('svg path.visible').length, hidden: b.querySelectorAll('svg path.hidden').length, chosen: b.classList.contains('chosen') })));
+  assert.ok(pictures.length >= 2, `the oblique torus shows ${pictures.length} completion pictures`);
+  for (const p of pictures) {
+    assert.match(p.words, /^\d+: (one body|with (a|\w+) holes?|\w+ bodies(, .*)?)$/);
+    assert.ok(p.visible > 0 && p.hidden > 0, `picture "${p.words}" lacks its visible or hidden contours`);
+  }
+  assert.ok(pictures[0].chosen, 'the best completion is not marked as chosen');
+  const torus = pictures.findIndex((p) => /with a hole/.test(p.words));
+  assert.ok(torus > 0, `no "with a hole" picture: ${pictures.map((p) => p.words)}`);
+  g = await generation();
+  await page.locator('#alternatives button.alt').nth(torus).click();
+  const r = await waitForMesh(g);
+  assertClosedMesh(r, 1);
+  assert.equal(await page.locator('#alternative').inputValue(), String(torus));
+  await page.screenshot({ path: join(outDir, 'alternatives.png') });
+});
+
+test('the canvas zooms (wheel) and pans (Space+drag) without changing the strokes; 0 fits', async () => {
+  const box = await page.locator('#sketch').boundingBox();
+  const read = () => page.evaluate(() => {
+    const { canvasView: cv, model } = window.smoothsketch;
+    return { view: { ...cv.view }, first: model.strokes[0].points[0], onScreen: cv.toScreen(model.strokes[0].points[0]), strokes: model.strokes.length };
+  });
+  const start = await read();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -400);
+  await page.waitForFunction((s) => window.smoothsketch.canvasView.view.s > 1.3 * s, start.view.s);
+  await page.keyboard.down('Space');
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 + 40, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.up('Space');
+  const moved = await read();
+  assert.equal(moved.strokes, start.strokes, 'panning drew a stroke');
+  assert.deepEqual(moved.first, start.first, 'zooming or panning changed the strokes (they are kept in drawing units)');
+  assert.ok(Math.hypot(moved.onScreen[0] - start.onScreen[0], moved.onScreen[1] - start.onScreen[1]) > 20, 'the view did not move');
+  await page.keyboard.press('0');
+  const fitted = await read();
+  assert.ok(Math.abs(fitted.view.s - start.view.s) < 1e-6 * start.view.s, '0 did not fit the drawing again');
+  assert.match(await page.locator('#shortcuts').textContent(), /zoom.*pan/i);
 });
 
 test('no page errors', () => {

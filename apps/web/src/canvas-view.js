@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The 2D drawing canvas: pointer input (mouse, pen, touch), strokes with direction arrows,
 // T-junction snapping feedback, selection, and the server's completion overlay.
+import { attachNavigation } from './canvas-navigation.js';
 import { bend, hiddenCuspPoints, hiddenHandles } from './hidden-edit.js';
 import { bounds, endpointKinds, finishStroke, nearestOnStrokes, screenArea } from './sketch-model.js';
 
@@ -29,7 +30,10 @@ export class CanvasView {
     this.handles = [];        // hidden cusps and hidden-arc middles the pointer can drag
     this.dragging = null;     // {handle, original curves, start point} while one is dragged
     this.onHiddenEdit = () => {}; // (curves) when a drag ends: the edited completed drawing
+    this.onLiveStroke = () => {}; // (stroke or null) while the pen moves
+    this.liveOverlay = null;  // the completion of the drawing with the stroke being drawn
     this.attach();
+    attachNavigation(this);
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
   }
@@ -90,6 +94,7 @@ export class CanvasView {
       const events = e.getCoalescedEvents ? e.getCoalescedEvents() : [e];
       for (const ev of events.length ? events : [e]) this.live.push(this.eventPoint(ev));
       this.render();
+      this.onLiveStroke(this.liveStroke());
     });
     const end = (e) => {
       if (e.pointerId !== this.pointerId) return;
@@ -103,12 +108,27 @@ export class CanvasView {
       }
       const raw = this.live;
       this.live = null;
-      const stroke = raw && finishStroke(raw, bounds(this.model.strokes, raw).diagonal, 12 / this.view.s);
+      const stroke = raw && this.liveStroke(raw);
       this.releasedAt = performance.now(); // the page's release -> mesh measurement starts here
       if (stroke) this.model.add(stroke); else this.render();
     };
     c.addEventListener('pointerup', end);
     c.addEventListener('pointercancel', end);
+  }
+
+  // The stroke being drawn as it would be stored if the pen were lifted now (or null).
+  liveStroke(raw = this.live) {
+    return raw && finishStroke(raw, bounds(this.model.strokes, raw).diagonal, 12 / this.view.s);
+  }
+
+  // Drops the stroke being drawn (a second finger turned it into a pinch).
+  cancelStroke() {
+    if (this.pointerId !== null && this.canvas.hasPointerCapture(this.pointerId)) this.canvas.releasePointerCapture(this.pointerId);
+    this.pointerId = null;
+    this.live = null;
+    if (this.dragging) this.overlay = { ...this.overlay, curves: this.dragging.original, hidden_cusps: hiddenCuspPoints(this.dragging.original) };
+    this.dragging = null;
+    this.render();
   }
 
   // The handle within reach of p (hidden cusps first), or null.
@@ -178,7 +198,8 @@ export class CanvasView {
 
   // Hidden cusps get a ring and hidden arcs a dot at their middle: both can be dragged.
   drawHandles() {
-    this.handles = this.overlay && !this.live ? hiddenHandles(this.overlay.curves || []) : [];
+    // Not on a stand-in overlay (the live completion of a drawing just changed).
+    this.handles = this.overlay && !this.overlay.provisional && !this.live ? hiddenHandles(this.overlay.curves || []) : [];
     const ctx = this.ctx;
     ctx.lineWidth = 1.5;
     ctx.strokeStyle = COLORS.hidden;
@@ -220,9 +241,13 @@ export class CanvasView {
     const ctx = this.ctx;
     ctx.strokeStyle = COLORS.grid;
     ctx.lineWidth = 1;
+    // Every 40 drawing units (x5 while that is under 12 px): the grid zooms and pans too.
+    let step = 40 * this.view.s;
+    while (step < 12) step *= 5;
+    const x0 = ((this.view.ox % step) + step) % step, y0 = ((this.view.oy % step) + step) % step;
     ctx.beginPath();
-    for (let x = 0; x < r.width; x += 40) { ctx.moveTo(x + 0.5, 0); ctx.lineTo(x + 0.5, r.height); }
-    for (let y = 0; y < r.height; y += 40) { ctx.moveTo(0, y + 0.5); ctx.lineTo(r.width, y + 0.5); }
+    for (let x = x0; x < r.width; x += step) { ctx.moveTo(Math.round(x) + 0.5, 0); ctx.lineTo(Math.round(x) + 0.5, r.height); }
+    for (let y = y0; y < r.height; y += step) { ctx.moveTo(0, Math.round(y) + 0.5); ctx.lineTo(r.width, Math.round(y) + 0.5); }
     ctx.stroke();
   }
 
@@ -296,7 +321,7 @@ export class CanvasView {
   drawOverlay() {
     const stats = { hiddenSegments: 0, hiddenCusps: 0, labels: 0, curves: 0 };
     this.overlayStats = stats;
-    const o = this.overlay;
+    const o = this.live && this.liveOverlay ? this.liveOverlay : this.overlay;
     if (!o) return;
     const ctx = this.ctx;
     for (const c of o.curves || []) {

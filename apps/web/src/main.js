@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The page: wires the drawing model, the 2D canvas, the 3D view and the server together.
+import { showAlternatives, shapeWords } from './alternatives-view.js';
 import { Requester, isAbort } from './api.js';
 import { CanvasView } from './canvas-view.js';
 import { download, parseSketchJson, readFile, sketchToSvg } from './files.js';
@@ -98,15 +99,6 @@ function showReport(r) {
   }));
 }
 
-// "one body", "two bodies, one with a hole", ...: what the alternative would make.
-const COUNT = ['no', 'one', 'two', 'three', 'four', 'five'];
-function shapeWords({ genus, components }) {
-  const bodies = components === 1 ? 'one body' : `${COUNT[components] ?? components} bodies`;
-  if (!genus) return bodies;
-  const holes = genus === 1 ? 'a hole' : `${COUNT[genus] ?? genus} holes`;
-  return components === 1 ? `with ${holes}` : `${bodies}, ${holes}`;
-}
-
 function setAlternatives(alts) {
   const sel = $('alternative');
   const current = sel.value;
@@ -119,6 +111,10 @@ function setAlternatives(alts) {
     return o;
   }));
   sel.value = Number(current) < Math.max(1, alts.length) ? current : '0';
+  showAlternatives($('alternatives'), alts, Number(sel.value), (i) => {
+    sel.value = String(i);
+    sel.dispatchEvent(new Event('change'));
+  });
 }
 
 // One round: complete and mesh the current drawing; a newer round aborts this one.
@@ -192,7 +188,12 @@ async function run() {
     showReport(m.report);
     updateExport();
     if (canvasView.releasedAt != null) {
+      // Where the time went since the pen was lifted (marks set on the way: request sent,
+      // headers in, reply parsed), for the end-to-end test's report.
+      const since = (name) => Math.round((performance.getEntriesByName(name).at(-1)?.startTime ?? NaN) - canvasView.releasedAt);
       state.releaseToMeshMs = performance.now() - canvasView.releasedAt;
+      state.releaseTimeline = { request: since('mesh:request'), headers: since('mesh:headers'), parsed: since('mesh:parsed'), shown: Math.round(state.releaseToMeshMs) };
+      performance.clearMarks();
       canvasView.releasedAt = null;
     }
     // The fit figures follow on the same reply.
@@ -217,6 +218,7 @@ async function run() {
     if (edit && state.report) {
       // A refused edit: back to the last hidden contours that meshed (the mesh shown is theirs).
       state.edit = state.lastGoodEdit;
+      $('reset-hidden').hidden = !state.edit;
       canvasView.overlay = state.overlay;
       showError(e);
       setStatus('That hidden contour was refused; the last good one is back.');
@@ -240,14 +242,52 @@ async function run() {
   }
 }
 
+// While the pen moves, the drawing with the stroke so far is completed now and then (one
+// request at a time, the newest stroke), so the hidden contours follow the pen.
+const live = { inFlight: false, pending: null, controller: null };
+canvasView.onLiveStroke = (stroke) => {
+  live.pending = stroke;
+  if (!live.inFlight) sendLive();
+};
+async function sendLive() {
+  const stroke = live.pending;
+  live.pending = null;
+  if (!stroke || !canvasView.live) return;
+  live.inFlight = true;
+  live.controller = new AbortController();
+  const body = JSON.stringify({ ...model.toJSON(), strokes: [...model.toJSON().strokes, stroke] });
+  try {
+    const c = await requester.completeOnce(body, params(), live.controller.signal);
+    if (canvasView.live) {
+      canvasView.liveOverlay = c.overlay;
+      canvasView.render();
+    }
+  } catch {
+    // A drawing half drawn is often not completable yet: keep the last hidden contours.
+  } finally {
+    live.inFlight = false;
+    if (live.pending && canvasView.live) setTimeout(sendLive, LIVE_INTERVAL_MS);
+  }
+}
+const LIVE_INTERVAL_MS = 120;
+function stopLive() {
+  live.controller?.abort();
+  live.pending = null;
+  canvasView.liveOverlay = null;
+}
+
 // --- editing -------------------------------------------------------------------------
 model.onChange(() => {
+  // A stroke just finished: its live completion stands in until the round's own arrives.
+  const provisional = canvasView.liveOverlay && { ...canvasView.liveOverlay, provisional: true };
+  stopLive();
   if (canvasView.selected >= model.strokes.length) canvasView.select(-1);
   // Rounds still in flight described the previous drawing: make them stale now, not only
   // when the debounced next round starts, so a late answer cannot paint an old overlay.
   ++state.generation;
   requester.supersede();
-  canvasView.overlay = state.overlay = null; // it described the previous drawing
+  state.overlay = null; // it described the previous drawing
+  canvasView.overlay = provisional;
   canvasView.reversed = new Set();
   dropEdit();
   setAlternatives([]);        // so did the ranked completions
@@ -263,11 +303,11 @@ model.onChange(() => {
 function currentEdit() { return state.edit && state.edit.strokes === model.strokes ? state.edit : null; }
 function dropEdit() {
   state.edit = state.lastGoodEdit = null;
-  $('reset-hidden').disabled = true;
+  $('reset-hidden').hidden = true;
 }
 canvasView.onHiddenEdit = (curves) => {
   state.edit = { strokes: model.strokes, curves };
-  $('reset-hidden').disabled = false;
+  $('reset-hidden').hidden = false;
   schedule(0);
 };
 $('reset-hidden').onclick = () => { dropEdit(); schedule(0); };
@@ -301,7 +341,14 @@ for (const id of ['resolution', 'inflation']) {
   input.addEventListener('input', () => { input.nextElementSibling.value = input.value; schedule(250); });
 }
 $('auto-orient').onchange = () => { dropEdit(); schedule(0); };
-$('alternative').onchange = () => { dropEdit(); schedule(0); };
+$('alternative').onchange = () => {
+  dropEdit();
+  for (const [i, b] of [...$('alternatives').children].entries()) {
+    b.classList.toggle('chosen', String(i) === $('alternative').value);
+    b.setAttribute('aria-pressed', String(String(i) === $('alternative').value));
+  }
+  schedule(0);
+};
 $('show-labels').onchange = (e) => { canvasView.showLabels = e.target.checked; canvasView.render(); };
 $('show-contours').onchange = (e) => meshView.setShowContours(e.target.checked);
 $('wireframe').onchange = (e) => meshView.setWireframe(e.target.checked);

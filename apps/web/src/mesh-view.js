@@ -52,12 +52,13 @@ export class MeshView {
     this.render();
   }
 
-  // vertices: flat [x,y,z,...], faces: flat [i,j,k,...]; strokes: the drawing (screen frame).
+  // vertices: flat [x,y,z,...] (Float32Array or numbers), faces: flat [i,j,k,...] (Uint32Array or
+  // numbers); strokes: the drawing (screen frame).
   setMesh(vertices, faces, strokes) {
     this.clear();
     const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(vertices, 3));
-    g.setIndex(faces);
+    g.setAttribute('position', new THREE.BufferAttribute(vertices instanceof Float32Array ? vertices : Float32Array.from(vertices), 3));
+    g.setIndex(new THREE.BufferAttribute(faces instanceof Uint32Array ? faces : Uint32Array.from(faces), 1));
     g.computeVertexNormals();
     g.computeBoundingSphere();
     this.material.wireframe = this.wireframe;
