@@ -65,7 +65,7 @@ for t in "${TARGETS[@]}"; do
       find "$d" \( -name '*.json' -o -name '*.svg' \) -size -16k | while read -r f; do
         for e in 0 1 2; do
           out="$corpus/seed-$e-$(basename "$f")"
-          [ -e "$out" ] || { printf '%s\napplication/json\nresolution=0.1&format=json\n' "$e" > "$out"; cat "$f" >> "$out"; }
+          [ -e "$out" ] || { printf '%sapplication/json\nresolution=0.1&format=json\n' "$e" > "$out"; cat "$f" >> "$out"; }
         done
       done
       continue

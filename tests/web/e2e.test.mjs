@@ -143,6 +143,7 @@ test('at start an example is loaded, named and meshed; Export needs a mesh', asy
   await page.screenshot({ path: join(outDir, 'start.png') });
   // Open… by keyboard, and the shortcuts listed.
   await page.focus('#open-button');
+  await page.waitForFunction(() => document.activeElement?.id === 'open-button' && document.hasFocus());
   const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.keyboard.press('Enter')]);
   assert.ok(chooser, 'Enter on Open… did not open a file chooser');
   await chooser.setFiles([]);

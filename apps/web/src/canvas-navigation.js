@@ -21,6 +21,7 @@ export function attachNavigation(view) {
     const s = Math.min(MAX_SCALE, Math.max(MIN_SCALE, from.s * f));
     const k = s / from.s;
     view.view = { s, ox: x - (x - from.ox) * k, oy: y - (y - from.oy) * k };
+    view.fitted = false;
   };
   const stop = (e) => { e.preventDefault(); e.stopImmediatePropagation(); };
 
@@ -64,6 +65,7 @@ export function attachNavigation(view) {
     if (pan && e.pointerId === pan.id) {
       const [x, y] = local(e);
       view.view = { ...view.view, ox: pan.ox + x - pan.x, oy: pan.oy + y - pan.y };
+      view.fitted = false;
       view.render();
       stop(e);
     }
