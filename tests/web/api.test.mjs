@@ -296,6 +296,39 @@ test(`100 concurrent clients are each answered, 200 or 503 with Retry-After; the
   assert.equal(again.status, 200, `after the burst: ${again.status}`);
 });
 
+// Completed drawings edited at random (hidden arcs bent, points jittered, visibility and cusps
+// moved, stretches collapsed, curves scaled): each is meshed or refused, never a 5xx.
+test('randomly edited completed drawings are meshed or refused with a reason, never a 5xx', async (t) => {
+  const names = ['bean', 'circle', 'torus_front', 'torus_oblique', 'leg_front', 'two_blobs', 'torus_sphere'];
+  const base = names.map((n) => JSON.parse(readFileSync(join(repo, 'tests', 'data', 'completed', `${n}.json`), 'utf8')));
+  let seed = 12345;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const edits = [
+    (c) => { // bend the hidden points around one place
+      const amp = (rnd() - 0.5) * 1.5, at = Math.floor(rnd() * c.points.length), w = 5 + rnd() * 40;
+      c.points = c.points.map(([x, y], i) => (c.visible[i] ? [x, y] : [x + amp * Math.exp(-(((i - at) / w) ** 2)), y + 0.7 * amp * Math.exp(-(((i - at) / w) ** 2))]));
+    },
+    (c) => { const a = rnd() * 0.05; c.points = c.points.map(([x, y]) => [x + a * (rnd() - 0.5), y + a * (rnd() - 0.5)]); },
+    (c) => { for (let k = 0; k < 3; k++) { const i = Math.floor(rnd() * c.visible.length); c.visible[i] = !c.visible[i]; } },
+    (c) => { const n = c.points.length; c.cusps = c.cusps.map((i) => (i + Math.floor(rnd() * 20) - 10 + n) % n); },
+    (c) => { const a = Math.floor(rnd() * c.points.length); for (let k = a; k < Math.min(c.points.length, a + 5); k++) c.points[k] = c.points[a]; },
+    (c) => { const s = rnd() * 2; c.points = c.points.map(([x, y]) => [x * s, y * s]); },
+  ];
+  const counts = { 200: 0, 400: 0, 422: 0 };
+  for (let it = 0; it < 120; it++) {
+    const d = structuredClone(base[Math.floor(rnd() * base.length)]);
+    const edit = edits[Math.floor(rnd() * edits.length)];
+    for (const c of d.curves) edit(c);
+    const r = await post('/api/mesh?resolution=0.25&fit=none&mesh=base64', JSON.stringify(d));
+    assert.ok(r.status < 500, `edit ${edits.indexOf(edit)}: ${r.status} ${r.buf.toString().slice(0, 200)}`);
+    if (r.status === 200) assert.equal(r.json.report.closed, true, 'an accepted edit gave an open mesh');
+    else assertJsonError(r, [400, 422]);
+    counts[r.status] = (counts[r.status] || 0) + 1;
+  }
+  t.diagnostic(`120 random edits: ${JSON.stringify(counts)}`);
+  assert.ok(counts[200] > 10 && counts[422] > 10, `edits meshed and refused: ${JSON.stringify(counts)}`);
+});
+
 test('a newer request from the same page cancels the older one (409 superseded)', async () => {
   const body = example('torus_front');
   const first = post('/api/mesh?session=apitest&seq=1', body);

@@ -123,7 +123,8 @@ let debounce = null;
 // to settle.
 function schedule(delay = 0) {
   clearTimeout(debounce);
-  debounce = setTimeout(run, delay);
+  if (delay > 0) debounce = setTimeout(run, delay);
+  else run(); // at once: the request goes out before the canvas is redrawn
 }
 
 async function run() {
@@ -160,15 +161,7 @@ async function run() {
   }, 200);
   const tagged = { ...params(), session: SESSION, seq: String(generation) };
   let completed = !!edit; // an edited completion is complete already
-  const completeRound = edit ? Promise.resolve() : requester.complete(body, tagged, signal).then((c) => {
-    if (generation !== state.generation) return;
-    completed = true;
-    state.overlay = c.overlay;
-    canvasView.overlay = c.overlay;
-    canvasView.reversed = new Set(c.reversed_strokes || []);
-    setAlternatives(c.alternatives || []);
-    canvasView.render();
-  });
+  // The mesh first: it is the answer the user waits for.
   const meshRound = requester.mesh(body, tagged, signal).then((m) => {
     if (generation !== state.generation) return;
     state.report = m.report;
@@ -203,6 +196,15 @@ async function run() {
       state.fitGeneration = generation;
       showReport(m.report);
     }).catch(() => {});
+    canvasView.render();
+  });
+  const completeRound = edit ? Promise.resolve() : requester.complete(body, tagged, signal).then((c) => {
+    if (generation !== state.generation) return;
+    completed = true;
+    state.overlay = c.overlay;
+    canvasView.overlay = c.overlay;
+    canvasView.reversed = new Set(c.reversed_strokes || []);
+    setAlternatives(c.alternatives || []);
     canvasView.render();
   });
   try {
@@ -295,8 +297,8 @@ model.onChange(() => {
   updateExport();
   clearError();
   if (model.strokes.length) setStatus('Waiting for the drawing to settle…');
-  canvasView.render();
   schedule();
+  canvasView.render();
 });
 
 // Hidden contours the user dragged: meshed as edited until the drawing or the completion changes.

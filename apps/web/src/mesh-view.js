@@ -110,6 +110,8 @@ export class MeshView {
 
   // Camera frustum for the current size: halfHeight world units above and below the center.
   frame() {
+    // The mesh stays whole in view when the pane changes shape (orbit zoom is camera.zoom).
+    if (this.extent) this.halfHeight = 1.15 * Math.max(this.extent.halfH, this.extent.halfW / (this.aspect || 1), 1e-9);
     const h = this.halfHeight, w = h * (this.aspect || 1);
     Object.assign(this.camera, { left: -w, right: w, top: h, bottom: -h });
     this.camera.updateProjectionMatrix();
@@ -122,7 +124,7 @@ export class MeshView {
     const c = sphere.center, r = sphere.radius || 1;
     const box = this.mesh.geometry.boundingBox || (this.mesh.geometry.computeBoundingBox(), this.mesh.geometry.boundingBox);
     const halfW = (box.max.x - box.min.x) / 2, halfH = (box.max.y - box.min.y) / 2;
-    this.halfHeight = 1.15 * Math.max(halfH, halfW / (this.aspect || 1), 1e-9);
+    this.extent = { halfW, halfH };
     this.camera.zoom = 1;
     this.camera.near = r / 100;
     this.camera.far = r * 100;
