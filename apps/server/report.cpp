@@ -154,9 +154,9 @@ json fit_json(const PreparedSketch& prepared, const TriMesh& m) {
        "smoothsketch eval"}};
 }
 
-json report_json(const PipelineResult& r, const PipelineOptions& o) {
+json report_json(const PipelineResult& r, const PipelineOptions& o, bool with_fit) {
   json j = run_report_json(r, o);
-  j["fit"] = fit_json(r.prepared, r.mesh);
+  if (with_fit) j["fit"] = fit_json(r.prepared, r.mesh);
   return j;
 }
 

@@ -94,6 +94,24 @@ test('mesh: fit=after sends the mesh first, then the fit figures, as two JSON li
   assertJsonError(await post('/api/mesh?fit=later', example('circle')), [400], 'bad_parameter');
 });
 
+test('mesh=base64: the same mesh as float32 and uint32 arrays, in far fewer bytes', async () => {
+  const body = example('circle');
+  const numbers = await post('/api/mesh?resolution=0.5&fit=none', body);
+  const packed = await post('/api/mesh?resolution=0.5&fit=none&mesh=base64', body);
+  assert.equal(packed.status, 200);
+  assert.equal(packed.json.mesh.encoding, 'base64-le');
+  const f32 = Buffer.from(packed.json.mesh.vertices, 'base64');
+  const u32 = Buffer.from(packed.json.mesh.faces, 'base64');
+  const vertices = Array.from({ length: f32.length / 4 }, (_, i) => f32.readFloatLE(4 * i));
+  const faces = Array.from({ length: u32.length / 4 }, (_, i) => u32.readUInt32LE(4 * i));
+  assert.deepEqual(faces, numbers.json.mesh.faces);
+  assert.equal(vertices.length, numbers.json.mesh.vertices.length);
+  for (let i = 0; i < vertices.length; i++) assert.ok(Math.abs(vertices[i] - numbers.json.mesh.vertices[i]) <= 1e-6 * Math.max(1, Math.abs(vertices[i])));
+  assert.ok(packed.buf.length < 0.75 * numbers.buf.length, `${packed.buf.length} bytes vs ${numbers.buf.length}`);
+  const bad = await post('/api/mesh?mesh=binary', body);
+  assertJsonError(bad, [400], 'bad_parameter');
+});
+
 test('mesh: the fit figures are of the drawing as used (orient=auto re-orients a clockwise circle)', async () => {
   const circle = JSON.parse(example('circle'));
   circle.strokes[0].points.reverse();
@@ -242,6 +260,73 @@ test('concurrent requests are bounded; extra ones get 503 busy; the server survi
   // Still answering normally afterwards.
   const again = await post('/api/complete', example('circle'));
   assert.equal(again.status, 200, `after the burst: ${again.status}`);
+});
+
+// Resident memory of the server process (Linux /proc), MiB.
+function rssMiB(pid) {
+  const m = /VmRSS:\s+(\d+) kB/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'));
+  return m ? Number(m[1]) / 1024 : NaN;
+}
+
+const RSS_BOUND_MIB = 200;
+test(`100 concurrent clients are each answered, 200 or 503 with Retry-After; the server stays under ${RSS_BOUND_MIB} MiB`, async (t) => {
+  const body = example('torus_front');
+  const before = rssMiB(server.child.pid);
+  let peak = before;
+  const sampler = setInterval(() => { peak = Math.max(peak, rssMiB(server.child.pid)); }, 10);
+  const started = Date.now();
+  const replies = await Promise.all(Array.from({ length: 100 }, (_, i) =>
+    post(i % 4 === 3 ? '/api/complete' : '/api/mesh?resolution=0.25', body)));
+  clearInterval(sampler);
+  peak = Math.max(peak, rssMiB(server.child.pid));
+  const count = (s) => replies.filter((r) => r.status === s).length;
+  t.diagnostic(`100 clients in ${Date.now() - started} ms: ${count(200)} answered 200, ${count(503)} 503; RSS ${before.toFixed(0)} -> peak ${peak.toFixed(0)} MiB`);
+  for (const r of replies) {
+    assert.ok(r.status === 200 || r.status === 503, `status ${r.status}`);
+    if (r.status === 503) {
+      assert.equal(r.json?.error?.kind, 'busy');
+      assert.ok(Number(r.headers['retry-after']) >= 1, 'a 503 without Retry-After');
+    } else {
+      assert.ok(r.json?.mesh || r.json?.overlay, 'a 200 without a mesh or a completion');
+    }
+  }
+  assert.ok(count(200) >= MAX_CONCURRENT, `only ${count(200)} of 100 were served`);
+  assert.ok(peak < RSS_BOUND_MIB, `the server grew to ${peak.toFixed(0)} MiB`);
+  const again = await post('/api/complete', example('circle'));
+  assert.equal(again.status, 200, `after the burst: ${again.status}`);
+});
+
+// Completed drawings edited at random (hidden arcs bent, points jittered, visibility and cusps
+// moved, stretches collapsed, curves scaled): each is meshed or refused, never a 5xx.
+test('randomly edited completed drawings are meshed or refused with a reason, never a 5xx', async (t) => {
+  const names = ['bean', 'circle', 'torus_front', 'torus_oblique', 'leg_front', 'two_blobs', 'torus_sphere'];
+  const base = names.map((n) => JSON.parse(readFileSync(join(repo, 'tests', 'data', 'completed', `${n}.json`), 'utf8')));
+  let seed = 12345;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const edits = [
+    (c) => { // bend the hidden points around one place
+      const amp = (rnd() - 0.5) * 1.5, at = Math.floor(rnd() * c.points.length), w = 5 + rnd() * 40;
+      c.points = c.points.map(([x, y], i) => (c.visible[i] ? [x, y] : [x + amp * Math.exp(-(((i - at) / w) ** 2)), y + 0.7 * amp * Math.exp(-(((i - at) / w) ** 2))]));
+    },
+    (c) => { const a = rnd() * 0.05; c.points = c.points.map(([x, y]) => [x + a * (rnd() - 0.5), y + a * (rnd() - 0.5)]); },
+    (c) => { for (let k = 0; k < 3; k++) { const i = Math.floor(rnd() * c.visible.length); c.visible[i] = !c.visible[i]; } },
+    (c) => { const n = c.points.length; c.cusps = c.cusps.map((i) => (i + Math.floor(rnd() * 20) - 10 + n) % n); },
+    (c) => { const a = Math.floor(rnd() * c.points.length); for (let k = a; k < Math.min(c.points.length, a + 5); k++) c.points[k] = c.points[a]; },
+    (c) => { const s = rnd() * 2; c.points = c.points.map(([x, y]) => [x * s, y * s]); },
+  ];
+  const counts = { 200: 0, 400: 0, 422: 0 };
+  for (let it = 0; it < 120; it++) {
+    const d = structuredClone(base[Math.floor(rnd() * base.length)]);
+    const edit = edits[Math.floor(rnd() * edits.length)];
+    for (const c of d.curves) edit(c);
+    const r = await post('/api/mesh?resolution=0.25&fit=none&mesh=base64', JSON.stringify(d));
+    assert.ok(r.status < 500, `edit ${edits.indexOf(edit)}: ${r.status} ${r.buf.toString().slice(0, 200)}`);
+    if (r.status === 200) assert.equal(r.json.report.closed, true, 'an accepted edit gave an open mesh');
+    else assertJsonError(r, [400, 422]);
+    counts[r.status] = (counts[r.status] || 0) + 1;
+  }
+  t.diagnostic(`120 random edits: ${JSON.stringify(counts)}`);
+  assert.ok(counts[200] > 10 && counts[422] > 10, `edits meshed and refused: ${JSON.stringify(counts)}`);
 });
 
 test('a newer request from the same page cancels the older one (409 superseded)', async () => {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The 2D drawing canvas: pointer input (mouse, pen, touch), strokes with direction arrows,
 // T-junction snapping feedback, selection, and the server's completion overlay.
+import { attachNavigation } from './canvas-navigation.js';
+import { bend, hiddenCuspPoints, hiddenHandles } from './hidden-edit.js';
 import { bounds, endpointKinds, finishStroke, nearestOnStrokes, screenArea } from './sketch-model.js';
 
 const COLORS = {
@@ -25,7 +27,13 @@ export class CanvasView {
     this.view = { s: 1, ox: 0, oy: 0 };
     this.overlayStats = { hiddenSegments: 0, hiddenCusps: 0, labels: 0, curves: 0 };
     this.onSelect = () => {};
+    this.handles = [];        // hidden cusps and hidden-arc middles the pointer can drag
+    this.dragging = null;     // {handle, original curves, start point} while one is dragged
+    this.onHiddenEdit = () => {}; // (curves) when a drag ends: the edited completed drawing
+    this.onLiveStroke = () => {}; // (stroke or null) while the pen moves
+    this.liveOverlay = null;  // the completion of the drawing with the stroke being drawn
     this.attach();
+    attachNavigation(this);
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
   }
@@ -40,13 +48,15 @@ export class CanvasView {
     this.canvas.width = Math.max(1, Math.round(r.width * dpr));
     this.canvas.height = Math.max(1, Math.round(r.height * dpr));
     this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    this.render();
+    // A fitted drawing stays fitted as the canvas changes size (a phone turned, panes stacked).
+    if (this.fitted) this.fit(); else this.render();
   }
 
   // Fit the current strokes into the canvas (after loading a file or an example).
   fit() {
     const b = bounds(this.model.strokes);
     const r = this.canvas.getBoundingClientRect();
+    this.fitted = Number.isFinite(b.x0);
     if (!Number.isFinite(b.x0) || r.width === 0) { this.view = { s: 1, ox: 0, oy: 0 }; return this.render(); }
     const w = Math.max(b.x1 - b.x0, 1), h = Math.max(b.y1 - b.y0, 1);
     const s = 0.8 * Math.min(r.width / w, r.height / h);
@@ -60,6 +70,13 @@ export class CanvasView {
     c.addEventListener('pointerdown', (e) => {
       if (e.button !== 0 || this.pointerId !== null) return;
       const p = this.eventPoint(e);
+      const handle = this.handleAt(p);
+      if (handle) {
+        this.pointerId = e.pointerId;
+        c.setPointerCapture(e.pointerId);
+        this.dragging = { handle, original: this.overlay.curves, start: p };
+        return;
+      }
       if (this.tool === 'select') {
         this.select(this.pick(p));
         return;
@@ -70,22 +87,72 @@ export class CanvasView {
       this.render();
     });
     c.addEventListener('pointermove', (e) => {
+      if (this.pointerId === null) {
+        c.style.cursor = this.handleAt(this.eventPoint(e)) ? 'grab' : '';
+        return;
+      }
+      if (e.pointerId === this.pointerId && this.dragging) return this.dragTo(this.eventPoint(e));
       if (e.pointerId !== this.pointerId || !this.live) return;
       const events = e.getCoalescedEvents ? e.getCoalescedEvents() : [e];
       for (const ev of events.length ? events : [e]) this.live.push(this.eventPoint(ev));
       this.render();
+      this.onLiveStroke(this.liveStroke());
     });
     const end = (e) => {
       if (e.pointerId !== this.pointerId) return;
       this.pointerId = null;
+      if (this.dragging) {
+        const moved = this.dragTo(this.eventPoint(e));
+        this.dragging = null;
+        this.releasedAt = performance.now();
+        if (moved) this.onHiddenEdit(this.overlay.curves);
+        return;
+      }
       const raw = this.live;
       this.live = null;
-      const stroke = raw && finishStroke(raw, bounds(this.model.strokes, raw).diagonal, 12 / this.view.s);
+      const stroke = raw && this.liveStroke(raw);
       this.releasedAt = performance.now(); // the page's release -> mesh measurement starts here
       if (stroke) this.model.add(stroke); else this.render();
     };
     c.addEventListener('pointerup', end);
     c.addEventListener('pointercancel', end);
+  }
+
+  // The stroke being drawn as it would be stored if the pen were lifted now (or null).
+  liveStroke(raw = this.live) {
+    return raw && finishStroke(raw, bounds(this.model.strokes, raw).diagonal, 12 / this.view.s);
+  }
+
+  // Drops the stroke being drawn (a second finger turned it into a pinch).
+  cancelStroke() {
+    if (this.pointerId !== null && this.canvas.hasPointerCapture(this.pointerId)) this.canvas.releasePointerCapture(this.pointerId);
+    this.pointerId = null;
+    this.live = null;
+    if (this.dragging) this.overlay = { ...this.overlay, curves: this.dragging.original, hidden_cusps: hiddenCuspPoints(this.dragging.original) };
+    this.dragging = null;
+    this.render();
+  }
+
+  // The handle within reach of p (hidden cusps first), or null.
+  handleAt(p) {
+    let best = null, bestD = 10 / this.view.s;
+    for (const h of this.handles) {
+      const [x, y] = this.overlay.curves[h.curve].points[h.point];
+      const d = Math.hypot(x - p[0], y - p[1]) - (h.kind === 'cusp' ? 2 / this.view.s : 0);
+      if (d < bestD) { bestD = d; best = h; }
+    }
+    return best;
+  }
+
+  // Moves the dragged handle to p; true once the hidden contour has moved.
+  dragTo(p) {
+    const { handle, original, start } = this.dragging;
+    const dx = p[0] - start[0], dy = p[1] - start[1];
+    if (Math.hypot(dx, dy) * this.view.s < 1) return false;
+    const curves = bend(original, handle, dx, dy);
+    this.overlay = { ...this.overlay, curves, hidden_cusps: hiddenCuspPoints(curves) };
+    this.render();
+    return true;
   }
 
   eventPoint(e) {
@@ -127,7 +194,27 @@ export class CanvasView {
     if (this.overlay && this.showLabels)
       for (const c of this.overlay.curves || []) this.overlayStats.labels += this.drawLabels(c, c.points.map((p) => this.toScreen(p)));
     this.drawEndpoints();
+    this.drawHandles();
     this.drawErrorPoint();
+  }
+
+  // Hidden cusps get a ring and hidden arcs a dot at their middle: both can be dragged.
+  drawHandles() {
+    // Not on a stand-in overlay (the live completion of a drawing just changed).
+    this.handles = this.overlay && !this.overlay.provisional && !this.live ? hiddenHandles(this.overlay.curves || []) : [];
+    const ctx = this.ctx;
+    ctx.lineWidth = 1.5;
+    ctx.strokeStyle = COLORS.hidden;
+    ctx.fillStyle = '#fff';
+    for (const h of this.handles) {
+      const [x, y] = this.toScreen(this.overlay.curves[h.curve].points[h.point]);
+      const active = this.dragging?.handle.curve === h.curve && this.dragging?.handle.point === h.point;
+      ctx.beginPath();
+      ctx.arc(x, y, h.kind === 'cusp' ? 9 : 5, 0, 2 * Math.PI);
+      if (h.kind === 'arc') ctx.fill();
+      ctx.lineWidth = active ? 3 : 1.5;
+      ctx.stroke();
+    }
   }
 
   // Whether the server used closed stroke i the other way round (re-oriented).
@@ -156,9 +243,13 @@ export class CanvasView {
     const ctx = this.ctx;
     ctx.strokeStyle = COLORS.grid;
     ctx.lineWidth = 1;
+    // Every 40 drawing units (x5 while that is under 12 px): the grid zooms and pans too.
+    let step = 40 * this.view.s;
+    while (step < 12) step *= 5;
+    const x0 = ((this.view.ox % step) + step) % step, y0 = ((this.view.oy % step) + step) % step;
     ctx.beginPath();
-    for (let x = 0; x < r.width; x += 40) { ctx.moveTo(x + 0.5, 0); ctx.lineTo(x + 0.5, r.height); }
-    for (let y = 0; y < r.height; y += 40) { ctx.moveTo(0, y + 0.5); ctx.lineTo(r.width, y + 0.5); }
+    for (let x = x0; x < r.width; x += step) { ctx.moveTo(Math.round(x) + 0.5, 0); ctx.lineTo(Math.round(x) + 0.5, r.height); }
+    for (let y = y0; y < r.height; y += step) { ctx.moveTo(0, Math.round(y) + 0.5); ctx.lineTo(r.width, Math.round(y) + 0.5); }
     ctx.stroke();
   }
 
@@ -232,7 +323,7 @@ export class CanvasView {
   drawOverlay() {
     const stats = { hiddenSegments: 0, hiddenCusps: 0, labels: 0, curves: 0 };
     this.overlayStats = stats;
-    const o = this.overlay;
+    const o = this.live && this.liveOverlay ? this.liveOverlay : this.overlay;
     if (!o) return;
     const ctx = this.ctx;
     for (const c of o.curves || []) {

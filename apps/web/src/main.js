@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The page: wires the drawing model, the 2D canvas, the 3D view and the server together.
+import { showAlternatives, shapeWords } from './alternatives-view.js';
 import { Requester, isAbort } from './api.js';
 import { CanvasView } from './canvas-view.js';
 import { download, parseSketchJson, readFile, sketchToSvg } from './files.js';
 import { MeshView } from './mesh-view.js';
+import { completedJson } from './hidden-edit.js';
 import { explain } from './plain-errors.js';
 import { SketchModel } from './sketch-model.js';
 
@@ -19,7 +21,9 @@ fetch('api/health').then((r) => r.json()).then((h) => { if (h.max_body_bytes > 0
 const SESSION = Math.random().toString(36).slice(2, 12);
 
 // What the page knows about the latest round (also read by the end-to-end test).
-const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [] };
+// `edit`: hidden contours edited by hand ({strokes, curves}), meshed instead of the server's
+// completion while the drawing is the one they were edited on.
+const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [], edit: null };
 window.smoothsketch = { model, canvasView, meshView, state };
 
 // Previews mesh at most at this resolution (cost grows with its square); exports use the slider's.
@@ -95,15 +99,6 @@ function showReport(r) {
   }));
 }
 
-// "one body", "two bodies, one with a hole", ...: what the alternative would make.
-const COUNT = ['no', 'one', 'two', 'three', 'four', 'five'];
-function shapeWords({ genus, components }) {
-  const bodies = components === 1 ? 'one body' : `${COUNT[components] ?? components} bodies`;
-  if (!genus) return bodies;
-  const holes = genus === 1 ? 'a hole' : `${COUNT[genus] ?? genus} holes`;
-  return components === 1 ? `with ${holes}` : `${bodies}, ${holes}`;
-}
-
 function setAlternatives(alts) {
   const sel = $('alternative');
   const current = sel.value;
@@ -116,6 +111,10 @@ function setAlternatives(alts) {
     return o;
   }));
   sel.value = Number(current) < Math.max(1, alts.length) ? current : '0';
+  showAlternatives($('alternatives'), alts, Number(sel.value), (i) => {
+    sel.value = String(i);
+    sel.dispatchEvent(new Event('change'));
+  });
 }
 
 // One round: complete and mesh the current drawing; a newer round aborts this one.
@@ -124,7 +123,8 @@ let debounce = null;
 // to settle.
 function schedule(delay = 0) {
   clearTimeout(debounce);
-  debounce = setTimeout(run, delay);
+  if (delay > 0) debounce = setTimeout(run, delay);
+  else run(); // at once: the request goes out before the canvas is redrawn
 }
 
 async function run() {
@@ -144,8 +144,9 @@ async function run() {
     canvasView.render();
     return;
   }
-  const body = JSON.stringify(model.toJSON());
   const strokes = model.strokes;
+  const edit = currentEdit();
+  const body = edit ? completedJson(edit.curves) : JSON.stringify(model.toJSON());
   if (body.length > server.maxBodyBytes) {
     // Not sent: the server would refuse it after a long upload.
     showError({ info: { kind: 'too_large', message: `This drawing is ${(body.length / 1048576).toFixed(1)} MiB, larger than the server accepts (${(server.maxBodyBytes / 1048576).toFixed(3).replace(/\.?0+$/, '')} MiB).`, hint: 'Delete or simplify the longest strokes.' } });
@@ -159,29 +160,33 @@ async function run() {
     if (generation === state.generation) setStatus(`Completing and meshing… ${((performance.now() - started) / 1000).toFixed(1)} s`, true);
   }, 200);
   const tagged = { ...params(), session: SESSION, seq: String(generation) };
-  let completed = false;
-  const completeRound = requester.complete(body, tagged, signal).then((c) => {
-    if (generation !== state.generation) return;
-    completed = true;
-    state.overlay = c.overlay;
-    canvasView.overlay = c.overlay;
-    canvasView.reversed = new Set(c.reversed_strokes || []);
-    setAlternatives(c.alternatives || []);
-    canvasView.render();
-  });
+  let completed = !!edit; // an edited completion is complete already
+  // The mesh first: it is the answer the user waits for.
   const meshRound = requester.mesh(body, tagged, signal).then((m) => {
     if (generation !== state.generation) return;
     state.report = m.report;
-    state.overlay = m.overlay;
     state.meshGeneration = generation;
-    canvasView.overlay = m.overlay;
-    canvasView.reversed = new Set(m.report.reversed_strokes || []);
+    if (edit) {
+      // The server's relabeling of the edit (crossings, labels); the strokes' arrows stay as
+      // the completion had them.
+      const overlay = { ...m.overlay, strokes: state.overlay?.strokes ?? [] };
+      state.edit = { strokes, curves: overlay.curves };
+      state.overlay = canvasView.overlay = overlay;
+    } else {
+      state.overlay = canvasView.overlay = m.overlay;
+      canvasView.reversed = new Set(m.report.reversed_strokes || []);
+    }
     meshView.setMesh(m.mesh.vertices, m.mesh.faces, strokes);
     document.body.classList.remove('stale');
     showReport(m.report);
     updateExport();
     if (canvasView.releasedAt != null) {
+      // Where the time went since the pen was lifted (marks set on the way: request sent,
+      // headers in, reply parsed), for the end-to-end test's report.
+      const since = (name) => Math.round((performance.getEntriesByName(name).at(-1)?.startTime ?? NaN) - canvasView.releasedAt);
       state.releaseToMeshMs = performance.now() - canvasView.releasedAt;
+      state.releaseTimeline = { request: since('mesh:request'), headers: since('mesh:headers'), parsed: since('mesh:parsed'), shown: Math.round(state.releaseToMeshMs) };
+      performance.clearMarks();
       canvasView.releasedAt = null;
     }
     // The fit figures follow on the same reply.
@@ -193,15 +198,34 @@ async function run() {
     }).catch(() => {});
     canvasView.render();
   });
+  const completeRound = edit ? Promise.resolve() : requester.complete(body, tagged, signal).then((c) => {
+    if (generation !== state.generation) return;
+    completed = true;
+    state.overlay = c.overlay;
+    canvasView.overlay = c.overlay;
+    canvasView.reversed = new Set(c.reversed_strokes || []);
+    setAlternatives(c.alternatives || []);
+    canvasView.render();
+  });
   try {
     // Both settle before reporting, so a failed mesh still shows a successful completion.
     const [c, m] = await Promise.allSettled([completeRound, meshRound]);
     for (const r of [c, m]) if (r.status === 'rejected') throw r.reason;
     if (generation !== state.generation) return;
     clearError();
+    state.lastGoodEdit = state.edit;
     setStatus(`Mesh ready: ${state.report.vertices} vertices, genus ${state.report.genus}, ${state.report.closed ? 'closed' : 'open'} (${Math.round(performance.now() - started)} ms)`);
   } catch (e) {
     if (isAbort(e) || generation !== state.generation) return;
+    if (edit && state.report) {
+      // A refused edit: back to the last hidden contours that meshed (the mesh shown is theirs).
+      state.edit = state.lastGoodEdit;
+      $('reset-hidden').hidden = !state.edit;
+      canvasView.overlay = state.overlay;
+      showError(e);
+      setStatus('That hidden contour was refused; the last good one is back.');
+      return;
+    }
     // Keep the drawing and the last good mesh (dimmed: it is an older drawing's); say what is
     // wrong and where.
     state.report = null;
@@ -220,23 +244,75 @@ async function run() {
   }
 }
 
+// While the pen moves, the drawing with the stroke so far is completed now and then (one
+// request at a time, the newest stroke), so the hidden contours follow the pen.
+const live = { inFlight: false, pending: null, controller: null };
+canvasView.onLiveStroke = (stroke) => {
+  live.pending = stroke;
+  if (!live.inFlight) sendLive();
+};
+async function sendLive() {
+  const stroke = live.pending;
+  live.pending = null;
+  if (!stroke || !canvasView.live) return;
+  live.inFlight = true;
+  live.controller = new AbortController();
+  const body = JSON.stringify({ ...model.toJSON(), strokes: [...model.toJSON().strokes, stroke] });
+  try {
+    const c = await requester.completeOnce(body, params(), live.controller.signal);
+    if (canvasView.live) {
+      canvasView.liveOverlay = c.overlay;
+      canvasView.render();
+    }
+  } catch {
+    // A drawing half drawn is often not completable yet: keep the last hidden contours.
+  } finally {
+    live.inFlight = false;
+    if (live.pending && canvasView.live) setTimeout(sendLive, LIVE_INTERVAL_MS);
+  }
+}
+const LIVE_INTERVAL_MS = 120;
+function stopLive() {
+  live.controller?.abort();
+  live.pending = null;
+  canvasView.liveOverlay = null;
+}
+
 // --- editing -------------------------------------------------------------------------
 model.onChange(() => {
+  // A stroke just finished: its live completion stands in until the round's own arrives.
+  const provisional = canvasView.liveOverlay && { ...canvasView.liveOverlay, provisional: true };
+  stopLive();
   if (canvasView.selected >= model.strokes.length) canvasView.select(-1);
   // Rounds still in flight described the previous drawing: make them stale now, not only
   // when the debounced next round starts, so a late answer cannot paint an old overlay.
   ++state.generation;
   requester.supersede();
-  canvasView.overlay = state.overlay = null; // it described the previous drawing
+  state.overlay = null; // it described the previous drawing
+  canvasView.overlay = provisional;
   canvasView.reversed = new Set();
+  dropEdit();
   setAlternatives([]);        // so did the ranked completions
   state.report = null;
   updateExport();
   clearError();
   if (model.strokes.length) setStatus('Waiting for the drawing to settle…');
-  canvasView.render();
   schedule();
+  canvasView.render();
 });
+
+// Hidden contours the user dragged: meshed as edited until the drawing or the completion changes.
+function currentEdit() { return state.edit && state.edit.strokes === model.strokes ? state.edit : null; }
+function dropEdit() {
+  state.edit = state.lastGoodEdit = null;
+  $('reset-hidden').hidden = true;
+}
+canvasView.onHiddenEdit = (curves) => {
+  state.edit = { strokes: model.strokes, curves };
+  $('reset-hidden').hidden = false;
+  schedule(0);
+};
+$('reset-hidden').onclick = () => { dropEdit(); schedule(0); };
 
 function setTool(tool) {
   canvasView.tool = tool;
@@ -266,8 +342,15 @@ for (const id of ['resolution', 'inflation']) {
   const input = $(id);
   input.addEventListener('input', () => { input.nextElementSibling.value = input.value; schedule(250); });
 }
-$('auto-orient').onchange = () => schedule(0);
-$('alternative').onchange = () => schedule(0);
+$('auto-orient').onchange = () => { dropEdit(); schedule(0); };
+$('alternative').onchange = () => {
+  dropEdit();
+  for (const [i, b] of [...$('alternatives').children].entries()) {
+    b.classList.toggle('chosen', String(i) === $('alternative').value);
+    b.setAttribute('aria-pressed', String(String(i) === $('alternative').value));
+  }
+  schedule(0);
+};
 $('show-labels').onchange = (e) => { canvasView.showLabels = e.target.checked; canvasView.render(); };
 $('show-contours').onchange = (e) => meshView.setShowContours(e.target.checked);
 $('wireframe').onchange = (e) => meshView.setWireframe(e.target.checked);
@@ -342,7 +425,9 @@ for (const b of document.querySelectorAll('button.export')) {
     if (!model.strokes.length) return;
     setStatus(`Exporting ${format.toUpperCase()}…`, true);
     try {
-      const { blob } = await requester.exportMesh(JSON.stringify(model.toJSON()), params(true), format);
+      const edit = currentEdit();
+      const body = edit ? completedJson(edit.curves) : JSON.stringify(model.toJSON());
+      const { blob } = await requester.exportMesh(body, params(true), format);
       download(blob, `smoothsketch.${format}`);
       setStatus(`Exported smoothsketch.${format} (${blob.size} bytes)`);
     } catch (err) {

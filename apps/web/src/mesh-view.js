@@ -52,12 +52,13 @@ export class MeshView {
     this.render();
   }
 
-  // vertices: flat [x,y,z,...], faces: flat [i,j,k,...]; strokes: the drawing (screen frame).
+  // vertices: flat [x,y,z,...] (Float32Array or numbers), faces: flat [i,j,k,...] (Uint32Array or
+  // numbers); strokes: the drawing (screen frame).
   setMesh(vertices, faces, strokes) {
     this.clear();
     const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(vertices, 3));
-    g.setIndex(faces);
+    g.setAttribute('position', new THREE.BufferAttribute(vertices instanceof Float32Array ? vertices : Float32Array.from(vertices), 3));
+    g.setIndex(new THREE.BufferAttribute(faces instanceof Uint32Array ? faces : Uint32Array.from(faces), 1));
     g.computeVertexNormals();
     g.computeBoundingSphere();
     this.material.wireframe = this.wireframe;
@@ -109,6 +110,8 @@ export class MeshView {
 
   // Camera frustum for the current size: halfHeight world units above and below the center.
   frame() {
+    // The mesh stays whole in view when the pane changes shape (orbit zoom is camera.zoom).
+    if (this.extent) this.halfHeight = 1.15 * Math.max(this.extent.halfH, this.extent.halfW / (this.aspect || 1), 1e-9);
     const h = this.halfHeight, w = h * (this.aspect || 1);
     Object.assign(this.camera, { left: -w, right: w, top: h, bottom: -h });
     this.camera.updateProjectionMatrix();
@@ -121,7 +124,7 @@ export class MeshView {
     const c = sphere.center, r = sphere.radius || 1;
     const box = this.mesh.geometry.boundingBox || (this.mesh.geometry.computeBoundingBox(), this.mesh.geometry.boundingBox);
     const halfW = (box.max.x - box.min.x) / 2, halfH = (box.max.y - box.min.y) / 2;
-    this.halfHeight = 1.15 * Math.max(halfH, halfW / (this.aspect || 1), 1e-9);
+    this.extent = { halfW, halfH };
     this.camera.zoom = 1;
     this.camera.near = r / 100;
     this.camera.far = r * 100;
