@@ -28,6 +28,10 @@ struct SurfaceOptions;
 // target per zone, so it reaches the same dihedral angles with targets 1 / 0.7 as long
 // (measured on the corpus: every drawing within the angle bar at 0.7, as CGAL at 1).
 double mesh_density(const SurfaceOptions& options);
+// The density the embedding and the lift are built at: mesh_density, never below the default
+// resolution's. A coarser resolution meshes the same shape coarser; built on a coarser
+// embedding with wider stack gaps, the lift's depths themselves swell (torus_sphere at 0.5).
+double lift_density(const SurfaceOptions& options);
 
 struct SurfaceOptions {
   double resolution = 1.0;  // > 1 finer

@@ -110,7 +110,7 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
   });
   clock.run("embedding", [&] {
     EmbeddingOptions eo = options.embedding;
-    eo.max_triangle_edge /= mesh_density(options.surface);
+    eo.max_triangle_edge /= lift_density(options.surface);
     eo.deadline = deadline;
     r.embedding = embed(r.panels, eo);
   });

@@ -283,6 +283,12 @@ double mesh_density(const SurfaceOptions& o) {
          subdivided;
 }
 
+double lift_density(const SurfaceOptions& o) {
+  SurfaceOptions at_least_default = o;
+  at_least_default.resolution = std::max(o.resolution, 1.0);
+  return mesh_density(at_least_default);
+}
+
 TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) {
   return smooth_surface(e, o, nullptr);
 }
@@ -322,8 +328,9 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // Unrelated sheets of a stack keep a fifth of the thickest body between them: clearly
     // behind, and room for the smoothing steps below; at least the remesher's target edge in
     // stacked zones next to cusps (before any face budget: a length fixed by the resolution,
-    // not one the embedding's triangles decide), and never less than twice the default gap.
-    const double stacked_edge = kStackedMaxTarget * kCornerZoneScale / mesh_density(o);
+    // not one the embedding's triangles decide; the default's when coarser, see lift_density),
+    // and never less than twice the default gap.
+    const double stacked_edge = kStackedMaxTarget * kCornerZoneScale / lift_density(o);
     const double gap =
         std::max({2 * surface::LiftOptions{}.gap, stacked_edge, kStackGapPerThickness * umax});
     surface::EmbeddingOrderOptions eo;
