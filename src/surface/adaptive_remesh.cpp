@@ -45,6 +45,8 @@ constexpr double kMinSplitClearance = 0.1;
 constexpr double kMinQuality = 0.1;
 // Split sweeps per remeshing round (each halves the longest edges once more).
 constexpr int kMaxSplitSweeps = 12;
+// Edges split together at most around one vertex (see split_fan).
+constexpr int kMaxFanSplits = 12;
 // A fold vertex goes only where the fold turns by less than this there (cos of ~8 degrees).
 constexpr double kFoldCollapseCos = 0.99;
 constexpr double kPi = 3.14159265358979323846;
@@ -182,29 +184,14 @@ class Remesher {
       q = {mid.x, mid.y, 0.5 * (pos_[a][2] + pos_[b][2])};
       nq = s_.normal(p);
     } else {
-      const int patch = fpatch_[HalfedgeMesh::face(h)];
-      const int f = !fold_[a] ? loc_[a].face : !fold_[b] ? loc_[b].face : start_face(a, patch);
-      if (f < 0) return Step::None;
-      // The lift's point nearest the edge's 3D midpoint: where the lift is steep (next to a
-      // fold) the point above the planar midpoint would leave one half nearly as long as
-      // the whole.
-      const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]),
-                      0.5 * (pos_[a][2] + pos_[b][2])};
-      bool inside = false;
-      LiftSurface::Sample smp;
-      p = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside, &smp);
-      if (!inside) return Step::None;  // a chord leaving its patch
-      q = smp.position;
-      nq = smp.normal;
-      // A patch can wind around a cusp more than once over the plane: a walk that went
-      // round the other way lands on another layer, far from the edge in 3D.
-      const double ab = dist3(pos_[a], pos_[b]);
-      if (dist3(q, pos_[a]) + dist3(q, pos_[b]) > kMaxDetour * ab) return Step::None;
+      SplitPoint sp;
+      if (!sheet_split_point(h, sp)) return Step::None;
+      p = sp.at, q = sp.position, nq = sp.normal;
       // The lift over the segment may pass through an opposite corner (a triangle flat in
       // 3D): that edge is flipped instead of split, when the flip is valid.
       const int c = m_.origin(HalfedgeMesh::prev(h)),
                 d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
-      if (std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) < kMinSplitClearance * ab) {
+      if (!clear_of_corners(h, q)) {
         if (!(fold_[c] && fold_[d]) && agrees(a, d, c) && agrees(d, b, c)) {
           if (m_.flip_ok(h)) {
             m_.flip(h);
@@ -218,10 +205,22 @@ class Remesher {
           !agrees(q, pos_[b], pos_[c], nq, normal_[b], normal_[c]) ||
           !agrees(q, pos_[a], pos_[d], nq, normal_[a], normal_[d]) ||
           !agrees(pos_[b], q, pos_[d], normal_[b], nq, normal_[d]))
-        return Step::None;
+        return split_fan(h, {p, q, nq}) ? Step::Split : Step::None;
     }
+    commit_split(h, {p, q, nq}, on_fold);
+    return Step::Split;
+  }
+
+  // A split point: where on the lift, its position and the lift's normal there.
+  struct SplitPoint {
+    SurfacePoint at;
+    Vec3 position, normal;
+  };
+  void commit_split(int h, const SplitPoint& s, bool on_fold) {
     const int f0 = HalfedgeMesh::face(h), f1 = HalfedgeMesh::face(m_.opposite(h));
     m_.split(h);
+    const SurfacePoint& p = s.at;
+    const Vec3 &q = s.position, &nq = s.normal;
     ++live_vertices_;
     pos_.push_back(q);
     loc_.push_back(p);
@@ -231,7 +230,129 @@ class Remesher {
     fpatch_.push_back(fpatch_[f0]);
     fpatch_.push_back(fpatch_[f1]);
     refused_.resize(3 * static_cast<size_t>(m_.face_count()), Quad{-1, -1, -1, -1});
-    return Step::Split;
+    for (int f : {f0, f1, m_.face_count() - 2, m_.face_count() - 1}) split_faces_.push_back(f);
+  }
+
+  // The lift's point for splitting the non-fold edge h (false when there is none): nearest the
+  // edge's 3D midpoint, where the lift is steep (next to a fold) the point above the planar
+  // midpoint would leave one half nearly as long as the whole.
+  bool sheet_split_point(int h, SplitPoint& out) const {
+    const int a = m_.origin(h), b = m_.target(h);
+    const int patch = fpatch_[HalfedgeMesh::face(h)];
+    const int f = !fold_[a] ? loc_[a].face : !fold_[b] ? loc_[b].face : start_face(a, patch);
+    if (f < 0) return false;
+    const Vec3 mid3{0.5 * (pos_[a][0] + pos_[b][0]), 0.5 * (pos_[a][1] + pos_[b][1]),
+                    0.5 * (pos_[a][2] + pos_[b][2])};
+    bool inside = false;
+    LiftSurface::Sample smp;
+    out.at = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside, &smp);
+    if (!inside) return false;  // a chord leaving its patch
+    out.position = smp.position, out.normal = smp.normal;
+    // A patch can wind around a cusp more than once over the plane: a walk that went round
+    // the other way lands on another layer, far from the edge in 3D.
+    const double ab = dist3(pos_[a], pos_[b]);
+    return dist3(out.position, pos_[a]) + dist3(out.position, pos_[b]) <= kMaxDetour * ab;
+  }
+  // Whether q is clear of h's opposite corners (else the halves would be flat).
+  bool clear_of_corners(int h, const Vec3& q) const {
+    const int c = m_.origin(HalfedgeMesh::prev(h)),
+              d = m_.origin(HalfedgeMesh::prev(m_.opposite(h)));
+    const double ab = dist3(pos_[m_.origin(h)], pos_[m_.target(h)]);
+    return std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) >= kMinSplitClearance * ab;
+  }
+
+  // A fan of needles from one vertex (the hub) to a finely sampled fold (a coarse embedding
+  // triangle across a thin tube): splitting one of its edges alone leaves a half standing
+  // across the surface (the split point bulges out of the needle by more than the needle is
+  // wide). Splitting the fan's edges around the hub together, each at its own point, leaves
+  // rows along the fold that agree with the lift. Done only when every face it makes agrees.
+  bool split_fan(int h, const SplitPoint& first) {
+    // Faces as corners; new vertices are -1 - (their index in `pts`).
+    struct Virtual {
+      std::vector<Tri> faces;
+      std::vector<SplitPoint> pts;
+      const Vec3& pos(const std::vector<Vec3>& p, int v) const {
+        return v >= 0 ? p[v] : pts[-1 - v].position;
+      }
+    } vs;
+    const int a = m_.origin(h), b = m_.target(h);
+    std::vector<int> chain{b};  // far ends, split in this order
+    std::vector<int> used{HalfedgeMesh::face(h), HalfedgeMesh::face(m_.opposite(h))};
+    for (int f : used) vs.faces.push_back(m_.corners(f));
+    // Splits every virtual face with both x and y at the new point id.
+    auto split_virtual = [&](int x, int y, int id) {
+      const size_t n = vs.faces.size();
+      for (size_t i = 0; i < n; ++i) {
+        Tri& t = vs.faces[i];
+        const auto ix = std::find(t.begin(), t.end(), x), iy = std::find(t.begin(), t.end(), y);
+        if (ix == t.end() || iy == t.end()) continue;
+        Tri u = t;
+        u[iy - t.begin()] = id;
+        *ix = id;
+        vs.faces.push_back(u);
+      }
+    };
+    auto face_agrees = [&](const Tri& t) {
+      const Vec3 *p[3], *n[3];
+      for (int k = 0; k < 3; ++k) {
+        p[k] = &vs.pos(pos_, t[k]);
+        n[k] = t[k] >= 0 ? &normal_[t[k]] : &vs.pts[-1 - t[k]].normal;
+      }
+      return agrees(*p[0], *p[1], *p[2], *n[0], *n[1], *n[2]);
+    };
+    for (int hub : {a, b}) {
+      // The hub's fan stays on one sheet and runs to the fold: needles elsewhere are the
+      // sweeps' to split (a fan there can reach across a lip to another sheet).
+      if (fold_[hub] || !fold_[hub == a ? b : a]) continue;
+      vs.faces.resize(2);
+      vs.faces[0] = m_.corners(used[0]), vs.faces[1] = m_.corners(used[1]);
+      used.resize(2);
+      vs.pts.assign(1, first);
+      chain.assign(1, hub == a ? b : a);
+      split_virtual(a, b, -1);
+      for (int step = 0; step < kMaxFanSplits; ++step) {
+        // A disagreeing face must be the hub's, with an edge from it still whole: that edge
+        // is next. Any other disagreement, and the fan is no remedy.
+        int next = -1;
+        bool other = false;
+        for (const Tri& t : vs.faces) {
+          if (face_agrees(t)) continue;
+          const auto ih = std::find(t.begin(), t.end(), hub);
+          if (ih == t.end()) {
+            other = true;
+            break;
+          }
+          for (int k = 0; k < 3 && next < 0; ++k)
+            if (t[k] >= 0 && t[k] != hub) next = t[k];
+        }
+        if (other) break;
+        if (next < 0) {
+          for (int i = 0; i < static_cast<int>(chain.size()); ++i) {
+            const int g = m_.find_halfedge(hub, chain[i]);
+            if (g < 0) return false;
+            commit_split(g, vs.pts[i], false);
+          }
+          return true;
+        }
+        const int g = m_.find_halfedge(hub, next);
+        if (g < 0 || !fold_[next] || m_.flagged(g) ||
+            live_vertices_ + chain.size() >= o_.max_vertices)
+          break;
+        const double split_at = kSplitRatio * edge_target(g);
+        if (length_sq(g) <= split_at * split_at) break;
+        SplitPoint sp;
+        if (!sheet_split_point(g, sp) || !clear_of_corners(g, sp.position)) break;
+        for (int f : {HalfedgeMesh::face(g), HalfedgeMesh::face(m_.opposite(g))})
+          if (std::find(used.begin(), used.end(), f) == used.end()) {
+            used.push_back(f);
+            vs.faces.push_back(m_.corners(f));
+          }
+        vs.pts.push_back(sp);
+        chain.push_back(next);
+        split_virtual(hub, next, -static_cast<int>(vs.pts.size()));
+      }
+    }
+    return false;
   }
 
   // Longest-edge bisection (Rivara): each face splits its longest edge when that is long,
@@ -262,6 +383,7 @@ class Remesher {
         if (refused_[h] == corners) continue;
         lasting_refusal_ = true;
         const int f0 = HalfedgeMesh::face(h), f1 = HalfedgeMesh::face(m_.opposite(h));
+        split_faces_.clear();
         const Step done = split(h);
         if (done == Step::None) {
           if (lasting_refusal_)
@@ -271,9 +393,12 @@ class Remesher {
           continue;
         }
         mark_around(f0), mark_around(f1);
-        if (done == Step::Split) mark_around(m_.face_count() - 2), mark_around(m_.face_count() - 1);
+        for (int g : split_faces_) mark_around(g);
         ++in_sweep;
-        ++(done == Step::Split ? st.splits : st.flips);
+        if (done == Step::Split)
+          st.splits += static_cast<int>(split_faces_.size() / 4);
+        else
+          ++st.flips;
       }
       if (in_sweep == 0) break;
     }
@@ -519,7 +644,8 @@ class Remesher {
   size_t live_vertices_ = 0;
   std::vector<Quad> refused_;  // per half-edge: the corners of its last lasting split refusal
   bool lasting_refusal_ = true;
-  std::vector<char> dirty_;  // per face, during the split sweeps
+  std::vector<char> dirty_;       // per face, during the split sweeps
+  std::vector<int> split_faces_;  // faces the last split step changed or made
 };
 }  // namespace
 
