@@ -94,7 +94,7 @@ void mesh_labeled_drawing(PipelineResult& r, StageClock& clock, const PipelineOp
   });
   clock.run("embedding", [&] {
     EmbeddingOptions eo = options.embedding;
-    eo.max_triangle_edge /= mesh_density(options.surface);
+    eo.max_triangle_edge /= lift_density(options.surface);
     eo.deadline = deadline;
     r.embedding = embed(r.panels, eo);
   });
