@@ -21,9 +21,16 @@ option(SMOOTHSKETCH_TESTS "Build the tests (GoogleTest; needs the CLI, the serve
 option(SMOOTHSKETCH_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(SMOOTHSKETCH_SANITIZE "Build with ASan+UBSan" OFF)
 option(SMOOTHSKETCH_FUZZ "Build libFuzzer harnesses (clang)" OFF)
+option(SMOOTHSKETCH_PYTHON "Build the Python package's extension module (nanobind; `pip install .` turns it on)" OFF)
 if(SMOOTHSKETCH_TESTS AND NOT (SMOOTHSKETCH_CLI AND SMOOTHSKETCH_SERVER AND SMOOTHSKETCH_PNG))
   message(FATAL_ERROR "SMOOTHSKETCH_TESTS needs SMOOTHSKETCH_CLI, SMOOTHSKETCH_SERVER and SMOOTHSKETCH_PNG")
 endif()
+
+# The stage libraries link into shared objects too (the Python module, a user's plug-in). Every
+# build compiles them alike, so the Python package's build reuses this build's ccache entries.
+# No semantic interposition: PIC code then inlines and calls as directly as an executable's.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -105,6 +112,9 @@ target_link_libraries(smoothsketch_lib INTERFACE smoothsketch_pipeline smoothske
 include(cmake/install.cmake)
 
 add_subdirectory(apps)
+if(SMOOTHSKETCH_PYTHON)
+  add_subdirectory(python)  # the extension module of the Python package (pyproject.toml)
+endif()
 
 if(SMOOTHSKETCH_TESTS)
   enable_testing()
@@ -112,6 +122,7 @@ if(SMOOTHSKETCH_TESTS)
   add_subdirectory(tests/consumer)  # builds a project against the installed package
   add_subdirectory(tests/docs)  # the docs' stated defaults and limits against the code
   add_subdirectory(tests/web)  # node tests of the server and the web app (no C++)
+  add_subdirectory(tests/python)  # `pip install .` in a virtual environment, then pytest
 endif()
 if(SMOOTHSKETCH_BENCH)
   add_subdirectory(bench)

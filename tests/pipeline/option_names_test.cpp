@@ -19,6 +19,7 @@ TEST(OptionNames, EachAppSaysTheOptionItsWay) {
   // The web API has a resolution parameter but no triangle limit a request could raise.
   EXPECT_EQ(in_app_terms(hint, OptionWording::WebApi),
             "lower resolution or raise PipelineLimits::max_triangles");
+  EXPECT_EQ(in_app_terms(hint, OptionWording::Python), "lower resolution or raise max_triangles");
   EXPECT_EQ(in_app_terms("nothing to say", OptionWording::CommandLine), "nothing to say");
 }
 
