@@ -4,26 +4,29 @@
 # nothing. Run as root (or with sudo available).
 #   scripts/install-deps.sh            everything: library, apps, web app, tests, fuzzing
 #   scripts/install-deps.sh --minimal  the library and the CLI only (scripts/run-example.sh)
+#   scripts/install-deps.sh --python   the library and the Python package (docs/python.md)
 set -euo pipefail
 MINIMAL=(
   build-essential g++ cmake ninja-build pkg-config ccache
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libtinygltf-dev libpugixml-dev libpng-dev
 )
+# The Python package's build and tests; its build tools: install-python-build-deps.sh.
+PYTHON=(python3 python3-dev python3-venv python3-pip python3-numpy python3-pytest)
 REST=(
   git libcpp-httplib-dev libfmt-dev
   libgtest-dev googletest libbenchmark-dev
   clang libclang-rt-14-dev
-  python3 python3-numpy python3-scipy python3-pil
-  python3-dev python3-venv python3-pip python3-pytest
+  python3-scipy python3-pil
   nodejs npm
   chromium fonts-dejavu-core
   blender
 )
 case "${1:-}" in
   --minimal) PACKAGES=("${MINIMAL[@]}") ;;
-  "") PACKAGES=("${MINIMAL[@]}" "${REST[@]}") ;;
-  *) echo "usage: $0 [--minimal]" >&2; exit 2 ;;
+  --python) PACKAGES=("${MINIMAL[@]}" "${PYTHON[@]}") ;;
+  "") PACKAGES=("${MINIMAL[@]}" "${PYTHON[@]}" "${REST[@]}") ;;
+  *) echo "usage: $0 [--minimal | --python]" >&2; exit 2 ;;
 esac
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -2,8 +2,8 @@
 """smoothsketch for Blender: a closed mesh from the active Grease Pencil object's strokes.
 
 The strokes are read in the Grease Pencil object's drawing plane (its local X-Z plane, the one
-Blender's front view draws on), handed to the smoothsketch command-line tool as a sketch JSON
-file, and the mesh it writes is added as a new object in the same place, bulging towards the
+Blender's front view draws on), handed to the smoothsketch Python package (or, where Blender's
+Python cannot import it, to the command-line tool as a sketch JSON file), and the mesh is added as a new object in the same place, bulging towards the
 viewer of the front view (-Y).
 """
 
@@ -28,15 +28,17 @@ def _preferences(context):
 
 
 def _executable(context):
+    """The smoothsketch command to run, or None to call the Python package."""
     prefs = _preferences(context)
-    return bridge.find_executable(prefs.executable if prefs else "")
+    return bridge.backend(prefs.executable if prefs else "")
 
 
 class SMOOTHSKETCH_Preferences(bpy.types.AddonPreferences):
     bl_idname = __package__
     executable: bpy.props.StringProperty(
         name="smoothsketch executable",
-        description="Path of the smoothsketch command; empty: SMOOTHSKETCH_EXE, then PATH",
+        description="Path of the smoothsketch command; empty: the smoothsketch Python package "
+                    "when Blender's Python imports it, else SMOOTHSKETCH_EXE, then PATH",
         subtype="FILE_PATH",
         default="",
     )

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The add-on's link to the smoothsketch command: strokes out as sketch JSON, mesh and report in.
+"""The add-on's link to smoothsketch: the Python package when Blender's Python can import it
+(docs/python.md), else the smoothsketch command, with the strokes as sketch JSON.
 
 Kept free of bpy apart from reading strokes, so that it can be tested outside Blender.
 """
@@ -21,6 +22,23 @@ class Result:
     vertices: list = field(default_factory=list)
     faces: list = field(default_factory=list)
     report: dict = field(default_factory=dict)
+
+
+def package():
+    """The smoothsketch Python package, or None when Blender's Python cannot import it."""
+    try:
+        import smoothsketch
+    except ImportError:
+        return None
+    return smoothsketch
+
+
+def backend(configured=""):
+    """What meshes: the executable set in the preferences, else the package, else the
+    smoothsketch command (SMOOTHSKETCH_EXE, then PATH). None stands for the package."""
+    if configured or package() is None:
+        return find_executable(configured)
+    return None
 
 
 def find_executable(configured=""):
@@ -80,8 +98,17 @@ def read_obj(path):
 
 
 def mesh(executable, strokes, alternative=0, resolution=1.0, inflation=1.0):
+    """executable None: through the package."""
     if not strokes:
         raise SmoothsketchError("the Grease Pencil object has no strokes in its active frames")
+    if executable is None:
+        ss = package()
+        try:
+            m = ss.mesh(strokes, alternative=alternative, resolution=resolution,
+                        inflation=inflation)
+        except ss.Error as e:
+            raise SmoothsketchError(str(e)) from None
+        return Result(m.vertices.tolist(), m.faces.tolist(), m.report)
     with tempfile.TemporaryDirectory(prefix="smoothsketch-") as d:
         sketch, out, report = (os.path.join(d, n) for n in ("sketch.json", "mesh.obj", "r.json"))
         with open(sketch, "w") as f:
@@ -96,6 +123,14 @@ def mesh(executable, strokes, alternative=0, resolution=1.0, inflation=1.0):
 
 def readings(executable, strokes):
     """The ranked completions of the drawing: genus, components and energy of each."""
+    if executable is None:
+        ss = package()
+        try:
+            c = ss.complete(strokes)
+        except ss.Error as e:
+            raise SmoothsketchError(str(e)) from None
+        return [{"genus": a.genus, "components": a.components, "energy": a.energy}
+                for a in c.alternatives]
     with tempfile.TemporaryDirectory(prefix="smoothsketch-") as d:
         sketch, svg, out = (os.path.join(d, n) for n in ("sketch.json", "c.svg", "c.json"))
         with open(sketch, "w") as f:

@@ -20,7 +20,11 @@ pip=("$py" -m pip install --disable-pip-version-check --quiet)
 if "$py" -c "import nanobind, scikit_build_core" 2>/dev/null; then
   pip+=(--no-build-isolation --no-index)
 fi
-# The build directory persists, so a rerun only rebuilds what changed.
-"${pip[@]}" --config-settings=build-dir="$work/build" "$src"
+# The build directory persists, so a rerun only rebuilds what changed. SMOOTHSKETCH_CXX: the
+# compiler of the calling build (ccache keys name it).
+settings=(--config-settings=build-dir="$work/build")
+[ -z "${SMOOTHSKETCH_CXX:-}" ] ||
+  settings+=(--config-settings=cmake.define.CMAKE_CXX_COMPILER="$SMOOTHSKETCH_CXX")
+"${pip[@]}" "${settings[@]}" "$src"
 cd "$work"
 exec "$py" -m pytest -q -p no:cacheprovider "$src/tests/python" "$@"
