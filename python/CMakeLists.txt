@@ -7,7 +7,7 @@ if(NOT nanobind_ROOT)
   execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
                   OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT)
 endif()
-find_package(nanobind 2.5 CONFIG REQUIRED)
+find_package(nanobind CONFIG REQUIRED)  # the floor is pyproject.toml's
 
 file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 nanobind_add_module(_core NB_STATIC ${python_sources})

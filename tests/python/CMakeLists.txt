@@ -9,4 +9,5 @@ add_test(NAME python_package
          COMMAND ${CMAKE_COMMAND} -E env SMOOTHSKETCH_CXX=${CMAKE_CXX_COMPILER}
                  ${CMAKE_CURRENT_SOURCE_DIR}/run_tests.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/package)
-set_tests_properties(python_package PROPERTIES TIMEOUT 900)
+# A build that misses ccache compiles the library again: minutes on 2 cores.
+set_tests_properties(python_package PROPERTIES TIMEOUT 1800)
