@@ -7,6 +7,7 @@
 #include <string>
 
 #include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/run_report.hpp"
 #include "smoothsketch/sketch.hpp"
 
 using namespace smoothsketch;
@@ -29,7 +30,16 @@ void run(benchmark::State& state, const char* file) {
     state.counters[name] = ms / static_cast<double>(state.iterations());
   state.counters["faces"] = faces;
 }
+// The run report the Python package returns with every mesh (and `mesh --report` writes):
+// what the package's call costs beyond run_pipeline, besides the arrays it wraps without copying.
+void report(benchmark::State& state, const char* file) {
+  const Sketch sketch = read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/" + file);
+  const PipelineResult r = run_pipeline(sketch, {});
+  for (auto _ : state) benchmark::DoNotOptimize(run_report_json(r).dump());
+}
 }  // namespace
+
+BENCHMARK_CAPTURE(report, bean, "tests/data/sketches/bean.json")->Unit(benchmark::kMillisecond);
 
 #define SMOOTHSKETCH_EXAMPLE(name, file) \
   BENCHMARK_CAPTURE(run, name, file)     \

@@ -4,7 +4,7 @@
 import json
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
@@ -12,16 +12,26 @@ from . import _core
 from ._strokes import Stroke, as_strokes
 
 
-@dataclass(frozen=True)
 class Mesh:
     """A closed triangle mesh: ``vertices`` (V, 3) float64 in drawing units with y = -y_screen
     and the viewer at +z; ``faces`` (F, 3) int32, counter-clockwise seen from outside;
     ``report`` the run report (counts, topology, per-stage times), as ``smoothsketch mesh
-    --report`` writes it, without the fit figures."""
+    --report`` writes it, without the fit figures. The arrays view the library's own mesh (no
+    copy); the report is made on first use."""
 
-    vertices: np.ndarray
-    faces: np.ndarray
-    report: Dict[str, Any] = field(repr=False)
+    __slots__ = ("_run", "_report", "vertices", "faces")
+
+    def __init__(self, run: Any):
+        self._run = run
+        self._report: Optional[Dict[str, Any]] = None
+        self.vertices: np.ndarray = run.vertices
+        self.faces: np.ndarray = run.faces
+
+    @property
+    def report(self) -> Dict[str, Any]:
+        if self._report is None:
+            self._report = json.loads(self._run.report())
+        return self._report
 
     @property
     def genus(self) -> int:
@@ -30,6 +40,9 @@ class Mesh:
     @property
     def components(self) -> int:
         return self.report["components"]
+
+    def __repr__(self) -> str:
+        return f"Mesh({len(self.vertices)} vertices, {len(self.faces)} faces)"
 
     def save(self, path: "str | os.PathLike[str]") -> None:
         """Writes the mesh; the format follows the extension: .obj, .ply, .stl or .glb."""
@@ -61,8 +74,7 @@ def mesh(strokes: Any, *, resolution: float = 1.0, inflation: float = 1.0,
         subdivisions=subdivisions, alternative=alternative, orient=orient, surface=surface,
         time_limit=time_limit, max_points=max_points, max_strokes=max_strokes,
         max_endpoints=max_endpoints, max_triangles=max_triangles)
-    vertices, faces, report = _core.mesh(as_strokes(strokes), options)
-    return Mesh(vertices, faces, json.loads(report))
+    return Mesh(_core.mesh(as_strokes(strokes), options))
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,14 @@ ArrayOut<Scalar, Columns> to_numpy(std::vector<Row>&& rows) {
   return ArrayOut<Scalar, Columns>(data, {n, Columns}, owner);
 }
 
+// A view of rows that an object bound to Python keeps (returned with reference_internal, so
+// the array keeps that object alive).
+template <class Scalar, std::size_t Columns, class Row>
+ArrayOut<Scalar, Columns> view_of(std::vector<Row>& rows) {
+  static_assert(sizeof(Row) == Columns * sizeof(Scalar), "a row must be Columns packed scalars");
+  return ArrayOut<Scalar, Columns>(reinterpret_cast<Scalar*>(rows.data()), {rows.size(), Columns});
+}
+
 inline std::vector<Vec2> to_points(const PointsIn& a) {
   std::vector<Vec2> points(a.shape(0));
   for (std::size_t i = 0; i < points.size(); ++i) points[i] = {a(i, 0), a(i, 1)};

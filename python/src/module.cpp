@@ -73,20 +73,26 @@ PipelineOptions pipeline_options(const MeshOptions& m) {
   return opt;
 }
 
-// (vertices (V, 3) float64, faces (F, 3) int32, the run report as JSON text).
-nb::tuple mesh(const StrokesIn& strokes, const MeshOptions& m) {
+// One meshing run. The arrays view its mesh; the report is made when asked for (it costs
+// about as much as a tenth of the bean's pipeline, mostly the mesh's topology).
+struct Run {
+  PipelineResult result;
+};
+
+Run mesh(const StrokesIn& strokes, const MeshOptions& m) {
   const Sketch sketch = to_sketch(strokes);
   const PipelineOptions opt = pipeline_options(m);
-  TriMesh out;
-  std::string report;
-  {
-    nb::gil_scoped_release unlocked;  // threads mesh drawings in parallel
-    PipelineResult result = run_pipeline(sketch, opt);
-    report = run_report_json(result).dump();
-    out = std::move(result.mesh);
-  }
-  return nb::make_tuple(to_numpy<double, 3>(std::move(out.vertices)),
-                        to_numpy<int, 3>(std::move(out.faces)), report);
+  nb::gil_scoped_release unlocked;  // threads mesh drawings in parallel
+  Run run{run_pipeline(sketch, opt)};
+  // The report reads neither; they are the run's largest parts after the mesh.
+  run.result.embedding = {};
+  run.result.labeled = {};
+  return run;
+}
+
+std::string run_report(const Run& run) {
+  nb::gil_scoped_release unlocked;
+  return run_report_json(run.result).dump();
 }
 
 // Ranked alternatives, each a dict; curves in the drawing's own (screen) coordinates.
@@ -176,6 +182,14 @@ NB_MODULE(_core, m) {
           nb::arg("subdivisions"), nb::arg("alternative"), nb::arg("orient"), nb::arg("surface"),
           nb::arg("time_limit"), nb::arg("max_points"), nb::arg("max_strokes"),
           nb::arg("max_endpoints"), nb::arg("max_triangles"));
+  nb::class_<Run>(m, "Run")
+      .def_prop_ro(
+          "vertices", [](Run& run) { return view_of<double, 3>(run.result.mesh.vertices); },
+          nb::rv_policy::reference_internal)
+      .def_prop_ro(
+          "faces", [](Run& run) { return view_of<int, 3>(run.result.mesh.faces); },
+          nb::rv_policy::reference_internal)
+      .def("report", &run_report);
   m.def("mesh", &mesh, nb::arg("strokes"), nb::arg("options"));
   m.def("complete", &complete, nb::arg("strokes"), nb::arg("orient"), nb::arg("time_limit"));
   m.def("read_sketch", &read_sketch, nb::arg("path"));
