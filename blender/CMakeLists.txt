@@ -19,4 +19,15 @@ if(SMOOTHSKETCH_TESTS AND BLENDER_EXECUTABLE)
                    ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:smoothsketch_cli>
                    ${PROJECT_SOURCE_DIR}/tests/data/sketches)
   set_tests_properties(blender_addon PROPERTIES TIMEOUT 300)
+  # The same through the Python package, in the environment python_package installs it in.
+  if(NOT SMOOTHSKETCH_SANITIZE)
+    add_test(NAME blender_addon_package
+             COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1 --python
+                     ${PROJECT_SOURCE_DIR}/tests/blender/test_addon.py --
+                     ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:smoothsketch_cli>
+                     ${PROJECT_SOURCE_DIR}/tests/data/sketches
+                     ${PROJECT_BINARY_DIR}/tests/python/package/venv)
+    set_tests_properties(blender_addon_package PROPERTIES TIMEOUT 300
+                         FIXTURES_REQUIRED python_venv)
+  endif()
 endif()

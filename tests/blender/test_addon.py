@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Run by ctest as: blender -b --factory-startup --python test_addon.py -- ADDON_DIR EXE DATA_DIR
+#   [VENV]
 # Draws the bean and the torus as Grease Pencil strokes, runs "Mesh from strokes" on each and
 # checks the new object: closed, and of the drawing's genus and components.
+import glob
 import json
 import os
 import sys
@@ -9,7 +11,13 @@ import sys
 import bmesh
 import bpy
 
-addon_dir, exe, data = sys.argv[sys.argv.index("--") + 1:][:3]
+args = sys.argv[sys.argv.index("--") + 1:]
+addon_dir, exe, data = args[:3]
+# Optional: a virtual environment with the Python package (tests/python/run_tests.sh makes
+# one), which the add-on then meshes through instead of the CLI.
+venv = args[3] if len(args) > 3 else None
+if venv:
+    sys.path[:0] = glob.glob(os.path.join(venv, "lib", "python3*", "site-packages"))
 sys.path.insert(0, addon_dir)
 os.environ["SMOOTHSKETCH_EXE"] = exe
 import smoothsketch_addon  # noqa: E402
@@ -22,6 +30,10 @@ def check(what, ok):
     print(("ok   " if ok else "FAIL ") + what)
     if not ok:
         failures.append(what)
+
+
+uses_package = smoothsketch_addon.bridge.backend("") is None
+check(f"meshes through the {'package' if venv else 'CLI'}", uses_package == bool(venv))
 
 
 def grease_pencil_from(sketch_path, scale):
