@@ -27,7 +27,7 @@ if(SMOOTHSKETCH_TESTS AND BLENDER_EXECUTABLE)
                      ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:smoothsketch_cli>
                      ${PROJECT_SOURCE_DIR}/tests/data/sketches
                      ${PROJECT_BINARY_DIR}/tests/python/package/venv)
-    set_tests_properties(blender_addon_package PROPERTIES TIMEOUT 300
+    set_tests_properties(blender_addon_package PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
                          FIXTURES_REQUIRED python_venv)
   endif()
 endif()

@@ -44,4 +44,7 @@ else
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-[ "${1:-}" = --minimal ] || "$(dirname "$0")/install-python-build-deps.sh"
+# Not fatal: without them the Python package builds only where PyPI is reachable, and its tests
+# say they were skipped.
+[ "${1:-}" = --minimal ] || "$(dirname "$0")/install-python-build-deps.sh" ||
+  echo "install-deps: warning: nanobind and scikit-build-core not installed (docs/python.md)" >&2

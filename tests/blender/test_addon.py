@@ -18,6 +18,11 @@ addon_dir, exe, data = args[:3]
 venv = args[3] if len(args) > 3 else None
 if venv:
     sys.path[:0] = glob.glob(os.path.join(venv, "lib", "python3*", "site-packages"))
+    try:
+        import smoothsketch  # noqa: F401
+    except ImportError as e:
+        print(f"skipped: no smoothsketch package in {venv} ({e})")
+        sys.exit(77)  # ctest: skipped (python_package did not install it)
 sys.path.insert(0, addon_dir)
 os.environ["SMOOTHSKETCH_EXE"] = exe
 import smoothsketch_addon  # noqa: E402

@@ -10,4 +10,5 @@ add_test(NAME python_package
                  ${CMAKE_CURRENT_SOURCE_DIR}/run_tests.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/package)
 # A build that misses ccache compiles the library again: minutes on 2 cores.
-set_tests_properties(python_package PROPERTIES TIMEOUT 1800 FIXTURES_SETUP python_venv)
+set_tests_properties(python_package PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77
+                     FIXTURES_SETUP python_venv)
