@@ -26,12 +26,6 @@ if(SMOOTHSKETCH_TESTS AND NOT (SMOOTHSKETCH_CLI AND SMOOTHSKETCH_SERVER AND SMOO
   message(FATAL_ERROR "SMOOTHSKETCH_TESTS needs SMOOTHSKETCH_CLI, SMOOTHSKETCH_SERVER and SMOOTHSKETCH_PNG")
 endif()
 
-# The stage libraries link into shared objects too (the Python module, a user's plug-in). Every
-# build compiles them alike, so the Python package's build reuses this build's ccache entries.
-# No semantic interposition: PIC code then inlines and calls as directly as an executable's.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-fno-semantic-interposition)
-
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
@@ -75,7 +69,12 @@ function(smoothsketch_stage name)
   endforeach()
   add_library(smoothsketch_${name} STATIC ${sources})
   add_library(smoothsketch::${name} ALIAS smoothsketch_${name})
-  set_target_properties(smoothsketch_${name} PROPERTIES EXPORT_NAME ${name})
+  # The stages link into shared objects too (the Python module, a user's plug-in). Every build
+  # compiles them alike, so the Python package's build reuses this build's ccache entries. No
+  # semantic interposition: PIC code then inlines and calls as directly as an executable's.
+  set_target_properties(smoothsketch_${name} PROPERTIES EXPORT_NAME ${name}
+                        POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(smoothsketch_${name} PRIVATE -fno-semantic-interposition)
   target_include_directories(smoothsketch_${name}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
