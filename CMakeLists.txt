@@ -76,8 +76,7 @@ function(smoothsketch_stage name)
                         POSITION_INDEPENDENT_CODE ON)
   target_compile_options(smoothsketch_${name} PRIVATE -fno-semantic-interposition)
   target_include_directories(smoothsketch_${name}
-    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(smoothsketch_${name} PUBLIC ${ARG_DEPS}
     PRIVATE $<BUILD_INTERFACE:smoothsketch_warnings>)
   target_compile_definitions(smoothsketch_${name} PRIVATE SMOOTHSKETCH_VERSION="${PROJECT_VERSION}")
@@ -86,6 +85,9 @@ function(smoothsketch_stage name)
 endfunction()
 
 smoothsketch_stage(core       DIRS core       DEPS nlohmann_json::nlohmann_json)
+# A stage includes its own internal headers by relative path; internals several stages use (the
+# segment grid) live in core, whose folder is on the include path of the stages that link it.
+target_include_directories(smoothsketch_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/core>)
 smoothsketch_stage(sketch     DIRS sketch     DEPS smoothsketch_core pugixml::pugixml)
 smoothsketch_stage(panels     DIRS panels     DEPS smoothsketch_core CGAL::CGAL)
 smoothsketch_stage(labeling   DIRS labeling   DEPS smoothsketch_core)

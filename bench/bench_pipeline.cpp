@@ -34,8 +34,9 @@ void run(benchmark::State& state, const char* file) {
 // what the package's call costs beyond run_pipeline, besides the arrays it wraps without copying.
 void report(benchmark::State& state, const char* file) {
   const Sketch sketch = read_sketch_file(std::string(SMOOTHSKETCH_SOURCE_DIR) + "/" + file);
-  const PipelineResult r = run_pipeline(sketch, {});
-  for (auto _ : state) benchmark::DoNotOptimize(run_report_json(r).dump());
+  const PipelineOptions options;
+  const PipelineResult r = run_pipeline(sketch, options);
+  for (auto _ : state) benchmark::DoNotOptimize(run_report_json(r, options).dump());
 }
 }  // namespace
 

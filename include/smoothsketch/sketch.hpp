@@ -31,18 +31,6 @@ Sketch read_sketch_svg(const std::string& text, const Deadline& deadline);
 Sketch read_sketch_file(const std::string& path, const Deadline& deadline);
 std::string write_sketch_json(const Sketch& sketch);
 
-// Maps screen coordinates to the normalized world frame (y up, drawing in [-1,1]^2, the
-// paper's frame) and back. world = scale * (x_s - cx, -(y_s - cy)).
-struct Frame {
-  double scale = 1, cx = 0, cy = 0;
-  Vec2 to_world(Vec2 s) const { return {scale * (s.x - cx), -scale * (s.y - cy)}; }
-  Vec2 to_screen(Vec2 w) const { return {w.x / scale + cx, -w.y / scale + cy}; }
-  // Mesh output: world (x, y, z) normalized -> drawing units with y = -y_screen.
-  Vec3 to_output(const Vec3& w) const {
-    return {w[0] / scale + cx, w[1] / scale - cy, w[2] / scale};
-  }
-};
-
 enum class EndpointKind { TJunction, Cusp };
 
 // An open stroke's free or touching end, in the normalized world frame.
@@ -94,6 +82,9 @@ struct PreparedSketch {
   std::vector<std::vector<Piece>> pieces;
   // Open strokes whose direction no rule fixed (the completion's energy decides them).
   std::vector<int> undecided;
+  // Closed strokes inside others, free of T-junctions: holes or parts in front. They keep the
+  // direction drawn (or the nesting rule's); their reversals are offered as alternatives.
+  std::vector<int> reversible;
   bool has_endpoints() const { return !endpoints.empty(); }
 };
 
@@ -110,6 +101,8 @@ struct StrokeChanges {
   std::vector<std::vector<int>> joined;
 };
 StrokeChanges stroke_changes(const PreparedSketch& sketch);
+// The input strokes the given prepared strokes are made of, sorted.
+std::vector<int> input_strokes(const PreparedSketch& sketch, const std::vector<int>& prepared);
 
 // The orient option's names: "infer" (or "auto"), "keep" (or "as-drawn"). False for others.
 bool orient_from_name(const std::string& name, PrepareOptions::Orient* orient);
@@ -117,7 +110,7 @@ inline constexpr const char* kOrientHelp =
     "infer (default: join pieces, infer every stroke's direction) | keep (as drawn); "
     "auto = infer, as-drawn = keep";
 
-// The same drawing with the given open strokes reversed (endpoints, tangents and T-junction
+// The same drawing with the given strokes reversed (endpoints, tangents and T-junction
 // indices follow; pieces record the reversal).
 PreparedSketch reverse_strokes(const PreparedSketch& sketch, const std::vector<int>& strokes);
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "smoothsketch/error.hpp"
-#include "smoothsketch/option_names.hpp"
+#include "smoothsketch/options.hpp"
 
 namespace smoothsketch::python {
 
@@ -24,12 +24,16 @@ nb::object text_or_none(const std::string& text) {
   return nb::str(text.c_str(), text.size());
 }
 
+// The library's option names as the package's keyword arguments: the options table's names.
+std::string in_python_terms(const std::string& text) {
+  return in_app_terms(text, [](const OptionSpec& o) { return o.name; });
+}
+
 void raise(const char* python_class, const Error& e) {
   nb::object cls = nb::module_::import_("smoothsketch._errors").attr(python_class);
-  const std::string message = in_app_terms(e.what(), OptionWording::Python);
-  nb::object exc =
-      cls(nb::str(message.c_str(), message.size()), index_or_none(e.stroke()),
-          index_or_none(e.point()), text_or_none(in_app_terms(e.hint(), OptionWording::Python)));
+  const std::string message = in_python_terms(e.what());
+  nb::object exc = cls(nb::str(message.c_str(), message.size()), index_or_none(e.stroke()),
+                       index_or_none(e.point()), text_or_none(in_python_terms(e.hint())));
   PyErr_SetObject(cls.ptr(), exc.ptr());
 }
 }  // namespace

@@ -77,13 +77,14 @@ PipelineOptions pipeline_options(const MeshOptions& m) {
 // about as much as a tenth of the bean's pipeline, mostly the mesh's topology).
 struct Run {
   PipelineResult result;
+  PipelineOptions options;  // the report states them
 };
 
 Run mesh(const StrokesIn& strokes, const MeshOptions& m) {
   const Sketch sketch = to_sketch(strokes);
   const PipelineOptions opt = pipeline_options(m);
   nb::gil_scoped_release unlocked;  // threads mesh drawings in parallel
-  Run run{run_pipeline(sketch, opt)};
+  Run run{run_pipeline(sketch, opt), opt};
   // The report reads neither; they are the run's largest parts after the mesh.
   run.result.embedding = {};
   run.result.labeled = {};
@@ -92,7 +93,7 @@ Run mesh(const StrokesIn& strokes, const MeshOptions& m) {
 
 std::string run_report(const Run& run) {
   nb::gil_scoped_release unlocked;
-  return run_report_json(run.result).dump();
+  return run_report_json(run.result, run.options).dump();
 }
 
 // Ranked alternatives, each a dict; curves in the drawing's own (screen) coordinates.

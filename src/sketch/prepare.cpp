@@ -5,20 +5,15 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sketch/input_checks.hpp"
-#include "sketch/prepare_work.hpp"
+#include "input_checks.hpp"
+#include "prepare_work.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/sketch.hpp"
 
 namespace smoothsketch {
 namespace sketch_detail {
 
-std::string Work::where(Vec2 w) const {
-  const Vec2 s = frame.to_screen(w);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", s.x, s.y);
-  return buf;
-}
+std::string Work::where(Vec2 w) const { return frame.where(w); }
 
 int Work::input_point(int source, Vec2 w) const {
   if (!input || source < 0 || source >= static_cast<int>(input->strokes.size())) return -1;
@@ -137,6 +132,10 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   }
   deadline.check("preparing the drawing: joining strokes");
 
+  w.end_sampling.clear();
+  for (const Polyline& p : w.strokes)
+    w.end_sampling.push_back({end_sampling(p, true), end_sampling(p, false)});
+
   // Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
   // strokes get a finer spacing so they keep their shape). Count first, allocate after.
   auto spacing_of = [&](double L, bool c) { return std::min(w.spacing, L / (c ? 24.0 : 8.0)); };
@@ -160,8 +159,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   deadline.check("preparing the drawing: resampling");
   std::vector<Endpoint> endpoints = classify_endpoints(w);
   deadline.check("preparing the drawing: classifying endpoints");
-  std::vector<int> undecided;
-  if (infer) undecided = orient_strokes(w, endpoints);
+  sketch_detail::OpenDirections open;
+  if (infer) open = orient_strokes(w, endpoints);
   check_contacts(w, endpoints);
   deadline.check("preparing the drawing: checking crossings");
   check_outer_orientation(w);
@@ -177,7 +176,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   out.frame = w.frame;
   out.source_stroke = w.source;
   out.pieces = std::move(w.pieces);
-  out.undecided = std::move(undecided);
+  out.undecided = std::move(open.undecided);
+  out.reversible = std::move(open.reversible);
   for (std::size_t k = 0; k < w.strokes.size(); ++k)
     out.strokes.push_back({std::move(w.strokes[k]), w.closed[k]});
   out.endpoints = std::move(endpoints);
