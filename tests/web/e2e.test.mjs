@@ -144,7 +144,12 @@ test('at start an example is loaded, named and meshed; Export needs a mesh', asy
   // Open… by keyboard, and the shortcuts listed.
   await page.focus('#open-button');
   await page.waitForFunction(() => document.activeElement?.id === 'open-button' && document.hasFocus());
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 20000 }), page.keyboard.press('Enter')]);
+  // Chromium intercepts file choosers only once the listener's CDP call is done; a round trip
+  // through the page orders the key press after it.
+  const chooserOpened = page.waitForEvent('filechooser', { timeout: 20000 });
+  await page.evaluate(() => 0);
+  await page.keyboard.press('Enter');
+  const chooser = await chooserOpened;
   assert.ok(chooser, 'Enter on Open… did not open a file chooser');
   await chooser.setFiles([]);
   assert.match(await page.locator('#shortcuts').textContent(), /Ctrl.*undo/);
