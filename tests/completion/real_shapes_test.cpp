@@ -78,5 +78,29 @@ TEST(Figure12, HiddenCuspIsPlacedWhereItCanBeHidden) {
   EXPECT_GT(norm(p.points[p.hidden_cusps[0]] - free.position), 0.01);
 }
 
+// A head with two round ears behind it, each ear's contour ending in two T-junctions on the head
+// (drawn by hand, like the corpus's head_00 and head_04). The one-body reading, each ear a back
+// leg (figure 13), is offered; it is not the default (docs/completion.md says why).
+TEST(EarsBehindAHead, TheOneBodyReadingIsOfferedWithEachEarABackLeg) {
+  const PreparedSketch ps = load("head_ears_behind.json");
+  ASSERT_EQ(ps.endpoints.size(), 4u);
+  for (const Endpoint& e : ps.endpoints) EXPECT_EQ(e.kind, EndpointKind::TJunction);
+  const Completion c = complete_drawing(ps);
+  const completion::OuterRegion outer(ps);
+  int one_body = 0;
+  for (const CompletionAlternative& a : c.alternatives) {
+    if (a.components != 1 || a.genus != 0) continue;
+    bool each_ear_a_back_leg = a.paths.size() == 2;
+    for (const HiddenPath& p : a.paths) {
+      each_ear_a_back_leg =
+          each_ear_a_back_leg && p.kind == PathKind::TwoCuspsU && p.hidden_cusps.size() == 2 &&
+          ps.endpoints[p.from_endpoint].stroke == ps.endpoints[p.to_endpoint].stroke;
+      for (size_t i = 1; i + 1 < p.points.size(); ++i) EXPECT_FALSE(outer.outer(p.points[i]));
+    }
+    one_body += each_ear_a_back_leg;
+  }
+  EXPECT_EQ(one_body, 1);
+}
+
 }  // namespace
 }  // namespace smoothsketch
