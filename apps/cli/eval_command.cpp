@@ -103,7 +103,7 @@ void add_eval_command(CLI::App& app, Action& action) {
         o.raster = a->raster;
         const FitReport r = evaluate_fit(sketch, mesh, o);
         print_summary(r);
-        if (!a->json.empty()) write_file_atomically(a->json, fit_report_json(r) + "\n");
+        if (!a->json.empty()) write_file_atomically(a->json, fit_report_json(r).dump(2) + "\n");
         return a->check && !passes(r, *a) ? int(kFailure) : int(kOk);
       });
     };

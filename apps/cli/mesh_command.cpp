@@ -86,15 +86,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
         write_mesh(result.mesh, args->output);
         if (!args->report.empty()) {
           nlohmann::json j = run_report_json(result, opt);
-          // The same fit figures `smoothsketch eval` prints, for the mesh just written.
-          // Extreme coordinates (near 1e308) can defeat the rasterizer: the mesh still counts.
-          try {
-            // Against the drawing as used (joined, re-oriented), as the web app reports it.
-            j["fit"] = nlohmann::json::parse(
-                fit_report_json(evaluate_fit(drawing_as_used(result.prepared), result.mesh)));
-          } catch (const std::exception& e) {
-            j["fit"] = {{"error", e.what()}};
-          }
+          j["fit"] = run_fit_json(result.prepared, result.mesh);  // the mesh just written
           write_file_atomically(args->report, j.dump(2) + "\n");
         }
         return int(kOk);

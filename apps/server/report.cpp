@@ -2,10 +2,8 @@
 #include "server/report.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
-#include "smoothsketch/error.hpp"
 #include "smoothsketch/eval.hpp"
 #include "smoothsketch/run_report.hpp"
 
@@ -115,48 +113,18 @@ json alternatives_json(const PreparedSketch& prepared, const Completion& complet
   return out;
 }
 
-json fit_json(const PreparedSketch& prepared, const TriMesh& m) {
-  if (m.faces.empty()) return nullptr;
-  // The library's fit report (the independent checker's rules), at a raster size and with a
-  // self-intersection test cheap enough for an interactive reply.
+json fit_json(const PreparedSketch& prepared, const TriMesh& mesh) {
+  // The library's fit report, at a raster size and with a self-intersection test cheap enough
+  // for an interactive reply.
   EvalOptions eo;
   eo.raster = 384;
-  eo.self_intersections = m.faces.size() <= 60000;
-  const auto t0 = std::chrono::steady_clock::now();
-  FitReport f;
-  try {
-    f = evaluate_fit(drawing_as_used(prepared), m, eo);
-  } catch (const Error&) {
-    return nullptr;  // a figure for people: leave it out rather than fail the mesh
-  }
-  auto dist = [](const DistanceStats& d) {
-    return d.valid ? json{{"mean", d.mean},
-                          {"p95", d.p95},
-                          {"max", d.max},
-                          {"within_1pct", d.within_1pct}}
-                   : json(nullptr);
-  };
-  return {
-      {"iou", f.iou},
-      {"mesh_outside_drawing", f.mesh_outside_drawing},
-      {"drawing_uncovered", f.drawing_uncovered},
-      {"drawing_to_mesh", dist(f.drawing_to_mesh)},
-      {"mesh_to_drawing", dist(f.mesh_to_drawing)},
-      {"self_intersections", f.self_intersections},
-      {"roundness", f.roundness},
-      {"depth_to_diagonal", f.diagonal > 0 ? f.z_extent / f.diagonal : 0.0},
-      {"dihedral_p95", f.dihedral_p95},
-      {"min_angle_p5", f.min_angle_p5},
-      {"ms",
-       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()},
-      {"about",
-       "silhouette IoU and visible-contour distances (fractions of the drawing diagonal), as "
-       "smoothsketch eval"}};
+  eo.self_intersections = mesh.faces.size() <= 60000;
+  return run_fit_json(prepared, mesh, eo);
 }
 
-json report_json(const PipelineResult& r, const PipelineOptions& o, bool with_fit) {
-  json j = run_report_json(r, o);
-  if (with_fit) j["fit"] = fit_json(r.prepared, r.mesh);
+json report_json(const PipelineResult& result, const PipelineOptions& options, bool with_fit) {
+  json j = run_report_json(result, options);
+  if (with_fit) j["fit"] = fit_json(result.prepared, result.mesh);
   return j;
 }
 

@@ -18,10 +18,10 @@ nlohmann::json overlay_json(const PreparedSketch& prepared, const LabeledDrawing
 // Ranked completion alternatives, each with its own overlay.
 nlohmann::json alternatives_json(const PreparedSketch& prepared, const Completion& completion);
 
-// How well the mesh fits the drawing as used (smoothsketch::evaluate_fit): silhouette IoU,
-// contour distances as fractions of the drawing diagonal, self-intersections; null when not
-// computable.
-nlohmann::json fit_json(const PreparedSketch& prepared, const TriMesh& output_mesh);
+// How well the mesh fits the drawing as used: the library's run_fit_json (the keys of
+// `mesh --report`'s "fit"), at an interactive raster size; self-intersections untested (-1) on
+// large meshes.
+nlohmann::json fit_json(const PreparedSketch& prepared, const TriMesh& mesh);
 
 // Counts, topology, stage times and (when asked: it costs more than the rest) the fit of one
 // /api/mesh run.

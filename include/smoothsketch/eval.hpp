@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "smoothsketch/geometry.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/sketch.hpp"
@@ -47,7 +49,14 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
 // Reads a sketch the way the checker does: the stroke JSON format (no preprocessing), or SVG
 // through the sketch reader.
 Sketch load_sketch_for_eval(const std::string& path);
-std::string fit_report_json(const FitReport& report, int indent = 2);
+// The report in the independent checker's sections (validity, self_intersections, silhouette,
+// contours, quality, sketch_info): `eval --json`.
+nlohmann::json fit_report_json(const FitReport& report);
+// The run report's "fit", the same in `mesh --report` and the web API: the fit report of a run's
+// mesh against the drawing as used (joined, re-oriented) and the milliseconds it took ("ms"), or
+// {"error": why} when the mesh cannot be measured.
+nlohmann::json run_fit_json(const PreparedSketch& prepared, const TriMesh& mesh,
+                            const EvalOptions& options = {});
 
 // Renders the mesh shaded: the front view (strokes overlaid in red when given) and an oblique
 // view, side by side, into a PNG file. `panel` is each view's size in pixels.

@@ -66,8 +66,7 @@ TEST(FitReport, WrongMeshScoresBadly) {
   const FitReport r = evaluate_fit(sketch, read_mesh(kData + "/eval/circle_sphere.obj"));
   EXPECT_LT(r.iou, 0.5);
   EXPECT_GT(r.drawing_to_mesh.p95, 0.05);
-  const std::string json = fit_report_json(r);
-  EXPECT_NE(json.find("\"iou\""), std::string::npos);
+  EXPECT_DOUBLE_EQ(fit_report_json(r).at("silhouette").at("iou").get<double>(), r.iou);
 }
 
 TEST(MeshReader, ObjAndBinaryPlyAgree) {

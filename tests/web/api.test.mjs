@@ -75,9 +75,9 @@ test('mesh: a circle gives a closed genus-0 mesh with a report and an overlay', 
   assert.ok(Math.abs(cy + dcy) < 0.05 * drawn, `mesh y center ${cy} is not at -${dcy}`);
   // The fit figures (the library's fit report).
   assert.ok(report.fit, 'no fit figures');
-  assert.ok(report.fit.iou > 0.95, `silhouette IoU ${report.fit.iou}`);
-  assert.ok(report.fit.drawing_to_mesh.max < 0.02, `contour distance ${JSON.stringify(report.fit.drawing_to_mesh)}`);
-  assert.equal(report.fit.self_intersections, 0);
+  assert.ok(report.fit.silhouette.iou > 0.95, `silhouette IoU ${report.fit.silhouette.iou}`);
+  assert.ok(report.fit.contours.drawing_to_mesh.max < 0.02, `contour distance ${JSON.stringify(report.fit.contours.drawing_to_mesh)}`);
+  assert.equal(report.fit.self_intersections.intersecting_pairs, 0);
 });
 
 test('mesh: fit=after sends the mesh first, then the fit figures, as two JSON lines', async () => {
@@ -88,7 +88,7 @@ test('mesh: fit=after sends the mesh first, then the fit figures, as two JSON li
   assert.equal(lines.length, 2);
   assert.ok(lines[0].mesh.faces.length > 0);
   assert.equal(lines[0].report.fit, undefined, 'the first line already has the fit figures');
-  assert.ok(lines[1].fit.iou > 0.95, `fit ${JSON.stringify(lines[1].fit)}`);
+  assert.ok(lines[1].fit.silhouette.iou > 0.95, `fit ${JSON.stringify(lines[1].fit)}`);
   const none = await post('/api/mesh?fit=none&resolution=0.5', example('circle'));
   assert.equal(none.json.report.fit, undefined);
   assertJsonError(await post('/api/mesh?fit=later', example('circle')), [400], 'bad_parameter');
@@ -117,7 +117,7 @@ test('mesh: the fit figures are of the drawing as used (orient=auto re-orients a
   circle.strokes[0].points.reverse();
   const r = await post('/api/mesh?orient=auto&resolution=0.5', JSON.stringify(circle));
   assert.equal(r.status, 200, JSON.stringify(r.json?.error));
-  assert.ok(r.json.report.fit.iou > 0.95, `silhouette IoU ${r.json.report.fit.iou}`);
+  assert.ok(r.json.report.fit.silhouette.iou > 0.95, `silhouette IoU ${r.json.report.fit.silhouette.iou}`);
   // The overlay names the strokes as used, so the page can draw the direction used.
   const used = r.json.overlay.strokes;
   assert.equal(used.length, 1);
@@ -136,8 +136,8 @@ test("the page's Inflation range: depth grows with it, and no value degenerates"
     for (const v of [lo, lo + 0.1, (lo + hi) / 2, hi]) {
       const r = await post(`/api/mesh?resolution=0.5&inflation=${v}`, example(name));
       assert.equal(r.status, 200, JSON.stringify(r.json?.error));
-      assert.equal(r.json.report.fit.self_intersections, 0, `${name} at inflation ${v} intersects itself`);
-      depths.push(r.json.report.fit.depth_to_diagonal);
+      assert.equal(r.json.report.fit.self_intersections.intersecting_pairs, 0, `${name} at inflation ${v} intersects itself`);
+      depths.push(r.json.report.fit.quality.z_extent / r.json.report.fit.sketch_info.bbox_diagonal);
     }
     t.diagnostic(`${name}: depth/diagonal ${depths.map((d) => d.toFixed(3)).join(' < ')} over inflation ${lo}..${hi}`);
     for (let i = 1; i < depths.length; i++) assert.ok(depths[i] > depths[i - 1], `${name}: depth ${depths} not increasing`);

@@ -377,14 +377,14 @@ test('drawn in any direction: a clockwise circle is a sphere, with a counter-clo
   await drawPx(await circlePx(0.38, true));
   const sphere = await waitForMesh(g);
   assertClosedMesh(sphere, 0);
-  assert.ok(sphere.report.fit.iou >= 0.97, `sphere: silhouette IoU ${sphere.report.fit.iou}`);
+  assert.ok(sphere.report.fit.silhouette.iou >= 0.97, `sphere: silhouette IoU ${sphere.report.fit.silhouette.iou}`);
   assert.deepEqual(await page.evaluate(() => window.smoothsketch.canvasView.flippedStrokes), [0], 'the arrows do not show the direction used');
   g = await generation();
   await drawPx(await circlePx(0.15, false));
   const torus = await waitForMesh(g);
   await page.screenshot({ path: join(outDir, 'any-direction-torus.png') });
   assertClosedMesh(torus, 1);
-  assert.ok(torus.report.fit.iou >= 0.97, `torus: silhouette IoU ${torus.report.fit.iou}`);
+  assert.ok(torus.report.fit.silhouette.iou >= 0.97, `torus: silhouette IoU ${torus.report.fit.silhouette.iou}`);
   assert.deepEqual(await page.evaluate(() => window.smoothsketch.canvasView.flippedStrokes), [0, 1]);
 });
 

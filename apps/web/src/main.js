@@ -72,20 +72,23 @@ function clearError() {
 
 function showReport(r) {
   const pct = (v) => (v == null ? '–' : `${(100 * v).toFixed(2)}%`);
+  // The fit report of `mesh --report` (sections as `smoothsketch eval`), or {error} when not measured.
+  const fit = r.fit && !r.fit.error ? r.fit : null;
+  const pairs = fit?.self_intersections.intersecting_pairs;
   const rows = [
     ['vertices', r.vertices], ['faces', r.faces], ['closed', r.closed ? 'yes' : 'no'], ['genus', r.genus],
     ['components', r.components], ['manifold', r.edge_manifold ? 'yes' : 'no'],
     ['T-junctions', r.tjunctions], ['cusps', r.cusps], ['panels', r.panels],
-    ['silhouette IoU', r.fit ? r.fit.iou.toFixed(3) : '–'],
-    ['contour distance mean', pct(r.fit?.drawing_to_mesh?.mean)], ['max', pct(r.fit?.drawing_to_mesh?.max)],
-    ['self-intersections', r.fit ? (r.fit.self_intersections < 0 ? 'not tested' : r.fit.self_intersections) : '–'],
-    ['depth/diagonal', r.fit ? r.fit.depth_to_diagonal.toFixed(2) : '–'],
+    ['silhouette IoU', fit ? fit.silhouette.iou.toFixed(3) : '–'],
+    ['contour distance mean', pct(fit?.contours.drawing_to_mesh.mean)], ['max', pct(fit?.contours.drawing_to_mesh.max)],
+    ['self-intersections', fit ? (pairs < 0 ? 'not tested' : pairs) : '–'],
+    ['depth/diagonal', fit ? (fit.quality.z_extent / fit.sketch_info.bbox_diagonal).toFixed(2) : '–'],
     ['time', `${Math.round(r.total_ms)} ms (${Object.entries(r.stage_ms).map(([k, v]) => `${k} ${Math.round(v)}`).join(', ')})`],
   ];
   // The fit figures, also on the 3D view itself.
   const badge = $('fit-badge');
-  badge.textContent = `${r.closed ? 'closed' : 'OPEN'} · genus ${r.genus}` + (r.fit
-    ? ` · silhouette IoU ${r.fit.iou.toFixed(3)} · contour Δ max ${pct(r.fit.drawing_to_mesh?.max)}` : '');
+  badge.textContent = `${r.closed ? 'closed' : 'OPEN'} · genus ${r.genus}` + (fit
+    ? ` · silhouette IoU ${fit.silhouette.iou.toFixed(3)} · contour Δ max ${pct(fit.contours.drawing_to_mesh.max)}` : '');
   badge.hidden = false;
   const el = $('report');
   el.replaceChildren(...rows.map(([k, v]) => {
