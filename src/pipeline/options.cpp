@@ -81,8 +81,10 @@ std::vector<OptionSpec> make_specs() {
       [](const O& o) { return o.surface.smoothing; },
       [](O& o, double v) { o.surface.smoothing = v; }));
   s.push_back(number(
-      "alternative", "PipelineOptions::alternative", 0, 20, true, true,
-      "Use the K-th ranked completion (0 = best)", [](const O& o) { return double(o.alternative); },
+      // As many as the completion lists (CompletionOptions::max_alternatives).
+      "alternative", "PipelineOptions::alternative", 0, CompletionOptions{}.max_alternatives - 1,
+      true, true, "Use the K-th ranked completion (0 = best)",
+      [](const O& o) { return double(o.alternative); },
       [](O& o, double v) { o.alternative = static_cast<int>(v); }));
   s.push_back(number(
       "time_limit", "PipelineOptions::time_limit_seconds", 0.1, 3600, false, true,

@@ -33,6 +33,12 @@ TEST(Options, DefaultsAreTheLibrarysAndInRange) {
   EXPECT_THROW(pipeline_option_spec("no_such_option"), std::out_of_range);
 }
 
+TEST(Options, EveryAlternativeInRangeIsOneTheCompletionCanList) {
+  const OptionSpec& s = pipeline_option_spec("alternative");
+  EXPECT_EQ(s.min, 0);
+  EXPECT_EQ(s.max + 1, CompletionOptions{}.max_alternatives);
+}
+
 TEST(Options, SettingAnOptionSetsItsField) {
   PipelineOptions o;
   pipeline_option_spec("inflation").set_number(o, 2.5);
