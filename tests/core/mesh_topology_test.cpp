@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include "common/closed_surface.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 
 using namespace smoothsketch;
@@ -15,13 +16,9 @@ TriMesh tetrahedron() {
 }  // namespace
 
 TEST(MeshTopology, TetrahedronIsClosedOrientedSphere) {
+  EXPECT_TRUE(test_common::is_closed_surface(tetrahedron(), test_common::euler_characteristic(2)));
   const MeshTopology t = mesh_topology(tetrahedron());
-  EXPECT_TRUE(t.closed());
-  EXPECT_TRUE(t.edge_manifold());
-  EXPECT_TRUE(t.oriented());
-  EXPECT_EQ(t.euler_characteristic, 2);
   EXPECT_EQ(t.genus, 0);
-  EXPECT_EQ(t.components, 1);
   EXPECT_NEAR(t.signed_volume, 1.0 / 6.0, 1e-12);
 }
 

@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include "common/closed_surface.hpp"
 #include "panels/drawings.hpp"
 #include "smoothsketch/embedding.hpp"
 #include "smoothsketch/mesh_topology.hpp"
@@ -93,12 +94,9 @@ void expect_good_embedding(const std::vector<std::vector<Vec2>>& strokes, int ch
   EmbeddingOptions o;
   o.max_triangle_edge = 0.08;
   const Embedding e = embed(pc, o);
-  const MeshTopology t = mesh_topology(e.mesh);
-  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
-  EXPECT_GT(t.signed_volume, 0);
-  EXPECT_EQ(t.euler_characteristic, chi);
-  EXPECT_EQ(t.components, components);
-  if (t.edge_manifold()) {
+  EXPECT_TRUE(
+      test_common::is_closed_surface(e.mesh, test_common::euler_characteristic(chi, components)));
+  if (mesh_topology(e.mesh).edge_manifold()) {
     EXPECT_TRUE(self_intersecting_pairs(e.mesh, 1).empty());
   }
   // Every point on a stroke carries exactly one fold vertex (the silhouette's); the others

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/closed_surface.hpp"
 #include "smoothsketch/eval.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
@@ -22,14 +23,8 @@ inline void check(const Sketch& sketch, Expect e, PipelineOptions options = {}) 
   // the program's own time limit has tests of its own.
   options.time_limit_seconds = 300;
   const PipelineResult r = run_pipeline(sketch, options);
-  const MeshTopology t = mesh_topology(r.mesh);
-  EXPECT_TRUE(t.closed());
-  EXPECT_TRUE(t.edge_manifold());
-  EXPECT_TRUE(t.oriented());
-  EXPECT_GT(t.signed_volume, 0) << "normals must point outward";
-  EXPECT_EQ(t.genus, e.genus);
-  EXPECT_EQ(t.components, e.components);
-  EXPECT_EQ(r.panels.euler_characteristic, t.euler_characteristic);
+  EXPECT_TRUE(test_common::is_closed_surface(r.mesh, test_common::genus(e.genus, e.components)));
+  EXPECT_EQ(r.panels.euler_characteristic, mesh_topology(r.mesh).euler_characteristic);
   EXPECT_TRUE(self_intersecting_pairs(r.mesh, 1).empty());
   // Embedded by construction, not by undoing the smoothing somewhere.
   EXPECT_FALSE(r.surface.fell_back);

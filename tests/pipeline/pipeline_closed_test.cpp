@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/closed_surface.hpp"
 #include "pipeline/pipeline_check.hpp"
-#include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/sketch.hpp"
 
@@ -95,7 +95,5 @@ TEST(PipelineClosed, FaceBudgetBoundsTheMesh) {
   const PipelineResult r = run_pipeline(s, options);
   EXPECT_GT(full, 5000u);
   EXPECT_LT(r.mesh.faces.size(), 4000u);
-  const MeshTopology t = mesh_topology(r.mesh);
-  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
-  EXPECT_EQ(t.components, 2);
+  EXPECT_TRUE(test_common::is_closed_surface(r.mesh, test_common::components(2)));
 }

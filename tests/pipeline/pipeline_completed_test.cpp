@@ -9,9 +9,9 @@
 #include <sstream>
 #include <string>
 
+#include "common/closed_surface.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/labeled_drawing.hpp"
-#include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/self_intersections.hpp"
 
@@ -81,13 +81,7 @@ TEST(PipelineCompleted, AnEditedHiddenCuspGivesAClosedMeshThatFollowsIt) {
   const PipelineResult before = run_pipeline_completed(as_completed, slow_ok());
   const PipelineResult after = run_pipeline_completed(edited, slow_ok());
   for (const PipelineResult* r : {&before, &after}) {
-    const MeshTopology t = mesh_topology(r->mesh);
-    EXPECT_TRUE(t.closed());
-    EXPECT_TRUE(t.edge_manifold());
-    EXPECT_TRUE(t.oriented());
-    EXPECT_GT(t.signed_volume, 0);
-    EXPECT_EQ(t.genus, 0);
-    EXPECT_EQ(t.components, 1);
+    EXPECT_TRUE(test_common::is_closed_surface(r->mesh, test_common::genus(0)));
     EXPECT_TRUE(self_intersecting_pairs(r->mesh, 1).empty());
     // The visible run is the drawing as used: the outline running on into the fold, from the
     // T to the cusp.

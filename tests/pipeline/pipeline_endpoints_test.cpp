@@ -36,10 +36,6 @@ TEST(PipelineEndpoints, PaperSurfaceOnTheBeanIsClosedGenusZero) {
   o.time_limit_seconds = 300;
   o.surface.method = SurfaceMethod::Paper;
   const PipelineResult r = run_pipeline(corpus("sketches/bean.json"), o);
-  const MeshTopology t = mesh_topology(r.mesh);
-  EXPECT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
-  EXPECT_EQ(t.genus, 0);
-  EXPECT_EQ(t.components, 1);
-  EXPECT_GT(t.signed_volume, 0);
+  EXPECT_TRUE(test_common::is_closed_surface(r.mesh, test_common::genus(0)));
   EXPECT_GT(r.surface.spring_steps, 0);
 }

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "smoothsketch/mesh_topology.hpp"
+#include "common/closed_surface.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/sketch.hpp"
 #include "surface/face_angles.hpp"
@@ -29,10 +29,7 @@ TEST(VisibleFolds, FourLeggedBodyIsRoundAlongItsDrawnContour) {
   PipelineOptions o;
   o.time_limit_seconds = 300;
   const PipelineResult r = run_pipeline(sketch, o);
-  const MeshTopology t = mesh_topology(r.mesh);
-  ASSERT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
-  EXPECT_EQ(t.genus, 0);
-  EXPECT_EQ(t.components, 1);
+  ASSERT_TRUE(test_common::is_closed_surface(r.mesh, test_common::genus(0)));
   EXPECT_FALSE(r.surface.fell_back);
   EXPECT_EQ(r.surface.reverted_vertices, 0);
 
