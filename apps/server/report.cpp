@@ -17,7 +17,10 @@ json point_json(const Frame& f, Vec2 world) {
   return json::array({std::round(s.x * 1000) / 1000, std::round(s.y * 1000) / 1000});
 }
 
-bool near(Vec2 a, Vec2 b, double tol) { return norm(a - b) <= tol; }
+// Points this near (world units) are one cusp listed twice.
+constexpr double kSamePoint = 1e-9;
+
+bool same_point(Vec2 a, Vec2 b) { return norm(a - b) <= kSamePoint; }
 
 json stroke_points_json(const Frame& f, const std::vector<Vec2>& points) {
   json pts = json::array();
@@ -61,7 +64,7 @@ json overlay_json(const PreparedSketch& prepared, const LabeledDrawing& labeled,
   // Dedupe (a cusp can be listed by the path and by the curve).
   std::vector<Vec2> unique;
   for (Vec2 p : hidden_cusp_points)
-    if (std::none_of(unique.begin(), unique.end(), [&](Vec2 q) { return near(p, q, 1e-9); }))
+    if (std::none_of(unique.begin(), unique.end(), [&](Vec2 q) { return same_point(p, q); }))
       unique.push_back(p);
   for (Vec2 p : unique) hidden_cusps.push_back(point_json(f, p));
   json endpoints = json::array();

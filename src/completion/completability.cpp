@@ -17,7 +17,9 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
   for (const auto& st : s.strokes)
     for (Vec2 p : st.points) box.add(p);
   const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
-  const double ext = std::max({x1 - x0, y1 - y0, 1e-6});
+  // A positive extent for strokes that are a point, so the grid step stays positive.
+  constexpr double kSmallestExtent = 1e-6;
+  const double ext = std::max({x1 - x0, y1 - y0, kSmallestExtent});
   h_ = ext / 500;
   ox_ = x0 - 8 * h_;
   oy_ = y0 - 8 * h_;

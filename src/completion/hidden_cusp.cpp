@@ -12,6 +12,13 @@
 
 namespace smoothsketch::completion {
 
+namespace {
+// The shortest length (world units) bending is measured over and the smallest distance between
+// the two ends: keep a coincident sample or a pair of coincident ends from dividing by 0.
+constexpr double kShortestSpan = 1e-12;
+constexpr double kShortestDistance = 1e-9;
+}  // namespace
+
 double walk_energy(Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, const WalkModel& model, int samples) {
   const auto P = sample(elastica_bezier(p0, d0, p1, d1), samples);
   double length = 0, bending = 0;
@@ -19,7 +26,7 @@ double walk_energy(Vec2 p0, Vec2 d0, Vec2 p1, Vec2 d1, const WalkModel& model, i
   for (size_t i = 0; i + 1 < P.size(); ++i) length += l[i] = norm(P[i + 1] - P[i]);
   for (size_t i = 1; i + 1 < P.size(); ++i) {
     const double dth = angle_between(P[i] - P[i - 1], P[i + 1] - P[i]);
-    bending += dth * dth / std::max(0.5 * (l[i - 1] + l[i]), 1e-12);
+    bending += dth * dth / std::max(0.5 * (l[i - 1] + l[i]), kShortestSpan);
   }
   return model.decay * length + bending / (2 * model.sigma2);
 }
@@ -40,7 +47,7 @@ double MeetingSearch::Action::operator()(Vec2 h, double phi, int samples) const 
 
 MeetingSearch::MeetingSearch(Vec2 a, Vec2 da, Vec2 b, Vec2 db, const WalkModel& model,
                              bool b_on_left)
-    : D_(std::max(norm(b - a), 1e-9)),
+    : D_(std::max(norm(b - a), kShortestDistance)),
       mid_(0.5 * (a + b)),
       u_((1 / D_) * (b - a)),
       v_(left_normal(u_)),

@@ -20,6 +20,18 @@ namespace smoothsketch {
 namespace {
 using eval::PixelFrame;
 
+// A face is front-facing where its unit normal's z exceeds this: one seen edge-on is not.
+constexpr double kFacingZ = 1e-9;
+// A contour sample is hidden only by a face nearer than the median edge plus this fraction of
+// the drawing's diagonal, so the faces around the contour do not hide it.
+constexpr double kOcclusionSlack = 1e-3;
+// The smallest cell of the sample grids (output units): positive however fine the raster.
+constexpr double kMinGridCell = 1e-12;
+// A face seen edge-on (projected area below this fraction of its squared edges) hides nothing.
+constexpr double kEdgeOnArea = 1e-12;
+// A sample on a face's edge is not hidden by that face: only samples this far inside are.
+constexpr double kStrictlyInside = 1e-9;
+
 struct WorldStroke {
   std::vector<Vec2> p;  // world (x, -y_screen)
   bool closed = false;
@@ -336,7 +348,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     const double sgn = dir(e[0]) != dir(e[1]) ? 1.0 : -1.0;
     const double z0 = fn[e[0]][2] / std::max(fnl[e[0]], kNonZero),
                  z1 = sgn * fn[e[1]][2] / std::max(fnl[e[1]], kNonZero);
-    if ((z0 > 1e-9) != (z1 > 1e-9)) contour.push_back({a, b});
+    if ((z0 > kFacingZ) != (z1 > kFacingZ)) contour.push_back({a, b});
     if (fnl[e[0]] > 0 && fnl[e[1]] > 0) {
       const double c = std::clamp(
           sgn *
@@ -353,7 +365,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   // Visible contour samples: every 0.5 px, hidden when a face not touching the edge covers
   // the sample more than tol nearer.
   const double spacing = 0.5 / fr.scale;
-  const double tol = med_edge + 1e-3 * diag;
+  const double tol = med_edge + kOcclusionSlack * diag;
   struct Sample {
     Vec3 p;
     int a, b;
@@ -373,7 +385,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   }
   std::vector<Vec2> visible;
   if (!samples.empty()) {
-    const double cell = std::max(spacing * 8, 1e-12);
+    const double cell = std::max(spacing * 8, kMinGridCell);
     double gx = samples[0].p[0], gy = samples[0].p[1], gx1 = gx, gy1 = gy;
     for (const Sample& s : samples)
       gx = std::min(gx, s.p[0]), gy = std::min(gy, s.p[1]), gx1 = std::max(gx1, s.p[0]),
@@ -395,7 +407,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
       const Vec3 u = sub(P1, P0), v = sub(P2, P0);
       const double scale =
           u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      if (!(std::abs(ar) > 1e-12 * scale)) continue;
+      if (!(std::abs(ar) > kEdgeOnArea * scale)) continue;
       const int x0 = std::clamp(
           static_cast<int>(std::floor((std::min({P0[0], P1[0], P2[0]}) - gx) / cell)), 0, GW - 1);
       const int x1 = std::clamp(
@@ -415,7 +427,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
             const double w1 =
                 ((P0[0] - P2[0]) * (py - P2[1]) - (P0[1] - P2[1]) * (px - P2[0])) / ar;
             const double w2 = 1 - w0 - w1;
-            if (!(w0 > 1e-9 && w1 > 1e-9 && w2 > 1e-9)) continue;
+            if (!(w0 > kStrictlyInside && w1 > kStrictlyInside && w2 > kStrictlyInside)) continue;
             const double z = w0 * P0[2] + w1 * P1[2] + w2 * P2[2];
             if (!(z > s.p[2] + tol)) continue;
             if (t[0] == s.a || t[1] == s.a || t[2] == s.a || t[0] == s.b || t[1] == s.b ||
@@ -436,7 +448,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     if (s.closed) stroke_len += norm(s.p.front() - s.p.back());
   }
   if (!visible.empty() && !drawn.empty()) {
-    const double cell = std::max(8 * spacing, 1e-12);
+    const double cell = std::max(8 * spacing, kMinGridCell);
     r.drawing_to_mesh = stats(nearest_distances(drawn, visible, cell), diag);
     r.mesh_to_drawing = stats(nearest_distances(visible, drawn, cell), diag);
   }

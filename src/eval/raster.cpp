@@ -9,7 +9,9 @@ namespace smoothsketch::eval {
 PixelFrame::PixelFrame(double xmin, double ymin, double xmax, double ymax, int long_side,
                        double margin) {
   const double w = xmax - xmin, h = ymax - ymin;
-  const double size = std::max({w, h, 1e-12});
+  // A positive size for a drawing that is a point, so the scale stays finite.
+  constexpr double kSmallestSize = 1e-12;
+  const double size = std::max({w, h, kSmallestSize});
   const double pad = margin * size;
   x0 = xmin - pad;
   y1 = ymax + pad;
@@ -25,7 +27,7 @@ std::vector<char> coverage(const std::vector<std::array<Vec2, 3>>& tris, int W, 
   std::vector<char> m(static_cast<size_t>(W) * H, 0);
   for (const auto& t : tris) {
     const double area = cross(t[1] - t[0], t[2] - t[0]);
-    if (std::abs(area) < 1e-12) continue;
+    if (std::abs(area) < kDegenerateArea) continue;
     const double mnx = std::min({t[0].x, t[1].x, t[2].x}), mxx = std::max({t[0].x, t[1].x, t[2].x});
     const double mny = std::min({t[0].y, t[1].y, t[2].y}), mxy = std::max({t[0].y, t[1].y, t[2].y});
     const int ix0 = std::clamp(static_cast<int>(std::ceil(mnx - 0.5)), 0, W),
@@ -38,7 +40,8 @@ std::vector<char> coverage(const std::vector<std::array<Vec2, 3>>& tris, int W, 
         const double w0 = cross(t[2] - t[1], c - t[1]) / area,
                      w1 = cross(t[0] - t[2], c - t[2]) / area;
         const double w2 = 1 - w0 - w1;
-        if (w0 >= -1e-9 && w1 >= -1e-9 && w2 >= -1e-9) m[static_cast<size_t>(y) * W + x] = 1;
+        if (w0 >= -kEdgeSlack && w1 >= -kEdgeSlack && w2 >= -kEdgeSlack)
+          m[static_cast<size_t>(y) * W + x] = 1;
       }
   }
   return m;

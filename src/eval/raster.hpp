@@ -8,6 +8,13 @@
 
 namespace smoothsketch::eval {
 
+// A projected triangle whose doubled area (px²) is below this covers no pixel centre: skipped
+// rather than divided by.
+inline constexpr double kDegenerateArea = 1e-12;
+// A pixel centre this near a triangle's edge (in barycentric terms) is inside it, so the two
+// triangles sharing the edge leave no pinhole between them.
+inline constexpr double kEdgeSlack = 1e-9;
+
 // World (x, y up) -> pixel (u, v down), uniform scale, content centred with a 4% margin.
 struct PixelFrame {
   double x0 = 0, y1 = 0, scale = 1;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "raster.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/eval.hpp"
 
@@ -101,7 +102,7 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
     Vec2 p[3];
     for (int k = 0; k < 3; ++k) p[k] = m.px(v[t[k]][0], v[t[k]][1]);
     const double area = cross(p[1] - p[0], p[2] - p[0]);
-    if (std::abs(area) < 1e-12) continue;
+    if (std::abs(area) < eval::kDegenerateArea) continue;
     const bool back = fn[f][2] < 0;  // seen from behind: an open or inside-out mesh
     const int xa = std::max(ox, static_cast<int>(std::floor(std::min({p[0].x, p[1].x, p[2].x}))));
     const int xb =

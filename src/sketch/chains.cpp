@@ -199,7 +199,7 @@ void join_chains(Work& w) {
     if (is_closed) {
       if (!w.closed[chain[0].first])
         close_trimmed(p, std::max(3 * w.tol, norm(p.back() - p.front()) + w.tol), span);
-      if (p.size() < 3 || unsigned_area(p) < 1e-10)
+      if (p.size() < 3 || unsigned_area(p) < kMinClosedArea)
         throw Error("closed stroke has zero area", w.source[chain[0].first]);
     }
     strokes.push_back(std::move(p));

@@ -11,6 +11,9 @@
 namespace smoothsketch::sketch_detail {
 namespace {
 constexpr long long kMaxPairTests = 10'000'000;
+// The smallest grid cell (world units, where the drawing spans 2): a positive size even for
+// strokes whose segments have no length.
+constexpr double kMinCell = 1e-9;
 
 bool adjacent(const Work& w, SegmentRef s, SegmentRef t) {
   if (s.stroke != t.stroke) return false;
@@ -71,7 +74,7 @@ void check_contacts(const Work& w, const std::vector<Endpoint>& endpoints) {
     for (int i = 0; i < segment_count(p, w.closed[k]); ++i)
       h = std::max(h, norm(p[(i + 1) % p.size()] - p[i]));
   }
-  const SegmentGrid grid(w.strokes, w.closed, std::max(h, 1e-9));
+  const SegmentGrid grid(w.strokes, w.closed, std::max(h, kMinCell));
   long long tests = 0;
   grid.visit_pairs([&](SegmentRef s, SegmentRef t) {
     if (++tests > kMaxPairTests)

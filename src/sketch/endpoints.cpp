@@ -10,6 +10,9 @@
 
 namespace smoothsketch::sketch_detail {
 namespace {
+// An end nearer a stroke than this fraction of the snap tolerance lies on it: it runs into the
+// stroke whatever its direction.
+constexpr double kOnStroke = 1e-3;
 
 std::vector<std::vector<double>> arc_lengths(const Work& w) {
   std::vector<std::vector<double>> cum(w.strokes.size());
@@ -114,7 +117,7 @@ Plan classify_one(const Work& w, const SegmentGrid& grid,
     if (c.dist > tol && !aimed) continue;
     // Only an end that runs into the stroke is a T: the stroke must lie ahead of it, not
     // beside it (a thin tail, two close parallel strokes).
-    const bool ahead = c.dist <= 1e-3 * tol || c.ray <= 2 * tol || aimed || c.over_seg >= 0 ||
+    const bool ahead = c.dist <= kOnStroke * tol || c.ray <= 2 * tol || aimed || c.over_seg >= 0 ||
                        dot(c.nearest - p, out) >= 0.3 * c.dist;
     if (!ahead) continue;
     touched.push_back(j);

@@ -5,6 +5,7 @@
 
 #include "prepare_work.hpp"
 #include "smoothsketch/error.hpp"
+#include "smoothsketch/tolerances.hpp"
 
 namespace smoothsketch::sketch_detail {
 namespace {
@@ -94,7 +95,7 @@ void merge_touching_endpoints(Work& w) {
     if (!is_closed && w.closed[first]) is_closed = true;
     if (is_closed && !w.closed[first]) {
       while (p.size() > 2 && p.back() == p.front()) p.pop_back();
-      if (p.size() < 3 || unsigned_area(p) < 1e-10)
+      if (p.size() < 3 || unsigned_area(p) < kMinClosedArea)
         throw Error("closed stroke has zero area", w.source[first]);
     }
     strokes.push_back(std::move(p));
@@ -138,7 +139,7 @@ std::vector<int> nesting_depths(const std::vector<Polyline>& strokes,
   if (nclosed == 0) return depth;
   // A uniform grid of bounding boxes, so each containment query only meets nearby strokes.
   const int g = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(nclosed))), 1, 256);
-  const double wx = std::max(all.x1 - all.x0, 1e-300), wy = std::max(all.y1 - all.y0, 1e-300);
+  const double wx = std::max(all.x1 - all.x0, kNonZero), wy = std::max(all.y1 - all.y0, kNonZero);
   auto cell = [&](double v, double lo, double w) {
     const double c =
         (v - lo) / w * g;  // not finite for overflowing input: checked later, never cast

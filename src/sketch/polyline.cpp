@@ -36,8 +36,10 @@ Polyline resample(const Polyline& p, bool closed, double spacing, int min_points
   const int n = static_cast<int>(p.size());
   if (n < 2) return p;
   const double L = length(p, closed);
-  // Number of segments of the result.
-  int segs = std::max(1, static_cast<int>(std::ceil(L / spacing - 1e-9)));
+  // Number of segments of the result; a length a whole number of spacings up to rounding gets
+  // no extra segment.
+  constexpr double kRoundingSlack = 1e-9;
+  int segs = std::max(1, static_cast<int>(std::ceil(L / spacing - kRoundingSlack)));
   segs = std::max(segs, closed ? min_points : min_points - 1);
   const double h = L / segs;
   Polyline out;

@@ -18,6 +18,10 @@ using core_detail::SegmentRef;
 
 using Polyline = std::vector<Vec2>;
 
+// A closed stroke enclosing less area than this (world units, where the drawing spans 2) has no
+// inside to mesh: it is refused as having zero area.
+inline constexpr double kMinClosedArea = 1e-10;
+
 // Number of segments of a polyline (closed: wraps around).
 inline int segment_count(const Polyline& p, bool closed) {
   const int n = static_cast<int>(p.size());

@@ -53,6 +53,18 @@ void check_limits(const Sketch& sketch, const PrepareOptions& o) {
 }  // namespace
 }  // namespace sketch_detail
 
+namespace {
+// A drawing must span more than this (input units) so that the frame's scale, 2 / extent,
+// stays finite.
+constexpr double kSmallestExtent = 1e-304;
+// ... and more than this fraction of its distance from the origin, so that its coordinates keep
+// enough significant digits of the shape.
+constexpr double kSmallestRelativeExtent = 1e-9;
+// The finest resampling spacing (world units): a snap tolerance of 0 must not ask for
+// infinitely many points.
+constexpr double kFinestSpacing = 1e-6;
+}  // namespace
+
 Frame fit_frame(const Sketch& sketch) {
   using sketch_detail::check_coordinate;
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY, mag = 0;
@@ -69,7 +81,7 @@ Frame fit_frame(const Sketch& sketch) {
   }
   const double extent = std::max(x1 - x0, y1 - y0);
   if (!(extent > 0)) throw Error("the drawing has zero extent (all points are the same)");
-  if (extent < 1e-304 || extent < 1e-9 * mag)
+  if (extent < kSmallestExtent || extent < kSmallestRelativeExtent * mag)
     throw LimitError("the drawing is too small to be represented accurately", -1, -1,
                      "scale the drawing up or move it nearer the origin");
   Frame f;
@@ -108,7 +120,8 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
     remove_duplicates(p, s.closed);
     if (p.size() < 2) throw Error("zero-length stroke (all its points are the same)", k);
     if (s.closed && p.size() < 3) throw Error("closed stroke has zero area", k);
-    if (s.closed && unsigned_area(p) < 1e-10) throw Error("closed stroke has zero area", k);
+    if (s.closed && unsigned_area(p) < kMinClosedArea)
+      throw Error("closed stroke has zero area", k);
     w.strokes.push_back(std::move(p));
     w.closed.push_back(s.closed);
     w.source.push_back(k);
@@ -118,7 +131,7 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   w.tol = options.snap_tolerance * diag;
   if (!(options.resample_spacing > 0)) throw Error("resample_spacing must be positive");
   // Keep the resampling fine enough to resolve the snap tolerance.
-  w.spacing = std::min(options.resample_spacing, std::max(w.tol, 1e-6));
+  w.spacing = std::min(options.resample_spacing, std::max(w.tol, kFinestSpacing));
 
   deadline.check("preparing the drawing: normalizing");
   const bool infer = options.orient == PrepareOptions::Orient::Infer;

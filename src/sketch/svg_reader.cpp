@@ -27,6 +27,9 @@ constexpr int kMaxNesting = 200;
 constexpr std::size_t kMaxElementVisits =
     200'000;  // element depth; deeper files are refused, never recursed into
 constexpr double kPi = 3.14159265358979323846;
+// Curves are flattened to within this fraction of the outermost viewport's diagonal: finer than
+// the pipeline's resampling of the drawing.
+constexpr double kFlatteningTolerance = 1e-4;
 
 // Elements that draw nothing and whose content is not drawn directly.
 const std::set<std::string> kSkipped = {
@@ -255,7 +258,7 @@ class SvgReader {
     if (std::isnan(h)) h = std::isnan(ph) ? 150 : ph;
     if (!(w > 0 && h > 0)) fail(n, "has a non-positive width or height");
     size_ = {w, h};
-    if (!parent_size) tolerance_ = 1e-4 * std::hypot(w, h);
+    if (!parent_size) tolerance_ = kFlatteningTolerance * std::hypot(w, h);
     Affine m;
     if (parent_size) {
       m.e = length(n, "x", 0, pw);
