@@ -78,6 +78,14 @@ size_t type_size(const std::string& t) {
   throw IoError("PLY: unknown property type '" + t + "'");
 }
 
+// The value of type T whose bytes (in the machine's order) start at b.
+template <class T>
+double as(const unsigned char* b) {
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return static_cast<double>(v);
+}
+
 class BinaryReader {
  public:
   BinaryReader(const std::string& d, size_t pos, bool big, const std::string& path)
@@ -89,36 +97,14 @@ class BinaryReader {
     std::memcpy(b, d_.data() + pos_, n);
     pos_ += n;
     if (big_ != (std::endian::native == std::endian::big)) std::reverse(b, b + n);
-    if (t == "char" || t == "int8") return static_cast<int8_t>(b[0]);
-    if (t == "uchar" || t == "uint8") return b[0];
-    if (t == "short" || t == "int16") {
-      int16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
-    if (t == "ushort" || t == "uint16") {
-      uint16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
-    if (t == "int" || t == "int32") {
-      int32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
-    if (t == "uint" || t == "uint32") {
-      uint32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
-    if (t == "float" || t == "float32") {
-      float v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
-    double v;
-    std::memcpy(&v, b, 8);
-    return v;
+    if (t == "char" || t == "int8") return as<int8_t>(b);
+    if (t == "uchar" || t == "uint8") return as<uint8_t>(b);
+    if (t == "short" || t == "int16") return as<int16_t>(b);
+    if (t == "ushort" || t == "uint16") return as<uint16_t>(b);
+    if (t == "int" || t == "int32") return as<int32_t>(b);
+    if (t == "uint" || t == "uint32") return as<uint32_t>(b);
+    if (t == "float" || t == "float32") return as<float>(b);
+    return as<double>(b);
   }
 
  private:

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "input_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "smoothsketch/error.hpp"
@@ -24,6 +25,20 @@ void check_point_count(const Stroke& s, int stroke) {
                 "a closed stroke needs at least 3 points");
   if (s.points.size() < 2)
     throw Error("stroke has fewer than 2 points", stroke, -1, "a stroke needs at least 2 points");
+}
+
+std::string line_column(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
 }  // namespace smoothsketch::sketch_detail

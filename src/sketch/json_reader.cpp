@@ -117,18 +117,7 @@ class StrokesSax {
  private:
   enum class Ctx { Top, Strokes, Stroke, Points, Point };
 
-  // "line L, column C" (1-based) of the character at byte offset `byte`.
-  std::string line_col(std::size_t byte) const {
-    std::size_t line = 1, col = 1;
-    byte = std::min(byte, text_.size());
-    for (std::size_t i = 0; i < byte; ++i) {
-      if (text_[i] == '\n')
-        ++line, col = 1;
-      else
-        ++col;
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(col);
-  }
+  std::string line_col(std::size_t byte) const { return sketch_detail::line_column(text_, byte); }
   // Start of the number literal that ends at `end` (nlohmann reports the offset past the token,
   // possibly one further when it had to read the next character).
   std::size_t number_start(std::size_t end) const {
@@ -168,8 +157,8 @@ class StrokesSax {
   bool on_binary(json::binary_t&) { return scalar("binary"); }
 
   bool on_start_object(std::size_t) {
-    if (skip_ > 0 || container_for_skipped_key()) return ++skip_, true;
-    if (stack_.empty()) return stack_.push_back(Ctx::Top), true;
+    if (starts_skipped_container()) return true;
+    if (stack_.empty()) return enter(Ctx::Top);
     switch (stack_.back()) {
       case Ctx::Strokes:
         stack_.push_back(Ctx::Stroke);
@@ -180,7 +169,7 @@ class StrokesSax {
     }
   }
   bool on_end_object() {
-    if (skip_ > 0) return --skip_, true;
+    if (ends_skipped_container()) return true;
     const Ctx c = stack_.back();
     stack_.pop_back();
     if (c == Ctx::Stroke) {
@@ -192,25 +181,25 @@ class StrokesSax {
     return true;
   }
   bool on_start_array(std::size_t) {
-    if (skip_ > 0 || container_for_skipped_key()) return ++skip_, true;
+    if (starts_skipped_container()) return true;
     if (stack_.empty()) wrong_type("array");
     switch (stack_.back()) {
       case Ctx::Top:
         if (key_ != "strokes") wrong_type("array");
         if (have_strokes_) throw Error("\"strokes\" appears twice");
         have_strokes_ = true;
-        return stack_.push_back(Ctx::Strokes), true;
+        return enter(Ctx::Strokes);
       case Ctx::Stroke:
         if (key_ != "points") wrong_type("array");
         if (has_points_) throw Error("\"points\" appears twice", stroke_index());
         has_points_ = true;
-        return stack_.push_back(Ctx::Points), true;
-      case Ctx::Points: coords_ = 0; return stack_.push_back(Ctx::Point), true;
+        return enter(Ctx::Points);
+      case Ctx::Points: coords_ = 0; return enter(Ctx::Point);
       default: wrong_type("array");
     }
   }
   bool on_end_array() {
-    if (skip_ > 0) return --skip_, true;
+    if (ends_skipped_container()) return true;
     const Ctx c = stack_.back();
     stack_.pop_back();
     if (c == Ctx::Point) {
@@ -236,6 +225,21 @@ class StrokesSax {
     return true;
   }
   bool container_for_skipped_key() const { return !stack_.empty() && !known_key(); }
+  // A container inside a skipped value, or the value of an unknown key, is skipped whole.
+  bool starts_skipped_container() {
+    if (skip_ == 0 && !container_for_skipped_key()) return false;
+    ++skip_;
+    return true;
+  }
+  bool ends_skipped_container() {
+    if (skip_ == 0) return false;
+    --skip_;
+    return true;
+  }
+  bool enter(Ctx c) {
+    stack_.push_back(c);
+    return true;
+  }
 
   [[noreturn]] void wrong_type(const char* got) const {
     const std::string g = std::string(", got ") + got;
@@ -284,13 +288,17 @@ class StrokesSax {
     if (stack_.empty()) wrong_type(type);
     const Ctx c = stack_.back();
     if (c == Ctx::Top) {
-      if (key_ == "format" && s) return format_ = json(*s).dump(), true;
-      if (key_ == "format" || key_ == "version" || key_ == "strokes") wrong_type(type);
-      return true;  // an unknown key's value
+      if (key_ == "format" && s)
+        format_ = json(*s).dump();
+      else if (key_ == "format" || key_ == "version" || key_ == "strokes")
+        wrong_type(type);
+      return true;  // the format, or an unknown key's value
     }
     if (c == Ctx::Stroke) {
-      if (key_ == "closed" && b) return sketch_.strokes.back().closed = *b, true;
-      if (key_ == "closed" || key_ == "points") wrong_type(type);
+      if (key_ == "closed" && b)
+        sketch_.strokes.back().closed = *b;
+      else if (key_ == "closed" || key_ == "points")
+        wrong_type(type);
       return true;
     }
     wrong_type(type);

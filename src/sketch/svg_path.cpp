@@ -187,6 +187,15 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
   auto ensure_subpath = [&] {
     if (!open_subpath) begin_subpath(cur);
   };
+  auto upper = [](char c) {
+    return static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  };
+  // The first control point of S and T: the previous curve's last one (when the previous
+  // command is of the same kind, `a` or `b`) reflected about the current point.
+  auto reflected_control = [&](char a, char b) {
+    const char p = upper(prev);
+    return (p == a || p == b) ? 2.0 * cur - last_ctrl : cur;
+  };
   char cmd = 0;
   if (!sc.at_end() && !sc.at_command()) sc.fail("path data must start with a command");
   while (!sc.at_end()) {
@@ -208,7 +217,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
       const double y = sc.number();
       return base + Vec2{x, y};
     };
-    switch (std::toupper(static_cast<unsigned char>(cmd))) {
+    switch (upper(cmd)) {
       case 'M': {
         cur = pt();
         begin_subpath(cur);
@@ -235,13 +244,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
       case 'C':
       case 'S': {
         ensure_subpath();
-        Vec2 c1;
-        if (std::toupper(static_cast<unsigned char>(cmd)) == 'C') {
-          c1 = pt();
-        } else {
-          const char p = static_cast<char>(std::toupper(static_cast<unsigned char>(prev)));
-          c1 = (p == 'C' || p == 'S') ? 2.0 * cur - last_ctrl : cur;
-        }
+        const Vec2 c1 = upper(cmd) == 'C' ? pt() : reflected_control('C', 'S');
         const Vec2 c2 = pt(), e = pt();
         f.cubic(m.apply(cur), m.apply(c1), m.apply(c2), m.apply(e), 0);
         last_ctrl = c2;
@@ -251,13 +254,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
       case 'Q':
       case 'T': {
         ensure_subpath();
-        Vec2 c;
-        if (std::toupper(static_cast<unsigned char>(cmd)) == 'Q') {
-          c = pt();
-        } else {
-          const char p = static_cast<char>(std::toupper(static_cast<unsigned char>(prev)));
-          c = (p == 'Q' || p == 'T') ? 2.0 * cur - last_ctrl : cur;
-        }
+        const Vec2 c = upper(cmd) == 'Q' ? pt() : reflected_control('Q', 'T');
         const Vec2 e = pt();
         // A quadratic is the cubic with control points 2/3 of the way to c.
         f.cubic(m.apply(cur), m.apply(cur + (2.0 / 3) * (c - cur)),

@@ -163,15 +163,7 @@ class SvgReader {
 
   // --- locations ----------------------------------------------------------------------
   std::string line_col(std::size_t offset) const {
-    offset = std::min(offset, text_.size());
-    int line = 1, col = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
-      if (text_[i] == '\n')
-        line++, col = 1;
-      else
-        col++;
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+    return sketch_detail::line_column(text_, offset);
   }
   std::string where(const pugi::xml_node& n) const {
     const auto off = n.offset_debug();
