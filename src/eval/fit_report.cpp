@@ -222,10 +222,14 @@ std::vector<double> nearest_distances(const std::vector<Vec2>& from, const std::
         visit(cx, cy);
         continue;
       }
-      for (int x = std::max(cx - r, 0); x <= std::min(cx + r, gw - 1); ++x)
-        visit(x, cy - r), visit(x, cy + r);
-      for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, gh - 1); ++y)
-        visit(cx - r, y), visit(cx + r, y);
+      for (int x = std::max(cx - r, 0); x <= std::min(cx + r, gw - 1); ++x) {
+        visit(x, cy - r);
+        visit(x, cy + r);
+      }
+      for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, gh - 1); ++y) {
+        visit(cx - r, y);
+        visit(cx + r, y);
+      }
     }
     out[i] = best;
   }
@@ -244,7 +248,9 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
     mx = std::max(mx, n[i]);
     within += n[i] <= 0.01;
   }
-  s.mean = sum / n.size(), s.max = mx, s.p95 = percentile(n, 95),
+  s.mean = sum / n.size();
+  s.max = mx;
+  s.p95 = percentile(n, 95);
   s.within_1pct = double(within) / n.size();
   s.valid = true;
   return s;
@@ -252,10 +258,10 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
 
 }  // namespace
 
-FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOptions& o) {
+FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOptions& options) {
   FitReport r;
   r.topology = mesh_topology(mesh);
-  if (o.self_intersections) {
+  if (options.self_intersections) {
     try {
       r.self_intersections = static_cast<int>(self_intersecting_pairs(mesh).size());
     } catch (const Error&) {
@@ -265,9 +271,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   const std::vector<WorldStroke> strokes = world_strokes(sketch);
   Vec2 dmin = strokes[0].p[0], dmax = dmin;
   for (const auto& s : strokes)
-    for (const Vec2& p : s.p)
-      dmin = {std::min(dmin.x, p.x), std::min(dmin.y, p.y)},
+    for (const Vec2& p : s.p) {
+      dmin = {std::min(dmin.x, p.x), std::min(dmin.y, p.y)};
       dmax = {std::max(dmax.x, p.x), std::max(dmax.y, p.y)};
+    }
   double diag = norm(dmax - dmin);
   if (diag <= 0) diag = 1;
   r.diagonal = diag;
@@ -278,13 +285,14 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
 
   // Frame: union of drawing and mesh bounding boxes, clamped to 2 drawing sizes around it.
   Vec2 lo = dmin, hi = dmax;
-  for (const Vec3& v : mesh.vertices)
-    lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1])},
+  for (const Vec3& v : mesh.vertices) {
+    lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1])};
     hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1])};
+  }
   const double size = std::max(dmax.x - dmin.x, dmax.y - dmin.y);
   lo = {std::max(lo.x, dmin.x - 2 * size), std::max(lo.y, dmin.y - 2 * size)};
   hi = {std::min(hi.x, dmax.x + 2 * size), std::min(hi.y, dmax.y + 2 * size)};
-  const PixelFrame fr(lo.x, lo.y, hi.x, hi.y, o.raster);
+  const PixelFrame fr(lo.x, lo.y, hi.x, hi.y, options.raster);
   r.raster_w = fr.W;
   r.raster_h = fr.H;
   const std::vector<char> region = drawing_region(strokes, tj, fr, &r.outer_region_covered);
@@ -299,8 +307,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   for (size_t i = 0; i < cov.size(); ++i) {
     inter += region[i] && cov[i];
     uni += region[i] || cov[i];
-    nreg += region[i], ncov += cov[i], cov_out += cov[i] && !region[i],
-        reg_unc += region[i] && !cov[i];
+    nreg += region[i];
+    ncov += cov[i];
+    cov_out += cov[i] && !region[i];
+    reg_unc += region[i] && !cov[i];
   }
   r.iou = uni ? double(inter) / uni : 0.0;
   r.mesh_outside_drawing = double(cov_out) / std::max(1L, ncov);
@@ -387,9 +397,12 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   if (!samples.empty()) {
     const double cell = std::max(spacing * 8, kMinGridCell);
     double gx = samples[0].p[0], gy = samples[0].p[1], gx1 = gx, gy1 = gy;
-    for (const Sample& s : samples)
-      gx = std::min(gx, s.p[0]), gy = std::min(gy, s.p[1]), gx1 = std::max(gx1, s.p[0]),
+    for (const Sample& s : samples) {
+      gx = std::min(gx, s.p[0]);
+      gy = std::min(gy, s.p[1]);
+      gx1 = std::max(gx1, s.p[0]);
       gy1 = std::max(gy1, s.p[1]);
+    }
     gx -= cell;
     gy -= cell;
     const int GW = static_cast<int>((gx1 - gx) / cell) + 2,
@@ -482,7 +495,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   r.min_angle_median = percentile(min_angle, 50);
   r.min_angle_p5 = percentile(min_angle, 5);
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
-  for (const Vec3& v : mesh.vertices) zmin = std::min(zmin, v[2]), zmax = std::max(zmax, v[2]);
+  for (const Vec3& v : mesh.vertices) {
+    zmin = std::min(zmin, v[2]);
+    zmax = std::max(zmax, v[2]);
+  }
   r.z_extent = mesh.vertices.empty() ? 0 : zmax - zmin;
   {
     std::vector<char> outside(region.size());

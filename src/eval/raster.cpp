@@ -77,7 +77,10 @@ std::vector<int> label_components(const std::vector<char>& img, int W, int H, in
       for (const auto& q : nb) {
         if (q[0] < 0 || q[0] >= W || q[1] < 0 || q[1] >= H) continue;
         const int qi = q[1] * W + q[0];
-        if (!img[qi] && !lab[qi]) lab[qi] = next, stack.push_back(qi);
+        if (!img[qi] && !lab[qi]) {
+          lab[qi] = next;
+          stack.push_back(qi);
+        }
       }
     }
   }
@@ -141,7 +144,8 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
   std::vector<double> f, d;
   std::vector<int> fi, di;
   for (int x = 0; x < W; ++x) {
-    f.assign(H, inf), fi.assign(H, -1);
+    f.assign(H, inf);
+    fi.assign(H, -1);
     for (int y = 0; y < H; ++y)
       if (seed[static_cast<size_t>(y) * W + x]) {
         f[y] = 0;
@@ -153,7 +157,8 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
       coli[static_cast<size_t>(y) * W + x] = di[y];
     }
   }
-  d2.assign(col.size(), inf), nearest.assign(col.size(), -1);
+  d2.assign(col.size(), inf);
+  nearest.assign(col.size(), -1);
   for (int y = 0; y < H; ++y) {
     f.assign(col.begin() + static_cast<long>(y) * W, col.begin() + static_cast<long>(y + 1) * W);
     fi.assign(coli.begin() + static_cast<long>(y) * W, coli.begin() + static_cast<long>(y + 1) * W);
@@ -165,8 +170,8 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
   }
 }
 
-std::vector<Vec2> resample_polyline(const std::vector<Vec2>& in, bool closed, double spacing) {
-  std::vector<Vec2> p = in;
+std::vector<Vec2> resample_polyline(const std::vector<Vec2>& points, bool closed, double spacing) {
+  std::vector<Vec2> p = points;
   if (closed && !p.empty()) p.push_back(p.front());
   std::vector<double> s(p.size(), 0.0);
   for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + norm(p[i] - p[i - 1]);

@@ -36,6 +36,6 @@ std::vector<int> label_components(const std::vector<char>& img, int W, int H, in
 void distance_transform(const std::vector<char>& seed, int W, int H, std::vector<double>& d2,
                         std::vector<int>& nearest);
 // Arc-length resampling (closed: the last point is dropped).
-std::vector<Vec2> resample_polyline(const std::vector<Vec2>& p, bool closed, double spacing);
+std::vector<Vec2> resample_polyline(const std::vector<Vec2>& points, bool closed, double spacing);
 
 }  // namespace smoothsketch::eval

@@ -62,14 +62,20 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
   std::vector<Vec3> v(mesh.vertices.size());
   for (size_t i = 0; i < v.size(); ++i) v[i] = mul(rot, mesh.vertices[i]);
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (const Vec3& p : v)
-    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]),
+  for (const Vec3& p : v) {
+    x0 = std::min(x0, p[0]);
+    x1 = std::max(x1, p[0]);
+    y0 = std::min(y0, p[1]);
     y1 = std::max(y1, p[1]);
+  }
   if (sketch)
     for (const Stroke& s : sketch->strokes)
-      for (const Vec2& q : s.points)
-        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, -q.y),
+      for (const Vec2& q : s.points) {
+        x0 = std::min(x0, q.x);
+        x1 = std::max(x1, q.x);
+        y0 = std::min(y0, -q.y);
         y1 = std::max(y1, -q.y);
+      }
   if (!(x1 > x0)) {
     x0 = -1;
     x1 = 1;

@@ -64,18 +64,29 @@ std::string encode_obj(const TriMesh& m) {
   out.reserve(out.size() + 120 * m.vertices.size() + 48 * m.faces.size());
   for (const Vec3& v : m.vertices) {
     out += 'v';
-    for (double c : v) out += ' ', append_number(out, c);
+    for (double c : v) {
+      out += ' ';
+      append_number(out, c);
+    }
     out += '\n';
   }
   // One normal per vertex, same index: smooth shading in viewers that do not compute it.
   for (const auto& n : vertex_normals(m)) {
     out += "vn";
-    for (float c : n) out += ' ', append_number(out, static_cast<double>(c));
+    for (float c : n) {
+      out += ' ';
+      append_number(out, static_cast<double>(c));
+    }
     out += '\n';
   }
   for (const Tri& f : m.faces) {
     out += 'f';
-    for (int i : f) out += ' ', append_number(out, i + 1), out += "//", append_number(out, i + 1);
+    for (int i : f) {
+      out += ' ';
+      append_number(out, i + 1);
+      out += "//";
+      append_number(out, i + 1);
+    }
     out += '\n';
   }
   return out;
@@ -107,7 +118,10 @@ std::string encode_stl(const TriMesh& m) {
         corners[j][k] = checked_float(m.vertices[f[j]][k], f[j], k, "STL file");
     const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
     double u[3], v[3], n[3];
-    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
+    for (int k = 0; k < 3; ++k) {
+      u[k] = b[k] - a[k];
+      v[k] = c[k] - a[k];
+    }
     n[0] = u[1] * v[2] - u[2] * v[1];
     n[1] = u[2] * v[0] - u[0] * v[2];
     n[2] = u[0] * v[1] - u[1] * v[0];

@@ -137,10 +137,12 @@ TriMesh read_ply(const std::string& data, const std::string& path) {
       PlyProperty p;
       std::string t;
       ls >> t;
-      if (t == "list")
+      if (t == "list") {
         ls >> p.count_type >> p.type >> p.name;
-      else
-        p.type = t, ls >> p.name;
+      } else {
+        p.type = t;
+        ls >> p.name;
+      }
       elements.back().props.push_back(p);
     }
   }

@@ -52,7 +52,10 @@ int curve_near(const LabeledDrawing& d, Vec2 p) {
       for (std::size_t i = 0; i < n; ++i) {
         if (pass == 0 && k.visible[i]) continue;
         const double dist = point_segment_distance2(p, k.points[i], k.points[(i + 1) % n]);
-        if (dist < best_d) best_d = dist, best = static_cast<int>(c);
+        if (dist < best_d) {
+          best_d = dist;
+          best = static_cast<int>(c);
+        }
       }
     }
   return best;

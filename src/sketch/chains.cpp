@@ -83,7 +83,10 @@ std::vector<int> pair_tips(const Work& w, const std::vector<Tip>& tips) {
             [](const Link& u, const Link& v) { return u.score < v.score; });
   std::vector<int> partner(tips.size(), -1);
   for (const Link& l : links)
-    if (partner[l.a] < 0 && partner[l.b] < 0) partner[l.a] = l.b, partner[l.b] = l.a;
+    if (partner[l.a] < 0 && partner[l.b] < 0) {
+      partner[l.a] = l.b;
+      partner[l.b] = l.a;
+    }
   return partner;
 }
 

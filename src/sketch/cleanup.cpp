@@ -68,7 +68,11 @@ void drop_redundant_fragments(Work& w) {
       for (int i = 0; i < m; ++i) {
         double u;
         const double d = norm(closest_on_segment(q, o[i], o[(i + 1) % o.size()], &u) - q);
-        if (d < best) best = d, t = u, seg = i;
+        if (d < best) {
+          best = d;
+          t = u;
+          seg = i;
+        }
       }
       const bool at_end = !w.closed[j] && ((seg == 0 && t <= 0) || (seg == m - 1 && t >= 1));
       if (!(best <= (at_end ? 0.2 : 1.0) * w.tol)) return false;
@@ -90,7 +94,10 @@ void drop_redundant_fragments(Work& w) {
   });
   int dropped = 0;
   for (int k : shorts)
-    if (dropped + 1 < n && near_kept(k)) kept[k] = false, ++dropped;
+    if (dropped + 1 < n && near_kept(k)) {
+      kept[k] = false;
+      ++dropped;
+    }
   if (dropped == 0) return;
   Work out;
   for (int k = 0; k < n; ++k) {

@@ -95,16 +95,26 @@ Plan classify_one(const Work& w, const SegmentGrid& grid,
     const Vec2 a = grid.a(s), b = grid.b(s);
     Candidate& c = cand[s.stroke];
     const Vec2 q = closest_on_segment(p, a, b);
-    if (norm(q - p) < c.dist) c.dist = norm(q - p), c.nearest = q;
+    if (norm(q - p) < c.dist) {
+      c.dist = norm(q - p);
+      c.nearest = q;
+    }
     const double r = ray_hit(p, out, a, b);
-    if (r >= 0 && r < c.ray) c.ray = r, c.ray_point = p + r * out;
+    if (r >= 0 && r < c.ray) {
+      c.ray = r;
+      c.ray_point = p + r * out;
+    }
     for (int i : tail) {
       const Vec2 u = P[i], v = P[i + 1];
       Vec2 x;
       const Contact ct = segment_contact(u, v, a, b, &x);
       if (ct != Contact::Cross && ct != Contact::Touch) continue;
       const double arc = is_start ? cum[k][i] + norm(x - u) : L - cum[k][i] - norm(x - u);
-      if (arc > c.over_arc) c.over_arc = arc, c.over_point = x, c.over_seg = i;
+      if (arc > c.over_arc) {
+        c.over_arc = arc;
+        c.over_point = x;
+        c.over_seg = i;
+      }
     }
   }
 
@@ -207,7 +217,11 @@ std::vector<Endpoint> classify_endpoints(Work& w) {
         if (s.stroke == t.stroke && !far_on_own(cum[s.stroke], s.index, t.is_start, w.tol)) return;
         double u;
         const double d = norm(closest_on_segment(t.snap, grid.a(s), grid.b(s), &u) - t.snap);
-        if (d < best) best = d, ins.seg = s.index, ins.t = u;
+        if (d < best) {
+          best = d;
+          ins.seg = s.index;
+          ins.t = u;
+        }
       });
       if (ins.seg < 0)
         throw Error("its T-junction point was lost while snapping", w.source[t.stroke]);

@@ -101,11 +101,11 @@ double unsigned_area(const Polyline& p) {
   return 0.5 * a;
 }
 
-bool inside(const Polyline& poly, Vec2 q) {
+bool inside(const Polyline& polygon, Vec2 q) {
   bool in = false;
-  const int n = static_cast<int>(poly.size());
+  const int n = static_cast<int>(polygon.size());
   for (int i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2 a = poly[i], b = poly[j];
+    const Vec2 a = polygon[i], b = polygon[j];
     if ((a.y > q.y) != (b.y > q.y)) {
       const double x = a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x);
       if (q.x < x) in = !in;

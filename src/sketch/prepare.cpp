@@ -22,7 +22,10 @@ int Work::input_point(int source, Vec2 w) const {
   int best = -1;
   double bd = INFINITY;
   for (int i = 0; i < static_cast<int>(pts.size()); ++i)
-    if (const double d = norm(pts[i] - s); d < bd) bd = d, best = i;
+    if (const double d = norm(pts[i] - s); d < bd) {
+      bd = d;
+      best = i;
+    }
   return best;
 }
 
@@ -74,7 +77,9 @@ Frame fit_frame(const Sketch& sketch) {
       const Vec2 p = pts[i];
       check_coordinate(p.x, static_cast<int>(k), static_cast<int>(i));
       check_coordinate(p.y, static_cast<int>(k), static_cast<int>(i));
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+      x0 = std::min(x0, p.x);
+      x1 = std::max(x1, p.x);
+      y0 = std::min(y0, p.y);
       y1 = std::max(y1, p.y);
       mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
     }
@@ -92,8 +97,14 @@ Frame fit_frame(const Sketch& sketch) {
 }
 
 bool orient_from_name(const std::string& name, PrepareOptions::Orient* orient) {
-  if (name == "infer" || name == "auto") return *orient = PrepareOptions::Orient::Infer, true;
-  if (name == "keep" || name == "as-drawn") return *orient = PrepareOptions::Orient::AsDrawn, true;
+  if (name == "infer" || name == "auto") {
+    *orient = PrepareOptions::Orient::Infer;
+    return true;
+  }
+  if (name == "keep" || name == "as-drawn") {
+    *orient = PrepareOptions::Orient::AsDrawn;
+    return true;
+  }
   return false;
 }
 
@@ -114,8 +125,10 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
     p.reserve(s.points.size());
     for (Vec2 q : s.points) {
       p.push_back(w.frame.to_world(q));
-      x0 = std::min(x0, p.back().x), x1 = std::max(x1, p.back().x);
-      y0 = std::min(y0, p.back().y), y1 = std::max(y1, p.back().y);
+      x0 = std::min(x0, p.back().x);
+      x1 = std::max(x1, p.back().x);
+      y0 = std::min(y0, p.back().y);
+      y1 = std::max(y1, p.back().y);
     }
     remove_duplicates(p, s.closed);
     if (p.size() < 2) throw Error("zero-length stroke (all its points are the same)", k);

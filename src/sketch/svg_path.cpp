@@ -44,10 +44,16 @@ class PathScanner {
     std::size_t j = i_;
     if (j < s_.size() && (s_[j] == '+' || s_[j] == '-')) ++j;
     bool digits = false;
-    while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) ++j, digits = true;
+    while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) {
+      ++j;
+      digits = true;
+    }
     if (j < s_.size() && s_[j] == '.') {
       ++j;
-      while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) ++j, digits = true;
+      while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) {
+        ++j;
+        digits = true;
+      }
     }
     if (!digits) fail("expected a number");
     if (j < s_.size() && (s_[j] == 'e' || s_[j] == 'E')) {
@@ -120,7 +126,8 @@ struct Flattener {
 void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool large, bool sweep,
          Vec2 p1) {
   if (p0 == p1) return;
-  rx = std::fabs(rx), ry = std::fabs(ry);
+  rx = std::fabs(rx);
+  ry = std::fabs(ry);
   if (rx == 0 || ry == 0) {
     f.add(f.m.apply(p1));
     return;
@@ -129,7 +136,10 @@ void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool lar
   const Vec2 h = 0.5 * (p0 - p1);
   const Vec2 q{c * h.x + s * h.y, -s * h.x + c * h.y};
   const double lambda = (q.x * q.x) / (rx * rx) + (q.y * q.y) / (ry * ry);
-  if (lambda > 1) rx *= std::sqrt(lambda), ry *= std::sqrt(lambda);
+  if (lambda > 1) {
+    rx *= std::sqrt(lambda);
+    ry *= std::sqrt(lambda);
+  }
   const double num = rx * rx * ry * ry - rx * rx * q.y * q.y - ry * ry * q.x * q.x;
   const double den = rx * rx * q.y * q.y + ry * ry * q.x * q.x;
   double k = den > 0 ? std::sqrt(std::max(0.0, num / den)) : 0;

@@ -239,12 +239,14 @@ class SvgReader {
     const double pw = parent_size ? parent_size->x : NAN, ph = parent_size ? parent_size->y : NAN;
     double w = length(n, "width", NAN, pw), h = length(n, "height", NAN, ph);
     if (!vb.empty()) {
-      if (std::isnan(w) && std::isnan(h))
-        w = vb[2], h = vb[3];
-      else if (std::isnan(w))
+      if (std::isnan(w) && std::isnan(h)) {
+        w = vb[2];
+        h = vb[3];
+      } else if (std::isnan(w)) {
         w = h * vb[2] / vb[3];
-      else if (std::isnan(h))
+      } else if (std::isnan(h)) {
         h = w * vb[3] / vb[2];
+      }
     }
     if (std::isnan(w)) w = std::isnan(pw) ? 300 : pw;
     if (std::isnan(h)) h = std::isnan(ph) ? 150 : ph;
@@ -373,7 +375,8 @@ class SvgReader {
     double rx = length(n, "rx", NAN, size_.x), ry = length(n, "ry", NAN, size_.y);
     if (std::isnan(rx)) rx = std::isnan(ry) ? 0 : ry;
     if (std::isnan(ry)) ry = rx;
-    rx = std::clamp(rx, 0.0, w / 2), ry = std::clamp(ry, 0.0, h / 2);
+    rx = std::clamp(rx, 0.0, w / 2);
+    ry = std::clamp(ry, 0.0, h / 2);
     std::vector<Vec2> pts;
     if (rx == 0 || ry == 0) {
       for (Vec2 p : {Vec2{x, y}, Vec2{x + w, y}, Vec2{x + w, y + h}, Vec2{x, y + h}})
@@ -395,7 +398,8 @@ class SvgReader {
     if (circle) {
       rx = ry = length(n, "r", 0, std::hypot(size_.x, size_.y) / std::sqrt(2.0));
     } else {
-      rx = length(n, "rx", NAN, size_.x), ry = length(n, "ry", NAN, size_.y);
+      rx = length(n, "rx", NAN, size_.x);
+      ry = length(n, "ry", NAN, size_.y);
       if (std::isnan(rx)) rx = ry;
       if (std::isnan(ry)) ry = rx;
     }
@@ -431,8 +435,10 @@ class SvgReader {
   void orient_shapes() {
     std::vector<sketch_detail::Polyline> polys;
     std::vector<bool> closed;
-    for (const Stroke& s : sketch_.strokes)
-      polys.push_back(s.points), closed.push_back(s.closed && s.points.size() >= 3);
+    for (const Stroke& s : sketch_.strokes) {
+      polys.push_back(s.points);
+      closed.push_back(s.closed && s.points.size() >= 3);
+    }
     const std::vector<int> depth = sketch_detail::nesting_depths(polys, closed);
     for (std::size_t k = 0; k < polys.size(); ++k) {
       if (!is_shape_[k] || !closed[k]) continue;

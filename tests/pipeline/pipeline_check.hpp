@@ -44,9 +44,12 @@ inline void check(const Sketch& sketch, Expect e, PipelineOptions options = {}) 
   // Output frame: every vertex projects inside the drawing's bounding box (x, -y).
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const Stroke& s : sketch.strokes)
-    for (Vec2 p : s.points)
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+    for (Vec2 p : s.points) {
+      x0 = std::min(x0, p.x);
+      x1 = std::max(x1, p.x);
+      y0 = std::min(y0, p.y);
       y1 = std::max(y1, p.y);
+    }
   const double tol = 0.02 * std::hypot(x1 - x0, y1 - y0);
   for (const Vec3& v : r.mesh.vertices) {
     ASSERT_GE(v[0], x0 - tol);
