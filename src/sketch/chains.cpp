@@ -83,7 +83,10 @@ std::vector<int> pair_tips(const Work& w, const std::vector<Tip>& tips) {
             [](const Link& u, const Link& v) { return u.score < v.score; });
   std::vector<int> partner(tips.size(), -1);
   for (const Link& l : links)
-    if (partner[l.a] < 0 && partner[l.b] < 0) partner[l.a] = l.b, partner[l.b] = l.a;
+    if (partner[l.a] < 0 && partner[l.b] < 0) {
+      partner[l.a] = l.b;
+      partner[l.b] = l.a;
+    }
   return partner;
 }
 
@@ -199,7 +202,7 @@ void join_chains(Work& w) {
     if (is_closed) {
       if (!w.closed[chain[0].first])
         close_trimmed(p, std::max(3 * w.tol, norm(p.back() - p.front()) + w.tol), span);
-      if (p.size() < 3 || unsigned_area(p) < 1e-10)
+      if (p.size() < 3 || unsigned_area(p) < kMinClosedArea)
         throw Error("closed stroke has zero area", w.source[chain[0].first]);
     }
     strokes.push_back(std::move(p));

@@ -44,10 +44,16 @@ class PathScanner {
     std::size_t j = i_;
     if (j < s_.size() && (s_[j] == '+' || s_[j] == '-')) ++j;
     bool digits = false;
-    while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) ++j, digits = true;
+    while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) {
+      ++j;
+      digits = true;
+    }
     if (j < s_.size() && s_[j] == '.') {
       ++j;
-      while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) ++j, digits = true;
+      while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) {
+        ++j;
+        digits = true;
+      }
     }
     if (!digits) fail("expected a number");
     if (j < s_.size() && (s_[j] == 'e' || s_[j] == 'E')) {
@@ -120,7 +126,8 @@ struct Flattener {
 void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool large, bool sweep,
          Vec2 p1) {
   if (p0 == p1) return;
-  rx = std::fabs(rx), ry = std::fabs(ry);
+  rx = std::fabs(rx);
+  ry = std::fabs(ry);
   if (rx == 0 || ry == 0) {
     f.add(f.m.apply(p1));
     return;
@@ -129,7 +136,10 @@ void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool lar
   const Vec2 h = 0.5 * (p0 - p1);
   const Vec2 q{c * h.x + s * h.y, -s * h.x + c * h.y};
   const double lambda = (q.x * q.x) / (rx * rx) + (q.y * q.y) / (ry * ry);
-  if (lambda > 1) rx *= std::sqrt(lambda), ry *= std::sqrt(lambda);
+  if (lambda > 1) {
+    rx *= std::sqrt(lambda);
+    ry *= std::sqrt(lambda);
+  }
   const double num = rx * rx * ry * ry - rx * rx * q.y * q.y - ry * ry * q.x * q.x;
   const double den = rx * rx * q.y * q.y + ry * ry * q.x * q.x;
   double k = den > 0 ? std::sqrt(std::max(0.0, num / den)) : 0;
@@ -187,6 +197,15 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
   auto ensure_subpath = [&] {
     if (!open_subpath) begin_subpath(cur);
   };
+  auto upper = [](char c) {
+    return static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  };
+  // The first control point of S and T: the previous curve's last one (when the previous
+  // command is of the same kind, `a` or `b`) reflected about the current point.
+  auto reflected_control = [&](char a, char b) {
+    const char p = upper(prev);
+    return (p == a || p == b) ? 2.0 * cur - last_ctrl : cur;
+  };
   char cmd = 0;
   if (!sc.at_end() && !sc.at_command()) sc.fail("path data must start with a command");
   while (!sc.at_end()) {
@@ -208,7 +227,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
       const double y = sc.number();
       return base + Vec2{x, y};
     };
-    switch (std::toupper(static_cast<unsigned char>(cmd))) {
+    switch (upper(cmd)) {
       case 'M': {
         cur = pt();
         begin_subpath(cur);
@@ -235,13 +254,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
       case 'C':
       case 'S': {
         ensure_subpath();
-        Vec2 c1;
-        if (std::toupper(static_cast<unsigned char>(cmd)) == 'C') {
-          c1 = pt();
-        } else {
-          const char p = static_cast<char>(std::toupper(static_cast<unsigned char>(prev)));
-          c1 = (p == 'C' || p == 'S') ? 2.0 * cur - last_ctrl : cur;
-        }
+        const Vec2 c1 = upper(cmd) == 'C' ? pt() : reflected_control('C', 'S');
         const Vec2 c2 = pt(), e = pt();
         f.cubic(m.apply(cur), m.apply(c1), m.apply(c2), m.apply(e), 0);
         last_ctrl = c2;
@@ -251,13 +264,7 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
       case 'Q':
       case 'T': {
         ensure_subpath();
-        Vec2 c;
-        if (std::toupper(static_cast<unsigned char>(cmd)) == 'Q') {
-          c = pt();
-        } else {
-          const char p = static_cast<char>(std::toupper(static_cast<unsigned char>(prev)));
-          c = (p == 'Q' || p == 'T') ? 2.0 * cur - last_ctrl : cur;
-        }
+        const Vec2 c = upper(cmd) == 'Q' ? pt() : reflected_control('Q', 'T');
         const Vec2 e = pt();
         // A quadratic is the cubic with control points 2/3 of the way to c.
         f.cubic(m.apply(cur), m.apply(cur + (2.0 / 3) * (c - cur)),

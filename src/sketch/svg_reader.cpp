@@ -27,6 +27,9 @@ constexpr int kMaxNesting = 200;
 constexpr std::size_t kMaxElementVisits =
     200'000;  // element depth; deeper files are refused, never recursed into
 constexpr double kPi = 3.14159265358979323846;
+// Curves are flattened to within this fraction of the outermost viewport's diagonal: finer than
+// the pipeline's resampling of the drawing.
+constexpr double kFlatteningTolerance = 1e-4;
 
 // Elements that draw nothing and whose content is not drawn directly.
 const std::set<std::string> kSkipped = {
@@ -160,15 +163,7 @@ class SvgReader {
 
   // --- locations ----------------------------------------------------------------------
   std::string line_col(std::size_t offset) const {
-    offset = std::min(offset, text_.size());
-    int line = 1, col = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
-      if (text_[i] == '\n')
-        line++, col = 1;
-      else
-        col++;
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+    return sketch_detail::line_column(text_, offset);
   }
   std::string where(const pugi::xml_node& n) const {
     const auto off = n.offset_debug();
@@ -244,18 +239,20 @@ class SvgReader {
     const double pw = parent_size ? parent_size->x : NAN, ph = parent_size ? parent_size->y : NAN;
     double w = length(n, "width", NAN, pw), h = length(n, "height", NAN, ph);
     if (!vb.empty()) {
-      if (std::isnan(w) && std::isnan(h))
-        w = vb[2], h = vb[3];
-      else if (std::isnan(w))
+      if (std::isnan(w) && std::isnan(h)) {
+        w = vb[2];
+        h = vb[3];
+      } else if (std::isnan(w)) {
         w = h * vb[2] / vb[3];
-      else if (std::isnan(h))
+      } else if (std::isnan(h)) {
         h = w * vb[3] / vb[2];
+      }
     }
     if (std::isnan(w)) w = std::isnan(pw) ? 300 : pw;
     if (std::isnan(h)) h = std::isnan(ph) ? 150 : ph;
     if (!(w > 0 && h > 0)) fail(n, "has a non-positive width or height");
     size_ = {w, h};
-    if (!parent_size) tolerance_ = 1e-4 * std::hypot(w, h);
+    if (!parent_size) tolerance_ = kFlatteningTolerance * std::hypot(w, h);
     Affine m;
     if (parent_size) {
       m.e = length(n, "x", 0, pw);
@@ -378,7 +375,8 @@ class SvgReader {
     double rx = length(n, "rx", NAN, size_.x), ry = length(n, "ry", NAN, size_.y);
     if (std::isnan(rx)) rx = std::isnan(ry) ? 0 : ry;
     if (std::isnan(ry)) ry = rx;
-    rx = std::clamp(rx, 0.0, w / 2), ry = std::clamp(ry, 0.0, h / 2);
+    rx = std::clamp(rx, 0.0, w / 2);
+    ry = std::clamp(ry, 0.0, h / 2);
     std::vector<Vec2> pts;
     if (rx == 0 || ry == 0) {
       for (Vec2 p : {Vec2{x, y}, Vec2{x + w, y}, Vec2{x + w, y + h}, Vec2{x, y + h}})
@@ -400,7 +398,8 @@ class SvgReader {
     if (circle) {
       rx = ry = length(n, "r", 0, std::hypot(size_.x, size_.y) / std::sqrt(2.0));
     } else {
-      rx = length(n, "rx", NAN, size_.x), ry = length(n, "ry", NAN, size_.y);
+      rx = length(n, "rx", NAN, size_.x);
+      ry = length(n, "ry", NAN, size_.y);
       if (std::isnan(rx)) rx = ry;
       if (std::isnan(ry)) ry = rx;
     }
@@ -436,8 +435,10 @@ class SvgReader {
   void orient_shapes() {
     std::vector<sketch_detail::Polyline> polys;
     std::vector<bool> closed;
-    for (const Stroke& s : sketch_.strokes)
-      polys.push_back(s.points), closed.push_back(s.closed && s.points.size() >= 3);
+    for (const Stroke& s : sketch_.strokes) {
+      polys.push_back(s.points);
+      closed.push_back(s.closed && s.points.size() >= 3);
+    }
     const std::vector<int> depth = sketch_detail::nesting_depths(polys, closed);
     for (std::size_t k = 0; k < polys.size(); ++k) {
       if (!is_shape_[k] || !closed[k]) continue;

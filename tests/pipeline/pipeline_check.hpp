@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/closed_surface.hpp"
 #include "smoothsketch/eval.hpp"
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
@@ -22,14 +23,8 @@ inline void check(const Sketch& sketch, Expect e, PipelineOptions options = {}) 
   // the program's own time limit has tests of its own.
   options.time_limit_seconds = 300;
   const PipelineResult r = run_pipeline(sketch, options);
-  const MeshTopology t = mesh_topology(r.mesh);
-  EXPECT_TRUE(t.closed());
-  EXPECT_TRUE(t.edge_manifold());
-  EXPECT_TRUE(t.oriented());
-  EXPECT_GT(t.signed_volume, 0) << "normals must point outward";
-  EXPECT_EQ(t.genus, e.genus);
-  EXPECT_EQ(t.components, e.components);
-  EXPECT_EQ(r.panels.euler_characteristic, t.euler_characteristic);
+  EXPECT_TRUE(test_common::is_closed_surface(r.mesh, test_common::genus(e.genus, e.components)));
+  EXPECT_EQ(r.panels.euler_characteristic, mesh_topology(r.mesh).euler_characteristic);
   EXPECT_TRUE(self_intersecting_pairs(r.mesh, 1).empty());
   // Embedded by construction, not by undoing the smoothing somewhere.
   EXPECT_FALSE(r.surface.fell_back);
@@ -49,9 +44,12 @@ inline void check(const Sketch& sketch, Expect e, PipelineOptions options = {}) 
   // Output frame: every vertex projects inside the drawing's bounding box (x, -y).
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const Stroke& s : sketch.strokes)
-    for (Vec2 p : s.points)
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+    for (Vec2 p : s.points) {
+      x0 = std::min(x0, p.x);
+      x1 = std::max(x1, p.x);
+      y0 = std::min(y0, p.y);
       y1 = std::max(y1, p.y);
+    }
   const double tol = 0.02 * std::hypot(x1 - x0, y1 - y0);
   for (const Vec3& v : r.mesh.vertices) {
     ASSERT_GE(v[0], x0 - tol);
