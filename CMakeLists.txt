@@ -89,8 +89,10 @@ smoothsketch_stage(core       DIRS core       DEPS nlohmann_json::nlohmann_json)
 # segment grid) live in core, whose folder is on the include path of the stages that link it.
 target_include_directories(smoothsketch_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/core>)
 smoothsketch_stage(sketch     DIRS sketch     DEPS smoothsketch_core pugixml::pugixml)
-smoothsketch_stage(panels     DIRS panels     DEPS smoothsketch_core CGAL::CGAL)
-smoothsketch_stage(labeling   DIRS labeling   DEPS smoothsketch_core)
+# The planar arrangement of the completed curves, which the labeling and the paneling share.
+smoothsketch_stage(arrangement DIRS arrangement DEPS smoothsketch_core CGAL::CGAL)
+smoothsketch_stage(panels     DIRS panels     DEPS smoothsketch_arrangement)
+smoothsketch_stage(labeling   DIRS labeling   DEPS smoothsketch_arrangement)
 smoothsketch_stage(completion DIRS completion DEPS smoothsketch_sketch smoothsketch_labeling)
 smoothsketch_stage(embedding  DIRS embedding  DEPS smoothsketch_panels smoothsketch_sketch CGAL::CGAL Eigen3::Eigen)
 # The exact self-intersection test: the surface stage mends with it, the fit report counts with it.

@@ -5,6 +5,7 @@ include(GoogleTest)
 # and the stages its fixtures drive it with (test_libs_<dir>).
 set(test_libs_core smoothsketch_core smoothsketch_intersections)
 set(test_libs_sketch smoothsketch_sketch smoothsketch_pipeline)  # orientation by completion (pipeline stage)
+set(test_libs_arrangement smoothsketch_arrangement)
 set(test_libs_labeling smoothsketch_labeling)
 set(test_libs_panels smoothsketch_panels)
 set(test_libs_completion smoothsketch_completion smoothsketch_panels)

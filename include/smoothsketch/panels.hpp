@@ -5,41 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "smoothsketch/arrangement.hpp"
 #include "smoothsketch/deadline.hpp"
 #include "smoothsketch/labeled_drawing.hpp"
 
 namespace smoothsketch {
 
-// The planar graph of the completed drawing (visible and hidden arcs split at crossings,
-// cusps and, for loops without either, one artificial vertex).
-struct PlanarVertex {
-  Vec2 position;
-  enum class Kind { Regular, Cusp, Crossing, Artificial, Extra } kind = Kind::Regular;
-};
-
-// Planar half-edges are numbered 2e (along edge e, face = its left face) and 2e+1 (against it,
-// face = its right face); each has its face on the left.
-inline int halfedge_edge(int h) { return h / 2; }
-inline bool halfedge_forward(int h) { return h % 2 == 0; }
-
-struct PlanarEdge {
-  int from = -1, to = -1;      // planar vertices, in the contour's direction
-  std::vector<Vec2> polyline;  // from .. to, inclusive
-  int label = 0;               // Huffman label d
-  bool visible = false;
-  int curve = -1;                       // LabeledDrawing curve it lies on
-  int left_face = -1, right_face = -1;  // left face has n+2 sheets, right face n
-};
-
-struct PlanarFace {
-  // Boundary walks (outer first for bounded faces), each a cycle of planar half-edges walked
-  // with the face on the left.
-  std::vector<std::vector<int>> boundary;
-  int sheets = 0;  // n(R) = 2 w(R)
-  int euler = 1;   // chi(face) = 2 - #boundary walks; the unbounded face is not meshed
-  bool unbounded = false;
-};
-
+// The planar vertices, edges and faces are the completed drawing's arrangement
+// (smoothsketch/arrangement.hpp).
 struct Panel {
   int face = -1;
   int sheet = 0;  // 0 = front-most; even sheets face the viewer

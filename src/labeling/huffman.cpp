@@ -11,8 +11,8 @@ namespace {
 
 // Visibility class of a strand through a node: V (visible on both sides), H (hidden on both),
 // T (changes there).
-char strand_class(const Arrangement& A, const Pass& p) {
-  const bool a = A.runs[p.run_in].visible, b = A.runs[p.run_out].visible;
+char strand_class(const PlanarArrangement& A, std::pair<int, int> strand) {
+  const bool a = A.edges[strand.first].visible, b = A.edges[strand.second].visible;
   return a && b ? 'V' : (!a && !b ? 'H' : 'T');
 }
 
@@ -28,22 +28,24 @@ struct Step {
 
 class Solver {
  public:
-  Solver(const Arrangement& A, long max_steps, const Deadline& deadline)
-      : A_(A), max_steps_(max_steps), deadline_(deadline) {
-    label_.assign(A.runs.size(), -1);
-    front_.assign(A.nodes.size(), -1);
+  Solver(const PlanarArrangement& A, int curves, long max_steps, const Deadline& deadline)
+      : A_(A), max_steps_(max_steps), deadline_(deadline), curve_edges_(curves) {
+    label_.assign(A.edges.size(), -1);
+    front_.assign(A.vertices.size(), -1);
     max_sheets_ = 0;
-    for (const Face& f : A.faces) max_sheets_ = std::max(max_sheets_, f.sheets);
+    for (const PlanarFace& f : A.faces) max_sheets_ = std::max(max_sheets_, f.sheets);
+    for (int e = 0; e < static_cast<int>(A.edges.size()); ++e)
+      curve_edges_[A.edges[e].curve].push_back(e);
   }
 
   bool solve_group(const std::vector<int>& curves) {
     seq_.clear();
     start_label_options_.clear();
     for (int c : curves) {
-      const auto& runs = A_.curve_runs[c];
+      const auto& runs = curve_edges_[c];
       int s = -1;
       for (size_t k = 0; k < runs.size(); ++k)
-        if (A_.runs[runs[k]].visible) {
+        if (A_.edges[runs[k]].visible) {
           s = static_cast<int>(k);
           break;
         }
@@ -84,7 +86,7 @@ class Solver {
   }
 
   Vec2 run_mid(int r) const {
-    const auto pts = A_.run_points(r);
+    const auto& pts = A_.edges[r].polyline;
     return pts[pts.size() / 2];
   }
 
@@ -93,7 +95,7 @@ class Solver {
     if (++steps_ > max_steps_) return false;
     deadline_.poll("labeling: Huffman label search");
     const int r = seq_[k].run;
-    const Run& run = A_.runs[r];
+    const PlanarEdge& run = A_.edges[r];
     const int n_right = A_.faces[run.right_face].sheets;
     if (run.visible && label != 0)
       return fail(k, "a visible contour would need label " + std::to_string(label), run_mid(r)),
@@ -111,14 +113,15 @@ class Solver {
                   run_mid(r)),
              false;
     label_[r] = label;
-    const Node& node = A_.nodes[run.to_node];
+    const PlanarVertex& node = A_.vertices[run.to];
+    const auto& strands = A_.strands[run.to];
     int mine = 0;
-    for (size_t q = 0; q < node.passes.size(); ++q)
-      if (node.passes[q].run_in == r) mine = static_cast<int>(q);
+    for (size_t q = 0; q < strands.size(); ++q)
+      if (strands[q].first == r) mine = static_cast<int>(q);
     auto continue_with = [&](int next_label) {
       if (!seq_[k].last_of_curve) return go(k + 1, next_label, start);
       if (next_label != start) {
-        fail(k, "labels do not close up around a curve", node.p);
+        fail(k, "labels do not close up around a curve", node.position);
         return false;
       }
       if (k + 1 == seq_.size()) return true;
@@ -128,70 +131,73 @@ class Solver {
       return false;
     };
     switch (node.kind) {
-      case Node::Kind::Artificial: return continue_with(label);
-      case Node::Kind::Cusp: {
-        const bool a = run.visible, b = A_.runs[node.passes[0].run_out].visible;
+      case PlanarVertex::Kind::Artificial: return continue_with(label);
+      case PlanarVertex::Kind::Cusp: {
+        const bool a = run.visible, b = A_.edges[strands[0].second].visible;
         if (a && b)
           return fail(k,
-                      "a cusp at " + A_.drawing.frame.where(node.p) +
+                      "a cusp at " + A_.frame.where(node.position) +
                           " has visible contour on both branches",
-                      node.p),
+                      node.position),
                  false;
         if (a != b) return continue_with(label + (a ? +1 : -1));
         return continue_with(label + 1) || continue_with(label - 1);
       }
-      case Node::Kind::Crossing: {
-        const Pass& me = node.passes[mine];
-        const Pass& other = node.passes[1 - mine];
+      case PlanarVertex::Kind::Crossing: {
+        const auto me = strands[mine], other = strands[1 - mine];
+        const Vec2 me_dir = strand_direction(A_, me), other_dir = strand_direction(A_, other);
         const char cm = strand_class(A_, me), co = strand_class(A_, other);
         if (cm == 'V' && co == 'V')
           return fail(k,
-                      "two visible contours cross at " + A_.drawing.frame.where(node.p) +
+                      "two visible contours cross at " + A_.frame.where(node.position) +
                           " (one must end in a T there)",
-                      node.p),
+                      node.position),
                  false;
         if ((cm == 'T' && co != 'V') || (co == 'T' && cm != 'V'))
           return fail(k,
-                      "a contour changes visibility at " + A_.drawing.frame.where(node.p) +
+                      "a contour changes visibility at " + A_.frame.where(node.position) +
                           " but the contour there is not visible",
-                      node.p),
+                      node.position),
                  false;
-        if (co == 'V') return continue_with(label + side_delta(other.dir, me.dir));
+        if (co == 'V') return continue_with(label + side_delta(other_dir, me_dir));
         if (cm == 'V') return continue_with(label);
         // hidden/hidden: which strand is in front is unknown until one of them decides it.
-        const int nid = run.to_node;
+        const int nid = run.to;
         if (front_[nid] >= 0) {
           const bool i_front = front_[nid] == mine;
-          const int delta = i_front ? 0 : side_delta(other.dir, me.dir);
-          const int front_label = i_front ? label : label_[other.run_in];
-          const int occluded_min = i_front ? std::min(label_[other.run_in], label_[other.run_out])
+          const int delta = i_front ? 0 : side_delta(other_dir, me_dir);
+          const int front_label = i_front ? label : label_[other.first];
+          const int occluded_min = i_front ? std::min(label_[other.first], label_[other.second])
                                            : std::min(label, label + delta);
           if (occluded_min < front_label)
             return fail(k,
-                        "at the hidden crossing " + A_.drawing.frame.where(node.p) +
+                        "at the hidden crossing " + A_.frame.where(node.position) +
                             " the contour behind would be in front",
-                        node.p),
+                        node.position),
                    false;
           return continue_with(label + delta);
         }
         for (int choice : {mine, 1 - mine}) {
           front_[nid] = choice;
-          const int delta = choice == mine ? 0 : side_delta(other.dir, me.dir);
+          const int delta = choice == mine ? 0 : side_delta(other_dir, me_dir);
           if (continue_with(label + delta)) return true;
         }
         front_[nid] = -1;
         return false;
       }
+      case PlanarVertex::Kind::Regular:
+      case PlanarVertex::Kind::Extra: break;  // the floating-point builder makes neither
     }
     return false;
   }
 
-  const Arrangement& A_;
+  const PlanarArrangement& A_;
   long max_steps_;
   const Deadline& deadline_;
   long steps_ = 0;
   int max_sheets_;
   std::vector<int> label_, front_;
+  std::vector<std::vector<int>> curve_edges_;  // per curve, in its direction
   std::vector<Step> seq_;
   std::vector<int> curve_start_pos_;
   std::vector<std::vector<int>> start_label_options_;
@@ -206,33 +212,33 @@ int find(std::vector<int>& p, int x) { return p[x] == x ? x : p[x] = find(p, p[x
 
 }  // namespace
 
-HuffmanResult solve_labels(const Arrangement& A, long max_steps, const Deadline& deadline) {
+HuffmanResult solve_labels(const PlanarArrangement& A, int curves, long max_steps,
+                           const Deadline& deadline) {
   HuffmanResult res;
   // R0 first: a negative sheet count has no labeling at all.
-  for (const Run& run : A.runs)
+  for (const PlanarEdge& run : A.edges)
     for (int f : {run.left_face, run.right_face})
       if (A.faces[f].sheets < 0) {
         res.reason = "a region has " + std::to_string(A.faces[f].sheets) +
                      " sheets: an outermost contour runs clockwise (the surface must be on each "
                      "stroke's left)";
-        const auto pts = A.run_points(static_cast<int>(&run - A.runs.data()));
-        res.where = pts[pts.size() / 2];
+        res.where = run.polyline[run.polyline.size() / 2];
         return res;
       }
-  const int nc = static_cast<int>(A.drawing.curves.size());
+  const int nc = curves;
   std::vector<int> parent(nc);
   std::iota(parent.begin(), parent.end(), 0);
-  for (const Node& node : A.nodes) {
-    if (node.kind != Node::Kind::Crossing) continue;
-    const bool h0 =
-        !A.runs[node.passes[0].run_in].visible && !A.runs[node.passes[0].run_out].visible;
-    const bool h1 =
-        !A.runs[node.passes[1].run_in].visible && !A.runs[node.passes[1].run_out].visible;
-    if (h0 && h1) parent[find(parent, node.passes[0].curve)] = find(parent, node.passes[1].curve);
+  for (size_t v = 0; v < A.vertices.size(); ++v) {
+    if (A.vertices[v].kind != PlanarVertex::Kind::Crossing) continue;
+    const auto& s = A.strands[v];
+    const bool h0 = !A.edges[s[0].first].visible && !A.edges[s[0].second].visible;
+    const bool h1 = !A.edges[s[1].first].visible && !A.edges[s[1].second].visible;
+    if (h0 && h1)
+      parent[find(parent, A.edges[s[0].first].curve)] = find(parent, A.edges[s[1].first].curve);
   }
   std::map<int, std::vector<int>> groups;
   for (int c = 0; c < nc; ++c) groups[find(parent, c)].push_back(c);
-  Solver solver(A, max_steps, deadline);
+  Solver solver(A, curves, max_steps, deadline);
   for (auto& [root, curves] : groups) {
     if (!solver.solve_group(curves)) {
       res.reason = solver.exhausted() ? "the labeling search exceeded its budget" : solver.reason();

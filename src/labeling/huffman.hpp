@@ -4,14 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "arrangement.hpp"
+#include "smoothsketch/arrangement.hpp"
 #include "smoothsketch/deadline.hpp"
 
 namespace smoothsketch::labeling {
 
 struct HuffmanResult {
   bool ok = false;
-  std::vector<int> run_label;  // per run
+  std::vector<int> run_label;  // per edge
   std::string reason;          // the deepest violation found when !ok
   Vec2 where;
 };
@@ -21,6 +21,7 @@ struct HuffmanResult {
 // order the walk meets them, pruning on R1, R2, R5 and on curves that do not close. Curves
 // coupled by hidden/hidden crossings are solved together, others independently.
 // `deadline` is polled by the search (LimitError once it passes).
-HuffmanResult solve_labels(const Arrangement& A, long max_steps, const Deadline& deadline = {});
+HuffmanResult solve_labels(const PlanarArrangement& A, int curves, long max_steps,
+                           const Deadline& deadline = {});
 
 }  // namespace smoothsketch::labeling

@@ -2,39 +2,27 @@
 // label_drawing: arrangement -> Huffman labels -> the topology they imply.
 #include "smoothsketch/labeling.hpp"
 #include "bounds.hpp"
+#include "polygon.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "arrangement.hpp"
 #include "huffman.hpp"
+#include "smoothsketch/arrangement.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {
 
 namespace {
 
-using labeling::Arrangement;
-using labeling::Node;
-
 int find(std::vector<int>& p, int x) { return p[x] == x ? x : p[x] = find(p, p[x]); }
-
-std::vector<Vec2> walk_polygon(const Arrangement& A, int w) {
-  std::vector<Vec2> poly;
-  for (int h : A.walks[w]) {
-    auto rp = A.run_points(h / 2);
-    if (h & 1) std::reverse(rp.begin(), rp.end());
-    poly.insert(poly.end(), rp.begin(), rp.end() - 1);
-  }
-  return poly;
-}
 
 // A point well inside a face: the best of a grid of candidates inside the outer walk and
 // outside the holes, by distance to the face boundary.
-Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
+Vec2 face_sample(const PlanarArrangement& A, const PlanarFace& f) {
   std::vector<std::vector<Vec2>> polys;
-  for (int w : f.walks) polys.push_back(walk_polygon(A, w));
+  for (const auto& walk : f.boundary) polys.push_back(walk_polygon(A, walk));
   const auto& outer = polys[0];
   const core_detail::Bounds2 box = core_detail::bounds(outer);
   const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
@@ -45,10 +33,10 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
   for (int iy = 0; iy < g; ++iy)
     for (int ix = 0; ix < g; ++ix) {
       const Vec2 p{x0 + (x1 - x0) * (ix + 0.5) / g, y0 + (y1 - y0) * (iy + 0.5) / g};
-      if (!labeling::point_in_polygon(outer, p)) continue;
+      if (!core_detail::point_in_polygon(outer, p)) continue;
       bool in_hole = false;
       for (size_t k = 1; k < polys.size() && !in_hole; ++k)
-        in_hole = labeling::point_in_polygon(polys[k], p);
+        in_hole = core_detail::point_in_polygon(polys[k], p);
       if (in_hole) continue;
       double d = 1e300;
       for (const auto& poly : polys)
@@ -66,7 +54,7 @@ Vec2 face_sample(const Arrangement& A, const labeling::Face& f) {
 
 int sheets_at(const LabeledDrawing& drawing, Vec2 p) {
   int w = 0;
-  for (const auto& c : drawing.curves) w += labeling::winding_number(c.points, p);
+  for (const auto& c : drawing.curves) w += core_detail::winding_number(c.points, p);
   return 2 * w;
 }
 
@@ -100,61 +88,61 @@ int morse_euler_characteristic(const LabeledDrawing& drawing) {
 }
 
 LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOptions& options) {
-  const Arrangement A = labeling::build_arrangement(
+  const ArrangedDrawing arranged = arrange_inserting_crossings(
       unlabeled, std::sin(options.min_crossing_degrees * 3.14159265358979 / 180));
+  const PlanarArrangement& A = arranged.arrangement;
   options.deadline.check("labeling: arrangement");
   LabelingResult res;
-  res.drawing = A.drawing;
+  res.drawing = arranged.drawing;
   for (const auto& f : A.faces) {
     LabelingFace lf;
     lf.sheets = f.sheets;
-    lf.boundary_walks = static_cast<int>(f.walks.size());
+    lf.boundary_walks = static_cast<int>(f.boundary.size());
     lf.unbounded = f.unbounded;
-    if (options.face_samples && !f.unbounded && !f.walks.empty()) {
+    if (options.face_samples && !f.unbounded && !f.boundary.empty()) {
       options.deadline.poll("labeling: face samples", 64);
       lf.sample = face_sample(A, f);
     }
     res.faces.push_back(lf);
   }
-  res.morse_euler_characteristic = morse_euler_characteristic(A.drawing);
-  const auto h = labeling::solve_labels(A, options.max_search_steps, options.deadline);
+  res.morse_euler_characteristic = morse_euler_characteristic(arranged.drawing);
+  const auto h = labeling::solve_labels(A, static_cast<int>(arranged.drawing.curves.size()),
+                                        options.max_search_steps, options.deadline);
   if (!h.ok) {
     res.reason = h.reason;
     res.where = h.where;
     return res;
   }
   res.consistent = true;
-  for (size_t r = 0; r < A.runs.size(); ++r) {
-    const auto& run = A.runs[r];
-    auto& curve = res.drawing.curves[run.curve];
+  for (size_t r = 0; r < A.edges.size(); ++r) {
+    auto& curve = res.drawing.curves[A.edges[r].curve];
     const int n = static_cast<int>(curve.points.size());
-    for (int i = run.begin;; i = (i + 1) % n) {
-      curve.label[i] = h.run_label[r];
-      if ((i + 1) % n == run.end) break;
-    }
+    const int first = arranged.edge_first_point[r];
+    for (size_t k = 0; k + 1 < A.edges[r].polyline.size(); ++k)
+      curve.label[(first + k) % n] = h.run_label[r];
   }
   // Topology: chi = V - E + F of the coarse panel complex (docs/design.md 6.4) and components by
   // union-find over panels (face, sheet) along the gluings of 6.2.
   const auto sheets = [&](int f) { return A.faces[f].sheets; };
   long V = 0, E = 0, F = 0;
-  for (const Node& node : A.nodes) {
+  for (size_t v = 0; v < A.vertices.size(); ++v) {
     int lo = 1 << 30;
-    for (const auto& p : node.passes)
-      for (int r : {p.run_in, p.run_out})
-        lo = std::min({lo, sheets(A.runs[r].left_face), sheets(A.runs[r].right_face)});
-    if (node.kind == Node::Kind::Crossing)
+    for (const auto& [in, out] : A.strands[v])
+      for (int r : {in, out})
+        lo = std::min({lo, sheets(A.edges[r].left_face), sheets(A.edges[r].right_face)});
+    if (A.vertices[v].kind == PlanarVertex::Kind::Crossing)
       V += lo + 2;
-    else if (node.kind == Node::Kind::Cusp)
+    else if (A.vertices[v].kind == PlanarVertex::Kind::Cusp)
       V += lo;
     else
-      V += sheets(A.runs[node.passes[0].run_out].right_face) + 1;
+      V += sheets(A.edges[A.strands[v][0].second].right_face) + 1;
   }
-  for (const auto& run : A.runs) E += sheets(run.right_face) + 1;
+  for (const auto& run : A.edges) E += sheets(run.right_face) + 1;
   std::vector<int> panel_base(A.faces.size() + 1, 0);
   for (size_t f = 0; f < A.faces.size(); ++f) {
     if (!A.faces[f].unbounded)
       F += static_cast<long>(sheets(static_cast<int>(f))) *
-           (2 - static_cast<int>(A.faces[f].walks.size()));
+           (2 - static_cast<int>(A.faces[f].boundary.size()));
     panel_base[f + 1] =
         panel_base[f] + std::max(0, A.faces[f].unbounded ? 0 : sheets(static_cast<int>(f)));
   }
@@ -164,8 +152,8 @@ LabelingResult label_drawing(const LabeledDrawing& unlabeled, const LabelingOpti
   auto join = [&](int f1, int i1, int f2, int i2) {
     parent[find(parent, panel_base[f1] + i1)] = find(parent, panel_base[f2] + i2);
   };
-  for (size_t r = 0; r < A.runs.size(); ++r) {
-    const auto& run = A.runs[r];
+  for (size_t r = 0; r < A.edges.size(); ++r) {
+    const auto& run = A.edges[r];
     const int d = h.run_label[r], B = run.left_face, Af = run.right_face, n = sheets(Af);
     join(B, d, B, d + 1);
     for (int i = 0; i < d; ++i) join(B, i, Af, i);

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// build_panels: planar graph -> paneling -> extra vertices -> paneling again (paper section 5).
+// build_panels: exact arrangement -> labeling rules -> paneling -> extra vertices -> paneling
+// again (paper section 5).
 #include <cmath>
 
+#include "labeling_rules.hpp"
 #include "paneling.hpp"
-#include "planar_graph.hpp"
+#include "smoothsketch/arrangement.hpp"
 #include "smoothsketch/panels.hpp"
 
 namespace smoothsketch {
@@ -36,7 +38,8 @@ PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions& opt
   // The steps are each near-linear (the arrangement is CGAL's); the deadline is checked between
   // them.
   const Deadline& deadline = options.deadline;
-  panels::PlanarGraph g = panels::build_planar_graph(drawing);
+  PlanarArrangement g = arrange_exactly(drawing);
+  panels::check_labeling_rules(g);
   deadline.check("panels: planar arrangement");
   PanelComplex pc;
   panels::derive_paneling(g, pc);
@@ -45,8 +48,7 @@ PanelComplex build_panels(const LabeledDrawing& drawing, const PanelOptions& opt
     deadline.check("panels: paneling");
     const std::vector<int> split = panels::edges_needing_extra_vertex(pc);
     if (split.empty()) break;
-    for (int e : split)
-      panels::split_edge(g, e, middle_point(g.edges[e]), PlanarVertex::Kind::Extra);
+    for (int e : split) split_edge(g, e, middle_point(g.edges[e]), PlanarVertex::Kind::Extra);
     extra += static_cast<int>(split.size());
     panels::derive_paneling(g, pc);
   }

@@ -28,7 +28,7 @@ int pack(int h, int sheet) { return h * 65536 + sheet; }
 int side_halfedge(int side) { return side / 65536; }
 int side_sheet(int side) { return side % 65536; }
 
-Error vertex_error(const PlanarGraph& g, int v, const std::string& what) {
+Error vertex_error(const PlanarArrangement& g, int v, const std::string& what) {
   const Vec2 p = g.vertices[v].position;
   return Error(what + " at " + g.frame.where(p), g.vertex_origin[v].first,
                g.vertex_origin[v].second, "the labeling is inconsistent");
@@ -36,7 +36,7 @@ Error vertex_error(const PlanarGraph& g, int v, const std::string& what) {
 
 }  // namespace
 
-void derive_paneling(const PlanarGraph& g, PanelComplex& pc) {
+void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
   pc.vertices = g.vertices;
   pc.edges = g.edges;
   pc.faces = g.faces;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The only translation unit of the paneling stage that includes CGAL's arrangement headers.
-#include "arrangement.hpp"
+// The only translation unit that includes CGAL's arrangement headers.
+#include "exact_segments.hpp"
 
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
@@ -12,7 +12,7 @@
 
 #include "smoothsketch/error.hpp"
 
-namespace smoothsketch::panels {
+namespace smoothsketch::arrangement_detail {
 
 namespace {
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
@@ -28,8 +28,8 @@ struct PairHash {
 };
 }  // namespace
 
-Arrangement build_arrangement(const std::vector<Vec2>& points,
-                              const std::vector<std::array<int, 2>>& segments) {
+SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
+                                    const std::vector<std::array<int, 2>>& segments) {
   std::vector<Point> exact;
   exact.reserve(points.size());
   for (Vec2 p : points) exact.emplace_back(p.x, p.y);
@@ -41,7 +41,7 @@ Arrangement build_arrangement(const std::vector<Vec2>& points,
   Arr arr;
   CGAL::insert(arr, curves.begin(), curves.end());
 
-  Arrangement out;
+  SegmentArrangement out;
   std::unordered_map<const void*, int> vid, hid, fid;
   for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
     vid[&*v] = static_cast<int>(out.vertices.size());
@@ -119,4 +119,4 @@ Arrangement build_arrangement(const std::vector<Vec2>& points,
   return out;
 }
 
-}  // namespace smoothsketch::panels
+}  // namespace smoothsketch::arrangement_detail

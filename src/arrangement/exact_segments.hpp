@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The exact planar arrangement of the drawing's segments (CGAL Arrangement_2 over Epeck),
-// exported as plain index-based types so no CGAL header leaks out of arrangement.cpp.
+// exported as plain index-based types so no CGAL header leaks out of exact_segments.cpp.
 #pragma once
 #include <array>
 #include <vector>
 
 #include "smoothsketch/geometry.hpp"
 
-namespace smoothsketch::panels {
+namespace smoothsketch::arrangement_detail {
 
 struct ArrHalfedge {
   int source = -1, target = -1;  // arrangement vertices
@@ -27,7 +27,7 @@ struct ArrFace {
   std::vector<int> ccbs;  // one half-edge per boundary cycle (outer first if bounded)
 };
 
-struct Arrangement {
+struct SegmentArrangement {
   std::vector<ArrVertex> vertices;
   std::vector<ArrHalfedge> halfedges;
   std::vector<ArrFace> faces;
@@ -37,7 +37,7 @@ struct Arrangement {
 
 // Segments are pairs of point indices, directed; they must not overlap (throws
 // smoothsketch::Error naming the two segments otherwise).
-Arrangement build_arrangement(const std::vector<Vec2>& points,
-                              const std::vector<std::array<int, 2>>& segments);
+SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
+                                    const std::vector<std::array<int, 2>>& segments);
 
-}  // namespace smoothsketch::panels
+}  // namespace smoothsketch::arrangement_detail

@@ -1,31 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "planar_graph.hpp"
-
+// The exact builder: CGAL's arrangement of every segment, then its pieces merged into edges
+// between crossings, cusps and artificial vertices.
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <set>
 #include <string>
 
-#include "arrangement.hpp"
+#include "exact_segments.hpp"
+#include "smoothsketch/arrangement.hpp"
 #include "smoothsketch/error.hpp"
 
-namespace smoothsketch::panels {
+namespace smoothsketch {
 
-int halfedge_source(const PlanarGraph& g, int h) {
-  const PlanarEdge& e = g.edges[halfedge_edge(h)];
-  return halfedge_forward(h) ? e.from : e.to;
-}
-int halfedge_target(const PlanarGraph& g, int h) { return halfedge_source(g, h ^ 1); }
-int halfedge_face(const PlanarGraph& g, int h) {
-  const PlanarEdge& e = g.edges[halfedge_edge(h)];
-  return halfedge_forward(h) ? e.left_face : e.right_face;
-}
-Vec2 halfedge_direction(const PlanarGraph& g, int h) {
-  const auto& p = g.edges[halfedge_edge(h)].polyline;
-  const size_t n = p.size();
-  return halfedge_forward(h) ? normalized(p[1] - p[0]) : normalized(p[n - 2] - p[n - 1]);
-}
+using arrangement_detail::arrange_segments;
+using arrangement_detail::ArrHalfedge;
+using arrangement_detail::SegmentArrangement;
 
 namespace {
 
@@ -84,7 +73,7 @@ std::vector<CleanCurve> clean_curves(const LabeledDrawing& d) {
 
 }  // namespace
 
-PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
+PlanarArrangement arrange_exactly(const LabeledDrawing& drawing) {
   if (drawing.curves.empty()) throw Error("the drawing has no contours");
   const std::vector<CleanCurve> curves = clean_curves(drawing);
 
@@ -102,7 +91,7 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
       seg_origin.push_back({static_cast<int>(c), i});
     }
   }
-  const Arrangement arr = build_arrangement(points, segments);
+  const SegmentArrangement arr = arrange_segments(points, segments);
 
   // Each curve as a cycle of arrangement half-edges.
   std::vector<std::vector<int>> cycle(curves.size());
@@ -133,7 +122,7 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
     return Error(what + " at " + drawing.frame.where(p), origin[v].first, origin[v].second, hint);
   };
   // Planar vertices: crossings, cusps, one artificial vertex per loop with neither.
-  PlanarGraph g;
+  PlanarArrangement g;
   g.frame = drawing.frame;
   std::vector<int> planar_of(nv, -1);
   for (int v = 0; v < nv; ++v) {
@@ -248,6 +237,7 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
   for (size_t f = 0; f < arr.faces.size(); ++f) {
     PlanarFace& face = g.faces[f];
     face.unbounded = arr.faces[f].unbounded;
+    if (face.unbounded) g.unbounded_face = static_cast<int>(f);
     for (int h0 : arr.faces[f].ccbs) {
       std::vector<int> walk;
       int h = h0;
@@ -264,10 +254,10 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
   for (int v = 0; v < nv; ++v)
     if (planar_of[v] >= 0)
       for (int h : arr.vertices[v].outgoing) g.outgoing[planar_of[v]].push_back(planar_halfedge(h));
-  // Strands through crossings.
+  // Strands through every vertex.
   g.strands.resize(g.vertices.size());
   for (int v = 0; v < nv; ++v) {
-    if (passes[v].size() != 2) continue;
+    if (planar_of[v] < 0) continue;
     for (const Pass& p : passes[v]) {
       const auto& cy = cycle[p.curve];
       g.strands[planar_of[v]].push_back(
@@ -276,154 +266,11 @@ PlanarGraph build_planar_graph(const LabeledDrawing& drawing) {
   }
 
   // Sheet counts (R0): n(left) = n(right) + 2, outside 0.
-  const int nf = static_cast<int>(g.faces.size());
-  std::vector<std::vector<std::pair<int, int>>> adj(nf);  // (face, delta)
-  for (size_t e = 0; e < g.edges.size(); ++e) {
-    adj[g.edges[e].right_face].push_back({g.edges[e].left_face, +2});
-    adj[g.edges[e].left_face].push_back({g.edges[e].right_face, -2});
-  }
-  std::vector<bool> seen(nf, false);
-  std::deque<int> queue;
-  for (int f = 0; f < nf; ++f)
-    if (g.faces[f].unbounded) {
-      seen[f] = true;
-      g.faces[f].sheets = 0;
-      queue.push_back(f);
-    }
-  while (!queue.empty()) {
-    const int f = queue.front();
-    queue.pop_front();
-    for (auto [h, delta] : adj[f]) {
-      const int n = g.faces[f].sheets + delta;
-      if (!seen[h]) {
-        seen[h] = true;
-        g.faces[h].sheets = n;
-        queue.push_back(h);
-      } else if (g.faces[h].sheets != n)
-        throw Error(
-            "the sheet counts of the regions are inconsistent: the labeling/orientation is "
-            "inconsistent");
-    }
-  }
-  for (size_t e = 0; e < g.edges.size(); ++e) {
-    const PlanarEdge& pe = g.edges[e];
-    const int nl = g.faces[pe.left_face].sheets, nr = g.faces[pe.right_face].sheets;
-    if (nr < 0 || nl < 0)
-      throw Error(
-          "a region has a negative number of surface sheets: the labeling/orientation is "
-          "inconsistent (R0)",
-          pe.curve, -1, "outer contours must run counter-clockwise as seen, holes clockwise");
-    // R1, R2
-    if (pe.visible && pe.label != 0)
-      throw Error("a visible contour edge has label " + std::to_string(pe.label) + " (R1)",
-                  pe.curve);
-    if (!pe.visible && pe.label < 1)
-      throw Error("a hidden contour edge has label " + std::to_string(pe.label) + " (R1)",
-                  pe.curve);
-    if (pe.label < 0 || pe.label > nr)
-      throw Error("label " + std::to_string(pe.label) + " exceeds the " + std::to_string(nr) +
-                      " sheets on the contour's right side (R2)",
-                  pe.curve, -1, "the labeling/orientation is inconsistent");
-  }
-  // R3 at cusps; R4, R5 at crossings.
-  for (size_t v = 0; v < g.vertices.size(); ++v) {
-    const auto oc = g.vertex_origin[v].first,
-               op =
-                   g.vertex_origin[v].second;  // no structured binding: clang 14 cannot capture one
-    auto error_here = [&](const std::string& what) {
-      const Vec2 p = g.vertices[v].position;
-      return Error(what + " at " + g.frame.where(p), oc, op);
-    };
-    if (g.vertices[v].kind == PlanarVertex::Kind::Cusp) {
-      int in = -1, out = -1;
-      for (size_t e = 0; e < g.edges.size(); ++e) {
-        if (g.edges[e].to == static_cast<int>(v)) in = static_cast<int>(e);
-        if (g.edges[e].from == static_cast<int>(v)) out = static_cast<int>(e);
-      }
-      if (std::abs(g.edges[out].label - g.edges[in].label) != 1)
-        throw error_here("the label must change by exactly 1 at a cusp (R3)");
-    } else if (g.vertices[v].kind == PlanarVertex::Kind::Crossing) {
-      const auto s = g.strands[v];
-      // Transversality: the other strand's two half-edges separate this strand's two.
-      const auto& out = g.outgoing[v];
-      auto pos = [&](int h) {
-        return static_cast<int>(std::find(out.begin(), out.end(), h) - out.begin());
-      };
-      const int a_out = pos(2 * s[0].second), a_back = pos(2 * s[0].first + 1);
-      const int b_out = pos(2 * s[1].second), b_back = pos(2 * s[1].first + 1);
-      auto between = [&](int x) {  // strictly ccw-between a_out and a_back
-        return (x - a_out + 4) % 4 < (a_back - a_out + 4) % 4;
-      };
-      if (between(b_out) == between(b_back))
-        throw error_here("two contours touch without crossing");
-      const int d0 = g.edges[s[0].second].label - g.edges[s[0].first].label;
-      const int d1 = g.edges[s[1].second].label - g.edges[s[1].first].label;
-      if (!((d0 == 0 && std::abs(d1) == 2) || (d1 == 0 && std::abs(d0) == 2))) {
-        if (g.edges[s[0].first].visible && g.edges[s[1].first].visible &&
-            g.edges[s[0].second].visible && g.edges[s[1].second].visible)
-          throw error_here(
-              "two visible contours cross (one of them must end in a T-junction there)");
-        throw error_here("at a crossing exactly one contour must change its label, by 2 (R4)");
-      }
-      const int f = d0 == 0 ? 0 : 1;  // the occluder
-      const auto& occ = s[f];
-      const auto& und = s[1 - f];
-      // u goes from the occluder's right to its left iff its outgoing half-edge is ccw-between
-      // the occluder's outgoing and backward half-edges.
-      const int o_out = pos(2 * occ.second), o_back = pos(2 * occ.first + 1),
-                u_out = pos(2 * und.second);
-      const bool right_to_left = (u_out - o_out + 4) % 4 < (o_back - o_out + 4) % 4;
-      const int du = g.edges[und.second].label - g.edges[und.first].label;
-      if (du != (right_to_left ? 2 : -2))
-        throw error_here(
-            "the occluded contour's label must rise by 2 passing from the occluder's right to its "
-            "left and fall by 2 the other way (R4)");
-      if (std::min(g.edges[und.first].label, g.edges[und.second].label) < g.edges[occ.first].label)
-        throw error_here("the occluded contour is labelled in front of its occluder (R5)");
-    }
-  }
+  if (!assign_sheet_counts(g))
+    throw Error(
+        "the sheet counts of the regions are inconsistent: the labeling/orientation is "
+        "inconsistent");
   return g;
 }
 
-int split_edge(PlanarGraph& g, int e, int k, PlanarVertex::Kind kind) {
-  PlanarEdge tail = g.edges[e];
-  PlanarEdge& head = g.edges[e];
-  const int v = static_cast<int>(g.vertices.size());
-  g.vertices.push_back({head.polyline[k], kind});
-  g.vertex_origin.push_back({head.curve, -1});
-  g.strands.emplace_back();
-  const int e2 = static_cast<int>(g.edges.size());
-  tail.polyline.assign(head.polyline.begin() + k, head.polyline.end());
-  tail.from = v;
-  head.polyline.resize(k + 1);
-  head.to = v;
-  g.edges.push_back(tail);
-  g.outgoing.push_back({2 * e2, 2 * e + 1});
-  // The old end vertex's outgoing backward half-edge is now that of e2.
-  for (int& h : g.outgoing[g.edges[e2].to])
-    if (h == 2 * e + 1) {
-      h = 2 * e2 + 1;
-      break;
-    }
-  for (PlanarFace& f : g.faces)
-    for (auto& walk : f.boundary) {
-      std::vector<int> w;
-      for (int h : walk) {
-        if (h == 2 * e) {
-          w.push_back(2 * e);
-          w.push_back(2 * e2);
-        } else if (h == 2 * e + 1) {
-          w.push_back(2 * e2 + 1);
-          w.push_back(2 * e + 1);
-        } else
-          w.push_back(h);
-      }
-      walk = std::move(w);
-    }
-  for (auto& st : g.strands)
-    for (auto& [in, out] : st)
-      if (in == e) in = e2;
-  return v;
-}
-
-}  // namespace smoothsketch::panels
+}  // namespace smoothsketch
