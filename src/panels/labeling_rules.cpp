@@ -40,11 +40,7 @@ void check_labeling_rules(const PlanarArrangement& g) {
       return Error(what + " at " + g.frame.where(p), oc, op);
     };
     if (g.vertices[v].kind == PlanarVertex::Kind::Cusp) {
-      int in = -1, out = -1;
-      for (size_t e = 0; e < g.edges.size(); ++e) {
-        if (g.edges[e].to == static_cast<int>(v)) in = static_cast<int>(e);
-        if (g.edges[e].from == static_cast<int>(v)) out = static_cast<int>(e);
-      }
+      const auto [in, out] = g.strands[v][0];
       if (std::abs(g.edges[out].label - g.edges[in].label) != 1)
         throw error_here("the label must change by exactly 1 at a cusp (R3)");
     } else if (g.vertices[v].kind == PlanarVertex::Kind::Crossing) {
