@@ -43,7 +43,9 @@ struct PipelineOptions {
 
 struct PipelineResult {
   PreparedSketch prepared;
-  Completion completion;  // empty alternatives for closed-stroke drawings
+  // Empty alternatives for closed-stroke drawings; the readings of the directions used, and of
+  // other directions when `alternative` is past those (DirectionReadings::AsNeeded).
+  Completion completion;
   LabeledDrawing labeled;
   PanelComplex panels;
   Embedding embedding;
@@ -63,6 +65,12 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
 PipelineResult run_pipeline_completed(const LabeledDrawing& completed,
                                       const PipelineOptions& options = {});
 
+// Which readings complete_choosing_directions works out.
+enum class DirectionReadings {
+  All,       // those of every direction set tried: the lists of alternatives
+  AsNeeded,  // the chosen directions' own, and the others' only when `alternative` is past them
+};
+
 // complete_drawing, with the directions of the strokes preparation left open chosen by the
 // completions (docs/completion.md, "Readings of other directions"): the undecided open strokes,
 // and the reversible closed ones in drawings without endpoints. A drawing that completes as
@@ -70,9 +78,12 @@ PipelineResult run_pipeline_completed(const LabeledDrawing& completed,
 // reversal wins. The readings of the other directions (up to 4 weighed strokes) follow its
 // readings among the alternatives, by score; each says which strokes it reverses. `sketch`
 // takes the directions of alternative `alternative` (the first when there is no such
-// alternative), and the completion's endpoints and pairs are those of that sketch.
+// alternative), and the completion's endpoints and pairs are those of that sketch. With
+// `AsNeeded`, alternative K is the same reading as with `All`, but the list may stop at the
+// chosen directions' readings (a mesh needs one reading; a list of alternatives needs them all).
 Completion complete_choosing_directions(PreparedSketch& sketch, const CompletionOptions& options,
-                                        int alternative = 0);
+                                        int alternative = 0,
+                                        DirectionReadings readings = DirectionReadings::All);
 
 // The pipeline's deadline for a run starting now: time_limit_seconds plus `cancelled`.
 Deadline pipeline_deadline(const PipelineOptions& options);

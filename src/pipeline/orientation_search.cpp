@@ -4,7 +4,6 @@
 // are listed among the alternatives.
 #include <algorithm>
 #include <iterator>
-#include <optional>
 
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/pipeline.hpp"
@@ -34,18 +33,21 @@ std::vector<int> toggled(std::vector<int> set, const std::vector<int>& strokes) 
   return set;
 }
 
-// The completions of `base` under sets of reversals, each tried once.
+// The completions of `base` under sets of reversals, each tried once per beam width.
 class DirectionTrials {
  public:
   explicit DirectionTrials(const PreparedSketch& base) : base_(base) {}
 
-  // Index of the trial of `flips`, or -1 when those directions have no completion (other
-  // errors propagate).
+  // Index of the trial of `flips`, or -1 when those directions have no completion within
+  // `options.search_rounds` beams (other errors propagate). A completion found once is kept
+  // whatever the beams asked for later.
   int attempt(std::vector<int> flips, const CompletionOptions& options) {
     std::sort(flips.begin(), flips.end());
     for (std::size_t i = 0; i < tried_.size(); ++i)
       if (tried_[i].flips == flips) return static_cast<int>(i);
-    if (std::find(failed_.begin(), failed_.end(), flips) != failed_.end()) return -1;
+    const auto failed = std::find_if(failed_.begin(), failed_.end(),
+                                     [&](const Failed& f) { return f.flips == flips; });
+    if (failed != failed_.end() && failed->rounds >= options.search_rounds) return -1;
     PreparedSketch sketch = flips.empty() ? base_ : reverse_strokes(base_, flips);
     try {
       Completion c = complete_drawing(sketch, options);
@@ -56,7 +58,10 @@ class DirectionTrials {
       }
     } catch (const NotCompletableError&) {
     }
-    failed_.push_back(std::move(flips));
+    if (failed != failed_.end())
+      failed->rounds = options.search_rounds;
+    else
+      failed_.push_back({std::move(flips), options.search_rounds});
     return -1;
   }
   // The better of two trials (-1: none).
@@ -68,9 +73,13 @@ class DirectionTrials {
   std::vector<Tried>& all() { return tried_; }
 
  private:
+  struct Failed {
+    std::vector<int> flips;
+    int rounds;  // the beams it was tried with
+  };
   const PreparedSketch& base_;
   std::vector<Tried> tried_;
-  std::vector<std::vector<int>> failed_;
+  std::vector<Failed> failed_;
 };
 
 bool drawn_as_is(const PreparedSketch& s) {
@@ -104,26 +113,41 @@ std::vector<int> weighed_strokes(const PreparedSketch& sketch) {
   return out;
 }
 
+// A reading that needs a widened beam to be consistent at all is no likely one: one beam.
+CompletionOptions one_beam(const CompletionOptions& options) {
+  CompletionOptions o = options;
+  o.search_rounds = std::min(1, options.search_rounds);
+  return o;
+}
+
 // The trial the rules and the energy choose: the drawing as drawn when it completes so and
 // leaves only open strokes undecided, else the lowest score over the weighed strokes'
 // reversals (a circle inside a circle is a hole or a part in front, whichever is likelier,
-// however it was drawn).
+// however it was drawn). Directions consistent with one beam win over those that need wider
+// beams, which are searched only when no direction set is.
 int choose(DirectionTrials& trials, const PreparedSketch& sketch,
            const CompletionOptions& options) {
-  int chosen = trials.attempt({}, options);
   const std::vector<int> weighed = weighed_strokes(sketch);
   const bool weighs_closed = weighed.size() > sketch.undecided.size();
-  if (chosen >= 0 && drawn_as_is(sketch) && !weighs_closed) return chosen;
-  if (static_cast<int>(weighed.size()) <= kExhaustiveStrokes) {
-    for (const std::vector<int>& flips : subsets({}, weighed))
-      chosen = trials.better(chosen, trials.attempt(flips, options));
+  if (drawn_as_is(sketch) && !weighs_closed) {
+    const int as_drawn = trials.attempt({}, options);
+    if (as_drawn >= 0) return as_drawn;
+  }
+  auto search = [&](const CompletionOptions& o) {
+    int chosen = trials.attempt({}, o);
+    if (static_cast<int>(weighed.size()) <= kExhaustiveStrokes) {
+      for (const std::vector<int>& flips : subsets({}, weighed))
+        chosen = trials.better(chosen, trials.attempt(flips, o));
+      return chosen;
+    }
+    for (int s : weighed) {
+      const std::vector<int> from = chosen >= 0 ? trials.all()[chosen].flips : std::vector<int>{};
+      chosen = trials.better(chosen, trials.attempt(toggled(from, {s}), o));
+    }
     return chosen;
-  }
-  for (int s : weighed) {
-    const std::vector<int> from = chosen >= 0 ? trials.all()[chosen].flips : std::vector<int>{};
-    chosen = trials.better(chosen, trials.attempt(toggled(from, {s}), options));
-  }
-  return chosen;
+  };
+  const int chosen = search(one_beam(options));
+  return chosen >= 0 ? chosen : search(options);
 }
 
 // The chosen trial's readings first (the directions drawn or chosen are the likelier), then
@@ -163,22 +187,25 @@ std::vector<CompletionAlternative> merged_alternatives(std::vector<Tried>& tried
 }  // namespace
 
 Completion complete_choosing_directions(PreparedSketch& sketch, const CompletionOptions& options,
-                                        int alternative) {
+                                        int alternative, DirectionReadings readings) {
   if (sketch.undecided.empty() && sketch.reversible.empty())
     return complete_drawing(sketch, options);
   DirectionTrials trials(sketch);
   const int chosen = choose(trials, sketch, options);
   if (chosen < 0) return complete_drawing(sketch, options);  // throws the rules' choice's reason
+  std::vector<Tried>& tried = trials.all();
+  const int own = static_cast<int>(tried[chosen].completion.alternatives.size());
+  if (readings == DirectionReadings::AsNeeded && alternative < own) {
+    Completion out = std::move(tried[chosen].completion);
+    sketch = std::move(tried[chosen].sketch);
+    return out;
+  }
   // The other readings: every direction of the weighed strokes, when few.
   const std::vector<int> open = weighed_strokes(sketch);
-  // A reading that needs a widened beam to be consistent at all is no likely one: one beam.
-  CompletionOptions one_beam = options;
-  one_beam.search_rounds = 1;
   if (static_cast<int>(open.size()) <= kExhaustiveStrokes)
-    for (const std::vector<int>& flips : subsets(trials.all()[chosen].flips, open))
-      trials.attempt(flips, one_beam);
+    for (const std::vector<int>& flips : subsets(tried[chosen].flips, open))
+      trials.attempt(flips, one_beam(options));
 
-  std::vector<Tried>& tried = trials.all();
   std::vector<int> source;
   std::vector<CompletionAlternative> alternatives =
       merged_alternatives(tried, chosen, std::max(1, options.max_alternatives), source);

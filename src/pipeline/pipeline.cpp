@@ -72,7 +72,9 @@ PipelineResult run_pipeline(const Sketch& sketch, const PipelineOptions& options
     }
     CompletionOptions co = options.completion;
     co.deadline = deadline;
-    r.completion = complete_choosing_directions(r.prepared, co, options.alternative);
+    // The mesh needs only the reading it uses; `complete` and the API list the others.
+    r.completion = complete_choosing_directions(r.prepared, co, options.alternative,
+                                                DirectionReadings::AsNeeded);
     const int n = static_cast<int>(r.completion.alternatives.size());
     if (options.alternative >= n)
       throw Error("there are only " + std::to_string(n) + " completions; there is no completion " +

@@ -3,10 +3,13 @@
 // hole or a part in front, the likelier first, whichever way it was drawn.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
+#include "smoothsketch/sketch.hpp"
 
 using namespace smoothsketch;
 
@@ -87,4 +90,44 @@ TEST(OrientationAlternatives, DirectionsAsDrawnAreNotVariedWhenTheUserKeepsThem)
   EXPECT_TRUE(p.reversible.empty());
   const Completion c = complete_choosing_directions(p, {});
   EXPECT_EQ(c.alternatives.size(), 1u);
+}
+
+TEST(OrientationAlternatives, AMeshWorksOutOnlyTheReadingsItNeeds) {
+  // Alternative K is the same reading either way; for the first, only the chosen directions'
+  // readings are worked out, for one past them every direction's.
+  PreparedSketch all = prepare_sketch(ring(true));
+  const Completion listed = complete_choosing_directions(all, {});
+  ASSERT_EQ(listed.alternatives.size(), 2u);
+  for (int k : {0, 1}) {
+    SCOPED_TRACE(k);
+    PreparedSketch p = prepare_sketch(ring(true));
+    const Completion c = complete_choosing_directions(p, {}, k, DirectionReadings::AsNeeded);
+    ASSERT_EQ(c.alternatives.size(), k == 0 ? 1u : 2u);
+    EXPECT_EQ(c.alternatives[k].genus, listed.alternatives[k].genus);
+    EXPECT_EQ(c.alternatives[k].components, listed.alternatives[k].components);
+    EXPECT_DOUBLE_EQ(c.alternatives[k].score, listed.alternatives[k].score);
+    EXPECT_EQ(c.alternatives[k].reversed_strokes, listed.alternatives[k].reversed_strokes);
+    EXPECT_EQ(signed_area(p.strokes[1].points) > 0, k == 1) << "the reading's directions";
+  }
+}
+
+TEST(OrientationAlternatives, ReadingsDoNotDependOnTheDirectionsTheStrokesWereDrawnIn) {
+  // Two cusp-to-cusp strokes no rule orients. The same drawing cut into pieces, some reversed,
+  // and shuffled has the same readings: directions that need a widened beam to be consistent
+  // at all are no likelier than the ones consistent with one beam.
+  const std::string real = std::string(SMOOTHSKETCH_TEST_DATA) + "/real/";
+  PreparedSketch p = prepare_sketch(read_sketch_file(real + "genus2_05.json"));
+  PreparedSketch q = prepare_sketch(read_sketch_file(real + "genus2_05_scrambled.json"));
+  ASSERT_EQ(p.undecided.size(), 2u);
+  ASSERT_FALSE(stroke_changes(q).reversed.empty());
+  const Completion a = complete_choosing_directions(p, {});
+  const Completion b = complete_choosing_directions(q, {});
+  ASSERT_EQ(b.alternatives.size(), a.alternatives.size());
+  for (std::size_t k = 0; k < a.alternatives.size(); ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(b.alternatives[k].genus, a.alternatives[k].genus);
+    EXPECT_EQ(b.alternatives[k].components, a.alternatives[k].components);
+  }
+  EXPECT_EQ(a.alternatives.front().genus, 2);
+  EXPECT_EQ(a.alternatives.front().components, 1);
 }
