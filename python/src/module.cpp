@@ -3,21 +3,26 @@
 // layer (python/smoothsketch) turns what users pass into the plain arguments taken here.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/map.h>
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "arrays.hpp"
 #include "errors.hpp"
+#include "options.hpp"
 #include "smoothsketch/completion.hpp"
 #include "smoothsketch/mesh_io.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/run_report.hpp"
 #include "smoothsketch/sketch.hpp"
+#include "watched.hpp"
 
 namespace smoothsketch::python {
 
@@ -40,37 +45,13 @@ nb::list strokes_out(Sketch&& sketch) {
   return out;
 }
 
-PrepareOptions::Orient orient_option(const std::string& name) {
-  PrepareOptions::Orient orient;
-  if (!orient_from_name(name, &orient))
-    throw Error("unknown orient '" + name + "'", -1, -1, "use 'infer' or 'keep'");
-  return orient;
-}
-
-struct MeshOptions {
-  double resolution, inflation, smoothing;
-  int subdivisions, alternative;
-  std::string orient, surface;
-  double time_limit;
-  PipelineLimits limits;
-};
-
-PipelineOptions pipeline_options(const MeshOptions& m) {
-  PipelineOptions opt;
-  opt.prepare.orient = orient_option(m.orient);
-  opt.alternative = m.alternative;
-  opt.surface.resolution = m.resolution;
-  opt.surface.inflation = m.inflation;
-  opt.surface.smoothing = m.smoothing;
-  opt.surface.subdivisions = m.subdivisions;
-  if (m.surface != "smooth" && m.surface != "paper")
-    throw Error("unknown surface '" + m.surface + "'", -1, -1, "use 'smooth' or 'paper'");
-  opt.surface.method = m.surface == "paper" ? SurfaceMethod::Paper : SurfaceMethod::Smooth;
-  opt.time_limit_seconds = m.time_limit;
-  opt.limits = m.limits;
-  opt.prepare.max_strokes = m.limits.max_strokes;  // one limit, checked where it applies
-  opt.prepare.max_total_points = m.limits.max_points;
-  return opt;
+// Input strokes the pipeline reversed, and the groups it joined (each in order along it).
+nb::dict stroke_changes_out(const PreparedSketch& prepared) {
+  const StrokeChanges changes = stroke_changes(prepared);
+  nb::dict d;
+  d["reversed_strokes"] = changes.reversed;
+  d["joined_strokes"] = changes.joined;
+  return d;
 }
 
 // One meshing run. The arrays view its mesh; the report is made when asked for (it costs
@@ -80,15 +61,18 @@ struct Run {
   PipelineOptions options;  // the report states them
 };
 
-Run mesh(const StrokesIn& strokes, const MeshOptions& m) {
-  const Sketch sketch = to_sketch(strokes);
-  const PipelineOptions opt = pipeline_options(m);
-  nb::gil_scoped_release unlocked;  // threads mesh drawings in parallel
-  Run run{run_pipeline(sketch, opt), opt};
-  // The report reads neither; they are the run's largest parts after the mesh.
-  run.result.embedding = {};
-  run.result.labeled = {};
-  return run;
+Run mesh(const StrokesIn& strokes, const OptionNumbers& numbers, const OptionChoices& choices) {
+  auto sketch = std::make_shared<const Sketch>(to_sketch(strokes));
+  PipelineOptions opt = pipeline_options(numbers, choices);
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  opt.cancelled = [cancel] { return cancel->load(); };
+  return watched<Run>(opt.time_limit_seconds, cancel, [sketch, opt] {
+    Run run{run_pipeline(*sketch, opt), opt};
+    // The report reads neither; they are the run's largest parts after the mesh.
+    run.result.embedding = {};
+    run.result.labeled = {};
+    return run;
+  });
 }
 
 std::string run_report(const Run& run) {
@@ -96,25 +80,29 @@ std::string run_report(const Run& run) {
   return run_report_json(run.result, run.options).dump();
 }
 
-// Ranked alternatives, each a dict; curves in the drawing's own (screen) coordinates.
+// Ranked alternatives, each a dict; curves in the drawing's own (screen) coordinates, as the
+// strokes are given.
 nb::tuple complete(const StrokesIn& strokes, const std::string& orient, double time_limit) {
-  const Sketch sketch = to_sketch(strokes);
-  PrepareOptions po;
-  po.orient = orient_option(orient);
-  const Deadline deadline(time_limit);
-  po.deadline = deadline;
-  CompletionOptions co;
-  co.deadline = deadline;
-  PreparedSketch prepared;
-  Completion completion;
-  {
-    nb::gil_scoped_release unlocked;
-    prepared = prepare_sketch(sketch, po);
-    completion = complete_choosing_directions(prepared, co);
-  }
+  auto sketch = std::make_shared<const Sketch>(to_sketch(strokes));
+  OptionChoices choices{{"orient", orient}};
+  const PrepareOptions po = pipeline_options({{"time_limit", time_limit}}, choices).prepare;
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  using Completed = std::pair<PreparedSketch, Completion>;
+  Completed done = watched<Completed>(time_limit, cancel, [sketch, po, time_limit, cancel] {
+    const Deadline deadline(time_limit, [cancel] { return cancel->load(); });
+    PrepareOptions p = po;
+    p.deadline = deadline;
+    CompletionOptions co;
+    co.deadline = deadline;
+    Completed out;
+    out.first = prepare_sketch(*sketch, p);
+    out.second = complete_choosing_directions(out.first, co);
+    return out;
+  });
+  const PreparedSketch& prepared = done.first;
   const Frame& frame = prepared.frame;
   nb::list alternatives;
-  for (const CompletionAlternative& a : completion.alternatives) {
+  for (const CompletionAlternative& a : done.second.alternatives) {
     nb::list curves;
     std::vector<Vec2> cusps;
     for (const HiddenPath& path : a.paths) {
@@ -131,9 +119,11 @@ nb::tuple complete(const StrokesIn& strokes, const std::string& orient, double t
     d["euler_characteristic"] = a.euler_characteristic;
     d["hidden_curves"] = curves;
     d["hidden_cusps"] = to_numpy<double, 2>(std::move(cusps));
+    d["reversed_strokes"] = input_strokes(prepared, a.reversed_strokes);
     alternatives.append(d);
   }
-  return nb::make_tuple(alternatives, strokes_out(drawing_as_used(prepared)));
+  return nb::make_tuple(alternatives, strokes_out(drawing_as_used(prepared)),
+                        stroke_changes_out(prepared));
 }
 
 nb::list read_sketch(const std::string& path) { return strokes_out(read_sketch_file(path)); }
@@ -162,27 +152,6 @@ NB_MODULE(_core, m) {
   using namespace smoothsketch::python;
   m.doc() = "The smoothsketch library's entry points (use the smoothsketch package instead).";
   register_error_translator();
-  nb::class_<MeshOptions>(m, "MeshOptions")
-      .def(
-          "__init__",
-          [](MeshOptions* self, double resolution, double inflation, double smoothing,
-             int subdivisions, int alternative, std::string orient, std::string surface,
-             double time_limit, std::size_t max_points, std::size_t max_strokes,
-             std::size_t max_endpoints, std::size_t max_triangles) {
-            new (self) MeshOptions{resolution,
-                                   inflation,
-                                   smoothing,
-                                   subdivisions,
-                                   alternative,
-                                   std::move(orient),
-                                   std::move(surface),
-                                   time_limit,
-                                   {max_points, max_strokes, max_endpoints, max_triangles}};
-          },
-          nb::kw_only(), nb::arg("resolution"), nb::arg("inflation"), nb::arg("smoothing"),
-          nb::arg("subdivisions"), nb::arg("alternative"), nb::arg("orient"), nb::arg("surface"),
-          nb::arg("time_limit"), nb::arg("max_points"), nb::arg("max_strokes"),
-          nb::arg("max_endpoints"), nb::arg("max_triangles"));
   nb::class_<Run>(m, "Run")
       .def_prop_ro(
           "vertices", [](Run& run) { return view_of<double, 3>(run.result.mesh.vertices); },
@@ -190,24 +159,13 @@ NB_MODULE(_core, m) {
       .def_prop_ro(
           "faces", [](Run& run) { return view_of<int, 3>(run.result.mesh.faces); },
           nb::rv_policy::reference_internal)
+      .def("stroke_changes", [](const Run& run) { return stroke_changes_out(run.result.prepared); })
       .def("report", &run_report);
-  m.def("mesh", &mesh, nb::arg("strokes"), nb::arg("options"));
+  m.def("mesh", &mesh, nb::arg("strokes"), nb::arg("numbers"), nb::arg("choices"));
   m.def("complete", &complete, nb::arg("strokes"), nb::arg("orient"), nb::arg("time_limit"));
   m.def("read_sketch", &read_sketch, nb::arg("path"));
   m.def("write_mesh", &write_mesh_file, nb::arg("vertices"), nb::arg("faces"), nb::arg("path"));
   m.attr("__version__") = SMOOTHSKETCH_VERSION;
-  // The library's defaults, which the package's keyword arguments repeat (tested).
-  const PipelineOptions defaults;
-  nb::dict d;
-  d["resolution"] = defaults.surface.resolution;
-  d["inflation"] = defaults.surface.inflation;
-  d["smoothing"] = defaults.surface.smoothing;
-  d["subdivisions"] = defaults.surface.subdivisions;
-  d["alternative"] = defaults.alternative;
-  d["time_limit"] = defaults.time_limit_seconds;
-  d["max_points"] = defaults.limits.max_points;
-  d["max_strokes"] = defaults.limits.max_strokes;
-  d["max_endpoints"] = defaults.limits.max_endpoints;
-  d["max_triangles"] = defaults.limits.max_triangles;
-  m.attr("DEFAULTS") = d;
+  // The options table: mesh()'s keyword arguments are made from it.
+  m.attr("OPTIONS") = option_table();
 }

@@ -45,3 +45,17 @@ def test_closed_strokes_only():
     c = smoothsketch.complete(DATA / "sketches" / "circle.json")
     assert c.best.hidden_curves == [] and c.best.hidden_cusps.shape == (0, 2)
     assert (c.best.genus, c.best.components) == (0, 1)
+
+
+def test_hidden_curves_lie_over_the_mesh(bean):
+    # Drawing coordinates (y down), as the strokes: the mesh's vertex (x, y, z) lies over the
+    # drawing point (x, -y), so every hidden point has the surface right behind or before it.
+    c = smoothsketch.complete(bean)
+    m = smoothsketch.mesh(bean)
+    over = m.vertices[:, :2] * np.array([1.0, -1.0])
+    size = np.ptp(over, axis=0).max()
+    points = np.concatenate(c.best.hidden_curves + [c.best.hidden_cusps])
+    for p in points:
+        assert np.linalg.norm(over - p, axis=1).min() < 0.02 * size
+    # Not so in the mesh's own frame: the bean lies below the screen's x axis there.
+    assert np.linalg.norm(m.vertices[:, :2] - points[0], axis=1).min() > 0.1 * size

@@ -87,10 +87,12 @@ def test_limits_name_the_keyword_argument(bean):
 
 def test_time_limit_is_honoured(bean):
     with pytest.raises(smoothsketch.LimitError) as caught:
-        smoothsketch.mesh(bean, time_limit=1e-4)
+        smoothsketch.mesh(bean, resolution=8, time_limit=0.1)
     assert "time_limit" in caught.value.hint
-    with pytest.raises(smoothsketch.LimitError):
-        smoothsketch.complete(bean, time_limit=1e-6)
+    # Below the options table's least time limit, as the CLI's --time-limit.
+    for call in (smoothsketch.mesh, smoothsketch.complete):
+        with pytest.raises(smoothsketch.InputError, match=r"time_limit must be in \[0.1, 3600\]"):
+            call(bean, time_limit=1e-4)
 
 
 def test_alternative_out_of_range(bean):

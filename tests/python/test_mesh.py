@@ -81,10 +81,42 @@ def test_options_change_the_mesh(bean):
     assert depth(round_) > 1.5 * depth(flat)
 
 
-def test_keyword_defaults_are_the_librarys():
+def test_keywords_are_the_option_table():
+    # The command line's options, by name, with the library's defaults: made from one table.
     signature = inspect.signature(smoothsketch.mesh).parameters
-    for name, value in _core.DEFAULTS.items():
-        assert signature[name].default == value, name
+    table = {o["name"]: o for o in _core.OPTIONS}
+    assert [n for n in signature if n != "strokes"] == list(table)
+    for name, spec in table.items():
+        assert signature[name].kind == inspect.Parameter.KEYWORD_ONLY
+        assert signature[name].default == spec["default"], name
+        assert name in smoothsketch.mesh.__doc__
+    assert {"resolution", "time_limit", "orient", "surface", "max_points"} <= set(table)
+
+
+def test_every_default_given_by_name_gives_the_default_mesh(bean):
+    defaults = {n: p.default for n, p in inspect.signature(smoothsketch.mesh).parameters.items()
+                if n != "strokes"}
+    m = smoothsketch.mesh(bean, **defaults)
+    reference = smoothsketch.mesh(bean)
+    np.testing.assert_array_equal(m.faces, reference.faces)
+    np.testing.assert_array_equal(m.vertices, reference.vertices)
+
+
+@pytest.mark.parametrize("spec", _core.OPTIONS, ids=[o["name"] for o in _core.OPTIONS])
+def test_values_the_table_refuses_name_the_keyword(bean, spec):
+    name = spec["name"]
+    bad = ["no such name", 1.0] if "choices" in spec else [spec["max"] + 1, spec["min"] - 1, "1"]
+    if spec.get("integer"):
+        bad.append(spec["min"] + 0.5)
+    for value in bad:
+        with pytest.raises(smoothsketch.InputError) as caught:
+            smoothsketch.mesh(bean, **{name: value})
+        assert str(caught.value).startswith(name + " ")
+
+
+def test_an_unknown_keyword_is_a_type_error(bean):
+    with pytest.raises(TypeError, match="'resolutoin'"):
+        smoothsketch.mesh(bean, resolutoin=2)
 
 
 def test_save_writes_the_mesh(bean, tmp_path):

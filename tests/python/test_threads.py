@@ -1,11 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Meshing releases the GIL: threads mesh drawings at once, each result as when run alone."""
+"""Meshing releases the GIL: threads mesh drawings at once, each result as when run alone; the
+time limit and Ctrl-C end a call whatever the stage."""
 
+import os
+import signal
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import pytest
 
 import smoothsketch
 from conftest import DATA
@@ -47,3 +51,24 @@ def test_python_runs_while_a_thread_meshes():
         time.sleep(0.001)
     worker.join()
     assert longest_pause < 0.5 * span["seconds"], (longest_pause, span)
+
+
+def test_the_time_limit_ends_the_call():
+    # A run far longer than the limit: the call raises at the limit (the watchdog raises even
+    # where a stage does not poll), naming the keyword to raise.
+    start = time.perf_counter()
+    with pytest.raises(smoothsketch.LimitError) as caught:
+        smoothsketch.mesh(DATA / "sketches" / "bean.json", resolution=8, time_limit=0.5)
+    assert time.perf_counter() - start < 10
+    assert "time limit of 0.5 s" in str(caught.value) and "time_limit" in caught.value.hint
+
+
+def test_ctrl_c_interrupts_a_mesh():
+    # Without the watchdog the interrupt would wait for the whole run (over a minute).
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        smoothsketch.mesh(DATA / "sketches" / "bean.json", resolution=8, time_limit=600)
+    timer.join()
+    assert time.perf_counter() - start < 10
