@@ -23,21 +23,23 @@ T watched(double seconds, const std::shared_ptr<std::atomic<bool>>& cancel,
           std::function<T()> work) {
   auto task = std::make_shared<std::packaged_task<T()>>(std::move(work));
   std::future<T> result = task->get_future();
-  std::thread([task] { (*task)(); }).detach();
+  std::thread worker([task] { (*task)(); });
   const Deadline limit(seconds);
   for (;;) {
-    std::future_status status;
+    bool done;
     {
       nanobind::gil_scoped_release unlocked;
-      status = result.wait_for(std::chrono::milliseconds(20));
+      done = result.wait_for(std::chrono::milliseconds(20)) == std::future_status::ready;
+      // Joined, not left to end alone: the next call's thread then takes over its allocator
+      // arena instead of growing a new one (about 2 ms of page faults on the bean).
+      if (done) worker.join();
     }
-    if (status == std::future_status::ready) return result.get();
-    if (PyErr_CheckSignals() != 0) {
+    if (done) return result.get();
+    const bool interrupted = PyErr_CheckSignals() != 0;
+    if (interrupted || limit.expired()) {
       *cancel = true;
-      throw nanobind::python_error();
-    }
-    if (limit.expired()) {
-      *cancel = true;
+      worker.detach();
+      if (interrupted) throw nanobind::python_error();
       limit.check("the package's watchdog");
     }
   }
