@@ -1,14 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's own surface chain (section 6), for reproducing it: from the topological
 // embedding itself, isotropic remeshing (Kobbelt et al. 2000, CGAL's), ten Taubin lambda/mu
-// steps, mass-spring inflation at a constant pressure, optional anisotropic smoothing; visible
-// contour vertices move in z only. Nothing keeps the sheets apart: like the paper's, the
-// result may intersect itself (the report counts where).
+// steps, mass-spring inflation at a constant pressure relaxed to its balance, optional
+// anisotropic smoothing; visible contour vertices move in z only. Nothing keeps the sheets
+// apart: like the paper's, the result may intersect itself (the report counts where).
 #include "paper_surface.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "paper_inflation.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "surface_steps.hpp"
 
@@ -18,12 +20,8 @@ namespace {
 // Remeshing target in the normalized frame (drawing fitted in [-1, 1]^2), over the resolution.
 constexpr double kPaperTarget = 0.04;
 constexpr int kPaperRemeshIterations = 3;
-// The paper's constants are not published. Pressure: this many times the one that balances
-// the smoothed mesh as it is, for this many steps: less leaves the outline a sharp rim, more
-// swells the body past its outline (docs/surface.md); a fixed pressure has no stable balance,
-// so the step count, not convergence, ends it.
-constexpr double kPaperPressure = 4.0;
-constexpr int kPaperInflationSteps = 150;
+// A vertex this far past the drawn outline (over the remeshing target) has left it.
+constexpr double kOutlineMargin = 0.5;
 }  // namespace
 
 TriMesh paper_surface(const Embedding& e, const SurfaceOptions& o, SurfaceReport& rep) {
@@ -51,12 +49,10 @@ TriMesh paper_surface(const Embedding& e, const SurfaceOptions& o, SurfaceReport
   const NeighbourAverage avg = neighbour_average(m, edge_table(m), mask);
   const int iters = static_cast<int>(std::lround(10 * o.smoothing));
   if (iters > 0) taubin_smooth(m, mask, avg, iters);
-  InflateOptions io;
-  io.pressure =
-      kPaperPressure * std::max(o.inflation, 0.0) * equilibrium_pressure(m, mask, avg, false);
-  io.max_steps = kPaperInflationSteps;
-  io.deadline = o.deadline;
-  if (io.pressure > 0) rep.spring_steps = mass_spring_inflate(m, mask, avg, io);
+  const double target = kPaperTarget / std::max(o.resolution, 0.1);
+  const DrawnRegion region(e.mesh, kOutlineMargin * target);
+  rep.spring_steps =
+      inflate_within_outline(m, mask, avg, region, std::max(o.inflation, 0.0), o.deadline).steps;
   if (o.anisotropic_iterations > 0) anisotropic_smooth(m, mask, o.anisotropic_iterations);
   rep.stage_ms["smooth"] = ms();
   rep.self_intersections = static_cast<int>(self_intersecting_pairs(m, 100000).size());

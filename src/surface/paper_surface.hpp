@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's surface chain (SurfaceMethod::Paper), private to the surface stage.
 #pragma once
 #include "smoothsketch/embedding.hpp"

@@ -4,7 +4,11 @@
 // drawings (pipeline_check.hpp), so a smooth, embedded, well-fitting mesh on every one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "pipeline/pipeline_check.hpp"
 #include "smoothsketch/sketch.hpp"
@@ -42,4 +46,32 @@ TEST(PipelineEndpoints, PaperSurfaceOnTheBeanIsClosedGenusZero) {
   EXPECT_EQ(t.components, 1);
   EXPECT_GT(t.signed_volume, 0);
   EXPECT_GT(r.surface.spring_steps, 0);
+}
+
+// The paper's chain relaxes to a balance that stays on the drawing: on a thin tube (the snake)
+// every vertex lies over the drawn band, near its strokes. A pressure past the widest part's
+// balance swells it into balls far outside the outline (0.2 of the drawing's diagonal away).
+TEST(PipelineEndpoints, PaperSurfaceOnATubeStaysOverTheDrawing) {
+  const Sketch sketch = corpus("sketches/snake.json");
+  PipelineOptions o;
+  o.time_limit_seconds = 300;
+  o.surface.method = SurfaceMethod::Paper;
+  const PipelineResult r = run_pipeline(sketch, o);
+  std::vector<Vec2> drawn;  // in the output frame, (x, -y_screen)
+  for (const Stroke& s : sketch.strokes)
+    for (const Vec2& p : s.points) drawn.push_back({p.x, -p.y});
+  Vec2 lo = drawn.front(), hi = drawn.front();
+  for (const Vec2& p : drawn) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  const double diagonal = std::hypot(hi.x - lo.x, hi.y - lo.y);
+  double farthest = 0;
+  for (const Vec3& v : r.mesh.vertices) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : drawn) nearest = std::min(nearest, std::hypot(v[0] - p.x, v[1] - p.y));
+    farthest = std::max(farthest, nearest);
+  }
+  EXPECT_LT(farthest, 0.05 * diagonal);
+  EXPECT_EQ(mesh_topology(r.mesh).genus, 0);
 }
