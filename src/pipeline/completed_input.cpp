@@ -30,6 +30,16 @@ void check_structure(const LabeledDrawing& d) {
       if (i < 0 || i >= n)
         throw Error(where("lists crossing " + std::to_string(i) + " of its " + std::to_string(n) +
                           " points"));
+    for (int i = 0; i < n; ++i) {
+      const int next = (i + 1) % n;
+      if (k.points[i] != k.points[next]) continue;
+      // Input points are y up; the place is said in the drawing's own frame (y down).
+      char place[96];
+      std::snprintf(place, sizeof place, "(%.1f, %.1f)", k.points[i].x, -k.points[i].y);
+      throw Error(where("has a zero-length segment: points " + std::to_string(i) + " and " +
+                        std::to_string(next) + " are both at " + place),
+                  -1, i, "move one of the two points, or drop the repeated one");
+    }
   }
 }
 

@@ -135,3 +135,20 @@ TEST(PipelineCompleted, MalformedCurvesAreRefusedBeforeAnyGeometry) {
   EXPECT_THROW(run_pipeline_completed(d, slow_ok()), Error);
   EXPECT_THROW(run_pipeline_completed(LabeledDrawing{}, slow_ok()), Error);
 }
+
+TEST(PipelineCompleted, AZeroLengthSegmentIsInvalidInputNamingTheCurveAndThePlace) {
+  LabeledDrawing d = read_labeled_drawing_json(text_of("completed/bean.json"));
+  d.curves[0].points[kHiddenCusp + 1] = d.curves[0].points[kHiddenCusp];
+  try {
+    run_pipeline_completed(d, slow_ok());
+    FAIL() << "a zero-length segment was accepted";
+  } catch (const NotCompletableError& e) {
+    FAIL() << "refused as not completable, not as invalid input: " << e.what();
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("curve 0 has a zero-length segment: points 184 and 185 are both at ("),
+              std::string::npos)
+        << m;
+    EXPECT_EQ(e.point(), kHiddenCusp);
+  }
+}

@@ -14,4 +14,4 @@ add_test(NAME web_api COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/api.te
 set_tests_properties(web_api PROPERTIES ENVIRONMENT "${web_env}" TIMEOUT 180)
 add_test(NAME web_e2e COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.test.mjs)
 # Alone: a headless browser with software WebGL wants both cores.
-set_tests_properties(web_e2e PROPERTIES ENVIRONMENT "${web_env}" TIMEOUT 400 RUN_SERIAL TRUE)
+set_tests_properties(web_e2e PROPERTIES ENVIRONMENT "${web_env}" TIMEOUT 600 RUN_SERIAL TRUE)

@@ -329,6 +329,19 @@ test('randomly edited completed drawings are meshed or refused with a reason, ne
   assert.ok(counts[200] > 10 && counts[422] > 10, `edits meshed and refused: ${JSON.stringify(counts)}`);
 });
 
+// Malformed completed drawings are bad input (400) naming the curve and the place, as bad
+// strokes are; only hidden contours that cannot be labeled are 422.
+test('a completed drawing with a zero-length segment is invalid input naming the curve and the place', async () => {
+  const d = JSON.parse(readFileSync(join(repo, 'tests', 'data', 'completed', 'bean.json'), 'utf8'));
+  d.curves[0].points[185] = d.curves[0].points[184]; // a hidden point dragged onto its neighbour
+  const e = assertJsonError(await post('/api/mesh?fit=none', JSON.stringify(d)), [400], 'invalid_input');
+  assert.match(e.message, /curve 0 has a zero-length segment: points 184 and 185 are both at \(-?[\d.]+, -?[\d.]+\)/);
+  assert.equal(e.point, 184);
+  const few = structuredClone(d);
+  few.curves[0] = { points: few.curves[0].points.slice(0, 2), visible: [false, false], label: [1, 1] };
+  assert.match(assertJsonError(await post('/api/mesh?fit=none', JSON.stringify(few)), [400], 'invalid_input').message, /curve 0 has fewer than 3 points/);
+});
+
 test('a newer request from the same page cancels the older one (409 superseded)', async () => {
   const body = example('torus_front');
   const first = post('/api/mesh?session=apitest&seq=1', body);

@@ -48,8 +48,11 @@ export class CanvasView {
     this.canvas.width = Math.max(1, Math.round(r.width * dpr));
     this.canvas.height = Math.max(1, Math.round(r.height * dpr));
     this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    // A fitted drawing stays fitted as the canvas changes size (a phone turned, panes stacked).
-    if (this.fitted) this.fit(); else this.render();
+    // A fitted drawing stays fitted as the canvas changes width (a phone turned, panes stacked);
+    // its height follows the footer's messages and pictures, which must not move the drawing
+    // under the pen (a hidden cusp being dragged when an error appears).
+    const widthChanged = r.width !== this.fittedWidth;
+    if (this.fitted && widthChanged) this.fit(); else this.render();
   }
 
   // Fit the current strokes into the canvas (after loading a file or an example).
@@ -57,6 +60,7 @@ export class CanvasView {
     const b = bounds(this.model.strokes);
     const r = this.canvas.getBoundingClientRect();
     this.fitted = Number.isFinite(b.x0);
+    this.fittedWidth = r.width;
     if (!Number.isFinite(b.x0) || r.width === 0) { this.view = { s: 1, ox: 0, oy: 0 }; return this.render(); }
     const w = Math.max(b.x1 - b.x0, 1), h = Math.max(b.y1 - b.y0, 1);
     const s = 0.8 * Math.min(r.width / w, r.height / h);

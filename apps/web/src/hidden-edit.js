@@ -85,10 +85,13 @@ export function hiddenCuspPoints(curves) {
   return out;
 }
 
-// smoothsketch-completed JSON (docs/formats.md) in drawing units, y up, as /api/mesh reads it.
-export function completedJson(curves) {
+// smoothsketch-completed JSON (docs/formats.md) in drawing units, y up, as /api/mesh and
+// `mesh COMPLETED.json` read it; `strokes` (the drawing as drawn, y down) rides along in saved
+// files so that opening one restores the strokes too (readers of the format ignore it).
+export function completedJson(curves, strokes = null) {
   return JSON.stringify({
     format: 'smoothsketch-completed', version: 1, coords: 'world-y-up',
     curves: curves.map((c) => ({ points: c.points.map(([x, y]) => [x, -y]), visible: c.visible, label: c.label, cusps: c.cusps || [] })),
+    ...(strokes ? { strokes } : {}),
   });
 }

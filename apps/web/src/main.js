@@ -24,6 +24,7 @@ const SESSION = Math.random().toString(36).slice(2, 12);
 // `edit`: hidden contours edited by hand ({strokes, curves}), meshed instead of the server's
 // completion while the drawing is the one they were edited on.
 const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [], edit: null };
+let openedEdit = null;
 window.smoothsketch = { model, canvasView, meshView, state };
 
 // Previews mesh at most at this resolution (cost grows with its square); exports use the slider's.
@@ -146,7 +147,7 @@ async function run() {
   }
   const strokes = model.strokes;
   const edit = currentEdit();
-  const body = edit ? completedJson(edit.curves) : JSON.stringify(model.toJSON());
+  const body = edit ? completedJson(meshedCurves(edit)) : JSON.stringify(model.toJSON());
   if (body.length > server.maxBodyBytes) {
     // Not sent: the server would refuse it after a long upload.
     showError({ info: { kind: 'too_large', message: `This drawing is ${(body.length / 1048576).toFixed(1)} MiB, larger than the server accepts (${(server.maxBodyBytes / 1048576).toFixed(3).replace(/\.?0+$/, '')} MiB).`, hint: 'Delete or simplify the longest strokes.' } });
@@ -170,7 +171,7 @@ async function run() {
       // The server's relabeling of the edit (crossings, labels); the strokes' arrows stay as
       // the completion had them.
       const overlay = { ...m.overlay, strokes: state.overlay?.strokes ?? [] };
-      state.edit = { strokes, curves: overlay.curves };
+      state.edit = { strokes, curves: overlay.curves, meshed: meshedCurves(edit) };
       state.overlay = canvasView.overlay = overlay;
     } else {
       state.overlay = canvasView.overlay = m.overlay;
@@ -180,15 +181,21 @@ async function run() {
     document.body.classList.remove('stale');
     showReport(m.report);
     updateExport();
-    if (canvasView.releasedAt != null) {
-      // Where the time went since the pen was lifted (marks set on the way: request sent,
-      // headers in, reply parsed), for the end-to-end test's report.
-      const since = (name) => Math.round((performance.getEntriesByName(name).at(-1)?.startTime ?? NaN) - canvasView.releasedAt);
-      state.releaseToMeshMs = performance.now() - canvasView.releasedAt;
-      state.releaseTimeline = { request: since('mesh:request'), headers: since('mesh:headers'), parsed: since('mesh:parsed'), shown: Math.round(state.releaseToMeshMs) };
+    // Where the time went since the pen was lifted (marks set on the way: request sent, headers
+    // in, reply parsed, handed to WebGL, the frame that draws it), for the end-to-end test.
+    const released = canvasView.releasedAt;
+    canvasView.releasedAt = null;
+    const since = (name) => Math.round((performance.getEntriesByName(name).at(-1)?.startTime ?? NaN) - released);
+    const timeline = released == null ? null : { request: since('mesh:request'), headers: since('mesh:headers'), parsed: since('mesh:parsed'), handed: Math.round(performance.now() - released) };
+    meshView.afterDraw(() => {
+      if (generation !== state.generation) return;
+      state.drawnGeneration = generation;
+      state.releaseTimeline = timeline;
+      state.releaseToMeshMs = timeline ? (timeline.drawn = performance.now() - released) : null;
+      // The frame after (software WebGL may still be rasterizing the one that drew the mesh).
+      if (timeline) requestAnimationFrame(() => { timeline.nextFrame = Math.round(performance.now() - released); });
       performance.clearMarks();
-      canvasView.releasedAt = null;
-    }
+    });
     // The fit figures follow on the same reply.
     m.rest.then(({ fit }) => {
       if (generation !== state.generation || state.report !== m.report) return;
@@ -246,7 +253,8 @@ async function run() {
 
 // While the pen moves, the drawing with the stroke so far is completed now and then (one
 // request at a time, the newest stroke), so the hidden contours follow the pen.
-const live = { inFlight: false, pending: null, controller: null };
+const live = { inFlight: false, pending: null, controller: null, refused: null };
+window.smoothsketch.live = live;
 canvasView.onLiveStroke = (stroke) => {
   live.pending = stroke;
   if (!live.inFlight) sendLive();
@@ -262,10 +270,20 @@ async function sendLive() {
     const c = await requester.completeOnce(body, params(), live.controller.signal);
     if (canvasView.live) {
       canvasView.liveOverlay = c.overlay;
+      live.refused = null;
+      setStatus('Drawing… the hidden contours follow the pen.');
       canvasView.render();
     }
-  } catch {
-    // A drawing half drawn is often not completable yet: keep the last hidden contours.
+  } catch (e) {
+    // A drawing half drawn is often not completable yet (a stroke not yet at its T-junction):
+    // hidden contours of an earlier pen position would no longer be true, so the finished
+    // strokes' own are shown, and the status says why nothing follows the pen.
+    if (canvasView.live && !isAbort(e) && e.info) {
+      canvasView.liveOverlay = null;
+      live.refused = explain(e.info, model.strokes).text;
+      setStatus(`Drawing… no hidden contours for the drawing so far yet: ${live.refused}`);
+      canvasView.render();
+    }
   } finally {
     live.inFlight = false;
     if (live.pending && canvasView.live) setTimeout(sendLive, LIVE_INTERVAL_MS);
@@ -275,6 +293,7 @@ const LIVE_INTERVAL_MS = 120;
 function stopLive() {
   live.controller?.abort();
   live.pending = null;
+  live.refused = null;
   canvasView.liveOverlay = null;
 }
 
@@ -292,6 +311,12 @@ model.onChange(() => {
   canvasView.overlay = provisional;
   canvasView.reversed = new Set();
   dropEdit();
+  if (openedEdit) {
+    // A file with edited hidden contours was opened: they belong to its strokes.
+    state.edit = { strokes: model.strokes, curves: openedEdit };
+    openedEdit = null;
+    $('reset-hidden').hidden = false;
+  }
   setAlternatives([]);        // so did the ranked completions
   state.report = null;
   updateExport();
@@ -302,7 +327,11 @@ model.onChange(() => {
 });
 
 // Hidden contours the user dragged: meshed as edited until the drawing or the completion changes.
+// `openedEdit`: the curves of an opened completed file, taken up by the load's change.
 function currentEdit() { return state.edit && state.edit.strokes === model.strokes ? state.edit : null; }
+// The curves the shown mesh was made from (`curves` are the server's relabeling of them, with
+// crossings as points, which the handles drag): sent again, exported and saved.
+function meshedCurves(edit) { return edit.meshed ?? edit.curves; }
 function dropEdit() {
   state.edit = state.lastGoodEdit = null;
   $('reset-hidden').hidden = true;
@@ -378,8 +407,10 @@ function updateExport() {
 }
 
 // --- files ---------------------------------------------------------------------------
-function loadStrokes(strokes) {
+function loadStrokes(strokes, curves = null) {
+  openedEdit = curves;
   model.load(strokes);
+  openedEdit = null;
   canvasView.fit();
 }
 
@@ -389,7 +420,7 @@ function readInWorker(file) {
     const worker = new Worker('open-worker.js', { type: 'module' });
     worker.onmessage = ({ data }) => {
       worker.terminate();
-      if (data.error) reject(new Error(data.error)); else resolve(data.strokes);
+      if (data.error) reject(new Error(data.error)); else resolve(data);
     };
     worker.onerror = (e) => { worker.terminate(); reject(new Error(e.message || 'could not read the file')); };
     worker.postMessage(file);
@@ -408,7 +439,8 @@ $('open').onchange = async (e) => {
       const sketch = await requester.convert(text, 'image/svg+xml'); // the library's SVG reader
       loadStrokes(parseSketchJson(JSON.stringify(sketch)));
     } else {
-      loadStrokes(await readInWorker(file));
+      const { strokes, curves } = await readInWorker(file);
+      loadStrokes(strokes, curves);
     }
     setStatus(`Opened ${file.name}`);
     nameDrawing(file.name);
@@ -416,7 +448,13 @@ $('open').onchange = async (e) => {
     showError({ info: { message: `${file.name}: ${err.info?.message || err.message}` } });
   }
 };
-$('save-json').onclick = () => download(new Blob([JSON.stringify(model.toJSON())], { type: 'application/json' }), 'sketch.json');
+// With edited hidden contours the completed drawing is saved (what `mesh FILE` and the page's
+// Open read back), the strokes with it.
+$('save-json').onclick = () => {
+  const edit = currentEdit();
+  const text = edit ? completedJson(meshedCurves(edit), model.toJSON().strokes) : JSON.stringify(model.toJSON());
+  download(new Blob([text], { type: 'application/json' }), edit ? 'sketch.completed.json' : 'sketch.json');
+};
 $('save-svg').onclick = () => download(new Blob([sketchToSvg(model.strokes)], { type: 'image/svg+xml' }), 'sketch.svg');
 
 for (const b of document.querySelectorAll('button.export')) {
@@ -426,7 +464,7 @@ for (const b of document.querySelectorAll('button.export')) {
     setStatus(`Exporting ${format.toUpperCase()}…`, true);
     try {
       const edit = currentEdit();
-      const body = edit ? completedJson(edit.curves) : JSON.stringify(model.toJSON());
+      const body = edit ? completedJson(meshedCurves(edit)) : JSON.stringify(model.toJSON());
       const { blob } = await requester.exportMesh(body, params(true), format);
       download(blob, `smoothsketch.${format}`);
       setStatus(`Exported smoothsketch.${format} (${blob.size} bytes)`);

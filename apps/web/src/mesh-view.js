@@ -38,6 +38,8 @@ export class MeshView {
     this.scene.add(warm);
     this.renderer.compile(this.scene, this.camera);
     this.renderer.render(this.scene, this.camera); // software WebGL compiles at the first draw
+    this.frameRequested = false;
+    this.drawnCallbacks = [];
     this.scene.remove(warm);
     warm.geometry.dispose();
     new ResizeObserver(() => this.resize()).observe(container);
@@ -136,15 +138,31 @@ export class MeshView {
     this.render();
   }
 
+  // Drawn once at the next frame however often asked: a new mesh used to be drawn three times
+  // (clear, contours, view), and with software WebGL each draw of the bean costs a few hundred ms.
   render() {
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => this.draw());
+  }
+
+  draw() {
+    this.frameRequested = false;
     this.light.position.copy(this.camera.position).add(new THREE.Vector3(0.3, 0.6, 0).multiplyScalar(this.camera.position.length() * 0.3));
     this.renderer.render(this.scene, this.camera);
     this.triangles = this.renderer.info.render.triangles;
+    for (const f of this.drawnCallbacks.splice(0)) f();
+  }
+
+  // Calls f once the next frame's draw has been issued (the mesh set before it is in that frame).
+  afterDraw(f) {
+    this.drawnCallbacks.push(f);
+    this.render();
   }
 
   // Fraction of pixels that differ from the background: proof that the mesh was drawn.
   coverage() {
-    this.render();
+    this.draw();
     const gl = this.renderer.getContext();
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     const px = new Uint8Array(w * h * 4);
