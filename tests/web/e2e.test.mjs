@@ -47,7 +47,7 @@ after(async () => {
 
 // Replays a polyline as one mouse stroke, fitted into the drawing canvas.
 // `pauses`: [{fraction, then}] runs each `then()` with the pen still down that far along the stroke.
-async function drawWithMouse(points, pauses = []) {
+async function drawWithMouse(points, pauses = [], steps = 2) {
   const box = await page.locator('#sketch').boundingBox();
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   for (const [x, y] of points) { x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y); }
@@ -59,7 +59,7 @@ async function drawWithMouse(points, pauses = []) {
   for (const [i, p] of points.entries()) {
     if (i === 0) continue;
     const [x, y] = map(p);
-    await page.mouse.move(x, y, { steps: 2 });
+    await page.mouse.move(x, y, { steps });
     for (const pause of pauses) if (i === Math.round(pause.fraction * (points.length - 1))) await pause.then();
   }
   await page.mouse.up();
@@ -137,6 +137,7 @@ test('at start an example is loaded, named and meshed; Export needs a mesh', asy
   await page.waitForFunction(() => window.smoothsketch.model.strokes.length > 0, null, { timeout: MESH_TIMEOUT });
   const r = await waitForMesh(0);
   assertClosedMesh(r, 0);
+  assert.equal(await page.locator('#view-empty').isVisible(), false, 'the empty-pane note covers the mesh');
   assert.equal(await page.locator('#drawing-name').innerText(), 'bean');
   assert.equal(await page.locator('#gallery').inputValue(), 'examples/bean.json', 'the gallery forgot the loaded example');
   assert.equal(await page.locator('button.export[data-format="glb"]').isDisabled(), false, 'Export is disabled with a mesh shown');
@@ -157,6 +158,7 @@ test('at start an example is loaded, named and meshed; Export needs a mesh', asy
   assert.match(await page.locator('#shortcuts').textContent(), /Ctrl.*undo/);
   await clearDrawing();
   assert.equal(await page.locator('button.export[data-format="glb"]').isDisabled(), true, 'Export is enabled with nothing to export');
+  assert.ok(await page.locator('#view-empty').isVisible(), 'the empty 3D pane does not say what will appear there');
   assert.equal(await page.locator('#gallery').inputValue(), '');
 });
 
@@ -304,6 +306,10 @@ test('a bean drawn with the mouse: hidden contour while drawing, overlay, closed
   writeFileSync(join(outDir, 'bean.report.json'), JSON.stringify(r.report, null, 1));
 });
 
+// More than twice as many runnable threads as cores (the machine is shared): time bounds are
+// then judged looser, and the tests say so.
+const overloaded = () => loadavg()[0] > 2 * availableParallelism();
+
 // Where the time went from the pen's release to the mesh, measured in the page.
 function timelineText(r) {
   const tl = r.timeline;
@@ -315,12 +321,12 @@ function timelineText(r) {
 // does in about a millisecond). The machine is shared, so the best of a few releases counts.
 test('release -> mesh within 300 ms on the bean (best of up to 4 releases)', async (t) => {
   const bean = JSON.parse(readFileSync(join(repo, 'examples', 'bean.json'), 'utf8')).strokes[0].points;
-  const BOUND_MS = 300, TRIES = 4, OVERLOADED_PER_CORE = 2;
+  const BOUND_MS = 300, TRIES = 4;
   const figures = [];
   for (let k = 0; k < TRIES && !(Math.min(...figures) <= BOUND_MS); k++) {
     await clearDrawing();
     const g = await generation();
-    await drawWithMouse(bean);
+    await drawWithMouse(bean, [], 1);
     const r = await waitForMesh(g);
     assertClosedMesh(r, 0);
     figures.push(r.releaseToMeshMs);
@@ -328,13 +334,12 @@ test('release -> mesh within 300 ms on the bean (best of up to 4 releases)', asy
     writeFileSync(join(outDir, 'bean.release-to-mesh.txt'), `${r.releaseToMeshMs}\n${JSON.stringify(r.timeline)}\n`);
   }
   const best = Math.min(...figures);
-  const perCore = loadavg()[0] / availableParallelism();
-  t.diagnostic(`bean: release -> mesh best ${Math.round(best)} ms of ${figures.map(Math.round).join(', ')}`);
   // Past twice as many runnable threads as cores every stage waits its turn (server, page and
-  // software WebGL alike): then the figures are reported and the bound is not judged.
-  if (best > BOUND_MS && perCore > OVERLOADED_PER_CORE)
-    return t.skip(`the machine is overloaded (load average ${loadavg()[0].toFixed(1)} on ${availableParallelism()} cores): best ${Math.round(best)} ms, not judged`);
-  assert.ok(best <= BOUND_MS, `release -> mesh ${figures.map(Math.round).join(', ')} ms: none within ${BOUND_MS} ms`);
+  // software WebGL alike): then the bound is judged four times looser, and the test says so.
+  const bound = overloaded() ? 4 * BOUND_MS : BOUND_MS;
+  t.diagnostic(`bean: release -> mesh best ${Math.round(best)} ms of ${figures.map(Math.round).join(', ')}` +
+    (bound > BOUND_MS ? `; the machine is overloaded (load average ${loadavg()[0].toFixed(1)} on ${availableParallelism()} cores): judged against ${bound} ms, not ${BOUND_MS}` : ''));
+  assert.ok(best <= bound, `release -> mesh ${figures.map(Math.round).join(', ')} ms: none within ${bound} ms`);
 });
 
 // The hidden cusp's handle (drawing units and canvas pixels) and a fingerprint of the mesh shown.
@@ -545,7 +550,9 @@ test('a 200,000-point stroke is opened off the main thread and thinned; frames a
   assertClosedMesh(r, 0);
   assert.ok(kept < 5000, `the stroke kept ${kept} points`);
   // Parsing and thinning on the main thread took about a second; drawing 200,000 points, a minute.
-  assert.ok(before < 250, `a frame took ${before.toFixed(0)} ms while the file was read and drawn`);
+  const bound = overloaded() ? 250 : 100;
+  if (bound > 100) t.diagnostic(`the machine is overloaded (load average ${loadavg()[0].toFixed(1)} on ${availableParallelism()} cores): frames judged against ${bound} ms, not 100`);
+  assert.ok(before < bound, `a frame took ${before.toFixed(0)} ms while the file was read and drawn`);
 });
 
 test('at 390 px wide the panes stack and nothing scrolls sideways', async () => {
@@ -567,10 +574,11 @@ test('gallery examples: the page snapping feedback agrees with the T-junctions a
   for (const name of ['snake', 'leg_front', 'torus_swallowtail', 'torus_sphere', 'bean']) {
     const g = await generation();
     await page.selectOption('#gallery', `examples/${name}.json`);
-    // The completion answer is enough here (it comes before the mesh); a newer load supersedes the mesh.
+    // The completion's own answer is enough here (the mesh's overlay may come first on a slow
+    // machine, without the ranked alternatives); a newer load supersedes the mesh.
     await page.waitForFunction((gen) => {
       const s = window.smoothsketch.state;
-      return s.generation > gen && (s.overlay || s.error);
+      return s.generation > gen && (s.completedGeneration === s.generation || s.error);
     }, g, { timeout: MESH_TIMEOUT });
     const r = await page.evaluate(() => ({ error: window.smoothsketch.state.error, overlay: window.smoothsketch.state.overlay, page: window.smoothsketch.canvasView.endpointStats }));
     assert.equal(r.error, null, `${name}: ${r.error?.message}`);
@@ -579,7 +587,7 @@ test('gallery examples: the page snapping feedback agrees with the T-junctions a
     assert.ok(r.overlay.hidden_segments > 0, `${name}: no hidden contour`);
     // Alternatives in plain words, not energies.
     const options = await page.locator('#alternative option').allInnerTexts();
-    for (const o of options) assert.match(o, /^(best|\d+: (one body|with (a|\w+) holes?|\w+ bodies(, .*)?))$/, `${name}: alternative "${o}"`);
+    for (const o of options) assert.match(o, /^(best|\d+: (one body|with (a|\w+) holes?|\w+ bodies(, [^,]*)?)(, other hidden contours)?)$/, `${name}: alternative "${o}"`);
     if (name === 'torus_sphere') assert.ok(options.some((o) => /hole/.test(o)) && options.some((o) => /bodies/.test(o)), `${name}: ${options}`);
   }
   await page.screenshot({ path: join(outDir, 'gallery-bean.png') });
@@ -594,10 +602,13 @@ test('alternatives as small pictures in plain words; picking "with a hole" meshe
     words: b.querySelector('span').textContent, visible: b.querySelectorAll('svg path.visible').length, hidden: b.querySelectorAll('svg path.hidden').length, chosen: b.classList.contains('chosen') })));
   assert.ok(pictures.length >= 2, `the oblique torus shows ${pictures.length} completion pictures`);
   for (const p of pictures) {
-    assert.match(p.words, /^\d+: (one body|with (a|\w+) holes?|\w+ bodies(, .*)?)$/);
+    assert.match(p.words, /^\d+: (one body|with (a|\w+) holes?|\w+ bodies(, [^,]*)?)(, other hidden contours)?$/);
     assert.ok(p.visible > 0 && p.hidden > 0, `picture "${p.words}" lacks its visible or hidden contours`);
   }
   assert.ok(pictures[0].chosen, 'the best completion is not marked as chosen');
+  // A second picture with the first one's words says what differs.
+  const plain = pictures.map((p) => p.words.replace(/^\d+: /, ''));
+  plain.forEach((w, i) => assert.ok(!plain.slice(0, i).includes(w) || /other hidden contours/.test(w), `picture ${i + 1} repeats "${w}"`));
   const torus = pictures.findIndex((p) => /with a hole/.test(p.words));
   assert.ok(torus > 0, `no "with a hole" picture: ${pictures.map((p) => p.words)}`);
   g = await generation();

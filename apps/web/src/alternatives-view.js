@@ -14,6 +14,18 @@ export function shapeWords({ genus, components }) {
   return components === 1 ? `with ${holes}` : `${bodies}, ${holes}`;
 }
 
+// Each alternative's words; a repeat of an earlier one's says that only the hidden contours
+// differ (two captions alike would not tell the pictures apart).
+export function alternativeWords(alternatives) {
+  const seen = new Set();
+  return alternatives.map((a) => {
+    const words = shapeWords(a);
+    const repeat = seen.has(words);
+    seen.add(words);
+    return repeat ? `${words}, other hidden contours` : words;
+  });
+}
+
 // An SVG of one alternative's completed curves (drawing frame, y down), fitted into W x H.
 export function thumbnail(curves) {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
@@ -47,13 +59,14 @@ export function thumbnail(curves) {
 
 // Fills `container` with one button per alternative; `onPick(i)` when one is chosen.
 export function showAlternatives(container, alternatives, selected, onPick) {
+  const words = alternativeWords(alternatives);
   container.replaceChildren(...(alternatives.length > 1 ? alternatives : []).map((a, i) => {
     const b = document.createElement('button');
     b.className = 'alt' + (i === selected ? ' chosen' : '');
     b.title = `completion ${i + 1}: genus ${a.genus}, ${a.components} part(s), energy ${a.energy.toFixed(2)}`;
     b.setAttribute('aria-pressed', String(i === selected));
     const caption = document.createElement('span');
-    caption.textContent = `${i + 1}: ${shapeWords(a)}`;
+    caption.textContent = `${i + 1}: ${words[i]}`;
     b.append(thumbnail(a.overlay?.curves || []), caption);
     b.onclick = () => onPick(i);
     return b;

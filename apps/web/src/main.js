@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The page: wires the drawing model, the 2D canvas, the 3D view and the server together.
-import { showAlternatives, shapeWords } from './alternatives-view.js';
+import { alternativeWords, showAlternatives } from './alternatives-view.js';
 import { Requester, isAbort } from './api.js';
 import { CanvasView } from './canvas-view.js';
 import { download, parseSketchJson, readFile, sketchToSvg } from './files.js';
@@ -104,10 +104,11 @@ function setAlternatives(alts) {
   const sel = $('alternative');
   const current = sel.value;
   state.alternatives = alts;
+  const words = alternativeWords(alts);
   sel.replaceChildren(...(alts.length ? alts : [null]).map((a, i) => {
     const o = document.createElement('option');
     o.value = String(i);
-    o.textContent = a ? `${i + 1}: ${shapeWords(a)}` : 'best';
+    o.textContent = a ? `${i + 1}: ${words[i]}` : 'best';
     if (a) o.title = `genus ${a.genus}, ${a.components} part(s), completion energy ${a.energy.toFixed(2)}`;
     return o;
   }));
@@ -136,6 +137,7 @@ async function run() {
     state.overlay = null;
     canvasView.overlay = null;
     meshView.clear();
+    $('view-empty').hidden = false;
     document.body.classList.remove('stale');
     updateExport();
     clearError();
@@ -178,6 +180,7 @@ async function run() {
       canvasView.reversed = new Set(m.report.reversed_strokes || []);
     }
     meshView.setMesh(m.mesh.vertices, m.mesh.faces, strokes);
+    $('view-empty').hidden = true;
     document.body.classList.remove('stale');
     showReport(m.report);
     updateExport();
@@ -208,6 +211,7 @@ async function run() {
   const completeRound = edit ? Promise.resolve() : requester.complete(body, tagged, signal).then((c) => {
     if (generation !== state.generation) return;
     completed = true;
+    state.completedGeneration = generation;
     state.overlay = c.overlay;
     canvasView.overlay = c.overlay;
     canvasView.reversed = new Set(c.reversed_strokes || []);
