@@ -21,10 +21,10 @@ fetch('api/health').then((r) => r.json()).then((h) => { if (h.max_body_bytes > 0
 const SESSION = Math.random().toString(36).slice(2, 12);
 
 // What the page knows about the latest round (also read by the end-to-end test).
-// `edit`: hidden contours edited by hand ({strokes, curves}), meshed instead of the server's
-// completion while the drawing is the one they were edited on.
+// `edit`: hidden contours edited by hand ({strokes, curves, meshed}), meshed instead of the
+// server's completion while the drawing is the one they were edited on.
 const state = { generation: 0, meshGeneration: 0, busy: false, report: null, overlay: null, error: null, alternatives: [], edit: null };
-let openedEdit = null;
+let openedEdit = null; // the curves of a completed file being opened (see currentEdit)
 window.smoothsketch = { model, canvasView, meshView, state };
 
 // Previews mesh at most at this resolution (cost grows with its square); exports use the slider's.
@@ -285,7 +285,7 @@ async function sendLive() {
     if (canvasView.live && !isAbort(e) && e.info) {
       canvasView.liveOverlay = null;
       live.refused = explain(e.info, model.strokes).text;
-      setStatus(`Drawing… no hidden contours for the drawing so far yet: ${live.refused}`);
+      setStatus(`Drawing… no hidden contours for the drawing so far yet. ${live.refused}`);
       canvasView.render();
     }
   } finally {
@@ -330,8 +330,8 @@ model.onChange(() => {
   canvasView.render();
 });
 
-// Hidden contours the user dragged: meshed as edited until the drawing or the completion changes.
-// `openedEdit`: the curves of an opened completed file, taken up by the load's change.
+// Hidden contours the user dragged (or a completed file brought, taken up by the load's change):
+// meshed as edited until the drawing or the completion changes.
 function currentEdit() { return state.edit && state.edit.strokes === model.strokes ? state.edit : null; }
 // The curves the shown mesh was made from (`curves` are the server's relabeling of them, with
 // crossings as points, which the handles drag): sent again, exported and saved.
