@@ -279,7 +279,7 @@ test('a bean drawn with the mouse: hidden contour while drawing, overlay, closed
         return cv.live && l.refused && !cv.liveOverlay && { status: document.getElementById('status').textContent, hidden: cv.overlayStats.hiddenSegments };
       }, null, { timeout: 20000 }).then((h) => h.jsonValue()).catch(() => null);
     } },
-    { fraction: 0.965, then: async () => { live.push(await liveHidden()); } },
+    { fraction: 0.975, then: async () => { live.push(await liveHidden()); } },
     { fraction: 0.995, then: async () => {
       live.push(await liveHidden());
       await page.screenshot({ path: join(outDir, 'bean-live.png') });
