@@ -20,6 +20,18 @@ namespace smoothsketch {
 namespace {
 using eval::PixelFrame;
 
+// A face is front-facing where its unit normal's z exceeds this: one seen edge-on is not.
+constexpr double kFacingZ = 1e-9;
+// A contour sample is hidden only by a face nearer than the median edge plus this fraction of
+// the drawing's diagonal, so the faces around the contour do not hide it.
+constexpr double kOcclusionSlack = 1e-3;
+// The smallest cell of the sample grids (output units): positive however fine the raster.
+constexpr double kMinGridCell = 1e-12;
+// A face seen edge-on (projected area below this fraction of its squared edges) hides nothing.
+constexpr double kEdgeOnArea = 1e-12;
+// A sample on a face's edge is not hidden by that face: only samples this far inside are.
+constexpr double kStrictlyInside = 1e-9;
+
 struct WorldStroke {
   std::vector<Vec2> p;  // world (x, -y_screen)
   bool closed = false;
@@ -210,10 +222,14 @@ std::vector<double> nearest_distances(const std::vector<Vec2>& from, const std::
         visit(cx, cy);
         continue;
       }
-      for (int x = std::max(cx - r, 0); x <= std::min(cx + r, gw - 1); ++x)
-        visit(x, cy - r), visit(x, cy + r);
-      for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, gh - 1); ++y)
-        visit(cx - r, y), visit(cx + r, y);
+      for (int x = std::max(cx - r, 0); x <= std::min(cx + r, gw - 1); ++x) {
+        visit(x, cy - r);
+        visit(x, cy + r);
+      }
+      for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, gh - 1); ++y) {
+        visit(cx - r, y);
+        visit(cx + r, y);
+      }
     }
     out[i] = best;
   }
@@ -232,7 +248,9 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
     mx = std::max(mx, n[i]);
     within += n[i] <= 0.01;
   }
-  s.mean = sum / n.size(), s.max = mx, s.p95 = percentile(n, 95),
+  s.mean = sum / n.size();
+  s.max = mx;
+  s.p95 = percentile(n, 95);
   s.within_1pct = double(within) / n.size();
   s.valid = true;
   return s;
@@ -240,10 +258,10 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
 
 }  // namespace
 
-FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOptions& o) {
+FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOptions& options) {
   FitReport r;
   r.topology = mesh_topology(mesh);
-  if (o.self_intersections) {
+  if (options.self_intersections) {
     try {
       r.self_intersections = static_cast<int>(self_intersecting_pairs(mesh).size());
     } catch (const Error&) {
@@ -253,9 +271,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   const std::vector<WorldStroke> strokes = world_strokes(sketch);
   Vec2 dmin = strokes[0].p[0], dmax = dmin;
   for (const auto& s : strokes)
-    for (const Vec2& p : s.p)
-      dmin = {std::min(dmin.x, p.x), std::min(dmin.y, p.y)},
+    for (const Vec2& p : s.p) {
+      dmin = {std::min(dmin.x, p.x), std::min(dmin.y, p.y)};
       dmax = {std::max(dmax.x, p.x), std::max(dmax.y, p.y)};
+    }
   double diag = norm(dmax - dmin);
   if (diag <= 0) diag = 1;
   r.diagonal = diag;
@@ -266,13 +285,14 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
 
   // Frame: union of drawing and mesh bounding boxes, clamped to 2 drawing sizes around it.
   Vec2 lo = dmin, hi = dmax;
-  for (const Vec3& v : mesh.vertices)
-    lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1])},
+  for (const Vec3& v : mesh.vertices) {
+    lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1])};
     hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1])};
+  }
   const double size = std::max(dmax.x - dmin.x, dmax.y - dmin.y);
   lo = {std::max(lo.x, dmin.x - 2 * size), std::max(lo.y, dmin.y - 2 * size)};
   hi = {std::min(hi.x, dmax.x + 2 * size), std::min(hi.y, dmax.y + 2 * size)};
-  const PixelFrame fr(lo.x, lo.y, hi.x, hi.y, o.raster);
+  const PixelFrame fr(lo.x, lo.y, hi.x, hi.y, options.raster);
   r.raster_w = fr.W;
   r.raster_h = fr.H;
   const std::vector<char> region = drawing_region(strokes, tj, fr, &r.outer_region_covered);
@@ -287,8 +307,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   for (size_t i = 0; i < cov.size(); ++i) {
     inter += region[i] && cov[i];
     uni += region[i] || cov[i];
-    nreg += region[i], ncov += cov[i], cov_out += cov[i] && !region[i],
-        reg_unc += region[i] && !cov[i];
+    nreg += region[i];
+    ncov += cov[i];
+    cov_out += cov[i] && !region[i];
+    reg_unc += region[i] && !cov[i];
   }
   r.iou = uni ? double(inter) / uni : 0.0;
   r.mesh_outside_drawing = double(cov_out) / std::max(1L, ncov);
@@ -336,7 +358,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     const double sgn = dir(e[0]) != dir(e[1]) ? 1.0 : -1.0;
     const double z0 = fn[e[0]][2] / std::max(fnl[e[0]], kNonZero),
                  z1 = sgn * fn[e[1]][2] / std::max(fnl[e[1]], kNonZero);
-    if ((z0 > 1e-9) != (z1 > 1e-9)) contour.push_back({a, b});
+    if ((z0 > kFacingZ) != (z1 > kFacingZ)) contour.push_back({a, b});
     if (fnl[e[0]] > 0 && fnl[e[1]] > 0) {
       const double c = std::clamp(
           sgn *
@@ -353,7 +375,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   // Visible contour samples: every 0.5 px, hidden when a face not touching the edge covers
   // the sample more than tol nearer.
   const double spacing = 0.5 / fr.scale;
-  const double tol = med_edge + 1e-3 * diag;
+  const double tol = med_edge + kOcclusionSlack * diag;
   struct Sample {
     Vec3 p;
     int a, b;
@@ -373,11 +395,14 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   }
   std::vector<Vec2> visible;
   if (!samples.empty()) {
-    const double cell = std::max(spacing * 8, 1e-12);
+    const double cell = std::max(spacing * 8, kMinGridCell);
     double gx = samples[0].p[0], gy = samples[0].p[1], gx1 = gx, gy1 = gy;
-    for (const Sample& s : samples)
-      gx = std::min(gx, s.p[0]), gy = std::min(gy, s.p[1]), gx1 = std::max(gx1, s.p[0]),
+    for (const Sample& s : samples) {
+      gx = std::min(gx, s.p[0]);
+      gy = std::min(gy, s.p[1]);
+      gx1 = std::max(gx1, s.p[0]);
       gy1 = std::max(gy1, s.p[1]);
+    }
     gx -= cell;
     gy -= cell;
     const int GW = static_cast<int>((gx1 - gx) / cell) + 2,
@@ -395,7 +420,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
       const Vec3 u = sub(P1, P0), v = sub(P2, P0);
       const double scale =
           u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      if (!(std::abs(ar) > 1e-12 * scale)) continue;
+      if (!(std::abs(ar) > kEdgeOnArea * scale)) continue;
       const int x0 = std::clamp(
           static_cast<int>(std::floor((std::min({P0[0], P1[0], P2[0]}) - gx) / cell)), 0, GW - 1);
       const int x1 = std::clamp(
@@ -415,7 +440,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
             const double w1 =
                 ((P0[0] - P2[0]) * (py - P2[1]) - (P0[1] - P2[1]) * (px - P2[0])) / ar;
             const double w2 = 1 - w0 - w1;
-            if (!(w0 > 1e-9 && w1 > 1e-9 && w2 > 1e-9)) continue;
+            if (!(w0 > kStrictlyInside && w1 > kStrictlyInside && w2 > kStrictlyInside)) continue;
             const double z = w0 * P0[2] + w1 * P1[2] + w2 * P2[2];
             if (!(z > s.p[2] + tol)) continue;
             if (t[0] == s.a || t[1] == s.a || t[2] == s.a || t[0] == s.b || t[1] == s.b ||
@@ -436,7 +461,7 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     if (s.closed) stroke_len += norm(s.p.front() - s.p.back());
   }
   if (!visible.empty() && !drawn.empty()) {
-    const double cell = std::max(8 * spacing, 1e-12);
+    const double cell = std::max(8 * spacing, kMinGridCell);
     r.drawing_to_mesh = stats(nearest_distances(drawn, visible, cell), diag);
     r.mesh_to_drawing = stats(nearest_distances(visible, drawn, cell), diag);
   }
@@ -470,7 +495,10 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   r.min_angle_median = percentile(min_angle, 50);
   r.min_angle_p5 = percentile(min_angle, 5);
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
-  for (const Vec3& v : mesh.vertices) zmin = std::min(zmin, v[2]), zmax = std::max(zmax, v[2]);
+  for (const Vec3& v : mesh.vertices) {
+    zmin = std::min(zmin, v[2]);
+    zmax = std::max(zmax, v[2]);
+  }
   r.z_extent = mesh.vertices.empty() ? 0 : zmax - zmin;
   {
     std::vector<char> outside(region.size());
@@ -517,60 +545,6 @@ Sketch load_sketch_for_eval(const std::string& path) {
     s.strokes.push_back(out);
   }
   return s;
-}
-
-std::string fit_report_json(const FitReport& report, int indent) {
-  auto dist = [](const DistanceStats& d) {
-    nlohmann::json j;
-    if (!d.valid)
-      return nlohmann::json{
-          {"mean", nullptr}, {"p95", nullptr}, {"max", nullptr}, {"within_1pct", 0.0}};
-    j["mean"] = d.mean;
-    j["p95"] = d.p95;
-    j["max"] = d.max;
-    j["within_1pct"] = d.within_1pct;
-    return j;
-  };
-  const MeshTopology& t = report.topology;
-  nlohmann::json j;
-  j["validity"] = {{"vertices", t.vertices},
-                   {"faces", t.faces},
-                   {"edges", t.edges},
-                   {"boundary_edges", t.boundary_edges},
-                   {"nonmanifold_edges", t.nonmanifold_edges},
-                   {"inconsistently_oriented_edges", t.misoriented_edges},
-                   {"closed", t.closed()},
-                   {"edge_manifold", t.edge_manifold()},
-                   {"consistently_oriented", t.oriented()},
-                   {"signed_volume", t.signed_volume},
-                   {"outward_normals", t.signed_volume > 0},
-                   {"components", t.components},
-                   {"genus", t.genus}};
-  j["self_intersections"] = {{"intersecting_pairs", report.self_intersections}};
-  j["silhouette"] = {{"iou", report.iou},
-                     {"mesh_outside_drawing_frac", report.mesh_outside_drawing},
-                     {"drawing_uncovered_frac", report.drawing_uncovered},
-                     {"raster", {report.raster_w, report.raster_h}},
-                     {"outer_region_covered", report.outer_region_covered}};
-  j["contours"] = {{"contour_edges", report.contour_edges},
-                   {"drawing_to_mesh", dist(report.drawing_to_mesh)},
-                   {"mesh_to_drawing", dist(report.mesh_to_drawing)},
-                   {"visible_length_ratio", report.visible_length_ratio}};
-  j["quality"] = {
-      {"dihedral_deg",
-       {{"median", report.dihedral_median},
-        {"p95", report.dihedral_p95},
-        {"p99", report.dihedral_p99},
-        {"max", report.dihedral_max},
-        {"frac_gt_30", report.dihedral_frac_gt_30}}},
-      {"min_angle_deg", {{"median", report.min_angle_median}, {"p5", report.min_angle_p5}}},
-      {"z_extent", report.z_extent},
-      {"inscribed_radius", report.inscribed_radius},
-      {"roundness", report.roundness}};
-  j["sketch_info"] = {{"tjunctions", report.tjunctions},
-                      {"cusps", report.cusps},
-                      {"bbox_diagonal", report.diagonal}};
-  return j.dump(indent);
 }
 
 }  // namespace smoothsketch

@@ -9,7 +9,9 @@ namespace smoothsketch::eval {
 PixelFrame::PixelFrame(double xmin, double ymin, double xmax, double ymax, int long_side,
                        double margin) {
   const double w = xmax - xmin, h = ymax - ymin;
-  const double size = std::max({w, h, 1e-12});
+  // A positive size for a drawing that is a point, so the scale stays finite.
+  constexpr double kSmallestSize = 1e-12;
+  const double size = std::max({w, h, kSmallestSize});
   const double pad = margin * size;
   x0 = xmin - pad;
   y1 = ymax + pad;
@@ -25,7 +27,7 @@ std::vector<char> coverage(const std::vector<std::array<Vec2, 3>>& tris, int W, 
   std::vector<char> m(static_cast<size_t>(W) * H, 0);
   for (const auto& t : tris) {
     const double area = cross(t[1] - t[0], t[2] - t[0]);
-    if (std::abs(area) < 1e-12) continue;
+    if (std::abs(area) < kDegenerateArea) continue;
     const double mnx = std::min({t[0].x, t[1].x, t[2].x}), mxx = std::max({t[0].x, t[1].x, t[2].x});
     const double mny = std::min({t[0].y, t[1].y, t[2].y}), mxy = std::max({t[0].y, t[1].y, t[2].y});
     const int ix0 = std::clamp(static_cast<int>(std::ceil(mnx - 0.5)), 0, W),
@@ -38,7 +40,8 @@ std::vector<char> coverage(const std::vector<std::array<Vec2, 3>>& tris, int W, 
         const double w0 = cross(t[2] - t[1], c - t[1]) / area,
                      w1 = cross(t[0] - t[2], c - t[2]) / area;
         const double w2 = 1 - w0 - w1;
-        if (w0 >= -1e-9 && w1 >= -1e-9 && w2 >= -1e-9) m[static_cast<size_t>(y) * W + x] = 1;
+        if (w0 >= -kEdgeSlack && w1 >= -kEdgeSlack && w2 >= -kEdgeSlack)
+          m[static_cast<size_t>(y) * W + x] = 1;
       }
   }
   return m;
@@ -74,7 +77,10 @@ std::vector<int> label_components(const std::vector<char>& img, int W, int H, in
       for (const auto& q : nb) {
         if (q[0] < 0 || q[0] >= W || q[1] < 0 || q[1] >= H) continue;
         const int qi = q[1] * W + q[0];
-        if (!img[qi] && !lab[qi]) lab[qi] = next, stack.push_back(qi);
+        if (!img[qi] && !lab[qi]) {
+          lab[qi] = next;
+          stack.push_back(qi);
+        }
       }
     }
   }
@@ -138,7 +144,8 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
   std::vector<double> f, d;
   std::vector<int> fi, di;
   for (int x = 0; x < W; ++x) {
-    f.assign(H, inf), fi.assign(H, -1);
+    f.assign(H, inf);
+    fi.assign(H, -1);
     for (int y = 0; y < H; ++y)
       if (seed[static_cast<size_t>(y) * W + x]) {
         f[y] = 0;
@@ -150,7 +157,8 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
       coli[static_cast<size_t>(y) * W + x] = di[y];
     }
   }
-  d2.assign(col.size(), inf), nearest.assign(col.size(), -1);
+  d2.assign(col.size(), inf);
+  nearest.assign(col.size(), -1);
   for (int y = 0; y < H; ++y) {
     f.assign(col.begin() + static_cast<long>(y) * W, col.begin() + static_cast<long>(y + 1) * W);
     fi.assign(coli.begin() + static_cast<long>(y) * W, coli.begin() + static_cast<long>(y + 1) * W);
@@ -162,8 +170,8 @@ void distance_transform(const std::vector<char>& seed, int W, int H, std::vector
   }
 }
 
-std::vector<Vec2> resample_polyline(const std::vector<Vec2>& in, bool closed, double spacing) {
-  std::vector<Vec2> p = in;
+std::vector<Vec2> resample_polyline(const std::vector<Vec2>& points, bool closed, double spacing) {
+  std::vector<Vec2> p = points;
   if (closed && !p.empty()) p.push_back(p.front());
   std::vector<double> s(p.size(), 0.0);
   for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + norm(p[i] - p[i - 1]);

@@ -36,8 +36,10 @@ Polyline resample(const Polyline& p, bool closed, double spacing, int min_points
   const int n = static_cast<int>(p.size());
   if (n < 2) return p;
   const double L = length(p, closed);
-  // Number of segments of the result.
-  int segs = std::max(1, static_cast<int>(std::ceil(L / spacing - 1e-9)));
+  // Number of segments of the result; a length a whole number of spacings up to rounding gets
+  // no extra segment.
+  constexpr double kRoundingSlack = 1e-9;
+  int segs = std::max(1, static_cast<int>(std::ceil(L / spacing - kRoundingSlack)));
   segs = std::max(segs, closed ? min_points : min_points - 1);
   const double h = L / segs;
   Polyline out;
@@ -99,11 +101,11 @@ double unsigned_area(const Polyline& p) {
   return 0.5 * a;
 }
 
-bool inside(const Polyline& poly, Vec2 q) {
+bool inside(const Polyline& polygon, Vec2 q) {
   bool in = false;
-  const int n = static_cast<int>(poly.size());
+  const int n = static_cast<int>(polygon.size());
   for (int i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2 a = poly[i], b = poly[j];
+    const Vec2 a = polygon[i], b = polygon[j];
     if ((a.y > q.y) != (b.y > q.y)) {
       const double x = a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x);
       if (q.x < x) in = !in;
