@@ -336,7 +336,7 @@ test('release -> mesh within 300 ms on the bean (best of up to 4 releases)', asy
   const best = Math.min(...figures);
   // Past twice as many runnable threads as cores every stage waits its turn (server, page and
   // software WebGL alike): then the bound is judged four times looser, and the test says so.
-  const bound = overloaded() ? 4 * BOUND_MS : BOUND_MS;
+  const bound = best > BOUND_MS && overloaded() ? 4 * BOUND_MS : BOUND_MS;
   t.diagnostic(`bean: release -> mesh best ${Math.round(best)} ms of ${figures.map(Math.round).join(', ')}` +
     (bound > BOUND_MS ? `; the machine is overloaded (load average ${loadavg()[0].toFixed(1)} on ${availableParallelism()} cores): judged against ${bound} ms, not ${BOUND_MS}` : ''));
   assert.ok(best <= bound, `release -> mesh ${figures.map(Math.round).join(', ')} ms: none within ${bound} ms`);
@@ -550,7 +550,7 @@ test('a 200,000-point stroke is opened off the main thread and thinned; frames a
   assertClosedMesh(r, 0);
   assert.ok(kept < 5000, `the stroke kept ${kept} points`);
   // Parsing and thinning on the main thread took about a second; drawing 200,000 points, a minute.
-  const bound = overloaded() ? 250 : 100;
+  const bound = before >= 100 && overloaded() ? 250 : 100;
   if (bound > 100) t.diagnostic(`the machine is overloaded (load average ${loadavg()[0].toFixed(1)} on ${availableParallelism()} cores): frames judged against ${bound} ms, not 100`);
   assert.ok(before < bound, `a frame took ${before.toFixed(0)} ms while the file was read and drawn`);
 });
