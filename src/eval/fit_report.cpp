@@ -256,46 +256,41 @@ DistanceStats stats(const std::vector<double>& d, double diag) {
   return s;
 }
 
-}  // namespace
+// The drawing's bounding box and diagonal (1 for a drawing of one point).
+struct DrawingBox {
+  Vec2 lo, hi;
+  double diag = 1;
+};
 
-FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOptions& options) {
-  FitReport r;
-  r.topology = mesh_topology(mesh);
-  if (options.self_intersections) {
-    try {
-      r.self_intersections = static_cast<int>(self_intersecting_pairs(mesh).size());
-    } catch (const Error&) {
-      r.self_intersections = -1;
-    }
-  }
-  const std::vector<WorldStroke> strokes = world_strokes(sketch);
-  Vec2 dmin = strokes[0].p[0], dmax = dmin;
+DrawingBox drawing_box(const std::vector<WorldStroke>& strokes) {
+  DrawingBox b{strokes[0].p[0], strokes[0].p[0]};
   for (const auto& s : strokes)
     for (const Vec2& p : s.p) {
-      dmin = {std::min(dmin.x, p.x), std::min(dmin.y, p.y)};
-      dmax = {std::max(dmax.x, p.x), std::max(dmax.y, p.y)};
+      b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y)};
+      b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y)};
     }
-  double diag = norm(dmax - dmin);
-  if (diag <= 0) diag = 1;
-  r.diagonal = diag;
-  int cusps = 0;
-  const std::vector<Junction> tj = classify_endpoints(strokes, diag, &cusps);
-  r.tjunctions = static_cast<int>(tj.size());
-  r.cusps = cusps;
+  b.diag = norm(b.hi - b.lo);
+  if (b.diag <= 0) b.diag = 1;
+  return b;
+}
 
-  // Frame: union of drawing and mesh bounding boxes, clamped to 2 drawing sizes around it.
-  Vec2 lo = dmin, hi = dmax;
+// The raster frame: the union of drawing and mesh bounding boxes, clamped to two drawing sizes
+// around the drawing so a stray vertex cannot shrink the drawing to a few pixels.
+PixelFrame report_frame(const DrawingBox& box, const TriMesh& mesh, int raster) {
+  Vec2 lo = box.lo, hi = box.hi;
   for (const Vec3& v : mesh.vertices) {
     lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1])};
     hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1])};
   }
-  const double size = std::max(dmax.x - dmin.x, dmax.y - dmin.y);
-  lo = {std::max(lo.x, dmin.x - 2 * size), std::max(lo.y, dmin.y - 2 * size)};
-  hi = {std::min(hi.x, dmax.x + 2 * size), std::min(hi.y, dmax.y + 2 * size)};
-  const PixelFrame fr(lo.x, lo.y, hi.x, hi.y, options.raster);
-  r.raster_w = fr.W;
-  r.raster_h = fr.H;
-  const std::vector<char> region = drawing_region(strokes, tj, fr, &r.outer_region_covered);
+  const double size = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+  lo = {std::max(lo.x, box.lo.x - 2 * size), std::max(lo.y, box.lo.y - 2 * size)};
+  hi = {std::min(hi.x, box.hi.x + 2 * size), std::min(hi.y, box.hi.y + 2 * size)};
+  return PixelFrame(lo.x, lo.y, hi.x, hi.y, raster);
+}
+
+// Silhouette: the drawing's region against the mesh's projection, pixel by pixel.
+void measure_silhouette(const std::vector<char>& region, const TriMesh& mesh, const PixelFrame& fr,
+                        FitReport& r) {
   std::vector<std::array<Vec2, 3>> t2;
   t2.reserve(mesh.faces.size());
   for (const Tri& f : mesh.faces)
@@ -315,8 +310,34 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   r.iou = uni ? double(inter) / uni : 0.0;
   r.mesh_outside_drawing = double(cov_out) / std::max(1L, ncov);
   r.drawing_uncovered = double(reg_unc) / std::max(1L, nreg);
+}
 
-  // Edges with their faces.
+// What the report reads off the mesh's edges: every edge's length, the contour (boundary edges
+// and edges between a front- and a back-facing face) and the dihedral angle of each manifold edge.
+struct EdgeSurvey {
+  std::vector<double> lengths;
+  std::vector<std::array<int, 2>> contour;
+  std::vector<double> dihedral;  // degrees
+};
+
+// Unnormalized face normals and their lengths.
+struct FaceNormals {
+  std::vector<Vec3> n;
+  std::vector<double> len;
+};
+
+FaceNormals face_normals(const TriMesh& mesh) {
+  FaceNormals fn{std::vector<Vec3>(mesh.faces.size()), std::vector<double>(mesh.faces.size())};
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Tri& t = mesh.faces[f];
+    fn.n[f] = cross(sub(mesh.vertices[t[1]], mesh.vertices[t[0]]),
+                    sub(mesh.vertices[t[2]], mesh.vertices[t[0]]));
+    fn.len[f] = norm(fn.n[f]);
+  }
+  return fn;
+}
+
+EdgeSurvey survey_edges(const TriMesh& mesh, const FaceNormals& normals) {
   std::unordered_map<long long, std::array<int, 3>> emap;  // key -> (f0, f1, count)
   const long long nv = static_cast<long long>(mesh.vertices.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f)
@@ -329,22 +350,14 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
         it->second[2]++;
       }
     }
-  std::vector<Vec3> fn(mesh.faces.size());
-  std::vector<double> fnl(mesh.faces.size());
-  for (size_t f = 0; f < mesh.faces.size(); ++f) {
-    const Tri& t = mesh.faces[f];
-    fn[f] = cross(sub(mesh.vertices[t[1]], mesh.vertices[t[0]]),
-                  sub(mesh.vertices[t[2]], mesh.vertices[t[0]]));
-    fnl[f] = norm(fn[f]);
-  }
-  std::vector<double> elen;
-  std::vector<std::array<int, 2>> contour;
-  std::vector<double> dihedral;
+  const std::vector<Vec3>& fn = normals.n;
+  const std::vector<double>& fnl = normals.len;
+  EdgeSurvey out;
   for (const auto& [key, e] : emap) {
     const int a = static_cast<int>(key / nv), b = static_cast<int>(key % nv);
-    elen.push_back(norm(sub(mesh.vertices[a], mesh.vertices[b])));
+    out.lengths.push_back(norm(sub(mesh.vertices[a], mesh.vertices[b])));
     if (e[2] == 1) {
-      contour.push_back({a, b});
+      out.contour.push_back({a, b});
       continue;
     }
     if (e[2] != 2) continue;
@@ -358,29 +371,30 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     const double sgn = dir(e[0]) != dir(e[1]) ? 1.0 : -1.0;
     const double z0 = fn[e[0]][2] / std::max(fnl[e[0]], kNonZero),
                  z1 = sgn * fn[e[1]][2] / std::max(fnl[e[1]], kNonZero);
-    if ((z0 > kFacingZ) != (z1 > kFacingZ)) contour.push_back({a, b});
+    if ((z0 > kFacingZ) != (z1 > kFacingZ)) out.contour.push_back({a, b});
     if (fnl[e[0]] > 0 && fnl[e[1]] > 0) {
       const double c = std::clamp(
           sgn *
               (fn[e[0]][0] * fn[e[1]][0] + fn[e[0]][1] * fn[e[1]][1] + fn[e[0]][2] * fn[e[1]][2]) /
               (fnl[e[0]] * fnl[e[1]]),
           -1.0, 1.0);
-      dihedral.push_back(std::acos(c) * 180.0 / M_PI);
+      out.dihedral.push_back(std::acos(c) * 180.0 / M_PI);
     }
   }
-  r.contour_edges = static_cast<int>(contour.size());
-  std::vector<double> el_sorted = elen;
-  const double med_edge = percentile(el_sorted, 50);
+  return out;
+}
 
-  // Visible contour samples: every 0.5 px, hidden when a face not touching the edge covers
-  // the sample more than tol nearer.
-  const double spacing = 0.5 / fr.scale;
-  const double tol = med_edge + kOcclusionSlack * diag;
-  struct Sample {
-    Vec3 p;
-    int a, b;
-  };
-  std::vector<Sample> samples;
+// A point on a contour edge (a, b).
+struct ContourSample {
+  Vec3 p;
+  int a, b;
+};
+
+// Samples every `spacing` along each contour edge, at the middles of equal pieces.
+std::vector<ContourSample> sample_contour(const TriMesh& mesh,
+                                          const std::vector<std::array<int, 2>>& contour,
+                                          double spacing) {
+  std::vector<ContourSample> samples;
   for (const auto& e : contour) {
     const Vec3 &A = mesh.vertices[e[0]], &B = mesh.vertices[e[1]];
     const double L = std::hypot(B[0] - A[0], B[1] - A[1]);
@@ -393,65 +407,75 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
            e[1]});
     }
   }
+  return samples;
+}
+
+// The samples no face hides: hidden when a face not touching the sample's edge covers it
+// strictly inside and more than `tol` nearer the viewer. Samples are bucketed in a grid of
+// `cell` so each face tests only the samples under its bounding box.
+std::vector<Vec2> visible_samples(const TriMesh& mesh, const std::vector<ContourSample>& samples,
+                                  double cell, double tol) {
   std::vector<Vec2> visible;
-  if (!samples.empty()) {
-    const double cell = std::max(spacing * 8, kMinGridCell);
-    double gx = samples[0].p[0], gy = samples[0].p[1], gx1 = gx, gy1 = gy;
-    for (const Sample& s : samples) {
-      gx = std::min(gx, s.p[0]);
-      gy = std::min(gy, s.p[1]);
-      gx1 = std::max(gx1, s.p[0]);
-      gy1 = std::max(gy1, s.p[1]);
-    }
-    gx -= cell;
-    gy -= cell;
-    const int GW = static_cast<int>((gx1 - gx) / cell) + 2,
-              GH = static_cast<int>((gy1 - gy) / cell) + 2;
-    std::vector<std::vector<int>> cells(static_cast<size_t>(GW) * GH);
-    for (size_t i = 0; i < samples.size(); ++i)
-      cells[static_cast<size_t>((samples[i].p[1] - gy) / cell) * GW +
-            static_cast<size_t>((samples[i].p[0] - gx) / cell)]
-          .push_back(static_cast<int>(i));
-    std::vector<char> hidden(samples.size(), 0);
-    for (size_t f = 0; f < mesh.faces.size(); ++f) {
-      const Tri& t = mesh.faces[f];
-      const Vec3 &P0 = mesh.vertices[t[0]], &P1 = mesh.vertices[t[1]], &P2 = mesh.vertices[t[2]];
-      const double ar = (P1[0] - P0[0]) * (P2[1] - P0[1]) - (P1[1] - P0[1]) * (P2[0] - P0[0]);
-      const Vec3 u = sub(P1, P0), v = sub(P2, P0);
-      const double scale =
-          u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      if (!(std::abs(ar) > kEdgeOnArea * scale)) continue;
-      const int x0 = std::clamp(
-          static_cast<int>(std::floor((std::min({P0[0], P1[0], P2[0]}) - gx) / cell)), 0, GW - 1);
-      const int x1 = std::clamp(
-          static_cast<int>(std::floor((std::max({P0[0], P1[0], P2[0]}) - gx) / cell)), -1, GW - 1);
-      const int y0 = std::clamp(
-          static_cast<int>(std::floor((std::min({P0[1], P1[1], P2[1]}) - gy) / cell)), 0, GH - 1);
-      const int y1 = std::clamp(
-          static_cast<int>(std::floor((std::max({P0[1], P1[1], P2[1]}) - gy) / cell)), -1, GH - 1);
-      for (int cy = y0; cy <= y1; ++cy)
-        for (int cx = x0; cx <= x1; ++cx)
-          for (int si : cells[static_cast<size_t>(cy) * GW + cx]) {
-            if (hidden[si]) continue;
-            const Sample& s = samples[si];
-            const double px = s.p[0], py = s.p[1];
-            const double w0 =
-                ((P2[0] - P1[0]) * (py - P1[1]) - (P2[1] - P1[1]) * (px - P1[0])) / ar;
-            const double w1 =
-                ((P0[0] - P2[0]) * (py - P2[1]) - (P0[1] - P2[1]) * (px - P2[0])) / ar;
-            const double w2 = 1 - w0 - w1;
-            if (!(w0 > kStrictlyInside && w1 > kStrictlyInside && w2 > kStrictlyInside)) continue;
-            const double z = w0 * P0[2] + w1 * P1[2] + w2 * P2[2];
-            if (!(z > s.p[2] + tol)) continue;
-            if (t[0] == s.a || t[1] == s.a || t[2] == s.a || t[0] == s.b || t[1] == s.b ||
-                t[2] == s.b)
-              continue;
-            hidden[si] = 1;
-          }
-    }
-    for (size_t i = 0; i < samples.size(); ++i)
-      if (!hidden[i]) visible.push_back({samples[i].p[0], samples[i].p[1]});
+  if (samples.empty()) return visible;
+  double gx = samples[0].p[0], gy = samples[0].p[1], gx1 = gx, gy1 = gy;
+  for (const ContourSample& s : samples) {
+    gx = std::min(gx, s.p[0]);
+    gy = std::min(gy, s.p[1]);
+    gx1 = std::max(gx1, s.p[0]);
+    gy1 = std::max(gy1, s.p[1]);
   }
+  gx -= cell;
+  gy -= cell;
+  const int GW = static_cast<int>((gx1 - gx) / cell) + 2,
+            GH = static_cast<int>((gy1 - gy) / cell) + 2;
+  std::vector<std::vector<int>> cells(static_cast<size_t>(GW) * GH);
+  for (size_t i = 0; i < samples.size(); ++i)
+    cells[static_cast<size_t>((samples[i].p[1] - gy) / cell) * GW +
+          static_cast<size_t>((samples[i].p[0] - gx) / cell)]
+        .push_back(static_cast<int>(i));
+  std::vector<char> hidden(samples.size(), 0);
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Tri& t = mesh.faces[f];
+    const Vec3 &P0 = mesh.vertices[t[0]], &P1 = mesh.vertices[t[1]], &P2 = mesh.vertices[t[2]];
+    const double ar = (P1[0] - P0[0]) * (P2[1] - P0[1]) - (P1[1] - P0[1]) * (P2[0] - P0[0]);
+    const Vec3 u = sub(P1, P0), v = sub(P2, P0);
+    const double scale =
+        u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (!(std::abs(ar) > kEdgeOnArea * scale)) continue;
+    const int x0 = std::clamp(
+        static_cast<int>(std::floor((std::min({P0[0], P1[0], P2[0]}) - gx) / cell)), 0, GW - 1);
+    const int x1 = std::clamp(
+        static_cast<int>(std::floor((std::max({P0[0], P1[0], P2[0]}) - gx) / cell)), -1, GW - 1);
+    const int y0 = std::clamp(
+        static_cast<int>(std::floor((std::min({P0[1], P1[1], P2[1]}) - gy) / cell)), 0, GH - 1);
+    const int y1 = std::clamp(
+        static_cast<int>(std::floor((std::max({P0[1], P1[1], P2[1]}) - gy) / cell)), -1, GH - 1);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+        for (int si : cells[static_cast<size_t>(cy) * GW + cx]) {
+          if (hidden[si]) continue;
+          const ContourSample& s = samples[si];
+          const double px = s.p[0], py = s.p[1];
+          const double w0 = ((P2[0] - P1[0]) * (py - P1[1]) - (P2[1] - P1[1]) * (px - P1[0])) / ar;
+          const double w1 = ((P0[0] - P2[0]) * (py - P2[1]) - (P0[1] - P2[1]) * (px - P2[0])) / ar;
+          const double w2 = 1 - w0 - w1;
+          if (!(w0 > kStrictlyInside && w1 > kStrictlyInside && w2 > kStrictlyInside)) continue;
+          const double z = w0 * P0[2] + w1 * P1[2] + w2 * P2[2];
+          if (!(z > s.p[2] + tol)) continue;
+          if (t[0] == s.a || t[1] == s.a || t[2] == s.a || t[0] == s.b || t[1] == s.b ||
+              t[2] == s.b)
+            continue;
+          hidden[si] = 1;
+        }
+  }
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (!hidden[i]) visible.push_back({samples[i].p[0], samples[i].p[1]});
+  return visible;
+}
+
+// Visible contours against the strokes, both ways, and the visible length over the drawn length.
+void measure_contour_fit(const std::vector<WorldStroke>& strokes, const std::vector<Vec2>& visible,
+                         double spacing, double diag, FitReport& r) {
   std::vector<Vec2> drawn;
   double stroke_len = 0;
   for (const auto& s : strokes) {
@@ -466,20 +490,25 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
     r.mesh_to_drawing = stats(nearest_distances(visible, drawn, cell), diag);
   }
   r.visible_length_ratio = visible.size() * spacing / std::max(stroke_len, kNonZero);
+}
 
-  // Quality.
-  if (!dihedral.empty()) {
-    r.dihedral_median = percentile(dihedral, 50);
-    r.dihedral_p95 = percentile(dihedral, 95);
-    r.dihedral_p99 = percentile(dihedral, 99);
-    r.dihedral_max = *std::max_element(dihedral.begin(), dihedral.end());
-    r.dihedral_frac_gt_30 =
-        double(std::count_if(dihedral.begin(), dihedral.end(), [](double d) { return d > 30; })) /
-        dihedral.size();
-  }
+void measure_dihedrals(const std::vector<double>& dihedral, FitReport& r) {
+  if (dihedral.empty()) return;
+  r.dihedral_median = percentile(dihedral, 50);
+  r.dihedral_p95 = percentile(dihedral, 95);
+  r.dihedral_p99 = percentile(dihedral, 99);
+  r.dihedral_max = *std::max_element(dihedral.begin(), dihedral.end());
+  r.dihedral_frac_gt_30 =
+      double(std::count_if(dihedral.begin(), dihedral.end(), [](double d) { return d > 30; })) /
+      dihedral.size();
+}
+
+// Each non-degenerate face's smallest angle (degrees); the third is 180 minus the other two.
+void measure_min_angles(const TriMesh& mesh, const std::vector<double>& face_normal_len,
+                        FitReport& r) {
   std::vector<double> min_angle;
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
-    if (!(fnl[f] > 0)) continue;
+    if (!(face_normal_len[f] > 0)) continue;
     const Tri& t = mesh.faces[f];
     double a[3];
     for (int k = 0; k < 3; ++k) {
@@ -494,24 +523,70 @@ FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOpti
   }
   r.min_angle_median = percentile(min_angle, 50);
   r.min_angle_p5 = percentile(min_angle, 5);
+}
+
+// Roundness: the mesh's depth over the diameter of the largest disc inside the drawing's region.
+void measure_roundness(const TriMesh& mesh, const std::vector<char>& region, const PixelFrame& fr,
+                       FitReport& r) {
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
   for (const Vec3& v : mesh.vertices) {
     zmin = std::min(zmin, v[2]);
     zmax = std::max(zmax, v[2]);
   }
   r.z_extent = mesh.vertices.empty() ? 0 : zmax - zmin;
-  {
-    std::vector<char> outside(region.size());
-    for (size_t i = 0; i < region.size(); ++i) outside[i] = !region[i];
-    std::vector<double> d2;
-    std::vector<int> nearest;
-    eval::distance_transform(outside, fr.W, fr.H, d2, nearest);
-    double best = 0;
-    for (size_t i = 0; i < region.size(); ++i)
-      if (region[i] && std::isfinite(d2[i])) best = std::max(best, d2[i]);
-    r.inscribed_radius = std::sqrt(best) / fr.scale;
-    r.roundness = r.inscribed_radius > 0 ? r.z_extent / (2 * r.inscribed_radius) : 0;
+  std::vector<char> outside(region.size());
+  for (size_t i = 0; i < region.size(); ++i) outside[i] = !region[i];
+  std::vector<double> d2;
+  std::vector<int> nearest;
+  eval::distance_transform(outside, fr.W, fr.H, d2, nearest);
+  double best = 0;
+  for (size_t i = 0; i < region.size(); ++i)
+    if (region[i] && std::isfinite(d2[i])) best = std::max(best, d2[i]);
+  r.inscribed_radius = std::sqrt(best) / fr.scale;
+  r.roundness = r.inscribed_radius > 0 ? r.z_extent / (2 * r.inscribed_radius) : 0;
+}
+
+}  // namespace
+
+FitReport evaluate_fit(const Sketch& sketch, const TriMesh& mesh, const EvalOptions& options) {
+  FitReport r;
+  r.topology = mesh_topology(mesh);
+  if (options.self_intersections) {
+    try {
+      r.self_intersections = static_cast<int>(self_intersecting_pairs(mesh).size());
+    } catch (const Error&) {
+      r.self_intersections = -1;
+    }
   }
+  const std::vector<WorldStroke> strokes = world_strokes(sketch);
+  const DrawingBox box = drawing_box(strokes);
+  r.diagonal = box.diag;
+  int cusps = 0;
+  const std::vector<Junction> tj = classify_endpoints(strokes, box.diag, &cusps);
+  r.tjunctions = static_cast<int>(tj.size());
+  r.cusps = cusps;
+
+  const PixelFrame fr = report_frame(box, mesh, options.raster);
+  r.raster_w = fr.W;
+  r.raster_h = fr.H;
+  const std::vector<char> region = drawing_region(strokes, tj, fr, &r.outer_region_covered);
+  measure_silhouette(region, mesh, fr, r);
+
+  const FaceNormals normals = face_normals(mesh);
+  const EdgeSurvey edges = survey_edges(mesh, normals);
+  r.contour_edges = static_cast<int>(edges.contour.size());
+
+  // Contour samples every half pixel; the median edge in the occlusion tolerance keeps the faces
+  // around a contour from hiding it.
+  const double spacing = 0.5 / fr.scale;
+  const double tol = percentile(edges.lengths, 50) + kOcclusionSlack * box.diag;
+  const std::vector<Vec2> visible = visible_samples(
+      mesh, sample_contour(mesh, edges.contour, spacing), std::max(spacing * 8, kMinGridCell), tol);
+  measure_contour_fit(strokes, visible, spacing, box.diag, r);
+
+  measure_dihedrals(edges.dihedral, r);
+  measure_min_angles(mesh, normals.len, r);
+  measure_roundness(mesh, region, fr, r);
   return r;
 }
 
