@@ -34,27 +34,23 @@ Error vertex_error(const PlanarArrangement& g, int v, const std::string& what) {
                g.vertex_origin[v].second, "the labeling is inconsistent");
 }
 
-}  // namespace
-
-void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
-  pc.vertices = g.vertices;
-  pc.edges = g.edges;
-  pc.faces = g.faces;
+// One panel per sheet of each face, a face's panels numbered consecutively from its first.
+void make_panels(const PlanarArrangement& g, PanelComplex& pc) {
   const int nf = static_cast<int>(g.faces.size());
-  const int ne = static_cast<int>(g.edges.size());
-  const int nh = 2 * ne;
-  auto sheets_of = [&](int h) { return g.faces[halfedge_face(g, h)].sheets; };
-
-  // Panels.
   pc.panels.clear();
   pc.face_first_panel.assign(nf, -1);
   for (int f = 0; f < nf; ++f) {
     if (g.faces[f].sheets > 0) pc.face_first_panel[f] = static_cast<int>(pc.panels.size());
     for (int i = 0; i < g.faces[f].sheets; ++i) pc.panels.push_back({f, i});
   }
-  auto panel_of = [&](int h, int i) { return pc.face_first_panel[halfedge_face(g, h)] + i; };
+}
 
-  // Gluings (docs/design.md 6.2): one M-edge per pair of panel sides.
+// Gluings (docs/design.md 6.2): one M-edge per pair of panel sides; every side must be glued.
+void glue_panel_sides(const PlanarArrangement& g, PanelComplex& pc) {
+  const int ne = static_cast<int>(g.edges.size());
+  const int nh = 2 * ne;
+  auto sheets_of = [&](int h) { return g.faces[halfedge_face(g, h)].sheets; };
+  auto panel_of = [&](int h, int i) { return pc.face_first_panel[halfedge_face(g, h)] + i; };
   pc.sheet_edges.clear();
   pc.side_sheet_edge.assign(nh, {});
   for (int h = 0; h < nh; ++h) pc.side_sheet_edge[h].assign(sheets_of(h), -1);
@@ -79,8 +75,11 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
       if (s < 0)
         throw Error("internal: an unglued panel side on contour " +
                     std::to_string(g.edges[h / 2].curve));
-  // Orientability (docs/design.md 6.4): with panel (R, i) oriented by (-1)^i, a fold joins sheets
-  // of opposite parity along one half-edge and over/under joins equal parities across twins.
+}
+
+// Orientability (docs/design.md 6.4): with panel (R, i) oriented by (-1)^i, a fold joins sheets
+// of opposite parity along one half-edge and over/under joins equal parities across twins.
+void check_orientable(const PanelComplex& pc) {
   for (const SheetEdge& se : pc.sheet_edges) {
     const int a = se.sides[0], b = se.sides[1];
     const bool same_halfedge = side_halfedge(a) == side_halfedge(b);
@@ -88,16 +87,22 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
     if (same_halfedge == same_parity)
       throw Error("internal: a gluing reverses the panels' orientation");
   }
-  auto partner = [&](int h, int i) {
-    const SheetEdge& se = pc.sheet_edges[pc.side_sheet_edge[h][i]];
-    return se.sides[0] == pack(h, i) ? se.sides[1] : se.sides[0];
-  };
+}
 
-  // Corners.
+// The panel side glued to sheet i of half-edge h.
+int glued_side(const PanelComplex& pc, int h, int i) {
+  const SheetEdge& se = pc.sheet_edges[pc.side_sheet_edge[h][i]];
+  return se.sides[0] == pack(h, i) ? se.sides[1] : se.sides[0];
+}
+
+// A corner per consecutive pair of half-edges on each face's boundary walks, with its angle
+// inside the face in (0, 2 pi].
+void make_corners(const PlanarArrangement& g, PanelComplex& pc) {
+  const int nh = 2 * static_cast<int>(g.edges.size());
   pc.corners.clear();
   pc.corner_start.assign(nh, -1);
   pc.corner_end.assign(nh, -1);
-  for (int f = 0; f < nf; ++f)
+  for (int f = 0; f < static_cast<int>(g.faces.size()); ++f)
     for (const auto& walk : g.faces[f].boundary)
       for (size_t t = 0; t < walk.size(); ++t) {
         Corner k;
@@ -113,8 +118,11 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
         pc.corner_end[k.in] = pc.corner_start[k.out] = static_cast<int>(pc.corners.size());
         pc.corners.push_back(k);
       }
+}
 
-  // Link graph over panel-corners (docs/design.md 6.3); clusters are its components.
+// Link graph over panel-corners (docs/design.md 6.3): a panel-corner is linked to the corners its
+// two sides are glued to; the clusters are the graph's components, numbered in corner order.
+void link_clusters(const PlanarArrangement& g, PanelComplex& pc) {
   std::vector<int> node_base(pc.corners.size() + 1, 0);
   for (size_t k = 0; k < pc.corners.size(); ++k)
     node_base[k + 1] = node_base[k] + g.faces[pc.corners[k].face].sheets;
@@ -124,11 +132,11 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
     for (int i = 0; i < g.faces[c.face].sheets; ++i) {
       const int me = node_base[k] + i;
       // Side at the end of `in`.
-      const int p = partner(c.in, i);
+      const int p = glued_side(pc, c.in, i);
       const int pk = side_halfedge(p) == c.in ? pc.corner_end[c.in] : pc.corner_start[c.in ^ 1];
       uf.unite(me, node_base[pk] + side_sheet(p));
       // Side at the start of `out`.
-      const int q = partner(c.out, i);
+      const int q = glued_side(pc, c.out, i);
       const int qk = side_halfedge(q) == c.out ? pc.corner_start[c.out] : pc.corner_end[c.out ^ 1];
       uf.unite(me, node_base[qk] + side_sheet(q));
     }
@@ -146,7 +154,11 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
       pc.corner_clusters[k].push_back(it->second);
     }
   }
-  // Local degree check: sum (-1)^i angle / 2 pi is 0 (fold point) or +-1.
+}
+
+// Local degree check: sum (-1)^i angle / 2 pi is 0 (fold point) or +-1; anything else is a
+// branch point, which no immersed surface has.
+void check_local_degrees(const PlanarArrangement& g, PanelComplex& pc) {
   for (Cluster& cl : pc.clusters) {
     double deg = 0;
     bool even = false, odd = false;
@@ -160,7 +172,12 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
           g, cl.vertex,
           "a vertex of the surface is a branch point (local degree " + std::to_string(deg) + ")");
   }
-  // Depth order per stack: consecutive distinct clusters of each corner, front to back.
+}
+
+// Depth order per stack: consecutive distinct clusters of each corner, front to back, ranked by
+// Kahn's algorithm at each vertex; ties go to the smaller mean sheet index relative to the
+// corner's depth.
+void rank_cluster_depths(const PlanarArrangement& g, PanelComplex& pc) {
   std::vector<std::vector<int>> stack(g.vertices.size());
   for (size_t c = 0; c < pc.clusters.size(); ++c)
     stack[pc.clusters[c].vertex].push_back(static_cast<int>(c));
@@ -181,17 +198,15 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
       ++indegree[order[t + 1]];
     }
   }
+  auto mean_sheet = [&](int c) {
+    double s = 0;
+    for (auto [k, i] : pc.clusters[c].members) s += (i + 0.5) / g.faces[pc.corners[k].face].sheets;
+    return s / pc.clusters[c].members.size();
+  };
   for (size_t v = 0; v < stack.size(); ++v) {
-    // Kahn's algorithm; ties broken by the mean sheet index relative to the corner's depth.
     std::vector<int> ready, done;
     for (int c : stack[v])
       if (indegree[c] == 0) ready.push_back(c);
-    auto mean_sheet = [&](int c) {
-      double s = 0;
-      for (auto [k, i] : pc.clusters[c].members)
-        s += (i + 0.5) / g.faces[pc.corners[k].face].sheets;
-      return s / pc.clusters[c].members.size();
-    };
     while (!ready.empty()) {
       auto best = std::min_element(ready.begin(), ready.end(),
                                    [&](int a, int b) { return mean_sheet(a) < mean_sheet(b); });
@@ -206,15 +221,21 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
       throw vertex_error(g, static_cast<int>(v),
                          "the clusters of a vertex have no consistent depth order");
   }
-  // End clusters of M-edges: those of a side along the edge's direction.
+}
+
+// End clusters of M-edges: those of a side along the edge's direction.
+void set_sheet_edge_ends(PanelComplex& pc) {
   for (SheetEdge& se : pc.sheet_edges) {
     const int side = halfedge_forward(side_halfedge(se.sides[0])) ? se.sides[0] : se.sides[1];
     const int h = side_halfedge(side), i = side_sheet(side);
     se.from_cluster = pc.corner_clusters[pc.corner_start[h]][i];
     se.to_cluster = pc.corner_clusters[pc.corner_end[h]][i];
   }
+}
 
-  // Topology (docs/design.md 6.4): components by union-find over panels along the gluings.
+// Topology (docs/design.md 6.4): components by union-find over panels along the gluings, then
+// each component's Euler characteristic from clusters, M-edges and panels.
+void count_topology(const PlanarArrangement& g, PanelComplex& pc) {
   UnionFind comp(pc.panels.size());
   for (const SheetEdge& se : pc.sheet_edges) comp.unite(se.panels[0], se.panels[1]);
   std::map<int, int> comp_id;
@@ -247,6 +268,23 @@ void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
     pc.euler_characteristic += chi;
     pc.genus += (2 - chi) / 2;
   }
+}
+
+}  // namespace
+
+void derive_paneling(const PlanarArrangement& g, PanelComplex& pc) {
+  pc.vertices = g.vertices;
+  pc.edges = g.edges;
+  pc.faces = g.faces;
+  make_panels(g, pc);
+  glue_panel_sides(g, pc);
+  check_orientable(pc);
+  make_corners(g, pc);
+  link_clusters(g, pc);
+  check_local_degrees(g, pc);
+  rank_cluster_depths(g, pc);
+  set_sheet_edge_ends(pc);
+  count_topology(g, pc);
 }
 
 std::vector<int> edges_needing_extra_vertex(const PanelComplex& pc) {
