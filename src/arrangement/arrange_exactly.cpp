@@ -71,130 +71,183 @@ std::vector<CleanCurve> clean_curves(const LabeledDrawing& d) {
   return out;
 }
 
-}  // namespace
-
-PlanarArrangement arrange_exactly(const LabeledDrawing& drawing) {
-  if (drawing.curves.empty()) throw Error("the drawing has no contours");
-  const std::vector<CleanCurve> curves = clean_curves(drawing);
-
-  // Global points and segments; segment s of curve c is offset[c] + i.
+// The curves' segments in one list: segment s of curve c is offset[c] + i, from point
+// offset[c] + i to the next point of its closed curve.
+struct FlatSegments {
   std::vector<Vec2> points;
   std::vector<std::array<int, 2>> segments;
   std::vector<int> offset;
-  std::vector<std::pair<int, int>> seg_origin;  // (curve, clean index)
+  std::vector<std::pair<int, int>> origin;  // (curve, clean index)
+};
+
+FlatSegments flatten(const std::vector<CleanCurve>& curves) {
+  FlatSegments fs;
   for (size_t c = 0; c < curves.size(); ++c) {
-    offset.push_back(static_cast<int>(points.size()));
+    fs.offset.push_back(static_cast<int>(fs.points.size()));
     const int n = static_cast<int>(curves[c].points.size());
     for (int i = 0; i < n; ++i) {
-      points.push_back(curves[c].points[i]);
-      segments.push_back({offset[c] + i, offset[c] + (i + 1) % n});
-      seg_origin.push_back({static_cast<int>(c), i});
+      fs.points.push_back(curves[c].points[i]);
+      fs.segments.push_back({fs.offset[c] + i, fs.offset[c] + (i + 1) % n});
+      fs.origin.push_back({static_cast<int>(c), i});
     }
   }
-  const SegmentArrangement arr = arrange_segments(points, segments);
+  return fs;
+}
 
-  // Each curve as a cycle of arrangement half-edges.
-  std::vector<std::vector<int>> cycle(curves.size());
+// The curve arrives at an arrangement vertex by cycle[curve][pos].
+struct Pass {
+  int curve, pos;
+};
+
+// The curves traced through the exact arrangement of their segments: each curve as a cycle of
+// arrangement half-edges, the strands through each vertex, its cusps and the drawing point it
+// came from (for messages).
+struct TracedCurves {
+  std::vector<CleanCurve> curves;
+  FlatSegments flat;
+  SegmentArrangement arr;
+  std::vector<std::vector<int>> cycle;
+  std::vector<std::vector<Pass>> passes;
+  std::vector<bool> is_cusp;
+  std::vector<std::pair<int, int>> origin;  // (curve, original point index)
+  Frame frame;
+};
+
+TracedCurves trace_curves(const LabeledDrawing& drawing) {
+  TracedCurves tc;
+  tc.curves = clean_curves(drawing);
+  tc.flat = flatten(tc.curves);
+  tc.arr = arrange_segments(tc.flat.points, tc.flat.segments);
+  tc.frame = drawing.frame;
+  const std::vector<CleanCurve>& curves = tc.curves;
+  const SegmentArrangement& arr = tc.arr;
+  const std::vector<int>& offset = tc.flat.offset;
+
+  tc.cycle.resize(curves.size());
   for (size_t c = 0; c < curves.size(); ++c)
     for (size_t i = 0; i < curves[c].points.size(); ++i)
-      for (int h : arr.segment_pieces[offset[c] + i]) cycle[c].push_back(h);
+      for (int h : arr.segment_pieces[offset[c] + i]) tc.cycle[c].push_back(h);
 
   const int nv = static_cast<int>(arr.vertices.size());
-  struct Pass {
-    int curve, pos;
-  };  // the curve arrives at the vertex by cycle[curve][pos]
-  std::vector<std::vector<Pass>> passes(nv);
+  tc.passes.resize(nv);
   for (size_t c = 0; c < curves.size(); ++c)
-    for (size_t j = 0; j < cycle[c].size(); ++j)
-      passes[arr.halfedges[cycle[c][j]].target].push_back(
+    for (size_t j = 0; j < tc.cycle[c].size(); ++j)
+      tc.passes[arr.halfedges[tc.cycle[c][j]].target].push_back(
           {static_cast<int>(c), static_cast<int>(j)});
-  std::vector<bool> is_cusp(nv, false);
-  std::vector<std::pair<int, int>> origin(nv, {-1, -1});
+  tc.is_cusp.assign(nv, false);
+  tc.origin.assign(nv, {-1, -1});
   for (size_t c = 0; c < curves.size(); ++c) {
     for (size_t i = 0; i < curves[c].points.size(); ++i) {
       const int v = arr.point_vertex[offset[c] + i];
-      if (origin[v].first < 0) origin[v] = {static_cast<int>(c), curves[c].original[i]};
+      if (tc.origin[v].first < 0) tc.origin[v] = {static_cast<int>(c), curves[c].original[i]};
     }
-    for (int k : curves[c].cusps) is_cusp[arr.point_vertex[offset[c] + k]] = true;
+    for (int k : curves[c].cusps) tc.is_cusp[arr.point_vertex[offset[c] + k]] = true;
   }
-  auto where = [&](int v, const std::string& what, const std::string& hint = {}) {
-    const Vec2 p = arr.vertices[v].point;
-    return Error(what + " at " + drawing.frame.where(p), origin[v].first, origin[v].second, hint);
-  };
-  // Planar vertices: crossings, cusps, one artificial vertex per loop with neither.
-  PlanarArrangement g;
-  g.frame = drawing.frame;
+  return tc;
+}
+
+Error error_at(const TracedCurves& tc, int v, const std::string& what,
+               const std::string& hint = {}) {
+  const Vec2 p = tc.arr.vertices[v].point;
+  return Error(what + " at " + tc.frame.where(p), tc.origin[v].first, tc.origin[v].second, hint);
+}
+
+// Planar vertices: crossings, cusps, one artificial vertex per loop with neither. Returns the
+// planar vertex of each arrangement vertex (-1: a regular point of one curve).
+std::vector<int> add_planar_vertices(const TracedCurves& tc, PlanarArrangement& g) {
+  const SegmentArrangement& arr = tc.arr;
+  const int nv = static_cast<int>(arr.vertices.size());
   std::vector<int> planar_of(nv, -1);
   for (int v = 0; v < nv; ++v) {
-    const size_t k = passes[v].size();
+    const size_t k = tc.passes[v].size();
     if (k > 2)
-      throw where(v, std::to_string(k) + " contour strands meet (triple point)",
-                  "contours must be generic");
-    if (k == 2 && is_cusp[v])
-      throw where(v, "a cusp lies on a crossing", "contours must be generic");
-    if (k == 2 || is_cusp[v]) {
+      throw error_at(tc, v, std::to_string(k) + " contour strands meet (triple point)",
+                     "contours must be generic");
+    if (k == 2 && tc.is_cusp[v])
+      throw error_at(tc, v, "a cusp lies on a crossing", "contours must be generic");
+    if (k == 2 || tc.is_cusp[v]) {
       planar_of[v] = static_cast<int>(g.vertices.size());
       g.vertices.push_back({arr.vertices[v].point,
                             k == 2 ? PlanarVertex::Kind::Crossing : PlanarVertex::Kind::Cusp});
-      g.vertex_origin.push_back(origin[v]);
+      g.vertex_origin.push_back(tc.origin[v]);
     }
   }
-  for (size_t c = 0; c < curves.size(); ++c) {
+  for (size_t c = 0; c < tc.curves.size(); ++c) {
     bool has = false;
-    for (int h : cycle[c]) has = has || planar_of[arr.halfedges[h].target] >= 0;
+    for (int h : tc.cycle[c]) has = has || planar_of[arr.halfedges[h].target] >= 0;
     if (!has) {
-      const int v = arr.halfedges[cycle[c].back()].target;
+      const int v = arr.halfedges[tc.cycle[c].back()].target;
       planar_of[v] = static_cast<int>(g.vertices.size());
       g.vertices.push_back({arr.vertices[v].point, PlanarVertex::Kind::Artificial});
-      g.vertex_origin.push_back(origin[v]);
+      g.vertex_origin.push_back(tc.origin[v]);
     }
   }
-  // Label and visibility of each piece. A change at a regular point right next to a computed
-  // crossing (the occluder's polyline lacks the crossing point, so the exact intersection falls
-  // just beside the occluded curve's point) moves onto that crossing.
-  std::vector<std::vector<std::pair<int, bool>>> piece(curves.size());
-  for (size_t c = 0; c < curves.size(); ++c) {
-    for (int h : cycle[c]) {
-      const auto [ci, si] = seg_origin[arr.halfedges[h].segment];
-      piece[c].push_back({curves[ci].label[si], curves[ci].visible[si]});
-    }
-    const auto& cy = cycle[c];
-    const int m = static_cast<int>(cy.size());
-    auto at = [&](int j) { return ((j % m) + m) % m; };
-    for (int j = 0; j < m; ++j) {
-      const int v = arr.halfedges[cy[j]].target;
-      if (passes[v].size() != 1 || is_cusp[v] || piece[c][j] == piece[c][at(j + 1)]) continue;
-      const int seg_before = arr.halfedges[cy[j]].segment,
-                seg_after = arr.halfedges[cy[at(j + 1)]].segment;
-      int forward = -1, backward = -1;
-      for (int t = j + 1; t <= j + m && arr.halfedges[cy[at(t)]].segment == seg_after; ++t)
-        if (passes[arr.halfedges[cy[at(t)]].target].size() == 2) {
-          forward = t;
-          break;
-        }
-      for (int t = j; t > j - m && arr.halfedges[cy[at(t)]].segment == seg_before; --t)
-        if (passes[arr.halfedges[cy[at(t)]].source].size() == 2) {
-          backward = t;
-          break;
-        }
-      if (forward < 0 && backward < 0) continue;
-      const Vec2 p = arr.vertices[v].point;
-      const double df = forward < 0
-                            ? INFINITY
-                            : norm(arr.vertices[arr.halfedges[cy[at(forward)]].target].point - p);
-      const double db = backward < 0
-                            ? INFINITY
-                            : norm(arr.vertices[arr.halfedges[cy[at(backward)]].source].point - p);
-      if (df <= db)
-        for (int t = j + 1; t <= forward; ++t) piece[c][at(t)] = piece[c][j];
-      else
-        for (int t = backward; t <= j; ++t) piece[c][at(t)] = piece[c][at(j + 1)];
-    }
+  return planar_of;
+}
+
+// (label, visible) of each piece of a curve's cycle.
+using PieceAttributes = std::vector<std::pair<int, bool>>;
+
+// A change at a regular point right next to a computed crossing (the occluder's polyline lacks
+// the crossing point, so the exact intersection falls just beside the occluded curve's point)
+// moves onto the nearer crossing along the same input segment.
+void snap_changes_to_crossings(const TracedCurves& tc, const std::vector<int>& cy,
+                               PieceAttributes& piece) {
+  const SegmentArrangement& arr = tc.arr;
+  const int m = static_cast<int>(cy.size());
+  auto at = [&](int j) { return ((j % m) + m) % m; };
+  for (int j = 0; j < m; ++j) {
+    const int v = arr.halfedges[cy[j]].target;
+    if (tc.passes[v].size() != 1 || tc.is_cusp[v] || piece[j] == piece[at(j + 1)]) continue;
+    const int seg_before = arr.halfedges[cy[j]].segment,
+              seg_after = arr.halfedges[cy[at(j + 1)]].segment;
+    int forward = -1, backward = -1;
+    for (int t = j + 1; t <= j + m && arr.halfedges[cy[at(t)]].segment == seg_after; ++t)
+      if (tc.passes[arr.halfedges[cy[at(t)]].target].size() == 2) {
+        forward = t;
+        break;
+      }
+    for (int t = j; t > j - m && arr.halfedges[cy[at(t)]].segment == seg_before; --t)
+      if (tc.passes[arr.halfedges[cy[at(t)]].source].size() == 2) {
+        backward = t;
+        break;
+      }
+    if (forward < 0 && backward < 0) continue;
+    const Vec2 p = arr.vertices[v].point;
+    const double df = forward < 0
+                          ? INFINITY
+                          : norm(arr.vertices[arr.halfedges[cy[at(forward)]].target].point - p);
+    const double db = backward < 0
+                          ? INFINITY
+                          : norm(arr.vertices[arr.halfedges[cy[at(backward)]].source].point - p);
+    if (df <= db)
+      for (int t = j + 1; t <= forward; ++t) piece[at(t)] = piece[j];
+    else
+      for (int t = backward; t <= j; ++t) piece[at(t)] = piece[at(j + 1)];
   }
-  // Planar edges: runs of half-edges between planar vertices.
-  std::vector<int> arr_edge(arr.halfedges.size(), -1);  // along half-edge -> planar edge
-  for (size_t c = 0; c < curves.size(); ++c) {
-    const auto& cy = cycle[c];
+}
+
+// Label and visibility of every piece, from the input segment it lies on.
+std::vector<PieceAttributes> piece_attributes(const TracedCurves& tc) {
+  std::vector<PieceAttributes> piece(tc.curves.size());
+  for (size_t c = 0; c < tc.curves.size(); ++c) {
+    for (int h : tc.cycle[c]) {
+      const auto [ci, si] = tc.flat.origin[tc.arr.halfedges[h].segment];
+      piece[c].push_back({tc.curves[ci].label[si], tc.curves[ci].visible[si]});
+    }
+    snap_changes_to_crossings(tc, tc.cycle[c], piece[c]);
+  }
+  return piece;
+}
+
+// Planar edges: runs of half-edges between planar vertices, of one label and visibility.
+// Returns the planar edge of each arrangement half-edge along a curve (-1 for the others).
+std::vector<int> add_planar_edges(const TracedCurves& tc, const std::vector<int>& planar_of,
+                                  const std::vector<PieceAttributes>& piece, PlanarArrangement& g) {
+  const SegmentArrangement& arr = tc.arr;
+  std::vector<int> arr_edge(arr.halfedges.size(), -1);
+  for (size_t c = 0; c < tc.curves.size(); ++c) {
+    const auto& cy = tc.cycle[c];
     const size_t m = cy.size();
     size_t start = 0;
     while (planar_of[arr.halfedges[cy[start]].source] < 0) ++start;
@@ -213,8 +266,8 @@ PlanarArrangement arrange_exactly(const LabeledDrawing& drawing) {
         cur.left_face = ah.face;
         cur.right_face = arr.halfedges[ah.twin].face;
       } else if (label != cur.label || vis != cur.visible) {
-        throw where(
-            ah.source,
+        throw error_at(
+            tc, ah.source,
             vis != cur.visible
                 ? "visibility changes at a point that is neither a cusp nor a crossing"
                 : "the label changes at a point that is neither a cusp nor a crossing (R3)");
@@ -228,7 +281,15 @@ PlanarArrangement arrange_exactly(const LabeledDrawing& drawing) {
       }
     }
   }
-  // Faces and boundary walks.
+  return arr_edge;
+}
+
+// Faces with their boundary walks, the outgoing order at each planar vertex and the strands
+// through it, all in planar half-edges.
+void add_faces_and_stars(const TracedCurves& tc, const std::vector<int>& planar_of,
+                         const std::vector<int>& arr_edge, PlanarArrangement& g) {
+  const SegmentArrangement& arr = tc.arr;
+  const int nv = static_cast<int>(arr.vertices.size());
   g.faces.resize(arr.faces.size());
   auto planar_halfedge = [&](int h) {
     const ArrHalfedge& ah = arr.halfedges[h];
@@ -249,22 +310,31 @@ PlanarArrangement arrange_exactly(const LabeledDrawing& drawing) {
     }
     face.euler = 2 - static_cast<int>(face.boundary.size()) - (face.unbounded ? 1 : 0);
   }
-  // Outgoing order at planar vertices.
   g.outgoing.resize(g.vertices.size());
   for (int v = 0; v < nv; ++v)
     if (planar_of[v] >= 0)
       for (int h : arr.vertices[v].outgoing) g.outgoing[planar_of[v]].push_back(planar_halfedge(h));
-  // Strands through every vertex.
   g.strands.resize(g.vertices.size());
   for (int v = 0; v < nv; ++v) {
     if (planar_of[v] < 0) continue;
-    for (const Pass& p : passes[v]) {
-      const auto& cy = cycle[p.curve];
+    for (const Pass& p : tc.passes[v]) {
+      const auto& cy = tc.cycle[p.curve];
       g.strands[planar_of[v]].push_back(
           {arr_edge[cy[p.pos]], arr_edge[cy[(p.pos + 1) % cy.size()]]});
     }
   }
+}
 
+}  // namespace
+
+PlanarArrangement arrange_exactly(const LabeledDrawing& drawing) {
+  if (drawing.curves.empty()) throw Error("the drawing has no contours");
+  const TracedCurves tc = trace_curves(drawing);
+  PlanarArrangement g;
+  g.frame = drawing.frame;
+  const std::vector<int> planar_of = add_planar_vertices(tc, g);
+  const std::vector<int> arr_edge = add_planar_edges(tc, planar_of, piece_attributes(tc), g);
+  add_faces_and_stars(tc, planar_of, arr_edge, g);
   // Sheet counts (R0): n(left) = n(right) + 2, outside 0.
   if (!assign_sheet_counts(g))
     throw Error(
