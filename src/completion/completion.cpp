@@ -40,6 +40,7 @@ class PairCache {
     return cache_[{e, s}] = completion::path_options(e, s, ctx_);
   }
   const std::map<std::pair<int, int>, std::vector<PathOption>>& all() const { return cache_; }
+  const PathContext& context() const { return ctx_; }
 
  private:
   const PathContext& ctx_;
@@ -240,6 +241,191 @@ std::vector<Config> beam_search(const std::vector<int>& order,
   return out;
 }
 
+// Every open stroke has one start and one end endpoint; closed strokes have none.
+void check_endpoint_table(const PreparedSketch& sketch, const std::vector<EndpointGeom>& eps) {
+  std::vector<int> starts(sketch.strokes.size(), 0), ends(sketch.strokes.size(), 0);
+  for (const auto& g : eps) {
+    if (g.stroke < 0 || g.stroke >= static_cast<int>(sketch.strokes.size()))
+      throw Error("an endpoint refers to a stroke that does not exist", g.stroke);
+    ++(g.info.is_end ? ends : starts)[g.stroke];
+  }
+  for (size_t k = 0; k < sketch.strokes.size(); ++k) {
+    const int want = sketch.strokes[k].closed ? 0 : 1;
+    if (starts[k] != want || ends[k] != want)
+      throw Error(sketch.strokes[k].closed
+                      ? "a closed stroke has endpoints"
+                      : "an open stroke needs exactly one start and one end endpoint",
+                  static_cast<int>(k));
+    if (sketch.strokes[k].points.size() < 2)
+      throw Error("a stroke has fewer than 2 points", static_cast<int>(k));
+  }
+}
+
+// No configuration labels: explain the drawing's first figure-3 problem when it has one (it
+// says more than the last labeling failure), else that failure, `why` near `where`.
+[[noreturn]] void throw_not_completable(const PreparedSketch& sketch,
+                                        const completion::OuterRegion* outer_region,
+                                        const std::string& why, Vec2 where) {
+  if (auto ex = completion::explain_outer_region(sketch, outer_region))
+    throw NotCompletableError(ex->message + " near " + sketch.frame.where(ex->where), ex->stroke);
+  if (outer_region)
+    if (auto ex = completion::explain_unbalanced_region(sketch, *outer_region))
+      throw NotCompletableError(
+          ex->message + " near " + sketch.frame.where(ex->where) +
+              "; no consistent Huffman labeling was found",
+          ex->stroke, -1,
+          "check each stroke's direction (surface on its left) and its T-junctions");
+  throw NotCompletableError(
+      "no consistent Huffman labeling found: " + why +
+          (std::isfinite(where.x) ? " near " + sketch.frame.where(where) : std::string()),
+      -1, -1, "check each stroke's direction (surface on its left) and its T-junctions");
+}
+
+// Every S endpoint of each E, nearest first and cheapest by the single-arc energy first.
+struct PartnerRanking {
+  std::vector<std::vector<int>> by_distance, by_energy;
+};
+
+PartnerRanking rank_partners(const std::vector<int>& E, const std::vector<int>& S,
+                             const std::vector<EndpointGeom>& eps, const PathContext& ctx) {
+  PartnerRanking r{std::vector<std::vector<int>>(eps.size()),
+                   std::vector<std::vector<int>>(eps.size())};
+  for (int e : E) {
+    r.by_distance[e] = r.by_energy[e] = S;
+    std::sort(r.by_distance[e].begin(), r.by_distance[e].end(), [&](int a, int b) {
+      return norm(eps[a].info.position - eps[e].info.position) <
+             norm(eps[b].info.position - eps[e].info.position);
+    });
+    std::vector<double> estimate(eps.size(), 0);
+    for (int s : S) estimate[s] = completion::arc_energy_estimate(e, s, ctx);
+    std::stable_sort(r.by_energy[e].begin(), r.by_energy[e].end(),
+                     [&](int a, int b) { return estimate[a] < estimate[b]; });
+  }
+  return r;
+}
+
+// Candidates of each E: its K nearest S endpoints and its K best by the single-arc energy (a
+// long, straight hidden contour costs little however far its partner); every S endpoint when
+// there are at most K.
+std::vector<std::vector<int>> take_candidates(const PartnerRanking& ranking,
+                                              const std::vector<int>& E, size_t n_s, int K) {
+  std::vector<std::vector<int>> candidates(ranking.by_distance.size());
+  for (int e : E) {
+    const size_t k = std::min<size_t>(K, n_s);
+    candidates[e].assign(ranking.by_distance[e].begin(), ranking.by_distance[e].begin() + k);
+    for (size_t i = 0; i < k; ++i)
+      if (std::find(candidates[e].begin(), candidates[e].end(), ranking.by_energy[e][i]) ==
+          candidates[e].end())
+        candidates[e].push_back(ranking.by_energy[e][i]);
+  }
+  return candidates;
+}
+
+// Most confident E endpoints first: those whose best pair is cheapest.
+std::vector<int> search_order(const std::vector<int>& E,
+                              const std::vector<std::vector<int>>& candidates, PairCache& cache) {
+  std::vector<std::pair<double, int>> conf;
+  for (int e : E) {
+    double best = INFINITY;
+    for (int s : candidates[e])
+      for (const auto& o : cache.get(e, s)) best = std::min(best, o.score());
+    conf.push_back({best, e});
+  }
+  std::sort(conf.begin(), conf.end());
+  std::vector<int> order;
+  for (auto& c : conf) order.push_back(c.second);
+  return order;
+}
+
+// The configurations that label, and why the first that did not failed.
+struct SearchOutcome {
+  std::vector<Checked> good;
+  std::string last_reason = "no hidden path could be placed";
+  Vec2 last_where{NAN, NAN};
+  int configurations_checked = 0;
+};
+
+// Rounds of beam search until a configuration labels, the beam four times wider and K doubled
+// each round; each complete configuration is labeled once.
+SearchOutcome search_configurations(const PreparedSketch& sketch,
+                                    const std::vector<EndpointGeom>& eps, const std::vector<int>& E,
+                                    const std::vector<int>& S, const CompletionOptions& options,
+                                    PairCache& cache) {
+  const Deadline& deadline = options.deadline;
+  const PartnerRanking ranking = rank_partners(E, S, eps, cache.context());
+  int K = std::max(1, options.candidates_per_endpoint);
+  std::vector<std::vector<int>> candidates = take_candidates(ranking, E, S.size(), K);
+  const std::vector<int> order = search_order(E, candidates, cache);
+  SearchOutcome out;
+  std::set<std::vector<std::pair<int, int>>> seen;
+  bool have_reason = false;
+  int width = std::max(1, options.keep_configurations);
+  for (int round = 0; round < options.search_rounds && out.good.empty(); ++round, width *= 4) {
+    if (round > 0) {
+      K *= 2;
+      candidates = take_candidates(ranking, E, S.size(), K);
+    }
+    for (const Config& cfg :
+         beam_search(order, candidates, S, cache, width, eps.size(), deadline)) {
+      if (cfg.choice.size() != order.size() || !seen.insert(cfg.choice).second) continue;
+      deadline.check("completion: configuration search (labeling a configuration)");
+      ++out.configurations_checked;
+      std::vector<HiddenPath> paths;
+      double prior = 0;
+      for (size_t k = 0; k < order.size(); ++k) {
+        const PathOption& o = cache.get(order[k], cfg.choice[k].first)[cfg.choice[k].second];
+        paths.push_back(o.path);
+        prior += o.prior;
+      }
+      Checked c = check(sketch, eps, std::move(paths), deadline);
+      if (!c.ok) {
+        if (!have_reason) {
+          out.last_reason = c.reason;
+          out.last_where = c.where;
+          have_reason = true;
+        }
+        continue;
+      }
+      c.alt.score = c.alt.energy + prior + options.component_penalty * (c.alt.components - 1);
+      out.good.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+// The best alternatives, one per reading, relabeled with region sample points (for the picture
+// and the JSON faces) only for those kept.
+std::vector<CompletionAlternative> keep_alternatives(const PreparedSketch& sketch,
+                                                     const std::vector<EndpointGeom>& eps,
+                                                     std::vector<Checked>& good,
+                                                     const CompletionOptions& options) {
+  std::stable_sort(good.begin(), good.end(),
+                   [](const Checked& a, const Checked& b) { return a.alt.score < b.alt.score; });
+  std::vector<CompletionAlternative> alternatives;
+  std::vector<const CompletionAlternative*> kept;
+  for (auto& c : good) {
+    if (static_cast<int>(alternatives.size()) >= std::max(1, options.max_alternatives)) break;
+    if (std::any_of(kept.begin(), kept.end(),
+                    [&](const CompletionAlternative* k) { return same_reading(*k, c.alt); }))
+      continue;
+    kept.push_back(&c.alt);
+    Checked full = check(sketch, eps, c.alt.paths, options.deadline, true);
+    full.alt.score = c.alt.score;
+    alternatives.push_back(full.ok ? std::move(full.alt) : std::move(c.alt));
+  }
+  return alternatives;
+}
+
+// Every scored pair's best path, cheapest first.
+std::vector<CandidatePair> scored_pairs(const PairCache& cache) {
+  std::vector<CandidatePair> pairs;
+  for (const auto& [key, opts] : cache.all())
+    if (!opts.empty())
+      pairs.push_back({key.first, key.second, opts[0].path.kind, opts[0].path.energy});
+  std::sort(pairs.begin(), pairs.end(), [](auto& a, auto& b) { return a.energy < b.energy; });
+  return pairs;
+}
+
 }  // namespace
 
 LabelingResult label_completed_drawing(const LabeledDrawing& drawing, const Deadline& deadline) {
@@ -254,43 +440,10 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
     throw LimitError("too many stroke endpoints to complete");
   std::vector<int> E, S;
   for (const auto& g : eps) (g.info.is_end ? E : S).push_back(g.info.endpoint);
-  {
-    // Every open stroke has one start and one end endpoint; closed strokes have none.
-    std::vector<int> starts(sketch.strokes.size(), 0), ends(sketch.strokes.size(), 0);
-    for (const auto& g : eps) {
-      if (g.stroke < 0 || g.stroke >= static_cast<int>(sketch.strokes.size()))
-        throw Error("an endpoint refers to a stroke that does not exist", g.stroke);
-      ++(g.info.is_end ? ends : starts)[g.stroke];
-    }
-    for (size_t k = 0; k < sketch.strokes.size(); ++k) {
-      const int want = sketch.strokes[k].closed ? 0 : 1;
-      if (starts[k] != want || ends[k] != want)
-        throw Error(sketch.strokes[k].closed
-                        ? "a closed stroke has endpoints"
-                        : "an open stroke needs exactly one start and one end endpoint",
-                    static_cast<int>(k));
-      if (sketch.strokes[k].points.size() < 2)
-        throw Error("a stroke has fewer than 2 points", static_cast<int>(k));
-    }
-  }
-  const completion::OuterRegion* outer_region = nullptr;  // built once, below
-  auto fail = [&](const std::string& why, Vec2 where) -> Completion {
-    if (auto ex = completion::explain_outer_region(sketch, outer_region))
-      throw NotCompletableError(ex->message + " near " + sketch.frame.where(ex->where), ex->stroke);
-    if (outer_region)
-      if (auto ex = completion::explain_unbalanced_region(sketch, *outer_region))
-        throw NotCompletableError(
-            ex->message + " near " + sketch.frame.where(ex->where) +
-                "; no consistent Huffman labeling was found",
-            ex->stroke, -1,
-            "check each stroke's direction (surface on its left) and its T-junctions");
-    throw NotCompletableError(
-        "no consistent Huffman labeling found: " + why +
-            (std::isfinite(where.x) ? " near " + sketch.frame.where(where) : std::string()),
-        -1, -1, "check each stroke's direction (surface on its left) and its T-junctions");
-  };
+  check_endpoint_table(sketch, eps);
   if (E.size() != S.size())
-    return fail("the drawing has different numbers of stroke starts and ends", {NAN, NAN});
+    throw_not_completable(
+        sketch, nullptr, "the drawing has different numbers of stroke starts and ends", {NAN, NAN});
 
   PathContext ctx;
   ctx.sketch = &sketch;
@@ -300,115 +453,26 @@ Completion complete_drawing(const PreparedSketch& sketch, const CompletionOption
   const completion::OuterRegion outer(sketch);
   const completion::VisibleStrokes visible(sketch);
   ctx.strokes = &visible.grid;
-  ctx.outer = outer_region = &outer;
-  const Deadline& deadline = options.deadline;
-  deadline.check("completion: endpoint table");
-  PairCache cache(ctx, deadline);
+  ctx.outer = &outer;
+  options.deadline.check("completion: endpoint table");
+  PairCache cache(ctx, options.deadline);
 
-  // Candidates of each E: its K nearest S endpoints and its K best by the single-arc energy
-  // (a long, straight hidden contour costs little however far its partner), K doubling each
-  // time the beam is widened; every S endpoint for small drawings.
-  std::vector<std::vector<int>> by_distance(eps.size()), by_energy(eps.size()),
-      candidates(eps.size());
-  int K = std::max(1, options.candidates_per_endpoint);
-  for (int e : E) {
-    by_distance[e] = by_energy[e] = S;
-    std::sort(by_distance[e].begin(), by_distance[e].end(), [&](int a, int b) {
-      return norm(eps[a].info.position - eps[e].info.position) <
-             norm(eps[b].info.position - eps[e].info.position);
-    });
-    std::vector<double> estimate(eps.size(), 0);
-    for (int s : S) estimate[s] = completion::arc_energy_estimate(e, s, ctx);
-    std::stable_sort(by_energy[e].begin(), by_energy[e].end(),
-                     [&](int a, int b) { return estimate[a] < estimate[b]; });
-  }
-  auto take_candidates = [&] {
-    for (int e : E) {
-      const size_t k = std::min<size_t>(K, S.size());
-      candidates[e].assign(by_distance[e].begin(), by_distance[e].begin() + k);
-      for (size_t i = 0; i < k; ++i)
-        if (std::find(candidates[e].begin(), candidates[e].end(), by_energy[e][i]) ==
-            candidates[e].end())
-          candidates[e].push_back(by_energy[e][i]);
-    }
-  };
-  take_candidates();
-  // Most confident E endpoints first: those whose best pair is cheapest.
-  std::vector<std::pair<double, int>> conf;
-  for (int e : E) {
-    double best = INFINITY;
-    for (int s : candidates[e])
-      for (const auto& o : cache.get(e, s)) best = std::min(best, o.score());
-    conf.push_back({best, e});
-  }
-  std::sort(conf.begin(), conf.end());
-  std::vector<int> order;
-  for (auto& c : conf) order.push_back(c.second);
-
-  std::vector<Checked> good;
-  std::set<std::vector<std::pair<int, int>>> seen;
-  std::string last_reason = "no hidden path could be placed";
-  Vec2 last_where{NAN, NAN};
-  bool have_reason = false;
-  int width = std::max(1, options.keep_configurations);
-  for (int round = 0; round < options.search_rounds && good.empty(); ++round, width *= 4) {
-    if (round > 0) K *= 2, take_candidates();
-    for (const Config& cfg :
-         beam_search(order, candidates, S, cache, width, eps.size(), deadline)) {
-      if (cfg.choice.size() != order.size() || !seen.insert(cfg.choice).second) continue;
-      deadline.check("completion: configuration search (labeling a configuration)");
-      ++result.configurations_checked;
-      std::vector<HiddenPath> paths;
-      double prior = 0;
-      for (size_t k = 0; k < order.size(); ++k) {
-        const PathOption& o = cache.get(order[k], cfg.choice[k].first)[cfg.choice[k].second];
-        paths.push_back(o.path);
-        prior += o.prior;
-      }
-      Checked c = check(sketch, eps, std::move(paths), deadline);
-      if (!c.ok) {
-        if (!have_reason) {
-          last_reason = c.reason;
-          last_where = c.where;
-          have_reason = true;
-        }
-        continue;
-      }
-      c.alt.score = c.alt.energy + prior + options.component_penalty * (c.alt.components - 1);
-      good.push_back(std::move(c));
-    }
-  }
-  if (E.empty() && good.empty()) {
+  SearchOutcome found = search_configurations(sketch, eps, E, S, options, cache);
+  result.configurations_checked = found.configurations_checked;
+  if (E.empty() && found.good.empty()) {
     // No endpoints: the drawing is its closed strokes; only the labeling check applies.
-    Checked c = check(sketch, eps, {}, deadline);
+    Checked c = check(sketch, eps, {}, options.deadline);
     if (c.ok)
-      good.push_back(std::move(c));
+      found.good.push_back(std::move(c));
     else {
-      last_reason = c.reason;
-      last_where = c.where;
+      found.last_reason = c.reason;
+      found.last_where = c.where;
     }
   }
-  if (good.empty()) return fail(last_reason, last_where);
-  std::stable_sort(good.begin(), good.end(),
-                   [](const Checked& a, const Checked& b) { return a.alt.score < b.alt.score; });
-  std::vector<const CompletionAlternative*> kept;
-  for (auto& c : good) {
-    if (static_cast<int>(result.alternatives.size()) >= std::max(1, options.max_alternatives))
-      break;
-    if (std::any_of(kept.begin(), kept.end(),
-                    [&](const CompletionAlternative* k) { return same_reading(*k, c.alt); }))
-      continue;
-    kept.push_back(&c.alt);
-    // Region sample points (for the picture and the JSON faces) only for the kept alternatives.
-    Checked full = check(sketch, eps, c.alt.paths, deadline, true);
-    full.alt.score = c.alt.score;
-    result.alternatives.push_back(full.ok ? std::move(full.alt) : std::move(c.alt));
-  }
-  for (const auto& [key, opts] : cache.all())
-    if (!opts.empty())
-      result.pairs.push_back({key.first, key.second, opts[0].path.kind, opts[0].path.energy});
-  std::sort(result.pairs.begin(), result.pairs.end(),
-            [](auto& a, auto& b) { return a.energy < b.energy; });
+  if (found.good.empty())
+    throw_not_completable(sketch, &outer, found.last_reason, found.last_where);
+  result.alternatives = keep_alternatives(sketch, eps, found.good, options);
+  result.pairs = scored_pairs(cache);
   return result;
 }
 
