@@ -171,114 +171,122 @@ void apply_to_stem(Polyline& P, const Plan& t, double h) {
   }
 }
 
-}  // namespace
-
-std::vector<Endpoint> classify_endpoints(Work& w) {
-  const int n = static_cast<int>(w.strokes.size());
+// Classifies both ends of every open stroke against the strokes as drawn.
+std::vector<Plan> plan_endpoints(const Work& w) {
   std::vector<Plan> plans;
-  {
-    const SegmentGrid grid(w.strokes, w.closed, std::max(w.tol, max_segment(w)));
-    const auto cum = arc_lengths(w);
-    for (int k = 0; k < n; ++k) {
-      if (w.closed[k]) continue;
-      plans.push_back(classify_one(w, grid, cum, k, true));
-      plans.push_back(classify_one(w, grid, cum, k, false));
-    }
+  const SegmentGrid grid(w.strokes, w.closed, std::max(w.tol, max_segment(w)));
+  const auto cum = arc_lengths(w);
+  for (int k = 0; k < static_cast<int>(w.strokes.size()); ++k) {
+    if (w.closed[k]) continue;
+    plans.push_back(classify_one(w, grid, cum, k, true));
+    plans.push_back(classify_one(w, grid, cum, k, false));
   }
-  // Stems first: ends first, so a start's segment indices stay valid.
+  return plans;
+}
+
+// Moves every T stem's end onto its snap point: ends first, so a start's segment indices stay
+// valid.
+void snap_stems(Work& w, const std::vector<Plan>& plans) {
   for (const Plan& t : plans)
     if (t.occluder >= 0 && !t.is_start) apply_to_stem(w.strokes[t.stroke], t, w.spacing);
   for (const Plan& t : plans)
     if (t.occluder >= 0 && t.is_start) apply_to_stem(w.strokes[t.stroke], t, w.spacing);
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < static_cast<int>(w.strokes.size()); ++k) {
     remove_duplicates(w.strokes[k], w.closed[k]);
     if (w.strokes[k].size() < 2)
       throw Error("stroke is too short for its T-junction", w.source[k], -1,
                   "draw the stroke longer");
   }
+}
 
-  // Then the occluders: each T point becomes (or replaces a very near) occluder vertex.
-  struct Insert {
-    int seg;
-    double t;
-    int plan;
-  };
-  std::vector<std::vector<Insert>> inserts(n);
-  {
-    const SegmentGrid grid(w.strokes, w.closed, std::max(w.tol, max_segment(w)));
-    const auto cum = arc_lengths(w);
-    for (int i = 0; i < static_cast<int>(plans.size()); ++i) {
-      const Plan& t = plans[i];
-      if (t.occluder < 0) continue;
-      double best = INFINITY;
-      Insert ins{-1, 0, i};
-      grid.visit_near(t.snap, w.tol, [&](SegmentRef s) {
-        if (s.stroke != t.occluder) return;
-        if (s.stroke == t.stroke && !far_on_own(cum[s.stroke], s.index, t.is_start, w.tol)) return;
-        double u;
-        const double d = norm(closest_on_segment(t.snap, grid.a(s), grid.b(s), &u) - t.snap);
-        if (d < best) {
-          best = d;
-          ins.seg = s.index;
-          ins.t = u;
-        }
-      });
-      if (ins.seg < 0)
-        throw Error("its T-junction point was lost while snapping", w.source[t.stroke]);
-      inserts[t.occluder].push_back(ins);
-    }
-  }
-  std::vector<int> occluder_point(plans.size(), -1);
-  for (int j = 0; j < n; ++j) {
-    auto& list = inserts[j];
-    if (list.empty()) continue;
-    std::sort(list.begin(), list.end(), [](const Insert& a, const Insert& b) {
-      return a.seg != b.seg ? a.seg < b.seg : a.t < b.t;
+// Where a T point goes on its occluder: at parameter t of segment seg.
+struct Insert {
+  int seg;
+  double t;
+  int plan;
+};
+
+// The nearest point of each T's occluder to its snap point (skipping its own stroke's segments
+// near the end), listed per occluder.
+std::vector<std::vector<Insert>> locate_on_occluders(const Work& w,
+                                                     const std::vector<Plan>& plans) {
+  std::vector<std::vector<Insert>> inserts(w.strokes.size());
+  const SegmentGrid grid(w.strokes, w.closed, std::max(w.tol, max_segment(w)));
+  const auto cum = arc_lengths(w);
+  for (int i = 0; i < static_cast<int>(plans.size()); ++i) {
+    const Plan& t = plans[i];
+    if (t.occluder < 0) continue;
+    double best = INFINITY;
+    Insert ins{-1, 0, i};
+    grid.visit_near(t.snap, w.tol, [&](SegmentRef s) {
+      if (s.stroke != t.occluder) return;
+      if (s.stroke == t.stroke && !far_on_own(cum[s.stroke], s.index, t.is_start, w.tol)) return;
+      double u;
+      const double d = norm(closest_on_segment(t.snap, grid.a(s), grid.b(s), &u) - t.snap);
+      if (d < best) {
+        best = d;
+        ins.seg = s.index;
+        ins.t = u;
+      }
     });
-    const Polyline& P = w.strokes[j];
-    const int np = static_cast<int>(P.size());
-    const bool closed = w.closed[j];
-    Polyline out;
-    std::vector<int> new_index(np, -1);
-    std::size_t next = 0;
-    std::vector<std::pair<int, int>> replace_later;  // (old vertex, plan)
-    for (int v = 0; v < np; ++v) {
-      new_index[v] = static_cast<int>(out.size());
-      out.push_back(P[v]);
-      for (; next < list.size() && list[next].seg == v; ++next) {
-        const Insert& ins = list[next];
-        const Vec2 snap = plans[ins.plan].snap;
-        const int vb = (v + 1) % np;
-        const double len = norm(P[vb] - P[v]);
-        const bool a_is_end = !closed && v == 0;
-        const bool b_is_end = !closed && vb == np - 1;
-        if (ins.t * len < 0.3 * w.spacing && !a_is_end) {
-          out[new_index[v]] = snap;
-          occluder_point[ins.plan] = new_index[v];
-        } else if ((1 - ins.t) * len < 0.3 * w.spacing && !b_is_end) {
-          replace_later.push_back({vb, ins.plan});
-        } else {
-          occluder_point[ins.plan] = static_cast<int>(out.size());
-          out.push_back(snap);
-        }
+    if (ins.seg < 0)
+      throw Error("its T-junction point was lost while snapping", w.source[t.stroke]);
+    inserts[t.occluder].push_back(ins);
+  }
+  return inserts;
+}
+
+// Inserts the T points of occluder j into it, each becoming (or replacing a very near) vertex;
+// records each plan's occluder vertex in occluder_point.
+void insert_t_points(Work& w, int j, std::vector<Insert>& list, const std::vector<Plan>& plans,
+                     std::vector<int>& occluder_point) {
+  std::sort(list.begin(), list.end(), [](const Insert& a, const Insert& b) {
+    return a.seg != b.seg ? a.seg < b.seg : a.t < b.t;
+  });
+  const Polyline& P = w.strokes[j];
+  const int np = static_cast<int>(P.size());
+  const bool closed = w.closed[j];
+  Polyline out;
+  std::vector<int> new_index(np, -1);
+  std::size_t next = 0;
+  std::vector<std::pair<int, int>> replace_later;  // (old vertex, plan)
+  for (int v = 0; v < np; ++v) {
+    new_index[v] = static_cast<int>(out.size());
+    out.push_back(P[v]);
+    for (; next < list.size() && list[next].seg == v; ++next) {
+      const Insert& ins = list[next];
+      const Vec2 snap = plans[ins.plan].snap;
+      const int vb = (v + 1) % np;
+      const double len = norm(P[vb] - P[v]);
+      const bool a_is_end = !closed && v == 0;
+      const bool b_is_end = !closed && vb == np - 1;
+      if (ins.t * len < 0.3 * w.spacing && !a_is_end) {
+        out[new_index[v]] = snap;
+        occluder_point[ins.plan] = new_index[v];
+      } else if ((1 - ins.t) * len < 0.3 * w.spacing && !b_is_end) {
+        replace_later.push_back({vb, ins.plan});
+      } else {
+        occluder_point[ins.plan] = static_cast<int>(out.size());
+        out.push_back(snap);
       }
     }
-    for (auto [v, plan] : replace_later) {
-      out[new_index[v]] = plans[plan].snap;
-      occluder_point[plan] = new_index[v];
-    }
-    // Two T's on one occluder vertex would be a triple point.
-    std::vector<int> used;
-    for (const Insert& ins : list) used.push_back(occluder_point[ins.plan]);
-    std::sort(used.begin(), used.end());
-    if (std::adjacent_find(used.begin(), used.end()) != used.end())
-      throw Error("two strokes end at the same point of this stroke", w.source[j], -1,
-                  "move one of the T-junctions apart");
-    w.strokes[j] = std::move(out);
   }
-  // A stem whose occluder is its own stroke: the stem's end point did not move, but keep
-  // the occluder's indices (they are final now).
+  for (auto [v, plan] : replace_later) {
+    out[new_index[v]] = plans[plan].snap;
+    occluder_point[plan] = new_index[v];
+  }
+  // Two T's on one occluder vertex would be a triple point.
+  std::vector<int> used;
+  for (const Insert& ins : list) used.push_back(occluder_point[ins.plan]);
+  std::sort(used.begin(), used.end());
+  if (std::adjacent_find(used.begin(), used.end()) != used.end())
+    throw Error("two strokes end at the same point of this stroke", w.source[j], -1,
+                "move one of the T-junctions apart");
+  w.strokes[j] = std::move(out);
+}
 
+std::vector<Endpoint> endpoint_records(const std::vector<Plan>& plans,
+                                       const std::vector<int>& occluder_point) {
   std::vector<Endpoint> endpoints;
   for (int i = 0; i < static_cast<int>(plans.size()); ++i) {
     const Plan& t = plans[i];
@@ -293,6 +301,20 @@ std::vector<Endpoint> classify_endpoints(Work& w) {
     endpoints.push_back(e);
   }
   return endpoints;
+}
+
+}  // namespace
+
+std::vector<Endpoint> classify_endpoints(Work& w) {
+  const std::vector<Plan> plans = plan_endpoints(w);
+  snap_stems(w, plans);
+  // Then the occluders, located after the stems moved. A stem whose occluder is its own stroke:
+  // the stem's end point did not move, but keep the occluder's indices (they are final now).
+  std::vector<std::vector<Insert>> inserts = locate_on_occluders(w, plans);
+  std::vector<int> occluder_point(plans.size(), -1);
+  for (int j = 0; j < static_cast<int>(w.strokes.size()); ++j)
+    if (!inserts[j].empty()) insert_t_points(w, j, inserts[j], plans, occluder_point);
+  return endpoint_records(plans, occluder_point);
 }
 
 }  // namespace smoothsketch::sketch_detail
