@@ -121,6 +121,115 @@ void close_trimmed(Polyline& p, double r, double span) {
   while (p.size() > 2 && p.back() == p.front()) p.pop_back();
 }
 
+// Both tips of every stroke, indexed by tip_index.
+std::vector<Tip> stroke_tips(const Work& w, double span) {
+  const int n = static_cast<int>(w.strokes.size());
+  std::vector<Tip> tips(2 * n);
+  for (int k = 0; k < n; ++k) {
+    tips[tip_index(k, true)] = make_tip(w.strokes[k], k, true, span);
+    tips[tip_index(k, false)] = make_tip(w.strokes[k], k, false, span);
+  }
+  return tips;
+}
+
+// The tip each tip joins (-1: none); only open strokes' tips are paired.
+std::vector<int> tip_partners(const Work& w, const std::vector<Tip>& tips) {
+  const int n = static_cast<int>(w.strokes.size());
+  std::vector<Tip> open_tips;
+  std::vector<int> open_index;  // tip index of each open tip
+  for (int k = 0; k < n; ++k)
+    if (!w.closed[k])
+      for (bool s : {true, false}) {
+        open_tips.push_back(tips[tip_index(k, s)]);
+        open_index.push_back(tip_index(k, s));
+      }
+  std::vector<int> partner(2 * n, -1);
+  const std::vector<int> p = pair_tips(w, open_tips);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p[i] >= 0) partner[open_index[i]] = open_index[p[i]];
+  return partner;
+}
+
+// A chain of strokes: (stroke, reversed) in order.
+using Chain = std::vector<std::pair<int, bool>>;
+
+// Walks a chain from tip `first` (the chain's start), marking its strokes used.
+Chain walk_chain(int first, const std::vector<int>& partner, std::vector<bool>& used) {
+  Chain chain;
+  for (int t = first; t >= 0;) {
+    const int k = t / 2;
+    if (used[k]) break;
+    used[k] = true;
+    chain.push_back({k, t % 2 == 1});  // entered at its end: runs reversed
+    t = partner[t ^ 1];
+  }
+  return chain;
+}
+
+// The free tip reached walking back from stroke k's start, or -1 when k lies on a cycle.
+int free_tip_before(int k, const std::vector<int>& partner) {
+  for (int t = tip_index(k, true);;) {
+    if (partner[t] < 0) return t;
+    const int next = partner[t] ^ 1;
+    if (next / 2 == k) return -1;
+    t = next;
+  }
+}
+
+// An open chain runs the way most of its length was drawn.
+Chain along_most_drawn(const Work& w, Chain chain) {
+  auto drawn_length = [&](bool reversed) {
+    double L = 0;
+    for (auto [k, r] : chain)
+      if (r == reversed) L += length(w.strokes[k], false);
+    return L;
+  };
+  Chain flipped(chain.rbegin(), chain.rend());
+  for (auto& [s, r] : flipped) r = !r;
+  if (drawn_length(true) > drawn_length(false)) chain = flipped;
+  return chain;
+}
+
+// The joined strokes, in the Work's parallel lists.
+struct JoinedStrokes {
+  std::vector<Polyline> strokes;
+  std::vector<bool> closed;
+  std::vector<int> source;
+  std::vector<std::vector<PreparedSketch::Piece>> pieces;
+};
+
+// One stroke from a chain: the pieces trimmed where they overlap at the joins (and at the
+// closing join of a cycle of open strokes), with the input pieces it came from.
+void emit_chain(const Work& w, const std::vector<Tip>& tips, double span, const Chain& chain,
+                bool is_closed, JoinedStrokes& out) {
+  Polyline p;
+  std::vector<PreparedSketch::Piece> made;
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    auto [k, r] = chain[i];
+    Polyline piece = w.strokes[k];
+    if (r) std::reverse(piece.begin(), piece.end());
+    double rr = w.tol;
+    if (i > 0) {
+      const Tip& a = tips[tip_index(chain[i - 1].first, chain[i - 1].second)];
+      const Tip& b = tips[tip_index(k, !r)];
+      rr = std::max(reach(a, b, w.tol), norm(a.p - b.p) + w.tol);  // covers an overlap
+    }
+    append_trimmed(p, piece, rr, span);
+    for (PreparedSketch::Piece q : w.pieces[k]) made.push_back({q.input_stroke, q.reversed != r});
+    if (r) std::reverse(made.end() - static_cast<std::ptrdiff_t>(w.pieces[k].size()), made.end());
+  }
+  if (is_closed) {
+    if (!w.closed[chain[0].first])
+      close_trimmed(p, std::max(3 * w.tol, norm(p.back() - p.front()) + w.tol), span);
+    if (p.size() < 3 || unsigned_area(p) < kMinClosedArea)
+      throw Error("closed stroke has zero area", w.source[chain[0].first]);
+  }
+  out.strokes.push_back(std::move(p));
+  out.closed.push_back(is_closed);
+  out.source.push_back(w.source[chain[0].first]);
+  out.pieces.push_back(std::move(made));
+}
+
 }  // namespace
 
 double end_sampling(const Polyline& p, bool at_start) {
@@ -138,112 +247,29 @@ double pen_reach(double tol, double sampling) {
 void join_chains(Work& w) {
   const int n = static_cast<int>(w.strokes.size());
   const double span = 2 * w.tol;
-  std::vector<Tip> tips(2 * n);
-  for (int k = 0; k < n; ++k) {
-    tips[tip_index(k, true)] = make_tip(w.strokes[k], k, true, span);
-    tips[tip_index(k, false)] = make_tip(w.strokes[k], k, false, span);
-  }
-  std::vector<Tip> open_tips;
-  std::vector<int> open_index;  // tip index of each open tip
-  for (int k = 0; k < n; ++k)
-    if (!w.closed[k])
-      for (bool s : {true, false}) {
-        open_tips.push_back(tips[tip_index(k, s)]);
-        open_index.push_back(tip_index(k, s));
-      }
-  std::vector<int> partner(2 * n, -1);
-  {
-    const std::vector<int> p = pair_tips(w, open_tips);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p[i] >= 0) partner[open_index[i]] = open_index[p[i]];
-  }
-
-  // Walks a chain from tip `first` (the chain's start): (stroke, reversed) in order.
+  const std::vector<Tip> tips = stroke_tips(w, span);
+  const std::vector<int> partner = tip_partners(w, tips);
+  // In input order of each chain's first-listed stroke; a cycle starts at its lowest index.
   std::vector<bool> used(n, false);
-  auto walk = [&](int first) {
-    std::vector<std::pair<int, bool>> chain;
-    for (int t = first; t >= 0;) {
-      const int k = t / 2;
-      if (used[k]) break;
-      used[k] = true;
-      chain.push_back({k, t % 2 == 1});  // entered at its end: runs reversed
-      t = partner[t ^ 1];
-    }
-    return chain;
-  };
-  auto drawn_length = [&](const std::vector<std::pair<int, bool>>& chain, bool reversed) {
-    double L = 0;
-    for (auto [k, r] : chain)
-      if (r == reversed) L += length(w.strokes[k], false);
-    return L;
-  };
-
-  std::vector<Polyline> strokes;
-  std::vector<bool> closed;
-  std::vector<int> source;
-  std::vector<std::vector<PreparedSketch::Piece>> pieces;
-  auto emit = [&](const std::vector<std::pair<int, bool>>& chain, bool is_closed) {
-    Polyline p;
-    std::vector<PreparedSketch::Piece> made;
-    for (std::size_t i = 0; i < chain.size(); ++i) {
-      auto [k, r] = chain[i];
-      Polyline piece = w.strokes[k];
-      if (r) std::reverse(piece.begin(), piece.end());
-      double rr = w.tol;
-      if (i > 0) {
-        const Tip& a = tips[tip_index(chain[i - 1].first, chain[i - 1].second)];
-        const Tip& b = tips[tip_index(k, !r)];
-        rr = std::max(reach(a, b, w.tol), norm(a.p - b.p) + w.tol);  // covers an overlap
-      }
-      append_trimmed(p, piece, rr, span);
-      for (PreparedSketch::Piece q : w.pieces[k]) made.push_back({q.input_stroke, q.reversed != r});
-      if (r) std::reverse(made.end() - static_cast<std::ptrdiff_t>(w.pieces[k].size()), made.end());
-    }
-    if (is_closed) {
-      if (!w.closed[chain[0].first])
-        close_trimmed(p, std::max(3 * w.tol, norm(p.back() - p.front()) + w.tol), span);
-      if (p.size() < 3 || unsigned_area(p) < kMinClosedArea)
-        throw Error("closed stroke has zero area", w.source[chain[0].first]);
-    }
-    strokes.push_back(std::move(p));
-    closed.push_back(is_closed);
-    source.push_back(w.source[chain[0].first]);
-    pieces.push_back(std::move(made));
-  };
-
-  // In input order of each chain's first-listed stroke; an open chain runs the way most of its
-  // length was drawn, a cycle starts at its lowest index.
+  JoinedStrokes out;
   for (int k = 0; k < n; ++k) {
     if (used[k]) continue;
     if (w.closed[k]) {
       used[k] = true;
-      emit({{k, false}}, true);
+      emit_chain(w, tips, span, {{k, false}}, true, out);
       continue;
     }
-    int free_tip = -1;
-    for (int t = tip_index(k, true);;) {  // walk back to a free end, or around a cycle
-      if (partner[t] < 0) {
-        free_tip = t;
-        break;
-      }
-      const int next = partner[t] ^ 1;
-      if (next / 2 == k) break;
-      t = next;
-    }
-    if (free_tip < 0) {
-      emit(walk(tip_index(k, true)), true);
-      continue;
-    }
-    std::vector<std::pair<int, bool>> chain = walk(free_tip);
-    std::vector<std::pair<int, bool>> flipped(chain.rbegin(), chain.rend());
-    for (auto& [s, r] : flipped) r = !r;
-    if (drawn_length(chain, true) > drawn_length(chain, false)) chain = flipped;
-    emit(chain, false);
+    const int free_tip = free_tip_before(k, partner);
+    if (free_tip < 0)
+      emit_chain(w, tips, span, walk_chain(tip_index(k, true), partner, used), true, out);
+    else
+      emit_chain(w, tips, span, along_most_drawn(w, walk_chain(free_tip, partner, used)), false,
+                 out);
   }
-  w.strokes = std::move(strokes);
-  w.closed = std::move(closed);
-  w.source = std::move(source);
-  w.pieces = std::move(pieces);
+  w.strokes = std::move(out.strokes);
+  w.closed = std::move(out.closed);
+  w.source = std::move(out.source);
+  w.pieces = std::move(out.pieces);
 }
 
 }  // namespace smoothsketch::sketch_detail
