@@ -411,7 +411,8 @@ std::vector<CompletionAlternative> keep_alternatives(const PreparedSketch& sketc
     kept.push_back(&c.alt);
     Checked full = check(sketch, eps, c.alt.paths, options.deadline, true);
     full.alt.score = c.alt.score;
-    alternatives.push_back(full.ok ? std::move(full.alt) : std::move(c.alt));
+    // A copy, not a move: `kept` still points at c.alt for the readings after it.
+    alternatives.push_back(full.ok ? std::move(full.alt) : c.alt);
   }
   return alternatives;
 }
