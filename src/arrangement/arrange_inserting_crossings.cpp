@@ -16,6 +16,10 @@ namespace smoothsketch {
 
 namespace {
 
+// A hole's test point lies this fraction of its first segment's length to the segment's left:
+// inside the face it bounds, clear of every other edge.
+constexpr double kSideStep = 1e-4;
+
 // Curves of at least 3 points, one visible flag per segment, no zero-length segment.
 void check_curves(const LabeledDrawing& in) {
   for (int c = 0; c < static_cast<int>(in.curves.size()); ++c) {
@@ -251,7 +255,7 @@ void find_faces(PlanarArrangement& g) {
     const auto& p = g.edges[halfedge_edge(walks[w][0])].polyline;
     const Vec2 a = halfedge_forward(walks[w][0]) ? p[0] : p.back();
     const Vec2 b = halfedge_forward(walks[w][0]) ? p[1] : p[p.size() - 2];
-    const Vec2 test = 0.5 * (a + b) + 1e-4 * norm(b - a) * left_normal(normalized(b - a));
+    const Vec2 test = 0.5 * (a + b) + kSideStep * norm(b - a) * left_normal(normalized(b - a));
     int best = -1;
     for (int v = 0; v < nw; ++v)
       if (area[v] > 0 && (best < 0 || area[v] < area[best]) &&

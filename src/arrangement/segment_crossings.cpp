@@ -12,6 +12,20 @@ namespace smoothsketch::arrangement_detail {
 
 namespace {
 
+// The grid's least extent, so a drawing whose points coincide still gets cells of non-zero size.
+constexpr double kMinExtent = 1e-9;
+// The cells' relative widening, so the box's far edge falls inside the last cell.
+constexpr double kCellSlack = 1e-9;
+// The squared sine of the angle between two segments below which they count as parallel.
+constexpr double kParallelSine2 = 1e-28;
+// The sine of the angle at p between q and the segment p->p2 below which q is on its line.
+constexpr double kCollinearSine = 1e-12;
+// How far outside [0, 1] a crossing's segment parameter may round and still be a crossing.
+constexpr double kParameterSlack = 1e-12;
+// A crossing this close (in segment parameter) to a segment's end touches the other contour
+// at a vertex: not a transverse crossing.
+constexpr double kInteriorMargin = 1e-9;
+
 struct SegRef {
   int curve, seg;
 };
@@ -30,10 +44,10 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
   const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   std::vector<SegmentCrossing> out;
   if (segs.empty()) return out;
-  const double extent = std::max({x1 - x0, y1 - y0, 1e-9});
+  const double extent = std::max({x1 - x0, y1 - y0, kMinExtent});
   const int dim =
       std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size()))), 1, 1024);
-  const double h = extent / dim * (1 + 1e-9);
+  const double h = extent / dim * (1 + kCellSlack);
   auto cell_of = [&](double v, double o) {
     return std::clamp(static_cast<int>((v - o) / h), 0, dim - 1);
   };
@@ -60,9 +74,9 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
           if (p == q || p == q2 || p2 == q || p2 == q2) continue;  // share a vertex
           const Vec2 r = p2 - p, s = q2 - q;
           const double den = cross(r, s);
-          if (den * den <= 1e-28 * dot(r, r) * dot(s, s)) {
+          if (den * den <= kParallelSine2 * dot(r, r) * dot(s, s)) {
             // parallel: only an overlap matters, and it is not generic
-            if (std::abs(cross(q - p, r)) <= 1e-12 * norm(r) * (norm(q - p) + kNonZero)) {
+            if (std::abs(cross(q - p, r)) <= kCollinearSine * norm(r) * (norm(q - p) + kNonZero)) {
               const double rr = dot(r, r);
               const double a = dot(q - p, r) / rr, b = dot(q2 - p, r) / rr;
               if (std::max(a, b) > 0 && std::min(a, b) < 1)
@@ -72,11 +86,14 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
             continue;
           }
           const double t = cross(q - p, s) / den, w = cross(q - p, r) / den;
-          if (t < -1e-12 || t > 1 + 1e-12 || w < -1e-12 || w > 1 + 1e-12) continue;
+          if (t < -kParameterSlack || t > 1 + kParameterSlack || w < -kParameterSlack ||
+              w > 1 + kParameterSlack)
+            continue;
           const Vec2 x = p + t * r;
           if (cell_of(x.x, x0) != cx || cell_of(x.y, y0) != cy)
             continue;  // counted in its own cell
-          if (t < 1e-9 || t > 1 - 1e-9 || w < 1e-9 || w > 1 - 1e-9)
+          if (t < kInteriorMargin || t > 1 - kInteriorMargin || w < kInteriorMargin ||
+              w > 1 - kInteriorMargin)
             throw Error("a contour touches another one at " + frame.where(x) +
                         " without crossing it (not generic)");
           if (den * den < min_sine * min_sine * dot(r, r) * dot(s, s))
