@@ -16,6 +16,13 @@ namespace smoothsketch {
 
 namespace {
 
+// A face's fallback sample lies this fraction of its first segment's length to the segment's
+// left: inside the face, clear of every other edge.
+constexpr double kSideStep = 1e-4;
+// A segment whose direction's squared cosine with the height direction is below this counts as
+// perpendicular to it (whether it holds a critical point is then a rounding error): re-pick.
+constexpr double kPerpendicularCos2 = 1e-24;
+
 int find(std::vector<int>& p, int x) { return p[x] == x ? x : p[x] = find(p, p[x]); }
 
 // A point well inside a face: the best of a grid of candidates inside the outer walk and
@@ -27,7 +34,7 @@ Vec2 face_sample(const PlanarArrangement& A, const PlanarFace& f) {
   const core_detail::Bounds2 box = core_detail::bounds(outer);
   const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   // Fallback: just left of the outer walk's first segment.
-  Vec2 best = 0.5 * (outer[0] + outer[1]) + 1e-4 * left_normal(outer[1] - outer[0]);
+  Vec2 best = 0.5 * (outer[0] + outer[1]) + kSideStep * left_normal(outer[1] - outer[0]);
   double best_d = -1;
   const int g = 14;
   for (int iy = 0; iy < g; ++iy)
@@ -72,7 +79,9 @@ int morse_euler_characteristic(const LabeledDrawing& drawing) {
         const Vec2 tin = c.points[i] - c.points[(i + n - 1) % n];
         const Vec2 tout = c.points[(i + 1) % n] - c.points[i];
         const double a1 = dot(tin, g), a2 = dot(tout, g);
-        if (a1 * a1 < 1e-24 * dot(tin, tin) || a2 * a2 < 1e-24 * dot(tout, tout)) degenerate = true;
+        if (a1 * a1 < kPerpendicularCos2 * dot(tin, tin) ||
+            a2 * a2 < kPerpendicularCos2 * dot(tout, tout))
+          degenerate = true;
         if (cusp[i]) {
           // A polyline cusp opens by a small angle: its tangent LINE turns from tin to -tout
           // there, and a direction g perpendicular to a line inside that gap is counted here.
