@@ -14,6 +14,10 @@ namespace smoothsketch::panels {
 
 namespace {
 
+// A cluster's local degree (its corners' signed angle sum in turns) is 0 or 1 up to this
+// rounding of the angles; anything else is a branch point.
+constexpr double kDegreeSlack = 1e-6;
+
 struct UnionFind {
   std::vector<int> parent;
   explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
@@ -167,7 +171,7 @@ void check_local_degrees(const PlanarArrangement& g, PanelComplex& pc) {
       (i % 2 ? odd : even) = true;
     }
     cl.fold = even && odd;
-    if (std::abs(deg) > 1e-6 && std::abs(std::abs(deg) - 1) > 1e-6)
+    if (std::abs(deg) > kDegreeSlack && std::abs(std::abs(deg) - 1) > kDegreeSlack)
       throw vertex_error(
           g, cl.vertex,
           "a vertex of the surface is a branch point (local degree " + std::to_string(deg) + ")");
