@@ -6,6 +6,12 @@
 
 namespace smoothsketch::embedding {
 
+namespace {
+// The bracket width at which the bisection of a gap's equilibrium stops: gaps are O(1), so this
+// is far below any depth that matters and still well above their rounding.
+constexpr double kBisectionWidth = 1e-13;
+}  // namespace
+
 // The paper's force law F(d) = C e^(1-d) (d < 1), 0 otherwise, is the derivative of the convex
 // energy U(d) = C (e^(1-d) - 1) for d < 1, 0 otherwise; the inter-stack springs add
 // k/2 (z_a - z_b)^2. The equilibrium of the paper's system is the minimum of their sum. U has a
@@ -55,7 +61,7 @@ ClusterDepths relax_cluster_depths(const PanelComplex& pc, const EmbeddingOption
     // A x + B - C e^(1-x) = 0 on x < 1: increasing in x; bracket and bisect.
     double lo = std::min(free, 1.0) - 1, hi = 1;
     while (A * lo + B - C * std::exp(1 - lo) > 0) lo -= 1;
-    for (int it = 0; it < 100 && hi - lo > 1e-13; ++it) {
+    for (int it = 0; it < 100 && hi - lo > kBisectionWidth; ++it) {
       const double mid = 0.5 * (lo + hi);
       (A * mid + B - C * std::exp(1 - mid) > 0 ? hi : lo) = mid;
     }

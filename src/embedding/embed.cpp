@@ -19,6 +19,10 @@ using embedding::CornerRef;
 using embedding::PanelMesh;
 using embedding::Site;
 
+// The cotangent weights' half-angle tangents are clamped here, so a near-flat triangle (angle
+// ~ pi) cannot overflow; any positive value keeps the maximum principle.
+constexpr double kMaxHalfTan = 1e6;
+
 // The point of M a triangle corner is in panel (face, sheet): a cluster, a point of an M-edge,
 // or (for interior sites) the panel's own copy of the site.
 struct MPoint {
@@ -81,10 +85,9 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
     Vec2 x[3];
     double half_tan[3];
     for (int j = 0; j < 3; ++j) x[j] = pm.sites[tri[j].site].position;
-    // Clamped so a near-flat triangle (angle ~ pi) cannot overflow; any positive value keeps
-    // the maximum principle.
     for (int j = 0; j < 3; ++j)
-      half_tan[j] = std::min(1e6, std::tan(0.5 * angle_at(x[j], x[(j + 1) % 3], x[(j + 2) % 3])));
+      half_tan[j] =
+          std::min(kMaxHalfTan, std::tan(0.5 * angle_at(x[j], x[(j + 1) % 3], x[(j + 2) % 3])));
     for (int j = 0; j < 3; ++j) {
       const int a = j, b = (j + 1) % 3;
       const double len = norm(x[b] - x[a]);
