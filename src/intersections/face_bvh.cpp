@@ -19,9 +19,9 @@ namespace {
 constexpr int kW = FaceBvh::kLeafFaces;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// Floats at or below / at or above x, |x| < 1e30 (two units in the last place out, branch-free:
-// f * 2^-22 is at least twice the spacing of floats around f, and adding the least normal float
-// covers zero and subnormals; round-to-nearest cannot undo a step that large).
+// Floats at or below / at or above x, |x| < kMaxBoxCoordinate (two units in the last place out,
+// branch-free: f * 2^-22 is at least twice the spacing of floats around f, and adding the least
+// normal float covers zero and subnormals; round-to-nearest cannot undo a step that large).
 float down(double x) {
   const auto f = static_cast<float>(x);
   return f - (std::abs(f) * 0x1p-22f + std::numeric_limits<float>::min());

@@ -13,11 +13,14 @@
 
 namespace smoothsketch::eval {
 
+// The magnitude below which a coordinate's float box, rounded outwards, stays finite.
+inline constexpr double kMaxBoxCoordinate = 1e30;
+
 class FaceBvh {
  public:
-  // Holds the given faces of the mesh, whose coordinates must be finite and below 1e30 in
-  // magnitude. Boxes are in float, rounded outwards: they may overlap where the exact ones only
-  // touch, never the other way round.
+  // Holds the given faces of the mesh, whose coordinates must be finite and below
+  // kMaxBoxCoordinate in magnitude. Boxes are in float, rounded outwards: they may overlap where
+  // the exact ones only touch, never the other way round.
   FaceBvh(const TriMesh& mesh, const std::vector<int>& faces);
 
   // Calls visit(f, g) for each pair of held faces that share no vertex, whose boxes overlap and

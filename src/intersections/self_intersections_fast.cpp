@@ -22,6 +22,10 @@ namespace smoothsketch {
 namespace {
 using Pairs = std::vector<std::pair<int, int>>;
 
+// The least extent of a mesh the star certificates handle: below it their products of
+// coordinate differences underflow.
+constexpr double kMinExtent = 1e-30;
+
 struct Found {
   Pairs pairs;
   size_t max_pairs;
@@ -181,11 +185,12 @@ bool fast_test_applies(const TriMesh& mesh, const eval::VertexStars& stars) {
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for (const Vec3& p : mesh.vertices)
     for (int k = 0; k < 3; ++k) {
-      if (!(std::abs(p[k]) < 1e30)) return false;
+      if (!(std::abs(p[k]) < eval::kMaxBoxCoordinate)) return false;
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
     }
-  return mesh.vertices.empty() || std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) > 1e-30;
+  return mesh.vertices.empty() ||
+         std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) > kMinExtent;
 }
 }  // namespace
 
