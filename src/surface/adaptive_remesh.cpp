@@ -50,9 +50,21 @@ constexpr int kMaxFanSplits = 12;
 // A fold vertex goes only where the fold turns by less than this there (cos of ~8 degrees).
 constexpr double kFoldCollapseCos = 0.99;
 constexpr double kPi = 3.14159265358979323846;
+// An edge flips only where its two opposite angles sum past pi by this fraction: a near-tie
+// (four points almost on a circle) does not flip back and forth.
+constexpr double kFlipSlack = 1e-3;
+// The square of the sin(alpha + beta) above which an edge is Delaunay for sure, far above
+// rounding (squared: the test compares squares): most edges, settled without the two atan2.
+constexpr double kClearlyDelaunaySine2 = 1e-18;
+// clearly_fine's relative margin over the quality bound, far above rounding.
+constexpr double kQualityMargin = 1e-9;
+// A corner whose barycentric weight at a point is above this is one the point lies at or near.
+constexpr double kMinCornerWeight = 1e-9;
+// agrees' relative margin over the squared normal-cosine bound, far above rounding.
+constexpr double kNormalCosMargin = 1e-12;
 
-// Whether the angles at c (in a, b, c) and at d (in b, a, d) sum past pi (1 + 1e-3). Most
-// edges are clearly Delaunay: sin(alpha + beta) > 1e-9 settles them without the two atan2.
+// Whether the angles at c (in a, b, c) and at d (in b, a, d) sum past pi (1 + kFlipSlack).
+// Most edges are clearly Delaunay: a clearly positive sin(alpha + beta) settles them.
 bool angles_past_pi(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) {
   const Vec3 u1 = sub(a, c), v1 = sub(b, c), u2 = sub(b, d), v2 = sub(a, d);
   const double c1 = dot(u1, v1), c2 = dot(u2, v2);
@@ -60,15 +72,16 @@ bool angles_past_pi(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) 
   const Vec3 w1 = cross(u1, v1), w2 = cross(u2, v2);
   const double s1 = std::sqrt(dot(w1, w1)), s2 = std::sqrt(dot(w2, w2));
   const double sin_sum = s1 * c2 + c1 * s2;  // times |u1| |v1| |u2| |v2|
-  if (sin_sum > 0 && sin_sum * sin_sum > 1e-18 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2))
+  if (sin_sum > 0 &&
+      sin_sum * sin_sum > kClearlyDelaunaySine2 * (s1 * s1 + c1 * c1) * (s2 * s2 + c2 * c2))
     return false;
-  return std::atan2(s1, c1) + std::atan2(s2, c2) > kPi * (1 + 1e-3);
+  return std::atan2(s1, c1) + std::atan2(s2, c2) > kPi * (1 + kFlipSlack);
 }
 
 bool clearly_fine(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
   const double s =
       dot(sub(b, a), sub(b, a)) + dot(sub(c, b), sub(c, b)) + dot(sub(a, c), sub(a, c));
-  return s > 0 && 12 * dot(n, n) > kMinQuality * kMinQuality * s * s * (1 + 1e-9);
+  return s > 0 && 12 * dot(n, n) > kMinQuality * kMinQuality * s * s * (1 + kQualityMargin);
 }
 
 class Remesher {
@@ -153,7 +166,7 @@ class Remesher {
     const SurfacePoint& p = loc_[v];
     if (s_.patch(p.face) == patch) return p.face;
     for (int i = 0; i < 3; ++i)
-      if (p.bary[i] > 1e-9) {
+      if (p.bary[i] > kMinCornerWeight) {
         const int f = s_.face_at_vertex(s_.mesh().faces[p.face][i], patch);
         if (f >= 0) return f;
       }
@@ -581,8 +594,8 @@ class Remesher {
     // Squared, off the boundary by far more than rounding: the same answer without the root.
     const double nn_mm = dot(n, n) * dot(m, m), nm2 = nm * nm,
                  bound = kMinNormalCos * kMinNormalCos * nn_mm;
-    if (nm2 > bound * (1 + 1e-12)) return nn_mm > 0;
-    if (nm2 < bound * (1 - 1e-12)) return false;
+    if (nm2 > bound * (1 + kNormalCosMargin)) return nn_mm > 0;
+    if (nm2 < bound * (1 - kNormalCosMargin)) return false;
     const double l = std::sqrt(nn_mm);
     return l > 0 && nm > kMinNormalCos * l;
   }

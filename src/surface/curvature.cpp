@@ -7,6 +7,12 @@
 
 namespace smoothsketch::surface {
 
+namespace {
+// The least edge length a turn is divided by: coincident vertices give a large, finite
+// curvature instead of an infinite one.
+constexpr double kMinEdgeLength = 1e-12;
+}  // namespace
+
 std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges,
                                      const Patches& patches) {
   const size_t n = lift.vertices.size();
@@ -28,7 +34,8 @@ std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges
   for (const auto& e : edges.edges) {
     if (near_fold[e[0]] || near_fold[e[1]]) continue;
     const double turn = std::acos(std::clamp(dot(normal[e[0]], normal[e[1]]), -1.0, 1.0));
-    const double k = turn / std::max(norm(sub(lift.vertices[e[0]], lift.vertices[e[1]])), 1e-12);
+    const double k =
+        turn / std::max(norm(sub(lift.vertices[e[0]], lift.vertices[e[1]])), kMinEdgeLength);
     kappa[e[0]] = std::max(kappa[e[0]], k), kappa[e[1]] = std::max(kappa[e[1]], k);
   }
   std::vector<double> radius(n);

@@ -1,6 +1,7 @@
 // Which fold vertices carry the drawn contour and which a guessed, hidden one.
 #include <algorithm>
 
+#include "smoothsketch/tolerances.hpp"
 #include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
@@ -30,7 +31,7 @@ std::vector<bool> hidden_fold_vertices(const Embedding& e, const EdgeTable& t, c
   auto dist = [&](const Vec3& p, const std::array<int, 2>& ed) {
     const Vec3 &a = lifted.vertices[ed[0]], &b = lifted.vertices[ed[1]];
     const Vec3 u = sub(b, a), w = sub(p, a);
-    const double s = std::clamp(dot(w, u) / std::max(dot(u, u), 1e-300), 0.0, 1.0);
+    const double s = std::clamp(dot(w, u) / std::max(dot(u, u), kNonZero), 0.0, 1.0);
     return norm(sub(w, Vec3{u[0] * s, u[1] * s, u[2] * s}));
   };
   auto nearest = [&](const Vec3& p, const std::vector<std::array<int, 2>>& edges) {

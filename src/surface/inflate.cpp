@@ -9,6 +9,9 @@
 namespace smoothsketch::surface {
 
 namespace {
+// Added to a vertex's spring weight, so an isolated vertex (no neighbour) gets a zero move
+// instead of a division by 0.
+constexpr double kIsolatedWeight = 1e-12;
 
 // Spring and unit-pressure forces per vertex (the two terms of mass_spring_inflate), and the
 // enclosed volume, from the same cross products (p0 . ((p1 - p0) x (p2 - p0)) = p0 . (p1 x p2)).
@@ -115,7 +118,8 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAver
       Vec3 d{};
       for (int c = 0; c < 3; ++c)
         d[c] = (mask.free.empty() || mask.free[v][c])
-                   ? (f.spring[v][c] + pressure * f.pressure[v][c]) / (2.0 * degree[v] + 1e-12)
+                   ? (f.spring[v][c] + pressure * f.pressure[v][c]) /
+                         (2.0 * degree[v] + kIsolatedWeight)
                    : 0.0;
       // A fold free in x, y (hidden, or put back onto the drawing afterwards) is no outline
       // to keep.

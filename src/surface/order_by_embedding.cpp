@@ -21,6 +21,9 @@
 namespace smoothsketch::surface {
 
 namespace {
+// An order pair short of its gap by at most this (normalized frame) counts as in order: the
+// sweeps stop at rounding instead of chasing it.
+constexpr double kOrderDeficit = 1e-12;
 // A cusp lip's depth bounds may move the base this many times the deepest lip's depth: the
 // corpus's lips move it 2-8x; past that they have tilted a whole body about the held pairs
 // (legs_overlap_c: 54x, a leg thrown 4.6 back, twice the drawing's width).
@@ -50,7 +53,7 @@ bool push_apart(std::vector<double>& base, const std::vector<double>& u,
     bool moved = false;
     for (const Order& c : orders) {
       const double deficit = (base[c.back] + u[c.back] + c.gap) - (base[c.front] + u[c.front]);
-      if (deficit <= 1e-12) continue;
+      if (deficit <= kOrderDeficit) continue;
       // A little past the target, so the sweep ends instead of creeping up to it.
       base[c.front] += 0.51 * deficit;
       base[c.back] -= 0.51 * deficit;

@@ -15,6 +15,17 @@
 namespace smoothsketch::surface {
 
 namespace {
+// The z system's relative diagonal boost: keeps it non-singular where a component has no held
+// vertex in z.
+constexpr double kZDiagonalBoost = 1e-9;
+// The drawn region's least cell size, so a zero margin still gives a finite grid.
+constexpr double kMinCell = 1e-6;
+// A triangle of planar doubled area below this is too thin to mark cells.
+constexpr double kMinPlanarDet = 1e-14;
+// How far outside a triangle (in barycentric terms) a cell centre may round and still be in.
+constexpr double kBaryMargin = 1e-9;
+// The least mean edge length the equilibrium pressure is divided by.
+constexpr double kMinMeanEdge = 1e-12;
 // Relaxation per pressure: at most this many implicit rounds, converged once no vertex moves
 // more than kTolerance mean edge lengths in a round.
 constexpr int kMaxRounds = 100;
@@ -74,7 +85,7 @@ void factor(const MoveMask& mask, const NeighbourAverage& avg, size_t n, Springs
         t.emplace_back(i, i, 1.0);
         continue;
       }
-      t.emplace_back(i, i, d * (1.0 + (which == 1 ? 1e-9 : 0.0)));
+      t.emplace_back(i, i, d * (1.0 + (which == 1 ? kZDiagonalBoost : 0.0)));
       for (int k = avg.start[v]; k < avg.start[v + 1]; ++k)
         t.emplace_back(i, avg.neighbour[k], -d * avg.weight[k]);
     }
@@ -144,7 +155,7 @@ bool relax(TriMesh& m, const MoveMask& mask, const Springs& springs, const Drawn
 
 DrawnRegion::DrawnRegion(const TriMesh& e, double margin) {
   if (e.vertices.empty()) return;
-  cell_ = std::max(margin / 2, 1e-6);
+  cell_ = std::max(margin / 2, kMinCell);
   double x1 = e.vertices[0][0], y1 = e.vertices[0][1];
   x0_ = x1, y0_ = y1;
   for (const Vec3& p : e.vertices) {
@@ -162,7 +173,7 @@ DrawnRegion::DrawnRegion(const TriMesh& e, double margin) {
   for (const Tri& t : e.faces) {
     const Vec3 &a = e.vertices[t[0]], &b = e.vertices[t[1]], &c = e.vertices[t[2]];
     const double det = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-    if (std::abs(det) < 1e-14) continue;
+    if (std::abs(det) < kMinPlanarDet) continue;
     const int i0 = cell_of(std::min({a[0], b[0], c[0]}), x0_);
     const int i1 = cell_of(std::max({a[0], b[0], c[0]}), x0_);
     const int j0 = cell_of(std::min({a[1], b[1], c[1]}), y0_);
@@ -172,7 +183,7 @@ DrawnRegion::DrawnRegion(const TriMesh& e, double margin) {
         const double x = x0_ + (i + 0.5) * cell_, y = y0_ + (j + 0.5) * cell_;
         const double u = ((x - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (y - a[1])) / det;
         const double v = ((b[0] - a[0]) * (y - a[1]) - (x - a[0]) * (b[1] - a[1])) / det;
-        if (u >= -1e-9 && v >= -1e-9 && u + v <= 1 + 1e-9)
+        if (u >= -kBaryMargin && v >= -kBaryMargin && u + v <= 1 + kBaryMargin)
           core[static_cast<size_t>(j) * nx_ + i] = 1;
       }
   }
@@ -208,7 +219,7 @@ PaperInflation inflate_within_outline(TriMesh& m, const MoveMask& mask, const Ne
   PaperInflation out;
   const double mean = mean_edge_length(m);
   // Per unit length, as mass_spring_inflate's pressure is per mean edge length.
-  const double base = equilibrium_pressure(m, mask, avg, false) / std::max(mean, 1e-12);
+  const double base = equilibrium_pressure(m, mask, avg, false) / std::max(mean, kMinMeanEdge);
   if (!(base > 0) || !(inflation > 0) || avg.neighbour.empty()) return out;
   Springs springs;
   factor(mask, avg, m.vertices.size(), springs);

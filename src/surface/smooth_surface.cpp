@@ -10,11 +10,15 @@
 #include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/self_intersections.hpp"
 #include "smoothsketch/surface.hpp"
+#include "smoothsketch/tolerances.hpp"
 #include "surface_steps.hpp"
 
 namespace smoothsketch {
 
 namespace {
+// The least median planar edge (normalized frame): a drawing of coincident points still gets
+// a non-zero length scale.
+constexpr double kMinMedianEdge = 1e-4;
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -28,7 +32,7 @@ double median_planar_edge(const TriMesh& m, const surface::EdgeTable& t) {
                            m.vertices[e[0]][1] - m.vertices[e[1]][1]));
   if (l.empty()) return 0.05;
   std::nth_element(l.begin(), l.begin() + l.size() / 2, l.end());
-  return std::max(l[l.size() / 2], 1e-4);
+  return std::max(l[l.size() / 2], kMinMedianEdge);
 }
 
 // Largest order violation the smooth order solve may leave (normalized frame).
@@ -133,7 +137,7 @@ double planar_gradient_norm(const TriMesh& m, const Tri& tri, const std::vector<
   const Vec3 &a = m.vertices[tri[0]], &b = m.vertices[tri[1]], &c = m.vertices[tri[2]];
   const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
   const double det = ux * vy - uy * vx;
-  if (std::abs(det) < 1e-300) return 0;
+  if (std::abs(det) < kNonZero) return 0;
   const double d1 = f[tri[1]] - f[tri[0]], d2 = f[tri[2]] - f[tri[0]];
   return std::hypot((d1 * vy - d2 * uy) / det, (d2 * ux - d1 * vx) / det);
 }
@@ -173,7 +177,7 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
       const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
       const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
       const double det = ux * vy - uy * vx;
-      if (std::abs(det) < 1e-300) continue;
+      if (std::abs(det) < kNonZero) continue;
       const double dh1 = lift.h[tri[1]] - lift.h[tri[0]], dh2 = lift.h[tri[2]] - lift.h[tri[0]];
       const double gx = (dh1 * vy - dh2 * uy) / det, gy = (dh2 * ux - dh1 * vx) / det;
       fold_radius[patches.face_patch[f]].push_back(2 * k * k * std::hypot(gx, gy));

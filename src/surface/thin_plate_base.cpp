@@ -17,6 +17,7 @@
 #include <unordered_map>
 
 #include "smoothsketch/error.hpp"
+#include "smoothsketch/tolerances.hpp"
 
 namespace smoothsketch::surface {
 
@@ -24,14 +25,22 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 using Trip = Eigen::Triplet<double>;
 
+// A corner whose sine is below this fraction of its cosine is degenerate (its cotangent is
+// the clamp's floor).
+constexpr double kDegenerateSine = 1e-14;
+// The least cotangent weight: clamped positive, an M-matrix Laplacian.
+constexpr double kMinCot = 1e-2;
+// A vertex's mass is at least this fraction of the mean: only sliver triangles' is raised.
+constexpr double kMinMassFraction = 1e-3;
+
 // Cotangent of the corner at a between b and c over the planar (x, y) geometry, clamped
 // positive (an M-matrix Laplacian: no wiggles from obtuse triangles).
 double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
   const double cr = std::abs(ux * vy - uy * vx);
   const double d = ux * vx + uy * vy;
-  if (cr < 1e-14 * (std::abs(d) + 1e-300)) return 1e-2;
-  return std::max(d / cr, 1e-2);
+  if (cr < kDegenerateSine * (std::abs(d) + kNonZero)) return kMinCot;
+  return std::max(d / cr, kMinCot);
 }
 }  // namespace
 
@@ -53,9 +62,8 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
                                                 m.vertices[tri[(k + 1) % 3]]);
     }
   }
-  const double mean_mass = std::max(mass.sum() / std::max(nv, 1), 1e-300);
-  for (int v = 0; v < nv; ++v)
-    mass[v] = std::max(mass[v], 1e-3 * mean_mass);  // sliver triangles only
+  const double mean_mass = std::max(mass.sum() / std::max(nv, 1), kNonZero);
+  for (int v = 0; v < nv; ++v) mass[v] = std::max(mass[v], kMinMassFraction * mean_mass);
 
   const double beta = 1.0 / (o.pull_length * o.pull_length);
   SpMat S(nv, nv);  // L + beta M
