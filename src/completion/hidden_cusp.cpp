@@ -95,11 +95,15 @@ std::vector<MeetingPoint> MeetingSearch::most_likely_admissible(const MeetingFil
   };
   // Each minimum is searched from the best allowed grid state at least half the sources'
   // distance from the states already used: the admissible set may be split by the strokes.
+  // Runners-up are sought among the first kMaxSeedTests states; the first minimum in the whole
+  // grid, since a thin admissible set (a path squeezed inside a narrow part of the drawing)
+  // may hold only a few states far down the energy order.
   std::vector<MeetingPoint> out;
   std::vector<std::array<double, 3>> seeds;
   int tested = 0;
   for (const State& s : grid_) {
-    if (static_cast<int>(seeds.size()) == count || tested == kMaxSeedTests) break;
+    if (static_cast<int>(seeds.size()) == count || (tested >= kMaxSeedTests && !seeds.empty()))
+      break;
     bool near_seed = false;
     for (const auto& q : seeds)
       near_seed = near_seed || std::hypot(q[0] - s.x[0], q[1] - s.x[1]) < 0.5;

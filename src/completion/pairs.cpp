@@ -392,6 +392,8 @@ std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
       // then any that can be hidden.
       for (bool behind_strokes : {false, true}) {
         auto hidable = [&](Vec2 pos, Vec2 dir) {
+          // The hidden cusp is a point of the path: a cheap first test of admissible's own.
+          if (ctx.outer && ctx.outer->outer(pos)) return false;
           const HiddenPath h = through_cusp_path(p, ctx.opening, 1.0 / 3, {pos, dir, 0, true});
           return admissible(h, ctx) && (behind_strokes || !crosses_visible(h, ctx));
         };

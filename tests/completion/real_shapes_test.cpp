@@ -40,9 +40,13 @@ INSTANTIATE_TEST_SUITE_P(Corpus, RealShapes,
                                            Truth{"head_01.json", 0, 1}));
 
 // Paper figure 12: the far leg's T-junction and the near leg's cusp, whose most likely hidden
-// cusp lies where it cannot be hidden. The completion takes the constrained optimum instead.
-TEST(Figure12, HiddenCuspIsPlacedWhereItCanBeHidden) {
-  const PreparedSketch ps = load("legs_overlap_a.json");
+// cusp lies where it cannot be hidden. The completion takes the constrained optimum instead,
+// also for the same drawing in a mouse's integer pixels, where the few states that can be
+// hidden lie far down the search grid's energy order.
+class Figure12 : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Figure12, HiddenCuspIsPlacedWhereItCanBeHidden) {
+  const PreparedSketch ps = load(GetParam());
   ASSERT_EQ(ps.endpoints.size(), 2u);
   const auto eps = completion::endpoint_table(ps);
   const completion::OuterRegion outer(ps);
@@ -77,6 +81,9 @@ TEST(Figure12, HiddenCuspIsPlacedWhereItCanBeHidden) {
   // The hidden cusp moved: the constrained optimum is not the free one.
   EXPECT_GT(norm(p.points[p.hidden_cusps[0]] - free.position), 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(TracedAndMouse, Figure12,
+                         ::testing::Values("legs_overlap_a.json", "legs_overlap_a_mouse.json"));
 
 // A head with two round ears behind it, each ear's contour ending in two T-junctions on the head
 // (drawn by hand, like the corpus's head_00 and head_04). The one-body reading, each ear a back
