@@ -109,7 +109,10 @@ class Remesher {
     // A vertex in no face is dead in the half-edge mesh and never touched again.
     normal_.assign(nv, {0, 0, 1});
     for (size_t v = 0; v < nv; ++v)
-      if (loc_[v].face >= 0) normal_[v] = s_.normal(loc_[v]), ++live_vertices_;
+      if (loc_[v].face >= 0) {
+        normal_[v] = s_.normal(loc_[v]);
+        ++live_vertices_;
+      }
     grade_field();
     target_ = field_;
     for (size_t v = 0; v < nv; ++v)
@@ -199,7 +202,9 @@ class Remesher {
     } else {
       SplitPoint sp;
       if (!sheet_split_point(h, sp)) return Step::None;
-      p = sp.at, q = sp.position, nq = sp.normal;
+      p = sp.at;
+      q = sp.position;
+      nq = sp.normal;
       // The lift over the segment may pass through an opposite corner (a triangle flat in
       // 3D): that edge is flipped instead of split, when the flip is valid.
       const int c = m_.origin(HalfedgeMesh::prev(h)),
@@ -260,7 +265,8 @@ class Remesher {
     LiftSurface::Sample smp;
     out.at = s_.project({f, {1.0 / 3, 1.0 / 3, 1.0 / 3}}, mid3, &inside, &smp);
     if (!inside) return false;  // a chord leaving its patch
-    out.position = smp.position, out.normal = smp.normal;
+    out.position = smp.position;
+    out.normal = smp.normal;
     // A patch can wind around a cusp more than once over the plane: a walk that went round
     // the other way lands on another layer, far from the edge in 3D.
     const double ab = dist3(pos_[a], pos_[b]);
@@ -318,7 +324,8 @@ class Remesher {
       // sweeps' to split (a fan there can reach across a lip to another sheet).
       if (fold_[hub] || !fold_[hub == a ? b : a]) continue;
       vs.faces.resize(2);
-      vs.faces[0] = m_.corners(used[0]), vs.faces[1] = m_.corners(used[1]);
+      vs.faces[0] = m_.corners(used[0]);
+      vs.faces[1] = m_.corners(used[1]);
       used.resize(2);
       vs.pts.assign(1, first);
       chain.assign(1, hub == a ? b : a);
@@ -386,7 +393,10 @@ class Remesher {
         int h = 3 * f;
         double longest = length_sq(h);
         for (int i = 1; i < 3; ++i)
-          if (const double l = length_sq(3 * f + i); l > longest) h = 3 * f + i, longest = l;
+          if (const double l = length_sq(3 * f + i); l > longest) {
+            h = 3 * f + i;
+            longest = l;
+          }
         const double split_at = kSplitRatio * edge_target(h);
         if (longest <= split_at * split_at) continue;
         if (live_vertices_ >= o_.max_vertices) return;
@@ -405,7 +415,8 @@ class Remesher {
             dirty_[f] = 1;
           continue;
         }
-        mark_around(f0), mark_around(f1);
+        mark_around(f0);
+        mark_around(f1);
         for (int g : split_faces_) mark_around(g);
         ++in_sweep;
         if (done == Step::Split)
@@ -557,7 +568,10 @@ class Remesher {
       } while (h != h0);
       const double nl = std::sqrt(dot(n, n));
       if (!(area > 0) || !(nl > 0)) continue;
-      for (int k = 0; k < 3; ++k) c[k] /= area, n[k] /= nl;
+      for (int k = 0; k < 3; ++k) {
+        c[k] /= area;
+        n[k] /= nl;
+      }
       const double off = dot(n, sub(pos_[v], c));
       Vec3 goal{c[0] + off * n[0], c[1] + off * n[1], c[2] + off * n[2]};
       for (int attempt = 0; attempt < 3; ++attempt) {
@@ -610,7 +624,8 @@ class Remesher {
       const Tri t = m_.corners(HalfedgeMesh::face(h));
       const Vec3* p[3] = {&pos_[t[0]], &pos_[t[1]], &pos_[t[2]]};
       const Vec3* n[3] = {&normal_[t[0]], &normal_[t[1]], &normal_[t[2]]};
-      p[h % 3] = &q, n[h % 3] = &nq;
+      p[h % 3] = &q;
+      n[h % 3] = &nq;
       const Vec3 fn = tri_normal(*p[0], *p[1], *p[2]);
       if (!agrees(fn, *n[0], *n[1], *n[2])) return false;
       if (!clearly_fine(*p[0], *p[1], *p[2], fn)) {
@@ -634,8 +649,14 @@ class Remesher {
         const auto& e = edges_.edges[i];
         const double l = step[i];
         double &a = field_[e[0]], &b = field_[e[1]];
-        if (a > b + l) a = b + l, changed = true;
-        if (b > a + l) b = a + l, changed = true;
+        if (a > b + l) {
+          a = b + l;
+          changed = true;
+        }
+        if (b > a + l) {
+          b = a + l;
+          changed = true;
+        }
       }
       if (!changed) break;
     }

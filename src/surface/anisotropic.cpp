@@ -22,7 +22,10 @@ void anisotropic_smooth(TriMesh& mesh, const MoveMask& mask, int iterations) {
   std::vector<Eigen::Triplet<double>> trips;
   std::vector<int> deg(nf, 0);
   for (const auto& ef : t.edge_faces)
-    if (ef[1] >= 0) deg[ef[0]]++, deg[ef[1]]++;
+    if (ef[1] >= 0) {
+      deg[ef[0]]++;
+      deg[ef[1]]++;
+    }
   for (const auto& ef : t.edge_faces)
     if (ef[1] >= 0) {
       trips.emplace_back(ef[0], ef[1], 1.0 / deg[ef[0]]);

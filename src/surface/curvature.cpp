@@ -36,7 +36,8 @@ std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges
     const double turn = std::acos(std::clamp(dot(normal[e[0]], normal[e[1]]), -1.0, 1.0));
     const double k =
         turn / std::max(norm(sub(lift.vertices[e[0]], lift.vertices[e[1]])), kMinEdgeLength);
-    kappa[e[0]] = std::max(kappa[e[0]], k), kappa[e[1]] = std::max(kappa[e[1]], k);
+    kappa[e[0]] = std::max(kappa[e[0]], k);
+    kappa[e[1]] = std::max(kappa[e[1]], k);
   }
   std::vector<double> radius(n);
   for (size_t v = 0; v < n; ++v) radius[v] = kappa[v] > 0 ? 1.0 / kappa[v] : 1e300;

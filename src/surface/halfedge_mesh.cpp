@@ -112,7 +112,8 @@ int HalfedgeMesh::split(int h) {
   const int m = static_cast<int>(out_.size());
   out_.push_back(-1);
   valence_.push_back(4);
-  ++valence_[c], ++valence_[d];
+  ++valence_[c];
+  ++valence_[d];
   const int f0 = face(h), f1 = face(o), f2 = face_count(), f3 = f2 + 1;
   corner_.resize(corner_.size() + 6);
   opp_.resize(opp_.size() + 6, -1);
@@ -122,7 +123,10 @@ int HalfedgeMesh::split(int h) {
   set_face(f2, {m, b, c}, {-1, bc, -1}, {fab, fbc, 0});
   set_face(f1, {m, a, d}, {-1, ad, -1}, {fab, fad, 0});
   set_face(f3, {b, m, d}, {-1, -1, db}, {fab, 0, fdb});
-  auto link = [&](int x, int y) { opp_[x] = y, opp_[y] = x; };
+  auto link = [&](int x, int y) {
+    opp_[x] = y;
+    opp_[y] = x;
+  };
   link(3 * f0 + 0, 3 * f1 + 0);  // a-m
   link(3 * f2 + 0, 3 * f3 + 0);  // m-b
   link(3 * f0 + 1, 3 * f2 + 2);  // m-c
@@ -183,12 +187,19 @@ void HalfedgeMesh::collapse(int h) {
   const int y1 = opp_[next(o)], y2 = opp_[prev(o)];  // d->a (now d->b) and b->d
   const char fx = static_cast<char>(flag_[next(h)] || flag_[prev(h)]);
   const char fy = static_cast<char>(flag_[next(o)] || flag_[prev(o)]);
-  opp_[x1] = x2, opp_[x2] = x1, flag_[x1] = flag_[x2] = fx;
-  opp_[y1] = y2, opp_[y2] = y1, flag_[y1] = flag_[y2] = fy;
-  out_[b] = x2, out_[c] = x1, out_[d] = y1;
+  opp_[x1] = x2;
+  opp_[x2] = x1;
+  flag_[x1] = flag_[x2] = fx;
+  opp_[y1] = y2;
+  opp_[y2] = y1;
+  flag_[y1] = flag_[y2] = fy;
+  out_[b] = x2;
+  out_[c] = x1;
+  out_[d] = y1;
   out_[a] = -1;
   valence_[b] += valence_[a] - 4;
-  --valence_[c], --valence_[d];
+  --valence_[c];
+  --valence_[d];
   valence_[a] = 0;
   for (int f : {face(h), face(o)})
     for (int i = 0; i < 3; ++i) corner_[3 * f + i] = -1;
@@ -209,10 +220,14 @@ void HalfedgeMesh::flip(int h) {
   const char fbc = flag_[next(h)], fca = flag_[prev(h)], fad = flag_[next(o)], fdb = flag_[prev(o)];
   const int f0 = face(h), f1 = face(o);
   // f0 = (a, d, c), f1 = (d, b, c): the quad a d b c cut along d-c.
-  --valence_[a], --valence_[b], ++valence_[c], ++valence_[d];
+  --valence_[a];
+  --valence_[b];
+  ++valence_[c];
+  ++valence_[d];
   set_face(f0, {a, d, c}, {ad, -1, ca}, {fad, 0, fca});
   set_face(f1, {d, b, c}, {db, bc, -1}, {fdb, fbc, 0});
-  opp_[3 * f0 + 1] = 3 * f1 + 2, opp_[3 * f1 + 2] = 3 * f0 + 1;
+  opp_[3 * f0 + 1] = 3 * f1 + 2;
+  opp_[3 * f1 + 2] = 3 * f0 + 1;
 }
 
 std::string HalfedgeMesh::check() const {

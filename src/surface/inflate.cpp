@@ -81,7 +81,8 @@ double equilibrium_pressure(const TriMesh& mesh, const MoveMask& mask, const Nei
     for (int c = 0; c < 3; ++c) along += f.spring[v][c] * f.pressure[v][c] / l;
     // With the outline kept, a side-facing vertex hardly moves: it weighs as little here.
     const double w = keep_outline ? std::pow(f.pressure[v][2] / l, 2) : 1.0;
-    pull += w * along, push += w * l;
+    pull += w * along;
+    push += w * l;
   }
   return push > 0 ? std::max(0.0, -pull / push) : 0.0;
 }
@@ -129,7 +130,8 @@ int mass_spring_inflate(TriMesh& mesh, const MoveMask& mask, const NeighbourAver
         // carry the vertex past the drawn outline: scale it down by |n_z|.
         const double l = norm(f.pressure[v]);
         const double nz = l > 0 ? std::abs(f.pressure[v][2]) / l : 1.0;
-        d[0] *= nz, d[1] *= nz;
+        d[0] *= nz;
+        d[1] *= nz;
       }
       const double l = norm(d), cap = o.step * mean;
       const double s = l > cap ? cap / l : 1.0;

@@ -75,9 +75,11 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     const double sf = panel(f).sheet < panel(g).sheet ? 1.0 : -1.0;
     for (int v : t.edges[i]) {
       auto& a = fold_sign[static_cast<long long>(pt.face_patch[f]) * nv + v];
-      a.first += sf, a.second++;
+      a.first += sf;
+      a.second++;
       auto& b = fold_sign[static_cast<long long>(pt.face_patch[g]) * nv + v];
-      b.first -= sf, b.second++;
+      b.first -= sf;
+      b.second++;
     }
   }
 
@@ -136,10 +138,14 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     for (int v = 0; v < nv; ++v) q.mesh.vertices[v][2] = u[v];
     q.height = u;
     q.fold_sigma = corner_sigma;
-    q.h.assign(nv, 0.0), q.sigma.assign(nv, 0.0), q.base.assign(nv, 0.0);
+    q.h.assign(nv, 0.0);
+    q.sigma.assign(nv, 0.0);
+    q.base.assign(nv, 0.0);
     for (int v = 0; v < nv; ++v)
-      if (idx[v] >= 0)
-        q.h[v] = std::max(h[idx[v]], 0.0), q.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
+      if (idx[v] >= 0) {
+        q.h[v] = std::max(h[idx[v]], 0.0);
+        q.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
+      }
     return q;
   }
 
@@ -225,15 +231,19 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     std::vector<Trip> lt;
     for (size_t i = 0; i < t.edges.size(); ++i) {
       const auto [a, b] = t.edges[i];
-      lt.emplace_back(a, a, w[i]), lt.emplace_back(b, b, w[i]);
-      lt.emplace_back(a, b, -w[i]), lt.emplace_back(b, a, -w[i]);
+      lt.emplace_back(a, a, w[i]);
+      lt.emplace_back(b, b, w[i]);
+      lt.emplace_back(a, b, -w[i]);
+      lt.emplace_back(b, a, -w[i]);
     }
     SpMat L(nv, nv), Minv(nv, nv), M(nv, nv);
     L.setFromTriplets(lt.begin(), lt.end());
     {
       std::vector<Trip> mi, mm;
-      for (int v = 0; v < nv; ++v)
-        mi.emplace_back(v, v, 1.0 / mass[v]), mm.emplace_back(v, v, mass[v]);
+      for (int v = 0; v < nv; ++v) {
+        mi.emplace_back(v, v, 1.0 / mass[v]);
+        mm.emplace_back(v, v, mass[v]);
+      }
       Minv.setFromTriplets(mi.begin(), mi.end());
       M.setFromTriplets(mm.begin(), mm.end());
     }
@@ -247,8 +257,10 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
       std::vector<Trip> ct;
       for (const Order& c : orders)
         if (c.gap == 0.0) {
-          ct.emplace_back(c.front, c.front, rho), ct.emplace_back(c.back, c.back, rho);
-          ct.emplace_back(c.front, c.back, -rho), ct.emplace_back(c.back, c.front, -rho);
+          ct.emplace_back(c.front, c.front, rho);
+          ct.emplace_back(c.back, c.back, rho);
+          ct.emplace_back(c.front, c.back, -rho);
+          ct.emplace_back(c.back, c.front, -rho);
         }
       SpMat C(nv, nv);
       C.setFromTriplets(ct.begin(), ct.end());
@@ -298,8 +310,14 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     SpMat A = Q;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
     for (int v = 0; v < nv; ++v)
-      if (active[v]) A.coeffRef(v, v) += rho, rhs[v] = rho * target[v];
-    if (!analyzed) solver.analyzePattern(A), analyzed = true;
+      if (active[v]) {
+        A.coeffRef(v, v) += rho;
+        rhs[v] = rho * target[v];
+      }
+    if (!analyzed) {
+      solver.analyzePattern(A);
+      analyzed = true;
+    }
     solver.factorize(A);
     if (solver.info() != Eigen::Success)
       throw Error("surface: the depth-order system failed to factorize");
@@ -307,16 +325,23 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     // An inequality, not an equality: release vertices the penalty pulls down (their
     // multiplier has the wrong sign), so the base can rise smoothly above its obstacle.
     for (int v = 0; v < nv; ++v)
-      if (active[v] && base[v] > target[v]) active[v] = false, target[v] = -1e300;
+      if (active[v] && base[v] > target[v]) {
+        active[v] = false;
+        target[v] = -1e300;
+      }
   }
   for (int v = 0; v < nv; ++v) r.mesh.vertices[v][2] = zof(v);
   r.height = u;
   r.fold_sigma = std::move(corner_sigma);
-  r.h.assign(nv, 0.0), r.sigma.assign(nv, 0.0), r.base.assign(nv, 0.0);
+  r.h.assign(nv, 0.0);
+  r.sigma.assign(nv, 0.0);
+  r.base.assign(nv, 0.0);
   for (int v = 0; v < nv; ++v) {
     r.base[v] = base[v];
-    if (idx[v] >= 0)
-      r.h[v] = std::max(h[idx[v]], 0.0), r.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
+    if (idx[v] >= 0) {
+      r.h[v] = std::max(h[idx[v]], 0.0);
+      r.sigma[v] = std::clamp(sigma[idx[v]], -1.0, 1.0);
+    }
   }
   return r;
 }

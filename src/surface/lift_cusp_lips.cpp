@@ -32,7 +32,8 @@ std::vector<int> branch(const Embedding& e, const std::vector<std::vector<FoldSt
     out.push_back(v);
     const int next = folds[v][0].to == prev ? folds[v][1].to : folds[v][0].to;
     length += planar_distance(e.mesh, v, next);
-    prev = v, v = next;
+    prev = v;
+    v = next;
   }
   return out;
 }
@@ -51,7 +52,8 @@ std::vector<PairBound> cusp_lip_bounds(const Embedding& e, const EdgeTable& t, c
     const bool hidden =
         std::min(e.panels[e.face_panel[f]].sheet, e.panels[e.face_panel[g]].sheet) > 0;
     const auto [a, b] = t.edges[i];
-    folds[a].push_back({b, hidden}), folds[b].push_back({a, hidden});
+    folds[a].push_back({b, hidden});
+    folds[b].push_back({a, hidden});
   }
   const double max_width = o.max_width * o.scale;
   const double l23 = o.depth_factor * std::cbrt(o.scale * o.scale);
@@ -72,7 +74,10 @@ std::vector<PairBound> cusp_lip_bounds(const Embedding& e, const EdgeTable& t, c
           int q = back[0];
           double w = planar_distance(m, v, q);
           for (int b : back)
-            if (const double d = planar_distance(m, v, b); d < w) w = d, q = b;
+            if (const double d = planar_distance(m, v, b); d < w) {
+              w = d;
+              q = b;
+            }
           if (w > max_width) break;  // the lip has opened: the model no longer holds
           out.push_back({v, q, l23 * std::cbrt(2 * w)});
         }

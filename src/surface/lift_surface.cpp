@@ -39,7 +39,9 @@ PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable&
         0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
     for (int i = 0; i < 3; ++i) {
       auto& acc = grad[slot[3 * f + i]];
-      acc[0] += area * g.x, acc[1] += area * g.y, acc[2] += area;
+      acc[0] += area * g.x;
+      acc[1] += area * g.y;
+      acc[2] += area;
     }
   }
   PatchField out;
@@ -125,18 +127,24 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
       if (!pt.vertex_on_fold[m.faces[f][i]]) continue;
       auto& acc = fold_sigma[slot[3 * f + i]];
       for (int w : m.faces[f])
-        if (!pt.vertex_on_fold[w]) acc[0] += lift.sigma[w], acc[1] += 1;
+        if (!pt.vertex_on_fold[w]) {
+          acc[0] += lift.sigma[w];
+          acc[1] += 1;
+        }
     }
   std::vector<std::array<double, 2>> patch_sigma(pt.count, {0.0, 0.0});
   for (size_t f = 0; f < nf; ++f)
     for (int v : m.faces[f])
-      if (!pt.vertex_on_fold[v])
-        patch_sigma[pt.face_patch[f]][0] += lift.sigma[v], patch_sigma[pt.face_patch[f]][1] += 1;
+      if (!pt.vertex_on_fold[v]) {
+        patch_sigma[pt.face_patch[f]][0] += lift.sigma[v];
+        patch_sigma[pt.face_patch[f]][1] += 1;
+      }
   std::vector<std::array<double, 3>> sigma(nf), h(nf), base(nf);
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
       const int v = m.faces[f][i];
-      h[f][i] = lift.h[v], base[f][i] = lift.base[v];
+      h[f][i] = lift.h[v];
+      base[f][i] = lift.base[v];
       if (!pt.vertex_on_fold[v]) {
         sigma[f][i] = lift.sigma[v];
         continue;
@@ -167,8 +175,12 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
     const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
                &c = m.vertices[m.faces[f][2]];
     FaceFrame& fr = frame_[f];
-    fr.ax = a[0], fr.ay = a[1];
-    fr.ux = b[0] - a[0], fr.uy = b[1] - a[1], fr.vx = c[0] - a[0], fr.vy = c[1] - a[1];
+    fr.ax = a[0];
+    fr.ay = a[1];
+    fr.ux = b[0] - a[0];
+    fr.uy = b[1] - a[1];
+    fr.vx = c[0] - a[0];
+    fr.vy = c[1] - a[1];
     fr.det = fr.ux * fr.vy - fr.uy * fr.vx;
     fr.bary_gradients = bary_gradients(m, static_cast<int>(f));
   }
@@ -177,9 +189,12 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
     FaceFields& ff = fields_[f];
     const PatchField* field[3] = {&h_, &base_, &sigma_};
     for (int i = 0; i < 3; ++i) {
-      ff.x[i] = m.vertices[m.faces[f][i]][0], ff.y[i] = m.vertices[m.faces[f][i]][1];
-      for (int k = 0; k < 3; ++k)
-        ff.corner[k][i] = field[k]->corner[f][i], ff.bubble[k][i] = field[k]->bubble[f][i];
+      ff.x[i] = m.vertices[m.faces[f][i]][0];
+      ff.y[i] = m.vertices[m.faces[f][i]][1];
+      for (int k = 0; k < 3; ++k) {
+        ff.corner[k][i] = field[k]->corner[f][i];
+        ff.bubble[k][i] = field[k]->bubble[f][i];
+      }
     }
   }
 }
@@ -199,8 +214,12 @@ LiftSurface::Local LiftSurface::local(const SurfacePoint& p) const {
   const auto& gb = frame_[p.face].bary_gradients;
   const auto& b = p.bary;
   Local l;
-  l.x = 0, l.y = 0;
-  for (int i = 0; i < 3; ++i) l.x += b[i] * ff.x[i], l.y += b[i] * ff.y[i];
+  l.x = 0;
+  l.y = 0;
+  for (int i = 0; i < 3; ++i) {
+    l.x += b[i] * ff.x[i];
+    l.y += b[i] * ff.y[i];
+  }
   double w[3], px[3], py[3];
   for (int i = 0; i < 3; ++i) {
     const int j = i == 2 ? 0 : i + 1;
@@ -219,10 +238,15 @@ LiftSurface::Local LiftSurface::local(const SurfacePoint& p) const {
       gx = gx + c[i] * gb[i].x + 4 * u[i] * px[i];
       gy = gy + c[i] * gb[i].y + 4 * u[i] * py[i];
     }
-    value[k] = v, grad[k] = {gx, gy};
+    value[k] = v;
+    grad[k] = {gx, gy};
   }
-  l.h = value[0], l.base = value[1], l.sigma = value[2];
-  l.gh = grad[0], l.gbase = grad[1], l.gsigma = grad[2];
+  l.h = value[0];
+  l.base = value[1];
+  l.sigma = value[2];
+  l.gh = grad[0];
+  l.gbase = grad[1];
+  l.gsigma = grad[2];
   return l;
 }
 
@@ -238,8 +262,10 @@ LiftSurface::Sample LiftSurface::sample(const SurfacePoint& p) const {
 Vec3 LiftSurface::position(const SurfacePoint& p) const {
   const Tri& t = mesh_->faces[p.face];
   double x = 0, y = 0;
-  for (int i = 0; i < 3; ++i)
-    x += p.bary[i] * mesh_->vertices[t[i]][0], y += p.bary[i] * mesh_->vertices[t[i]][1];
+  for (int i = 0; i < 3; ++i) {
+    x += p.bary[i] * mesh_->vertices[t[i]][0];
+    y += p.bary[i] * mesh_->vertices[t[i]][1];
+  }
   const double h = h_.value(p.face, p.bary);
   return {x, y,
           base_.value(p.face, p.bary) +
@@ -273,7 +299,8 @@ SurfacePoint LiftSurface::locate(const SurfacePoint& from, Vec2 xy, bool* inside
       const double t =
           std::clamp(dot(xy - Vec2{a[0], a[1]}, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
       SurfacePoint r{f, {0, 0, 0}};
-      r.bary[i] = 1 - t, r.bary[j] = t;
+      r.bary[i] = 1 - t;
+      r.bary[j] = t;
       if (inside) *inside = false;
       return r;
     }

@@ -105,13 +105,19 @@ NeighbourAverage neighbour_average(const TriMesh& mesh, const EdgeTable& t, cons
   const size_t n = mesh.vertices.size();
   NeighbourAverage a;
   a.degree.assign(n, 0);
-  for (const auto& e : t.edges) a.degree[e[0]]++, a.degree[e[1]]++;
+  for (const auto& e : t.edges) {
+    a.degree[e[0]]++;
+    a.degree[e[1]]++;
+  }
   a.start.assign(n + 1, 0);
   for (size_t v = 0; v < n; ++v) a.start[v + 1] = a.start[v] + a.degree[v];
   a.neighbour.resize(a.start[n]);
   a.weight.resize(a.start[n]);
   std::vector<int> fill(a.start.begin(), a.start.end() - 1);
-  for (const auto& e : t.edges) a.neighbour[fill[e[0]]++] = e[1], a.neighbour[fill[e[1]]++] = e[0];
+  for (const auto& e : t.edges) {
+    a.neighbour[fill[e[0]]++] = e[1];
+    a.neighbour[fill[e[1]]++] = e[0];
+  }
   for (size_t v = 0; v < n; ++v) {
     const int b = a.start[v], end = a.start[v + 1];
     if (!mask.on_fold(v)) {

@@ -123,7 +123,10 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
     }
   }
   std::vector<std::vector<int>> nbr(nv);
-  for (const auto& ed : t.edges) nbr[ed[0]].push_back(ed[1]), nbr[ed[1]].push_back(ed[0]);
+  for (const auto& ed : t.edges) {
+    nbr[ed[0]].push_back(ed[1]);
+    nbr[ed[1]].push_back(ed[0]);
+  }
   LiftResult r = lift;
   r.rounds = 0;
   bool clean = false;

@@ -52,7 +52,10 @@ std::vector<int> vertex_components(const TriMesh& m, int& count) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
   };
-  for (const Tri& t : m.faces) parent[find(t[1])] = find(t[0]), parent[find(t[2])] = find(t[0]);
+  for (const Tri& t : m.faces) {
+    parent[find(t[1])] = find(t[0]);
+    parent[find(t[2])] = find(t[0]);
+  }
   std::vector<int> label(parent.size(), -1), out(parent.size());
   count = 0;
   for (size_t v = 0; v < parent.size(); ++v) {
@@ -157,13 +160,17 @@ DrawnRegion::DrawnRegion(const TriMesh& e, double margin) {
   if (e.vertices.empty()) return;
   cell_ = std::max(margin / 2, kMinCell);
   double x1 = e.vertices[0][0], y1 = e.vertices[0][1];
-  x0_ = x1, y0_ = y1;
+  x0_ = x1;
+  y0_ = y1;
   for (const Vec3& p : e.vertices) {
-    x0_ = std::min(x0_, p[0]), y0_ = std::min(y0_, p[1]);
-    x1 = std::max(x1, p[0]), y1 = std::max(y1, p[1]);
+    x0_ = std::min(x0_, p[0]);
+    y0_ = std::min(y0_, p[1]);
+    x1 = std::max(x1, p[0]);
+    y1 = std::max(y1, p[1]);
   }
   const int pad = 3;
-  x0_ -= pad * cell_, y0_ -= pad * cell_;
+  x0_ -= pad * cell_;
+  y0_ -= pad * cell_;
   nx_ = static_cast<int>(std::ceil((x1 - x0_) / cell_)) + pad + 1;
   ny_ = static_cast<int>(std::ceil((y1 - y0_) / cell_)) + pad + 1;
   std::vector<char> core(static_cast<size_t>(nx_) * ny_, 0);

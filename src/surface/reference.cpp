@@ -30,7 +30,10 @@ Reference fold_refined_reference(const TriMesh& m, const LiftResult& l, const Pa
       const int v = m.faces[f][i];
       c[i] = {m.vertices[v][0], m.vertices[v][1], l.h[v],
               l.sigma[v],       l.base[v],        pt.vertex_on_fold[v]};
-      if (!c[i].fold) s += c[i].sigma, ++n;
+      if (!c[i].fold) {
+        s += c[i].sigma;
+        ++n;
+      }
     }
     // A fold corner takes its face's sign (h = 0 there, so only the interpolation sees it).
     for (auto& x : c)
@@ -44,15 +47,19 @@ Reference fold_refined_reference(const TriMesh& m, const LiftResult& l, const Pa
     for (size_t t = 0; t < tris.size(); ++t) {
       const auto& c = tris[t];
       if (!(c[0].fold || c[1].fold || c[2].fold)) {
-        next.push_back(c), next_patch.push_back(patch[t]);
+        next.push_back(c);
+        next_patch.push_back(patch[t]);
         continue;
       }
       const Corner a = mid(c[0], c[1]), b = mid(c[1], c[2]), d = mid(c[2], c[0]);
       for (const auto& q :
-           {std::array<Corner, 3>{c[0], a, d}, {a, c[1], b}, {d, b, c[2]}, {a, b, d}})
-        next.push_back(q), next_patch.push_back(patch[t]);
+           {std::array<Corner, 3>{c[0], a, d}, {a, c[1], b}, {d, b, c[2]}, {a, b, d}}) {
+        next.push_back(q);
+        next_patch.push_back(patch[t]);
+      }
     }
-    tris.swap(next), patch.swap(next_patch);
+    tris.swap(next);
+    patch.swap(next_patch);
   }
   Reference r;
   r.patch = patch;

@@ -33,14 +33,24 @@ bool revert_where_intersecting(TriMesh& m, const TriMesh& safe, int& reverted,
     for (auto [f, g] : pairs)
       for (int face : {f, g})
         for (int v : m.faces[face])
-          if (!seen[v]) seen[v] = 1, front.push_back(v);
+          if (!seen[v]) {
+            seen[v] = 1;
+            front.push_back(v);
+          }
     for (int ring = 0; ring <= round + 1 && !front.empty(); ++ring) {
       std::vector<int> next;
       for (int v : front) {
-        if (!done[v]) done[v] = 1, m.vertices[v] = safe.vertices[v], ++reverted;
+        if (!done[v]) {
+          done[v] = 1;
+          m.vertices[v] = safe.vertices[v];
+          ++reverted;
+        }
         if (ring <= round)
           for (int i = nbr.start[v]; i < nbr.start[v + 1]; ++i)
-            if (const int w = nbr.neighbour[i]; !seen[w]) seen[w] = 1, next.push_back(w);
+            if (const int w = nbr.neighbour[i]; !seen[w]) {
+              seen[w] = 1;
+              next.push_back(w);
+            }
       }
       front.swap(next);
     }

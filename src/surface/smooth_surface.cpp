@@ -105,7 +105,9 @@ void nudge_off_contours(TriMesh& m, const Embedding& e, const std::vector<bool>&
     for (int k = 0; k < 2; ++k) {
       auto& a = sum[ed[k]];
       const Vec3& q = m.vertices[ed[1 - k]];
-      a[0] += q[0], a[1] += q[1], a[2] += 1;
+      a[0] += q[0];
+      a[1] += q[1];
+      a[2] += 1;
     }
   const TriMesh before = m;
   for (size_t v = 0; v < nv; ++v) {
@@ -267,7 +269,8 @@ void fade_visible_folds_back(TriMesh& m, const surface::RemeshResult& rm,
     visible[v] = true;
     shift[v] = {rm.mesh.vertices[v][0] - m.vertices[v][0],
                 rm.mesh.vertices[v][1] - m.vertices[v][1], 0};
-    m.vertices[v][0] = rm.mesh.vertices[v][0], m.vertices[v][1] = rm.mesh.vertices[v][1];
+    m.vertices[v][0] = rm.mesh.vertices[v][0];
+    m.vertices[v][1] = rm.mesh.vertices[v][1];
   }
   surface::fade_shift(m, visible, std::move(shift), kFoldFadeRings);
 }
@@ -392,7 +395,8 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
       t0 = Clock::now();
       rm = surface::adaptive_remesh(lifted.mesh, lift_surface, in_patches, in_edges,
                                     std::move(field), ao, &st);
-      rep.remesh_splits = st.splits, rep.remesh_collapses = st.collapses,
+      rep.remesh_splits = st.splits;
+      rep.remesh_collapses = st.collapses;
       rep.remesh_flips = st.flips;
     } else {
       const int levels = std::clamp(
@@ -483,7 +487,7 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     // rings around, the remeshed positions (embedded) come back.
     rep.reverted_vertices = reverted;
     result = std::move(current);
-  } else if (deadline.check("the surface stage's self-intersection test"),
+  } else if (deadline.check("the surface stage's self-intersection test");
              !self_intersects(rm.mesh)) {
     rep.fell_back = true;
     result = std::move(rm.mesh);

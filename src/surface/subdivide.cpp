@@ -23,21 +23,31 @@ void fade_shift(TriMesh& s, const std::vector<bool>& source, std::vector<Vec3> s
   const VertexNeighbours nb = vertex_neighbours(s);
   std::vector<int> ring(n, -1), front;
   for (size_t v = 0; v < n; ++v)
-    if (source[v]) ring[v] = 0, front.push_back(static_cast<int>(v));
+    if (source[v]) {
+      ring[v] = 0;
+      front.push_back(static_cast<int>(v));
+    }
   for (int r = 1; r <= rings && !front.empty(); ++r) {
     std::vector<int> next;
     for (int v : front)
       for (int i = nb.start[v]; i < nb.start[v + 1]; ++i)
-        if (const int w = nb.neighbour[i]; ring[w] < 0) ring[w] = r, next.push_back(w);
+        if (const int w = nb.neighbour[i]; ring[w] < 0) {
+          ring[w] = r;
+          next.push_back(w);
+        }
     const double fade = (1.0 - r / (rings + 1.0)) / (1.0 - (r - 1) / (rings + 1.0));
     for (int w : next) {
       double sx = 0, sy = 0;
       int k = 0;
       for (int i = nb.start[w]; i < nb.start[w + 1]; ++i)
-        if (const int u = nb.neighbour[i]; ring[u] == r - 1)
-          sx += shift[u][0], sy += shift[u][1], ++k;
+        if (const int u = nb.neighbour[i]; ring[u] == r - 1) {
+          sx += shift[u][0];
+          sy += shift[u][1];
+          ++k;
+        }
       shift[w] = {fade * sx / k, fade * sy / k, 0};
-      s.vertices[w][0] += shift[w][0], s.vertices[w][1] += shift[w][1];
+      s.vertices[w][0] += shift[w][0];
+      s.vertices[w][1] += shift[w][1];
     }
     front.swap(next);
   }
@@ -63,7 +73,8 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
       edge_fold[e] = 1;
       for (int k = 0; k < 2; ++k) {
         const int v = t.edges[e][k];
-        vertex_fold[v] = 1, ++fold_degree[v];
+        vertex_fold[v] = 1;
+        ++fold_degree[v];
         fold_z_sum[v] += m.vertices[t.edges[e][1 - k]][2];
       }
     }
@@ -79,7 +90,9 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
     for (int k = 0; k < 2; ++k) {
       const Vec3& q = m.vertices[e[1 - k]];
       Vec3& a = sum[e[k]];
-      a[0] += q[0], a[1] += q[1], a[2] += q[2];
+      a[0] += q[0];
+      a[1] += q[1];
+      a[2] += q[2];
       ++valence[e[k]];
     }
   for (size_t v = 0; v < nv; ++v) {
@@ -114,7 +127,8 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
     const Vec3& p = m.vertices[v];
     Vec3& q = s.vertices[v];
     shift[v] = {p[0] - q[0], p[1] - q[1], 0};
-    q[0] = p[0], q[1] = p[1];
+    q[0] = p[0];
+    q[1] = p[1];
     q[2] = fold_degree[v] == 2 ? 0.75 * p[2] + 0.125 * fold_z_sum[v] : p[2];
     out.vertex_on_fold[v] = true;
   }

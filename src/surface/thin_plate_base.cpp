@@ -72,8 +72,10 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
     lt.reserve(4 * t.edges.size() + nv);
     for (size_t i = 0; i < t.edges.size(); ++i) {
       const auto [a, b] = t.edges[i];
-      lt.emplace_back(a, a, w[i]), lt.emplace_back(b, b, w[i]);
-      lt.emplace_back(a, b, -w[i]), lt.emplace_back(b, a, -w[i]);
+      lt.emplace_back(a, a, w[i]);
+      lt.emplace_back(b, b, w[i]);
+      lt.emplace_back(a, b, -w[i]);
+      lt.emplace_back(b, a, -w[i]);
     }
     for (int v = 0; v < nv; ++v) lt.emplace_back(v, v, beta * mass[v]);
     S.setFromTriplets(lt.begin(), lt.end());
@@ -96,7 +98,8 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
     auto it = response.find(i);
     if (it == response.end()) {
       Eigen::VectorXd e = Eigen::VectorXd::Zero(nv);
-      e[bounds[i].front] = 1, e[bounds[i].back] = -1;
+      e[bounds[i].front] = 1;
+      e[bounds[i].back] = -1;
       it = response.emplace(i, apply_inverse(e)).first;
     }
     return it->second;
@@ -116,7 +119,10 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
     const double cut = o.add_fraction * worst;
     for (size_t i = 0; i < bounds.size(); ++i) {
       const double short_by = bounds[i].min_diff - diff(bounds[i]);
-      if (!in[i] && short_by > 0 && short_by >= cut) to.push_back(static_cast<int>(i)), in[i] = 1;
+      if (!in[i] && short_by > 0 && short_by >= cut) {
+        to.push_back(static_cast<int>(i));
+        in[i] = 1;
+      }
     }
   };
   add_violated(held, is_held);
