@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "smoothsketch/tolerances.hpp"
 #include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
@@ -41,6 +42,26 @@ std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges
   std::vector<double> radius(n);
   for (size_t v = 0; v < n; ++v) radius[v] = kappa[v] > 0 ? 1.0 / kappa[v] : 1e300;
   return radius;
+}
+
+double planar_gradient_norm(const TriMesh& m, const Tri& tri, const std::vector<double>& f) {
+  const Vec3 &a = m.vertices[tri[0]], &b = m.vertices[tri[1]], &c = m.vertices[tri[2]];
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double det = ux * vy - uy * vx;
+  if (std::abs(det) < kNonZero) return 0;
+  const double d1 = f[tri[1]] - f[tri[0]], d2 = f[tri[2]] - f[tri[0]];
+  return std::hypot((d1 * vy - d2 * uy) / det, (d2 * ux - d1 * vx) / det);
+}
+
+std::vector<double> strip_radius(const TriMesh& mesh, const std::vector<double>& h) {
+  std::vector<double> r(mesh.faces.size());
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Tri& tri = mesh.faces[f];
+    const double mean = (h[tri[0]] + h[tri[1]] + h[tri[2]]) / 3;
+    const double g = planar_gradient_norm(mesh, tri, h);
+    r[f] = std::sqrt(std::max(2 * mean + g * g, 0.0));
+  }
+  return r;
 }
 
 }  // namespace smoothsketch::surface

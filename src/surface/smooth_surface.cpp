@@ -132,16 +132,6 @@ bool same_surface(const TriMesh& m, const Embedding& e) {
          t.euler_characteristic == e.euler_characteristic && t.components == e.components;
 }
 
-// |grad f| over the triangle's planar (x, y) geometry (0 on a degenerate one).
-double planar_gradient_norm(const TriMesh& m, const Tri& tri, const std::vector<double>& f) {
-  const Vec3 &a = m.vertices[tri[0]], &b = m.vertices[tri[1]], &c = m.vertices[tri[2]];
-  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-  const double det = ux * vy - uy * vx;
-  if (std::abs(det) < kNonZero) return 0;
-  const double d1 = f[tri[1]] - f[tri[0]], d2 = f[tri[2]] - f[tri[0]];
-  return std::hypot((d1 * vy - d2 * uy) / det, (d2 * ux - d1 * vx) / det);
-}
-
 // Target edge length per face of the lift for the remesher: a fraction of the radius of
 // curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
 // normalized frame, divided by the resolution option.
@@ -219,10 +209,18 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
     const Tri& tri = mesh.faces[f];
     if (corner_zone[f] || !(visible_fold[tri[0]] || visible_fold[tri[1]] || visible_fold[tri[2]]))
       continue;
-    const double g = planar_gradient_norm(mesh, tri, lift.h);
+    const double g = surface::planar_gradient_norm(mesh, tri, lift.h);
     if (g > 0)
       target[f] = std::min(target[f], std::max(kTargetPerRadius * 2 * k * k * g / res, min_target));
   }
+  // The patch radius is its widest part's: a narrower part (the band between a hole and the
+  // outline) takes its own half-width, the strip radius (a disc's centre keeps the patch
+  // radius). Not in the corner zones, where h flattens for another reason.
+  const std::vector<double> strip = surface::strip_radius(mesh, lift.h);
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    if (!corner_zone[f] && strip[f] > 0)
+      target[f] = std::min(
+          target[f], std::max(kTargetPerRadius * strip[f] * std::min(1.0, k) / res, min_target));
   // Where the lift bends tighter than its patch radius says: the same fraction of the local
   // radius (a per-vertex field only the adaptive remesher can follow without zone borders).
   if (!vertex_radius.empty())

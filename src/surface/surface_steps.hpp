@@ -83,6 +83,14 @@ LiftResult lift_by_embedding_order(const Embedding& embedding, const EdgeTable& 
 std::vector<double> curvature_radius(const TriMesh& lift, const EdgeTable& edges,
                                      const Patches& patches);
 
+// |grad f| over a triangle's planar (x, y) geometry (0 on a degenerate one).
+double planar_gradient_norm(const TriMesh& mesh, const Tri& tri, const std::vector<double>& f);
+// Per face: the half-width of the strip whose inflation field (-Lap h = 1, 0 on both of its
+// folds: h = (r^2 - d^2) / 2 at distance d from its middle) has the face's mean h and
+// gradient, r = sqrt(2 h + |grad h|^2). Across a band it is the band's own half-width, from
+// fold to middle; on a disc of radius R, R / sqrt 2 at the centre down to R / 2 at the rim.
+std::vector<double> strip_radius(const TriMesh& mesh, const std::vector<double>& h);
+
 // Per vertex: which coordinates may move (visible fold vertices: z only), and which vertices lie on
 // folds (the smoothing steps balance a fold vertex between its two sheets; empty: none).
 struct MoveMask {
