@@ -274,11 +274,13 @@ class Remesher {
     return std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) >= kMinSplitClearance * ab;
   }
 
-  // A fan of needles from one vertex (the hub) to a finely sampled fold (a coarse embedding
-  // triangle across a thin tube): splitting one of its edges alone leaves a half standing
+  // A fan of needles from one vertex (the hub): to a finely sampled fold (a coarse embedding
+  // triangle across a thin tube), or down a steep sheet, where earlier splits left a column of
+  // vertices almost on one long edge in 3D. Splitting one needle alone leaves a half standing
   // across the surface (the split point bulges out of the needle by more than the needle is
-  // wide). Splitting the fan's edges around the hub together, each at its own point, leaves
-  // rows along the fold that agree with the lift. Done only when every face it makes agrees.
+  // wide, or the next needle of the column lies along it). Splitting the fan's edges around the
+  // hub together, each at its own point, leaves rows across the needles that agree with the
+  // lift. Done only when every face it makes agrees.
   bool split_fan(int h, const SplitPoint& first) {
     // Faces as corners; new vertices are -1 - (their index in `pts`).
     struct Virtual {
@@ -314,9 +316,8 @@ class Remesher {
       return agrees(*p[0], *p[1], *p[2], *n[0], *n[1], *n[2]);
     };
     for (int hub : {a, b}) {
-      // The hub's fan stays on one sheet and runs to the fold: needles elsewhere are the
-      // sweeps' to split (a fan there can reach across a lip to another sheet).
-      if (fold_[hub] || !fold_[hub == a ? b : a]) continue;
+      // A hub off the folds: its fan stays on one sheet.
+      if (fold_[hub]) continue;
       vs.faces.resize(2);
       vs.faces[0] = m_.corners(used[0]), vs.faces[1] = m_.corners(used[1]);
       used.resize(2);
@@ -348,9 +349,7 @@ class Remesher {
           return true;
         }
         const int g = m_.find_halfedge(hub, next);
-        if (g < 0 || !fold_[next] || m_.flagged(g) ||
-            live_vertices_ + chain.size() >= o_.max_vertices)
-          break;
+        if (g < 0 || m_.flagged(g) || live_vertices_ + chain.size() >= o_.max_vertices) break;
         const double split_at = kSplitRatio * edge_target(g);
         if (length_sq(g) <= split_at * split_at) break;
         SplitPoint sp;

@@ -3,7 +3,6 @@
 // sampled fold across it, and the remesher must split them down to the cap's tight radius.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "smoothsketch/mesh_topology.hpp"
@@ -40,10 +39,7 @@ TEST(ThinCap, TubeCapsAreRoundNotCreased) {
   EXPECT_EQ(t.genus, 0);
   EXPECT_FALSE(r.surface.fell_back);
   EXPECT_EQ(r.surface.reverted_vertices, 0);
-  const surface::EdgeTable edges = surface::edge_table(r.mesh);
-  double worst = 0;
-  for (const auto& f : edges.edge_faces)
-    worst = std::max(worst, fixtures::face_angle(r.mesh, f[0], f[1]));
+  const double worst = fixtures::worst_face_angle(r.mesh, surface::edge_table(r.mesh).edge_faces);
   // The needles' splits were refused one at a time (each half stood across the cap), and
   // smoothing creased the long faces left: 63 degrees.
   EXPECT_LT(worst, 25);
