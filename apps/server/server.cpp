@@ -129,20 +129,23 @@ std::thread stop_on_signal(httplib::Server& svr) {
     svr.stop();
   });
 }
-}  // namespace
 
-int run_server(const ServerOptions& o, const std::string& argv0) {
-  const std::string root = find_web_root(o.web_root, argv0);
-  if (!o.web_root.empty() && root.empty()) {
-    std::cerr << "smoothsketch: no index.html in --web-root '" << o.web_root << "'\n";
-    return 6;
-  }
-  httplib::Server svr;
-  std::thread signal_thread = stop_on_signal(svr);
-  // Meshing is the expensive work and gets max_concurrent slots; completion and sketch reading
-  // take milliseconds and get their own (bounded) pool, so the overlay never waits for a mesh.
-  Slots mesh_slots(o.max_concurrent);
-  Slots light_slots(std::max(4, 2 * o.max_concurrent));
+// What the handlers share while the server runs. Meshing is the expensive work and gets
+// max_concurrent slots; completion and sketch reading take milliseconds and get their own
+// (bounded) pool, so the overlay never waits for a mesh.
+struct ServerState {
+  explicit ServerState(const ServerOptions& o)
+      : mesh_slots(o.max_concurrent),
+        light_slots(std::max(4, 2 * o.max_concurrent)),
+        max_body(o.max_body_bytes) {}
+  Slots mesh_slots;
+  Slots light_slots;
+  Sessions sessions;
+  const size_t max_body;
+};
+
+// Body size, worker threads, connection timeouts and MIME types.
+void configure_transport(httplib::Server& svr, const ServerOptions& o) {
   svr.set_payload_max_length(o.max_body_bytes);
   // Idle keep-alive connections each hold a worker thread: keep them short, and keep more
   // workers than pipeline slots so a page's static files never wait behind meshing.
@@ -162,75 +165,90 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   svr.set_file_extension_and_mimetype_mapping("mjs", "application/javascript; charset=utf-8");
   svr.set_file_extension_and_mimetype_mapping("json", "application/json; charset=utf-8");
   svr.set_file_extension_and_mimetype_mapping("map", "application/json; charset=utf-8");
+}
 
-  Sessions sessions;
-  const size_t max_body = o.max_body_bytes;
-  // Handlers read the body themselves: httplib would otherwise parse form-encoded bodies into
-  // the query parameters and cap them at 8 KiB, and answer a multipart body 500.
-  using ApiCall = std::function<Reply(const httplib::Request&, const std::string& body,
-                                      std::function<bool()> cancelled)>;
-  auto compute = [&](Slots& slots, ApiCall api) {
-    return [&, api](const httplib::Request& req, httplib::Response& res,
-                    const httplib::ContentReader& reader) {
-      std::string body;
-      if (req.is_multipart_form_data()) {
-        reader([](const httplib::MultipartFormData&) { return true; },
-               [](const char*, size_t) { return true; });
-        return send(res, error_reply(415, "unsupported_media_type",
-                                     "multipart form uploads are not read", -1, -1, {},
-                                     "send the drawing itself as the body, with Content-Type: "
-                                     "application/json or image/svg+xml"));
-      }
-      const bool complete = reader([&](const char* data, size_t n) {
-        if (body.size() + n > max_body) return false;
-        body.append(data, n);
-        return true;
-      });
-      if (!complete) return send(res, too_large_reply(max_body));
-      const std::function<bool()> superseded = sessions.enter(req);  // before the slot check
-      if (!slots.try_take()) {
-        res.set_header("Retry-After", "1");
-        return send(res,
-                    error_reply(503, "busy", "the server is busy with other drawings; try again"));
-      }
-      struct Release {
-        Slots& s;
-        ~Release() { s.give_back(); }
-      } release{slots};
-      Reply reply = api(req, body, superseded);
-      if (reply.status != 200 && superseded && superseded())
-        reply = error_reply(409, "superseded",
-                            "a newer drawing from the same page replaced this request");
-      send(res, reply);
-    };
+// Handlers read the body themselves: httplib would otherwise parse form-encoded bodies into
+// the query parameters and cap them at 8 KiB, and answer a multipart body 500.
+using ApiCall = std::function<Reply(const httplib::Request&, const std::string& body,
+                                    std::function<bool()> cancelled)>;
+
+// An API call behind the body reader, the session's cancelling and one of `slots`.
+httplib::Server::HandlerWithContentReader api_handler(ServerState& state, Slots& slots,
+                                                      ApiCall api) {
+  return [&state, &slots, api](const httplib::Request& req, httplib::Response& res,
+                               const httplib::ContentReader& reader) {
+    std::string body;
+    if (req.is_multipart_form_data()) {
+      reader([](const httplib::MultipartFormData&) { return true; },
+             [](const char*, size_t) { return true; });
+      return send(res, error_reply(415, "unsupported_media_type",
+                                   "multipart form uploads are not read", -1, -1, {},
+                                   "send the drawing itself as the body, with Content-Type: "
+                                   "application/json or image/svg+xml"));
+    }
+    const bool complete = reader([&](const char* data, size_t n) {
+      if (body.size() + n > state.max_body) return false;
+      body.append(data, n);
+      return true;
+    });
+    if (!complete) return send(res, too_large_reply(state.max_body));
+    const std::function<bool()> superseded = state.sessions.enter(req);  // before the slot check
+    if (!slots.try_take()) {
+      res.set_header("Retry-After", "1");
+      return send(res,
+                  error_reply(503, "busy", "the server is busy with other drawings; try again"));
+    }
+    struct Release {
+      Slots& s;
+      ~Release() { s.give_back(); }
+    } release{slots};
+    Reply reply = api(req, body, superseded);
+    if (reply.status != 200 && superseded && superseded())
+      reply = error_reply(409, "superseded",
+                          "a newer drawing from the same page replaced this request");
+    send(res, reply);
   };
-  const ApiLimits limits = o.limits;
-  svr.Post("/api/mesh",
-           compute(mesh_slots, [limits](const httplib::Request& r, const std::string& body,
-                                        std::function<bool()> cancelled) {
-             return api_mesh(body, r.get_header_value("Content-Type"), r.params, limits,
-                             std::move(cancelled));
-           }));
-  svr.Post("/api/complete",
-           compute(light_slots, [limits](const httplib::Request& r, const std::string& body,
-                                         std::function<bool()> cancelled) {
-             return api_complete(body, r.get_header_value("Content-Type"), r.params, limits,
-                                 std::move(cancelled));
-           }));
-  svr.Post("/api/sketch", compute(light_slots, [](const httplib::Request& r,
-                                                  const std::string& body, std::function<bool()>) {
-             return api_sketch(body, r.get_header_value("Content-Type"));
-           }));
-  svr.Get("/api/health", [&](const httplib::Request&, httplib::Response& res) {
+}
+
+// POST /api/mesh, /api/complete and /api/sketch.
+void add_api_routes(httplib::Server& svr, ServerState& state, const ApiLimits& limits) {
+  svr.Post("/api/mesh", api_handler(state, state.mesh_slots,
+                                    [limits](const httplib::Request& r, const std::string& body,
+                                             std::function<bool()> cancelled) {
+                                      return api_mesh(body, r.get_header_value("Content-Type"),
+                                                      r.params, limits, std::move(cancelled));
+                                    }));
+  svr.Post("/api/complete", api_handler(state, state.light_slots,
+                                        [limits](const httplib::Request& r, const std::string& body,
+                                                 std::function<bool()> cancelled) {
+                                          return api_complete(
+                                              body, r.get_header_value("Content-Type"), r.params,
+                                              limits, std::move(cancelled));
+                                        }));
+  svr.Post("/api/sketch", api_handler(state, state.light_slots,
+                                      [](const httplib::Request& r, const std::string& body,
+                                         std::function<bool()>) {
+                                        return api_sketch(body, r.get_header_value("Content-Type"));
+                                      }));
+}
+
+// GET /api/health: the version, the limits and the slots in use.
+void add_health_route(httplib::Server& svr, ServerState& state, const ServerOptions& o) {
+  svr.Get("/api/health", [&state, &o](const httplib::Request&, httplib::Response& res) {
     res.set_content(std::string("{\"ok\":true,\"version\":\"") + SMOOTHSKETCH_VERSION +
                         "\",\"max_body_bytes\":" + std::to_string(o.max_body_bytes) +
                         ",\"max_concurrent\":" + std::to_string(o.max_concurrent) +
-                        ",\"in_flight\":" + std::to_string(mesh_slots.in_use()) +
-                        ",\"peak_in_flight\":" + std::to_string(mesh_slots.peak()) +
-                        ",\"complete_in_flight\":" + std::to_string(light_slots.in_use()) +
-                        ",\"complete_peak_in_flight\":" + std::to_string(light_slots.peak()) + "}",
+                        ",\"in_flight\":" + std::to_string(state.mesh_slots.in_use()) +
+                        ",\"peak_in_flight\":" + std::to_string(state.mesh_slots.peak()) +
+                        ",\"complete_in_flight\":" + std::to_string(state.light_slots.in_use()) +
+                        ",\"complete_peak_in_flight\":" + std::to_string(state.light_slots.peak()) +
+                        "}",
                     "application/json; charset=utf-8");
   });
+}
+
+// The web app from `root`, or a page saying it was not built when `root` is empty.
+void serve_static_files(httplib::Server& svr, const std::string& root) {
   if (!root.empty()) {
     // Everything the page loads comes from here: no CDN, works offline.
     svr.set_mount_point(
@@ -244,7 +262,11 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
       res.set_content(kFallbackPage, "text/html");
     });
   }
-  // Errors httplib produces itself (413 payload too large, 404, 400) get a JSON body too.
+}
+
+// Errors httplib produces itself (413 payload too large, 404, 400) get a JSON body too, and an
+// exception escaping a handler is a JSON 500.
+void set_error_handlers(httplib::Server& svr, size_t max_body) {
   svr.set_error_handler(httplib::Server::HandlerWithResponse(
       [max_body](const httplib::Request& req, httplib::Response& res) {
         if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
@@ -258,7 +280,12 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
         send(res, error_reply(500, "internal", "internal server error"));
       });
+}
 
+// Binds, prints the address and serves until the signal thread stops the server; then joins
+// that thread. Returns the process exit code.
+int listen_until_stopped(httplib::Server& svr, const ServerOptions& o, const std::string& root,
+                         std::thread& signal_thread) {
   const int port =
       o.port == 0 ? svr.bind_to_any_port(o.host) : (svr.bind_to_port(o.host, o.port) ? o.port : -1);
   if (port <= 0) {
@@ -274,6 +301,24 @@ int run_server(const ServerOptions& o, const std::string& argv0) {
   pthread_kill(signal_thread.native_handle(), SIGTERM);
   signal_thread.join();
   return ok ? 0 : 1;
+}
+}  // namespace
+
+int run_server(const ServerOptions& o, const std::string& argv0) {
+  const std::string root = find_web_root(o.web_root, argv0);
+  if (!o.web_root.empty() && root.empty()) {
+    std::cerr << "smoothsketch: no index.html in --web-root '" << o.web_root << "'\n";
+    return 6;
+  }
+  httplib::Server svr;
+  std::thread signal_thread = stop_on_signal(svr);
+  ServerState state(o);
+  configure_transport(svr, o);
+  add_api_routes(svr, state, o.limits);
+  add_health_route(svr, state, o);
+  serve_static_files(svr, root);
+  set_error_handlers(svr, o.max_body_bytes);
+  return listen_until_stopped(svr, o, root, signal_thread);
 }
 
 }  // namespace smoothsketch::server
