@@ -293,16 +293,17 @@ TriMesh smooth_surface(const Embedding& e, const SurfaceOptions& o) {
   return smooth_surface(e, o, nullptr);
 }
 
-TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceReport* report) {
-  SurfaceReport local;
-  SurfaceReport& rep = report ? *report : local;
-  rep = SurfaceReport{};
-  if (input.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
-  if (o.method == SurfaceMethod::Paper) return surface::paper_surface(input, o, rep);
+namespace {
+// The lift with every stack's sheets in depth order, and whether the drawing is stacked.
+struct OrderedLift {
+  surface::LiftResult lifted;
+  bool stacked = false;
+};
+
+OrderedLift depth_ordered_lift(const Embedding& input, const SurfaceOptions& o,
+                               const surface::EdgeTable& in_edges,
+                               const surface::Patches& in_patches, SurfaceReport& rep) {
   const Deadline& deadline = o.deadline;
-  auto t0 = Clock::now();
-  const surface::EdgeTable in_edges = surface::edge_table(input.mesh);
-  const surface::Patches in_patches = surface::fold_patches(input, in_edges);
   // Sheets of one stack stay an edge length apart, so later steps cannot make them touch.
   const double w = median_planar_edge(input.mesh, in_edges);
   surface::LiftOptions lo;
@@ -344,141 +345,152 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
   rep.used_embedding_order = embedding_order;
   rep.order_rounds = lifted.rounds;
   rep.max_order_violation = lifted.max_order_violation;
-  rep.patches = in_patches.count;
-  rep.stage_ms["order"] = ms_since(t0);
-  deadline.check("the surface stage's depth order");
+  return {std::move(lifted), stacked};
+}
 
-  // The paper's chain: isotropic remeshing (CGAL, folds constrained, every vertex projected
-  // onto the smooth lift of its own patch), then Taubin smoothing with folds moving in z only.
-  t0 = Clock::now();
-  // The last resort, built only when needed: the lift, nudged off the contours it passes over.
-  auto lift_fallback = [&] {
-    TriMesh m = lifted.mesh;
-    nudge_off_contours(m, input, in_patches.vertex_on_fold, in_edges, kContourNudge);
-    return m;
-  };
-  surface::RemeshResult rm;
-  TriMesh current;
+// The last resort: the lift, nudged off the contours it passes over.
+TriMesh lift_fallback(const surface::LiftResult& lifted, const Embedding& input,
+                      const surface::Patches& in_patches, const surface::EdgeTable& in_edges) {
+  TriMesh m = lifted.mesh;
+  nudge_off_contours(m, input, in_patches.vertex_on_fold, in_edges, kContourNudge);
+  return m;
+}
+
+// The lift's fold vertices that no sheet hides.
+std::vector<bool> visible_fold_vertices(const Embedding& input, const surface::EdgeTable& in_edges,
+                                        const surface::Patches& in_patches,
+                                        const surface::LiftResult& lifted) {
   std::vector<bool> visible_fold = in_patches.vertex_on_fold;
-  {
-    const std::vector<bool> hidden = surface::hidden_fold_vertices(
-        input, in_edges, in_patches, lifted.mesh, lifted.mesh, in_patches.vertex_on_fold);
-    for (size_t v = 0; v < visible_fold.size(); ++v)
-      visible_fold[v] = visible_fold[v] && !hidden[v];
-  }
-  try {
-    const std::vector<double> targets =
-        face_targets(lifted, in_patches, input, stacked, o,
-                     o.remesher == Remesher::Adaptive
-                         ? surface::curvature_radius(lifted.mesh, in_edges, in_patches)
-                         : std::vector<double>{},
-                     visible_fold);
-    if (o.remesher == Remesher::Adaptive) {
-      // The per-face targets become a field over the embedding's vertices (the finest of
-      // their faces); the remesher grades it.
-      std::vector<double> field(lifted.mesh.vertices.size(), 1e300);
-      for (size_t f = 0; f < lifted.mesh.faces.size(); ++f)
-        for (int v : lifted.mesh.faces[f]) field[v] = std::min(field[v], targets[f]);
-      const surface::LiftSurface lift_surface(lifted.mesh, lifted, in_patches, in_edges,
-                                              o.inflation);
-      surface::AdaptiveRemeshOptions ao;
-      ao.deadline = deadline;
-      ao.min_target = kMinTarget / mesh_density(o) / 4;
-      ao.iterations = kAdaptiveRemeshRounds;
-      ao.pinned.assign(lifted.mesh.vertices.size(), false);
-      for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v)
-        ao.pinned[v] = input.vertex_cluster[v] >= 0;
-      surface::AdaptiveRemeshStats st;
-      rep.stage_ms["reference"] = ms_since(t0);
-      t0 = Clock::now();
-      rm = surface::adaptive_remesh(lifted.mesh, lift_surface, in_patches, in_edges,
-                                    std::move(field), ao, &st);
-      rep.remesh_splits = st.splits;
-      rep.remesh_collapses = st.collapses;
-      rep.remesh_flips = st.flips;
-    } else {
-      const int levels = std::clamp(
-          static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(mesh_density(o)))), 1,
-          kReferenceFoldLevels + 2);
-      const surface::Reference ref =
-          surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
-      deadline.check("the surface stage's remeshing");
-      rep.stage_ms["reference"] = ms_since(t0);
-      t0 = Clock::now();
-      rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold,
-                                     in_edges, targets, kRemeshIterations, &ref);
-    }
-    rep.stage_ms["remesh"] = ms_since(t0);
-    deadline.check("the surface stage's remeshing");
+  const std::vector<bool> hidden = surface::hidden_fold_vertices(
+      input, in_edges, in_patches, lifted.mesh, lifted.mesh, in_patches.vertex_on_fold);
+  for (size_t v = 0; v < visible_fold.size(); ++v) visible_fold[v] = visible_fold[v] && !hidden[v];
+  return visible_fold;
+}
+
+// Remeshes the lift to the per-face targets, adaptively or isotropically; `t0` is when the
+// reference's timing began.
+surface::RemeshResult remesh_lift(const Embedding& input, const SurfaceOptions& o,
+                                  const surface::EdgeTable& in_edges,
+                                  const surface::Patches& in_patches,
+                                  const surface::LiftResult& lifted, bool stacked,
+                                  const std::vector<bool>& visible_fold, SurfaceReport& rep,
+                                  Clock::time_point t0) {
+  const Deadline& deadline = o.deadline;
+  surface::RemeshResult rm;
+  const std::vector<double> targets =
+      face_targets(lifted, in_patches, input, stacked, o,
+                   o.remesher == Remesher::Adaptive
+                       ? surface::curvature_radius(lifted.mesh, in_edges, in_patches)
+                       : std::vector<double>{},
+                   visible_fold);
+  if (o.remesher == Remesher::Adaptive) {
+    // The per-face targets become a field over the embedding's vertices (the finest of
+    // their faces); the remesher grades it.
+    std::vector<double> field(lifted.mesh.vertices.size(), 1e300);
+    for (size_t f = 0; f < lifted.mesh.faces.size(); ++f)
+      for (int v : lifted.mesh.faces[f]) field[v] = std::min(field[v], targets[f]);
+    const surface::LiftSurface lift_surface(lifted.mesh, lifted, in_patches, in_edges, o.inflation);
+    surface::AdaptiveRemeshOptions ao;
+    ao.deadline = deadline;
+    ao.min_target = kMinTarget / mesh_density(o) / 4;
+    ao.iterations = kAdaptiveRemeshRounds;
+    ao.pinned.assign(lifted.mesh.vertices.size(), false);
+    for (size_t v = 0; v < ao.pinned.size() && v < input.vertex_cluster.size(); ++v)
+      ao.pinned[v] = input.vertex_cluster[v] >= 0;
+    surface::AdaptiveRemeshStats st;
+    rep.stage_ms["reference"] = ms_since(t0);
     t0 = Clock::now();
-    current = rm.mesh;
-    const int iters = static_cast<int>(std::lround(10 * o.smoothing));
-    // Every vertex moves freely while smoothing, visible folds too: held in x, y, a fold stays
-    // put while the rim beside it shrinks toward its centre of curvature (Taubin's lambda
-    // steps, the springs), and a leg tip or tube cap becomes a knife edge along the drawn
-    // contour. After smoothing the visible folds go back onto the drawing, their sheets
-    // moved along (fade_visible_folds_back); hidden folds are no constraint and stay.
-    const std::vector<bool> hidden = surface::hidden_fold_vertices(
-        input, in_edges, in_patches, lifted.mesh, rm.mesh, rm.vertex_on_fold);
-    const surface::MoveMask mask{
-        std::vector<std::array<bool, 3>>(current.vertices.size(), {true, true, true}),
-        rm.vertex_on_fold};
-    // One neighbour average for both steps (the fold vertices' sheets, above or below them in
-    // z, as remeshed: smoothing does not swap them).
-    const surface::NeighbourAverage avg =
-        surface::neighbour_average(current, surface::edge_table(current), mask);
-    if (iters > 0) surface::taubin_smooth(current, mask, avg, iters);
-    if (o.spring_steps > 0) {
-      surface::InflateOptions io;
-      io.pressure = surface::equilibrium_pressure(current, mask, avg, true);
-      io.max_steps = o.spring_steps;
-      io.keep_outline = true;
-      io.gas_law = true;
-      io.deadline = deadline;
-      rep.spring_steps = surface::mass_spring_inflate(current, mask, avg, io);
-    }
-    if (o.anisotropic_iterations > 0)
-      surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
-    fade_visible_folds_back(current, rm, hidden);
-    rep.stage_ms["smooth"] = ms_since(t0);
-  } catch (const LimitError&) {
-    throw;
-  } catch (const std::exception&) {
-    // A remeshing precondition the lift did not meet (a degenerate patch, say): the lift is
-    // a valid, embedded answer, so give that rather than fail the drawing.
-    rep.remesh_failed = true;
-    rep.fell_back = true;
-    return lift_fallback();
+    rm = surface::adaptive_remesh(lifted.mesh, lift_surface, in_patches, in_edges, std::move(field),
+                                  ao, &st);
+    rep.remesh_splits = st.splits;
+    rep.remesh_collapses = st.collapses;
+    rep.remesh_flips = st.flips;
+  } else {
+    const int levels =
+        std::clamp(static_cast<int>(std::lround(kReferenceFoldLevels + std::log2(mesh_density(o)))),
+                   1, kReferenceFoldLevels + 2);
+    const surface::Reference ref =
+        surface::fold_refined_reference(lifted.mesh, lifted, in_patches, o.inflation, levels);
+    deadline.check("the surface stage's remeshing");
+    rep.stage_ms["reference"] = ms_since(t0);
+    t0 = Clock::now();
+    rm = surface::isotropic_remesh(lifted.mesh, in_patches.face_patch, in_patches.edge_is_fold,
+                                   in_edges, targets, kRemeshIterations, &ref);
   }
-  deadline.check("the surface stage's smoothing");
-  // Keep the last state without self-intersections: smoothed (mended locally where it
-  // intersects), remeshed, else the lift itself
-  // (embedded by construction).
-  t0 = Clock::now();
-  // Loop subdivision: four times the faces at a fraction of remeshing that fine, the
-  // angles between faces about halved. The remeshed mesh, split linearly alike, stays the
-  // embedded state to fall back to.
-  // (Splitting 1-to-4 keeps the topology: one test, before.)
-  const bool remesh_kept_surface = same_surface(rm.mesh, input);
-  if (o.subdivisions > 0 && remesh_kept_surface) {
-    std::vector<int> patch = rm.face_patch;
-    for (int level = 0; level < o.subdivisions; ++level) {
-      surface::Subdivision sd = surface::loop_subdivide(current, patch, kFoldFadeRings, &rm.mesh);
-      current = std::move(sd.mesh);
-      rm.mesh = std::move(sd.linear);
-      rm.vertex_on_fold = std::move(sd.vertex_on_fold);
-      patch = std::move(sd.face_patch);
-      deadline.check("the surface stage's subdivision");  // each level has 4x the faces
-    }
-    rm.face_patch = std::move(patch);
+  rep.stage_ms["remesh"] = ms_since(t0);
+  deadline.check("the surface stage's remeshing");
+  return rm;
+}
+
+// Taubin smoothing, spring inflation and anisotropic smoothing of the remeshed surface, its
+// visible folds put back on the drawing after.
+TriMesh smooth_remeshed(const Embedding& input, const SurfaceOptions& o,
+                        const surface::EdgeTable& in_edges, const surface::Patches& in_patches,
+                        const surface::LiftResult& lifted, const surface::RemeshResult& rm,
+                        SurfaceReport& rep) {
+  const Deadline& deadline = o.deadline;
+  const auto t0 = Clock::now();
+  TriMesh current = rm.mesh;
+  const int iters = static_cast<int>(std::lround(10 * o.smoothing));
+  // Every vertex moves freely while smoothing, visible folds too: held in x, y, a fold stays
+  // put while the rim beside it shrinks toward its centre of curvature (Taubin's lambda
+  // steps, the springs), and a leg tip or tube cap becomes a knife edge along the drawn
+  // contour. After smoothing the visible folds go back onto the drawing, their sheets
+  // moved along (fade_visible_folds_back); hidden folds are no constraint and stay.
+  const std::vector<bool> hidden = surface::hidden_fold_vertices(
+      input, in_edges, in_patches, lifted.mesh, rm.mesh, rm.vertex_on_fold);
+  const surface::MoveMask mask{
+      std::vector<std::array<bool, 3>>(current.vertices.size(), {true, true, true}),
+      rm.vertex_on_fold};
+  // One neighbour average for both steps (the fold vertices' sheets, above or below them in
+  // z, as remeshed: smoothing does not swap them).
+  const surface::NeighbourAverage avg =
+      surface::neighbour_average(current, surface::edge_table(current), mask);
+  if (iters > 0) surface::taubin_smooth(current, mask, avg, iters);
+  if (o.spring_steps > 0) {
+    surface::InflateOptions io;
+    io.pressure = surface::equilibrium_pressure(current, mask, avg, true);
+    io.max_steps = o.spring_steps;
+    io.keep_outline = true;
+    io.gas_law = true;
+    io.deadline = deadline;
+    rep.spring_steps = surface::mass_spring_inflate(current, mask, avg, io);
   }
-  rep.stage_ms["subdivide"] = ms_since(t0);
-  t0 = Clock::now();
+  if (o.anisotropic_iterations > 0)
+    surface::anisotropic_smooth(current, mask, o.anisotropic_iterations);
+  fade_visible_folds_back(current, rm, hidden);
+  rep.stage_ms["smooth"] = ms_since(t0);
+  return current;
+}
+
+// Loop subdivision: four times the faces at a fraction of remeshing that fine, the
+// angles between faces about halved. The remeshed mesh, split linearly alike, stays the
+// embedded state to fall back to.
+void subdivide(TriMesh& current, surface::RemeshResult& rm, const SurfaceOptions& o) {
+  const Deadline& deadline = o.deadline;
+  std::vector<int> patch = rm.face_patch;
+  for (int level = 0; level < o.subdivisions; ++level) {
+    surface::Subdivision sd = surface::loop_subdivide(current, patch, kFoldFadeRings, &rm.mesh);
+    current = std::move(sd.mesh);
+    rm.mesh = std::move(sd.linear);
+    rm.vertex_on_fold = std::move(sd.vertex_on_fold);
+    patch = std::move(sd.face_patch);
+    deadline.check("the surface stage's subdivision");  // each level has 4x the faces
+  }
+  rm.face_patch = std::move(patch);
+}
+
+// Keep the last state without self-intersections: smoothed (mended locally where it
+// intersects), remeshed, else the lift itself (embedded by construction).
+TriMesh embedded_result(TriMesh& current, surface::RemeshResult& rm, bool remesh_kept_surface,
+                        const Embedding& input, const surface::EdgeTable& in_edges,
+                        const surface::Patches& in_patches, const surface::LiftResult& lifted,
+                        const Deadline& deadline, SurfaceReport& rep) {
   TriMesh result;
   if (!remesh_kept_surface) {
     rep.remesh_failed = true;
     rep.fell_back = true;
-    result = lift_fallback();
+    result = lift_fallback(lifted, input, in_patches, in_edges);
   } else if (int reverted = 0;
              surface::revert_where_intersecting(current, rm.mesh, reverted, deadline)) {
     // Smoothing moved some sheets into each other (thin lips next to cusps): there, and a few
@@ -491,9 +503,57 @@ TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceR
     result = std::move(rm.mesh);
   } else {
     rep.fell_back = true;
-    result = lift_fallback();
+    result = lift_fallback(lifted, input, in_patches, in_edges);
     rep.self_intersections = static_cast<int>(count_self_intersections(result));
   }
+  return result;
+}
+}  // namespace
+
+TriMesh smooth_surface(const Embedding& input, const SurfaceOptions& o, SurfaceReport* report) {
+  SurfaceReport local;
+  SurfaceReport& rep = report ? *report : local;
+  rep = SurfaceReport{};
+  if (input.mesh.faces.empty()) throw Error("surface: the embedding has no faces");
+  if (o.method == SurfaceMethod::Paper) return surface::paper_surface(input, o, rep);
+  const Deadline& deadline = o.deadline;
+  auto t0 = Clock::now();
+  const surface::EdgeTable in_edges = surface::edge_table(input.mesh);
+  const surface::Patches in_patches = surface::fold_patches(input, in_edges);
+  const OrderedLift ordered = depth_ordered_lift(input, o, in_edges, in_patches, rep);
+  const surface::LiftResult& lifted = ordered.lifted;
+  rep.patches = in_patches.count;
+  rep.stage_ms["order"] = ms_since(t0);
+  deadline.check("the surface stage's depth order");
+
+  // The paper's chain: isotropic remeshing (CGAL, folds constrained, every vertex projected
+  // onto the smooth lift of its own patch), then Taubin smoothing with folds moving in z only.
+  t0 = Clock::now();
+  surface::RemeshResult rm;
+  TriMesh current;
+  const std::vector<bool> visible_fold = visible_fold_vertices(input, in_edges, in_patches, lifted);
+  try {
+    rm =
+        remesh_lift(input, o, in_edges, in_patches, lifted, ordered.stacked, visible_fold, rep, t0);
+    current = smooth_remeshed(input, o, in_edges, in_patches, lifted, rm, rep);
+  } catch (const LimitError&) {
+    throw;
+  } catch (const std::exception&) {
+    // A remeshing precondition the lift did not meet (a degenerate patch, say): the lift is
+    // a valid, embedded answer, so give that rather than fail the drawing.
+    rep.remesh_failed = true;
+    rep.fell_back = true;
+    return lift_fallback(lifted, input, in_patches, in_edges);
+  }
+  deadline.check("the surface stage's smoothing");
+  t0 = Clock::now();
+  // One topology test, before subdividing: splitting 1-to-4 keeps the topology.
+  const bool remesh_kept_surface = same_surface(rm.mesh, input);
+  if (o.subdivisions > 0 && remesh_kept_surface) subdivide(current, rm, o);
+  rep.stage_ms["subdivide"] = ms_since(t0);
+  t0 = Clock::now();
+  TriMesh result = embedded_result(current, rm, remesh_kept_surface, input, in_edges, in_patches,
+                                   lifted, deadline, rep);
   rep.stage_ms["check"] = ms_since(t0);
   return result;
 }
