@@ -52,28 +52,22 @@ MPoint resolve(const PanelComplex& pc, const PanelMesh& pm, const std::vector<do
 double angle_at(Vec2 p, Vec2 a, Vec2 b) {
   return std::atan2(std::abs(cross(a - p, b - p)), dot(a - p, b - p));
 }
-}  // namespace
 
-Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
-  if (!(options.max_triangle_edge > 0)) throw Error("the maximum triangle edge must be positive");
-  Embedding out;
-  const embedding::ClusterDepths cd = embedding::relax_cluster_depths(pc, options);
-  out.cluster_depth = cd.z;
-  out.spring_iterations = cd.iterations;
-  out.spring_converged = cd.converged;
-  out.stacks_resorted = cd.stacks_resorted;
-  options.deadline.check("embedding: mass-spring relaxation");
-  const PanelMesh pm = embedding::build_panel_mesh(
-      pc, options.max_triangle_edge, options.triangle_shape_bound, options.contour_tolerance);
-  options.deadline.check("embedding: constrained Delaunay mesh of the faces");
+// The harmonic depths' system: the matrix's entries and a right-hand side per sheet index,
+// then one for the separating bump (the last column).
+struct HarmonicSystem {
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::MatrixXd rhs;
+};
 
-  // Harmonic depths: one matrix over all interior sites, one right-hand side per sheet index
-  // plus one for the separating bump. Weights are mean-value weights symmetrized over each edge,
-  // W_ij = (tan(a_i/2) + tan(a_j/2)) / |x_i - x_j| per triangle, which are always positive
-  // (cotangent weights are not), so each interior depth is a positive-weight average of its
-  // neighbours: the maximum principle that keeps a stack's panels apart. Symmetric, so LDLT.
-  int max_sheets = 0;
-  for (const PlanarFace& f : pc.faces) max_sheets = std::max(max_sheets, f.sheets);
+// Harmonic depths: one matrix over all interior sites, one right-hand side per sheet index
+// plus one for the separating bump. Weights are mean-value weights symmetrized over each edge,
+// W_ij = (tan(a_i/2) + tan(a_j/2)) / |x_i - x_j| per triangle, which are always positive
+// (cotangent weights are not), so each interior depth is a positive-weight average of its
+// neighbours: the maximum principle that keeps a stack's panels apart. Symmetric, so LDLT.
+HarmonicSystem harmonic_system(const PanelComplex& pc, const PanelMesh& pm,
+                               const embedding::ClusterDepths& cd, int max_sheets,
+                               const EmbeddingOptions& options) {
   const int ni = pm.interior_sites;
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(9 * pm.triangles.size());
@@ -106,7 +100,13 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
       }
     }
   }
-  Eigen::MatrixXd z(ni, max_sheets + 1);
+  return {std::move(trip), std::move(rhs)};
+}
+
+// The interior sites' depths, a column per right-hand side of `hs`.
+Eigen::MatrixXd harmonic_depths(const HarmonicSystem& hs, int ni, const EmbeddingOptions& options) {
+  const auto& [trip, rhs] = hs;
+  Eigen::MatrixXd z(ni, rhs.cols());
   if (ni > 0) {
     Eigen::SparseMatrix<double> L(ni, ni);
     L.setFromTriplets(trip.begin(), trip.end());
@@ -115,13 +115,19 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
     options.deadline.check("embedding: harmonic solve");
     z = ldlt.solve(rhs);
   }
-  options.deadline.check("embedding: harmonic solve");
+  return z;
+}
+
+// Stitch: one mesh vertex per point of M, triangles oriented by sheet parity; the interior
+// depths `z` (bump in column max_sheets) give the interior points' depths.
+void stitch_panels(const PanelComplex& pc, const PanelMesh& pm, const embedding::ClusterDepths& cd,
+                   const Eigen::MatrixXd& z, int max_sheets, const EmbeddingOptions& options,
+                   Embedding& out) {
   // Bump scale per face: sqrt(max u) ~ the face's inradius.
   std::vector<double> umax(pc.faces.size(), 0.0);
   for (const Site& s : pm.sites)
     if (s.interior >= 0) umax[s.face] = std::max(umax[s.face], z(s.interior, max_sheets));
 
-  // Stitch: one mesh vertex per point of M, triangles oriented by sheet parity.
   std::unordered_map<uint64_t, int> vertex_of;
   auto mesh_vertex = [&](const CornerRef& r, int panel, int sheet, int face) {
     const MPoint m = resolve(pc, pm, cd.z, r, panel, sheet);
@@ -162,6 +168,28 @@ Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
       out.face_panel.push_back(static_cast<int>(p));
     }
   }
+}
+}  // namespace
+
+Embedding embed(const PanelComplex& pc, const EmbeddingOptions& options) {
+  if (!(options.max_triangle_edge > 0)) throw Error("the maximum triangle edge must be positive");
+  Embedding out;
+  const embedding::ClusterDepths cd = embedding::relax_cluster_depths(pc, options);
+  out.cluster_depth = cd.z;
+  out.spring_iterations = cd.iterations;
+  out.spring_converged = cd.converged;
+  out.stacks_resorted = cd.stacks_resorted;
+  options.deadline.check("embedding: mass-spring relaxation");
+  const PanelMesh pm = embedding::build_panel_mesh(
+      pc, options.max_triangle_edge, options.triangle_shape_bound, options.contour_tolerance);
+  options.deadline.check("embedding: constrained Delaunay mesh of the faces");
+
+  int max_sheets = 0;
+  for (const PlanarFace& f : pc.faces) max_sheets = std::max(max_sheets, f.sheets);
+  const Eigen::MatrixXd z =
+      harmonic_depths(harmonic_system(pc, pm, cd, max_sheets, options), pm.interior_sites, options);
+  options.deadline.check("embedding: harmonic solve");
+  stitch_panels(pc, pm, cd, z, max_sheets, options, out);
   out.panels = pc.panels;
   out.euler_characteristic = pc.euler_characteristic;
   out.components = pc.components;
