@@ -61,11 +61,10 @@ int input_end(const CDT& cdt, VH from, VH at) {
   }
   return at->info().index;
 }
-}  // namespace
 
-MeshOutput mesh_regions(const MeshInput& in) {
-  CDT cdt;
-  // Insert in spatial order with a location hint (much faster than input order).
+// The input points, inserted in spatial order with a location hint (much faster than input
+// order); their handles, by input index.
+std::vector<VH> insert_points(CDT& cdt, const MeshInput& in) {
   std::vector<K::Point_2> pts;
   pts.reserve(in.points.size());
   for (Vec2 p : in.points) pts.emplace_back(p.x, p.y);
@@ -84,6 +83,12 @@ MeshOutput mesh_regions(const MeshInput& in) {
     handles[i] = v;
     hint = v->face();
   }
+  return handles;
+}
+
+// The contour segments as constraints; refused where they cross (or, when asked, where one
+// passes through a point or two coincide).
+void insert_segments(CDT& cdt, const MeshInput& in, const std::vector<VH>& handles) {
   for (const auto& s : in.segments) cdt.insert_constraint(handles[s[0]], handles[s[1]]);
   if (cdt.number_of_vertices() != in.points.size())
     throw Error("contour segments intersect where the paneling has no vertex");
@@ -101,8 +106,10 @@ MeshOutput mesh_regions(const MeshInput& in) {
     if (std::adjacent_find(ends.begin(), ends.end()) != ends.end())
       throw Error("two contour segments coincide");
   }
+}
 
-  // Mark the meshed regions: flood from each constraint's sides across unconstrained edges.
+// Mark the meshed regions: flood from each constraint's sides across unconstrained edges.
+void mark_meshed_regions(CDT& cdt, const MeshInput& in, const std::vector<VH>& handles) {
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);
   std::unordered_map<const void*, bool> marked;
   std::vector<std::pair<FH, bool>> stack;
@@ -124,26 +131,26 @@ MeshOutput mesh_regions(const MeshInput& in) {
     for (int i = 0; i < 3; ++i)
       if (!cdt.is_constrained({f, i})) stack.push_back({f->neighbor(i), mark});
   }
-  Mesher mesher(cdt, Criteria(in.shape_bound, in.max_edge));
-  mesher.init(true);
-  mesher.refine_mesh();
+}
 
-  MeshOutput out;
-  out.points = in.points;
-  out.on_segment.assign(in.points.size(), -1);
-  std::map<std::pair<int, int>, int> segment_of;
-  for (size_t s = 0; s < in.segments.size(); ++s)
-    segment_of[std::minmax(in.segments[s][0], in.segments[s][1])] = static_cast<int>(s);
+// Numbers the Steiner points after the input points (provisionally encoded as -2 - index,
+// which keeps them "Steiner") and appends them to out.points.
+void add_steiner_points(CDT& cdt, MeshOutput& out) {
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (v->info().index >= 0) continue;
     v->info().index = -2 - static_cast<int>(out.points.size());  // provisional, keeps it "Steiner"
     out.points.push_back({v->point().x(), v->point().y()});
     out.on_segment.push_back(-1);
   }
-  auto index_of = [](VH v) {
-    return v->info().index >= 0 ? v->info().index : -2 - v->info().index;
-  };
-  // Steiner points on constraints: the input segment they split.
+}
+
+int index_of(VH v) { return v->info().index >= 0 ? v->info().index : -2 - v->info().index; }
+
+// Steiner points on constraints: the input segment they split.
+void locate_steiner_points(const CDT& cdt, const MeshInput& in, MeshOutput& out) {
+  std::map<std::pair<int, int>, int> segment_of;
+  for (size_t s = 0; s < in.segments.size(); ++s)
+    segment_of[std::minmax(in.segments[s][0], in.segments[s][1])] = static_cast<int>(s);
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (v->info().index >= 0) continue;
     std::vector<VH> ends;
@@ -165,6 +172,23 @@ MeshOutput mesh_regions(const MeshInput& in) {
     if (it == segment_of.end()) throw Error("internal: a Steiner point on no input segment");
     out.on_segment[index_of(v)] = it->second;
   }
+}
+}  // namespace
+
+MeshOutput mesh_regions(const MeshInput& in) {
+  CDT cdt;
+  const std::vector<VH> handles = insert_points(cdt, in);
+  insert_segments(cdt, in, handles);
+  mark_meshed_regions(cdt, in, handles);
+  Mesher mesher(cdt, Criteria(in.shape_bound, in.max_edge));
+  mesher.init(true);
+  mesher.refine_mesh();
+
+  MeshOutput out;
+  out.points = in.points;
+  out.on_segment.assign(in.points.size(), -1);
+  add_steiner_points(cdt, out);
+  locate_steiner_points(cdt, in, out);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
     if (f->is_in_domain())
       out.triangles.push_back(
