@@ -108,13 +108,13 @@ bool orient_from_name(const std::string& name, PrepareOptions::Orient* orient) {
   return false;
 }
 
-PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options) {
+namespace {
+// The strokes in the world frame, each refused when too short or without area; the world
+// extent's diagonal sets the snap tolerance and, through it, the resampling spacing.
+void normalize_strokes(const Sketch& sketch, const PrepareOptions& options,
+                       sketch_detail::Work& w) {
   using namespace sketch_detail;
-  check_limits(sketch, options);
   const Deadline& deadline = options.deadline;
-  Work w;
-  w.input = &sketch;
-  w.frame = fit_frame(sketch);
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (int k = 0; k < static_cast<int>(sketch.strokes.size()); ++k) {
     deadline.poll("preparing the drawing: normalizing", 64);
@@ -145,9 +145,12 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   if (!(options.resample_spacing > 0)) throw Error("resample_spacing must be positive");
   // Keep the resampling fine enough to resolve the snap tolerance.
   w.spacing = std::min(options.resample_spacing, std::max(w.tol, kFinestSpacing));
+}
 
-  deadline.check("preparing the drawing: normalizing");
-  const bool infer = options.orient == PrepareOptions::Orient::Infer;
+// Inferring the orientation: spikes off, redundant fragments dropped, chains joined. As
+// drawn: only the touching endpoints merged.
+void join_strokes(sketch_detail::Work& w, bool infer) {
+  using namespace sketch_detail;
   if (infer) {
     for (std::size_t k = 0; k < w.strokes.size(); ++k)
       remove_spikes(w.strokes[k], w.closed[k], w.tol);
@@ -157,14 +160,13 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   } else {
     merge_touching_endpoints(w);
   }
-  deadline.check("preparing the drawing: joining strokes");
+}
 
-  w.end_sampling.clear();
-  for (const Polyline& p : w.strokes)
-    w.end_sampling.push_back({end_sampling(p, true), end_sampling(p, false)});
-
-  // Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
-  // strokes get a finer spacing so they keep their shape). Count first, allocate after.
+// Resample: uniform spacing, but never fewer than 12 points on a closed stroke (small
+// strokes get a finer spacing so they keep their shape). Count first, allocate after.
+void resample_strokes(sketch_detail::Work& w, const PrepareOptions& options) {
+  using namespace sketch_detail;
+  const Deadline& deadline = options.deadline;
   auto spacing_of = [&](double L, bool c) { return std::min(w.spacing, L / (c ? 24.0 : 8.0)); };
   double expected_points = 0;
   for (std::size_t k = 0; k < w.strokes.size(); ++k) {
@@ -182,23 +184,21 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
     w.strokes[k] = resample(w.strokes[k], c, spacing_of(L, c), c ? 12 : 5);
     smooth(w.strokes[k], c, 1);
   }
+}
 
-  deadline.check("preparing the drawing: resampling");
-  std::vector<Endpoint> endpoints = classify_endpoints(w);
-  deadline.check("preparing the drawing: classifying endpoints");
-  sketch_detail::OpenDirections open;
-  if (infer) open = orient_strokes(w, endpoints);
-  check_contacts(w, endpoints);
-  deadline.check("preparing the drawing: checking crossings");
-  check_outer_orientation(w);
+// Each endpoint's position and tangent (over twice the snap tolerance) on its final stroke.
+void place_endpoints(const sketch_detail::Work& w, std::vector<Endpoint>& endpoints) {
+  using namespace sketch_detail;
   const double span = 2 * w.tol;
   for (Endpoint& e : endpoints) {
     const Polyline& p = w.strokes[e.stroke];
     e.tangent = e.is_start ? start_tangent(p, span) : end_tangent(p, span);
     e.position = e.is_start ? p.front() : p.back();
   }
-  check_t_sides(w, endpoints);
+}
 
+PreparedSketch prepared(sketch_detail::Work& w, sketch_detail::OpenDirections& open,
+                        std::vector<Endpoint>& endpoints) {
   PreparedSketch out;
   out.frame = w.frame;
   out.source_stroke = w.source;
@@ -209,6 +209,37 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
     out.strokes.push_back({std::move(w.strokes[k]), w.closed[k]});
   out.endpoints = std::move(endpoints);
   return out;
+}
+}  // namespace
+
+PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& options) {
+  using namespace sketch_detail;
+  check_limits(sketch, options);
+  const Deadline& deadline = options.deadline;
+  Work w;
+  w.input = &sketch;
+  w.frame = fit_frame(sketch);
+  normalize_strokes(sketch, options, w);
+  deadline.check("preparing the drawing: normalizing");
+  const bool infer = options.orient == PrepareOptions::Orient::Infer;
+  join_strokes(w, infer);
+  deadline.check("preparing the drawing: joining strokes");
+
+  w.end_sampling.clear();
+  for (const Polyline& p : w.strokes)
+    w.end_sampling.push_back({end_sampling(p, true), end_sampling(p, false)});
+  resample_strokes(w, options);
+  deadline.check("preparing the drawing: resampling");
+  std::vector<Endpoint> endpoints = classify_endpoints(w);
+  deadline.check("preparing the drawing: classifying endpoints");
+  sketch_detail::OpenDirections open;
+  if (infer) open = orient_strokes(w, endpoints);
+  check_contacts(w, endpoints);
+  deadline.check("preparing the drawing: checking crossings");
+  check_outer_orientation(w);
+  place_endpoints(w, endpoints);
+  check_t_sides(w, endpoints);
+  return prepared(w, open, endpoints);
 }
 
 }  // namespace smoothsketch
