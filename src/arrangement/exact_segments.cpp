@@ -26,23 +26,16 @@ struct PairHash {
     return std::hash<double>()(p.first) * 1000003u ^ std::hash<double>()(p.second);
   }
 };
-}  // namespace
 
-SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
-                                    const std::vector<std::array<int, 2>>& segments) {
-  std::vector<Point> exact;
-  exact.reserve(points.size());
-  for (Vec2 p : points) exact.emplace_back(p.x, p.y);
-  std::vector<Traits::Curve_2> curves;
-  curves.reserve(segments.size());
-  for (size_t s = 0; s < segments.size(); ++s)
-    curves.emplace_back(SegmentTraits::Curve_2(exact[segments[s][0]], exact[segments[s][1]]),
-                        static_cast<int>(s));
-  Arr arr;
-  CGAL::insert(arr, curves.begin(), curves.end());
-
-  SegmentArrangement out;
+// Ids of the arrangement's vertices, half-edges and faces, in CGAL's iteration order.
+struct HandleIds {
   std::unordered_map<const void*, int> vid, hid, fid;
+};
+
+// Numbers the handles, copying the vertices' points (rounded to double).
+HandleIds number_handles(const Arr& arr, SegmentArrangement& out) {
+  HandleIds ids;
+  auto& [vid, hid, fid] = ids;
   for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
     vid[&*v] = static_cast<int>(out.vertices.size());
     out.vertices.push_back(
@@ -52,6 +45,15 @@ SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
     hid[&*h] = static_cast<int>(hid.size());
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f)
     fid[&*f] = static_cast<int>(fid.size());
+  return ids;
+}
+
+// Each half-edge's ends, twin, next, face and input segment, and whether it runs along the
+// segment; refused where two segments overlap.
+void copy_halfedges(const Arr& arr, const std::vector<Point>& exact,
+                    const std::vector<std::array<int, 2>>& segments, HandleIds& ids,
+                    SegmentArrangement& out) {
+  auto& [vid, hid, fid] = ids;
   out.halfedges.resize(hid.size());
   for (auto h = arr.halfedges_begin(); h != arr.halfedges_end(); ++h) {
     const auto& data = h->curve().data();
@@ -72,6 +74,11 @@ SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
     const bool seg_left_to_right = CGAL::compare_xy(exact[seg[0]], exact[seg[1]]) == CGAL::SMALLER;
     o.along = (h->direction() == CGAL::ARR_LEFT_TO_RIGHT) == seg_left_to_right;
   }
+}
+
+// Each vertex's outgoing half-edges, counter-clockwise, and each face's boundary cycles.
+void copy_incidences(const Arr& arr, HandleIds& ids, SegmentArrangement& out) {
+  auto& [vid, hid, fid] = ids;
   for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
     // incident_halfedges() runs clockwise over the half-edges ending at v; their twins leave v.
     std::vector<int> cw;
@@ -88,7 +95,10 @@ SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
     if (f->has_outer_ccb()) o.ccbs.push_back(hid[&*f->outer_ccb()]);
     for (auto i = f->inner_ccbs_begin(); i != f->inner_ccbs_end(); ++i) o.ccbs.push_back(hid[&**i]);
   }
-  // Input points are arrangement vertices with the same coordinates.
+}
+
+// Input points are arrangement vertices with the same coordinates.
+void match_input_points(const std::vector<Vec2>& points, SegmentArrangement& out) {
   std::unordered_map<std::pair<double, double>, int, PairHash> by_point;
   for (size_t v = 0; v < out.vertices.size(); ++v)
     by_point[{out.vertices[v].point.x, out.vertices[v].point.y}] = static_cast<int>(v);
@@ -97,7 +107,11 @@ SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
     auto it = by_point.find({points[p].x, points[p].y});
     if (it != by_point.end()) out.point_vertex[p] = it->second;
   }
-  // Chain each segment's pieces from its source point.
+}
+
+// Chain each segment's pieces from its source point.
+void chain_segment_pieces(const std::vector<std::array<int, 2>>& segments,
+                          SegmentArrangement& out) {
   std::vector<std::vector<int>> along_pieces(segments.size());
   for (size_t h = 0; h < out.halfedges.size(); ++h)
     if (out.halfedges[h].along)
@@ -116,6 +130,28 @@ SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
       at = out.halfedges[*it].target;
     }
   }
+}
+}  // namespace
+
+SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
+                                    const std::vector<std::array<int, 2>>& segments) {
+  std::vector<Point> exact;
+  exact.reserve(points.size());
+  for (Vec2 p : points) exact.emplace_back(p.x, p.y);
+  std::vector<Traits::Curve_2> curves;
+  curves.reserve(segments.size());
+  for (size_t s = 0; s < segments.size(); ++s)
+    curves.emplace_back(SegmentTraits::Curve_2(exact[segments[s][0]], exact[segments[s][1]]),
+                        static_cast<int>(s));
+  Arr arr;
+  CGAL::insert(arr, curves.begin(), curves.end());
+
+  SegmentArrangement out;
+  HandleIds ids = number_handles(arr, out);
+  copy_halfedges(arr, exact, segments, ids, out);
+  copy_incidences(arr, ids, out);
+  match_input_points(points, out);
+  chain_segment_pieces(segments, out);
   return out;
 }
 
