@@ -11,15 +11,22 @@
 
 namespace smoothsketch {
 
-std::string encode_glb(const TriMesh& mesh) {
-  tinygltf::Model model;
+namespace {
+// The one buffer's layout: positions, then normals, then indices.
+struct PackedMesh {
   tinygltf::Buffer buffer;
+  size_t position_bytes = 0, normal_bytes = 0;
+  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // the positions' bounds
+};
+
+PackedMesh pack_mesh(const TriMesh& mesh) {
+  PackedMesh pm;
+  auto& [buffer, position_bytes, normal_bytes, lo, hi] = pm;
   std::vector<unsigned char>& data = buffer.data;
   auto append = [&data](const void* p, size_t n) {
     const auto* b = static_cast<const unsigned char*>(p);
     data.insert(data.end(), b, b + n);
   };
-  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       const float c = checked_float(mesh.vertices[i][k], i, k, "GLB file");
@@ -28,16 +35,21 @@ std::string encode_glb(const TriMesh& mesh) {
       append(&c, sizeof c);
     }
   }
-  const size_t position_bytes = data.size();
+  position_bytes = data.size();
   for (const auto& n : vertex_normals(mesh)) append(n.data(), sizeof n);
-  const size_t normal_bytes = data.size() - position_bytes;
+  normal_bytes = data.size() - position_bytes;
   for (const Tri& f : mesh.faces)
     for (int i : f) {
       const uint32_t u = static_cast<uint32_t>(i);
       append(&u, sizeof u);
     }
-  model.buffers.push_back(buffer);
+  return pm;
+}
 
+// Buffer views 0, 1, 2: positions, indices, normals.
+void add_buffer_views(tinygltf::Model& model, const PackedMesh& pm) {
+  const size_t position_bytes = pm.position_bytes, normal_bytes = pm.normal_bytes;
+  const std::vector<unsigned char>& data = pm.buffer.data;
   tinygltf::BufferView positions_view, normals_view, indices_view;
   positions_view.buffer = 0;
   positions_view.byteOffset = 0;
@@ -52,7 +64,11 @@ std::string encode_glb(const TriMesh& mesh) {
   indices_view.byteLength = data.size() - position_bytes - normal_bytes;
   indices_view.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
   model.bufferViews = {positions_view, indices_view, normals_view};
+}
 
+// Accessors 0, 1, 2 over the views of the same numbers.
+void add_accessors(tinygltf::Model& model, const TriMesh& mesh, const PackedMesh& pm) {
+  const float *lo = pm.lo, *hi = pm.hi;
   tinygltf::Accessor positions, indices;
   positions.bufferView = 0;
   positions.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
@@ -70,14 +86,19 @@ std::string encode_glb(const TriMesh& mesh) {
   normals.count = mesh.vertices.size();
   normals.type = TINYGLTF_TYPE_VEC3;
   model.accessors = {positions, indices, normals};
+}
 
+void add_matte_material(tinygltf::Model& model) {
   tinygltf::Material material;
   material.name = "smoothsketch";
   material.pbrMetallicRoughness.baseColorFactor = {0.79, 0.84, 0.93, 1.0};
   material.pbrMetallicRoughness.metallicFactor = 0.0;
   material.pbrMetallicRoughness.roughnessFactor = 0.6;
   model.materials.push_back(material);
+}
 
+// One triangle mesh in one node of the default scene.
+void add_scene(tinygltf::Model& model) {
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] = 0;
   primitive.attributes["NORMAL"] = 2;
@@ -97,6 +118,17 @@ std::string encode_glb(const TriMesh& mesh) {
   model.defaultScene = 0;
   model.asset.version = "2.0";
   model.asset.generator = "smoothsketch";
+}
+}  // namespace
+
+std::string encode_glb(const TriMesh& mesh) {
+  tinygltf::Model model;
+  const PackedMesh pm = pack_mesh(mesh);
+  model.buffers.push_back(pm.buffer);
+  add_buffer_views(model, pm);
+  add_accessors(model, mesh, pm);
+  add_matte_material(model);
+  add_scene(model);
 
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
