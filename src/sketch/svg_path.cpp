@@ -160,73 +160,98 @@ void arc(Flattener& f, Vec2 p0, double rx, double ry, double angle_deg, bool lar
   for (Vec2 p : pts) f.add(p);
 }
 
-}  // namespace
+char upper(char c) { return static_cast<char>(std::toupper(static_cast<unsigned char>(c))); }
 
-void flatten_ellipse_arc(std::vector<Vec2>& out, Vec2 center, double rx, double ry, double phi,
-                         double t0, double dt, const Affine& m, double tolerance,
-                         bool include_first) {
-  const double r = std::max(rx, ry) * m.max_scale();
-  // Chord error of a segment spanning angle a on a circle of radius r: r (1 - cos(a/2)).
-  double step = r > tolerance ? 2 * std::acos(std::max(-1.0, 1 - tolerance / r)) : kPi / 2;
-  step = std::clamp(step, 2 * kPi / 4096, kPi / 4);
-  // A degenerate arc (endpoints near 1e308) gives a NaN angle: casting it to int is UB, so
-  // take one segment; its non-finite points are refused later with the stroke and point.
-  const double segments = std::ceil(std::fabs(dt) / step);
-  const int n = segments >= 1 ? static_cast<int>(std::min(segments, 8192.0)) : 1;
-  const double c = std::cos(phi), s = std::sin(phi);
-  for (int i = include_first ? 0 : 1; i <= n; ++i) {
-    const double t = t0 + dt * i / n;
-    const Vec2 e{rx * std::cos(t), ry * std::sin(t)};
-    out.push_back(m.apply({center.x + c * e.x - s * e.y, center.y + s * e.x + c * e.y}));
+// The command the scanner's next arguments belong to: a new command letter, or the current
+// command repeated (coordinate pairs after M are line-tos).
+char next_command(PathScanner& sc, char cmd) {
+  if (sc.at_command()) {
+    cmd = sc.command();
+  } else if (cmd == 0) {
+    sc.fail("expected a command");
+  } else if (cmd == 'M') {
+    cmd = 'L';  // extra coordinate pairs after M are line-tos
+  } else if (cmd == 'm') {
+    cmd = 'l';
+  } else if (cmd == 'Z' || cmd == 'z') {
+    sc.fail("unexpected number after Z");
   }
+  return cmd;
 }
 
-std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double tolerance,
-                                  std::size_t max_points) {
-  PathScanner sc(d);
-  Flattener f{m, tolerance, max_points, 0, {}};
+// The pen the path's commands move: where it is, where its subpath began, and the previous
+// command and its last control point (S and T reflect it).
+struct PathPen {
+  PathScanner& sc;
+  Flattener& f;
+  const Affine& m;
   Vec2 cur{0, 0}, start{0, 0}, last_ctrl{0, 0};
   char prev = 0;
   bool open_subpath = false;
-  auto begin_subpath = [&](Vec2 p) {
+  bool rel = false;  // the current command is relative, to `base`
+  Vec2 base{0, 0};
+
+  void begin_subpath(Vec2 p) {
     f.out.push_back({});
     f.add(m.apply(p));
     start = p;
     open_subpath = true;
-  };
-  auto ensure_subpath = [&] {
+  }
+  void ensure_subpath() {
     if (!open_subpath) begin_subpath(cur);
-  };
-  auto upper = [](char c) {
-    return static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  };
+  }
   // The first control point of S and T: the previous curve's last one (when the previous
   // command is of the same kind, `a` or `b`) reflected about the current point.
-  auto reflected_control = [&](char a, char b) {
+  Vec2 reflected_control(char a, char b) const {
     const char p = upper(prev);
     return (p == a || p == b) ? 2.0 * cur - last_ctrl : cur;
-  };
-  char cmd = 0;
-  if (!sc.at_end() && !sc.at_command()) sc.fail("path data must start with a command");
-  while (!sc.at_end()) {
-    if (sc.at_command()) {
-      cmd = sc.command();
-    } else if (cmd == 0) {
-      sc.fail("expected a command");
-    } else if (cmd == 'M') {
-      cmd = 'L';  // extra coordinate pairs after M are line-tos
-    } else if (cmd == 'm') {
-      cmd = 'l';
-    } else if (cmd == 'Z' || cmd == 'z') {
-      sc.fail("unexpected number after Z");
+  }
+  Vec2 pt() {
+    const double x = sc.number();
+    const double y = sc.number();
+    return base + Vec2{x, y};
+  }
+
+  // C and S.
+  void cubic_to(char cmd) {
+    ensure_subpath();
+    const Vec2 c1 = upper(cmd) == 'C' ? pt() : reflected_control('C', 'S');
+    const Vec2 c2 = pt(), e = pt();
+    f.cubic(m.apply(cur), m.apply(c1), m.apply(c2), m.apply(e), 0);
+    last_ctrl = c2;
+    cur = e;
+  }
+  // Q and T.
+  void quadratic_to(char cmd) {
+    ensure_subpath();
+    const Vec2 c = upper(cmd) == 'Q' ? pt() : reflected_control('Q', 'T');
+    const Vec2 e = pt();
+    // A quadratic is the cubic with control points 2/3 of the way to c.
+    f.cubic(m.apply(cur), m.apply(cur + (2.0 / 3) * (c - cur)), m.apply(e + (2.0 / 3) * (c - e)),
+            m.apply(e), 0);
+    last_ctrl = c;
+    cur = e;
+  }
+  void arc_to() {
+    ensure_subpath();
+    const double rx = sc.number(), ry = sc.number(), angle = sc.number();
+    const bool large = sc.flag(), sweep = sc.flag();
+    const Vec2 e = pt();
+    arc(f, cur, rx, ry, angle, large, sweep, e);
+    cur = e;
+  }
+  void close() {
+    if (open_subpath) {
+      f.out.back().closed = true;
+      open_subpath = false;
     }
-    const bool rel = std::islower(static_cast<unsigned char>(cmd));
-    const Vec2 base = rel ? cur : Vec2{0, 0};
-    auto pt = [&] {
-      const double x = sc.number();
-      const double y = sc.number();
-      return base + Vec2{x, y};
-    };
+    cur = start;
+  }
+
+  // Reads one command's arguments and draws it.
+  void draw(char cmd) {
+    rel = std::islower(static_cast<unsigned char>(cmd));
+    base = rel ? cur : Vec2{0, 0};
     switch (upper(cmd)) {
       case 'M': {
         cur = pt();
@@ -252,47 +277,48 @@ std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double 
         break;
       }
       case 'C':
-      case 'S': {
-        ensure_subpath();
-        const Vec2 c1 = upper(cmd) == 'C' ? pt() : reflected_control('C', 'S');
-        const Vec2 c2 = pt(), e = pt();
-        f.cubic(m.apply(cur), m.apply(c1), m.apply(c2), m.apply(e), 0);
-        last_ctrl = c2;
-        cur = e;
-        break;
-      }
+      case 'S': cubic_to(cmd); break;
       case 'Q':
-      case 'T': {
-        ensure_subpath();
-        const Vec2 c = upper(cmd) == 'Q' ? pt() : reflected_control('Q', 'T');
-        const Vec2 e = pt();
-        // A quadratic is the cubic with control points 2/3 of the way to c.
-        f.cubic(m.apply(cur), m.apply(cur + (2.0 / 3) * (c - cur)),
-                m.apply(e + (2.0 / 3) * (c - e)), m.apply(e), 0);
-        last_ctrl = c;
-        cur = e;
-        break;
-      }
-      case 'A': {
-        ensure_subpath();
-        const double rx = sc.number(), ry = sc.number(), angle = sc.number();
-        const bool large = sc.flag(), sweep = sc.flag();
-        const Vec2 e = pt();
-        arc(f, cur, rx, ry, angle, large, sweep, e);
-        cur = e;
-        break;
-      }
-      case 'Z': {
-        if (open_subpath) {
-          f.out.back().closed = true;
-          open_subpath = false;
-        }
-        cur = start;
-        break;
-      }
+      case 'T': quadratic_to(cmd); break;
+      case 'A': arc_to(); break;
+      case 'Z': close(); break;
       default: sc.fail(std::string("unknown path command '") + cmd + "'");
     }
     prev = cmd;
+  }
+};
+
+}  // namespace
+
+void flatten_ellipse_arc(std::vector<Vec2>& out, Vec2 center, double rx, double ry, double phi,
+                         double t0, double dt, const Affine& m, double tolerance,
+                         bool include_first) {
+  const double r = std::max(rx, ry) * m.max_scale();
+  // Chord error of a segment spanning angle a on a circle of radius r: r (1 - cos(a/2)).
+  double step = r > tolerance ? 2 * std::acos(std::max(-1.0, 1 - tolerance / r)) : kPi / 2;
+  step = std::clamp(step, 2 * kPi / 4096, kPi / 4);
+  // A degenerate arc (endpoints near 1e308) gives a NaN angle: casting it to int is UB, so
+  // take one segment; its non-finite points are refused later with the stroke and point.
+  const double segments = std::ceil(std::fabs(dt) / step);
+  const int n = segments >= 1 ? static_cast<int>(std::min(segments, 8192.0)) : 1;
+  const double c = std::cos(phi), s = std::sin(phi);
+  for (int i = include_first ? 0 : 1; i <= n; ++i) {
+    const double t = t0 + dt * i / n;
+    const Vec2 e{rx * std::cos(t), ry * std::sin(t)};
+    out.push_back(m.apply({center.x + c * e.x - s * e.y, center.y + s * e.x + c * e.y}));
+  }
+}
+
+std::vector<Subpath> flatten_path(const std::string& d, const Affine& m, double tolerance,
+                                  std::size_t max_points) {
+  PathScanner sc(d);
+  Flattener f{m, tolerance, max_points, 0, {}};
+  PathPen pen{sc, f, m};
+  char cmd = 0;
+  if (!sc.at_end() && !sc.at_command()) sc.fail("path data must start with a command");
+  while (!sc.at_end()) {
+    cmd = next_command(sc, cmd);
+    pen.draw(cmd);
   }
   return std::move(f.out);
 }
