@@ -59,18 +59,13 @@ struct Candidate {
   int over_seg = -1;
 };
 
-Plan classify_one(const Work& w, const SegmentGrid& grid,
-                  const std::vector<std::vector<double>>& cum, int k, bool is_start) {
-  const double tol = w.tol;
-  const Polyline& P = w.strokes[k];
-  const Vec2 p = is_start ? P.front() : P.back();
-  const Vec2 t = is_start ? start_tangent(P, 2 * tol) : end_tangent(P, 2 * tol);
-  const Vec2 out = is_start ? -1.0 * t : t;
-  // An end aimed at a stroke meets it across a gap of up to about one pen sample.
-  const double reach = pen_reach(tol, w.end_sampling[k][is_start ? 0 : 1]);
-
+// The segments within `radius` of the end p of stroke k, once each, in stroke and index order;
+// the stroke's own only where far along it (far_on_own).
+std::vector<SegmentRef> segments_near(const SegmentGrid& grid,
+                                      const std::vector<std::vector<double>>& cum, int k,
+                                      bool is_start, Vec2 p, double radius, double tol) {
   std::vector<SegmentRef> near;
-  grid.visit_near(p, std::max(2 * tol, reach), [&](SegmentRef s) {
+  grid.visit_near(p, radius, [&](SegmentRef s) {
     if (s.stroke == k && !far_on_own(cum[k], s.index, is_start, tol)) return;
     near.push_back(s);
   });
@@ -82,14 +77,27 @@ Plan classify_one(const Work& w, const SegmentGrid& grid,
                            return a.stroke == b.stroke && a.index == b.index;
                          }),
              near.end());
+  return near;
+}
 
-  // The stem's own last tol of arc length, for overshooting ends.
+// The stem's own last tol of arc length, for overshooting ends.
+std::vector<int> tail_segments(const Polyline& P, const std::vector<std::vector<double>>& cum,
+                               int k, bool is_start, double tol) {
   std::vector<int> tail;
   const int m = segment_count(P, false);
   const double L = cum[k].back();
   for (int i = 0; i < m; ++i)
     if (is_start ? cum[k][i] < tol : L - cum[k][i + 1] < tol) tail.push_back(i);
+  return tail;
+}
 
+// Per nearby stroke: its nearest point to the end p, the first hit of the ray from p along
+// `out`, and the farthest crossing of the stem's tail with it (an overshoot).
+std::map<int, Candidate> candidates(const SegmentGrid& grid, const std::vector<SegmentRef>& near,
+                                    const std::vector<int>& tail, const Polyline& P,
+                                    const std::vector<std::vector<double>>& cum, int k,
+                                    bool is_start, Vec2 p, Vec2 out) {
+  const double L = cum[k].back();
   std::map<int, Candidate> cand;
   for (SegmentRef s : near) {
     const Vec2 a = grid.a(s), b = grid.b(s);
@@ -117,6 +125,22 @@ Plan classify_one(const Work& w, const SegmentGrid& grid,
       }
     }
   }
+  return cand;
+}
+
+Plan classify_one(const Work& w, const SegmentGrid& grid,
+                  const std::vector<std::vector<double>>& cum, int k, bool is_start) {
+  const double tol = w.tol;
+  const Polyline& P = w.strokes[k];
+  const Vec2 p = is_start ? P.front() : P.back();
+  const Vec2 t = is_start ? start_tangent(P, 2 * tol) : end_tangent(P, 2 * tol);
+  const Vec2 out = is_start ? -1.0 * t : t;
+  // An end aimed at a stroke meets it across a gap of up to about one pen sample.
+  const double reach = pen_reach(tol, w.end_sampling[k][is_start ? 0 : 1]);
+  const std::vector<SegmentRef> near =
+      segments_near(grid, cum, k, is_start, p, std::max(2 * tol, reach), tol);
+  const std::vector<int> tail = tail_segments(P, cum, k, is_start, tol);
+  std::map<int, Candidate> cand = candidates(grid, near, tail, P, cum, k, is_start, p, out);
 
   Plan plan;
   plan.stroke = k;
