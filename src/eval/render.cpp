@@ -48,7 +48,7 @@ M3 rotation(double yaw_deg, double pitch_deg) {
   return r;
 }
 
-// Draws one view into the image at x offset `ox`; returns the mapping used (for strokes).
+// View coordinates to image pixels, for the view at x offset `ox` of side `size`.
 struct ViewMap {
   double cx, cy, s;
   int ox, size;
@@ -57,10 +57,9 @@ struct ViewMap {
   }
 };
 
-ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int size,
-                  const Sketch* sketch) {
-  std::vector<Vec3> v(mesh.vertices.size());
-  for (size_t i = 0; i < v.size(); ++i) v[i] = mul(rot, mesh.vertices[i]);
+// The mapping that fits the rotated vertices `v` (and the drawing's strokes, y down) in the
+// view's square.
+ViewMap fit_view(const std::vector<Vec3>& v, const Sketch* sketch, int ox, int size) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const Vec3& p : v) {
     x0 = std::min(x0, p[0]);
@@ -84,8 +83,16 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
     y0 = -1;
     y1 = 1;
   }
-  ViewMap m{(x0 + x1) / 2, (y0 + y1) / 2, 0.9 * size / std::max(x1 - x0, y1 - y0), ox, size};
-  // Smooth vertex normals (area weighted) for Gouraud lighting.
+  return {(x0 + x1) / 2, (y0 + y1) / 2, 0.9 * size / std::max(x1 - x0, y1 - y0), ox, size};
+}
+
+struct Normals {
+  std::vector<Vec3> face;    // unnormalized (twice the area)
+  std::vector<Vec3> vertex;  // unit, area weighted
+};
+
+// Smooth vertex normals (area weighted) for Gouraud lighting.
+Normals normals(const TriMesh& mesh, const std::vector<Vec3>& v) {
   std::vector<Vec3> vn(v.size(), {0, 0, 0});
   std::vector<Vec3> fn(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
@@ -100,6 +107,16 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
     const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (l > 0) n = {n[0] / l, n[1] / l, n[2] / l};
   }
+  return {std::move(fn), std::move(vn)};
+}
+
+// Z-buffered Gouraud shading of the rotated mesh; faces seen from behind (an open or
+// inside-out mesh) in red.
+void rasterize(Image& img, const TriMesh& mesh, const std::vector<Vec3>& v, const Normals& nm,
+               const ViewMap& m) {
+  const std::vector<Vec3>& fn = nm.face;
+  const std::vector<Vec3>& vn = nm.vertex;
+  const int ox = m.ox, size = m.size;
   const Vec3 light{-0.35, 0.5, 0.79};
   std::vector<double> zb(static_cast<size_t>(size) * size,
                          -std::numeric_limits<double>::infinity());
@@ -139,6 +156,15 @@ ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int si
           img.set(x, y, 0.75 * shade + 0.05, 0.8 * shade + 0.05, 0.9 * shade + 0.08);
       }
   }
+}
+
+// Draws one view into the image at x offset `ox`; returns the mapping used (for strokes).
+ViewMap draw_view(Image& img, const TriMesh& mesh, const M3& rot, int ox, int size,
+                  const Sketch* sketch) {
+  std::vector<Vec3> v(mesh.vertices.size());
+  for (size_t i = 0; i < v.size(); ++i) v[i] = mul(rot, mesh.vertices[i]);
+  const ViewMap m = fit_view(v, sketch, ox, size);
+  rasterize(img, mesh, v, normals(mesh, v), m);
   return m;
 }
 
