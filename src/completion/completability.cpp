@@ -63,14 +63,16 @@ bool OuterRegion::outer(Vec2 p) const {
   return outer_[index(x, y)] != 0;
 }
 
-std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
-                                                const OuterRegion* region) {
-  if (sketch.strokes.empty()) return std::nullopt;
-  std::optional<OuterRegion> built;
-  if (!region) region = &built.emplace(sketch);
-  const OuterRegion& R = *region;
-  const double off = 4 * R.cell();
-  // A cusp is in the outer region when the point just beyond its tip is.
+namespace {
+// The point `off` beyond a cusp's tip, along its tangent.
+Vec2 beyond_tip(const Endpoint& e, double off) {
+  return e.position + (e.is_start ? -off : off) * normalized(e.tangent);
+}
+
+// A cusp is in the outer region when the point just beyond its tip is: an open stroke with both
+// ends such cusps and no T on it has no closed surface (figure 3).
+std::optional<Explanation> lone_open_stroke(const PreparedSketch& sketch, const OuterRegion& R,
+                                            double off) {
   std::vector<int> outer_cusps(sketch.strokes.size(), 0);
   std::vector<bool> has_t(sketch.strokes.size(), false);
   for (const Endpoint& e : sketch.endpoints)
@@ -80,8 +82,7 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
     }
   for (const Endpoint& e : sketch.endpoints) {
     if (e.kind != EndpointKind::Cusp) continue;
-    const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
-    if (R.outer(beyond)) ++outer_cusps[e.stroke];
+    if (R.outer(beyond_tip(e, off))) ++outer_cusps[e.stroke];
   }
   for (size_t k = 0; k < sketch.strokes.size(); ++k)
     if (!sketch.strokes[k].closed && outer_cusps[k] == 2 && !has_t[k])
@@ -89,16 +90,25 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
           "is a lone open stroke: both its ends are cusps in the outer region, and no closed "
           "surface has a single open contour (paper figure 3)",
           static_cast<int>(k), sketch.strokes[k].points[sketch.strokes[k].points.size() / 2]};
+  return std::nullopt;
+}
+
+std::optional<Explanation> outer_cusp(const PreparedSketch& sketch, const OuterRegion& R,
+                                      double off) {
   for (const Endpoint& e : sketch.endpoints) {
     if (e.kind != EndpointKind::Cusp) continue;
-    const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
-    if (R.outer(beyond))
+    if (R.outer(beyond_tip(e, off)))
       return Explanation{
           std::string("ends in a cusp in the outer region (at its ") +
               (e.is_start ? "start" : "end") +
               "): the cusp's hidden branch would have to lie outside the drawing (paper figure 3a)",
           e.stroke, e.position};
   }
+  return std::nullopt;
+}
+
+std::optional<Explanation> clockwise_outer_contour(const PreparedSketch& sketch,
+                                                   const OuterRegion& R, double off) {
   for (size_t k = 0; k < sketch.strokes.size(); ++k) {
     const auto& P = sketch.strokes[k].points;
     const size_t n = P.size();
@@ -121,16 +131,21 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
           "counter-clockwise, with the surface on its left (paper figure 3b)",
           static_cast<int>(k), where};
   }
-  // A cusp inside a hole: a bounded region the closed contours enclose but give no surface (a
-  // torus's hole). Its hidden branch would have nothing in front of it. Such a drawing has
-  // neither figure-3a nor figure-3b's problem and still no surface, like figure 3c.
+  return std::nullopt;
+}
+
+// A cusp inside a hole: a bounded region the closed contours enclose but give no surface (a
+// torus's hole). Its hidden branch would have nothing in front of it. Such a drawing has
+// neither figure-3a nor figure-3b's problem and still no surface, like figure 3c.
+std::optional<Explanation> cusp_in_hole(const PreparedSketch& sketch, const OuterRegion& R,
+                                        double off) {
   std::vector<std::vector<Vec2>> closed;
   for (const auto& st : sketch.strokes)
     if (st.closed) closed.push_back(st.points);
   const LabeledDrawing contours = closed_strokes_as_labeled_drawing(closed);
   for (const Endpoint& e : sketch.endpoints) {
     if (e.kind != EndpointKind::Cusp) continue;
-    const Vec2 beyond = e.position + (e.is_start ? -off : off) * normalized(e.tangent);
+    const Vec2 beyond = beyond_tip(e, off);
     if (R.outer(beyond) || sheets_at(contours, beyond) != 0) continue;
     bool enclosed = false;
     for (const LabeledCurve& c : contours.curves)
@@ -145,6 +160,19 @@ std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
               "contour, and still no surface)",
           e.stroke, e.position};
   }
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<Explanation> explain_outer_region(const PreparedSketch& sketch,
+                                                const OuterRegion* region) {
+  if (sketch.strokes.empty()) return std::nullopt;
+  std::optional<OuterRegion> built;
+  if (!region) region = &built.emplace(sketch);
+  const OuterRegion& R = *region;
+  const double off = 4 * R.cell();
+  for (auto check : {lone_open_stroke, outer_cusp, clockwise_outer_contour, cusp_in_hole})
+    if (std::optional<Explanation> x = check(sketch, R, off)) return x;
   return std::nullopt;
 }
 
