@@ -94,6 +94,22 @@ class Solver {
   bool go(size_t k, int label, int start) {
     if (++steps_ > max_steps_) return false;
     deadline_.poll("labeling: Huffman label search");
+    if (!label_fits(k, label)) return false;
+    const int r = seq_[k].run;
+    label_[r] = label;
+    switch (A_.vertices[A_.edges[r].to].kind) {
+      case PlanarVertex::Kind::Artificial: return continue_with(k, label, start);
+      case PlanarVertex::Kind::Cusp: return at_cusp(k, label, start);
+      case PlanarVertex::Kind::Crossing: return at_crossing(k, label, start);
+      case PlanarVertex::Kind::Regular:
+      case PlanarVertex::Kind::Extra: break;  // the floating-point builder makes neither
+    }
+    return false;
+  }
+
+  // A visible run has label 0, a hidden one at least 1, and none more than the sheets on its
+  // right; records why not.
+  bool label_fits(size_t k, int label) {
     const int r = seq_[k].run;
     const PlanarEdge& run = A_.edges[r];
     const int n_right = A_.faces[run.right_face].sheets;
@@ -112,82 +128,91 @@ class Solver {
                       " sheets on the right of the contour",
                   run_mid(r)),
              false;
-    label_[r] = label;
+    return true;
+  }
+
+  // The search after run seq_[k] with next_label: on along the curve; after its last run the
+  // labels must close up, then the group's next curve from each of its start labels.
+  bool continue_with(size_t k, int next_label, int start) {
+    const PlanarVertex& node = A_.vertices[A_.edges[seq_[k].run].to];
+    if (!seq_[k].last_of_curve) return go(k + 1, next_label, start);
+    if (next_label != start) {
+      fail(k, "labels do not close up around a curve", node.position);
+      return false;
+    }
+    if (k + 1 == seq_.size()) return true;
+    const int g = curve_index_in_group_.at(seq_[k + 1].curve);
+    for (int s : start_label_options_[g])
+      if (go(k + 1, s, s)) return true;
+    return false;
+  }
+
+  // Past a cusp the label steps by one: up onto a hidden branch, down off one, either way
+  // between two hidden ones.
+  bool at_cusp(size_t k, int label, int start) {
+    const PlanarEdge& run = A_.edges[seq_[k].run];
+    const PlanarVertex& node = A_.vertices[run.to];
+    const auto& strands = A_.strands[run.to];
+    const bool a = run.visible, b = A_.edges[strands[0].second].visible;
+    if (a && b)
+      return fail(k,
+                  "a cusp at " + A_.frame.where(node.position) +
+                      " has visible contour on both branches",
+                  node.position),
+             false;
+    if (a != b) return continue_with(k, label + (a ? +1 : -1), start);
+    return continue_with(k, label + 1, start) || continue_with(k, label - 1, start);
+  }
+
+  // Past a crossing the label steps by 2 where the run passes behind the other strand; which
+  // of two hidden strands is in front is searched once per crossing.
+  bool at_crossing(size_t k, int label, int start) {
+    const int r = seq_[k].run;
+    const PlanarEdge& run = A_.edges[r];
     const PlanarVertex& node = A_.vertices[run.to];
     const auto& strands = A_.strands[run.to];
     int mine = 0;
     for (size_t q = 0; q < strands.size(); ++q)
       if (strands[q].first == r) mine = static_cast<int>(q);
-    auto continue_with = [&](int next_label) {
-      if (!seq_[k].last_of_curve) return go(k + 1, next_label, start);
-      if (next_label != start) {
-        fail(k, "labels do not close up around a curve", node.position);
-        return false;
-      }
-      if (k + 1 == seq_.size()) return true;
-      const int g = curve_index_in_group_.at(seq_[k + 1].curve);
-      for (int s : start_label_options_[g])
-        if (go(k + 1, s, s)) return true;
-      return false;
-    };
-    switch (node.kind) {
-      case PlanarVertex::Kind::Artificial: return continue_with(label);
-      case PlanarVertex::Kind::Cusp: {
-        const bool a = run.visible, b = A_.edges[strands[0].second].visible;
-        if (a && b)
-          return fail(k,
-                      "a cusp at " + A_.frame.where(node.position) +
-                          " has visible contour on both branches",
-                      node.position),
-                 false;
-        if (a != b) return continue_with(label + (a ? +1 : -1));
-        return continue_with(label + 1) || continue_with(label - 1);
-      }
-      case PlanarVertex::Kind::Crossing: {
-        const auto me = strands[mine], other = strands[1 - mine];
-        const Vec2 me_dir = strand_direction(A_, me), other_dir = strand_direction(A_, other);
-        const char cm = strand_class(A_, me), co = strand_class(A_, other);
-        if (cm == 'V' && co == 'V')
-          return fail(k,
-                      "two visible contours cross at " + A_.frame.where(node.position) +
-                          " (one must end in a T there)",
-                      node.position),
-                 false;
-        if ((cm == 'T' && co != 'V') || (co == 'T' && cm != 'V'))
-          return fail(k,
-                      "a contour changes visibility at " + A_.frame.where(node.position) +
-                          " but the contour there is not visible",
-                      node.position),
-                 false;
-        if (co == 'V') return continue_with(label + side_delta(other_dir, me_dir));
-        if (cm == 'V') return continue_with(label);
-        // hidden/hidden: which strand is in front is unknown until one of them decides it.
-        const int nid = run.to;
-        if (front_[nid] >= 0) {
-          const bool i_front = front_[nid] == mine;
-          const int delta = i_front ? 0 : side_delta(other_dir, me_dir);
-          const int front_label = i_front ? label : label_[other.first];
-          const int occluded_min = i_front ? std::min(label_[other.first], label_[other.second])
-                                           : std::min(label, label + delta);
-          if (occluded_min < front_label)
-            return fail(k,
-                        "at the hidden crossing " + A_.frame.where(node.position) +
-                            " the contour behind would be in front",
-                        node.position),
-                   false;
-          return continue_with(label + delta);
-        }
-        for (int choice : {mine, 1 - mine}) {
-          front_[nid] = choice;
-          const int delta = choice == mine ? 0 : side_delta(other_dir, me_dir);
-          if (continue_with(label + delta)) return true;
-        }
-        front_[nid] = -1;
-        return false;
-      }
-      case PlanarVertex::Kind::Regular:
-      case PlanarVertex::Kind::Extra: break;  // the floating-point builder makes neither
+    const auto me = strands[mine], other = strands[1 - mine];
+    const Vec2 me_dir = strand_direction(A_, me), other_dir = strand_direction(A_, other);
+    const char cm = strand_class(A_, me), co = strand_class(A_, other);
+    if (cm == 'V' && co == 'V')
+      return fail(k,
+                  "two visible contours cross at " + A_.frame.where(node.position) +
+                      " (one must end in a T there)",
+                  node.position),
+             false;
+    if ((cm == 'T' && co != 'V') || (co == 'T' && cm != 'V'))
+      return fail(k,
+                  "a contour changes visibility at " + A_.frame.where(node.position) +
+                      " but the contour there is not visible",
+                  node.position),
+             false;
+    if (co == 'V') return continue_with(k, label + side_delta(other_dir, me_dir), start);
+    if (cm == 'V') return continue_with(k, label, start);
+    // hidden/hidden: which strand is in front is unknown until one of them decides it.
+    const int nid = run.to;
+    if (front_[nid] >= 0) {
+      const bool i_front = front_[nid] == mine;
+      const int delta = i_front ? 0 : side_delta(other_dir, me_dir);
+      const int front_label = i_front ? label : label_[other.first];
+      const int occluded_min = i_front ? std::min(label_[other.first], label_[other.second])
+                                       : std::min(label, label + delta);
+      if (occluded_min < front_label)
+        return fail(k,
+                    "at the hidden crossing " + A_.frame.where(node.position) +
+                        " the contour behind would be in front",
+                    node.position),
+               false;
+      return continue_with(k, label + delta, start);
     }
+    for (int choice : {mine, 1 - mine}) {
+      front_[nid] = choice;
+      const int delta = choice == mine ? 0 : side_delta(other_dir, me_dir);
+      if (continue_with(k, label + delta, start)) return true;
+    }
+    front_[nid] = -1;
     return false;
   }
 
