@@ -12,6 +12,7 @@
 // with alpha = 1 everywhere, when every pair ends in order.
 #include <algorithm>
 #include <cmath>
+#include <ranges>
 #include <unordered_map>
 
 #include "lift_cusp_lips.hpp"
@@ -33,7 +34,18 @@ constexpr double kLipLever = 10.0;
 struct Order {
   int front, back;
   double gap;
+  bool two_folds;  // both on folds: two folds at one site
 };
+
+// The least gap, as a fraction of the full one: two sheets of one fold next to that fold.
+constexpr double kLeastGapFraction = 0.1;
+// The stacks' bounds hold pairs a fixed gap apart even where the inflation alone decides
+// their order (a sheet vertex a hair from its fold, the sign of two vanishing inflation terms
+// beside a T-junction): stiff pairs the thin plate answers by tilting whole bodies about them.
+// Where the base they give spans more than this many times the base of bounds continuous
+// there, the tilt is theirs and the continuous base is kept: 1.0-2.1x on the corpora, 6-8x
+// where a mouse's or a wobbling pen's legs_overlap_c threw a leg back.
+constexpr double kBaseSpanLever = 4.0;
 
 // The gap a pair keeps: the full `gap` between unrelated sheets, less between the two sheets
 // of one fold near that fold, where their inflation terms (and so their natural distance)
@@ -41,7 +53,33 @@ struct Order {
 double pair_gap(double u_front, double u_back, double gap) {
   const double natural = u_front - u_back;
   if (natural <= 0) return gap;  // the inflation alone would cross them: keep them well apart
-  return std::max(0.1 * gap, std::min(gap, 0.25 * natural));
+  return std::max(kLeastGapFraction * gap, std::min(gap, 0.25 * natural));
+}
+
+// The same, continuous in the natural distance where that is rounding: beside a T-junction
+// or cusp both inflation terms vanish and the sign of their difference is decided by the
+// drawing's last pixel (a mouse's integer pixels flip it). Two fold vertices at one site are
+// two folds (a T-junction): the full gap; other pairs get it once the inflation crosses
+// them by that gap.
+double continuous_pair_gap(double u_front, double u_back, double gap, bool two_folds) {
+  const double natural = u_front - u_back;
+  const double least = kLeastGapFraction * gap;
+  if (two_folds || natural > 0) return pair_gap(u_front, u_back, gap);
+  return least + (gap - least) * std::min(1.0, -natural / gap);
+}
+
+// What the smooth base must give a pair beyond the inflation terms; with `relaxed`, where the
+// inflation alone keeps two sheets of one fold in order, only that order: their least gap is
+// a fixed step at a vanishing distance from the fold they share (a vertex a hair from it),
+// which the thin plate gives by tilting whole bodies. The push-apart gives it locally.
+double base_bound(const Order& c, const std::vector<double>& u, bool relaxed) {
+  const double natural = u[c.front] - u[c.back];
+  return relaxed && !c.two_folds && natural > 0 ? 0.0 : c.gap - natural;
+}
+
+double span(const std::vector<double>& x) {
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return x.empty() ? 0.0 : *hi - *lo;
 }
 
 // Gauss-Seidel sweeps over the pairs, each moving an out-of-order pair apart symmetrically;
@@ -107,6 +145,8 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
   for (int v = 0; v < nv; ++v) base[v] = base_scale * m.vertices[v][2];
   const std::vector<double>& u = lift.height;
 
+  const Patches patches = fold_patches(e, t);
+  const std::vector<bool>& on_fold = patches.vertex_on_fold;
   std::vector<Order> orders;
   {
     std::unordered_map<int, std::vector<int>> by_site;
@@ -118,7 +158,8 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       std::sort(vs.begin(), vs.end(), [&](int a, int b) { return base[a] > base[b]; });
       for (size_t i = 0; i + 1 < vs.size(); ++i) {
         if (base[vs[i]] - base[vs[i + 1]] <= 0) continue;  // the embedding put them together
-        orders.push_back({vs[i], vs[i + 1], pair_gap(u[vs[i]], u[vs[i + 1]], gap)});
+        orders.push_back({vs[i], vs[i + 1], pair_gap(u[vs[i]], u[vs[i + 1]], gap),
+                          on_fold[vs[i]] && on_fold[vs[i + 1]]});
       }
     }
   }
@@ -132,22 +173,42 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
     if (o.thin_plate) {
       // On z = base + u: base[front] - base[back] >= gap + u[back] - u[front]; aimed a little
       // past, so a round limit's residual rarely needs the push-apart below.
-      std::vector<PairBound> bounds;
-      bounds.reserve(orders.size());
-      for (const Order& c : orders)
-        bounds.push_back({c.front, c.back, c.gap + u[c.back] - u[c.front]});
       ThinPlateBaseOptions to;
       to.pull_length = o.pull_length;
       to.max_rounds = o.thin_plate_rounds;
       to.margin = 0.02 * gap;
+      auto bounds_of = [&](const std::vector<Order>& pairs, bool relaxed) {
+        std::vector<PairBound> b;
+        b.reserve(pairs.size());
+        for (const Order& c : pairs) b.push_back({c.front, c.back, base_bound(c, u, relaxed)});
+        return b;
+      };
+      std::vector<PairBound> bounds = bounds_of(orders, false);
       smooth = thin_plate_base(m, t, base, bounds, to);
+      // The stacks' bounds again, continuous where the inflation decides the order (see
+      // kBaseSpanLever): kept where the first base has been tilted about stiff pairs.
+      std::vector<Order> continuous = orders;
+      for (Order& c : continuous)
+        c.gap = continuous_pair_gap(u[c.front], u[c.back], gap, c.two_folds);
+      std::vector<PairBound> relaxed = bounds_of(continuous, true);
+      const bool differ =
+          std::ranges::any_of(std::views::iota(size_t{0}, bounds.size()),
+                              [&](size_t i) { return relaxed[i].min_diff != bounds[i].min_diff; });
+      if (differ) {
+        std::vector<double> again = thin_plate_base(m, t, base, relaxed, to);
+        if (span(smooth) > kBaseSpanLever * span(again)) {
+          smooth.swap(again);
+          bounds.swap(relaxed);
+          orders.swap(continuous);
+        }
+      }
       // Next to cusps the lip's two folds apart in depth as the cusp's model has them, where
       // the smooth base leaves them closer; kept only if every stack still comes out in order
       // (the extra bounds take active-set rounds from the stacks' own).
       CuspLipOptions lo;
       lo.scale = 0;
       for (double x : u) lo.scale = std::max(lo.scale, std::abs(x));
-      const std::vector<PairBound> lips = cusp_lip_bounds(e, t, fold_patches(e, t), lo);
+      const std::vector<PairBound> lips = cusp_lip_bounds(e, t, patches, lo);
       bool short_lip = false;
       for (const PairBound& b : lips)
         short_lip = short_lip || smooth[b.front] - smooth[b.back] < b.min_diff;

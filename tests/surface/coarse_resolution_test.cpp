@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <string>
 
-#include "smoothsketch/mesh_topology.hpp"
 #include "smoothsketch/pipeline.hpp"
 #include "smoothsketch/sketch.hpp"
 #include "surface/face_angles.hpp"
+#include "surface/sound_surface.hpp"
 #include "surface/surface_steps.hpp"
 
 namespace smoothsketch {
@@ -43,14 +43,9 @@ TEST(CoarseResolution, TorusBehindSphereKeepsItsShapeAtHalfResolution) {
   const Sketch sketch =
       read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/sketches/torus_sphere.json");
   const Meshed full = mesh_at(sketch, 1.0), half = mesh_at(sketch, 0.5);
-  const MeshTopology t = mesh_topology(half.r.mesh);
-  ASSERT_TRUE(t.closed() && t.edge_manifold() && t.oriented());
-  EXPECT_EQ(t.genus, 1);
-  EXPECT_EQ(t.components, 2);
-  EXPECT_FALSE(half.r.surface.fell_back);
   // Built on an embedding and stack gaps coarsened with the output, the lift's depths grew
   // 5x and 624 vertices were reverted (dihedral p99 107).
-  EXPECT_EQ(half.r.surface.reverted_vertices, 0);
+  fixtures::expect_sound_surface(half.r, 1, 2);
   EXPECT_LT(half.depth, 1.1 * full.depth);
   EXPECT_LT(half.p99, 25);
   EXPECT_LT(half.r.mesh.faces.size(), full.r.mesh.faces.size() / 2);
