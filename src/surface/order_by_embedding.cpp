@@ -186,7 +186,8 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       std::vector<PairBound> bounds = bounds_of(orders, false);
       smooth = thin_plate_base(m, t, base, bounds, to);
       // The stacks' bounds again, continuous where the inflation decides the order (see
-      // kBaseSpanLever): kept where the first base has been tilted about stiff pairs.
+      // kBaseSpanLever): kept where the first base has been tilted about stiff pairs. A base
+      // within the embedding's own depths has not been (every tilted one spans 1.6x or more).
       std::vector<Order> continuous = orders;
       for (Order& c : continuous)
         c.gap = continuous_pair_gap(u[c.front], u[c.back], gap, c.two_folds);
@@ -194,7 +195,7 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       const bool differ =
           std::ranges::any_of(std::views::iota(size_t{0}, bounds.size()),
                               [&](size_t i) { return relaxed[i].min_diff != bounds[i].min_diff; });
-      if (differ) {
+      if (differ && span(smooth) > span(base)) {
         std::vector<double> again = thin_plate_base(m, t, base, relaxed, to);
         if (span(smooth) > kBaseSpanLever * span(again)) {
           smooth.swap(again);
