@@ -88,7 +88,7 @@ smoothsketch_stage(core       DIRS core       DEPS nlohmann_json::nlohmann_json)
 # A stage includes its own internal headers by relative path; internals several stages use (the
 # segment grid) live in core, whose folder is on the include path of the stages that link it.
 target_include_directories(smoothsketch_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/core>)
-smoothsketch_stage(sketch     DIRS sketch     DEPS smoothsketch_core pugixml::pugixml)
+smoothsketch_stage(sketch     DIRS sketch     DEPS smoothsketch_core pugixml::pugixml Eigen3::Eigen)
 # The planar arrangement of the completed curves, which the labeling and the paneling share.
 smoothsketch_stage(arrangement DIRS arrangement DEPS smoothsketch_core CGAL::CGAL)
 smoothsketch_stage(panels     DIRS panels     DEPS smoothsketch_arrangement)

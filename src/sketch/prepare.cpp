@@ -146,6 +146,9 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   // Keep the resampling fine enough to resolve the snap tolerance.
   w.spacing = std::min(options.resample_spacing, std::max(w.tol, kFinestSpacing));
 
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) {
+    denoise(w.strokes[k], w.closed[k], w.tol, deadline);
+  }
   deadline.check("preparing the drawing: normalizing");
   const bool infer = options.orient == PrepareOptions::Orient::Infer;
   if (infer) {

@@ -42,6 +42,11 @@ void join_chains(Work& w);
 // Removes exporter artefacts from a stroke: spikes where it doubles back on itself.
 void remove_spikes(Polyline& p, bool closed, double tol);
 
+// Smooths a stroke along arc length when the pen's noise on it (the median distance of its
+// points from that smoothing) is well above a clean stroke's; open ends stay where drawn.
+// Returns whether it did.
+bool denoise(Polyline& p, bool closed, double tol, const Deadline& deadline = {});
+
 // Drops short open fragments lying along other strokes (left over where pieces overlapped).
 void drop_redundant_fragments(Work& w);
 

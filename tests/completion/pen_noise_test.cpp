@@ -19,9 +19,10 @@ Sketch load(const std::string& rel) {
   return read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/" + rel);
 }
 
-Sketch mouse_copy(Sketch s, unsigned seed) {
+// A copy drawn with a mouse: noise of deviation `sigma` pixels on every sample, then whole pixels.
+Sketch mouse_copy(Sketch s, double sigma, unsigned seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, 0.3);  // pixels
+  std::normal_distribution<double> noise(0.0, sigma);
   for (Stroke& k : s.strokes) {
     Stroke out = k;
     out.points.clear();
@@ -46,32 +47,42 @@ struct Case {
 
 class PenNoise : public ::testing::TestWithParam<Case> {};
 
-// Up to this many degrees from the clean drawing's tangent at every end, over the copies: the
-// chord over 2 x tol gives at most 4.7; over a quarter tol (about one sample) 5-11.
-constexpr double kMaxTangentChange = 6.0;
-
-TEST_P(PenNoise, MouseCopiesKeepEndTangentsAndTopology) {
-  const PreparedSketch clean = prepare_sketch(load(GetParam().file));
-  ASSERT_FALSE(clean.endpoints.empty());
+// The worst change of an end tangent from the clean drawing's over 6 noisy copies (degrees);
+// each copy must have the clean drawing's ends and the shape's default topology.
+double worst_tangent_change(const Case& c, double sigma) {
+  const Sketch drawn = load(c.file);
+  const PreparedSketch clean = prepare_sketch(drawn);
+  EXPECT_FALSE(clean.endpoints.empty());
   double worst = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
-    const PreparedSketch noisy = prepare_sketch(mouse_copy(load(GetParam().file), seed));
-    ASSERT_EQ(noisy.endpoints.size(), clean.endpoints.size()) << "seed " << seed;
+    const PreparedSketch noisy = prepare_sketch(mouse_copy(drawn, sigma, seed));
+    EXPECT_EQ(noisy.endpoints.size(), clean.endpoints.size()) << "seed " << seed;
     for (const Endpoint& e : clean.endpoints) {
       const Endpoint* match = nullptr;
       for (const Endpoint& f : noisy.endpoints)
         if (f.kind == e.kind && f.is_start == e.is_start &&
             (!match || norm(f.position - e.position) < norm(match->position - e.position)))
           match = &f;
-      ASSERT_NE(match, nullptr) << "seed " << seed;
+      if (!match) {
+        ADD_FAILURE() << "seed " << seed << ": an end changed kind";
+        continue;
+      }
       worst = std::max(worst, degrees_between(e.tangent, match->tangent));
     }
-    const Completion c = complete_drawing(noisy);
-    ASSERT_FALSE(c.alternatives.empty()) << "seed " << seed;
-    EXPECT_EQ(c.alternatives[0].genus, GetParam().genus) << "seed " << seed;
-    EXPECT_EQ(c.alternatives[0].components, GetParam().components) << "seed " << seed;
+    const Completion done = complete_drawing(noisy);
+    EXPECT_FALSE(done.alternatives.empty()) << "seed " << seed;
+    if (done.alternatives.empty()) continue;
+    EXPECT_EQ(done.alternatives[0].genus, c.genus) << "seed " << seed;
+    EXPECT_EQ(done.alternatives[0].components, c.components) << "seed " << seed;
   }
-  EXPECT_LE(worst, kMaxTangentChange);
+  return worst;
+}
+
+// The chord over 2 x tol moves by at most 4.7 degrees here;
+// over a quarter tol (about one sample), 5-11.
+TEST_P(PenNoise, MouseCopiesKeepEndTangentsAndTopology) {
+  const double worst = worst_tangent_change(GetParam(), 0.3);
+  EXPECT_LE(worst, 6.0);
   RecordProperty("worst_tangent_change_deg", std::to_string(worst));
 }
 
