@@ -92,9 +92,9 @@ bool denoise(Polyline& p, bool closed, double tol, const Deadline& deadline) {
   if (2 * static_cast<int>(off.size()) < probed) return false;
   std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
   if (!(off[off.size() / 2] > kNoisy * tol)) return false;
-  const Vec2 first = p.front(), last = p.back();
+  // Ends too: a quadratic fitted from one side stays on the curve, and a drawn end kept among
+  // smoothed neighbours would bend the stroke's last stretch (its tangent, at a cusp).
   p = stride == 1 ? probe.p : local_quadratic(p, closed, kSmoothing * tol, 1, deadline).p;
-  if (!closed) p.front() = first, p.back() = last;
   return true;
 }
 

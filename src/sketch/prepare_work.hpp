@@ -43,7 +43,7 @@ void join_chains(Work& w);
 void remove_spikes(Polyline& p, bool closed, double tol);
 
 // Smooths a stroke along arc length when the pen's noise on it (the median distance of its
-// points from that smoothing) is well above a clean stroke's; open ends stay where drawn.
+// points from that smoothing) is well above a clean stroke's.
 // Returns whether it did.
 bool denoise(Polyline& p, bool closed, double tol, const Deadline& deadline = {});
 
