@@ -220,6 +220,9 @@ PreparedSketch prepare_sketch(const Sketch& sketch, const PrepareOptions& option
   w.input = &sketch;
   w.frame = fit_frame(sketch);
   normalize_strokes(sketch, options, w);
+  for (std::size_t k = 0; k < w.strokes.size(); ++k) {
+    denoise(w.strokes[k], w.closed[k], w.tol, deadline);
+  }
   deadline.check("preparing the drawing: normalizing");
   const bool infer = options.orient == PrepareOptions::Orient::Infer;
   join_strokes(w, infer);
