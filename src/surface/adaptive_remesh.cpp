@@ -286,11 +286,14 @@ class Remesher {
   // across the surface (the split point bulges out of the needle by more than the needle is
   // wide, or the next needle of the column lies along it). Splitting the fan's edges around the
   // hub together, each at its own point, leaves rows across the needles that agree with the
-  // lift. Done only when every face it makes agrees.
+  // lift. Done only when every face it makes agrees, or, off the hub, agrees at least as well
+  // as the face it is cut from: a face of the column's vertices lying along each other is flat
+  // whatever the splits, and would refuse every fan across it.
   bool split_fan(int h, const SplitPoint& first) {
     // Faces as corners; new vertices are -1 - (their index in `pts`).
     struct Virtual {
       std::vector<Tri> faces;
+      std::vector<double> cut_from;  // the agreement of the mesh face each was cut from
       std::vector<SplitPoint> pts;
       const Vec3& pos(const std::vector<Vec3>& p, int v) const {
         return v >= 0 ? p[v] : pts[-1 - v].position;
@@ -299,7 +302,6 @@ class Remesher {
     const int a = m_.origin(h), b = m_.target(h);
     std::vector<int> chain{b};  // far ends, split in this order
     std::vector<int> used{HalfedgeMesh::face(h), HalfedgeMesh::face(m_.opposite(h))};
-    for (int f : used) vs.faces.push_back(m_.corners(f));
     // Splits every virtual face with both x and y at the new point id.
     auto split_virtual = [&](int x, int y, int id) {
       const size_t n = vs.faces.size();
@@ -311,23 +313,36 @@ class Remesher {
         u[iy - t.begin()] = id;
         *ix = id;
         vs.faces.push_back(u);
+        vs.cut_from.push_back(vs.cut_from[i]);
       }
     };
-    auto face_agrees = [&](const Tri& t) {
-      const Vec3 *p[3], *n[3];
+    auto corners_of = [&](const Tri& t, const Vec3* p[3], const Vec3* n[3]) {
       for (int k = 0; k < 3; ++k) {
         p[k] = &vs.pos(pos_, t[k]);
         n[k] = t[k] >= 0 ? &normal_[t[k]] : &vs.pts[-1 - t[k]].normal;
       }
+    };
+    auto face_agrees = [&](const Tri& t) {
+      const Vec3 *p[3], *n[3];
+      corners_of(t, p, n);
       return agrees(*p[0], *p[1], *p[2], *n[0], *n[1], *n[2]);
     };
+    auto face_agreement = [&](const Tri& t) {
+      const Vec3 *p[3], *n[3];
+      corners_of(t, p, n);
+      return agreement(tri_normal(*p[0], *p[1], *p[2]), *n[0], *n[1], *n[2]);
+    };
+    auto add_face = [&](const Tri& t) {
+      vs.faces.push_back(t);
+      vs.cut_from.push_back(face_agreement(t));
+    };
+    // A hub on a fold too (the column's needles may meet at its top): the fan never splits
+    // a fold edge (below), so it stays on the sheet of h.
     for (int hub : {a, b}) {
-      // A hub off the folds: its fan stays on one sheet.
-      if (fold_[hub]) continue;
-      vs.faces.resize(2);
-      vs.faces[0] = m_.corners(used[0]);
-      vs.faces[1] = m_.corners(used[1]);
+      vs.faces.clear();
+      vs.cut_from.clear();
       used.resize(2);
+      for (int f : used) add_face(m_.corners(f));
       vs.pts.assign(1, first);
       chain.assign(1, hub == a ? b : a);
       split_virtual(a, b, -1);
@@ -336,9 +351,11 @@ class Remesher {
         // is next. Any other disagreement, and the fan is no remedy.
         int next = -1;
         bool other = false;
-        for (const Tri& t : vs.faces) {
+        for (size_t i = 0; i < vs.faces.size(); ++i) {
+          const Tri t = vs.faces[i];
           if (face_agrees(t)) continue;
           const auto ih = std::find(t.begin(), t.end(), hub);
+          if (ih == t.end() && face_agreement(t) >= vs.cut_from[i]) continue;
           if (ih == t.end()) {
             other = true;
             break;
@@ -364,7 +381,7 @@ class Remesher {
         for (int f : {HalfedgeMesh::face(g), HalfedgeMesh::face(m_.opposite(g))})
           if (std::find(used.begin(), used.end(), f) == used.end()) {
             used.push_back(f);
-            vs.faces.push_back(m_.corners(f));
+            add_face(m_.corners(f));
           }
         vs.pts.push_back(sp);
         chain.push_back(next);
@@ -598,6 +615,13 @@ class Remesher {
   static bool agrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& na, const Vec3& nb,
                      const Vec3& nc) {
     return agrees(tri_normal(a, b, c), na, nb, nc);
+  }
+  // The cosine between a face of tri_normal n and its corners' summed normals (-1 when either
+  // is zero): how well it agrees.
+  static double agreement(const Vec3& n, const Vec3& na, const Vec3& nb, const Vec3& nc) {
+    const Vec3 m{na[0] + nb[0] + nc[0], na[1] + nb[1] + nc[1], na[2] + nb[2] + nc[2]};
+    const double l = std::sqrt(dot(n, n) * dot(m, m));
+    return l > 0 ? dot(n, m) / l : -1.0;
   }
   // The same for a face of tri_normal n.
   static bool agrees(const Vec3& n, const Vec3& na, const Vec3& nb, const Vec3& nc) {
