@@ -51,7 +51,10 @@ OuterRegion::OuterRegion(const PreparedSketch& s) {
       const int x = cx + d[0], y = cy + d[1];
       if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
       const int k = index(x, y);
-      if (!outer_[k] && !wall_[k]) outer_[k] = 1, q.push_back(k);
+      if (!outer_[k] && !wall_[k]) {
+        outer_[k] = 1;
+        q.push_back(k);
+      }
     }
   }
 }

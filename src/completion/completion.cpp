@@ -115,8 +115,10 @@ LabeledDrawing assemble(const PreparedSketch& s, const std::vector<EndpointGeom>
       k.points.push_back(c.points[i]);
       k.visible.push_back(c.visible[i]);
     }
-    while (k.points.size() > 1 && k.points.back() == k.points.front())
-      k.points.pop_back(), k.visible.pop_back();
+    while (k.points.size() > 1 && k.points.back() == k.points.front()) {
+      k.points.pop_back();
+      k.visible.pop_back();
+    }
     for (int q : c.cusps)
       k.cusps.push_back(std::min(new_index[q], static_cast<int>(k.points.size()) - 1));
     k.label.assign(k.points.size(), 0);

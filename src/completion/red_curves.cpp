@@ -59,7 +59,9 @@ Graph build_graph(const PreparedSketch& s) {
       if (a == b) continue;
       for (auto [u, v] : {std::pair{a, b}, std::pair{b, a}}) {
         g.out[u].push_back(static_cast<int>(g.from.size()));
-        g.from.push_back(u), g.to.push_back(v), g.stroke.push_back(static_cast<int>(k));
+        g.from.push_back(u);
+        g.to.push_back(v);
+        g.stroke.push_back(static_cast<int>(k));
       }
     }
   }

@@ -70,7 +70,10 @@ std::vector<int> sorted_order(const std::vector<uint64_t>& key) {
     std::fill(count.begin(), count.end(), 0);
     for (size_t i = 0; i < n; ++i) ++count[(key[i] >> shift) & (kBuckets - 1)];
     int sum = 0;
-    for (int& c : count) sum += c, c = sum - c;
+    for (int& c : count) {
+      sum += c;
+      c = sum - c;
+    }
     for (int i : order) other[count[(key[i] >> shift) & (kBuckets - 1)]++] = i;
     order.swap(other);
   }
@@ -113,7 +116,10 @@ FaceBvh::FaceBvh(const TriMesh& mesh, const std::vector<int>& faces) {
   // keeps leaves compact).
   std::array<double, 3> lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
   for (const Vec3& p : mesh.vertices)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
   double scale[3];
   for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 65535.0 / (3 * (hi[k] - lo[k])) : 0.0;
   std::vector<uint64_t> key(n);
@@ -130,7 +136,10 @@ FaceBvh::FaceBvh(const TriMesh& mesh, const std::vector<int>& faces) {
   const std::vector<int> order = sorted_order(key);
   std::vector<uint64_t> code(n);
   std::vector<int> face(n);
-  for (size_t i = 0; i < n; ++i) code[i] = key[order[i]], face[i] = faces[order[i]];
+  for (size_t i = 0; i < n; ++i) {
+    code[i] = key[order[i]];
+    face[i] = faces[order[i]];
+  }
   nodes_.reserve(2 * n / kW + 16);
   leaves_.reserve(2 * n / kW + 16);
   nodes_.push_back({});
@@ -150,7 +159,10 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
     int distinct = 0;
     for (int s = 0; s < kW; ++s) {
       if (s >= l.count) {
-        for (int k = 0; k < 3; ++k) l.lo[k][s] = kInf, l.hi[k][s] = -kInf;
+        for (int k = 0; k < 3; ++k) {
+          l.lo[k][s] = kInf;
+          l.hi[k][s] = -kInf;
+        }
         l.face[s] = -1;
         l.corner[s] = {-1, -1, -1};
         l.vertices[s] = 0;
@@ -161,7 +173,7 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
       for (int k = 0; k < 3; ++k) {
         l.lo[k][s] = down(std::min(p[k], std::min(q[k], r[k])));
         l.hi[k][s] = up(std::max(p[k], std::max(q[k], r[k])));
-        node.lo[k] = std::min(node.lo[k], l.lo[k][s]),
+        node.lo[k] = std::min(node.lo[k], l.lo[k][s]);
         node.hi[k] = std::max(node.hi[k], l.hi[k][s]);
       }
       l.face[s] = face[begin + s];
@@ -185,7 +197,8 @@ void FaceBvh::build(int index, int begin, int end, const std::vector<uint64_t>& 
           code.begin());
     }
     node.child = static_cast<int>(nodes_.size());
-    nodes_.push_back({}), nodes_.push_back({});
+    nodes_.push_back({});
+    nodes_.push_back({});
     build(node.child, begin, mid, code, face, mesh, local);
     build(node.child + 1, mid, end, code, face, mesh, local);
     const Node &a = nodes_[node.child], &b = nodes_[node.child + 1];

@@ -89,8 +89,10 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching_reference(
   std::vector<char> chosen(tri.faces.size(), 0);
   std::vector<Box> moved, all;
   for (int f : faces)
-    if (f >= 0 && static_cast<size_t>(f) < tri.faces.size() && !chosen[f])
-      chosen[f] = 1, moved.push_back(box_of(f));
+    if (f >= 0 && static_cast<size_t>(f) < tri.faces.size() && !chosen[f]) {
+      chosen[f] = 1;
+      moved.push_back(box_of(f));
+    }
   if (moved.empty()) return {};
   all.reserve(tri.faces.size());
   for (size_t f = 0; f < tri.faces.size(); ++f) all.push_back(box_of(static_cast<int>(f)));

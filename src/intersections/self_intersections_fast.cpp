@@ -211,8 +211,10 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh&
   std::vector<int> chosen;
   std::vector<char> is_chosen(nf, 0);
   for (int f : faces)
-    if (f >= 0 && static_cast<size_t>(f) < nf && !is_chosen[f])
-      is_chosen[f] = 1, chosen.push_back(f);
+    if (f >= 0 && static_cast<size_t>(f) < nf && !is_chosen[f]) {
+      is_chosen[f] = 1;
+      chosen.push_back(f);
+    }
   if (chosen.empty()) return {};
   const std::vector<int> near = faces_near(mesh, chosen);
   if (2 * near.size() < nf) {
@@ -228,9 +230,10 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh&
           valid = false;
           break;
         }
-        if (local_vertex[v] < 0)
-          local_vertex[v] = static_cast<int>(local.vertices.size()),
+        if (local_vertex[v] < 0) {
+          local_vertex[v] = static_cast<int>(local.vertices.size());
           local.vertices.push_back(mesh.vertices[v]);
+        }
         v = local_vertex[v];
       }
       local.faces.push_back(t);
@@ -241,7 +244,10 @@ std::vector<std::pair<int, int>> self_intersecting_pairs_touching(const TriMesh&
       const eval::VertexStars stars = eval::vertex_stars(local);
       if (fast_test_applies(local, stars)) {
         Pairs out = find_pairs(local, stars, local_chosen, max_pairs);
-        for (auto& [f, g] : out) f = near[f], g = near[g];
+        for (auto& [f, g] : out) {
+          f = near[f];
+          g = near[g];
+        }
         return out;
       }
     }

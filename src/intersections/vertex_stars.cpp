@@ -37,7 +37,10 @@ bool star_certified(const std::vector<Vec3>& pos, int v, const int* next, const 
   double* len = s.len.data();
   double* y = s.y.data();
   const Vec3& p = pos[v];
-  for (size_t k = 0; k < m; ++k) d[k] = sub(pos[next[k]], p), len[k] = norm1(d[k]);
+  for (size_t k = 0; k < m; ++k) {
+    d[k] = sub(pos[next[k]], p);
+    len[k] = norm1(d[k]);
+  }
   Vec3 n{0, 0, 0};
   for (size_t k = 0; k < m; ++k) {
     c[k] = cross(d[k], d[succ[k]]);
@@ -113,7 +116,9 @@ VertexStars vertex_stars(const TriMesh& mesh) {
     for (int k : f)
       if (k < 0 || static_cast<size_t>(k) >= nv) return VertexStars{};
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) return VertexStars{};
-    ++s.first[f[0] + 1], ++s.first[f[1] + 1], ++s.first[f[2] + 1];
+    ++s.first[f[0] + 1];
+    ++s.first[f[1] + 1];
+    ++s.first[f[2] + 1];
   }
   for (size_t v = 0; v < nv; ++v) s.first[v + 1] += s.first[v];
   // Corners grouped by vertex: the face, and the next and previous corners of the face.
@@ -137,13 +142,19 @@ VertexStars vertex_stars(const TriMesh& mesh) {
   Scratch scratch;
   int valence = 0;
   for (size_t v = 0; v < nv; ++v) valence = std::max(valence, s.first[v + 1] - s.first[v]);
-  scratch.succ.resize(valence), scratch.da.resize(valence), scratch.c.resize(valence);
-  scratch.len.resize(valence), scratch.y.resize(valence);
+  scratch.succ.resize(valence);
+  scratch.da.resize(valence);
+  scratch.c.resize(valence);
+  scratch.len.resize(valence);
+  scratch.y.resize(valence);
   std::vector<int> next(valence), prev(valence);
   for (size_t v = 0; v < nv; ++v) {
     const int b = s.first[v], m = s.first[v + 1] - b;
     if (m == 0) continue;
-    for (int k = 0; k < m; ++k) next[k] = corner[b + k].next, prev[k] = corner[b + k].prev;
+    for (int k = 0; k < m; ++k) {
+      next[k] = corner[b + k].next;
+      prev[k] = corner[b + k].prev;
+    }
     const Fan fan = fan_of(next.data(), prev.data(), m, scratch.succ.data());
     if (fan == Fan::None) return VertexStars{};
     // At a boundary: not certified.

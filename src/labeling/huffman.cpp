@@ -77,12 +77,14 @@ class Solver {
   bool exhausted() const { return steps_ > max_steps_; }
 
  private:
-  void fail(size_t k, const std::string& why, Vec2 p) {
+  // Keeps the deepest failure; returns false, so a failing branch is `return fail(...)`.
+  bool fail(size_t k, const std::string& why, Vec2 p) {
     if (static_cast<long>(k) > best_depth_) {
       best_depth_ = static_cast<long>(k);
       reason_ = why;
       where_ = p;
     }
+    return false;
   }
 
   Vec2 run_mid(int r) const {
@@ -98,20 +100,17 @@ class Solver {
     const PlanarEdge& run = A_.edges[r];
     const int n_right = A_.faces[run.right_face].sheets;
     if (run.visible && label != 0)
-      return fail(k, "a visible contour would need label " + std::to_string(label), run_mid(r)),
-             false;
+      return fail(k, "a visible contour would need label " + std::to_string(label), run_mid(r));
     if (!run.visible && label < 1)
-      return fail(k,
-                  "a hidden contour would need label " + std::to_string(label) +
-                      " (it would be visible)",
-                  run_mid(r)),
-             false;
+      return fail(
+          k,
+          "a hidden contour would need label " + std::to_string(label) + " (it would be visible)",
+          run_mid(r));
     if (label > n_right)
       return fail(k,
                   "label " + std::to_string(label) + " exceeds the " + std::to_string(n_right) +
                       " sheets on the right of the contour",
-                  run_mid(r)),
-             false;
+                  run_mid(r));
     label_[r] = label;
     const PlanarVertex& node = A_.vertices[run.to];
     const auto& strands = A_.strands[run.to];
@@ -121,8 +120,7 @@ class Solver {
     auto continue_with = [&](int next_label) {
       if (!seq_[k].last_of_curve) return go(k + 1, next_label, start);
       if (next_label != start) {
-        fail(k, "labels do not close up around a curve", node.position);
-        return false;
+        return fail(k, "labels do not close up around a curve", node.position);
       }
       if (k + 1 == seq_.size()) return true;
       const int g = curve_index_in_group_.at(seq_[k + 1].curve);
@@ -138,8 +136,7 @@ class Solver {
           return fail(k,
                       "a cusp at " + A_.frame.where(node.position) +
                           " has visible contour on both branches",
-                      node.position),
-                 false;
+                      node.position);
         if (a != b) return continue_with(label + (a ? +1 : -1));
         return continue_with(label + 1) || continue_with(label - 1);
       }
@@ -151,14 +148,12 @@ class Solver {
           return fail(k,
                       "two visible contours cross at " + A_.frame.where(node.position) +
                           " (one must end in a T there)",
-                      node.position),
-                 false;
+                      node.position);
         if ((cm == 'T' && co != 'V') || (co == 'T' && cm != 'V'))
           return fail(k,
                       "a contour changes visibility at " + A_.frame.where(node.position) +
                           " but the contour there is not visible",
-                      node.position),
-                 false;
+                      node.position);
         if (co == 'V') return continue_with(label + side_delta(other_dir, me_dir));
         if (cm == 'V') return continue_with(label);
         // hidden/hidden: which strand is in front is unknown until one of them decides it.
@@ -173,8 +168,7 @@ class Solver {
             return fail(k,
                         "at the hidden crossing " + A_.frame.where(node.position) +
                             " the contour behind would be in front",
-                        node.position),
-                   false;
+                        node.position);
           return continue_with(label + delta);
         }
         for (int choice : {mine, 1 - mine}) {
