@@ -57,6 +57,9 @@ endif()
 # Warnings for our own code only (library headers are system headers).
 add_library(smoothsketch_warnings INTERFACE)
 target_compile_options(smoothsketch_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# Clang only (GCC has no -Wcomma): a comma operator used to chain statements hides what a
+# missing brace would otherwise show.
+target_compile_options(smoothsketch_warnings INTERFACE $<$<CXX_COMPILER_ID:Clang>:-Wcomma>)
 
 # One static library per pipeline stage, so a stage builds and tests alone and CGAL's heavy
 # headers stay in the few stages that need them.

@@ -39,7 +39,8 @@ Field walk_field(Vec2 p, double heading, const WalkModel& m, int walks, unsigned
     double x = p.x, y = p.y, th = heading;
     for (int k = 1; k < static_cast<int>(weight.size()); ++k) {
       th += turn(rng);
-      x += ds * std::cos(th), y += ds * std::sin(th);
+      x += ds * std::cos(th);
+      y += ds * std::sin(th);
       const int i = static_cast<int>(std::floor((x - f.x0) / f.h)),
                 j = static_cast<int>(std::floor((y - f.y0) / f.h));
       if (i < 0 || j < 0 || i >= f.nx || j >= f.ny) continue;
@@ -58,7 +59,8 @@ TEST(HiddenCusp, ClosedFormAgreesWithRandomWalks) {
   // Low temperature (decay * sigma2 = 2, as the production model 1 x 2) so the histogram's
   // mode approaches the action minimum the closed form computes.
   WalkModel m;
-  m.decay = 8, m.sigma2 = 0.25;
+  m.decay = 8;
+  m.sigma2 = 0.25;
   const auto est = completion::most_likely_meeting(a, {1, 0}, b, {1, 0}, m, false);
   ASSERT_TRUE(est.found);
   Field fa = walk_field(a, 0, m, WALKS, 1), fb = walk_field(b, 0, m, WALKS, 2);
@@ -76,7 +78,11 @@ TEST(HiddenCusp, ClosedFormAgreesWithRandomWalks) {
         double v = 0;
         for (int dj = -1; dj <= 1; ++dj)
           for (int di = -1; di <= 1; ++di) v += fa.at(i + di, j + dj, k) * fb.at(i + di, j + dj, k);
-        if (v > best) best = v, mode = c, mode_heading = k * 2 * pi / fa.nt;
+        if (v > best) {
+          best = v;
+          mode = c;
+          mode_heading = k * 2 * pi / fa.nt;
+        }
       }
   ASSERT_GT(best, 0);
   if (mode_heading > pi) mode_heading -= 2 * pi;

@@ -41,9 +41,12 @@ inline PreparedSketch prepare_world(std::vector<Stroke> strokes, Frame frame = {
   ps.frame = frame;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& st : strokes)
-    for (Vec2 p : st.points)
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+    for (Vec2 p : st.points) {
+      x0 = std::min(x0, p.x);
+      y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x);
       y1 = std::max(y1, p.y);
+    }
   const double tol = 0.01 * std::hypot(x1 - x0, y1 - y0);
   struct Hit {
     int stroke, seg;
@@ -127,11 +130,15 @@ inline PreparedSketch prepare_world(std::vector<Stroke> strokes, Frame frame = {
 inline PreparedSketch prepare_for_test(const Sketch& sk) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& st : sk.strokes)
-    for (Vec2 p : st.points)
-      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+    for (Vec2 p : st.points) {
+      x0 = std::min(x0, p.x);
+      y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x);
       y1 = std::max(y1, p.y);
+    }
   Frame f;
-  f.cx = 0.5 * (x0 + x1), f.cy = 0.5 * (y0 + y1);
+  f.cx = 0.5 * (x0 + x1);
+  f.cy = 0.5 * (y0 + y1);
   f.scale = 2.0 / std::max({x1 - x0, y1 - y0, 1e-9});
   std::vector<Stroke> w = sk.strokes;
   for (auto& st : w)

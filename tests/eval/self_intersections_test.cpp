@@ -86,14 +86,18 @@ TriMesh cube_grid(int n) {
         for (int j = 0; j < n; ++j) {
           auto at = [&](int a, int b) {
             std::array<int, 3> p{};
-            p[axis] = side * 2 * n, p[u] = 2 * a, p[w] = 2 * b;
+            p[axis] = side * 2 * n;
+            p[u] = 2 * a;
+            p[w] = 2 * b;
             return vertex(p);
           };
           const int p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1), p01 = at(i, j + 1);
           if (side == 1) {
-            m.faces.push_back({p00, p10, p11}), m.faces.push_back({p00, p11, p01});
+            m.faces.push_back({p00, p10, p11});
+            m.faces.push_back({p00, p11, p01});
           } else {
-            m.faces.push_back({p00, p11, p10}), m.faces.push_back({p00, p01, p11});
+            m.faces.push_back({p00, p11, p10});
+            m.faces.push_back({p00, p01, p11});
           }
         }
     }
@@ -141,7 +145,10 @@ std::array<int, 4> expect_same_pairs(const TriMesh& m, const std::string& what,
     std::vector<char> is(m.faces.size(), 0);
     if (round < 3) {
       for (size_t f = 0; f < m.faces.size(); ++f)
-        if (rng() % 7 == 0) chosen.push_back(static_cast<int>(f)), is[f] = 1;
+        if (rng() % 7 == 0) {
+          chosen.push_back(static_cast<int>(f));
+          is[f] = 1;
+        }
     } else {
       // A small ball of faces (what mending moves back), around a pair's face or any face:
       // the test then runs on the mesh cut down around them.
@@ -149,11 +156,16 @@ std::array<int, 4> expect_same_pairs(const TriMesh& m, const std::string& what,
           !ref.empty() && round == 3 ? ref[0].first : static_cast<int>(rng() % m.faces.size());
       const Vec3 c = m.vertices[m.faces[at][0]];
       for (size_t f = 0; f < m.faces.size(); ++f)
-        if (norm(sub(m.vertices[m.faces[f][0]], c)) < 0.2 * extent)
-          chosen.push_back(static_cast<int>(f)), is[f] = 1;
+        if (norm(sub(m.vertices[m.faces[f][0]], c)) < 0.2 * extent) {
+          chosen.push_back(static_cast<int>(f));
+          is[f] = 1;
+        }
     }
     if (round == 0)
-      for (auto [a, b] : ref) chosen.push_back(a), is[a] = 1;  // every face of a pair's one side
+      for (auto [a, b] : ref) {  // every face of a pair's one side
+        chosen.push_back(a);
+        is[a] = 1;
+      }
     Pairs expected;
     for (auto [a, b] : ref)
       if (is[a] || is[b]) expected.push_back({a, b});
@@ -239,7 +251,8 @@ TEST(FastSelfIntersections, AgreesOnAStarWindingTwice) {
   }
   for (int j = 0; j < kRing; ++j) {
     const int a = 2 + j, b = 2 + (j + 1) % kRing;
-    m.faces.push_back({0, a, b}), m.faces.push_back({1, b, a});
+    m.faces.push_back({0, a, b});
+    m.faces.push_back({1, b, a});
   }
   const eval::VertexStars s = eval::vertex_stars(m);
   ASSERT_TRUE(s.manifold);

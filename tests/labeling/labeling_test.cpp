@@ -30,7 +30,10 @@ TEST_P(Reference, LabelsAndTopologyMatchTheDesignNote) {
   const Row row = GetParam();
   const LabeledDrawing ref = load(row.name);
   LabeledDrawing input = ref;
-  for (auto& c : input.curves) c.label.assign(c.label.size(), 0), c.crossings.clear();
+  for (auto& c : input.curves) {
+    c.label.assign(c.label.size(), 0);
+    c.crossings.clear();
+  }
   const LabelingResult r = label_drawing(input);
   ASSERT_TRUE(r.consistent) << r.reason;
   EXPECT_EQ(r.euler_characteristic, row.chi);
@@ -45,7 +48,8 @@ TEST_P(Reference, LabelsAndTopologyMatchTheDesignNote) {
     ASSERT_EQ(r.drawing.curves[c].points.size(), ref.curves[c].points.size()) << "crossings differ";
     EXPECT_EQ(r.drawing.curves[c].label, ref.curves[c].label) << row.name << " curve " << c;
     auto a = r.drawing.curves[c].crossings, b = ref.curves[c].crossings;
-    std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
     EXPECT_EQ(a, b);
   }
 }

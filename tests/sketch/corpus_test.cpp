@@ -26,7 +26,9 @@ Counts classify(const std::string& path) {
   for (const Stroke& st : s.strokes)
     for (Vec2 v : st.points) {
       const Vec2 w = p.frame.to_world(v);
-      x0 = std::min(x0, w.x), x1 = std::max(x1, w.x), y0 = std::min(y0, w.y),
+      x0 = std::min(x0, w.x);
+      x1 = std::max(x1, w.x);
+      y0 = std::min(y0, w.y);
       y1 = std::max(y1, w.y);
     }
   const double tol = 0.01 * std::hypot(x1 - x0, y1 - y0);

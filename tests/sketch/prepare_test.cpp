@@ -59,8 +59,10 @@ TEST(Frame, RoundTripAndFit) {
   EXPECT_NEAR(o[1], 0.5 * 100 - 300, 1e-9);  // output y = -y_screen
   EXPECT_NEAR(o[2], 25, 1e-9);
   double xmax = -1, ymax = -1;
-  for (Vec2 v : p.strokes[0].points)
-    xmax = std::max(xmax, std::fabs(v.x)), ymax = std::max(ymax, std::fabs(v.y));
+  for (Vec2 v : p.strokes[0].points) {
+    xmax = std::max(xmax, std::fabs(v.x));
+    ymax = std::max(ymax, std::fabs(v.y));
+  }
   EXPECT_LE(xmax, 1.0 + 1e-9);
   EXPECT_GT(xmax, 0.98);
   EXPECT_GT(ymax, 0.98);

@@ -185,8 +185,12 @@ TEST(SvgReader, RoundedRectAndUse) {
       R"~(<defs><rect id="r" x="0" y="0" width="40" height="20" rx="5"/></defs><use href="#r" x="10" y="10"/>)~"));
   ASSERT_EQ(s.strokes.size(), 1u);
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-  for (Vec2 v : s.strokes[0].points)
-    x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+  for (Vec2 v : s.strokes[0].points) {
+    x0 = std::min(x0, v.x);
+    x1 = std::max(x1, v.x);
+    y0 = std::min(y0, v.y);
+    y1 = std::max(y1, v.y);
+  }
   EXPECT_NEAR(x0, 10, 1e-9);
   EXPECT_NEAR(x1, 50, 1e-9);
   EXPECT_NEAR(y0, 10, 1e-9);

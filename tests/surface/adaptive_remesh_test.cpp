@@ -34,7 +34,8 @@ int shared_besides_opposite(const surface::HalfedgeMesh& m, int h) {
   std::vector<int> ra, rb;
   const int c = m.origin(surface::HalfedgeMesh::prev(h)),
             d = m.origin(surface::HalfedgeMesh::prev(m.opposite(h)));
-  m.ring(m.origin(h), ra), m.ring(m.target(h), rb);
+  m.ring(m.origin(h), ra);
+  m.ring(m.target(h), rb);
   int others = 0;
   for (int x : ra)
     if (x != c && x != d && std::find(rb.begin(), rb.end(), x) != rb.end()) ++others;
@@ -54,11 +55,17 @@ TEST(HalfedgeMesh, SplitCollapseFlipKeepAClosedSphere) {
   EXPECT_EQ(m.vertex_count(), 18);
   int flipped = 0, collapsed = 0;
   for (int h = 0; h < 3 * m.face_count() && flipped < 3; ++h)
-    if (m.face_alive(h / 3) && m.flip_ok(h)) m.flip(h), ++flipped;
+    if (m.face_alive(h / 3) && m.flip_ok(h)) {
+      m.flip(h);
+      ++flipped;
+    }
   EXPECT_EQ(flipped, 3);
   EXPECT_EQ(m.check(), "");
   for (int h = 0; h < 3 * m.face_count() && collapsed < 3; ++h)
-    if (m.face_alive(h / 3) && m.collapse_ok(h)) m.collapse(h), ++collapsed;
+    if (m.face_alive(h / 3) && m.collapse_ok(h)) {
+      m.collapse(h);
+      ++collapsed;
+    }
   EXPECT_EQ(collapsed, 3);
   EXPECT_EQ(m.check(), "");
   EXPECT_EQ(euler(m), 2);
@@ -74,7 +81,10 @@ TEST(HalfedgeMesh, CollapseFollowsTheLinkCondition) {
     if (h < base.opposite(h)) edges.push_back({base.origin(h), base.target(h)});
   for (auto [a, b] : edges) base.split(base.find_halfedge(a, b));
   for (int h = 0, n = 0; h < 3 * base.face_count() && n < 6; h += 5)
-    if (base.face_alive(h / 3) && base.flip_ok(h)) base.flip(h), ++n;
+    if (base.face_alive(h / 3) && base.flip_ok(h)) {
+      base.flip(h);
+      ++n;
+    }
   ASSERT_EQ(base.check(), "");
   int refused_by_link = 0, accepted = 0;
   for (int h = 0; h < 3 * base.face_count(); ++h) {

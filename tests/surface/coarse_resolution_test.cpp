@@ -27,7 +27,10 @@ Meshed mesh_at(const Sketch& sketch, double resolution) {
   o.surface.resolution = resolution;
   Meshed m{run_pipeline(sketch, o)};
   double lo = 1e300, hi = -1e300;
-  for (const Vec3& v : m.r.mesh.vertices) lo = std::min(lo, v[2]), hi = std::max(hi, v[2]);
+  for (const Vec3& v : m.r.mesh.vertices) {
+    lo = std::min(lo, v[2]);
+    hi = std::max(hi, v[2]);
+  }
   m.depth = hi - lo;
   const surface::EdgeTable edges = surface::edge_table(m.r.mesh);
   std::vector<double> angles;

@@ -123,11 +123,16 @@ inline Embedding sphere(double radius = 0.9, double spacing = 0.05, Vec2 centre 
   const auto front = b.copy_vertices({}, 0.1);
   std::vector<int> shared(rings.points.size(), -1);
   for (size_t p = 0; p < rings.points.size(); ++p)
-    if (rings.ring[p] == n) shared[p] = front[p], b.e.vertex_on_fold[front[p]] = true;
+    if (rings.ring[p] == n) {
+      shared[p] = front[p];
+      b.e.vertex_on_fold[front[p]] = true;
+    }
   const auto back = b.copy_vertices(shared, -0.1);
   b.add_faces(front, 0, false, 0, n);
   b.add_faces(back, 1, true, 0, n);
-  b.e.euler_characteristic = 2, b.e.components = 1, b.e.genus = 0;
+  b.e.euler_characteristic = 2;
+  b.e.components = 1;
+  b.e.genus = 0;
   return b.e;
 }
 
@@ -144,12 +149,16 @@ inline Embedding front_torus(double inner = 0.35, double outer = 0.9, double spa
   const auto front = b.copy_vertices({}, 0.1);
   std::vector<int> shared(rings.points.size(), -1);
   for (size_t p = 0; p < rings.points.size(); ++p)
-    if (rings.ring[p] == 0 || rings.ring[p] == n)
-      shared[p] = front[p], b.e.vertex_on_fold[front[p]] = true;
+    if (rings.ring[p] == 0 || rings.ring[p] == n) {
+      shared[p] = front[p];
+      b.e.vertex_on_fold[front[p]] = true;
+    }
   const auto back = b.copy_vertices(shared, -0.1);
   b.add_faces(front, 0, false, 0, n);
   b.add_faces(back, 1, true, 0, n);
-  b.e.euler_characteristic = 0, b.e.components = 1, b.e.genus = 1;
+  b.e.euler_characteristic = 0;
+  b.e.components = 1;
+  b.e.genus = 1;
   return b.e;
 }
 
@@ -171,12 +180,18 @@ inline Embedding stacked_spheres(double small_r = 0.4, double big_r = 0.9, doubl
   const auto a = b.copy_vertices({}, 0.3);  // small front (only inner points used)
   std::vector<int> shared(rings.points.size(), -1);
   for (size_t p = 0; p < rings.points.size(); ++p)
-    if (rings.ring[p] == ns) shared[p] = a[p], b.e.vertex_on_fold[a[p]] = true;
+    if (rings.ring[p] == ns) {
+      shared[p] = a[p];
+      b.e.vertex_on_fold[a[p]] = true;
+    }
   const auto bb = b.copy_vertices(shared, 0.2);  // small back
   const auto c = b.copy_vertices({}, 0.1);       // big front
   std::fill(shared.begin(), shared.end(), -1);
   for (size_t p = 0; p < rings.points.size(); ++p)
-    if (rings.ring[p] == outer) shared[p] = c[p], b.e.vertex_on_fold[c[p]] = true;
+    if (rings.ring[p] == outer) {
+      shared[p] = c[p];
+      b.e.vertex_on_fold[c[p]] = true;
+    }
   const auto d = b.copy_vertices(shared, -0.1);  // big back
   b.add_faces(a, 0, false, 0, ns);
   b.add_faces(bb, 1, true, 0, ns);
@@ -189,8 +204,12 @@ inline Embedding stacked_spheres(double small_r = 0.4, double big_r = 0.9, doubl
   for (const Tri& f : b.e.mesh.faces)
     for (int v : f) remap[v] = 0;
   Embedding out = b.e;
-  out.mesh.vertices.clear(), out.vertex_site.clear(), out.vertex_panel.clear();
-  out.vertex_cluster.clear(), out.vertex_edge.clear(), out.vertex_on_fold.clear();
+  out.mesh.vertices.clear();
+  out.vertex_site.clear();
+  out.vertex_panel.clear();
+  out.vertex_cluster.clear();
+  out.vertex_edge.clear();
+  out.vertex_on_fold.clear();
   for (size_t v = 0; v < remap.size(); ++v) {
     if (remap[v] < 0) continue;
     remap[v] = static_cast<int>(out.mesh.vertices.size());
@@ -203,7 +222,9 @@ inline Embedding stacked_spheres(double small_r = 0.4, double big_r = 0.9, doubl
   }
   for (Tri& f : out.mesh.faces)
     for (int& v : f) v = remap[v];
-  out.euler_characteristic = 4, out.components = 2, out.genus = 0;
+  out.euler_characteristic = 4;
+  out.components = 2;
+  out.genus = 0;
   return out;
 }
 

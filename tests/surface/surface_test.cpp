@@ -24,7 +24,8 @@ Extent extent(const TriMesh& m) {
   Extent e;
   for (const Vec3& v : m.vertices) {
     e.rmax = std::max(e.rmax, std::hypot(v[0], v[1]));
-    e.zmin = std::min(e.zmin, v[2]), e.zmax = std::max(e.zmax, v[2]);
+    e.zmin = std::min(e.zmin, v[2]);
+    e.zmax = std::max(e.zmax, v[2]);
   }
   return e;
 }
@@ -259,7 +260,10 @@ namespace {
 double roughness(const std::vector<double>& base, const surface::EdgeTable& t) {
   std::vector<double> sum(base.size(), 0.0), n(base.size(), 0.0);
   for (const auto& e : t.edges)
-    for (int k = 0; k < 2; ++k) sum[e[k]] += base[e[1 - k]], n[e[k]] += 1;
+    for (int k = 0; k < 2; ++k) {
+      sum[e[k]] += base[e[1 - k]];
+      n[e[k]] += 1;
+    }
   double r = 0;
   for (size_t v = 0; v < base.size(); ++v)
     if (n[v] > 0) r += std::pow(base[v] - sum[v] / n[v], 2);
@@ -298,8 +302,14 @@ TEST(Remesh, PerFaceTargetsGradeTheMesh) {
     const Vec3 &a = r.mesh.vertices[ed[0]], &b = r.mesh.vertices[ed[1]];
     const double len =
         std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
-    if (a[0] < -0.3 && b[0] < -0.3) left += len, ++nl;
-    if (a[0] > 0.3 && b[0] > 0.3) right += len, ++nr;
+    if (a[0] < -0.3 && b[0] < -0.3) {
+      left += len;
+      ++nl;
+    }
+    if (a[0] > 0.3 && b[0] > 0.3) {
+      right += len;
+      ++nr;
+    }
   }
   ASSERT_GT(nl, 0);
   ASSERT_GT(nr, 0);

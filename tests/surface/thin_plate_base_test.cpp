@@ -100,7 +100,10 @@ TEST(ThinPlateBase, HoldsViolatedBoundsExactlyAndLeavesSatisfiedOnesFree) {
   // lift (a penalty held only at one vertex would make a spike there).
   std::vector<double> sum(b.size(), 0.0), cnt(b.size(), 0.0);
   for (const auto& e : edges.edges)
-    for (int k = 0; k < 2; ++k) sum[e[k]] += b[e[1 - k]], cnt[e[k]] += 1;
+    for (int k = 0; k < 2; ++k) {
+      sum[e[k]] += b[e[1 - k]];
+      cnt[e[k]] += 1;
+    }
   for (size_t v = 0; v < b.size(); ++v) {
     if (cnt[v] == 6) {
       EXPECT_LT(std::abs(b[v] - sum[v] / cnt[v]), 0.02) << v;

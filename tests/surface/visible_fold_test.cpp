@@ -46,7 +46,8 @@ TEST(VisibleFolds, FourLeggedBodyIsRoundAlongItsDrawnContour) {
       hi = {std::max(hi.x, p.x), std::max(hi.y, -p.y)};
     }
     ASSERT_FALSE(s.closed);
-    ends.push_back(q.front()), ends.push_back(q.back());
+    ends.push_back(q.front());
+    ends.push_back(q.back());
   }
   const double diag = std::hypot(hi.x - lo.x, hi.y - lo.y);
   auto on_contour = [&](const Vec3& v) {
