@@ -13,6 +13,16 @@
 
 namespace smoothsketch::completion {
 
+namespace {
+// Two segments whose directions' cross product is below this (normalized frame) are parallel:
+// they do not cross.
+constexpr double kParallelCross = 1e-18;
+// The two endpoints of a pair closer than this (normalized frame) coincide: no path joins them.
+constexpr double kCoincidentEndpoints = 1e-9;
+// Widens the disc searched for strokes near a path segment, so one touching its rim is seen.
+constexpr double kNearSlack = 1e-9;
+}  // namespace
+
 const char* path_kind_name_impl(PathKind k) {
   switch (k) {
     case PathKind::Arc: return "arc";
@@ -99,7 +109,7 @@ bool admissible(const HiddenPath& path, const PathContext& ctx) {
         if (a == c || a == d || b == c || b == d) continue;
         if (dot(c - tip, c - tip) > 0.12 * 0.12) continue;
         const double den = cross(b - a, d - c);
-        if (std::abs(den) < 1e-18) continue;
+        if (std::abs(den) < kParallelCross) continue;
         const double t = cross(c - a, d - c) / den, u = cross(c - a, b - a) / den;
         if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return false;
       }
@@ -305,7 +315,7 @@ std::optional<HiddenPath> bent_arc(const Pair& p, const PathContext& ctx) {
 
 double arc_energy_estimate(int e, int s, const PathContext& ctx) {
   const Pair p(e, s, ctx);
-  if (p.D < 1e-9) return INFINITY;
+  if (p.D < kCoincidentEndpoints) return INFINITY;
   const Vec2 ge = geom_dir(p.E, ctx.opening), gs = geom_dir(p.S, ctx.opening);
   Built b;
   b.geometry = false;
@@ -347,7 +357,7 @@ bool crosses_visible(const HiddenPath& path, const PathContext& ctx) {
   for (size_t i = 1; i + 2 < P.size() && !hit; ++i) {
     const Vec2 a = P[i], b = P[i + 1];
     ctx.strokes->visit_near(
-        0.5 * (a + b), 0.5 * norm(b - a) + 1e-9, [&](core_detail::SegmentRef r) {
+        0.5 * (a + b), 0.5 * norm(b - a) + kNearSlack, [&](core_detail::SegmentRef r) {
           Vec2 x;
           hit = hit || core_detail::segment_contact(a, b, ctx.strokes->a(r), ctx.strokes->b(r),
                                                     &x) == core_detail::Contact::Cross;
@@ -359,7 +369,7 @@ bool crosses_visible(const HiddenPath& path, const PathContext& ctx) {
 std::vector<PathOption> path_options(int e, int s, const PathContext& ctx) {
   std::vector<PathOption> out;
   const Pair p(e, s, ctx);
-  if (p.D < 1e-9) return out;
+  if (p.D < kCoincidentEndpoints) return out;
   const double two_cusps = 2 * ctx.extra_cusp_penalty;
   if (p.E.info.is_t == p.S.info.is_t) {
     auto arc = first_admissible(ctx, [&](double o, double h) { return arc_path(p, o, h); });

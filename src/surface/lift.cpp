@@ -16,16 +16,20 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 using Trip = Eigen::Triplet<double>;
 
-// Cotangent of the corner at a between b and c, over the planar (x, y) geometry; clamped
-// positive so the Laplacian is an M-matrix (maximum principle: h >= 0, |sigma| <= 1).
-constexpr double kMinCot = 1e-2;
-double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-  const double cr = std::abs(ux * vy - uy * vx);
-  const double d = ux * vx + uy * vy;
-  if (cr < 1e-14 * (std::abs(d) + 1e-300)) return 1e-2;
-  return std::max(d / cr, kMinCot);
-}
+// A vertex's lumped area is at least this (normalized frame), so the mass matrix stays
+// invertible at a vertex whose faces all have zero area.
+constexpr double kMinMass = 1e-12;
+// The weak anchor of the base at 0 (times the mass matrix) next to its thin-plate energy:
+// without it the energy leaves a constant base free.
+constexpr double kAnchorWeight = 1e-3;
+// A target's (and a fold pair's shared base's) penalty, relative to the largest diagonal
+// entry of the smoothing system: stiff enough to hold like a constraint.
+constexpr double kPenaltyStiffness = 1e4;
+// An order pair out of order by at most this (normalized frame) counts as in order: the
+// rounds stop there, and a vertex short of its need by no more is not pinned.
+constexpr double kOrderSlack = 1e-4;
+// The need and target of a vertex that no order pair lifts: below any height.
+constexpr double kNoTarget = -1e300;
 
 double planar_area(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
@@ -64,7 +68,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
       w[t.face_edges[f][k]] += 0.5 * c;
     }
   }
-  for (double& x : mass) x = std::max(x, 1e-12);
+  for (double& x : mass) x = std::max(x, kMinMass);
 
   // Sign of the inflation at each fold vertex, per patch: +1 where the patch is the front
   // sheet of the fold (lower sheet index), -1 where it is the back one.
@@ -247,10 +251,10 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
       Minv.setFromTriplets(mi.begin(), mi.end());
       M.setFromTriplets(mm.begin(), mm.end());
     }
-    Q = SpMat(L * Minv * L) + 1e-3 * M;
+    Q = SpMat(L * Minv * L) + kAnchorWeight * M;
     double qmax = 0;
     for (int v = 0; v < nv; ++v) qmax = std::max(qmax, Q.coeff(v, v));
-    rho = 1e4 * qmax;
+    rho = kPenaltyStiffness * qmax;
     // The two sheets of one fold share their base at every site: base is the body's mid-surface,
     // so a body pushed forward moves as a whole instead of being squashed.
     {
@@ -279,22 +283,21 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
   LiftResult r;
   r.mesh = m;
   Eigen::VectorXd base = Eigen::VectorXd::Zero(nv);
-  std::vector<double> target(nv, -1e300);
+  std::vector<double> target(nv, kNoTarget);
   std::vector<bool> active(nv, false);
   Eigen::SimplicialLDLT<SpMat> solver;
   bool analyzed = false;
   auto zof = [&](int v) { return base[v] + u[v]; };
-  const double tol = 1e-4;
   for (r.rounds = 0; r.rounds <= o.max_rounds; ++r.rounds) {
     double worst = 0;
-    std::vector<double> need(nv, -1e300);
+    std::vector<double> need(nv, kNoTarget);
     for (const Order& c : orders) {
       const double viol = zof(c.back) + c.gap - zof(c.front);
       worst = std::max(worst, viol);
       need[c.front] = std::max(need[c.front], zof(c.back) + c.gap - u[c.front]);
     }
     r.max_order_violation = worst;
-    if (worst <= tol || r.rounds == o.max_rounds) break;
+    if (worst <= kOrderSlack || r.rounds == o.max_rounds) break;
     // First rounds activate only the worst violations: lifting them lifts their surroundings
     // smoothly, and a pushed-forward body then clears its neighbours without being pinned
     // to them (pinning everywhere copies the obstacle's kinks into the base); later rounds
@@ -302,7 +305,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     double worst_need = 0;
     for (int v = 0; v < nv; ++v) worst_need = std::max(worst_need, need[v] - base[v]);
     for (int v = 0; v < nv; ++v) {
-      if (need[v] > base[v] + std::max(tol, (r.rounds < 5 ? 0.9 : 0.0) * worst_need))
+      if (need[v] > base[v] + std::max(kOrderSlack, (r.rounds < 5 ? 0.9 : 0.0) * worst_need))
         active[v] = true;
       if (active[v]) target[v] = std::min(cap, std::max(target[v], need[v] + 0.1 * o.gap));
     }
@@ -327,7 +330,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
     for (int v = 0; v < nv; ++v)
       if (active[v] && base[v] > target[v]) {
         active[v] = false;
-        target[v] = -1e300;
+        target[v] = kNoTarget;
       }
   }
   for (int v = 0; v < nv; ++v) r.mesh.vertices[v][2] = zof(v);

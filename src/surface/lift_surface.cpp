@@ -5,19 +5,27 @@
 #include <algorithm>
 #include <cmath>
 
+#include "smoothsketch/tolerances.hpp"
+
 namespace smoothsketch::surface {
 
 namespace {
 // Gauss-Newton stops once a step is below this, squared, relative to the goal's position (a
 // step of 1e-7 in the normalized frame, a ten-thousandth of a pixel in the drawing).
 constexpr double kStepTolerance = 1e-14;
+// A point whose least barycentric coordinate rounds to no further below 0 than this is inside
+// the triangle: the walk stops instead of stepping back and forth across an edge.
+constexpr double kInsideSlack = 1e-12;
+// The height under the slope's sqrt(h) is at least this fraction of the face's largest corner
+// height: the slope stays finite on a fold (h = 0), where sqrt(h)'s derivative is not.
+constexpr double kMinRelativeHeight = 1e-6;
 // Gradients of the barycentric coordinates of triangle f (constant over it).
 std::array<Vec2, 3> bary_gradients(const TriMesh& m, int f) {
   const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
              &c = m.vertices[m.faces[f][2]];
   const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
   const double det = ux * vy - uy * vx;
-  if (std::abs(det) < 1e-300) return {Vec2{0, 0}, Vec2{0, 0}, Vec2{0, 0}};
+  if (std::abs(det) < kNonZero) return {Vec2{0, 0}, Vec2{0, 0}, Vec2{0, 0}};
   const Vec2 g1{vy / det, -vx / det}, g2{-uy / det, ux / det};
   return {Vec2{-g1.x - g2.x, -g1.y - g2.y}, g1, g2};
 }
@@ -201,7 +209,7 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
 
 std::array<double, 3> LiftSurface::barycentric(int f, Vec2 p) const {
   const FaceFrame& fr = frame_[f];
-  if (std::abs(fr.det) < 1e-300) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  if (std::abs(fr.det) < kNonZero) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
   const double px = p.x - fr.ax, py = p.y - fr.ay;
   const double s = (px * fr.vy - py * fr.vx) / fr.det, t = (fr.ux * py - fr.uy * px) / fr.det;
   return {1 - s - t, s, t};
@@ -285,7 +293,7 @@ SurfacePoint LiftSurface::locate(const SurfacePoint& from, Vec2 xy, bool* inside
     int worst = 0;
     for (int i = 1; i < 3; ++i)
       if (b[i] < b[worst]) worst = i;
-    if (b[worst] >= -1e-12) {
+    if (b[worst] >= -kInsideSlack) {
       if (inside) *inside = true;
       return {f, b};
     }
@@ -297,7 +305,7 @@ SurfacePoint LiftSurface::locate(const SurfacePoint& from, Vec2 xy, bool* inside
       const Vec3 &a = mesh_->vertices[mesh_->faces[f][i]], &c = mesh_->vertices[mesh_->faces[f][j]];
       const Vec2 ab{c[0] - a[0], c[1] - a[1]};
       const double t =
-          std::clamp(dot(xy - Vec2{a[0], a[1]}, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+          std::clamp(dot(xy - Vec2{a[0], a[1]}, ab) / std::max(dot(ab, ab), kNonZero), 0.0, 1.0);
       SurfacePoint r{f, {0, 0, 0}};
       r.bary[i] = 1 - t;
       r.bary[j] = t;
@@ -325,7 +333,7 @@ SurfacePoint LiftSurface::at_corner(int face, int corner) const {
 std::array<double, 2> LiftSurface::slope(int face, const Local& l) const {
   const auto& hc = h_.corner[face];
   const double hmax = std::max({hc[0], hc[1], hc[2]});
-  const double sq = std::sqrt(std::max(l.h, 1e-6 * hmax + 1e-300));
+  const double sq = std::sqrt(std::max(l.h, kMinRelativeHeight * hmax + kNonZero));
   return {l.gbase.x + k_ * (l.sigma * l.gh.x / (2 * sq) + l.gsigma.x * sq),
           l.gbase.y + k_ * (l.sigma * l.gh.y / (2 * sq) + l.gsigma.y * sq)};
 }

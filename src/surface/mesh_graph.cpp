@@ -1,12 +1,30 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Edge table and the cut of the embedding along its folds.
+// Edge table, the planar cotangent weight and the cut of the embedding along its folds.
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "smoothsketch/error.hpp"
+#include "smoothsketch/tolerances.hpp"
 #include "surface_steps.hpp"
 
 namespace smoothsketch::surface {
+
+namespace {
+// A corner whose sine is below this fraction of its cosine is degenerate (its cotangent is
+// the clamp's floor).
+constexpr double kDegenerateSine = 1e-14;
+// The least cotangent weight.
+constexpr double kMinCot = 1e-2;
+}  // namespace
+
+double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  const double cr = std::abs(ux * vy - uy * vx);
+  const double d = ux * vx + uy * vy;
+  if (cr < kDegenerateSine * (std::abs(d) + kNonZero)) return kMinCot;
+  return std::max(d / cr, kMinCot);
+}
 
 EdgeTable edge_table(const TriMesh& mesh) {
   // Each undirected edge is kept in the bucket of its smaller end (buckets are a few entries

@@ -17,6 +17,11 @@ struct EdgeTable {
 };
 EdgeTable edge_table(const TriMesh& mesh);
 
+// Cotangent of the corner at a between b and c over the planar (x, y) geometry, clamped
+// positive: a Laplacian of these weights is an M-matrix (maximum principle, no wiggles from
+// obtuse triangles).
+double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c);
+
 // Folds (contour generators) cut the embedding into patches of one facing each.
 struct Patches {
   std::vector<int> face_patch;       // patch of each face

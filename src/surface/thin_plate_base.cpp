@@ -25,23 +25,8 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 using Trip = Eigen::Triplet<double>;
 
-// A corner whose sine is below this fraction of its cosine is degenerate (its cotangent is
-// the clamp's floor).
-constexpr double kDegenerateSine = 1e-14;
-// The least cotangent weight: clamped positive, an M-matrix Laplacian.
-constexpr double kMinCot = 1e-2;
 // A vertex's mass is at least this fraction of the mean: only sliver triangles' is raised.
 constexpr double kMinMassFraction = 1e-3;
-
-// Cotangent of the corner at a between b and c over the planar (x, y) geometry, clamped
-// positive (an M-matrix Laplacian: no wiggles from obtuse triangles).
-double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-  const double cr = std::abs(ux * vy - uy * vx);
-  const double d = ux * vx + uy * vy;
-  if (cr < kDegenerateSine * (std::abs(d) + kNonZero)) return kMinCot;
-  return std::max(d / cr, kMinCot);
-}
 }  // namespace
 
 std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
