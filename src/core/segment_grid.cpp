@@ -113,22 +113,17 @@ Contact segment_contact(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2* point) {
     }
     return Contact::Cross;
   }
-  if (d1 == 0 && on_segment(a0, a1, b0)) {
-    if (point) *point = b0;
-    return Contact::Touch;
-  }
-  if (d2 == 0 && on_segment(a0, a1, b1)) {
-    if (point) *point = b1;
-    return Contact::Touch;
-  }
-  if (d3 == 0 && on_segment(b0, b1, a0)) {
-    if (point) *point = a0;
-    return Contact::Touch;
-  }
-  if (d4 == 0 && on_segment(b0, b1, a1)) {
-    if (point) *point = a1;
-    return Contact::Touch;
-  }
+  // An end of one segment on the other: b's ends on a first, then a's on b.
+  struct EndOn {
+    int side;  // the end's orientation against the other segment
+    Vec2 end, from, to;
+  };
+  for (const EndOn& e :
+       {EndOn{d1, b0, a0, a1}, EndOn{d2, b1, a0, a1}, EndOn{d3, a0, b0, b1}, EndOn{d4, a1, b0, b1}})
+    if (e.side == 0 && on_segment(e.from, e.to, e.end)) {
+      if (point) *point = e.end;
+      return Contact::Touch;
+    }
   return Contact::None;
 }
 
