@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bounds.hpp"
+#include "labeled_drawing_json.hpp"
 #include "smoothsketch/completion_report.hpp"
 #include "smoothsketch/error.hpp"
 
@@ -137,28 +138,18 @@ std::string completion_json(const PreparedSketch& s, const Completion& completio
                             const std::string& name) {
   using nlohmann::json;
   const CompletionAlternative& alt = pick(completion, alternative);
-  auto out = [&](Vec2 w) {
+  auto to_drawing = [&](Vec2 w) {
     const Vec2 p = s.frame.to_screen(w);
-    return json::array({p.x, -p.y});
+    return Vec2{p.x, -p.y};
   };
-  json curves = json::array();
-  for (size_t c = 0; c < alt.labeled.curves.size(); ++c) {
-    const auto& cv = alt.labeled.curves[c];
-    json pts = json::array();
-    for (Vec2 p : cv.points) pts.push_back(out(p));
-    curves.push_back({{"name", "curve" + std::to_string(c)},
-                      {"points", pts},
-                      {"visible", cv.visible},
-                      {"label", cv.label},
-                      {"cusps", cv.cusps},
-                      {"crossings", cv.crossings}});
-  }
-  json j = {{"format", "smoothsketch-completed"},
-            {"version", 1},
-            {"coords", "world-y-up"},
-            {"frame", "drawing units, (x, -y_screen)"},
-            {"curves", curves}};
-  if (!name.empty()) j["name"] = name;
+  auto out = [&](Vec2 w) {
+    const Vec2 p = to_drawing(w);
+    return json::array({p.x, p.y});
+  };
+  json j = core_detail::labeled_drawing_document(alt.labeled, name, to_drawing);
+  j["frame"] = "drawing units, (x, -y_screen)";
+  for (size_t c = 0; c < j["curves"].size(); ++c)
+    j["curves"][c]["name"] = "curve" + std::to_string(c);
   j["alternative"] = alternative;
   j["expect"] = {{"chi", alt.euler_characteristic}, {"components", alt.components}};
   json eps = json::array();

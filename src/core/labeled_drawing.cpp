@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "labeled_drawing_json.hpp"
 #include "smoothsketch/error.hpp"
 
 namespace smoothsketch {
@@ -51,11 +52,16 @@ bool is_labeled_drawing_json(const std::string& text) {
   return i != std::string::npos && text.compare(i, 24, "\"smoothsketch-completed\"") == 0;
 }
 
-std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std::string& name) {
+namespace core_detail {
+json labeled_drawing_document(const LabeledDrawing& drawing, const std::string& name,
+                              const std::function<Vec2(Vec2)>& to_file) {
   json curves = json::array();
   for (const LabeledCurve& c : drawing.curves) {
     json pts = json::array();
-    for (Vec2 p : c.points) pts.push_back({p.x, p.y});
+    for (Vec2 p : c.points) {
+      const Vec2 q = to_file(p);
+      pts.push_back({q.x, q.y});
+    }
     curves.push_back({{"points", pts},
                       {"visible", c.visible},
                       {"label", c.label},
@@ -67,7 +73,12 @@ std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std:
             {"coords", "world-y-up"},
             {"curves", curves}};
   if (!name.empty()) j["name"] = name;
-  return j.dump();
+  return j;
+}
+}  // namespace core_detail
+
+std::string write_labeled_drawing_json(const LabeledDrawing& drawing, const std::string& name) {
+  return core_detail::labeled_drawing_document(drawing, name, [](Vec2 p) { return p; }).dump();
 }
 
 LabeledDrawing closed_strokes_as_labeled_drawing(const std::vector<std::vector<Vec2>>& strokes) {
