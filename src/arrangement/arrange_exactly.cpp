@@ -7,6 +7,7 @@
 #include <string>
 
 #include "exact_segments.hpp"
+#include "not_generic.hpp"
 #include "smoothsketch/arrangement.hpp"
 #include "smoothsketch/error.hpp"
 
@@ -117,7 +118,7 @@ TracedCurves trace_curves(const LabeledDrawing& drawing) {
   TracedCurves tc;
   tc.curves = clean_curves(drawing);
   tc.flat = flatten(tc.curves);
-  tc.arr = arrange_segments(tc.flat.points, tc.flat.segments);
+  tc.arr = arrange_segments(tc.flat.points, tc.flat.segments, tc.frame);
   tc.frame = drawing.frame;
   const std::vector<CleanCurve>& curves = tc.curves;
   const SegmentArrangement& arr = tc.arr;
@@ -146,10 +147,13 @@ TracedCurves trace_curves(const LabeledDrawing& drawing) {
   return tc;
 }
 
-Error error_at(const TracedCurves& tc, int v, const std::string& what,
-               const std::string& hint = {}) {
+Error error_at(const TracedCurves& tc, int v, const std::string& what) {
   const Vec2 p = tc.arr.vertices[v].point;
-  return Error(what + " at " + tc.frame.where(p), tc.origin[v].first, tc.origin[v].second, hint);
+  return Error(what + " at " + tc.frame.where(p), tc.origin[v].first, tc.origin[v].second);
+}
+Error not_generic_at(const TracedCurves& tc, int v, const std::string& what) {
+  return arrangement_detail::not_generic(what, tc.frame, tc.arr.vertices[v].point,
+                                         tc.origin[v].first, tc.origin[v].second);
 }
 
 // Planar vertices: crossings, cusps, one artificial vertex per loop with neither. Returns the
@@ -160,11 +164,8 @@ std::vector<int> add_planar_vertices(const TracedCurves& tc, PlanarArrangement& 
   std::vector<int> planar_of(nv, -1);
   for (int v = 0; v < nv; ++v) {
     const size_t k = tc.passes[v].size();
-    if (k > 2)
-      throw error_at(tc, v, std::to_string(k) + " contour strands meet (triple point)",
-                     "contours must be generic");
-    if (k == 2 && tc.is_cusp[v])
-      throw error_at(tc, v, "a cusp lies on a crossing", "contours must be generic");
+    if (k > 2) throw not_generic_at(tc, v, std::to_string(k) + " contour strands meet");
+    if (k == 2 && tc.is_cusp[v]) throw not_generic_at(tc, v, "a cusp lies on a crossing");
     if (k == 2 || tc.is_cusp[v]) {
       planar_of[v] = static_cast<int>(g.vertices.size());
       g.vertices.push_back({arr.vertices[v].point,
@@ -269,8 +270,8 @@ std::vector<int> add_planar_edges(const TracedCurves& tc, const std::vector<int>
         throw error_at(
             tc, ah.source,
             vis != cur.visible
-                ? "visibility changes at a point that is neither a cusp nor a crossing"
-                : "the label changes at a point that is neither a cusp nor a crossing (R3)");
+                ? arrangement_detail::kVisibilityChange
+                : "the label changes where a contour has neither a cusp nor a crossing (R3)");
       }
       arr_edge[h] = static_cast<int>(g.edges.size());
       cur.polyline.push_back(arr.vertices[ah.target].point);
@@ -336,10 +337,7 @@ PlanarArrangement arrange_exactly(const LabeledDrawing& drawing) {
   const std::vector<int> arr_edge = add_planar_edges(tc, planar_of, piece_attributes(tc), g);
   add_faces_and_stars(tc, planar_of, arr_edge, g);
   // Sheet counts (R0): n(left) = n(right) + 2, outside 0.
-  if (!assign_sheet_counts(g))
-    throw Error(
-        "the sheet counts of the regions are inconsistent: the labeling/orientation is "
-        "inconsistent");
+  if (!assign_sheet_counts(g)) throw Error(arrangement_detail::kInconsistentSheetCounts);
   return g;
 }
 

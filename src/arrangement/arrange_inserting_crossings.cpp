@@ -7,6 +7,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "not_generic.hpp"
 #include "polygon.hpp"
 #include "segment_crossings.hpp"
 #include "smoothsketch/arrangement.hpp"
@@ -61,7 +62,7 @@ LabeledDrawing with_crossings(const LabeledDrawing& in, double min_sine) {
       std::sort(cs.begin(), cs.end(), [](auto& a, auto& b) { return a.first < b.first; });
       for (auto& [t, p] : cs) {
         if (p == dst.points.back())
-          throw Error("two crossings coincide at " + in.frame.where(p) + " (not generic)");
+          throw arrangement_detail::not_generic("two crossings coincide", in.frame, p);
         dst.points.push_back(p);
         dst.visible.push_back(src.visible[i]);
       }
@@ -105,8 +106,8 @@ VertexIndex find_vertices(LabeledDrawing& d, PlanarArrangement& g) {
   for (auto& [key, list] : where) {
     if (list.size() < 2) continue;
     if (list.size() > 2)
-      throw Error("three contour strands meet at " + d.frame.where({key.first, key.second}) +
-                  " (a triple point is not generic)");
+      throw arrangement_detail::not_generic(std::to_string(list.size()) + " contour strands meet",
+                                            d.frame, {key.first, key.second});
     crossings.push_back(list);
   }
   std::sort(crossings.begin(), crossings.end(),
@@ -125,8 +126,8 @@ VertexIndex find_vertices(LabeledDrawing& d, PlanarArrangement& g) {
   for (int c = 0; c < nc; ++c)
     for (int k : d.curves[c].cusps) {
       if (V.at(c, k) >= 0)
-        throw Error("a cusp lies on a crossing at " + d.frame.where(d.curves[c].points[k]) +
-                    " (not generic)");
+        throw arrangement_detail::not_generic("a cusp lies on a crossing", d.frame,
+                                              d.curves[c].points[k], c, k);
       add(c, k, PlanarVertex::Kind::Cusp);
     }
   for (int c = 0; c < nc; ++c) {
@@ -167,8 +168,8 @@ void find_edges(ArrangedDrawing& out, VertexIndex& V) {
       e.polyline.push_back(curve.points[begin]);
       for (int i = begin;; i = (i + 1) % n) {
         if (curve.visible[i] != e.visible)
-          throw Error("a contour changes visibility at " + d.frame.where(curve.points[i]) +
-                          ", which is neither a cusp nor a crossing",
+          throw Error(std::string(arrangement_detail::kVisibilityChange) + " at " +
+                          d.frame.where(curve.points[i]),
                       c, i);
         e.polyline.push_back(curve.points[(i + 1) % n]);
         if ((i + 1) % n == end) break;
@@ -284,9 +285,7 @@ ArrangedDrawing arrange_inserting_crossings(const LabeledDrawing& in, double min
   find_edges(out, V);
   find_faces(out.arrangement);
   if (!assign_sheet_counts(out.arrangement))
-    throw Error(
-        "sheet counts of the completed drawing are inconsistent (the curves are not closed or not "
-        "generic)");
+    throw Error(arrangement_detail::kInconsistentSheetCounts);
   return out;
 }
 

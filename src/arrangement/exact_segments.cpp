@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The only translation unit that includes CGAL's arrangement headers.
 #include "exact_segments.hpp"
+#include "not_generic.hpp"
 
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
@@ -29,7 +30,8 @@ struct PairHash {
 }  // namespace
 
 SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
-                                    const std::vector<std::array<int, 2>>& segments) {
+                                    const std::vector<std::array<int, 2>>& segments,
+                                    const Frame& frame) {
   std::vector<Point> exact;
   exact.reserve(points.size());
   for (Vec2 p : points) exact.emplace_back(p.x, p.y);
@@ -55,11 +57,10 @@ SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
   out.halfedges.resize(hid.size());
   for (auto h = arr.halfedges_begin(); h != arr.halfedges_end(); ++h) {
     const auto& data = h->curve().data();
-    if (data.size() != 1) {
-      auto it = data.begin();
-      const int a = *it++, b = *it;
-      throw Error("contour segments " + std::to_string(a) + " and " + std::to_string(b) +
-                  " overlap; contours must cross transversally");
+    if (data.size() != 1) {  // two input segments along this edge: they overlap there
+      const Vec2 s = out.vertices[vid[&*h->source()]].point,
+                 t = out.vertices[vid[&*h->target()]].point;
+      throw not_generic("two contours overlap", frame, 0.5 * (s + t));
     }
     ArrHalfedge& o = out.halfedges[hid[&*h]];
     o.source = vid[&*h->source()];

@@ -36,8 +36,9 @@ struct SegmentArrangement {
 };
 
 // Segments are pairs of point indices, directed; they must not overlap (throws
-// smoothsketch::Error naming the two segments otherwise).
+// smoothsketch::Error saying where, in `frame`'s drawing coordinates, otherwise).
 SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
-                                    const std::vector<std::array<int, 2>>& segments);
+                                    const std::vector<std::array<int, 2>>& segments,
+                                    const Frame& frame);
 
 }  // namespace smoothsketch::arrangement_detail

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "segment_crossings.hpp"
 #include "bounds.hpp"
+#include "not_generic.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,8 +81,7 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
               const double rr = dot(r, r);
               const double a = dot(q - p, r) / rr, b = dot(q2 - p, r) / rr;
               if (std::max(a, b) > 0 && std::min(a, b) < 1)
-                throw Error("two contours overlap near " + frame.where(p) +
-                            " (the completed drawing is not generic)");
+                throw not_generic("two contours overlap", frame, p);
             }
             continue;
           }
@@ -94,11 +94,9 @@ std::vector<SegmentCrossing> find_crossings(const std::vector<std::vector<Vec2>>
             continue;  // counted in its own cell
           if (t < kInteriorMargin || t > 1 - kInteriorMargin || w < kInteriorMargin ||
               w > 1 - kInteriorMargin)
-            throw Error("a contour touches another one at " + frame.where(x) +
-                        " without crossing it (not generic)");
+            throw not_generic("a contour touches another one without crossing it", frame, x);
           if (den * den < min_sine * min_sine * dot(r, r) * dot(s, s))
-            throw Error("two contours cross at a grazing angle at " + frame.where(x) +
-                        " (not transverse)");
+            throw not_generic("two contours cross at a grazing angle", frame, x);
           out.push_back({segs[i].curve, segs[i].seg, segs[j].curve, segs[j].seg, t, w, x});
         }
     }
