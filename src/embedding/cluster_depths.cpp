@@ -90,8 +90,9 @@ double sweep_stack(int s, const Stacks& sk, const Links& lk, const EmbeddingOpti
   // Coordinate q = -1: the base (every cluster of the stack); q >= 0: the gap after rank q
   // (clusters of rank > q move by minus its change).
   for (int q = -1; q + 1 < static_cast<int>(st.size()); ++q) {
-    auto moves = [&](int c) {
-      return stack_of[c] == s && rank[c] > q ? (q < 0 ? 1.0 : -1.0) : 0.0;
+    // (Through sk, not the bindings: clang 14 cannot capture a structured binding.)
+    auto moves = [&sk, s, q](int c) {
+      return sk.stack_of[c] == s && sk.rank[c] > q ? (q < 0 ? 1.0 : -1.0) : 0.0;
     };
     double A = 0, B = 0;  // d/dx of the springs: A (x - x0) + B at x0
     for (int id : stack_links[s]) {
