@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The only translation unit that includes CGAL's arrangement headers.
 #include "exact_segments.hpp"
+#include "not_generic.hpp"
 
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
@@ -49,19 +50,18 @@ HandleIds number_handles(const Arr& arr, SegmentArrangement& out) {
 }
 
 // Each half-edge's ends, twin, next, face and input segment, and whether it runs along the
-// segment; refused where two segments overlap.
+// segment; refused where two segments overlap (said in `frame`'s drawing coordinates).
 void copy_halfedges(const Arr& arr, const std::vector<Point>& exact,
-                    const std::vector<std::array<int, 2>>& segments, HandleIds& ids,
-                    SegmentArrangement& out) {
+                    const std::vector<std::array<int, 2>>& segments, const Frame& frame,
+                    HandleIds& ids, SegmentArrangement& out) {
   auto& [vid, hid, fid] = ids;
   out.halfedges.resize(hid.size());
   for (auto h = arr.halfedges_begin(); h != arr.halfedges_end(); ++h) {
     const auto& data = h->curve().data();
-    if (data.size() != 1) {
-      auto it = data.begin();
-      const int a = *it++, b = *it;
-      throw Error("contour segments " + std::to_string(a) + " and " + std::to_string(b) +
-                  " overlap; contours must cross transversally");
+    if (data.size() != 1) {  // two input segments along this edge: they overlap there
+      const Vec2 s = out.vertices[vid[&*h->source()]].point,
+                 t = out.vertices[vid[&*h->target()]].point;
+      throw not_generic("two contours overlap", frame, 0.5 * (s + t));
     }
     ArrHalfedge& o = out.halfedges[hid[&*h]];
     o.source = vid[&*h->source()];
@@ -134,7 +134,8 @@ void chain_segment_pieces(const std::vector<std::array<int, 2>>& segments,
 }  // namespace
 
 SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
-                                    const std::vector<std::array<int, 2>>& segments) {
+                                    const std::vector<std::array<int, 2>>& segments,
+                                    const Frame& frame) {
   std::vector<Point> exact;
   exact.reserve(points.size());
   for (Vec2 p : points) exact.emplace_back(p.x, p.y);
@@ -148,7 +149,7 @@ SegmentArrangement arrange_segments(const std::vector<Vec2>& points,
 
   SegmentArrangement out;
   HandleIds ids = number_handles(arr, out);
-  copy_halfedges(arr, exact, segments, ids, out);
+  copy_halfedges(arr, exact, segments, frame, ids, out);
   copy_incidences(arr, ids, out);
   match_input_points(points, out);
   chain_segment_pieces(segments, out);
