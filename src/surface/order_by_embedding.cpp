@@ -12,7 +12,6 @@
 // with alpha = 1 everywhere, when every pair ends in order.
 #include <algorithm>
 #include <cmath>
-#include <ranges>
 #include <unordered_map>
 
 #include "lift_cusp_lips.hpp"
@@ -195,9 +194,9 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
       for (Order& c : continuous)
         c.gap = continuous_pair_gap(u[c.front], u[c.back], gap, c.two_folds);
       std::vector<PairBound> relaxed = bounds_of(continuous, true);
-      const bool differ =
-          std::ranges::any_of(std::views::iota(size_t{0}, bounds.size()),
-                              [&](size_t i) { return relaxed[i].min_diff != bounds[i].min_diff; });
+      const bool differ = !std::equal(
+          relaxed.begin(), relaxed.end(), bounds.begin(), bounds.end(),
+          [](const PairBound& a, const PairBound& b) { return a.min_diff == b.min_diff; });
       if (differ && span(smooth) > span(base)) {
         std::vector<double> again = thin_plate_base(m, t, base, relaxed, to);
         if (span(smooth) > kBaseSpanLever * span(again)) {

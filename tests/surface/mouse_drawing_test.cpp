@@ -29,10 +29,13 @@ Meshed mesh_of(const std::string& name) {
       run_pipeline(read_sketch_file(std::string(SMOOTHSKETCH_TEST_DATA) + "/real/" + name), o)};
   double zlo = 1e300, zhi = -1e300, xlo = 1e300, xhi = -1e300;
   for (const Vec3& v : m.r.mesh.vertices) {
-    zlo = std::min(zlo, v[2]), zhi = std::max(zhi, v[2]);
-    xlo = std::min(xlo, v[0]), xhi = std::max(xhi, v[0]);
+    zlo = std::min(zlo, v[2]);
+    zhi = std::max(zhi, v[2]);
+    xlo = std::min(xlo, v[0]);
+    xhi = std::max(xhi, v[0]);
   }
-  m.depth = zhi - zlo, m.width = xhi - xlo;
+  m.depth = zhi - zlo;
+  m.width = xhi - xlo;
   const surface::EdgeTable edges = surface::edge_table(m.r.mesh);
   for (const auto& f : edges.edge_faces)
     m.worst = std::max(m.worst, fixtures::face_angle(m.r.mesh, f[0], f[1]));
