@@ -118,8 +118,8 @@ TracedCurves trace_curves(const LabeledDrawing& drawing) {
   TracedCurves tc;
   tc.curves = clean_curves(drawing);
   tc.flat = flatten(tc.curves);
-  tc.arr = arrange_segments(tc.flat.points, tc.flat.segments, tc.frame);
   tc.frame = drawing.frame;
+  tc.arr = arrange_segments(tc.flat.points, tc.flat.segments, tc.frame);
   const std::vector<CleanCurve>& curves = tc.curves;
   const SegmentArrangement& arr = tc.arr;
   const std::vector<int>& offset = tc.flat.offset;

@@ -3,8 +3,6 @@
 // edited by hand), checked by the completion's own rules, then the stages after completion.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <regex>
 
 #include "smoothsketch/error.hpp"
 #include "stage_clock.hpp"
@@ -34,20 +32,12 @@ void check_structure(const LabeledDrawing& d) {
       const int next = (i + 1) % n;
       if (k.points[i] != k.points[next]) continue;
       // Input points are y up; the place is said in the drawing's own frame (y down).
-      char place[96];
-      std::snprintf(place, sizeof place, "(%.1f, %.1f)", k.points[i].x, -k.points[i].y);
+      const std::string place = point_text({k.points[i].x, -k.points[i].y});
       throw Error(where("has a zero-length segment: points " + std::to_string(i) + " and " +
                         std::to_string(next) + " are both at " + place),
                   -1, i, "move one of the two points, or drop the repeated one");
     }
   }
-}
-
-std::string at_screen(const Frame& f, Vec2 world) {
-  const Vec2 s = f.to_screen(world);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", s.x, s.y);
-  return buf;
 }
 
 // The curve with a hidden segment nearest to `p` (the hidden contours are what gets edited),
@@ -71,18 +61,27 @@ int curve_near(const LabeledDrawing& d, Vec2 p) {
   return best;
 }
 
-[[noreturn]] void refuse(const LabeledDrawing& d, const Frame& f, std::string why, Vec2 where) {
-  // The labeling states places in the normalized frame: say the one place in the drawing's.
-  why = std::regex_replace(why, std::regex(R"( (at|near) \([^)]*\))"), "");
+constexpr const char* kKeepInside =
+    "keep each hidden contour inside the shape, behind the strokes it passes under, and "
+    "crossing other contours at an angle";
+
+// An inconsistent labeling: said at the curve with a hidden contour nearest to its place.
+[[noreturn]] void refuse(const LabeledDrawing& d, const std::string& why, Vec2 where) {
   const bool placed = std::isfinite(where.x) && std::isfinite(where.y);
   const int curve = placed ? curve_near(d, where) : -1;
   std::string what =
       curve >= 0 ? "the hidden contour of curve " + std::to_string(curve) : "the completed drawing";
-  if (placed) what += " near " + at_screen(f, where);
-  throw NotCompletableError(
-      what + " cannot be labeled: " + why, -1, -1,
-      "keep each hidden contour inside the shape, behind the strokes it passes under, and "
-      "crossing other contours at an angle");
+  if (placed) what += " near " + d.frame.where(where);
+  throw NotCompletableError(what + " cannot be labeled: " + why, -1, -1, kKeepInside);
+}
+
+// A drawing the labeling refused as not generic: its curve, point, place and hint, as stated
+// (its stroke is the curve, not a stroke of the drawing as drawn).
+[[noreturn]] void refuse(const Error& e) {
+  const std::string what =
+      e.stroke() >= 0 ? "curve " + std::to_string(e.stroke()) : "the completed drawing";
+  throw NotCompletableError(what + " cannot be labeled: " + e.message(), -1, e.point(),
+                            e.hint().empty() ? kKeepInside : e.hint());
 }
 
 // The visible runs of the labeled curves: the drawing as used, for the report and the fit.
@@ -154,6 +153,7 @@ PipelineResult run_pipeline_completed(const LabeledDrawing& completed,
     check_structure(completed);
     const Frame frame = fit_frame(as_sketch);
     LabeledDrawing world = completed;
+    world.frame = frame;  // the labeling's messages say places in the drawing's coordinates
     for (std::size_t c = 0; c < world.curves.size(); ++c)
       for (std::size_t i = 0; i < world.curves[c].points.size(); ++i)
         world.curves[c].points[i] = frame.to_world(as_sketch.strokes[c].points[i]);
@@ -163,9 +163,9 @@ PipelineResult run_pipeline_completed(const LabeledDrawing& completed,
     } catch (const LimitError&) {
       throw;
     } catch (const Error& e) {
-      refuse(world, frame, e.message(), {NAN, NAN});
+      refuse(e);
     }
-    if (!labeling.consistent) refuse(world, frame, labeling.reason, labeling.where);
+    if (!labeling.consistent) refuse(world, labeling.reason, labeling.where);
     r.labeled = std::move(labeling.drawing);
     r.prepared = visible_strokes(r.labeled, frame);
   });

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -114,9 +115,33 @@ TEST(PipelineCompleted, AHiddenArcDraggedAcrossTheOutlineIsRefusedNamingTheCurve
     FAIL() << "a hidden contour outside the shape was accepted";
   } catch (const NotCompletableError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("hidden contour of curve 0"), std::string::npos) << m;
-    EXPECT_NE(m.find(" near ("), std::string::npos) << m;
+    EXPECT_NE(m.find("hidden contour of curve 0 near ("), std::string::npos) << m;
     EXPECT_NE(m.find("sheets"), std::string::npos) << m;
+    // The place is in the drawing's coordinates (y down): by the dragged run, not in the
+    // normalized frame the labeling works in.
+    const Vec2 cusp = across.curves[0].points[kHiddenCusp];
+    double x = NAN, y = NAN;
+    ASSERT_EQ(std::sscanf(m.c_str() + m.find(" near (") + 7, "%lf, %lf", &x, &y), 2) << m;
+    EXPECT_LT(norm(Vec2{x, y} - Vec2{cusp.x, -cusp.y}), 0.5) << m;
+    EXPECT_NE(std::string(e.hint()).find("inside the shape"), std::string::npos);
+  }
+}
+
+TEST(PipelineCompleted, ANonGenericDrawingIsRefusedNamingTheCurveThePointAndThePlace) {
+  LabeledDrawing d = read_labeled_drawing_json(text_of("completed/bean.json"));
+  // The bean's outline crosses its hidden run at point 0, the T point at (0, 1), y up.
+  ASSERT_EQ(d.curves[0].crossings.front(), 0);
+  d.curves[0].cusps.push_back(0);
+  try {
+    run_pipeline_completed(d, slow_ok());
+    FAIL() << "a cusp on a crossing was accepted";
+  } catch (const NotCompletableError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("curve 0 cannot be labeled: a cusp lies on a crossing at (0, -1)"),
+              std::string::npos)
+        << m;
+    EXPECT_EQ(e.point(), 0);
+    EXPECT_NE(e.hint().find("contours must be generic"), std::string::npos) << m;
   }
 }
 

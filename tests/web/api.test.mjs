@@ -342,6 +342,17 @@ test('a completed drawing with a zero-length segment is invalid input naming the
   assert.match(assertJsonError(await post('/api/mesh?fit=none', JSON.stringify(few)), [400], 'invalid_input').message, /curve 0 has fewer than 3 points/);
 });
 
+// A completed drawing that is not generic (a cusp put on a crossing) is refused naming the curve,
+// the point and the place in the drawing's coordinates (y down), with the generic-ness hint.
+test('a non-generic completed drawing is refused naming the curve, the point and the place', async () => {
+  const d = JSON.parse(readFileSync(join(repo, 'tests', 'data', 'completed', 'bean.json'), 'utf8'));
+  d.curves[0].cusps.push(0); // point 0, at (0, 1) y up, is where the outline crosses the hidden run
+  const e = assertJsonError(await post('/api/mesh?fit=none', JSON.stringify(d)), [422], 'not_completable');
+  assert.match(e.message, /curve 0 cannot be labeled: a cusp lies on a crossing at \(0, -1\)/);
+  assert.equal(e.point, 0);
+  assert.match(e.hint, /contours must be generic/);
+});
+
 test('a newer request from the same page cancels the older one (409 superseded)', async () => {
   const body = example('torus_front');
   const first = post('/api/mesh?session=apitest&seq=1', body);
