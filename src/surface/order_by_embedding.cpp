@@ -125,6 +125,170 @@ void smooth_base_keeping_order(std::vector<double>& base, const std::vector<doub
     push_apart(base, u, orders, 2);
   }
 }
+
+// Consecutive vertices of each site's stack, front first, where the embedding's depths
+// part them.
+std::vector<Order> site_orders(const Embedding& e, const std::vector<double>& base,
+                               const std::vector<double>& u, const std::vector<bool>& on_fold,
+                               double gap) {
+  const int nv = static_cast<int>(base.size());
+  std::vector<Order> orders;
+  std::unordered_map<int, std::vector<int>> by_site;
+  for (int v = 0; v < nv; ++v)
+    if (static_cast<size_t>(v) < e.vertex_site.size() && e.vertex_site[v] >= 0)
+      by_site[e.vertex_site[v]].push_back(v);
+  for (auto& [site, vs] : by_site) {
+    if (vs.size() < 2) continue;
+    std::sort(vs.begin(), vs.end(), [&](int a, int b) { return base[a] > base[b]; });
+    for (size_t i = 0; i + 1 < vs.size(); ++i) {
+      if (base[vs[i]] - base[vs[i + 1]] <= 0) continue;  // the embedding put them together
+      orders.push_back({vs[i], vs[i + 1], pair_gap(u[vs[i]], u[vs[i + 1]], gap),
+                        on_fold[vs[i]] && on_fold[vs[i + 1]]});
+    }
+  }
+  return orders;
+}
+
+std::vector<std::vector<int>> vertex_neighbours(int nv, const EdgeTable& t) {
+  std::vector<std::vector<int>> nbr(nv);
+  for (const auto& ed : t.edges) {
+    nbr[ed[0]].push_back(ed[1]);
+    nbr[ed[1]].push_back(ed[0]);
+  }
+  return nbr;
+}
+
+std::vector<PairBound> bounds_of(const std::vector<Order>& pairs, const std::vector<double>& u,
+                                 bool relaxed) {
+  std::vector<PairBound> b;
+  b.reserve(pairs.size());
+  for (const Order& c : pairs) b.push_back({c.front, c.back, base_bound(c, u, relaxed)});
+  return b;
+}
+
+// The stacks' bounds again, continuous where the inflation decides the order (see
+// kBaseSpanLever): kept where the first base has been tilted about stiff pairs. A base
+// within the embedding's own depths has not been (every tilted one spans 1.6x or more).
+void prefer_continuous_bounds(const TriMesh& m, const EdgeTable& t, const std::vector<double>& base,
+                              const std::vector<double>& u, double gap,
+                              const ThinPlateBaseOptions& to, std::vector<double>& smooth,
+                              std::vector<PairBound>& bounds, std::vector<Order>& orders) {
+  std::vector<Order> continuous = orders;
+  for (Order& c : continuous) c.gap = continuous_pair_gap(u[c.front], u[c.back], gap, c.two_folds);
+  std::vector<PairBound> relaxed = bounds_of(continuous, u, true);
+  const bool differ =
+      std::ranges::any_of(std::views::iota(size_t{0}, bounds.size()),
+                          [&](size_t i) { return relaxed[i].min_diff != bounds[i].min_diff; });
+  if (differ && span(smooth) > span(base)) {
+    std::vector<double> again = thin_plate_base(m, t, base, relaxed, to);
+    if (span(smooth) > kBaseSpanLever * span(again)) {
+      smooth.swap(again);
+      bounds.swap(relaxed);
+      orders.swap(continuous);
+    }
+  }
+}
+
+// Next to cusps the lip's two folds apart in depth as the cusp's model has them, where
+// the smooth base leaves them closer; kept only if every stack still comes out in order
+// (the extra bounds take active-set rounds from the stacks' own).
+void add_cusp_lips(const Embedding& e, const EdgeTable& t, const Patches& patches,
+                   const std::vector<double>& base, const std::vector<double>& u,
+                   const std::vector<Order>& orders, const ThinPlateBaseOptions& to,
+                   std::vector<double>& smooth, std::vector<PairBound>& bounds) {
+  CuspLipOptions lo;
+  lo.scale = 0;
+  for (double x : u) lo.scale = std::max(lo.scale, std::abs(x));
+  const std::vector<PairBound> lips = cusp_lip_bounds(e, t, patches, lo);
+  bool short_lip = false;
+  for (const PairBound& b : lips)
+    short_lip = short_lip || smooth[b.front] - smooth[b.back] < b.min_diff;
+  if (short_lip) {
+    bounds.insert(bounds.end(), lips.begin(), lips.end());
+    std::vector<double> with_lips = thin_plate_base(e.mesh, t, base, bounds, to);
+    // A lip's depth is local (see kLipLever).
+    double deepest = 0, moved = 0;
+    for (const PairBound& b : lips) deepest = std::max(deepest, b.min_diff);
+    for (size_t v = 0; v < smooth.size(); ++v)
+      moved = std::max(moved, std::abs(with_lips[v] - smooth[v]));
+    if (moved <= kLipLever * deepest && push_apart(with_lips, u, orders, 400))
+      smooth.swap(with_lips);
+  }
+}
+
+// The thin-plate base under the stacks' order (and the cusp lips'); `orders` become the
+// continuous ones where their bounds are kept.
+std::vector<double> thin_plate_keeping_order(const Embedding& e, const EdgeTable& t,
+                                             const Patches& patches,
+                                             const std::vector<double>& base,
+                                             const std::vector<double>& u,
+                                             std::vector<Order>& orders, double gap,
+                                             const EmbeddingOrderOptions& o) {
+  // On z = base + u: base[front] - base[back] >= gap + u[back] - u[front]; aimed a little
+  // past, so a round limit's residual rarely needs the push-apart below.
+  ThinPlateBaseOptions to;
+  to.pull_length = o.pull_length;
+  to.max_rounds = o.thin_plate_rounds;
+  to.margin = 0.02 * gap;
+  std::vector<PairBound> bounds = bounds_of(orders, u, false);
+  std::vector<double> smooth = thin_plate_base(e.mesh, t, base, bounds, to);
+  prefer_continuous_bounds(e.mesh, t, base, u, gap, to, smooth, bounds, orders);
+  add_cusp_lips(e, t, patches, base, u, orders, to, smooth, bounds);
+  return smooth;
+}
+
+// Spreads each reduction smoothly to the neighbours (only ever lowering alpha), so the
+// flattened spot blends into the round surface instead of forming a pit.
+void spread_reductions(std::vector<double>& alpha, const std::vector<std::vector<int>>& nbr) {
+  const int nv = static_cast<int>(alpha.size());
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<double> next = alpha;
+    for (int v = 0; v < nv; ++v) {
+      if (nbr[v].empty()) continue;
+      double mean = 0;
+      for (int w : nbr[v]) mean += alpha[w];
+      mean /= static_cast<double>(nbr[v].size());
+      next[v] = std::min(alpha[v], 0.5 * (alpha[v] + mean));
+    }
+    alpha.swap(next);
+  }
+}
+
+// Rounds scaling the inflation down at out-of-order pairs; true when a round finds every
+// pair in order. `rounds` counts the rounds that lowered alpha.
+bool lower_inflation(std::vector<double>& alpha, const std::vector<double>& base,
+                     const std::vector<double>& u, const std::vector<Order>& orders,
+                     const std::vector<std::vector<int>>& nbr, int max_rounds, int& rounds) {
+  auto z = [&](int v) { return base[v] + alpha[v] * u[v]; };
+  bool clean = false;
+  for (; rounds < max_rounds && !clean; ++rounds) {
+    clean = true;
+    for (const Order& c : orders) {
+      if (z(c.back) + c.gap <= z(c.front)) continue;
+      clean = false;
+      // Scale both inflation terms by the factor that just restores the order.
+      const double d = alpha[c.back] * u[c.back] - alpha[c.front] * u[c.front];
+      const double room = base[c.front] - base[c.back] - c.gap;  // >= 0 by the gap choice
+      const double s = d > 0 ? std::clamp(room / d, 0.0, 1.0) * 0.95 : 0.0;
+      alpha[c.front] *= s;
+      alpha[c.back] *= s;
+    }
+    if (clean) break;
+    spread_reductions(alpha, nbr);
+  }
+  return clean;
+}
+
+// Last resort, still an embedding: the plain (scaled) embedding depths.
+void drop_inflation_out_of_order(std::vector<double>& alpha, const std::vector<double>& base,
+                                 const std::vector<double>& u, const std::vector<Order>& orders) {
+  auto z = [&](int v) { return base[v] + alpha[v] * u[v]; };
+  for (const Order& c : orders)
+    if (z(c.back) + c.gap > z(c.front)) alpha[c.front] = alpha[c.back] = 0;
+  bool ok = true;
+  for (const Order& c : orders) ok = ok && z(c.back) < z(c.front);
+  if (!ok) std::fill(alpha.begin(), alpha.end(), 0.0);
+}
 }  // namespace
 
 LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const LiftResult& lift,
@@ -146,90 +310,17 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
   const std::vector<double>& u = lift.height;
 
   const Patches patches = fold_patches(e, t);
-  const std::vector<bool>& on_fold = patches.vertex_on_fold;
-  std::vector<Order> orders;
-  {
-    std::unordered_map<int, std::vector<int>> by_site;
-    for (int v = 0; v < nv; ++v)
-      if (static_cast<size_t>(v) < e.vertex_site.size() && e.vertex_site[v] >= 0)
-        by_site[e.vertex_site[v]].push_back(v);
-    for (auto& [site, vs] : by_site) {
-      if (vs.size() < 2) continue;
-      std::sort(vs.begin(), vs.end(), [&](int a, int b) { return base[a] > base[b]; });
-      for (size_t i = 0; i + 1 < vs.size(); ++i) {
-        if (base[vs[i]] - base[vs[i + 1]] <= 0) continue;  // the embedding put them together
-        orders.push_back({vs[i], vs[i + 1], pair_gap(u[vs[i]], u[vs[i + 1]], gap),
-                          on_fold[vs[i]] && on_fold[vs[i + 1]]});
-      }
-    }
-  }
-  std::vector<std::vector<int>> nbr(nv);
-  for (const auto& ed : t.edges) {
-    nbr[ed[0]].push_back(ed[1]);
-    nbr[ed[1]].push_back(ed[0]);
-  }
+  std::vector<Order> orders = site_orders(e, base, u, patches.vertex_on_fold, gap);
+  const std::vector<std::vector<int>> nbr = vertex_neighbours(nv, t);
   LiftResult r = lift;
   r.rounds = 0;
   bool clean = false;
   if (o.thin_plate || o.smoothing_iterations > 0) {
     std::vector<double> smooth = base;
-    if (o.thin_plate) {
-      // On z = base + u: base[front] - base[back] >= gap + u[back] - u[front]; aimed a little
-      // past, so a round limit's residual rarely needs the push-apart below.
-      ThinPlateBaseOptions to;
-      to.pull_length = o.pull_length;
-      to.max_rounds = o.thin_plate_rounds;
-      to.margin = 0.02 * gap;
-      auto bounds_of = [&](const std::vector<Order>& pairs, bool relaxed) {
-        std::vector<PairBound> b;
-        b.reserve(pairs.size());
-        for (const Order& c : pairs) b.push_back({c.front, c.back, base_bound(c, u, relaxed)});
-        return b;
-      };
-      std::vector<PairBound> bounds = bounds_of(orders, false);
-      smooth = thin_plate_base(m, t, base, bounds, to);
-      // The stacks' bounds again, continuous where the inflation decides the order (see
-      // kBaseSpanLever): kept where the first base has been tilted about stiff pairs. A base
-      // within the embedding's own depths has not been (every tilted one spans 1.6x or more).
-      std::vector<Order> continuous = orders;
-      for (Order& c : continuous)
-        c.gap = continuous_pair_gap(u[c.front], u[c.back], gap, c.two_folds);
-      std::vector<PairBound> relaxed = bounds_of(continuous, true);
-      const bool differ =
-          std::ranges::any_of(std::views::iota(size_t{0}, bounds.size()),
-                              [&](size_t i) { return relaxed[i].min_diff != bounds[i].min_diff; });
-      if (differ && span(smooth) > span(base)) {
-        std::vector<double> again = thin_plate_base(m, t, base, relaxed, to);
-        if (span(smooth) > kBaseSpanLever * span(again)) {
-          smooth.swap(again);
-          bounds.swap(relaxed);
-          orders.swap(continuous);
-        }
-      }
-      // Next to cusps the lip's two folds apart in depth as the cusp's model has them, where
-      // the smooth base leaves them closer; kept only if every stack still comes out in order
-      // (the extra bounds take active-set rounds from the stacks' own).
-      CuspLipOptions lo;
-      lo.scale = 0;
-      for (double x : u) lo.scale = std::max(lo.scale, std::abs(x));
-      const std::vector<PairBound> lips = cusp_lip_bounds(e, t, patches, lo);
-      bool short_lip = false;
-      for (const PairBound& b : lips)
-        short_lip = short_lip || smooth[b.front] - smooth[b.back] < b.min_diff;
-      if (short_lip) {
-        bounds.insert(bounds.end(), lips.begin(), lips.end());
-        std::vector<double> with_lips = thin_plate_base(m, t, base, bounds, to);
-        // A lip's depth is local (see kLipLever).
-        double deepest = 0, moved = 0;
-        for (const PairBound& b : lips) deepest = std::max(deepest, b.min_diff);
-        for (size_t v = 0; v < smooth.size(); ++v)
-          moved = std::max(moved, std::abs(with_lips[v] - smooth[v]));
-        if (moved <= kLipLever * deepest && push_apart(with_lips, u, orders, 400))
-          smooth.swap(with_lips);
-      }
-    } else {
+    if (o.thin_plate)
+      smooth = thin_plate_keeping_order(e, t, patches, base, u, orders, gap, o);
+    else
       smooth_base_keeping_order(smooth, u, nbr, orders, o.smoothing_iterations);
-    }
     clean = push_apart(smooth, u, orders, 400);
     if (clean) base.swap(smooth);  // full inflation everywhere (alpha = 1)
   }
@@ -238,41 +329,9 @@ LiftResult lift_by_embedding_order(const Embedding& e, const EdgeTable& t, const
   if (!clean)
     for (Order& c : orders)
       c.gap = std::min(c.gap, 0.5 * std::max(0.0, base[c.front] - base[c.back]));
+  if (!clean) clean = lower_inflation(alpha, base, u, orders, nbr, max_rounds, r.rounds);
+  if (!clean) drop_inflation_out_of_order(alpha, base, u, orders);
   auto z = [&](int v) { return base[v] + alpha[v] * u[v]; };
-  for (; r.rounds < max_rounds && !clean; ++r.rounds) {
-    clean = true;
-    for (const Order& c : orders) {
-      if (z(c.back) + c.gap <= z(c.front)) continue;
-      clean = false;
-      // Scale both inflation terms by the factor that just restores the order.
-      const double d = alpha[c.back] * u[c.back] - alpha[c.front] * u[c.front];
-      const double room = base[c.front] - base[c.back] - c.gap;  // >= 0 by the gap choice
-      const double s = d > 0 ? std::clamp(room / d, 0.0, 1.0) * 0.95 : 0.0;
-      alpha[c.front] *= s;
-      alpha[c.back] *= s;
-    }
-    if (clean) break;
-    // Spread each reduction smoothly to the neighbours (only ever lowering alpha), so the
-    // flattened spot blends into the round surface instead of forming a pit.
-    for (int pass = 0; pass < 3; ++pass) {
-      std::vector<double> next = alpha;
-      for (int v = 0; v < nv; ++v) {
-        if (nbr[v].empty()) continue;
-        double mean = 0;
-        for (int w : nbr[v]) mean += alpha[w];
-        mean /= static_cast<double>(nbr[v].size());
-        next[v] = std::min(alpha[v], 0.5 * (alpha[v] + mean));
-      }
-      alpha.swap(next);
-    }
-  }
-  if (!clean) {  // last resort, still an embedding: the plain (scaled) embedding depths
-    for (const Order& c : orders)
-      if (z(c.back) + c.gap > z(c.front)) alpha[c.front] = alpha[c.back] = 0;
-    bool ok = true;
-    for (const Order& c : orders) ok = ok && z(c.back) < z(c.front);
-    if (!ok) std::fill(alpha.begin(), alpha.end(), 0.0);
-  }
   double worst = 0;
   for (const Order& c : orders) worst = std::max(worst, z(c.back) - z(c.front));
   r.max_order_violation = std::max(0.0, worst);
