@@ -7,6 +7,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "laplacian_triplets.hpp"
 #include "smoothsketch/error.hpp"
 #include "surface_steps.hpp"
 
@@ -30,10 +31,6 @@ constexpr double kPenaltyStiffness = 1e4;
 constexpr double kOrderSlack = 1e-4;
 // The need and target of a vertex that no order pair lifts: below any height.
 constexpr double kNoTarget = -1e300;
-
-double planar_area(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-}
 
 struct PanelInfo {
   int face = -1, sheet = 0;
@@ -258,13 +255,7 @@ void build_base_system(const EdgeTable& t, const PlanarWeights& pw,
                        const std::vector<Order>& orders, int nv, SpMat& Q, double& rho) {
   const auto& [w, mass] = pw;
   std::vector<Trip> lt;
-  for (size_t i = 0; i < t.edges.size(); ++i) {
-    const auto [a, b] = t.edges[i];
-    lt.emplace_back(a, a, w[i]);
-    lt.emplace_back(b, b, w[i]);
-    lt.emplace_back(a, b, -w[i]);
-    lt.emplace_back(b, a, -w[i]);
-  }
+  append_laplacian(t, w, lt);
   SpMat L(nv, nv), Minv(nv, nv), M(nv, nv);
   L.setFromTriplets(lt.begin(), lt.end());
   {

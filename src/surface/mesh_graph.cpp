@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Edge table, the planar cotangent weight and the cut of the embedding along its folds.
+// Edge table, the planar cotangent weight and area, and the cut of the embedding along its folds.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -24,6 +24,10 @@ double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double d = ux * vx + uy * vy;
   if (cr < kDegenerateSine * (std::abs(d) + kNonZero)) return kMinCot;
   return std::max(d / cr, kMinCot);
+}
+
+double planar_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
 }
 
 EdgeTable edge_table(const TriMesh& mesh) {

@@ -21,6 +21,8 @@ EdgeTable edge_table(const TriMesh& mesh);
 // positive: a Laplacian of these weights is an M-matrix (maximum principle, no wiggles from
 // obtuse triangles).
 double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c);
+// Area of the triangle abc over the planar (x, y) geometry.
+double planar_area(const Vec3& a, const Vec3& b, const Vec3& c);
 
 // Folds (contour generators) cut the embedding into patches of one facing each.
 struct Patches {

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "laplacian_triplets.hpp"
 #include "smoothsketch/error.hpp"
 #include "smoothsketch/tolerances.hpp"
 
@@ -27,20 +28,19 @@ using Trip = Eigen::Triplet<double>;
 
 // A vertex's mass is at least this fraction of the mean: only sliver triangles' is raised.
 constexpr double kMinMassFraction = 1e-3;
-}  // namespace
 
-std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
-                                    const std::vector<double>& b0,
-                                    const std::vector<PairBound>& bounds,
-                                    const ThinPlateBaseOptions& o, ThinPlateBaseStats* stats) {
+struct Weights {
+  std::vector<double> w;  // planar cotangent weight per edge
+  Eigen::VectorXd mass;   // lumped planar area per vertex, slivers' raised
+};
+
+Weights planar_weights(const TriMesh& m, const EdgeTable& t) {
   const int nv = static_cast<int>(m.vertices.size());
   std::vector<double> w(t.edges.size(), 0.0);
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
   for (size_t f = 0; f < m.faces.size(); ++f) {
     const Tri& tri = m.faces[f];
-    const Vec3 &p = m.vertices[tri[0]], &q = m.vertices[tri[1]], &r = m.vertices[tri[2]];
-    const double area =
-        0.5 * std::abs((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+    const double area = planar_area(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
     for (int k = 0; k < 3; ++k) {
       mass[tri[k]] += area / 3;
       w[t.face_edges[f][k]] += 0.5 * planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]],
@@ -49,22 +49,73 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
   }
   const double mean_mass = std::max(mass.sum() / std::max(nv, 1), kNonZero);
   for (int v = 0; v < nv; ++v) mass[v] = std::max(mass[v], kMinMassFraction * mean_mass);
+  return {std::move(w), std::move(mass)};
+}
 
-  const double beta = 1.0 / (o.pull_length * o.pull_length);
-  SpMat S(nv, nv);  // L + beta M
-  {
-    std::vector<Trip> lt;
-    lt.reserve(4 * t.edges.size() + nv);
-    for (size_t i = 0; i < t.edges.size(); ++i) {
-      const auto [a, b] = t.edges[i];
-      lt.emplace_back(a, a, w[i]);
-      lt.emplace_back(b, b, w[i]);
-      lt.emplace_back(a, b, -w[i]);
-      lt.emplace_back(b, a, -w[i]);
+// L + beta M.
+SpMat membrane_matrix(const EdgeTable& t, const Weights& wm, double beta) {
+  const int nv = static_cast<int>(wm.mass.size());
+  const std::vector<double>& w = wm.w;
+  SpMat S(nv, nv);
+  std::vector<Trip> lt;
+  lt.reserve(4 * t.edges.size() + nv);
+  append_laplacian(t, w, lt);
+  for (int v = 0; v < nv; ++v) lt.emplace_back(v, v, beta * wm.mass[v]);
+  S.setFromTriplets(lt.begin(), lt.end());
+  return S;
+}
+
+// The worst violations first: holding one lifts its surroundings smoothly, which usually
+// clears the milder ones nearby (each held pair costs two solves).
+void add_violated(const std::vector<PairBound>& bounds, const Eigen::VectorXd& b,
+                  double add_fraction, std::vector<int>& to, std::vector<char>& in) {
+  auto diff = [&](const PairBound& c) { return b[c.front] - b[c.back]; };
+  double worst = 0;
+  for (size_t i = 0; i < bounds.size(); ++i)
+    if (!in[i]) worst = std::max(worst, bounds[i].min_diff - diff(bounds[i]));
+  const double cut = add_fraction * worst;
+  for (size_t i = 0; i < bounds.size(); ++i) {
+    const double short_by = bounds[i].min_diff - diff(bounds[i]);
+    if (!in[i] && short_by > 0 && short_by >= cut) {
+      to.push_back(static_cast<int>(i));
+      in[i] = 1;
     }
-    for (int v = 0; v < nv; ++v) lt.emplace_back(v, v, beta * mass[v]);
-    S.setFromTriplets(lt.begin(), lt.end());
   }
+}
+
+// The base holding every pair of `held` at its bound (plus the margin) through their Schur
+// complement; returns the pairs' multipliers.
+template <class Response>
+Eigen::VectorXd hold_pairs(const std::vector<PairBound>& bounds, const std::vector<int>& held,
+                           const Eigen::VectorXd& unheld, double margin, Response&& resp,
+                           Eigen::VectorXd& b) {
+  const int k = static_cast<int>(held.size());
+  std::vector<const Eigen::VectorXd*> gp(k);
+  for (int j = 0; j < k; ++j) gp[j] = &resp(held[j]);
+  auto g = [&](int j) -> const Eigen::VectorXd& { return *gp[j]; };
+  Eigen::MatrixXd K(k, k);
+  Eigen::VectorXd rhs(k);
+  for (int i = 0; i < k; ++i) {
+    const PairBound& c = bounds[held[i]];
+    rhs[i] = c.min_diff + margin - (unheld[c.front] - unheld[c.back]);
+    for (int j = 0; j < k; ++j) K(i, j) = g(j)[c.front] - g(j)[c.back];
+  }
+  const Eigen::VectorXd lambda = K.ldlt().solve(rhs);
+  b = unheld;
+  for (int j = 0; j < k; ++j) b += lambda[j] * g(j);
+  return lambda;
+}
+}  // namespace
+
+std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
+                                    const std::vector<double>& b0,
+                                    const std::vector<PairBound>& bounds,
+                                    const ThinPlateBaseOptions& o, ThinPlateBaseStats* stats) {
+  const int nv = static_cast<int>(m.vertices.size());
+  const Weights wm = planar_weights(m, t);
+  const Eigen::VectorXd& mass = wm.mass;
+  const double beta = 1.0 / (o.pull_length * o.pull_length);
+  const SpMat S = membrane_matrix(t, wm, beta);
   Eigen::SimplicialLDLT<SpMat> solver(S);
   if (solver.info() != Eigen::Success)
     throw Error("surface: the thin-plate base system failed to factorize");
@@ -92,50 +143,21 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
 
   ThinPlateBaseStats st;
   Eigen::VectorXd b = unheld;
-  auto diff = [&](const PairBound& c) { return b[c.front] - b[c.back]; };
   std::vector<int> held;  // indices into bounds
   std::vector<char> is_held(bounds.size(), 0);
-  // The worst violations first: holding one lifts its surroundings smoothly, which usually
-  // clears the milder ones nearby (each held pair costs two solves).
-  auto add_violated = [&](std::vector<int>& to, std::vector<char>& in) {
-    double worst = 0;
-    for (size_t i = 0; i < bounds.size(); ++i)
-      if (!in[i]) worst = std::max(worst, bounds[i].min_diff - diff(bounds[i]));
-    const double cut = o.add_fraction * worst;
-    for (size_t i = 0; i < bounds.size(); ++i) {
-      const double short_by = bounds[i].min_diff - diff(bounds[i]);
-      if (!in[i] && short_by > 0 && short_by >= cut) {
-        to.push_back(static_cast<int>(i));
-        in[i] = 1;
-      }
-    }
-  };
-  add_violated(held, is_held);
+  add_violated(bounds, b, o.add_fraction, held, is_held);
   for (st.rounds = 0; st.rounds < o.max_rounds && !held.empty();) {
     if (static_cast<int>(response.size()) > o.max_columns) break;
     ++st.rounds;
-    const int k = static_cast<int>(held.size());
-    std::vector<const Eigen::VectorXd*> gp(k);
-    for (int j = 0; j < k; ++j) gp[j] = &resp(held[j]);
-    auto g = [&](int j) -> const Eigen::VectorXd& { return *gp[j]; };
-    Eigen::MatrixXd K(k, k);
-    Eigen::VectorXd rhs(k);
-    for (int i = 0; i < k; ++i) {
-      const PairBound& c = bounds[held[i]];
-      rhs[i] = c.min_diff + o.margin - (unheld[c.front] - unheld[c.back]);
-      for (int j = 0; j < k; ++j) K(i, j) = g(j)[c.front] - g(j)[c.back];
-    }
-    const Eigen::VectorXd lambda = K.ldlt().solve(rhs);
-    b = unheld;
-    for (int j = 0; j < k; ++j) b += lambda[j] * g(j);
+    const Eigen::VectorXd lambda = hold_pairs(bounds, held, unheld, o.margin, resp, b);
     // Primal-dual active set: keep a held pair while it pushes (lambda > 0), hold every pair
     // the new base leaves short of its bound.
     std::vector<int> next;
-    for (int j = 0; j < k; ++j)
+    for (int j = 0; j < static_cast<int>(held.size()); ++j)
       if (lambda[j] > 0) next.push_back(held[j]);
     std::vector<char> in_next(bounds.size(), 0);
     for (int i : next) in_next[i] = 1;
-    add_violated(next, in_next);
+    add_violated(bounds, b, o.add_fraction, next, in_next);
     const bool same = in_next == is_held;
     held.swap(next);
     is_held.swap(in_next);
