@@ -41,10 +41,8 @@ PatchField quadratic_field(const TriMesh& m, const Patches& pt, const EdgeTable&
     const auto gb = bary_gradients(m, static_cast<int>(f));
     Vec2 g{0, 0};
     for (int i = 0; i < 3; ++i) g = g + corner[f][i] * gb[i];
-    const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
-               &c = m.vertices[m.faces[f][2]];
-    const double area =
-        0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    const double area = planar_area(m.vertices[m.faces[f][0]], m.vertices[m.faces[f][1]],
+                                    m.vertices[m.faces[f][2]]);
     for (int i = 0; i < 3; ++i) {
       auto& acc = grad[slot[3 * f + i]];
       acc[0] += area * g.x;
@@ -89,33 +87,47 @@ Vec2 PatchField::gradient(int f, const std::array<double, 3>& b,
   return g;
 }
 
-LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches& pt,
-                         const EdgeTable& edges, double inflation)
-    : mesh_(&m), k_(2.0 * inflation), face_patch_(pt.face_patch) {
+namespace {
+// Each face's neighbour across its edge (i, i + 1) inside its patch, else -1.
+std::vector<std::array<int, 3>> patch_neighbours(const TriMesh& m, const Patches& pt,
+                                                 const EdgeTable& edges) {
   const size_t nf = m.faces.size();
-  neighbour_.assign(nf, {-1, -1, -1});
+  std::vector<std::array<int, 3>> neighbour(nf, {-1, -1, -1});
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
       const int e = edges.face_edges[f][i];
       if (pt.edge_is_fold[e]) continue;
       const auto [f0, f1] = edges.edge_faces[e];
-      neighbour_[f][i] = f0 == static_cast<int>(f) ? f1 : f0;
+      neighbour[f][i] = f0 == static_cast<int>(f) ? f1 : f0;
     }
-  vertex_face_start_.assign(m.vertices.size() + 1, 0);
+  return neighbour;
+}
+
+// The faces around each vertex (CSR: start, faces).
+void faces_around_vertices(const TriMesh& m, std::vector<int>& start, std::vector<int>& faces) {
+  const size_t nf = m.faces.size();
+  start.assign(m.vertices.size() + 1, 0);
   for (const Tri& t : m.faces)
-    for (int v : t) ++vertex_face_start_[v + 1];
-  for (size_t v = 0; v < m.vertices.size(); ++v) vertex_face_start_[v + 1] += vertex_face_start_[v];
-  vertex_faces_.resize(3 * nf);
-  std::vector<int> fill(vertex_face_start_.begin(), vertex_face_start_.end() - 1);
+    for (int v : t) ++start[v + 1];
+  for (size_t v = 0; v < m.vertices.size(); ++v) start[v + 1] += start[v];
+  faces.resize(3 * nf);
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (size_t f = 0; f < nf; ++f)
-    for (int v : m.faces[f]) vertex_faces_[fill[v]++] = static_cast<int>(f);
-  // One slot per (vertex, patch) the corners meet: the fields' per-vertex gradients and the
-  // fold corners' signs are kept per slot.
-  std::vector<int> slot(3 * nf, -1), slot_patch;
+    for (int v : m.faces[f]) faces[fill[v]++] = static_cast<int>(f);
+}
+
+// One slot per (vertex, patch) the corners meet: the fields' per-vertex gradients and the
+// fold corners' signs are kept per slot. slot[3 f + i] is face f's corner i's; returns the
+// number of slots.
+int corner_slots(const TriMesh& m, const Patches& pt, const std::vector<int>& start,
+                 const std::vector<int>& faces, std::vector<int>& slot) {
+  const size_t nf = m.faces.size();
+  slot.assign(3 * nf, -1);
+  std::vector<int> slot_patch;
   for (size_t v = 0; v < m.vertices.size(); ++v) {
     const int first = static_cast<int>(slot_patch.size());
-    for (int k = vertex_face_start_[v]; k < vertex_face_start_[v + 1]; ++k) {
-      const int f = vertex_faces_[k];
+    for (int k = start[v]; k < start[v + 1]; ++k) {
+      const int f = faces[k];
       int s = first;
       while (s < static_cast<int>(slot_patch.size()) && slot_patch[s] != pt.face_patch[f]) ++s;
       if (s == static_cast<int>(slot_patch.size())) slot_patch.push_back(pt.face_patch[f]);
@@ -123,12 +135,27 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
         if (m.faces[f][i] == static_cast<int>(v)) slot[3 * f + i] = s;
     }
   }
-  const int slots = static_cast<int>(slot_patch.size());
-  // A fold corner has sigma = 0 (h = 0 there too): it takes the sign of its fold for the
-  // patch (sigma's boundary value, lift.fold_sigma), else, where folds of both signs meet (a
-  // cusp), the mean sign of its non-fold neighbours in the same patch; one value per vertex
-  // and patch, so z stays continuous across the patch's triangles, and the interpolated sign
-  // does not shrink toward the fold (only the square root should).
+  return static_cast<int>(slot_patch.size());
+}
+
+// A per-vertex field at each face's corners.
+std::vector<std::array<double, 3>> corner_values(const TriMesh& m,
+                                                 const std::vector<double>& field) {
+  std::vector<std::array<double, 3>> out(m.faces.size());
+  for (size_t f = 0; f < m.faces.size(); ++f)
+    for (int i = 0; i < 3; ++i) out[f][i] = field[m.faces[f][i]];
+  return out;
+}
+
+// A fold corner has sigma = 0 (h = 0 there too): it takes the sign of its fold for the
+// patch (sigma's boundary value, lift.fold_sigma), else, where folds of both signs meet (a
+// cusp), the mean sign of its non-fold neighbours in the same patch; one value per vertex
+// and patch, so z stays continuous across the patch's triangles, and the interpolated sign
+// does not shrink toward the fold (only the square root should).
+std::vector<std::array<double, 3>> corner_sigma(const TriMesh& m, const LiftResult& lift,
+                                                const Patches& pt, const std::vector<int>& slot,
+                                                int slots) {
+  const size_t nf = m.faces.size();
   std::vector<std::array<double, 2>> fold_sigma(slots, {0.0, 0.0});  // per slot: sum, count
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
@@ -147,12 +174,10 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
         patch_sigma[pt.face_patch[f]][0] += lift.sigma[v];
         patch_sigma[pt.face_patch[f]][1] += 1;
       }
-  std::vector<std::array<double, 3>> sigma(nf), h(nf), base(nf);
+  std::vector<std::array<double, 3>> sigma(nf);
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
       const int v = m.faces[f][i];
-      h[f][i] = lift.h[v];
-      base[f][i] = lift.base[v];
       if (!pt.vertex_on_fold[v]) {
         sigma[f][i] = lift.sigma[v];
         continue;
@@ -166,17 +191,35 @@ LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches
       if (f < lift.fold_sigma.size() && lift.fold_sigma[f][i] != 0)
         sigma[f][i] = lift.fold_sigma[f][i];
     }
-  h_ = quadratic_field(m, pt, edges, slot, slots, std::move(h));
-  base_ = quadratic_field(m, pt, edges, slot, slots, std::move(base));
-  sigma_ = quadratic_field(m, pt, edges, slot, slots, std::move(sigma));
+  return sigma;
+}
+
+// +1 where the patch's triangles turn counter-clockwise in the plane (it faces the viewer).
+std::vector<double> patch_signs(const TriMesh& m, const Patches& pt) {
   std::vector<double> turn(pt.count, 0.0);
-  for (size_t f = 0; f < nf; ++f) {
+  for (size_t f = 0; f < m.faces.size(); ++f) {
     const Vec3 &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
                &c = m.vertices[m.faces[f][2]];
     turn[pt.face_patch[f]] += (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   }
-  patch_sign_.resize(pt.count);
-  for (int p = 0; p < pt.count; ++p) patch_sign_[p] = turn[p] < 0 ? -1.0 : 1.0;
+  std::vector<double> sign(pt.count);
+  for (int p = 0; p < pt.count; ++p) sign[p] = turn[p] < 0 ? -1.0 : 1.0;
+  return sign;
+}
+}  // namespace
+
+LiftSurface::LiftSurface(const TriMesh& m, const LiftResult& lift, const Patches& pt,
+                         const EdgeTable& edges, double inflation)
+    : mesh_(&m), k_(2.0 * inflation), face_patch_(pt.face_patch) {
+  const size_t nf = m.faces.size();
+  neighbour_ = patch_neighbours(m, pt, edges);
+  faces_around_vertices(m, vertex_face_start_, vertex_faces_);
+  std::vector<int> slot;
+  const int slots = corner_slots(m, pt, vertex_face_start_, vertex_faces_, slot);
+  h_ = quadratic_field(m, pt, edges, slot, slots, corner_values(m, lift.h));
+  base_ = quadratic_field(m, pt, edges, slot, slots, corner_values(m, lift.base));
+  sigma_ = quadratic_field(m, pt, edges, slot, slots, corner_sigma(m, lift, pt, slot, slots));
+  patch_sign_ = patch_signs(m, pt);
   max_walk_ = 64 + static_cast<int>(std::sqrt(static_cast<double>(nf))) * 4;
   frame_.resize(nf);
   for (size_t f = 0; f < nf; ++f) {
