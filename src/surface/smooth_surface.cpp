@@ -134,67 +134,54 @@ bool same_surface(const TriMesh& m, const Embedding& e) {
          t.euler_characteristic == e.euler_characteristic && t.components == e.components;
 }
 
-// Target edge length per face of the lift for the remesher: a fraction of the radius of
-// curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
-// normalized frame, divided by the resolution option.
-std::vector<double> face_targets(const surface::LiftResult& lift, const surface::Patches& patches,
-                                 const Embedding& e, bool stacked, const SurfaceOptions& o,
-                                 const std::vector<double>& vertex_radius,
-                                 const std::vector<bool>& visible_fold) {
-  const TriMesh& mesh = e.mesh;
+// Each patch its own target (patch borders are folds, constrained anyway, so this adds no
+// zone border): a strip of half-width r lifts to sqrt(2) r k, and a flatter inflation
+// sharpens the rim (an ellipse's is b^2 / a).
+std::vector<double> patch_radius(const surface::LiftResult& lift, const surface::Patches& patches,
+                                 const TriMesh& mesh, double k) {
   std::vector<double> umax(patches.count, 0.0);
   for (size_t f = 0; f < mesh.faces.size(); ++f)
     for (int v : mesh.faces[f])
       umax[patches.face_patch[f]] = std::max(umax[patches.face_patch[f]], std::abs(lift.height[v]));
-  const double k = std::max(o.inflation, 0.25);
-  const double res = mesh_density(o);
-  // Each patch its own target (patch borders are folds, constrained anyway, so this adds no
-  // zone border): a strip of half-width r lifts to sqrt(2) r k, and a flatter inflation
-  // sharpens the rim (an ellipse's is b^2 / a).
   std::vector<double> radius(patches.count, 1e300);
   for (int p = 0; p < patches.count; ++p)
     if (umax[p] > 0) radius[p] = umax[p] / std::sqrt(2.0) * std::min(1.0, k);
-  // Folds: z = 2 k sqrt(g d) across a fold where h grows as g d is a parabola of tip radius
-  // 2 k^2 g, tight where a two-sheet patch is narrow. A low percentile over each patch's faces
-  // along folds, so a few sliver faces do not decide. (In stacked drawings h is nearly flat
-  // along hidden folds near cusps while the base ramps steeply there: the parabola says
-  // nothing, and the stacked cap below does the work.)
-  if (!stacked) {
-    std::vector<std::vector<double>> fold_radius(patches.count);
-    for (size_t f = 0; f < mesh.faces.size(); ++f) {
-      const Tri& tri = mesh.faces[f];
-      if (!(patches.vertex_on_fold[tri[0]] || patches.vertex_on_fold[tri[1]] ||
-            patches.vertex_on_fold[tri[2]]))
-        continue;
-      const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
-      const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-      const double det = ux * vy - uy * vx;
-      if (std::abs(det) < kNonZero) continue;
-      const double dh1 = lift.h[tri[1]] - lift.h[tri[0]], dh2 = lift.h[tri[2]] - lift.h[tri[0]];
-      const double gx = (dh1 * vy - dh2 * uy) / det, gy = (dh2 * ux - dh1 * vx) / det;
-      fold_radius[patches.face_patch[f]].push_back(2 * k * k * std::hypot(gx, gy));
-    }
-    for (int p = 0; p < patches.count; ++p) {
-      auto& r = fold_radius[p];
-      if (r.empty()) continue;
-      const size_t q = static_cast<size_t>(kFoldRadiusQuantile * static_cast<double>(r.size() - 1));
-      std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(q), r.end());
-      radius[p] = std::min(radius[p], r[q]);
-    }
+  return radius;
+}
+
+// Folds: z = 2 k sqrt(g d) across a fold where h grows as g d is a parabola of tip radius
+// 2 k^2 g, tight where a two-sheet patch is narrow. A low percentile over each patch's faces
+// along folds, so a few sliver faces do not decide. (In stacked drawings h is nearly flat
+// along hidden folds near cusps while the base ramps steeply there: the parabola says
+// nothing, and the stacked cap does the work.)
+void tighten_at_folds(const surface::LiftResult& lift, const surface::Patches& patches,
+                      const TriMesh& mesh, double k, std::vector<double>& radius) {
+  std::vector<std::vector<double>> fold_radius(patches.count);
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    const Tri& tri = mesh.faces[f];
+    if (!(patches.vertex_on_fold[tri[0]] || patches.vertex_on_fold[tri[1]] ||
+          patches.vertex_on_fold[tri[2]]))
+      continue;
+    const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+    const double det = ux * vy - uy * vx;
+    if (std::abs(det) < kNonZero) continue;
+    const double dh1 = lift.h[tri[1]] - lift.h[tri[0]], dh2 = lift.h[tri[2]] - lift.h[tri[0]];
+    const double gx = (dh1 * vy - dh2 * uy) / det, gy = (dh2 * ux - dh1 * vx) / det;
+    fold_radius[patches.face_patch[f]].push_back(2 * k * k * std::hypot(gx, gy));
   }
-  // A coarser resolution coarsens what can take it, not what is already at the smallest
-  // target (a thin tube at its smallest target crosses it in a few edges already).
-  const double min_target = kMinTarget / std::max(res, 1.0);
-  std::vector<double> patch_target(patches.count);
-  for (int p = 0; p < patches.count; ++p)
-    patch_target[p] = std::max(
-        std::min(kTargetPerRadius * radius[p], stacked ? kStackedMaxTarget : kMaxTarget) / res,
-        min_target);
-  std::vector<double> target(mesh.faces.size());
-  for (size_t f = 0; f < mesh.faces.size(); ++f) target[f] = patch_target[patches.face_patch[f]];
-  // Visible folds, stacked or not: the parabola's tip radius 2 k^2 |grad h| face by face, so
-  // a narrowing leg's tip (where h flattens) is meshed as finely as its rim turns. Not in the
-  // corner zones (below): next to cusps and T-junctions h flattens for another reason.
+  for (int p = 0; p < patches.count; ++p) {
+    auto& r = fold_radius[p];
+    if (r.empty()) continue;
+    const size_t q = static_cast<size_t>(kFoldRadiusQuantile * static_cast<double>(r.size() - 1));
+    std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(q), r.end());
+    radius[p] = std::min(radius[p], r[q]);
+  }
+}
+
+// Faces near the vertices over planar vertices of the drawing (cusps and T-junctions).
+std::vector<char> corner_zones(const Embedding& e) {
+  const TriMesh& mesh = e.mesh;
   std::vector<Vec2> corners;
   for (size_t v = 0; v < mesh.vertices.size(); ++v)
     if (v < e.vertex_cluster.size() && e.vertex_cluster[v] >= 0)
@@ -207,6 +194,18 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   std::vector<char> corner_zone(mesh.faces.size());
   for (size_t f = 0; f < mesh.faces.size(); ++f)
     corner_zone[f] = in_corner_zone(mesh.vertices[mesh.faces[f][0]]);
+  return corner_zone;
+}
+
+// Finer targets where the lift bends tighter than its patch radius says, outside the corner
+// zones, where h flattens for another reason.
+void cap_by_local_radius(const surface::LiftResult& lift, const TriMesh& mesh, bool stacked,
+                         double k, double res, double min_target,
+                         const std::vector<double>& vertex_radius,
+                         const std::vector<bool>& visible_fold,
+                         const std::vector<char>& corner_zone, std::vector<double>& target) {
+  // Visible folds, stacked or not: the parabola's tip radius 2 k^2 |grad h| face by face, so
+  // a narrowing leg's tip (where h flattens) is meshed as finely as its rim turns.
   for (size_t f = 0; f < mesh.faces.size() && stacked; ++f) {
     const Tri& tri = mesh.faces[f];
     if (corner_zone[f] || !(visible_fold[tri[0]] || visible_fold[tri[1]] || visible_fold[tri[2]]))
@@ -217,26 +216,26 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
   }
   // The patch radius is its widest part's: a narrower part (the band between a hole and the
   // outline) takes its own half-width, the strip radius (a disc's centre keeps the patch
-  // radius). Not in the corner zones, where h flattens for another reason.
+  // radius).
   const std::vector<double> strip = surface::strip_radius(mesh, lift.h);
   for (size_t f = 0; f < mesh.faces.size(); ++f)
     if (!corner_zone[f] && strip[f] > 0)
       target[f] = std::min(
           target[f], std::max(kTargetPerRadius * strip[f] * std::min(1.0, k) / res, min_target));
-  // Where the lift bends tighter than its patch radius says: the same fraction of the local
-  // radius (a per-vertex field only the adaptive remesher can follow without zone borders).
+  // The same fraction of the local radius (a per-vertex field only the adaptive remesher can
+  // follow without zone borders).
   if (!vertex_radius.empty())
     for (size_t f = 0; f < mesh.faces.size(); ++f)
       for (int v : mesh.faces[f])
         target[f] =
             std::min(target[f], std::max(kTargetPerRadius * vertex_radius[v] / res, min_target));
-  // Around cusps and T-junctions (vertices over planar vertices of the drawing) the folds
-  // turn sharply: a finer zone there, graded into the rest.
-  for (size_t f = 0; f < mesh.faces.size(); ++f)
-    if (corner_zone[f]) target[f] *= kCornerZoneScale;
-  // A face budget keeps big, busy drawings inside the time limit: the lift's area over the
-  // area of an equilateral triangle of the target edge estimates the remeshed face count;
-  // past the budget every target grows by the same factor.
+}
+
+// A face budget keeps big, busy drawings inside the time limit: the lift's area over the
+// area of an equilateral triangle of the target edge estimates the remeshed face count;
+// past the budget every target grows by the same factor.
+void fit_face_budget(const surface::LiftResult& lift, const TriMesh& mesh, double face_budget,
+                     double res, std::vector<double>& target) {
   double estimate = 0;
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const Vec3 &a = lift.mesh.vertices[mesh.faces[f][0]], &b = lift.mesh.vertices[mesh.faces[f][1]],
@@ -248,9 +247,41 @@ std::vector<double> face_targets(const surface::LiftResult& lift, const surface:
                         std::pow(ux * vy - uy * vx, 2));
     estimate += area / (std::sqrt(3.0) / 4 * target[f] * target[f]);
   }
-  const double budget = std::max(o.face_budget, 100.0) * res * res;
+  const double budget = std::max(face_budget, 100.0) * res * res;
   if (estimate > budget)
     for (double& x : target) x *= std::sqrt(estimate / budget);
+}
+
+// Target edge length per face of the lift for the remesher: a fraction of the radius of
+// curvature (a tube of radius r meshed at L bends about L / r per edge) within bounds in the
+// normalized frame, divided by the resolution option.
+std::vector<double> face_targets(const surface::LiftResult& lift, const surface::Patches& patches,
+                                 const Embedding& e, bool stacked, const SurfaceOptions& o,
+                                 const std::vector<double>& vertex_radius,
+                                 const std::vector<bool>& visible_fold) {
+  const TriMesh& mesh = e.mesh;
+  const double k = std::max(o.inflation, 0.25);
+  const double res = mesh_density(o);
+  std::vector<double> radius = patch_radius(lift, patches, mesh, k);
+  if (!stacked) tighten_at_folds(lift, patches, mesh, k, radius);
+  // A coarser resolution coarsens what can take it, not what is already at the smallest
+  // target (a thin tube at its smallest target crosses it in a few edges already).
+  const double min_target = kMinTarget / std::max(res, 1.0);
+  std::vector<double> patch_target(patches.count);
+  for (int p = 0; p < patches.count; ++p)
+    patch_target[p] = std::max(
+        std::min(kTargetPerRadius * radius[p], stacked ? kStackedMaxTarget : kMaxTarget) / res,
+        min_target);
+  std::vector<double> target(mesh.faces.size());
+  for (size_t f = 0; f < mesh.faces.size(); ++f) target[f] = patch_target[patches.face_patch[f]];
+  const std::vector<char> corner_zone = corner_zones(e);
+  cap_by_local_radius(lift, mesh, stacked, k, res, min_target, vertex_radius, visible_fold,
+                      corner_zone, target);
+  // Around cusps and T-junctions the folds turn sharply: a finer zone there, graded into the
+  // rest.
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    if (corner_zone[f]) target[f] *= kCornerZoneScale;
+  fit_face_budget(lift, mesh, o.face_budget, res, target);
   return target;
 }
 
