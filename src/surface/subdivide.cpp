@@ -53,37 +53,38 @@ void fade_shift(TriMesh& s, const std::vector<bool>& source, std::vector<Vec3> s
   }
 }
 
-Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch, int fade_rings,
-                           const TriMesh* safe) {
-  const size_t nv = m.vertices.size(), nf = m.faces.size();
-  if (face_patch.size() != nf) throw Error("subdivision: one patch per face expected");
-  const TriMesh& lin = safe ? *safe : m;
-  if (lin.vertices.size() != nv || lin.faces.size() != nf)
-    throw Error("subdivision: the safe mesh must share the faces");
-  const EdgeTable t = edge_table(m);
-  const size_t ne = t.edges.size();
-  for (const auto& ef : t.edge_faces)
-    if (ef[1] < 0) throw Error("subdivision needs a closed mesh");
-  // A fold edge parts two patches (patches are the faces of one facing between folds).
-  std::vector<char> edge_fold(ne, 0), vertex_fold(nv, 0);
-  std::vector<int> fold_degree(nv, 0);
-  std::vector<double> fold_z_sum(nv, 0.0);  // z of the fold neighbours
+namespace {
+// A fold edge parts two patches (patches are the faces of one facing between folds).
+struct Folds {
+  std::vector<char> edge_fold, vertex_fold;
+  std::vector<int> fold_degree;
+  std::vector<double> fold_z_sum;  // z of the fold neighbours
+};
+
+Folds fold_edges(const TriMesh& m, const EdgeTable& t, const std::vector<int>& face_patch) {
+  const size_t nv = m.vertices.size(), ne = t.edges.size();
+  Folds fd;
+  fd.edge_fold.assign(ne, 0);
+  fd.vertex_fold.assign(nv, 0);
+  fd.fold_degree.assign(nv, 0);
+  fd.fold_z_sum.assign(nv, 0.0);
   for (size_t e = 0; e < ne; ++e)
     if (face_patch[t.edge_faces[e][0]] != face_patch[t.edge_faces[e][1]]) {
-      edge_fold[e] = 1;
+      fd.edge_fold[e] = 1;
       for (int k = 0; k < 2; ++k) {
         const int v = t.edges[e][k];
-        vertex_fold[v] = 1;
-        ++fold_degree[v];
-        fold_z_sum[v] += m.vertices[t.edges[e][1 - k]][2];
+        fd.vertex_fold[v] = 1;
+        ++fd.fold_degree[v];
+        fd.fold_z_sum[v] += m.vertices[t.edges[e][1 - k]][2];
       }
     }
+  return fd;
+}
 
-  Subdivision out;
+// Even vertices: (1 - n beta) v + beta sum(neighbours).
+void even_vertices(const TriMesh& m, const TriMesh& lin, const EdgeTable& t, Subdivision& out) {
+  const size_t nv = m.vertices.size();
   TriMesh& s = out.mesh;
-  s.vertices.resize(nv + ne);
-  out.linear.vertices.resize(nv + ne);
-  // Even vertices: (1 - n beta) v + beta sum(neighbours).
   std::vector<Vec3> sum(nv, Vec3{0, 0, 0});
   std::vector<int> valence(nv, 0);
   for (const auto& e : t.edges)
@@ -101,7 +102,12 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
     for (int k = 0; k < 3; ++k) s.vertices[v][k] = (1 - valence[v] * b) * p[k] + b * sum[v][k];
     out.linear.vertices[v] = lin.vertices[v];
   }
-  // Odd vertices: 3/8 of each end, 1/8 of each opposite corner.
+}
+
+// Odd vertices: 3/8 of each end, 1/8 of each opposite corner.
+void odd_vertices(const TriMesh& m, const TriMesh& lin, const EdgeTable& t, Subdivision& out) {
+  const size_t nv = m.vertices.size(), ne = t.edges.size();
+  TriMesh& s = out.mesh;
   auto opposite = [&](int f, int a, int b) {
     for (int v : m.faces[f])
       if (v != a && v != b) return v;
@@ -116,24 +122,30 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
       out.linear.vertices[nv + e][k] = 0.5 * (lin.vertices[a][k] + lin.vertices[b][k]);
     }
   }
+}
 
-  // Folds stay over the drawing: x, y of a fold vertex as before (a new one at its edge's
-  // midpoint), z by the crease rule along the fold (a smooth curve in depth, not pulled
-  // toward whichever sheet has more vertices; where folds meet or end, z stays).
+// Folds stay over the drawing: x, y of a fold vertex as before (a new one at its edge's
+// midpoint), z by the crease rule along the fold (a smooth curve in depth, not pulled
+// toward whichever sheet has more vertices; where folds meet or end, z stays). Returns each
+// vertex's shift in (x, y).
+std::vector<Vec3> keep_folds_on_drawing(const TriMesh& m, const EdgeTable& t, const Folds& fd,
+                                        Subdivision& out) {
+  const size_t nv = m.vertices.size(), ne = t.edges.size();
+  TriMesh& s = out.mesh;
   out.vertex_on_fold.assign(nv + ne, false);
   std::vector<Vec3> shift(nv + ne, Vec3{0, 0, 0});
   for (size_t v = 0; v < nv; ++v) {
-    if (!vertex_fold[v]) continue;
+    if (!fd.vertex_fold[v]) continue;
     const Vec3& p = m.vertices[v];
     Vec3& q = s.vertices[v];
     shift[v] = {p[0] - q[0], p[1] - q[1], 0};
     q[0] = p[0];
     q[1] = p[1];
-    q[2] = fold_degree[v] == 2 ? 0.75 * p[2] + 0.125 * fold_z_sum[v] : p[2];
+    q[2] = fd.fold_degree[v] == 2 ? 0.75 * p[2] + 0.125 * fd.fold_z_sum[v] : p[2];
     out.vertex_on_fold[v] = true;
   }
   for (size_t e = 0; e < ne; ++e) {
-    if (!edge_fold[e]) continue;
+    if (!fd.edge_fold[e]) continue;
     Vec3& q = s.vertices[nv + e];
     const Vec3 &pa = m.vertices[t.edges[e][0]], &pb = m.vertices[t.edges[e][1]];
     const Vec3 mid{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
@@ -141,7 +153,14 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
     q = mid;
     out.vertex_on_fold[nv + e] = true;
   }
+  return shift;
+}
 
+// Each face into four, in its patch.
+void split_faces(const TriMesh& m, const EdgeTable& t, const std::vector<int>& face_patch,
+                 Subdivision& out) {
+  const size_t nv = m.vertices.size(), nf = m.faces.size();
+  TriMesh& s = out.mesh;
   s.faces.reserve(4 * nf);
   out.face_patch.reserve(4 * nf);
   for (size_t f = 0; f < nf; ++f) {
@@ -156,11 +175,34 @@ Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch,
     }
   }
   out.linear.faces = s.faces;
+}
+}  // namespace
+
+Subdivision loop_subdivide(const TriMesh& m, const std::vector<int>& face_patch, int fade_rings,
+                           const TriMesh* safe) {
+  const size_t nv = m.vertices.size(), nf = m.faces.size();
+  if (face_patch.size() != nf) throw Error("subdivision: one patch per face expected");
+  const TriMesh& lin = safe ? *safe : m;
+  if (lin.vertices.size() != nv || lin.faces.size() != nf)
+    throw Error("subdivision: the safe mesh must share the faces");
+  const EdgeTable t = edge_table(m);
+  const size_t ne = t.edges.size();
+  for (const auto& ef : t.edge_faces)
+    if (ef[1] < 0) throw Error("subdivision needs a closed mesh");
+  const Folds fd = fold_edges(m, t, face_patch);
+
+  Subdivision out;
+  out.mesh.vertices.resize(nv + ne);
+  out.linear.vertices.resize(nv + ne);
+  even_vertices(m, lin, t, out);
+  odd_vertices(m, lin, t, out);
+  const std::vector<Vec3> shift = keep_folds_on_drawing(m, t, fd, out);
+  split_faces(m, t, face_patch, out);
 
   // Loop's averaging pulls a fold inward by about h^2 / (2 r) (h the edge, r the rim's
   // radius); putting only the fold back would crease the rim. The same shift, fading to zero
   // over `fade_rings` rings, moves the sheets next to it along: the rounded rim, moved out.
-  fade_shift(s, out.vertex_on_fold, shift, fade_rings);
+  fade_shift(out.mesh, out.vertex_on_fold, shift, fade_rings);
   return out;
 }
 
