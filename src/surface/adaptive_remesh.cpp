@@ -280,6 +280,101 @@ class Remesher {
     return std::min(dist3(q, pos_[c]), dist3(q, pos_[d])) >= kMinSplitClearance * ab;
   }
 
+  // A fan's faces as corners; new vertices are -1 - (their index in `pts`).
+  struct FanFaces {
+    std::vector<Tri> faces;
+    std::vector<double> cut_from;  // the agreement of the mesh face each was cut from
+    std::vector<SplitPoint> pts;
+    const Vec3& pos(const std::vector<Vec3>& p, int v) const {
+      return v >= 0 ? p[v] : pts[-1 - v].position;
+    }
+    // Splits every face with both x and y at the new point id.
+    void split(int x, int y, int id) {
+      const size_t n = faces.size();
+      for (size_t i = 0; i < n; ++i) {
+        Tri& t = faces[i];
+        const auto ix = std::find(t.begin(), t.end(), x), iy = std::find(t.begin(), t.end(), y);
+        if (ix == t.end() || iy == t.end()) continue;
+        Tri u = t;
+        u[iy - t.begin()] = id;
+        *ix = id;
+        faces.push_back(u);
+        cut_from.push_back(cut_from[i]);
+      }
+    }
+  };
+
+  void fan_corners(const FanFaces& vs, const Tri& t, const Vec3* p[3], const Vec3* n[3]) const {
+    for (int k = 0; k < 3; ++k) {
+      p[k] = &vs.pos(pos_, t[k]);
+      n[k] = t[k] >= 0 ? &normal_[t[k]] : &vs.pts[-1 - t[k]].normal;
+    }
+  }
+  bool fan_face_agrees(const FanFaces& vs, const Tri& t) const {
+    const Vec3 *p[3], *n[3];
+    fan_corners(vs, t, p, n);
+    return agrees(*p[0], *p[1], *p[2], *n[0], *n[1], *n[2]);
+  }
+  double fan_face_agreement(const FanFaces& vs, const Tri& t) const {
+    const Vec3 *p[3], *n[3];
+    fan_corners(vs, t, p, n);
+    return agreement(tri_normal(*p[0], *p[1], *p[2]), *n[0], *n[1], *n[2]);
+  }
+  void add_fan_face(FanFaces& vs, const Tri& t) const {
+    vs.faces.push_back(t);
+    vs.cut_from.push_back(fan_face_agreement(vs, t));
+  }
+
+  // A disagreeing face must be the hub's, with an edge from it still whole: that edge's far
+  // end is next (-1: every face agrees). Any other disagreement sets `other`: the fan is no
+  // remedy.
+  int next_fan_end(const FanFaces& vs, int hub, bool& other) const {
+    int next = -1;
+    for (size_t i = 0; i < vs.faces.size(); ++i) {
+      const Tri t = vs.faces[i];
+      if (fan_face_agrees(vs, t)) continue;
+      const auto ih = std::find(t.begin(), t.end(), hub);
+      if (ih == t.end() && fan_face_agreement(vs, t) >= vs.cut_from[i]) continue;
+      if (ih == t.end()) {
+        other = true;
+        break;
+      }
+      for (int k = 0; k < 3 && next < 0; ++k)
+        if (t[k] >= 0 && t[k] != hub) next = t[k];
+    }
+    return next;
+  }
+
+  // Adds the split of (hub, next) to the fan; false when that edge cannot be split.
+  bool extend_fan(int hub, int next, FanFaces& vs, std::vector<int>& used,
+                  std::vector<int>& chain) {
+    const int g = m_.find_halfedge(hub, next);
+    if (g < 0 || m_.flagged(g) || live_vertices_ + chain.size() >= o_.max_vertices) return false;
+    const double split_at = kSplitRatio * edge_target(g);
+    if (length_sq(g) <= split_at * split_at) return false;
+    SplitPoint sp;
+    if (!sheet_split_point(g, sp) || !clear_of_corners(g, sp.position)) return false;
+    for (int f : {HalfedgeMesh::face(g), HalfedgeMesh::face(m_.opposite(g))})
+      if (std::find(used.begin(), used.end(), f) == used.end()) {
+        used.push_back(f);
+        add_fan_face(vs, m_.corners(f));
+      }
+    vs.pts.push_back(sp);
+    chain.push_back(next);
+    vs.split(hub, next, -static_cast<int>(vs.pts.size()));
+    return true;
+  }
+
+  // Splits the fan's edges (hub, chain[i]) at their points, in order.
+  bool commit_fan(int hub, const std::vector<int>& chain, const FanFaces& vs) {
+    for (int i = 0; i < static_cast<int>(chain.size()); ++i) {
+      const int g = m_.find_halfedge(hub, chain[i]);
+      if (g < 0) return false;
+      commit_split(g, vs.pts[i], false);
+    }
+    return true;
+  }
+
   // A fan of needles from one vertex (the hub): to a finely sampled fold (a coarse embedding
   // triangle across a thin tube), or down a steep sheet, where earlier splits left a column of
   // vertices almost on one long edge in 3D. Splitting one needle alone leaves a half standing
@@ -290,102 +385,26 @@ class Remesher {
   // as the face it is cut from: a face of the column's vertices lying along each other is flat
   // whatever the splits, and would refuse every fan across it.
   bool split_fan(int h, const SplitPoint& first) {
-    // Faces as corners; new vertices are -1 - (their index in `pts`).
-    struct Virtual {
-      std::vector<Tri> faces;
-      std::vector<double> cut_from;  // the agreement of the mesh face each was cut from
-      std::vector<SplitPoint> pts;
-      const Vec3& pos(const std::vector<Vec3>& p, int v) const {
-        return v >= 0 ? p[v] : pts[-1 - v].position;
-      }
-    } vs;
+    FanFaces vs;
     const int a = m_.origin(h), b = m_.target(h);
     std::vector<int> chain{b};  // far ends, split in this order
     std::vector<int> used{HalfedgeMesh::face(h), HalfedgeMesh::face(m_.opposite(h))};
-    // Splits every virtual face with both x and y at the new point id.
-    auto split_virtual = [&](int x, int y, int id) {
-      const size_t n = vs.faces.size();
-      for (size_t i = 0; i < n; ++i) {
-        Tri& t = vs.faces[i];
-        const auto ix = std::find(t.begin(), t.end(), x), iy = std::find(t.begin(), t.end(), y);
-        if (ix == t.end() || iy == t.end()) continue;
-        Tri u = t;
-        u[iy - t.begin()] = id;
-        *ix = id;
-        vs.faces.push_back(u);
-        vs.cut_from.push_back(vs.cut_from[i]);
-      }
-    };
-    auto corners_of = [&](const Tri& t, const Vec3* p[3], const Vec3* n[3]) {
-      for (int k = 0; k < 3; ++k) {
-        p[k] = &vs.pos(pos_, t[k]);
-        n[k] = t[k] >= 0 ? &normal_[t[k]] : &vs.pts[-1 - t[k]].normal;
-      }
-    };
-    auto face_agrees = [&](const Tri& t) {
-      const Vec3 *p[3], *n[3];
-      corners_of(t, p, n);
-      return agrees(*p[0], *p[1], *p[2], *n[0], *n[1], *n[2]);
-    };
-    auto face_agreement = [&](const Tri& t) {
-      const Vec3 *p[3], *n[3];
-      corners_of(t, p, n);
-      return agreement(tri_normal(*p[0], *p[1], *p[2]), *n[0], *n[1], *n[2]);
-    };
-    auto add_face = [&](const Tri& t) {
-      vs.faces.push_back(t);
-      vs.cut_from.push_back(face_agreement(t));
-    };
     // A hub on a fold too (the column's needles may meet at its top): the fan never splits
-    // a fold edge (below), so it stays on the sheet of h.
+    // a fold edge (extend_fan), so it stays on the sheet of h.
     for (int hub : {a, b}) {
       vs.faces.clear();
       vs.cut_from.clear();
       used.resize(2);
-      for (int f : used) add_face(m_.corners(f));
+      for (int f : used) add_fan_face(vs, m_.corners(f));
       vs.pts.assign(1, first);
       chain.assign(1, hub == a ? b : a);
-      split_virtual(a, b, -1);
+      vs.split(a, b, -1);
       for (int step = 0; step < kMaxFanSplits; ++step) {
-        // A disagreeing face must be the hub's, with an edge from it still whole: that edge
-        // is next. Any other disagreement, and the fan is no remedy.
-        int next = -1;
         bool other = false;
-        for (size_t i = 0; i < vs.faces.size(); ++i) {
-          const Tri t = vs.faces[i];
-          if (face_agrees(t)) continue;
-          const auto ih = std::find(t.begin(), t.end(), hub);
-          if (ih == t.end() && face_agreement(t) >= vs.cut_from[i]) continue;
-          if (ih == t.end()) {
-            other = true;
-            break;
-          }
-          for (int k = 0; k < 3 && next < 0; ++k)
-            if (t[k] >= 0 && t[k] != hub) next = t[k];
-        }
+        const int next = next_fan_end(vs, hub, other);
         if (other) break;
-        if (next < 0) {
-          for (int i = 0; i < static_cast<int>(chain.size()); ++i) {
-            const int g = m_.find_halfedge(hub, chain[i]);
-            if (g < 0) return false;
-            commit_split(g, vs.pts[i], false);
-          }
-          return true;
-        }
-        const int g = m_.find_halfedge(hub, next);
-        if (g < 0 || m_.flagged(g) || live_vertices_ + chain.size() >= o_.max_vertices) break;
-        const double split_at = kSplitRatio * edge_target(g);
-        if (length_sq(g) <= split_at * split_at) break;
-        SplitPoint sp;
-        if (!sheet_split_point(g, sp) || !clear_of_corners(g, sp.position)) break;
-        for (int f : {HalfedgeMesh::face(g), HalfedgeMesh::face(m_.opposite(g))})
-          if (std::find(used.begin(), used.end(), f) == used.end()) {
-            used.push_back(f);
-            add_face(m_.corners(f));
-          }
-        vs.pts.push_back(sp);
-        chain.push_back(next);
-        split_virtual(hub, next, -static_cast<int>(vs.pts.size()));
+        if (next < 0) return commit_fan(hub, chain, vs);
+        if (!extend_fan(hub, next, vs, used, chain)) break;
       }
     }
     return false;
