@@ -47,29 +47,11 @@ PanelInfo panel_of(const Embedding& e, int f) {
   return p;
 }
 
-struct PlanarWeights {
-  std::vector<double> w;     // per edge
-  std::vector<double> mass;  // per vertex
-};
-
-// Planar cotangent weights per edge and lumped vertex areas.
-PlanarWeights planar_weights(const TriMesh& m, const EdgeTable& t) {
-  const int nv = static_cast<int>(m.vertices.size());
-  const int nf = static_cast<int>(m.faces.size());
-  std::vector<double> w(t.edges.size(), 0.0), mass(nv, 0.0);
-  for (int f = 0; f < nf; ++f) {
-    const Tri& tri = m.faces[f];
-    const double a = planar_area(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
-    for (int k = 0; k < 3; ++k) {
-      mass[tri[k]] += a / 3;
-      // The edge (k, k+1) is opposite corner k+2.
-      const double c = planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]],
-                                  m.vertices[tri[(k + 1) % 3]]);
-      w[t.face_edges[f][k]] += 0.5 * c;
-    }
-  }
-  for (double& x : mass) x = std::max(x, kMinMass);
-  return {std::move(w), std::move(mass)};
+// planar_weights with every vertex's mass kept off zero.
+PlanarWeights clamped_planar_weights(const TriMesh& m, const EdgeTable& t) {
+  PlanarWeights pw = planar_weights(m, t);
+  for (double& x : pw.mass) x = std::max(x, kMinMass);
+  return pw;
 }
 
 using FoldSigns = std::unordered_map<long long, std::pair<double, int>>;  // patch * nv + vertex
@@ -367,7 +349,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
                           const LiftOptions& o) {
   const TriMesh& m = e.mesh;
   const int nv = static_cast<int>(m.vertices.size());
-  const PlanarWeights pw = planar_weights(m, t);
+  const PlanarWeights pw = clamped_planar_weights(m, t);
   const FoldSigns fold_sign = fold_signs(e, t, pt, nv);
   const auto [idx, h, sigma] = solve_inflation(t, pt, pw, fold_sign, nv);
   std::vector<std::array<double, 3>> corner_sigma = fold_corner_sigma(m, pt, fold_sign);

@@ -30,6 +30,24 @@ double planar_area(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
 }
 
+PlanarWeights planar_weights(const TriMesh& m, const EdgeTable& t) {
+  const int nv = static_cast<int>(m.vertices.size());
+  const int nf = static_cast<int>(m.faces.size());
+  std::vector<double> w(t.edges.size(), 0.0), mass(nv, 0.0);
+  for (int f = 0; f < nf; ++f) {
+    const Tri& tri = m.faces[f];
+    const double a = planar_area(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
+    for (int k = 0; k < 3; ++k) {
+      mass[tri[k]] += a / 3;
+      // The edge (k, k+1) is opposite corner k+2.
+      const double c = planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]],
+                                  m.vertices[tri[(k + 1) % 3]]);
+      w[t.face_edges[f][k]] += 0.5 * c;
+    }
+  }
+  return {std::move(w), std::move(mass)};
+}
+
 EdgeTable edge_table(const TriMesh& mesh) {
   // Each undirected edge is kept in the bucket of its smaller end (buckets are a few entries
   // long): linear time, no hashing.

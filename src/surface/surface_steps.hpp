@@ -24,6 +24,14 @@ double planar_cot(const Vec3& a, const Vec3& b, const Vec3& c);
 // Area of the triangle abc over the planar (x, y) geometry.
 double planar_area(const Vec3& a, const Vec3& b, const Vec3& c);
 
+// Planar cotangent weights per edge (half the cotangents of the corners opposite it) and
+// lumped planar areas per vertex (a third of each face's), unclamped.
+struct PlanarWeights {
+  std::vector<double> w;     // per edge
+  std::vector<double> mass;  // per vertex
+};
+PlanarWeights planar_weights(const TriMesh& mesh, const EdgeTable& edges);
+
 // Folds (contour generators) cut the embedding into patches of one facing each.
 struct Patches {
   std::vector<int> face_patch;       // patch of each face

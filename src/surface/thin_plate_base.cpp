@@ -34,19 +34,11 @@ struct Weights {
   Eigen::VectorXd mass;   // lumped planar area per vertex, slivers' raised
 };
 
-Weights planar_weights(const TriMesh& m, const EdgeTable& t) {
+Weights thin_plate_weights(const TriMesh& m, const EdgeTable& t) {
   const int nv = static_cast<int>(m.vertices.size());
-  std::vector<double> w(t.edges.size(), 0.0);
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
-  for (size_t f = 0; f < m.faces.size(); ++f) {
-    const Tri& tri = m.faces[f];
-    const double area = planar_area(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
-    for (int k = 0; k < 3; ++k) {
-      mass[tri[k]] += area / 3;
-      w[t.face_edges[f][k]] += 0.5 * planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]],
-                                                m.vertices[tri[(k + 1) % 3]]);
-    }
-  }
+  PlanarWeights pw = planar_weights(m, t);
+  std::vector<double> w = std::move(pw.w);
+  Eigen::VectorXd mass = Eigen::Map<const Eigen::VectorXd>(pw.mass.data(), nv);
   const double mean_mass = std::max(mass.sum() / std::max(nv, 1), kNonZero);
   for (int v = 0; v < nv; ++v) mass[v] = std::max(mass[v], kMinMassFraction * mean_mass);
   return {std::move(w), std::move(mass)};
@@ -112,7 +104,7 @@ std::vector<double> thin_plate_base(const TriMesh& m, const EdgeTable& t,
                                     const std::vector<PairBound>& bounds,
                                     const ThinPlateBaseOptions& o, ThinPlateBaseStats* stats) {
   const int nv = static_cast<int>(m.vertices.size());
-  const Weights wm = planar_weights(m, t);
+  const Weights wm = thin_plate_weights(m, t);
   const Eigen::VectorXd& mass = wm.mass;
   const double beta = 1.0 / (o.pull_length * o.pull_length);
   const SpMat S = membrane_matrix(t, wm, beta);
