@@ -7,6 +7,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "laplacian_triplets.hpp"
 #include "smoothsketch/error.hpp"
 #include "surface_steps.hpp"
 
@@ -31,10 +32,6 @@ constexpr double kOrderSlack = 1e-4;
 // The need and target of a vertex that no order pair lifts: below any height.
 constexpr double kNoTarget = -1e300;
 
-double planar_area(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-}
-
 struct PanelInfo {
   int face = -1, sheet = 0;
 };
@@ -50,29 +47,11 @@ PanelInfo panel_of(const Embedding& e, int f) {
   return p;
 }
 
-struct PlanarWeights {
-  std::vector<double> w;     // per edge
-  std::vector<double> mass;  // per vertex
-};
-
-// Planar cotangent weights per edge and lumped vertex areas.
-PlanarWeights planar_weights(const TriMesh& m, const EdgeTable& t) {
-  const int nv = static_cast<int>(m.vertices.size());
-  const int nf = static_cast<int>(m.faces.size());
-  std::vector<double> w(t.edges.size(), 0.0), mass(nv, 0.0);
-  for (int f = 0; f < nf; ++f) {
-    const Tri& tri = m.faces[f];
-    const double a = planar_area(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
-    for (int k = 0; k < 3; ++k) {
-      mass[tri[k]] += a / 3;
-      // The edge (k, k+1) is opposite corner k+2.
-      const double c = planar_cot(m.vertices[tri[(k + 2) % 3]], m.vertices[tri[k]],
-                                  m.vertices[tri[(k + 1) % 3]]);
-      w[t.face_edges[f][k]] += 0.5 * c;
-    }
-  }
-  for (double& x : mass) x = std::max(x, kMinMass);
-  return {std::move(w), std::move(mass)};
+// planar_weights with every vertex's mass kept off zero.
+PlanarWeights clamped_planar_weights(const TriMesh& m, const EdgeTable& t) {
+  PlanarWeights pw = planar_weights(m, t);
+  for (double& x : pw.mass) x = std::max(x, kMinMass);
+  return pw;
 }
 
 using FoldSigns = std::unordered_map<long long, std::pair<double, int>>;  // patch * nv + vertex
@@ -258,13 +237,7 @@ void build_base_system(const EdgeTable& t, const PlanarWeights& pw,
                        const std::vector<Order>& orders, int nv, SpMat& Q, double& rho) {
   const auto& [w, mass] = pw;
   std::vector<Trip> lt;
-  for (size_t i = 0; i < t.edges.size(); ++i) {
-    const auto [a, b] = t.edges[i];
-    lt.emplace_back(a, a, w[i]);
-    lt.emplace_back(b, b, w[i]);
-    lt.emplace_back(a, b, -w[i]);
-    lt.emplace_back(b, a, -w[i]);
-  }
+  append_laplacian(t, w, lt);
   SpMat L(nv, nv), Minv(nv, nv), M(nv, nv);
   L.setFromTriplets(lt.begin(), lt.end());
   {
@@ -376,7 +349,7 @@ LiftResult lift_embedding(const Embedding& e, const EdgeTable& t, const Patches&
                           const LiftOptions& o) {
   const TriMesh& m = e.mesh;
   const int nv = static_cast<int>(m.vertices.size());
-  const PlanarWeights pw = planar_weights(m, t);
+  const PlanarWeights pw = clamped_planar_weights(m, t);
   const FoldSigns fold_sign = fold_signs(e, t, pt, nv);
   const auto [idx, h, sigma] = solve_inflation(t, pt, pw, fold_sign, nv);
   std::vector<std::array<double, 3>> corner_sigma = fold_corner_sigma(m, pt, fold_sign);
