@@ -18,6 +18,9 @@ constexpr double kNoisy = 0.01;
 // Noise is only measured where the pen sampled densely enough to show it: a quadratic fitted to
 // fewer samples than this follows them.
 constexpr int kMinSamples = 6;
+// A fit whose normal equations are worse conditioned than this (samples nearly coincident in
+// arc length) is not used.
+constexpr double kMinConditioning = 1e-9;
 // Bounds the work on a stroke sampled far more densely than the smoothing needs.
 constexpr int kMaxSamplesEachWay = 64;
 constexpr int kMeasured = 4096;
@@ -67,7 +70,7 @@ Smoothed local_quadratic(const Polyline& p, bool closed, double sigma, int strid
     }
     if (out.samples[i] < kMinSamples) continue;
     const auto ldlt = A.ldlt();
-    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-9)) {
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > kMinConditioning)) {
       out.samples[i] = 0;
       continue;
     }
